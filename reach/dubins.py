@@ -1,0 +1,331 @@
+"""Closed-form Dubins shortest paths: to a pose (CSC/CCC) and to a point (CS/CC).
+
+Frame: global. A configuration is ``(x, y, heading)``, heading in radians from +x,
+counter-clockwise positive. ``radius`` is the minimum turning radius R = v / omega (length);
+lengths are in the same unit, and time = length / speed.
+
+The batched functions broadcast their arguments (NumPy rules over the leading axes) and run
+compiled kernels (:mod:`reach._kernels`); the ``path_*`` functions return one
+:class:`DubinsPath` that can be sampled exactly.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _kernels as K
+from ._kernels import ANGLE_SNAP, CLIP_TOL, POINT_WORDS, POSE_WORDS
+
+__all__ = [
+    "ANGLE_SNAP",
+    "CLIP_TOL",
+    "POINT_WORDS",
+    "POSE_WORDS",
+    "DubinsPath",
+    "DubinsTimeField",
+    "length_to_point",
+    "length_to_pose",
+    "path_to_point",
+    "path_to_pose",
+    "solve_to_point",
+    "solve_to_pose",
+    "time_to_point",
+    "time_to_pose",
+]
+
+
+def _radius_array(radius: ArrayLike) -> NDArray[np.float64]:
+    r = np.asarray(radius, dtype=float)
+    if not np.all(np.isfinite(r)):
+        raise ValueError(f"radius must be finite, got {radius!r}")
+    if not np.all(r > 0):
+        raise ValueError(f"radius must be > 0, got {radius!r}")
+    return r
+
+
+def _configs(name: str, a: ArrayLike, width: int) -> NDArray[np.float64]:
+    arr = np.asarray(a, dtype=float)
+    if arr.ndim == 0 or arr.shape[-1] != width:
+        raise ValueError(f"{name} must have shape (..., {width}), got shape {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite")
+    return arr
+
+
+def _broadcast(start, target, radius, width):
+    start = _configs("start", start, 3)
+    target = _configs("goal" if width == 3 else "point", target, width)
+    r = _radius_array(radius)
+    shape = np.broadcast_shapes(start.shape[:-1], target.shape[:-1], r.shape)
+    n = math.prod(shape)
+    s = np.ascontiguousarray(np.broadcast_to(start, shape + (3,)).reshape(n, 3))
+    g = np.ascontiguousarray(np.broadcast_to(target, shape + (width,)).reshape(n, width))
+    rr = np.ascontiguousarray(np.broadcast_to(r, shape).reshape(n))
+    return s, g, rr, shape
+
+
+def length_to_pose(start: ArrayLike, goal: ArrayLike, radius: ArrayLike) -> NDArray[np.float64]:
+    """Shortest Dubins length from ``start`` to the pose ``goal``.
+
+    Parameters
+    ----------
+    start, goal : array_like, shape (..., 3)
+        Configurations (x, y, heading), global frame; broadcast against each other.
+    radius : array_like
+        Minimum turning radius (length), > 0; broadcasts with the leading axes.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        Length of the shortest of the six words LSL, LSR, RSL, RSR, RLR, LRL.
+    """
+    s, g, r, shape = _broadcast(start, goal, radius, 3)
+    out = np.empty(len(r))
+    K.pose_length_batch(s, g, r, out)
+    return out.reshape(shape)
+
+
+@dataclass(frozen=True)
+class PoseSolution:
+    """Batched shortest paths to poses: lengths, word indices into ``POSE_WORDS``, segments."""
+
+    length: NDArray[np.float64]
+    word: NDArray[np.int64]
+    segments: NDArray[np.float64]
+
+    @property
+    def words(self) -> NDArray[np.str_]:
+        return np.asarray(POSE_WORDS)[self.word]
+
+
+@dataclass(frozen=True)
+class PointSolution:
+    """Batched shortest paths to points: length, arrival heading, word index, two segments."""
+
+    length: NDArray[np.float64]
+    heading: NDArray[np.float64]
+    word: NDArray[np.int64]
+    segments: NDArray[np.float64]
+
+    @property
+    def words(self) -> NDArray[np.str_]:
+        return np.asarray(POINT_WORDS)[self.word]
+
+
+def solve_to_pose(start: ArrayLike, goal: ArrayLike, radius: ArrayLike) -> PoseSolution:
+    """Like :func:`length_to_pose`, also returning the word and segment lengths (length)."""
+    s, g, r, shape = _broadcast(start, goal, radius, 3)
+    n = len(r)
+    L, w, seg = np.empty(n), np.empty(n, np.int64), np.empty((n, 3))
+    K.pose_batch(s, g, r, L, w, seg)
+    return PoseSolution(L.reshape(shape), w.reshape(shape), seg.reshape(shape + (3,)))
+
+
+def solve_to_point(start: ArrayLike, point: ArrayLike, radius: ArrayLike) -> PointSolution:
+    """Shortest paths to points with free final heading, with word and segments."""
+    s, g, r, shape = _broadcast(start, point, radius, 2)
+    n = len(r)
+    L, h, w, seg = np.empty(n), np.empty(n), np.empty(n, np.int64), np.empty((n, 2))
+    K.point_batch(s, g, r, L, h, w, seg)
+    return PointSolution(
+        L.reshape(shape), h.reshape(shape), w.reshape(shape), seg.reshape(shape + (2,))
+    )
+
+
+def length_to_point(
+    start: ArrayLike, point: ArrayLike, radius: ArrayLike
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Shortest Dubins length to a point with the final heading free.
+
+    Parameters
+    ----------
+    start : array_like, shape (..., 3)
+        Start configurations (x, y, heading), global frame.
+    point : array_like, shape (..., 2)
+        Target points, global frame.
+    radius : array_like
+        Minimum turning radius (length), > 0.
+
+    Returns
+    -------
+    length : ndarray, shape (...)
+        Length of the shortest CS or CC path (CC, second arc > pi, for points inside a
+        turning circle; Bui, Soueres, Boissonnat & Laumond 1994).
+    final_heading : ndarray, shape (...)
+        Heading on arrival, in [-pi, pi), global frame.
+    """
+    sol = solve_to_point(start, point, radius)
+    return sol.length, sol.heading
+
+
+def time_to_pose(
+    start: ArrayLike, goal: ArrayLike, speed: float, turn_rate: float
+) -> NDArray[np.float64]:
+    """Minimum time to a pose for speed ``speed`` and turn-rate bound ``turn_rate``."""
+    return length_to_pose(start, goal, speed / turn_rate) / speed
+
+
+def time_to_point(
+    start: ArrayLike, point: ArrayLike, speed: float, turn_rate: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Minimum time to a point (free heading) and the arrival heading."""
+    L, h = length_to_point(start, point, speed / turn_rate)
+    return L / speed, h
+
+
+@dataclass(frozen=True)
+class DubinsTimeField:
+    """Closed-form time field of one vehicle: start + targets -> times, arrival headings.
+
+    The OCP adapter in :mod:`ocp` has the same call shape, so reachable sets and dominance
+    regions can run on either.
+
+    Parameters
+    ----------
+    speed : float
+        Constant forward speed (length / time), > 0.
+    turn_rate : float
+        Turn-rate bound (rad / time), > 0.
+    """
+
+    speed: float
+    turn_rate: float
+
+    def __post_init__(self) -> None:
+        from .params import check_positive_finite
+
+        object.__setattr__(self, "speed", check_positive_finite("speed", self.speed))
+        object.__setattr__(self, "turn_rate", check_positive_finite("turn_rate", self.turn_rate))
+
+    @property
+    def radius(self) -> float:
+        return self.speed / self.turn_rate
+
+    def __call__(
+        self, start: ArrayLike, points: ArrayLike
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Minimum times to ``points`` (..., 2) and arrival headings, global frame."""
+        L, h = length_to_point(start, points, self.radius)
+        return L / self.speed, h
+
+    def to_pose(self, start: ArrayLike, goals: ArrayLike) -> NDArray[np.float64]:
+        """Minimum times to poses ``goals`` (..., 3)."""
+        return length_to_pose(start, goals, self.radius) / self.speed
+
+
+# --------------------------------------------------------------------------- path objects
+
+
+def _integrate(x, y, psi, kind, s, radius):
+    """State after moving ``s`` (length, array) along one segment of ``kind`` in L/S/R."""
+    if kind == "S":
+        return x + s * np.cos(psi), y + s * np.sin(psi), psi + 0.0 * s
+    k = 1.0 if kind == "L" else -1.0
+    psi1 = psi + k * s / radius
+    return (
+        x + k * radius * (np.sin(psi1) - np.sin(psi)),
+        y - k * radius * (np.cos(psi1) - np.cos(psi)),
+        psi1,
+    )
+
+
+@dataclass(frozen=True)
+class DubinsPath:
+    """One Dubins path: a word over {L, S, R} and its segment lengths.
+
+    Attributes
+    ----------
+    start : tuple of float
+        Start configuration (x, y, heading), global frame.
+    radius : float
+        Turning radius (length).
+    word : str
+        E.g. "LSR" or "RL"; one letter per segment.
+    segments : tuple of float
+        Segment lengths (length units), same order as ``word``.
+    """
+
+    start: tuple[float, float, float]
+    radius: float
+    word: str
+    segments: tuple[float, ...]
+
+    @property
+    def length(self) -> float:
+        return float(sum(self.segments))
+
+    def time(self, speed: float) -> float:
+        return self.length / speed
+
+    def _knots(self):
+        x, y, psi = self.start
+        knots = [(0.0, x, y, psi)]
+        acc = 0.0
+        for kind, seg in zip(self.word, self.segments):
+            x, y, psi = (float(v) for v in _integrate(x, y, psi, kind, seg, self.radius))
+            acc += seg
+            knots.append((acc, x, y, psi))
+        return knots
+
+    @property
+    def end(self) -> tuple[float, float, float]:
+        """End configuration (heading wrapped to [-pi, pi))."""
+        _, x, y, psi = self._knots()[-1]
+        return (x, y, float(K.wrap_pi(psi)))
+
+    def at(self, s: ArrayLike) -> NDArray[np.float64]:
+        """Configurations at arc lengths ``s`` (clipped to [0, length]); shape s.shape + (3,).
+
+        Headings are unwrapped (continuous along the path), not reduced mod 2*pi.
+        """
+        s = np.clip(np.asarray(s, dtype=float), 0.0, self.length)
+        out = np.empty(s.shape + (3,))
+        knots = self._knots()
+        for i, kind in enumerate(self.word):
+            s0, x, y, psi = knots[i]
+            s1 = knots[i + 1][0]
+            mask = (s >= s0) & ((s <= s1) if i == len(self.word) - 1 else (s < s1))
+            if np.any(mask):
+                xs, ys, ps = _integrate(x, y, psi, kind, s[mask] - s0, self.radius)
+                out[mask] = np.stack([xs, ys, ps], axis=-1)
+        return out
+
+    def sample(self, step: float) -> NDArray[np.float64]:
+        """Configurations every ``step`` (length) plus each segment end; (n, 3).
+
+        The last row is the end configuration, computed by exact segment integration.
+        """
+        if not (np.isfinite(step) and step > 0):
+            raise ValueError(f"step must be > 0 and finite, got {step}")
+        n = max(int(math.ceil(self.length / step)), 1)
+        ends = np.cumsum(self.segments)
+        s = np.unique(np.concatenate([np.linspace(0.0, self.length, n + 1), ends]))
+        return self.at(s)
+
+
+def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath:
+    """The shortest path from ``start`` to the pose ``goal`` (one case, global frame)."""
+    sol = solve_to_pose(np.asarray(start, float)[None], np.asarray(goal, float)[None], radius)
+    segs = tuple(float(v) for v in sol.segments.reshape(-1, 3)[0])
+    return DubinsPath(
+        tuple(float(v) for v in np.asarray(start, float)),
+        float(radius),
+        POSE_WORDS[int(sol.word.ravel()[0])],
+        segs,
+    )
+
+
+def path_to_point(start: ArrayLike, point: ArrayLike, radius: float) -> DubinsPath:
+    """The shortest path from ``start`` to ``point`` with the final heading free."""
+    sol = solve_to_point(np.asarray(start, float)[None], np.asarray(point, float)[None], radius)
+    segs = tuple(float(v) for v in sol.segments.reshape(-1, 2)[0])
+    return DubinsPath(
+        tuple(float(v) for v in np.asarray(start, float)),
+        float(radius),
+        POINT_WORDS[int(sol.word.ravel()[0])],
+        segs,
+    )

@@ -1,0 +1,111 @@
+"""Game parameters, validated at construction.
+
+Units: lengths in the paper's units, the defender's speed is 1, time in the same units
+(time = length / speed), angular rates in rad per time unit.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields
+
+__all__ = ["GameParams", "check_positive_finite"]
+
+
+def check_positive_finite(name: str, value: float) -> float:
+    """Return ``value`` as a float, or raise ``ValueError`` naming ``name``.
+
+    The condition is ``0 < value < inf`` (NaN fails it).
+    """
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number, got {value!r}") from None
+    if not math.isfinite(v):
+        raise ValueError(f"{name} must be finite, got {v}")
+    if v <= 0.0:
+        raise ValueError(f"{name} must be > 0, got {v}")
+    return v
+
+
+@dataclass(frozen=True)
+class GameParams:
+    """Parameters of the sequential target-defense game (Pourghorban & Maity).
+
+    Parameters
+    ----------
+    r_T : float
+        Radius of the target disk (length).
+    rho_T : float
+        Width of the target sensing region (TSR): intruders appear on the circle of radius
+        ``r_T + rho_T`` (length).
+    rho_A : float
+        Sensing radius of an intruder (length); must be ``< rho_T``.
+    nu : float
+        Intruder speed as a fraction of the defender's (unit) speed, in (0, 1).
+    omega_A : float
+        Intruder's maximum turn rate (rad / time).
+    omega_D : float
+        Defender's maximum turn rate (rad / time).
+    """
+
+    r_T: float
+    rho_T: float
+    rho_A: float
+    nu: float
+    omega_A: float
+    omega_D: float
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            object.__setattr__(self, f.name, check_positive_finite(f.name, getattr(self, f.name)))
+        if not self.nu < 1.0:
+            raise ValueError(f"nu must be < 1 (the defender is faster), got {self.nu}")
+        if not self.rho_A < self.rho_T:
+            raise ValueError(
+                f"rho_A must be < rho_T, got rho_A={self.rho_A} >= rho_T={self.rho_T}"
+            )
+
+    @classmethod
+    def paper(cls) -> GameParams:
+        """The paper's simulation values (Section "Simulation Results")."""
+        return cls(r_T=10.0, rho_T=20.0, rho_A=3.0, nu=0.8, omega_A=1.5, omega_D=0.5)
+
+    @classmethod
+    def from_mapping(cls, values: dict) -> GameParams:
+        """Build from a mapping, starting from the paper's values.
+
+        Unknown keys raise ``ValueError`` naming them.
+        """
+        known = {f.name for f in fields(cls)}
+        unknown = sorted(set(values) - known)
+        if unknown:
+            raise ValueError(
+                f"unknown parameter(s) {', '.join(unknown)}; expected a subset of "
+                f"{', '.join(sorted(known))}"
+            )
+        base = asdict(cls.paper())
+        base.update(values)
+        return cls(**base)
+
+    def replace(self, **changes: float) -> GameParams:
+        """A copy with some fields changed (validated again)."""
+        return GameParams.from_mapping({**asdict(self), **changes})
+
+    def as_dict(self) -> dict[str, float]:
+        return asdict(self)
+
+    @property
+    def R_A(self) -> float:
+        """Intruder's minimum turning radius nu / omega_A (length)."""
+        return self.nu / self.omega_A
+
+    @property
+    def R_D(self) -> float:
+        """Defender's minimum turning radius 1 / omega_D (length)."""
+        return 1.0 / self.omega_D
+
+    @property
+    def r_spawn(self) -> float:
+        """Radius r_T + rho_T of the TSR boundary circle where intruders appear (length)."""
+        return self.r_T + self.rho_T
