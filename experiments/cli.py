@@ -1,0 +1,141 @@
+"""The ``dubins-defense`` command line: the only place that parses arguments.
+
+Each subcommand has an ``_add_<name>(sub)`` that declares its arguments and a
+``_run_<name>(args) -> int`` that calls the toolkit and prints. Invalid input raises
+:class:`UsageError` or ``ValueError``; :func:`main` turns either into one line on stderr and
+exit status 2, before any output file is written.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Callable, Sequence
+
+__all__ = ["UsageError", "main"]
+
+
+class UsageError(ValueError):
+    """Invalid command-line input (reported on one line, exit status 2)."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # one line, exit 2, no usage dump
+        raise UsageError(message)
+
+
+def finite_float(name: str) -> Callable[[str], float]:
+    """An argparse type: a finite real number, the error naming ``name``."""
+
+    def parse(text: str) -> float:
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
+        if not math.isfinite(v):
+            raise argparse.ArgumentTypeError(f"{name} must be finite, got {text!r}")
+        return v
+
+    return parse
+
+
+def positive_int(name: str) -> Callable[[str], int]:
+    """An argparse type: an integer >= 1, the error naming ``name``."""
+
+    def parse(text: str) -> int:
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
+        if v < 1:
+            raise argparse.ArgumentTypeError(f"{name} must be >= 1, got {v}")
+        return v
+
+    return parse
+
+
+def print_json(obj: object) -> None:
+    json.dump(obj, sys.stdout, indent=2, allow_nan=False)
+    sys.stdout.write("\n")
+
+
+# ------------------------------------------------------------------------------ path
+
+
+def _add_path(sub) -> None:
+    p = sub.add_parser(
+        "path",
+        help="shortest Dubins path to a point (5 numbers) or a pose (6 numbers)",
+        description="Shortest Dubins path from (X0, Y0, PSI0) to (X1, Y1) with free final "
+        "heading, or to the pose (X1, Y1, PSI1). Angles in radians, global frame.",
+    )
+    p.add_argument("coords", nargs="+", type=finite_float("coordinate"),
+                   metavar="X0 Y0 PSI0 X1 Y1 [PSI1]")
+    p.add_argument("--radius", type=finite_float("--radius"), required=True,
+                   help="minimum turning radius (> 0)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+
+
+def _run_path(args) -> int:
+    from reach.dubins import path_to_point, path_to_pose
+
+    if len(args.coords) not in (5, 6):
+        raise UsageError(
+            f"path takes 5 (point) or 6 (pose) numbers, got {len(args.coords)}"
+        )
+    if not args.radius > 0:
+        raise UsageError(f"--radius must be > 0, got {args.radius}")
+    start = args.coords[:3]
+    target = args.coords[3:]
+    path = (path_to_pose if len(target) == 3 else path_to_point)(start, target, args.radius)
+    out = {
+        "word": path.word,
+        "segments": list(path.segments),
+        "length": path.length,
+        "final_heading": path.end[2],
+    }
+    if args.json:
+        print_json(out)
+    else:
+        segs = ", ".join(f"{c}={s:.6g}" for c, s in zip(path.word, path.segments))
+        print(f"word           {path.word}")
+        print(f"segments       {segs}")
+        print(f"length         {path.length:.10g}")
+        print(f"final heading  {path.end[2]:.10g} rad")
+    return 0
+
+
+# ------------------------------------------------------------------------------ main
+
+_SUBCOMMANDS: dict[str, tuple[Callable, Callable]] = {
+    "path": (_add_path, _run_path),
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="dubins-defense",
+        description="Target defense against sequentially arriving Dubins intruders.",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+    for add, _ in _SUBCOMMANDS.values():
+        add(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point; returns the exit status (0 ok, 1 a check failed, 2 invalid input)."""
+    try:
+        args = build_parser().parse_args(argv)
+        return _SUBCOMMANDS[args.command][1](args)
+    except (UsageError, ValueError, argparse.ArgumentTypeError) as exc:
+        msg = " ".join(str(exc).split())
+        print(f"dubins-defense: error: {msg}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
