@@ -99,7 +99,7 @@ def _run_path(args) -> int:
     if args.json:
         print_json(out)
     else:
-        segs = ", ".join(f"{c}={s:.6g}" for c, s in zip(path.word, path.segments))
+        segs = ", ".join(f"{c}={s:.6g}" for c, s in zip(path.word, path.segments, strict=True))
         print(f"word           {path.word}")
         print(f"segments       {segs}")
         print(f"length         {path.length:.10g}")

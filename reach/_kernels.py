@@ -10,6 +10,8 @@ Numerical tolerances (stated, used everywhere):
 - ``ANGLE_SNAP``: an arc within this of 2*pi (after reduction mod 2*pi) is a full-turn
   artefact of rounding at the wrap and is set to 0; the endpoint then moves by at most
   ``ANGLE_SNAP * radius``.
+- ``CC_MARGIN``: CC words are tried only for points within this squared distance (in radii)
+  of a turning-circle centre (CC is optimal only inside or on a circle).
 - ``CLIP_TOL``: sqrt/acos arguments that leave their domain by at most this (relative) are
   clipped to the domain boundary; farther out the word is infeasible.
 """
@@ -25,11 +27,40 @@ TWO_PI = 2.0 * math.pi
 HALF_PI = 0.5 * math.pi
 ANGLE_SNAP = 1e-10
 CLIP_TOL = 1e-10
+CC_MARGIN = (1.0 + 1e-6) ** 2  # squared distance (radii) from a circle centre
 
 POSE_WORDS = ("LSL", "LSR", "RSL", "RSR", "RLR", "LRL")
 POINT_WORDS = ("LS", "RS", "LR", "RL")
 
 _jit = nb.njit(cache=True, fastmath=False, nogil=True)
+
+
+# atan on [0, 1]: nearest node c = k / 8 from a table, then atan(z) = atan(c) + atan(u),
+# u = (z - c) / (1 + z c), |u| <= 1/16, by its odd Taylor series to u^15 (error < 1e-19).
+_ATAN_NODES = np.array([math.atan(k / 8.0) for k in range(9)])
+
+
+@_jit
+def atan2(y: float, x: float) -> float:
+    """atan2 to within 2 ulp (checked against libm in the tests), several times faster here."""
+    ax = abs(x)
+    ay = abs(y)
+    if ax == 0.0 and ay == 0.0:
+        return math.atan2(y, x)  # the signed-zero conventions
+    swap = ay > ax
+    z = ax / ay if swap else ay / ax
+    k = int(z * 8.0 + 0.5)
+    c = k / 8.0
+    u = (z - c) / (1.0 + z * c)
+    u2 = u * u
+    poly = u * (1.0 + u2 * (-1.0 / 3.0 + u2 * (1.0 / 5.0 + u2 * (-1.0 / 7.0 + u2 * (
+        1.0 / 9.0 + u2 * (-1.0 / 11.0 + u2 * (1.0 / 13.0 + u2 * (-1.0 / 15.0))))))))
+    r = _ATAN_NODES[k] + poly
+    if swap:
+        r = HALF_PI - r
+    if x < 0.0:
+        r = math.pi - r
+    return math.copysign(r, y)
 
 
 @_jit
@@ -42,111 +73,141 @@ def mod2pi(a: float) -> float:
 
 
 @_jit
-def pose_word(x: float, y: float, b: float, bound: float):
+def _ccw_within(vx: float, vy: float, norm: float, c: float, s: float, m: float) -> bool:
+    """Whether mod2pi(angle(v)) <= m, for m in [0, 2 pi) with (c, s) = (cos m, sin m).
+
+    Decided by cross products, with the tolerance of ``mod2pi``'s snap (an angle within
+    ANGLE_SNAP of the wedge's edges counts as inside), so no atan2 is needed.
+    """
+    tol = ANGLE_SNAP * norm
+    cross_m = vx * s - vy * c  # > 0 when v is clockwise of e(m)
+    if m <= math.pi:
+        return vy >= -tol and cross_m >= -tol
+    return not (vy < -tol and cross_m < -tol)
+
+
+@_jit
+def pose_word(x: float, y: float, b: float, segments: bool):
     """Shortest path to the pose (x, y, b); returns (length, word, t, p, q).
 
-    ``bound``: words whose lower bound is not below it are skipped (pass ``inf`` for none).
-    Returns word -1 and length inf if no word beats ``bound``.
+    Words are evaluated in order of cost and skipped once a cheap lower bound reaches the
+    best length. With ``segments=False`` the arcs (t, q) of an LSL/RSR winner are not
+    computed (returned as 0): its length p + t + q is known from a wedge test.
     """
     sb = math.sin(b)
     cb = math.cos(b)
-    best = bound
-    bw = -1
-    bt = 0.0
-    bp = 0.0
-    bq = 0.0
-    # goal circle centres (left, right) and start circle centres (0, 1), (0, -1)
+    # goal circle centres (left, right); the start circles are (0, 1) and (0, -1)
     lfx = x - sb
     lfy = y + cb
     rfx = x + sb
     rfy = y - cb
+    mb = mod2pi(b)
+    mnb = mod2pi(-b)
+    best = math.inf
+    bw = -1
+    bt = 0.0
+    bp = 0.0
+    bq = 0.0
 
-    # LSL: outer tangent between the left circles; t + q = mod(b) or + 2 pi.
+    # LSL: t = mod(th), q = mod(b - th), so t + q = mod(b), or + 2 pi when mod(th) > mod(b).
     vx = lfx
     vy = lfy - 1.0
     p = math.sqrt(vx * vx + vy * vy)
-    if p + mod2pi(b) < best:
-        th = math.atan2(vy, vx)
-        t = mod2pi(th)
-        q = mod2pi(b - th)
-        L = t + p + q
-        if L < best:
-            best, bw, bt, bp, bq = L, 0, t, p, q
-    # RSR
+    L = p + mb + (0.0 if _ccw_within(vx, vy, p, cb, sb, mb) else TWO_PI)
+    if L < best:
+        best, bw, bp = L, 0, p
+    # RSR: mirror image: t + q = mod(-b), or + 2 pi when mod(-th) > mod(-b).
     vx = rfx
     vy = rfy + 1.0
     p = math.sqrt(vx * vx + vy * vy)
-    if p + mod2pi(-b) < best:
-        th = math.atan2(vy, vx)
-        t = mod2pi(-th)
-        q = mod2pi(th - b)
-        L = t + p + q
-        if L < best:
-            best, bw, bt, bp, bq = L, 3, t, p, q
-    # LSR: inner tangent, left start circle to right goal circle; in the frame of the
-    # straight, the centre offset is (p, -2).
+    L = p + mnb + (0.0 if _ccw_within(vx, -vy, p, cb, -sb, mnb) else TWO_PI)
+    if L < best:
+        best, bw, bp = L, 3, p
+    # LSR / RSL: inner tangents (need centre distance >= 2); t - q = +-b (mod 2 pi) with
+    # t, q >= 0, so t + q >= min(mod b, mod -b): a bound that often skips the atan2.
+    turn = min(mb, mnb)
     vx = rfx
     vy = rfy - 1.0
     d2 = vx * vx + vy * vy - 4.0
     if d2 >= -4.0 * CLIP_TOL:
         p = math.sqrt(max(d2, 0.0))
-        if p < best:
-            th = math.atan2(vy * p + 2.0 * vx, vx * p - 2.0 * vy)
+        if p + turn < best:
+            # in the frame of the straight the centre offset is (p, -2)
+            th = atan2(vy * p + 2.0 * vx, vx * p - 2.0 * vy)
             t = mod2pi(th)
             q = mod2pi(th - b)
-            L = t + p + q
-            if L < best:
-                best, bw, bt, bp, bq = L, 1, t, p, q
-    # RSL: centre offset (p, 2) in the frame of the straight.
+            if t + p + q < best:
+                best, bw, bt, bp, bq = t + p + q, 1, t, p, q
     vx = lfx
     vy = lfy + 1.0
     d2 = vx * vx + vy * vy - 4.0
     if d2 >= -4.0 * CLIP_TOL:
         p = math.sqrt(max(d2, 0.0))
-        if p < best:
-            th = math.atan2(vy * p - 2.0 * vx, vx * p + 2.0 * vy)
+        if p + turn < best:
+            # centre offset (p, 2)
+            th = atan2(vy * p - 2.0 * vx, vx * p + 2.0 * vy)
             t = mod2pi(-th)
             q = mod2pi(b - th)
-            L = t + p + q
-            if L < best:
-                best, bw, bt, bp, bq = L, 2, t, p, q
-    # CCC words: the middle circle touches both end circles; both roots are tried.
-    # RLR: right circles (0, -1) and (rfx, rfy); middle circle is a left circle.
-    vx = rfx
-    vy = rfy + 1.0
-    D = math.sqrt(vx * vx + vy * vy)
-    if D <= 4.0 * (1.0 + CLIP_TOL):
-        base = math.atan2(vy, vx)
-        delta = math.acos(min(D / 4.0, 1.0))
+            if t + p + q < best:
+                best, bw, bt, bp, bq = t + p + q, 2, t, p, q
+
+    # CCC words: the middle circle (centre c2) touches both end circles, |c2 - c1| = 2,
+    # |c3 - c2| = 2. For centre distance D <= 4 the two roots c2 = c1 + 2 e(base +- delta),
+    # cos(delta) = D / 4, have middle arcs pi - 2 delta and pi + 2 delta; the heading
+    # condition gives t + q from the middle arc, so each root's length is bounded below
+    # before any atan2. Both roots are always considered.
+    for w in (4, 5):  # RLR: right end circles, left middle; LRL: the mirror
+        if w == 4:
+            vx = rfx
+            vy = rfy + 1.0
+        else:
+            vx = lfx
+            vy = lfy - 1.0
+        D = math.sqrt(vx * vx + vy * vy)
+        if D > 4.0 * (1.0 + CLIP_TOL):
+            continue
+        cd = min(D / 4.0, 1.0)
+        delta = math.acos(cd)
+        if best <= math.pi - 2.0 * delta:  # no root can beat best
+            continue
+        sd = math.sin(delta)
+        ux, uy = (vx / D, vy / D) if D > 0.0 else (1.0, 0.0)
+        base = -10.0  # atan2(v), computed once, only if a root survives its bound
         for sgn in (-1.0, 1.0):
+            ex = ux * cd - sgn * uy * sd  # e(a), a = base + sgn * delta
+            ey = uy * cd + sgn * ux * sd
+            # w1 = c1 - c2, w2 = c3 - c2 (both halved): the sense of the turn between them
+            # says which root has the long middle arc.
+            cr = (-ex) * (vy / 2.0 - ey) - (-ey) * (vx / 2.0 - ex)
+            if w == 5:
+                p = math.pi - 2.0 * delta if cr <= 0.0 else math.pi + 2.0 * delta
+                tq = mod2pi(b + p)  # LRL heading: t - p + q = b (mod 2 pi)
+            else:
+                p = math.pi - 2.0 * delta if cr >= 0.0 else math.pi + 2.0 * delta
+                tq = mod2pi(p - b)  # RLR heading: -t + p - q = b (mod 2 pi)
+            if p + tq >= best:
+                continue
+            if base == -10.0:
+                base = atan2(vy, vx)
             a = base + sgn * delta
-            c2x = 2.0 * math.cos(a)
-            c2y = -1.0 + 2.0 * math.sin(a)
-            g = math.atan2(rfy - c2y, rfx - c2x)
-            t = mod2pi(HALF_PI - a)
-            p = mod2pi(g - a - math.pi)
-            q = mod2pi(g + HALF_PI - b)
-            L = t + p + q
-            if L < best:
-                best, bw, bt, bp, bq = L, 4, t, p, q
-    # LRL: left circles (0, 1) and (lfx, lfy); middle circle is a right circle.
-    vx = lfx
-    vy = lfy - 1.0
-    D = math.sqrt(vx * vx + vy * vy)
-    if D <= 4.0 * (1.0 + CLIP_TOL):
-        base = math.atan2(vy, vx)
-        delta = math.acos(min(D / 4.0, 1.0))
-        for sgn in (-1.0, 1.0):
-            a = base + sgn * delta
-            c2x = 2.0 * math.cos(a)
-            c2y = 1.0 + 2.0 * math.sin(a)
-            g = math.atan2(lfy - c2y, lfx - c2x)
-            t = mod2pi(a + HALF_PI)
-            p = mod2pi(a + math.pi - g)
-            q = mod2pi(b - g - 1.5 * math.pi)
-            L = t + p + q
-            if L < best:
-                best, bw, bt, bp, bq = L, 5, t, p, q
+            if w == 5:
+                t = mod2pi(a + HALF_PI)
+                q = mod2pi(b - t + p)
+            else:
+                t = mod2pi(HALF_PI - a)
+                q = mod2pi(p - b - t)
+            if t + p + q < best:
+                best, bw, bt, bp, bq = t + p + q, w, t, p, q
+
+    if segments and (bw == 0 or bw == 3):
+        # the winner's arcs, consistent with the wedge test that fixed t + q
+        if bw == 0:
+            t = mod2pi(atan2(lfy - 1.0, lfx))
+        else:
+            t = mod2pi(-atan2(rfy + 1.0, rfx))
+        tq = best - bp
+        bt = min(t, tq)
+        bq = tq - bt
     return best, bw, bt, bp, bq
 
 
@@ -169,7 +230,7 @@ def point_word(x: float, y: float):
     r2 = qx * qx + qy * qy - 1.0
     if r2 >= -2.0 * CLIP_TOL:
         s = math.sqrt(max(r2, 0.0))
-        th = math.atan2(qy * s + qx, qx * s - qy)
+        th = atan2(qy * s + qx, qx * s - qy)
         t = mod2pi(th)
         if t + s < best:
             best, bw, bt, bu, bh = t + s, 0, t, s, th
@@ -179,12 +240,16 @@ def point_word(x: float, y: float):
     r2 = qx * qx + qy * qy - 1.0
     if r2 >= -2.0 * CLIP_TOL:
         s = math.sqrt(max(r2, 0.0))
-        th = math.atan2(qy * s - qx, qx * s + qy)
+        th = atan2(qy * s - qx, qx * s + qy)
         t = mod2pi(-th)
         if t + s < best:
             best, bw, bt, bu, bh = t + s, 1, t, s, th
     # CC words (Bui et al. 1994): the second circle touches the first and passes through the
-    # point, so its centre is 2 from the first centre and 1 from the point.
+    # point, so its centre is 2 from the first centre and 1 from the point. CC is optimal
+    # only for points inside (or on) a turning circle, with a second arc > pi; it is tried
+    # for points within CC_MARGIN of a circle and only where it can beat best.
+    if best <= math.pi or min(x * x + (y - 1.0) ** 2, x * x + (y + 1.0) ** 2) > CC_MARGIN:
+        return best, bw, bt, bu, bh
     for w in (2, 3):
         cy = 1.0 if w == 2 else -1.0  # LR starts on the left circle, RL on the right
         qx = x
@@ -194,12 +259,12 @@ def point_word(x: float, y: float):
             continue
         cosd = (rho * rho + 3.0) / (4.0 * rho)
         delta = math.acos(min(cosd, 1.0))
-        base = math.atan2(qy, qx)
+        base = atan2(qy, qx)
         for sgn in (-1.0, 1.0):
             a = base + sgn * delta
             c2x = 2.0 * math.cos(a)
             c2y = cy + 2.0 * math.sin(a)
-            g = math.atan2(y - c2y, x - c2x)
+            g = atan2(y - c2y, x - c2x)
             if w == 2:
                 t = mod2pi(a + HALF_PI)
                 u = mod2pi(a + math.pi - g)
@@ -235,7 +300,7 @@ def pose_batch(start, goal, radius, out_len, out_word, out_seg):
     for i in nb.prange(n):
         R = radius[i]
         lx, ly = _to_local(start[i, 0], start[i, 1], start[i, 2], goal[i, 0], goal[i, 1], R)
-        L, w, t, p, q = pose_word(lx, ly, goal[i, 2] - start[i, 2], math.inf)
+        L, w, t, p, q = pose_word(lx, ly, goal[i, 2] - start[i, 2], True)
         out_len[i] = L * R
         out_word[i] = w
         out_seg[i, 0] = t * R
@@ -250,7 +315,7 @@ def pose_length_batch(start, goal, radius, out_len):
     for i in nb.prange(n):
         R = radius[i]
         lx, ly = _to_local(start[i, 0], start[i, 1], start[i, 2], goal[i, 0], goal[i, 1], R)
-        out_len[i] = pose_word(lx, ly, goal[i, 2] - start[i, 2], math.inf)[0] * R
+        out_len[i] = pose_word(lx, ly, goal[i, 2] - start[i, 2], False)[0] * R
 
 
 @nb.njit(cache=True, parallel=True, nogil=True)

@@ -265,7 +265,7 @@ class DubinsPath:
         x, y, psi = self.start
         knots = [(0.0, x, y, psi)]
         acc = 0.0
-        for kind, seg in zip(self.word, self.segments):
+        for kind, seg in zip(self.word, self.segments, strict=True):
             x, y, psi = (float(v) for v in _integrate(x, y, psi, kind, seg, self.radius))
             acc += seg
             knots.append((acc, x, y, psi))
