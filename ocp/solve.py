@@ -1,0 +1,294 @@
+"""Multi-start minimum-time solves to a point (free final heading) or to a pose.
+
+Frame: global; physical units (lengths, time units, rad). Each solve scales to the
+nondimensional NLP of :mod:`ocp.transcription` (lengths / R, time * omega, start at the
+origin), runs every seed, and keeps the shortest converged solution.
+
+A seed is the path of one Dubins word (:mod:`ocp.words`), every word, optimal or not, plus a
+generic straight-line guess. A word seed is solved in two stages on the same NLP:
+
+1. ``word``: the control of each phase fixed to the word's letter (L: +omega, R: -omega,
+   S: 0); only the phase durations and states move. This converges to the word's geometry
+   with the switches exactly on phase boundaries, so the collocation is accurate.
+2. ``free``: warm-started from stage 1, every interval's control is released to
+   [-omega, omega]. The NLP is then the full minimum-time problem (any piecewise-constant
+   control) and IPOPT either certifies the word's path as a local minimum or descends to a
+   better one.
+
+The generic seed runs stage 2 only, from the straight line to the target.
+"""
+
+from __future__ import annotations
+
+import math
+import time as _time
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .mesh import Mesh
+from .result import OCPResult, SeedAttempt
+from .transcription import Transcription, get_transcription
+from .words import Seed, point_seeds, pose_seeds
+
+__all__ = ["DEFAULT_MESH", "ENDPOINT_TOL", "default_time_bound", "solve_to_point",
+           "solve_to_pose"]
+
+DEFAULT_MESH = Mesh(intervals=4, degree=4)
+ENDPOINT_TOL = 1e-7
+"""Largest accepted endpoint miss of the exactly replayed control, in turning radii."""
+
+_LETTER_U = {"L": 1.0, "R": -1.0, "S": 0.0}
+
+
+def default_time_bound(distance: float, speed: float, turn_rate: float) -> float:
+    """Upper bound on the minimum time to any point or pose at ``distance`` (time units).
+
+    The LSL path always exists and is at most 2*pi*R + (distance + 2R) + 2*pi*R long, so
+    ``(distance + (4*pi + 2) R) / speed``, plus 1 % and 1e-3 / omega of margin, bounds the
+    minimum time to a pose and a fortiori to a point.
+    """
+    R = speed / turn_rate
+    return 1.01 * (distance + (4.0 * math.pi + 2.0) * R) / speed + 1e-3 / turn_rate
+
+
+def _check_inputs(start, target, width, speed, turn_rate):
+    s = np.asarray(start, float)
+    g = np.asarray(target, float)
+    if s.shape != (3,):
+        raise ValueError(f"start must have shape (3,), got {s.shape}")
+    if g.shape != (width,):
+        raise ValueError(f"target must have shape ({width},), got {g.shape}")
+    if not (np.all(np.isfinite(s)) and np.all(np.isfinite(g))):
+        raise ValueError("start and target must be finite")
+    for name, v in (("speed", speed), ("turn_rate", turn_rate)):
+        if not (math.isfinite(v) and v > 0):
+            raise ValueError(f"{name} must be > 0 and finite, got {v}")
+    return s, g
+
+
+def _replay(tr: Transcription, durations, controls, psi0):
+    """End state of the piecewise-constant control integrated exactly (nondimensional)."""
+    n = tr.mesh.intervals
+    h = np.repeat(np.maximum(durations, 0.0) / n, n)
+    u = controls.ravel()
+    dpsi = u * h
+    psi_start = psi0 + np.concatenate([[0.0], np.cumsum(dpsi)[:-1]])
+    mid = psi_start + 0.5 * dpsi
+    chord = h * np.sinc(0.5 * dpsi / np.pi)
+    return np.array([np.sum(chord * np.cos(mid)), np.sum(chord * np.sin(mid)),
+                     psi0 + np.sum(dpsi)])
+
+
+def _miss(end, tgt_local) -> float:
+    miss = math.hypot(end[0] - tgt_local[0], end[1] - tgt_local[1])
+    if len(tgt_local) == 3:
+        miss += abs(2.0 * math.sin(0.5 * (end[2] - tgt_local[2])))
+    return miss
+
+
+def _seed_guess(tr: Transcription, seed: Seed, s0, R):
+    """Durations, controls, states (nondimensional) sampled from the seed's path."""
+    P, n = tr.n_phase, tr.mesh.intervals
+    segs = np.array(seed.path.segments) / R
+    node = tr.mesh.node_tau()
+    states = np.empty((P, len(node), 3))
+    acc = 0.0
+    for p in range(P):
+        cfg = seed.path.at(R * (acc + node * segs[p]))
+        states[p, :, 0] = (cfg[:, 0] - s0[0]) / R
+        states[p, :, 1] = (cfg[:, 1] - s0[1]) / R
+        states[p, :, 2] = cfg[:, 2]
+        acc += segs[p]
+    controls = np.array([[_LETTER_U[c]] * n for c in seed.path.word])
+    return segs, controls, states
+
+
+def _generic_guess(tr: Transcription, psi0: float, tgt_local):
+    """Straight line to the target, heading turning evenly to the bearing, equal phases."""
+    P, n = tr.n_phase, tr.mesh.intervals
+    dist = math.hypot(tgt_local[0], tgt_local[1])
+    bearing = math.atan2(tgt_local[1], tgt_local[0]) if dist > 0 else psi0
+    bearing = psi0 + math.remainder(bearing - psi0, 2.0 * math.pi)
+    total = dist + abs(bearing - psi0) + 1.0
+    node = tr.mesh.node_tau()
+    frac = (np.arange(P)[:, None] + node[None, :]) / P  # (P, pts) in [0, 1]
+    states = np.stack([frac * tgt_local[0], frac * tgt_local[1],
+                       psi0 + frac * (bearing - psi0)], axis=-1)
+    controls = np.full((P, n), np.clip((bearing - psi0) / total, -1.0, 1.0))
+    return np.full(P, total / P), controls, states
+
+
+def _run(tr: Transcription, solver, x0, par, ubound, lam=None):
+    lbx, ubx = tr.lbx.copy(), tr.ubx.copy()
+    if ubound is not None:
+        idx = tr.u_index()
+        lbx[idx] = ubound
+        ubx[idx] = ubound
+    args = dict(x0=x0, p=par, lbx=lbx, ubx=ubx, lbg=tr.lbg, ubg=tr.ubg)
+    if lam is not None:
+        args["lam_x0"], args["lam_g0"] = lam
+    out = solver(**args)
+    st = solver.stats()
+    return out, str(st["return_status"]), int(st["iter_count"])
+
+
+def _multistart(kind, start, target, speed, turn_rate, mesh, seeds, t_max) -> OCPResult:
+    wall0 = _time.perf_counter()
+    width = 2 if kind == "point" else 3
+    s0, g = _check_inputs(start, target, width, speed, turn_rate)
+    mesh = DEFAULT_MESH if mesh is None else mesh
+    tr = get_transcription(kind, mesh)
+    R = speed / turn_rate
+    psi0 = float(s0[2])
+    tgt_local = np.r_[(g[:2] - s0[:2]) / R, g[2:]]
+    dist = math.hypot(tgt_local[0], tgt_local[1])
+    t_hi = default_time_bound(dist * R, speed, turn_rate) if t_max is None else float(t_max)
+    par = np.r_[psi0, tgt_local, dist, t_hi * turn_rate]
+
+    all_seeds = (point_seeds if kind == "point" else pose_seeds)(s0, g, R)
+    if seeds is None:
+        chosen: list[Seed | None] = [*all_seeds, None]
+    else:
+        chosen = [sd for sd in all_seeds if sd.label in seeds or sd.path.word in seeds]
+        if "generic" in seeds:
+            chosen.append(None)
+
+    attempts: list[SeedAttempt] = []
+    best = None
+    for sd in chosen:
+        t0 = _time.perf_counter()
+        label = "generic" if sd is None else sd.label
+        iters = 0
+        out = None
+        if sd is not None:
+            dur, ctl, sts = _seed_guess(tr, sd, s0, R)
+            x0 = tr.pack(dur, ctl, sts)
+            out1, status, it = _run(tr, tr.cold, x0, par, np.repeat(ctl, 1, axis=1))
+            iters += it
+            if status == "Solve_Succeeded":
+                lam = (np.asarray(out1["lam_x"]).ravel(), np.asarray(out1["lam_g"]).ravel())
+                out, status, it = _run(tr, tr.warm, np.asarray(out1["x"]).ravel(), par, None,
+                                       lam)
+            else:
+                out, status, it = _run(tr, tr.cold, x0, par, None)
+            iters += it
+        else:
+            dur, ctl, sts = _generic_guess(tr, psi0, tgt_local)
+            out, status, iters = _run(tr, tr.cold, tr.pack(dur, ctl, sts), par, None)
+        ok = status == "Solve_Succeeded"
+        T = math.nan
+        if ok:
+            w = np.asarray(out["x"]).ravel()
+            dur, ctl, sts = tr.unpack(w, psi0)
+            miss = _miss(_replay(tr, dur, ctl, psi0), tgt_local)
+            ok = miss <= ENDPOINT_TOL * max(1.0, dist)
+            if not ok:
+                status = "endpoint_miss"
+            else:
+                dur = np.maximum(dur, 0.0)  # IPOPT may relax the bound T_p >= 0 by ~1e-8
+                T = float(np.sum(dur)) / turn_rate
+                if best is None or T < best[0]:
+                    best = (T, label, iters, dur, ctl, sts, miss)
+        attempts.append(SeedAttempt(label, ok, status, T, iters, _time.perf_counter() - t0))
+
+    base = dict(kind=kind, start=tuple(float(v) for v in s0), target=tuple(float(v) for v in g),
+                speed=float(speed), turn_rate=float(turn_rate), mesh=mesh,
+                attempts=tuple(attempts))
+    if best is None:
+        why = "; ".join(f"{a.label}: {a.status}" for a in attempts) or "no seed"
+        empty = np.empty(0)
+        return OCPResult(**base, success=False, status="no_seed_converged",
+                         message=f"no seed converged ({why})", time=math.nan,
+                         final_heading=math.nan, t=empty, states=np.empty((0, 3)),
+                         control_t=empty, controls=empty, phase_durations=empty,
+                         iterations=sum(a.iterations for a in attempts),
+                         wall_time=_time.perf_counter() - wall0, seed="",
+                         endpoint_error=math.nan)
+    T, label, iters, dur, ctl, sts, miss = best
+    t, states, ct = _to_global(tr, dur, sts, s0, R, turn_rate)
+    n_ok = sum(a.success for a in attempts)
+    return OCPResult(
+        **base, success=True, status="ok",
+        message=f"best of {n_ok} converged seed(s) out of {len(attempts)}",
+        time=T, final_heading=_wrap_pi(float(sts[-1, -1, 2])),
+        t=t, states=states, control_t=ct, controls=ctl.ravel() * turn_rate,
+        phase_durations=dur / turn_rate, iterations=iters,
+        wall_time=_time.perf_counter() - wall0, seed=label, endpoint_error=miss * R,
+    )
+
+
+def _wrap_pi(a: float) -> float:
+    """Reduce an angle to [-pi, pi) (the convention of :mod:`reach.dubins`)."""
+    return a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
+
+
+def _to_global(tr, dur, sts, s0, R, turn_rate):
+    node = tr.mesh.node_tau()
+    n = tr.mesh.intervals
+    offsets = np.concatenate([[0.0], np.cumsum(dur)[:-1]])
+    t = np.concatenate([off + node[: None if p == tr.n_phase - 1 else -1] * d
+                        for p, (off, d) in enumerate(zip(offsets, dur, strict=True))])
+    pts = np.concatenate([sts[p, : None if p == tr.n_phase - 1 else -1]
+                          for p in range(tr.n_phase)])
+    states = np.column_stack([s0[0] + R * pts[:, 0], s0[1] + R * pts[:, 1], pts[:, 2]])
+    ct = (offsets[:, None] + np.arange(n)[None, :] / n * dur[:, None]).ravel()
+    return t / turn_rate, states, ct / turn_rate
+
+
+def solve_to_point(
+    start: ArrayLike,
+    point: ArrayLike,
+    speed: float,
+    turn_rate: float,
+    *,
+    mesh: Mesh | None = None,
+    seeds: Sequence[str] | None = None,
+    t_max: float | None = None,
+) -> OCPResult:
+    """Minimum time from ``start`` to ``point`` with the final heading free.
+
+    Parameters
+    ----------
+    start : array_like, shape (3,)
+        Start configuration (x, y, heading), global frame.
+    point : array_like, shape (2,)
+        Target point, global frame.
+    speed : float
+        Forward speed (length / time), > 0.
+    turn_rate : float
+        Turn-rate bound omega (rad / time), > 0.
+    mesh : Mesh, optional
+        Collocation mesh (default :data:`DEFAULT_MESH`).
+    seeds : sequence of str, optional
+        Restrict the multi-start to these seed labels or words (``"LS"``, ``"LR+"``,
+        ``"LR"``, ``"generic"``, ...). Default: every feasible word and the generic guess.
+    t_max : float, optional
+        Upper bound on the time (time units); default :func:`default_time_bound`.
+
+    Returns
+    -------
+    OCPResult
+        The best converged seed; ``success`` False (time NaN) if none converged.
+    """
+    return _multistart("point", start, point, speed, turn_rate, mesh, seeds, t_max)
+
+
+def solve_to_pose(
+    start: ArrayLike,
+    goal: ArrayLike,
+    speed: float,
+    turn_rate: float,
+    *,
+    mesh: Mesh | None = None,
+    seeds: Sequence[str] | None = None,
+    t_max: float | None = None,
+) -> OCPResult:
+    """Minimum time from ``start`` to the pose ``goal`` (x, y, heading), global frame.
+
+    The final heading is met modulo 2*pi. Parameters and result as :func:`solve_to_point`;
+    the word seeds are LSL, LSR, RSL, RSR and both roots of RLR and LRL.
+    """
+    return _multistart("pose", start, goal, speed, turn_rate, mesh, seeds, t_max)
+

@@ -1,0 +1,116 @@
+"""Time-field adapter: the OCP with the call shape of :class:`reach.dubins.DubinsTimeField`.
+
+Frame: global; physical units. ``field(start, points) -> (times, headings)`` and
+``field.to_pose(start, goals) -> times``, broadcasting ``start`` (..., 3) against the targets
+as the closed form does, one multi-start solve per target.
+
+Failure policy (``on_failure``): ``"nan"`` (default) puts NaN in the outputs for a target
+whose solve failed and appends its :class:`~ocp.result.OCPResult` to ``failures``;
+``"raise"`` raises :class:`OCPSolveError` carrying that result.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .mesh import Mesh
+from .result import OCPResult
+from .solve import DEFAULT_MESH, solve_to_point, solve_to_pose
+
+__all__ = ["OCPSolveError", "OCPTimeField"]
+
+
+class OCPSolveError(RuntimeError):
+    """A minimum-time solve failed; ``result`` is the failed :class:`OCPResult`."""
+
+    def __init__(self, result: OCPResult) -> None:
+        super().__init__(f"OCP {result.kind} solve failed from {result.start} to "
+                         f"{result.target}: {result.status}: {result.message}")
+        self.result = result
+
+
+def _check_rate(name: str, v: float) -> float:
+    v = float(v)
+    if not (math.isfinite(v) and v > 0):
+        raise ValueError(f"{name} must be > 0 and finite, got {v}")
+    return v
+
+
+class OCPTimeField:
+    """Minimum-time field of one vehicle computed by the multi-start OCP.
+
+    Parameters
+    ----------
+    speed : float
+        Forward speed (length / time), > 0.
+    turn_rate : float
+        Turn-rate bound (rad / time), > 0.
+    mesh : Mesh, optional
+        Collocation mesh (default :data:`ocp.solve.DEFAULT_MESH`).
+    seeds : sequence of str, optional
+        Restrict the multi-start (see :func:`ocp.solve.solve_to_point`).
+    on_failure : {"nan", "raise"}
+        What a failed solve does (module docstring).
+
+    Attributes
+    ----------
+    failures : list of OCPResult
+        Failed solves so far (``on_failure="nan"``).
+    results : list of OCPResult
+        Every solve of the last call, in C order of the broadcast targets.
+    """
+
+    def __init__(self, speed: float, turn_rate: float, *, mesh: Mesh | None = None,
+                 seeds: Sequence[str] | None = None, on_failure: str = "nan") -> None:
+        self.speed = _check_rate("speed", speed)
+        self.turn_rate = _check_rate("turn_rate", turn_rate)
+        if on_failure not in ("nan", "raise"):
+            raise ValueError(f"on_failure must be 'nan' or 'raise', got {on_failure!r}")
+        self.mesh = DEFAULT_MESH if mesh is None else mesh
+        self.seeds = None if seeds is None else tuple(seeds)
+        self.on_failure = on_failure
+        self.failures: list[OCPResult] = []
+        self.results: list[OCPResult] = []
+
+    @property
+    def radius(self) -> float:
+        """Turning radius speed / turn_rate (length)."""
+        return self.speed / self.turn_rate
+
+    def _solve_all(self, start, targets, width, solve):
+        s = np.asarray(start, float)
+        g = np.asarray(targets, float)
+        if s.ndim == 0 or s.shape[-1] != 3:
+            raise ValueError(f"start must have shape (..., 3), got shape {s.shape}")
+        if g.ndim == 0 or g.shape[-1] != width:
+            raise ValueError(f"targets must have shape (..., {width}), got shape {g.shape}")
+        shape = np.broadcast_shapes(s.shape[:-1], g.shape[:-1])
+        s = np.broadcast_to(s, shape + (3,)).reshape(-1, 3)
+        g = np.broadcast_to(g, shape + (width,)).reshape(-1, width)
+        times = np.empty(len(g))
+        heads = np.empty(len(g))
+        self.results = []
+        for i in range(len(g)):
+            r = solve(s[i], g[i], self.speed, self.turn_rate, mesh=self.mesh, seeds=self.seeds)
+            self.results.append(r)
+            if not r.success:
+                if self.on_failure == "raise":
+                    raise OCPSolveError(r)
+                self.failures.append(r)
+            times[i], heads[i] = r.time, r.final_heading
+        return times.reshape(shape), heads.reshape(shape)
+
+    def __call__(
+        self, start: ArrayLike, points: ArrayLike
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Minimum times to ``points`` (..., 2) and arrival headings in [-pi, pi), global
+        frame; NaN where a solve failed (``on_failure="nan"``)."""
+        return self._solve_all(start, points, 2, solve_to_point)
+
+    def to_pose(self, start: ArrayLike, goals: ArrayLike) -> NDArray[np.float64]:
+        """Minimum times to poses ``goals`` (..., 3); NaN where a solve failed."""
+        return self._solve_all(start, goals, 3, solve_to_pose)[0]

@@ -1,0 +1,186 @@
+"""The minimum-time NLP: multi-phase direct collocation, built once per (target kind, mesh).
+
+Units and frame (nondimensional): lengths in turning radii R, time in units of 1 / omega,
+so the vehicle moves at unit speed with |turn rate| <= 1, and one NLP serves every vehicle
+(the caller scales). Positions are relative to the start (the start is at the origin), the
+heading is absolute and **unwrapped** (no bounds, no reduction mod 2*pi).
+
+Transcription: ``n_phase`` phases (2 for a point, 3 for a pose: one per segment of a
+Dubins word), each with its own duration T_p >= 0 and ``mesh.intervals`` intervals on
+tau in [0, 1]; dynamics times T_p (time scaling); piecewise-constant control per interval;
+collocation equations at the mesh's points; state continuity between intervals and phases.
+Objective: the total time sum(T_p). Parameters ``p``: start heading, target (2 or 3 numbers),
+lower and upper bounds on the total time. Terminal heading of a pose target:
+``sin((psi(T) - psi_f) / 2) = 0``, which admits every 2*pi*k equivalent with a full-rank
+Jacobian. Per-interval control bounds are passed at solve time, so the same NLP is solved
+with a fixed bang/straight control per phase (a word) or with the control free in [-1, 1].
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import casadi as ca
+import numpy as np
+from numpy.typing import NDArray
+
+from .mesh import Mesh
+
+__all__ = ["Transcription", "get_transcription"]
+
+_BASE_OPTS = {
+    "expand": True,
+    "print_time": False,
+    "ipopt.print_level": 0,
+    "ipopt.sb": "yes",
+    "ipopt.tol": 1e-10,
+    "ipopt.constr_viol_tol": 1e-10,
+    "ipopt.max_iter": 300,
+    "ipopt.mu_strategy": "adaptive",
+}
+_WARM_OPTS = {
+    "ipopt.warm_start_init_point": "yes",
+    "ipopt.mu_init": 1e-8,
+    "ipopt.warm_start_bound_push": 1e-9,
+    "ipopt.warm_start_bound_frac": 1e-9,
+    "ipopt.warm_start_slack_bound_push": 1e-9,
+    "ipopt.warm_start_slack_bound_frac": 1e-9,
+    "ipopt.warm_start_mult_bound_push": 1e-9,
+}
+
+
+@dataclass(frozen=True, eq=False)
+class Transcription:
+    """A built NLP and its two IPOPT solvers (cold start, warm start).
+
+    Decision vector layout: ``[T_0 .. T_{P-1}]`` then, per phase and interval, the control
+    ``u`` (1), the collocation states (3 * degree) and the interval-end state (3).
+
+    Attributes
+    ----------
+    kind : {"point", "pose"}
+    mesh : Mesh
+    n_phase : int
+    cold, warm : casadi.Function
+        ``nlpsol`` instances of the same NLP (warm: IPOPT warm-start options).
+    lbx, ubx, lbg, ubg : ndarray
+        Default bounds (control free in [-1, 1]).
+    build_time : float
+        Seconds spent building (symbolic NLP plus both solvers).
+    """
+
+    kind: str
+    mesh: Mesh
+    n_phase: int
+    cold: ca.Function
+    warm: ca.Function
+    lbx: NDArray[np.float64]
+    ubx: NDArray[np.float64]
+    lbg: NDArray[np.float64]
+    ubg: NDArray[np.float64]
+    build_time: float
+
+    @property
+    def n_var(self) -> int:
+        return len(self.lbx)
+
+    @property
+    def block(self) -> int:
+        """Variables per interval: u, collocation states, end state."""
+        return 1 + 3 * self.mesh.degree + 3
+
+    def u_index(self) -> NDArray[np.int64]:
+        """Indices of the controls, shape (n_phase, intervals)."""
+        n = self.mesh.intervals
+        return self.n_phase + self.block * np.arange(self.n_phase * n).reshape(self.n_phase, n)
+
+    def pack(
+        self, durations: NDArray, controls: NDArray, states: NDArray
+    ) -> NDArray[np.float64]:
+        """Decision vector from phase durations (P,), controls (P, N) and states at every
+        point of :meth:`Mesh.node_tau` per phase, shape (P, N * (d + 1) + 1, 3)."""
+        d, n = self.mesh.degree, self.mesh.intervals
+        parts = [np.asarray(durations, float)]
+        for p in range(self.n_phase):
+            for k in range(n):
+                col = states[p, k * (d + 1) + 1 : (k + 1) * (d + 1)]
+                end = states[p, (k + 1) * (d + 1)]
+                parts += [np.atleast_1d(controls[p, k]), col.ravel(), end]
+        return np.concatenate(parts)
+
+    def unpack(self, w: NDArray, start_heading: float):
+        """Inverse of :meth:`pack`: (durations, controls, states) from a decision vector."""
+        d, n, P = self.mesh.degree, self.mesh.intervals, self.n_phase
+        w = np.asarray(w, float).ravel()
+        durations = w[:P].copy()
+        blocks = w[P:].reshape(P, n, self.block)
+        controls = blocks[:, :, 0].copy()
+        states = np.empty((P, n * (d + 1) + 1, 3))
+        prev = np.array([0.0, 0.0, start_heading])
+        for p in range(P):
+            for k in range(n):
+                states[p, k * (d + 1)] = prev
+                col = blocks[p, k, 1 : 1 + 3 * d].reshape(d, 3)
+                states[p, k * (d + 1) + 1 : (k + 1) * (d + 1)] = col
+                prev = blocks[p, k, 1 + 3 * d :]
+            states[p, n * (d + 1)] = prev
+        return durations, controls, states
+
+
+def _build(kind: str, mesh: Mesh) -> Transcription:
+    import time
+
+    t0 = time.perf_counter()
+    n_phase = 2 if kind == "point" else 3
+    n_tgt = 2 if kind == "point" else 3
+    d, n = mesh.degree, mesh.intervals
+    C, D = mesh.coefficients
+    par = ca.SX.sym("p", 1 + n_tgt + 2)  # start heading, target, T_lo, T_hi
+    T = ca.SX.sym("T", n_phase)
+    w, g = [T], []
+    lbx, ubx = [0.0] * n_phase, [np.inf] * n_phase
+    xk = ca.vertcat(0.0, 0.0, par[0])
+    for p in range(n_phase):
+        h = T[p] / n
+        for k in range(n):
+            u = ca.SX.sym(f"u_{p}_{k}")
+            xc = ca.SX.sym(f"xc_{p}_{k}", 3 * d)
+            xe = ca.SX.sym(f"xe_{p}_{k}", 3)
+            w += [u, xc, xe]
+            lbx += [-1.0] + [-np.inf] * (3 * d + 3)
+            ubx += [1.0] + [np.inf] * (3 * d + 3)
+            pts = [xk] + [xc[3 * j : 3 * j + 3] for j in range(d)]
+            for j in range(1, d + 1):
+                slope = sum(C[r, j] * pts[r] for r in range(d + 1))
+                f = ca.vertcat(ca.cos(pts[j][2]), ca.sin(pts[j][2]), u)
+                g.append(slope - h * f)
+            g.append(sum(D[r] * pts[r] for r in range(d + 1)) - xe)
+            xk = xe
+    n_eq = 3 * (d + 1) * n * n_phase
+    g.append(xk[0:2] - par[1:3])
+    n_eq += 2
+    if kind == "pose":
+        g.append(ca.sin(0.5 * (xk[2] - par[3])))
+        n_eq += 1
+    total = ca.sum1(T)
+    g.append(total - par[-2])
+    g.append(total - par[-1])
+    lbg = [0.0] * n_eq + [0.0, -np.inf]
+    ubg = [0.0] * n_eq + [np.inf, 0.0]
+    nlp = {"x": ca.vertcat(*w), "f": total, "g": ca.vertcat(*g), "p": par}
+    cold = ca.nlpsol(f"ocp_{kind}_cold", "ipopt", nlp, dict(_BASE_OPTS))
+    warm = ca.nlpsol(f"ocp_{kind}_warm", "ipopt", nlp, {**_BASE_OPTS, **_WARM_OPTS})
+    return Transcription(
+        kind, mesh, n_phase, cold, warm,
+        np.array(lbx), np.array(ubx), np.array(lbg), np.array(ubg),
+        time.perf_counter() - t0,
+    )
+
+
+@lru_cache(maxsize=16)
+def get_transcription(kind: str, mesh: Mesh) -> Transcription:
+    """The cached NLP for ``kind`` ("point" or "pose") on ``mesh``; built on first use."""
+    if kind not in ("point", "pose"):
+        raise ValueError(f"kind must be 'point' or 'pose', got {kind!r}")
+    return _build(kind, mesh)
