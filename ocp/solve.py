@@ -106,12 +106,17 @@ def _seed_guess(tr: Transcription, seed: Seed, s0, R):
 
 
 def _generic_guess(tr: Transcription, psi0: float, tgt_local):
-    """Straight line to the target, heading turning evenly to the bearing, equal phases."""
+    """Straight line to the target, heading turning evenly to the bearing, equal phases.
+
+    The time guess is the distance plus the bearing change plus a full turn (2 pi), which
+    converges far more often than the bare distance for targets behind or inside a turning
+    circle.
+    """
     P, n = tr.n_phase, tr.mesh.intervals
     dist = math.hypot(tgt_local[0], tgt_local[1])
     bearing = math.atan2(tgt_local[1], tgt_local[0]) if dist > 0 else psi0
     bearing = psi0 + math.remainder(bearing - psi0, 2.0 * math.pi)
-    total = dist + abs(bearing - psi0) + 1.0
+    total = dist + abs(bearing - psi0) + 2.0 * math.pi
     node = tr.mesh.node_tau()
     frac = (np.arange(P)[:, None] + node[None, :]) / P  # (P, pts) in [0, 1]
     states = np.stack([frac * tgt_local[0], frac * tgt_local[1],
