@@ -293,8 +293,7 @@ def wrap_pi(a: float) -> float:
     return a - TWO_PI * math.floor((a + math.pi) / TWO_PI)
 
 
-@nb.njit(cache=True, parallel=True, nogil=True)
-def pose_batch(start, goal, radius, out_len, out_word, out_seg):
+def _pose_batch(start, goal, radius, out_len, out_word, out_seg):
     """Batched shortest length to poses; all inputs flat, same length n."""
     n = out_len.shape[0]
     for i in nb.prange(n):
@@ -308,8 +307,7 @@ def pose_batch(start, goal, radius, out_len, out_word, out_seg):
         out_seg[i, 2] = q * R
 
 
-@nb.njit(cache=True, parallel=True, nogil=True)
-def pose_length_batch(start, goal, radius, out_len):
+def _pose_length_batch(start, goal, radius, out_len):
     """Batched shortest length to poses, length only (the fast path)."""
     n = out_len.shape[0]
     for i in nb.prange(n):
@@ -318,8 +316,7 @@ def pose_length_batch(start, goal, radius, out_len):
         out_len[i] = pose_word(lx, ly, goal[i, 2] - start[i, 2], False)[0] * R
 
 
-@nb.njit(cache=True, parallel=True, nogil=True)
-def point_batch(start, point, radius, out_len, out_head, out_word, out_seg):
+def _point_batch(start, point, radius, out_len, out_head, out_word, out_seg):
     """Batched shortest length to points with free final heading."""
     n = out_len.shape[0]
     for i in nb.prange(n):
@@ -333,12 +330,52 @@ def point_batch(start, point, radius, out_len, out_head, out_word, out_seg):
         out_seg[i, 1] = u * R
 
 
+# Each batch loop is compiled twice: serial for small batches (a parallel launch costs
+# milliseconds when the other core is busy) and parallel for large ones.
+PARALLEL_MIN = 20000
+
+
+def _dispatch(body):
+    serial = nb.njit(cache=True, nogil=True)(body)
+    parallel = nb.njit(cache=True, nogil=True, parallel=True)(body)
+
+    def run(*args):
+        return (parallel if args[-1].shape[0] >= PARALLEL_MIN else serial)(*args)
+
+    run.__doc__ = body.__doc__
+    run.serial = serial
+    run.parallel = parallel
+    return run
+
+
+pose_batch = _dispatch(_pose_batch)
+pose_length_batch = _dispatch(_pose_length_batch)
+point_batch = _dispatch(_point_batch)
+
+
 def warmup() -> None:
     """Compile (or load from cache) every kernel once."""
     s = np.zeros((1, 3))
     g = np.ones((1, 3))
     r = np.ones(1)
-    pose_batch(s, g, r, np.empty(1), np.empty(1, np.int64), np.empty((1, 3)))
-    pose_length_batch(s, g, r, np.empty(1))
-    point_batch(s, g[:, :2].copy(), r, np.empty(1), np.empty(1), np.empty(1, np.int64),
-                np.empty((1, 2)))
+    for mode in ("serial", "parallel"):
+        getattr(pose_batch, mode)(s, g, r, np.empty(1), np.empty(1, np.int64), np.empty((1, 3)))
+        getattr(pose_length_batch, mode)(s, g, r, np.empty(1))
+        getattr(point_batch, mode)(s, g[:, :2].copy(), r, np.empty(1), np.empty(1),
+                                   np.empty(1, np.int64), np.empty((1, 2)))
+
+
+@_jit
+def point_length(x0: float, y0: float, psi0: float, radius: float, x: float, y: float):
+    """Scalar shortest free-heading length and arrival heading (global frame)."""
+    lx, ly = _to_local(x0, y0, psi0, x, y, radius)
+    L, _, _, _, h = point_word(lx, ly)
+    return L * radius, wrap_pi(h + psi0)
+
+
+@_jit
+def pose_length(x0: float, y0: float, psi0: float, radius: float, x: float, y: float,
+                psi: float) -> float:
+    """Scalar shortest length to a pose (global frame)."""
+    lx, ly = _to_local(x0, y0, psi0, x, y, radius)
+    return pose_word(lx, ly, psi - psi0, False)[0] * radius

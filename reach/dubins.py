@@ -216,6 +216,13 @@ class DubinsTimeField:
         """Minimum times to poses ``goals`` (..., 3)."""
         return length_to_pose(start, goals, self.radius) / self.speed
 
+    def at_point(
+        self, start: tuple[float, float, float], x: float, y: float
+    ) -> tuple[float, float]:
+        """Scalar fast path of ``__call__``: (time, arrival heading) to the point (x, y)."""
+        L, h = K.point_length(start[0], start[1], start[2], self.radius, x, y)
+        return L / self.speed, h
+
 
 # --------------------------------------------------------------------------- path objects
 

@@ -1,0 +1,141 @@
+"""The whole pipeline in one call: r_D*, capture point, guarding arcs, Markov chain.
+
+For each reading of r_D* (:data:`reach.engagement.READINGS`) the rest of the pipeline is run
+on that reading's r_D* and t_A*, so the effect of the paper's shortcut is visible end to end.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .capture import CapturePoint, capture_point
+from .dominance import DominanceBoundary
+from .engagement import READINGS, EngagementRadius, engagement_radius, head_on
+from .guarding import GuardingArc, guarding_arc
+from .markov import TwoStateChain
+from .params import GameParams
+
+__all__ = ["Analysis", "ReadingResult", "analyze"]
+
+
+@dataclass(frozen=True)
+class ReadingResult:
+    """Every quantity of the analysis under one reading of r_D*.
+
+    Attributes
+    ----------
+    reading : str
+    radius : EngagementRadius
+        r_D*, t_A* and the evidence for them.
+    boundary : DominanceBoundary or None
+        C at the engagement configuration, local frame (None when r_D* is undefined).
+    capture : CapturePoint or None
+    arc_centre : GuardingArc or None
+        theta_G of a defender at the target centre (heading 0): p1* = |arc| / 2 pi.
+    arc_capture : GuardingArc or None
+        theta_G of a defender on the capture circle, (r_cap, 0, -theta_cap) in the local
+        frame: p2* = |arc| / 2 pi.
+    p1, p2 : float or None
+    chain : TwoStateChain or None
+    notes : tuple of str
+        Why a quantity is undefined, or what it rests on.
+    """
+
+    reading: str
+    radius: EngagementRadius
+    boundary: DominanceBoundary | None
+    capture: CapturePoint | None
+    arc_centre: GuardingArc | None
+    arc_capture: GuardingArc | None
+    p1: float | None
+    p2: float | None
+    chain: TwoStateChain | None
+    notes: tuple[str, ...]
+
+    @property
+    def r_D(self) -> float | None:
+        return self.radius.r_D
+
+    @property
+    def t_A(self) -> float | None:
+        return self.radius.t_A
+
+    @property
+    def percentage_inf(self) -> float | None:
+        return None if self.chain is None else self.chain.percentage_inf
+
+    def percentage(self, n):
+        """Expected capture percentage after n games (start-of-game indexing), or None."""
+        return None if self.chain is None else self.chain.percentage(n)
+
+
+@dataclass(frozen=True)
+class Analysis:
+    """Results of :func:`analyze` for one parameter set."""
+
+    params: GameParams
+    readings: dict[str, ReadingResult]
+
+    def __getitem__(self, reading: str) -> ReadingResult:
+        return self.readings[reading]
+
+
+def analyze_reading(params: GameParams, reading: str) -> ReadingResult:
+    """Run the pipeline for one reading of r_D*."""
+    notes = []
+    if reading == "pointwise":
+        b0 = head_on(params, 0.0).region("local").boundary()
+        rad = engagement_radius(params, "pointwise", boundary=b0)
+    else:
+        rad = engagement_radius(params, reading)
+    if rad.r_D is None:
+        notes.append(f"r_D* undefined: {rad.note}")
+        return ReadingResult(reading, rad, None, None, None, None, None, None, None, tuple(notes))
+    r_D, t_A = rad.r_D, rad.t_A
+    if reading == "pointwise":
+        # C(r) is C(0) translated by r along the axis: reuse its boundary
+        boundary = _translated(b0, head_on(params, r_D))
+    else:
+        boundary = head_on(params, r_D).region("local").boundary()
+    cap = capture_point(params, r_D, t_A, boundary=boundary)
+    arc0 = guarding_arc((0.0, 0.0, 0.0), r_D, t_A, params.omega_D)
+    p1 = arc0.fraction
+    arc_cap = None
+    p2 = None
+    if cap.unique:
+        arc_cap = guarding_arc((cap.radius, 0.0, -cap.theta_cap), r_D, t_A, params.omega_D)
+        p2 = arc_cap.fraction
+    elif cap.guarding_measure is not None:
+        p2 = cap.guarding_measure / (2 * math.pi)
+        notes.append("p2* from the (constant) guarding-arc measure over all candidate "
+                     "capture points; the capture point itself is not unique")
+    else:
+        notes.append(f"no capture point: {cap.note}")
+    chain = None
+    if p2 is not None:
+        chain = TwoStateChain(p1, p2)
+    elif p1 == 0.0:
+        chain = TwoStateChain(0.0, 0.0)
+        notes.append("p1* = 0: the chain never leaves S1, so p2* does not matter")
+    return ReadingResult(reading, rad, boundary, cap, arc0, arc_cap, p1, p2, chain, tuple(notes))
+
+
+def _translated(b0: DominanceBoundary, eng) -> DominanceBoundary:
+    from .contour import Loop
+
+    shift = [eng.r, 0.0]
+    loops = tuple(Loop(lp.vertices + shift, lp.residual) for lp in b0.loops)
+    return DominanceBoundary(eng.region("local"), loops, b0.spacing)
+
+
+def analyze(params: GameParams | None = None, reading: str = "both") -> Analysis:
+    """Run the analysis under ``reading`` ('pointwise', 'head-on' or 'both')."""
+    params = GameParams.paper() if params is None else params
+    if reading == "both":
+        names = READINGS
+    elif reading in READINGS:
+        names = (reading,)
+    else:
+        raise ValueError(f"reading must be one of both, {', '.join(READINGS)}; got {reading!r}")
+    return Analysis(params, {name: analyze_reading(params, name) for name in names})

@@ -1,0 +1,180 @@
+"""The intruder's capture-point problem (paper, eq. (intruder_optimization)).
+
+At the engagement the intruder picks the point x of the boundary of C where it is captured
+so as to minimize |theta_G(x, psi_D(x))|, the guarding arc of the defender it leaves behind
+(psi_D(x): the defender's arrival heading on its free-heading shortest path to x). Frame: the
+head-on local frame (target at the origin, arrival angle 0); angles in radians.
+
+Candidates are the boundary points where both agents arrive together (t_A = t_D: the
+level-curve part of the boundary, not the jumps of a time across a turning circle), outside
+the target and inside the TSR boundary circle. All boundary components are considered.
+When the objective is constant over the candidates (for example a guarding arc that is the
+whole circle everywhere), the minimizer is not unique; the result says so and gives the
+range of the dependent quantities instead of one arbitrary point.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .dominance import DominanceBoundary, refine_along_boundary
+from .dubins import length_to_pose
+from .engagement import head_on
+from .guarding import guarding_arc
+from .params import GameParams
+
+__all__ = ["CapturePoint", "capture_point"]
+
+LEVEL_TOL = 1e-9  # |t_A - t_D| below which a boundary vertex is a simultaneous arrival
+COARSE_ANGLES = 360  # arrival angles per candidate in the first (coarse) pass
+
+
+@dataclass(frozen=True)
+class CapturePoint:
+    """Solution of the capture-point problem.
+
+    Attributes
+    ----------
+    point : tuple of float or None
+        x_cap, local frame, the counter-clockwise (y >= 0) of the two mirror solutions;
+        None when no boundary point qualifies or the minimizer is not unique.
+    mirror : tuple of float or None
+        The clockwise mirror solution (x, -y).
+    heading : float or None
+        psi_cap, the defender's heading on arrival at ``point`` (local frame).
+    radius : float or None
+        Capture-circle radius |x_cap|.
+    theta_cap : float or None
+        angle(x_cap) - psi_cap, wrapped to [-pi, pi).
+    capture_time : float or None
+        t_D(x_cap): time from the engagement to the capture.
+    guarding_measure : float or None
+        The minimum |theta_G(x, psi_D(x))| (rad); defined even when the minimizer is not.
+    unique : bool
+        False when the objective is flat over the candidates (then point etc. are None).
+    ranges : dict
+        For a non-unique minimizer: (min, max) of radius, theta_cap, capture_time over the
+        minimizing candidates.
+    n_candidates : int
+    note : str
+    """
+
+    point: tuple[float, float] | None
+    mirror: tuple[float, float] | None
+    heading: float | None
+    radius: float | None
+    theta_cap: float | None
+    capture_time: float | None
+    guarding_measure: float | None
+    unique: bool
+    ranges: dict
+    n_candidates: int
+    note: str = ""
+
+
+def _coarse_measures(xi, r_D, t_A, omega_D):
+    """|theta_G| on a grid of COARSE_ANGLES arrival angles for many defender states (K, 3)."""
+    phi = -math.pi + 2 * math.pi * np.arange(COARSE_ANGLES) / COARSE_ANGLES
+    goals = np.stack([r_D * np.cos(phi), r_D * np.sin(phi), phi], axis=-1)
+    tau = length_to_pose(xi[:, None, :], goals[None], 1.0 / omega_D)
+    return (tau <= t_A).sum(axis=1) * (2 * math.pi / COARSE_ANGLES)
+
+
+def capture_point(
+    params: GameParams,
+    r_D: float,
+    t_A: float,
+    boundary: DominanceBoundary | None = None,
+    tol: float = 1e-9,
+) -> CapturePoint:
+    """Solve the capture-point problem at the head-on engagement with radius ``r_D``.
+
+    Parameters
+    ----------
+    params : GameParams
+    r_D, t_A : float
+        Engagement radius and the intruder's time to it (one reading of r_D*).
+    boundary : DominanceBoundary, optional
+        Boundary of C at the engagement (local frame); computed when not given.
+    tol : float
+        Tolerance of the boundary refinement (length along the boundary).
+    """
+    if boundary is None:
+        boundary = head_on(params, r_D).region("local").boundary()
+    reg = boundary.region
+    wD = params.omega_D
+    cands = []
+    for li, lp in enumerate(boundary.loops):
+        rad = np.hypot(lp.vertices[:, 0], lp.vertices[:, 1])
+        ok = (lp.residual <= LEVEL_TOL) & (rad > params.r_T) & (rad < params.r_T + params.rho_T)
+        cands += [(li, int(k)) for k in np.flatnonzero(ok)]
+    empty = CapturePoint(None, None, None, None, None, None, None, False, {}, 0)
+    if not cands:
+        return _replace(empty, note="no simultaneous-arrival boundary point of C lies outside "
+                        "the target and inside the TSR boundary")
+    pts = np.array([boundary.loops[li].vertices[k] for li, k in cands])
+    _, _, _, psi = reg.times(pts)
+    xi = np.column_stack([pts, psi])
+    J = _coarse_measures(xi, r_D, t_A, wD)
+    step = 2 * math.pi / COARSE_ANGLES
+    jmin = float(J.min())
+    if float(J.max()) - jmin < 0.5 * step:
+        # flat: check the extremes of the coarse pass exactly, then report the range
+        exact = [guarding_arc(xi[k], r_D, t_A, wD).measure for k in (0, len(xi) - 1)]
+        rads = np.hypot(pts[:, 0], pts[:, 1])
+        thc = np.mod(np.arctan2(pts[:, 1], pts[:, 0]) - psi + math.pi, 2 * math.pi) - math.pi
+        tD = reg.times(pts)[1]
+        ranges = {
+            "radius": (float(rads.min()), float(rads.max())),
+            "theta_cap": (float(thc.min()), float(thc.max())),
+            "capture_time": (float(tD.min()), float(tD.max())),
+        }
+        return CapturePoint(
+            None, None, None, None, None, None, float(min(exact)), False, ranges, len(cands),
+            note=f"|theta_G| is constant ({min(exact):.6g} rad) over all {len(cands)} "
+            "candidate boundary points: the capture point is not unique",
+        )
+    # refine the best few coarse candidates with the exact guarding-arc measure
+    order = np.argsort(J, kind="stable")
+    best = None
+    for idx in order[: min(6, len(order))]:
+        li, k = cands[idx]
+        lp = boundary.loops[li]
+
+        def objective(p):
+            h = reg.field_D.at_point(reg.xi_D, float(p[0]), float(p[1]))[1]
+            return guarding_arc((p[0], p[1], h), r_D, t_A, wD).measure
+
+        p, v = refine_along_boundary(reg.margin_at, lp.vertices, k, objective, boundary.spacing,
+                                     tol)
+        if best is None or v < best[1] - 1e-12:
+            best = (np.asarray(p, float), v)
+    p, v = best
+    if p[1] < 0:
+        p = np.array([p[0], -p[1]])  # the counter-clockwise one of the mirror pair
+    tA_, tD_, _, h = reg.times(p[None])
+    psi_cap = float(h[0])
+    ang = math.atan2(p[1], p[0])
+    theta_cap = math.remainder(ang - psi_cap, 2 * math.pi)
+    return CapturePoint(
+        (float(p[0]), float(p[1])),
+        (float(p[0]), float(-p[1])),
+        psi_cap,
+        float(math.hypot(*p)),
+        float(theta_cap),
+        float(tD_[0]),
+        float(v),
+        True,
+        {},
+        len(cands),
+        note=f"|t_A - t_D| = {abs(float(tA_[0] - tD_[0])):.2e} at x_cap",
+    )
+
+
+def _replace(cp: CapturePoint, **kw) -> CapturePoint:
+    from dataclasses import replace
+
+    return replace(cp, **kw)

@@ -1,0 +1,184 @@
+"""Guarding arcs: the arrival angles a defender can meet head-on in time.
+
+theta_G(xi_D) = {phi : tau(xi_D, phi) <= t_A*}, with tau the fixed-heading Dubins time from
+xi_D to the engagement pose (r_D* cos phi, r_D* sin phi, heading phi) (paper, Section
+"Defender Strategy"). Frame: global, target at the origin; angles in radians.
+
+The fixed-heading Dubins time is discontinuous in the goal, so tau(phi) can jump: interval
+ends are found by bisection on the sign of tau - t_A* (which converges to a crossing or to a
+jump), never by assuming continuity.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _kernels as K
+from .dubins import length_to_pose
+from .params import check_positive_finite
+
+__all__ = ["GuardingArc", "guarding_arc", "engagement_time"]
+
+TWO_PI = 2.0 * math.pi
+
+
+def engagement_time(
+    xi_D: ArrayLike, phi: ArrayLike, r_D: float, omega_D: float, speed: float = 1.0
+) -> NDArray[np.float64]:
+    """tau(xi_D, phi): minimum time to the engagement pose at angle(s) ``phi`` (time)."""
+    phi = np.asarray(phi, dtype=float)
+    goals = np.stack([r_D * np.cos(phi), r_D * np.sin(phi), phi], axis=-1)
+    return length_to_pose(np.asarray(xi_D, float), goals, speed / omega_D) / speed
+
+
+@dataclass(frozen=True)
+class GuardingArc:
+    """theta_G as a union of disjoint closed intervals of arrival angle.
+
+    Attributes
+    ----------
+    xi_D : tuple of float
+        Defender configuration (global frame).
+    r_D, t_A, omega_D : float
+        Engagement radius, the intruder's time to the engagement point, defender turn rate.
+    intervals : tuple of (float, float)
+        Sorted, disjoint (lo, hi) with lo in [-pi, pi) and lo < hi <= lo + 2 pi; an interval
+        may run past pi (it wraps). ``((-pi, pi),)`` is the whole circle.
+    tol : float
+        Accuracy of the interval ends (rad).
+    """
+
+    xi_D: tuple[float, float, float]
+    r_D: float
+    t_A: float
+    omega_D: float
+    intervals: tuple[tuple[float, float], ...]
+    tol: float
+
+    @property
+    def measure(self) -> float:
+        """|theta_G| (rad)."""
+        return float(sum(hi - lo for lo, hi in self.intervals))
+
+    @property
+    def fraction(self) -> float:
+        """|theta_G| / (2 pi): the capture probability for a uniform arrival angle."""
+        return self.measure / TWO_PI
+
+    @property
+    def is_full(self) -> bool:
+        return self.measure >= TWO_PI - 2 * self.tol
+
+    def contains(self, phi: ArrayLike) -> NDArray[np.bool_]:
+        """Whether each angle lies in the arc (angles taken mod 2 pi)."""
+        phi = np.asarray(phi, dtype=float)
+        out = np.zeros(phi.shape, dtype=bool)
+        for lo, hi in self.intervals:
+            out |= np.mod(phi - lo, TWO_PI) <= hi - lo
+        return out
+
+    def end_angles(self) -> tuple[tuple[float, float], ...]:
+        """The paper's L and U angles of each interval, wrapped to [-pi, pi)."""
+        return tuple(
+            (lo, float(np.mod(hi + math.pi, TWO_PI) - math.pi)) for lo, hi in self.intervals
+        )
+
+
+def guarding_arc(
+    xi_D: ArrayLike,
+    r_D: float,
+    t_A: float,
+    omega_D: float,
+    speed: float = 1.0,
+    n_grid: int = 1440,
+    tol: float = 1e-10,
+) -> GuardingArc:
+    """The guarding arc of a defender at ``xi_D``.
+
+    Parameters
+    ----------
+    xi_D : array_like, shape (3,)
+        Defender (x, y, heading), global frame (target at the origin).
+    r_D : float
+        Engagement radius r_D* (length), > 0.
+    t_A : float
+        Time the intruder needs to reach its engagement point (time), >= 0.
+    omega_D : float
+        Defender's turn-rate bound (rad / time).
+    speed : float
+        Defender's speed (1 in the paper).
+    n_grid : int
+        Angles sampled to locate the interval ends; sub-intervals narrower than
+        2 pi / n_grid can be missed.
+    tol : float
+        Bisection tolerance on the ends (rad).
+    """
+    xi = tuple(float(v) for v in np.asarray(xi_D, dtype=float))
+    if len(xi) != 3 or not all(math.isfinite(v) for v in xi):
+        raise ValueError(f"xi_D must be 3 finite numbers, got {xi_D!r}")
+    r_D = check_positive_finite("r_D", r_D)
+    omega_D = check_positive_finite("omega_D", omega_D)
+    if not (math.isfinite(t_A) and t_A >= 0):
+        raise ValueError(f"t_A must be finite and >= 0, got {t_A}")
+
+    R = speed / omega_D
+    step = TWO_PI / n_grid
+    grid = -math.pi + step * np.arange(n_grid)
+    inside = _ok_grid(xi[0], xi[1], xi[2], R, speed, r_D, t_A, grid)
+    if inside.all():
+        return GuardingArc(xi, r_D, t_A, omega_D, ((-math.pi, math.pi),), tol)
+    if not inside.any():
+        return GuardingArc(xi, r_D, t_A, omega_D, (), tol)
+    # changes between grid[k] and grid[k+1] (cyclically), refined by bisection
+    nxt = np.roll(inside, -1)
+    k_up = np.flatnonzero(~inside & nxt)  # entering the arc
+    k_dn = np.flatnonzero(inside & ~nxt)  # leaving it
+    n_iter = int(math.ceil(math.log2(step / tol))) + 1
+    args = (xi[0], xi[1], xi[2], R, speed, r_D, t_A)
+    lo = _bisect(*args, grid[k_up] + step, grid[k_up], n_iter)  # inside end first
+    hi = _bisect(*args, grid[k_dn], grid[k_dn] + step, n_iter)
+    # pair each entry with the next exit (cyclically)
+    lo = np.sort(lo)
+    hi_sorted = np.sort(hi)
+    intervals = []
+    for a in lo:
+        later = hi_sorted[hi_sorted > a]
+        b = later[0] if later.size else hi_sorted[0] + TWO_PI
+        a_w = float(np.mod(a + math.pi, TWO_PI) - math.pi)
+        intervals.append((a_w, a_w + float(b - a)))
+    intervals.sort()
+    return GuardingArc(xi, r_D, t_A, omega_D, tuple(intervals), tol)
+
+
+@K._jit
+def _ok(x0, y0, psi0, R, v, r_D, t_A, phi):
+    """tau(xi_D, phi) <= t_A (scalar)."""
+    L = K.pose_length(x0, y0, psi0, R, r_D * math.cos(phi), r_D * math.sin(phi), phi)
+    return L / v <= t_A
+
+
+@K._jit
+def _ok_grid(x0, y0, psi0, R, v, r_D, t_A, phis):
+    out = np.empty(phis.shape[0], dtype=np.bool_)
+    for i in range(phis.shape[0]):
+        out[i] = _ok(x0, y0, psi0, R, v, r_D, t_A, phis[i])
+    return out
+
+
+@K._jit
+def _bisect(x0, y0, psi0, R, v, r_D, t_A, inside_end, outside_end, n_iter):
+    """Bisection between angles where tau <= t_A holds (first) and where it does not."""
+    a = inside_end.copy()
+    b = outside_end.copy()
+    for k in range(a.shape[0]):
+        for _ in range(n_iter):
+            m = 0.5 * (a[k] + b[k])
+            if _ok(x0, y0, psi0, R, v, r_D, t_A, m):
+                a[k] = m
+            else:
+                b[k] = m
+    return a
