@@ -39,6 +39,10 @@ DEFAULT_MESH = Mesh(intervals=4, degree=4)
 ENDPOINT_TOL = 1e-7
 """Largest accepted endpoint miss of the exactly replayed control, in turning radii."""
 
+_TIE_RTOL = 1e-9
+"""A later seed replaces the best only if shorter by more than this (relative): ties within
+collocation noise keep the earlier seed, so word seeds win over the generic guess and the
+reported trajectory has its switches on phase boundaries."""
 _LETTER_U = {"L": 1.0, "R": -1.0, "S": 0.0}
 
 
@@ -170,7 +174,7 @@ def _multistart(kind, start, target, speed, turn_rate, mesh, seeds, t_max) -> OC
         if sd is not None:
             dur, ctl, sts = _seed_guess(tr, sd, s0, R)
             x0 = tr.pack(dur, ctl, sts)
-            out1, status, it = _run(tr, tr.cold, x0, par, np.repeat(ctl, 1, axis=1))
+            out1, status, it = _run(tr, tr.cold, x0, par, ctl)
             iters += it
             if status == "Solve_Succeeded":
                 lam = (np.asarray(out1["lam_x"]).ravel(), np.asarray(out1["lam_g"]).ravel())
@@ -194,7 +198,7 @@ def _multistart(kind, start, target, speed, turn_rate, mesh, seeds, t_max) -> OC
             else:
                 dur = np.maximum(dur, 0.0)  # IPOPT may relax the bound T_p >= 0 by ~1e-8
                 T = float(np.sum(dur)) / turn_rate
-                if best is None or T < best[0]:
+                if best is None or T < best[0] * (1.0 - _TIE_RTOL):
                     best = (T, label, iters, dur, ctl, sts, miss)
         attempts.append(SeedAttempt(label, ok, status, T, iters, _time.perf_counter() - t0))
 
