@@ -107,9 +107,96 @@ def _run_path(args) -> int:
     return 0
 
 
+# ------------------------------------------------------------------------------ params
+
+_PARAM_FLAGS = {
+    "r_T": "target radius",
+    "rho_T": "width of the target sensing region",
+    "rho_A": "intruder sensing radius",
+    "nu": "intruder speed (defender speed is 1)",
+    "omega_A": "intruder turn-rate bound",
+    "omega_D": "defender turn-rate bound",
+}
+
+
+def add_param_args(p) -> None:
+    """--r-T ... --omega-D and --params FILE.toml (defaults: the paper's values)."""
+    g = p.add_argument_group("game parameters (default: the paper's simulation values)")
+    for name, text in _PARAM_FLAGS.items():
+        flag = "--" + name.replace("_", "-")
+        g.add_argument(flag, dest=name, type=finite_float(flag), default=None, help=text)
+    g.add_argument("--params", metavar="FILE.toml", default=None,
+                   help="TOML file with any of: " + ", ".join(_PARAM_FLAGS))
+
+
+def params_from_args(args):
+    """GameParams from --params FILE then the flags (flags win); ValueError names the fault."""
+    from reach.params import GameParams
+
+    values: dict = {}
+    if args.params is not None:
+        import tomllib
+
+        try:
+            with open(args.params, "rb") as fh:
+                data = tomllib.load(fh)
+        except OSError as exc:
+            raise UsageError(f"--params: cannot read {args.params}: {exc.strerror}") from None
+        except tomllib.TOMLDecodeError as exc:
+            raise UsageError(f"--params: {args.params} is not valid TOML: {exc}") from None
+        for k, v in data.items():
+            if isinstance(v, bool) or not isinstance(v, int | float):
+                raise UsageError(f"--params: {k} must be a number, got {v!r}")
+        unknown = sorted(set(data) - set(_PARAM_FLAGS))
+        if unknown:
+            raise UsageError(
+                f"--params: unknown key(s) {', '.join(unknown)}; allowed: {', '.join(_PARAM_FLAGS)}"
+            )
+        values.update(data)
+    for name in _PARAM_FLAGS:
+        v = getattr(args, name, None)
+        if v is not None:
+            values[name] = v
+    return GameParams.from_mapping(values)
+
+
+def none_or(x, f=float):
+    return None if x is None else f(x)
+
+
+# ------------------------------------------------------------------------------ analyze
+
+
+def _add_analyze(sub) -> None:
+    p = sub.add_parser(
+        "analyze",
+        help="the whole game analysis (r_D*, capture point, p1*, p2*, percentages)",
+        description="Run the analysis under each reading of r_D*: 'pointwise' (as the paper "
+        "defines it, over all of C) and 'head-on' (only the straight meeting point kept out "
+        "of the target, which the paper's printed numbers follow).",
+    )
+    add_param_args(p)
+    p.add_argument("--reading", choices=("pointwise", "head-on", "both"), default="both")
+    p.add_argument("--json", action="store_true", help="print JSON")
+
+
+def _run_analyze(args) -> int:
+    from experiments.report import analysis_to_json, format_analysis
+    from reach.analysis import analyze
+
+    params = params_from_args(args)
+    result = analyze(params, args.reading)
+    if args.json:
+        print_json(analysis_to_json(result))
+    else:
+        print(format_analysis(result))
+    return 0
+
+
 # ------------------------------------------------------------------------------ main
 
 _SUBCOMMANDS: dict[str, tuple[Callable, Callable]] = {
+    "analyze": (_add_analyze, _run_analyze),
     "path": (_add_path, _run_path),
 }
 
@@ -135,6 +222,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         msg = " ".join(str(exc).split())
         print(f"dubins-defense: error: {msg}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # output piped into e.g. head
+        sys.stderr.close()
+        return 0
 
 
 if __name__ == "__main__":
