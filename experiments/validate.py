@@ -14,7 +14,7 @@ intruder nu 0.8, omega_A 1.5) or random ones, alternately:
 
 Frames: global; time units as in :mod:`reach.params`. Entry point :func:`run_validation`;
 writers :func:`write_csv`, :func:`write_figure`, :func:`report_to_json`,
-:func:`format_report`.
+:func:`format_report`, :func:`write_all` (CSV and figure into a directory).
 """
 
 from __future__ import annotations
@@ -46,6 +46,7 @@ __all__ = [
     "format_report",
     "report_to_json",
     "run_validation",
+    "write_all",
     "write_csv",
     "write_figure",
 ]
@@ -513,3 +514,12 @@ def write_figure(report: ValidationReport, path: str | Path) -> Path:
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return path
+
+
+def write_all(report: ValidationReport, out_dir: str | Path) -> dict[str, Path]:
+    """Write ``validation_cases.csv`` and ``validation.png`` into ``out_dir`` (created if
+    missing); returns {"csv": path, "figure": path}."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    return {"csv": write_csv(report, out / "validation_cases.csv"),
+            "figure": write_figure(report, out / "validation.png")}
