@@ -379,3 +379,38 @@ def pose_length(x0: float, y0: float, psi0: float, radius: float, x: float, y: f
     """Scalar shortest length to a pose (global frame)."""
     lx, ly = _to_local(x0, y0, psi0, x, y, radius)
     return pose_word(lx, ly, psi - psi0, False)[0] * radius
+
+
+@_jit
+def sample_path(x, y, psi, radius, kinds, segs, s, out):
+    """Configurations at arc lengths ``s`` (sorted or not, clipped to the path) along a path
+    of segments ``kinds`` (+1 L, -1 R, 0 S) with lengths ``segs``; headings unwrapped."""
+    n = kinds.shape[0]
+    total = 0.0
+    for k in range(n):
+        total += segs[k]
+    for i in range(s.shape[0]):
+        si = min(max(s[i], 0.0), total)
+        cx, cy, cp = x, y, psi
+        acc = 0.0
+        for k in range(n):
+            seg = segs[k]
+            last = k == n - 1
+            d = si - acc
+            step = d if (d < seg or last) else seg
+            kk = kinds[k]
+            if kk == 0:
+                nx = cx + step * math.cos(cp)
+                ny = cy + step * math.sin(cp)
+                np_ = cp
+            else:
+                np_ = cp + kk * step / radius
+                nx = cx + kk * radius * (math.sin(np_) - math.sin(cp))
+                ny = cy - kk * radius * (math.cos(np_) - math.cos(cp))
+            cx, cy, cp = nx, ny, np_
+            if d < seg:
+                break
+            acc += seg
+        out[i, 0] = cx
+        out[i, 1] = cy
+        out[i, 2] = cp

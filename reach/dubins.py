@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -268,6 +269,7 @@ class DubinsPath:
     def time(self, speed: float) -> float:
         return self.length / speed
 
+    @cached_property
     def _knots(self):
         x, y, psi = self.start
         knots = [(0.0, x, y, psi)]
@@ -281,25 +283,28 @@ class DubinsPath:
     @property
     def end(self) -> tuple[float, float, float]:
         """End configuration (heading wrapped to [-pi, pi))."""
-        _, x, y, psi = self._knots()[-1]
+        _, x, y, psi = self._knots[-1]
         return (x, y, float(K.wrap_pi(psi)))
 
     def at(self, s: ArrayLike) -> NDArray[np.float64]:
         """Configurations at arc lengths ``s`` (clipped to [0, length]); shape s.shape + (3,).
 
-        Headings are unwrapped (continuous along the path), not reduced mod 2*pi.
+        Headings are unwrapped (continuous along the path), not reduced mod 2*pi. Each
+        point is integrated exactly from the start through the segments it passes.
         """
-        s = np.clip(np.asarray(s, dtype=float), 0.0, self.length)
-        out = np.empty(s.shape + (3,))
-        knots = self._knots()
-        for i, kind in enumerate(self.word):
-            s0, x, y, psi = knots[i]
-            s1 = knots[i + 1][0]
-            mask = (s >= s0) & ((s <= s1) if i == len(self.word) - 1 else (s < s1))
-            if np.any(mask):
-                xs, ys, ps = _integrate(x, y, psi, kind, s[mask] - s0, self.radius)
-                out[mask] = np.stack([xs, ys, ps], axis=-1)
-        return out
+        s = np.asarray(s, dtype=float)
+        flat = np.ascontiguousarray(s.reshape(-1))
+        out = np.empty((flat.size, 3))
+        K.sample_path(*self.start, self.radius, self._kinds, self._segs, flat, out)
+        return out.reshape(s.shape + (3,))
+
+    @cached_property
+    def _kinds(self) -> NDArray[np.int64]:
+        return np.array([{"L": 1, "R": -1, "S": 0}[c] for c in self.word], dtype=np.int64)
+
+    @cached_property
+    def _segs(self) -> NDArray[np.float64]:
+        return np.array(self.segments, dtype=float)
 
     def sample(self, step: float) -> NDArray[np.float64]:
         """Configurations every ``step`` (length) plus each segment end; (n, 3).

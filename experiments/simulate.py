@@ -1,0 +1,303 @@
+"""Trajectory-level simulation of the sequential game (the paper's Algorithm 1).
+
+Every motion is an exact Dubins path (segments integrated in closed form); events are found
+by root finding on the distance functions, never by a fixed time step. Frame: global,
+target at the origin; the defender's speed is 1, so its path length equals its travel time.
+
+One game, for an intruder appearing at angle phi at time t0:
+
+- the intruder moves radially in at speed nu until it senses the defender (distance
+  <= rho_A) or breaches (|x_A| < r_T);
+- if tau(xi_D, phi) <= t_A* (phi in the guarding arc), the defender follows a path of length
+  exactly t_A* (a Dubins vehicle cannot wait: loiter prefix, :func:`reach.paths.path_of_length`)
+  to the engagement pose (r_D* e_phi, phi), and must stay out of the intruder's sensing disk
+  until then (checked); then both go to the capture point on their free-heading shortest
+  paths and meet there (checked: the meeting time, no earlier meeting, no breach);
+- otherwise the defender returns to the target centre, arriving exactly when the intruder
+  breaches, and the next intruder appears then.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from reach.analysis import ReadingResult, analyze
+from reach.dubins import DubinsPath, path_to_point, time_to_pose
+from reach.params import GameParams
+from reach.paths import path_of_length
+
+__all__ = ["GameRecord", "Piece", "Simulation", "simulate"]
+
+SENSE_TOL = 1e-9  # distance slack in the sensing check (length)
+MEET_TOL = 1e-6  # the two agents coincide at capture to this (length)
+
+
+@dataclass(frozen=True)
+class Piece:
+    """Motion on [t0, t0 + path.length / speed] along ``path`` at ``speed``."""
+
+    t0: float
+    speed: float
+    path: DubinsPath
+
+    @property
+    def t1(self) -> float:
+        return self.t0 + self.path.length / self.speed
+
+    def at(self, t: ArrayLike) -> np.ndarray:
+        """Configurations at times ``t`` (clipped to the piece), shape t.shape + (3,)."""
+        return self.path.at((np.asarray(t, float) - self.t0) * self.speed)
+
+
+@dataclass(frozen=True)
+class GameRecord:
+    """One game of the sequence.
+
+    Times are absolute (the first intruder appears at 0); points are global.
+    """
+
+    index: int
+    phi: float
+    outcome: str  # "capture" or "breach"
+    t_appear: float
+    t_engage: float | None
+    t_end: float
+    x_engage: tuple[float, float] | None
+    x_end: tuple[float, float]
+    defender_heading_end: float
+    predicted_capture_time: float | None
+    violations: tuple[str, ...]
+    defender: tuple[Piece, ...] = field(repr=False)
+    intruder: tuple[Piece, ...] = field(repr=False)
+
+    def to_json(self) -> dict:
+        return {
+            "index": self.index,
+            "phi": self.phi,
+            "outcome": self.outcome,
+            "t_appear": self.t_appear,
+            "t_engage": self.t_engage,
+            "t_end": self.t_end,
+            "x_engage": list(self.x_engage) if self.x_engage else None,
+            "x_end": list(self.x_end),
+            "defender_heading_end": self.defender_heading_end,
+            "predicted_capture_time": self.predicted_capture_time,
+            "violations": list(self.violations),
+        }
+
+
+@dataclass(frozen=True)
+class Simulation:
+    """A played sequence of games under one reading of r_D*."""
+
+    params: GameParams
+    reading: str
+    analysis: ReadingResult = field(repr=False)
+    games: tuple[GameRecord, ...]
+    capture_side: str
+
+    @property
+    def outcomes(self) -> tuple[str, ...]:
+        return tuple(g.outcome for g in self.games)
+
+    def to_json(self) -> dict:
+        return {
+            "params": self.params.as_dict(),
+            "reading": self.reading,
+            "capture_side": self.capture_side,
+            "games": [g.to_json() for g in self.games],
+        }
+
+
+def _rot(p, phi):
+    c, s = math.cos(phi), math.sin(phi)
+    return (c * p[0] - s * p[1], s * p[0] + c * p[1])
+
+
+def _radial_piece(params: GameParams, phi: float, t0: float, r0: float, r1: float) -> Piece:
+    start = (r0 * math.cos(phi), r0 * math.sin(phi), math.remainder(phi + math.pi, 2 * math.pi))
+    return Piece(t0, params.nu, DubinsPath(start, params.R_A, "S", (r0 - r1,)))
+
+
+def _first_crossing(f, t0, t1, lipschitz, n=256, tol=1e-10):
+    """The first t in [t0, t1] where f(t) <= 0, to ``tol``, or None.
+
+    ``f`` is vectorized with Lipschitz constant ``lipschitz`` (for a distance between the
+    agents, the sum of their speeds). On a sample interval [a, b], f >= (f(a) + f(b)) / 2 -
+    lipschitz (b - a) / 2, so an interval whose bound is positive holds no crossing; the
+    others are resampled (in time order) until they are shorter than ``tol``. Touches of 0
+    narrower than ``tol`` are not reported.
+    """
+    if t1 <= t0:
+        return None
+    ts = np.linspace(t0, t1, n + 1)
+    v = f(ts)
+    if v[0] <= 0:
+        return float(t0)
+    bound = 0.5 * (v[:-1] + v[1:]) - 0.5 * lipschitz * (ts[1] - ts[0])
+    for j in np.flatnonzero(bound <= 0):
+        if ts[j + 1] - ts[j] <= tol:
+            if v[j + 1] <= 0:
+                return float(ts[j + 1])
+            continue
+        hit = _first_crossing(f, ts[j], ts[j + 1], lipschitz, 16, tol)
+        if hit is not None:
+            return hit
+    return None
+
+
+def _play_game(params, res: ReadingResult, index, phi, t0, xi_D, side, rng):
+    r_s = params.r_T + params.rho_T
+    r_D, t_A = res.r_D, res.t_A
+    violations: list[str] = []
+    # the decision at appearance: can the defender reach the engagement pose in time?
+    engage = r_D is not None and res.capture is not None and res.capture.unique
+    tau = None
+    if engage:
+        goal = (r_D * math.cos(phi), r_D * math.sin(phi), phi)
+        tau = float(time_to_pose(xi_D, goal, 1.0, params.omega_D))
+        engage = tau <= t_A
+    if engage:
+        te = t0 + t_A
+        lp = path_of_length(xi_D, goal, params.R_D, t_A)
+        if not lp.success:
+            violations.append(f"no defender path of length t_A* to the engagement pose: "
+                              f"{lp.message}")
+            engage = False
+    if engage:
+        d_piece = Piece(t0, 1.0, lp.path)
+        a_piece = _radial_piece(params, phi, t0, r_s, r_D + params.rho_A)
+
+        def gap(ts):
+            return (np.linalg.norm(d_piece.at(ts)[..., :2] - a_piece.at(ts)[..., :2], axis=-1)
+                    - params.rho_A - SENSE_TOL)
+
+        t_sense = _first_crossing(gap, t0, te - 1e-9, 1.0 + params.nu)
+        if t_sense is not None:
+            violations.append(f"defender sensed by the intruder at t={t_sense:.6f} "
+                              f"before the engagement at t={te:.6f}")
+        # full information: both to the capture point
+        cap = res.capture
+        pick = side if side != "random" else ("ccw" if rng.random() < 0.5 else "cw")
+        x_loc = cap.point if pick == "ccw" else cap.mirror
+        x_cap = _rot(x_loc, phi)
+        xi_A_e = tuple(float(v) for v in a_piece.at(te))
+        xi_D_e = tuple(float(v) for v in d_piece.at(te))
+        pa = path_to_point(xi_A_e, x_cap, params.R_A)
+        pd = path_to_point(xi_D_e, x_cap, params.R_D)
+        ta_piece = Piece(te, params.nu, pa)
+        td_piece = Piece(te, 1.0, pd)
+        t_cap = td_piece.t1
+        pred = te + cap.capture_time
+        if abs(ta_piece.t1 - td_piece.t1) > 1e-6:
+            violations.append(f"arrival times differ: intruder {ta_piece.t1:.9f}, "
+                              f"defender {td_piece.t1:.9f}")
+        if abs(t_cap - pred) > 1e-6:
+            violations.append(f"capture at t={t_cap:.9f}, predicted {pred:.9f}")
+        end_a = ta_piece.at(ta_piece.t1)[:2]
+        end_d = td_piece.at(td_piece.t1)[:2]
+        if np.linalg.norm(end_a - end_d) > MEET_TOL:
+            violations.append(f"agents do not meet: distance {np.linalg.norm(end_a - end_d):.3e}")
+        t_stop = min(ta_piece.t1, td_piece.t1)
+
+        def sep(ts):
+            d = td_piece.at(ts)[..., :2] - ta_piece.at(ts)[..., :2]
+            return np.linalg.norm(d, axis=-1) - 1e-7
+
+        t_meet = _first_crossing(sep, te + 1e-6, t_stop - 1e-3, 1.0 + params.nu)
+        if t_meet is not None:
+            violations.append(f"agents meet early at t={t_meet:.6f}")
+
+        def outside(ts):
+            return np.linalg.norm(ta_piece.at(ts)[..., :2], axis=-1) - params.r_T
+
+        t_br = _first_crossing(outside, te, ta_piece.t1, params.nu)
+        if t_br is not None:
+            violations.append(f"intruder breaches at t={t_br:.6f} before the capture")
+        heading = float(math.remainder(float(td_piece.at(t_cap)[2]), 2 * math.pi))
+        rec = GameRecord(
+            index, phi, "capture", t0, te, t_cap, (goal[0], goal[1]),
+            (float(end_d[0]), float(end_d[1])), heading, pred, tuple(violations),
+            (d_piece, td_piece), (a_piece, ta_piece),
+        )
+        return rec, (float(end_d[0]), float(end_d[1]), heading)
+    # breach: the intruder goes straight in; the defender returns to the centre on time
+    t_breach = t0 + params.rho_T / params.nu
+    a_piece = _radial_piece(params, phi, t0, r_s, params.r_T)
+    back = path_to_point(xi_D, (0.0, 0.0), params.R_D)
+    need = params.rho_T / params.nu
+    pieces = []
+    if back.length > need + 1e-9:
+        violations.append(f"defender reaches the centre at t={t0 + back.length:.6f}, after the "
+                          f"breach at t={t_breach:.6f} (reset fails)")
+        pieces.append(Piece(t0, 1.0, back))
+        end_state = back.end
+    else:
+        # arrive exactly at the breach time: loiter first, then the shortest path in
+        lp = path_of_length(xi_D, (0.0, 0.0, back.end[2]), params.R_D, need)
+        p = lp.path if lp.success else back
+        if not lp.success:
+            violations.append(f"no return path of the exact length: {lp.message}")
+        pieces.append(Piece(t0, 1.0, p))
+        end_state = p.end
+    d_piece = pieces[0]
+
+    def gap(ts):
+        return (np.linalg.norm(d_piece.at(ts)[..., :2] - a_piece.at(ts)[..., :2], axis=-1)
+                - params.rho_A - SENSE_TOL)
+
+    t_sense = _first_crossing(gap, t0, t_breach, 1.0 + params.nu)
+    if t_sense is not None:
+        violations.append(f"returning defender sensed by the intruder at t={t_sense:.6f}")
+    x_b = (params.r_T * math.cos(phi), params.r_T * math.sin(phi))
+    rec = GameRecord(
+        index, phi, "breach", t0, None, t_breach, None, x_b, float(end_state[2]), None,
+        tuple(violations), tuple(pieces), (a_piece,),
+    )
+    return rec, tuple(float(v) for v in end_state)
+
+
+def simulate(
+    arrivals: ArrayLike,
+    params: GameParams | None = None,
+    reading: str = "head-on",
+    capture_side: str = "ccw",
+    seed: int | np.random.Generator | None = 0,
+    result: ReadingResult | None = None,
+) -> Simulation:
+    """Play the sequence of games for the given arrival angles (rad).
+
+    Parameters
+    ----------
+    arrivals : array_like of float
+        Arrival angles phi of the intruders, in order.
+    params : GameParams, optional
+        Default: the paper's.
+    reading : str
+        Reading of r_D* ('pointwise' or 'head-on').
+    capture_side : str
+        'ccw' (the paper's choice in its example), 'cw', or 'random' (seeded by ``seed``).
+    result : ReadingResult, optional
+        A precomputed analysis for ``reading`` (saves recomputing it per call).
+    """
+    params = GameParams.paper() if params is None else params
+    phis = np.asarray(arrivals, dtype=float).ravel()
+    if not np.all(np.isfinite(phis)):
+        raise ValueError("arrivals must be finite numbers (radians)")
+    if capture_side not in ("ccw", "cw", "random"):
+        raise ValueError(f"capture_side must be 'ccw', 'cw' or 'random', got {capture_side!r}")
+    res = result if result is not None else analyze(params, reading)[reading]
+    rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+    xi_D = (0.0, 0.0, 0.0)
+    t = 0.0
+    games = []
+    for i, phi in enumerate(phis):
+        phi = math.remainder(float(phi), 2 * math.pi)
+        rec, xi_D = _play_game(params, res, i, phi, t, xi_D, capture_side, rng)
+        games.append(rec)
+        t = rec.t_end
+    return Simulation(params, reading, res, tuple(games), capture_side)

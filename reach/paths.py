@@ -1,0 +1,130 @@
+"""Dubins paths of a prescribed length (a vehicle that cannot stop, arriving on time).
+
+A Dubins vehicle that is early cannot wait. :func:`path_of_length` builds a path from a start
+to a goal pose whose length is exactly the requested one: whole loiter circles, then a
+loiter arc of angle alpha on a turning circle, then the shortest path from there, with alpha
+found by bracketing g(alpha) = alpha R + L(alpha) - remaining. The shortest length L(alpha)
+jumps in alpha, so every bracket is checked: a sign change that is a jump is skipped, and
+the other loiter direction and a straight-first family are tried. Frame: global.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _kernels as K
+from .dubins import DubinsPath, _integrate, length_to_pose, path_to_pose
+
+__all__ = ["LengthPathResult", "path_of_length"]
+
+TWO_PI = 2.0 * math.pi
+N_SCAN = 720
+
+
+@dataclass(frozen=True)
+class LengthPathResult:
+    """A path of prescribed length, or why none was found.
+
+    Attributes
+    ----------
+    path : DubinsPath or None
+    error : float
+        |path.length - length| (nan when no path).
+    family : str
+        "shortest", "loiter-L", "loiter-R" or "straight", the construction that worked.
+    message : str
+    """
+
+    path: DubinsPath | None
+    error: float
+    family: str
+    message: str = ""
+
+    @property
+    def success(self) -> bool:
+        return self.path is not None
+
+
+@K._jit
+def _prefix_gap(x, y, psi, k, m, R, gx, gy, gpsi, target):
+    """m + L(state after a prefix of length m of kind k (+1 L, -1 R, 0 S), goal) - target."""
+    if k == 0:
+        x1 = x + m * math.cos(psi)
+        y1 = y + m * math.sin(psi)
+        p1 = psi
+    else:
+        p1 = psi + k * m / R
+        x1 = x + k * R * (math.sin(p1) - math.sin(psi))
+        y1 = y - k * R * (math.cos(p1) - math.cos(psi))
+    return m + K.pose_length(x1, y1, p1, R, gx, gy, gpsi) - target
+
+
+@K._jit
+def _bisect_prefix(x, y, psi, k, a, b, R, gx, gy, gpsi, target, n_iter):
+    """Bisection of _prefix_gap on [a, b] (negative at a, non-negative at b); returns b."""
+    for _ in range(n_iter):
+        m = 0.5 * (a + b)
+        if _prefix_gap(x, y, psi, k, m, R, gx, gy, gpsi, target) < 0:
+            a = m
+        else:
+            b = m
+    return b
+
+
+def _prefix_states(start, kind, amounts, radius):
+    x, y, psi = start
+    xs, ys, ps = _integrate(x, y, psi, kind, amounts, radius)
+    return np.stack([xs, ys, ps], axis=-1)
+
+
+def path_of_length(
+    start: ArrayLike, goal: ArrayLike, radius: float, length: float, tol: float = 1e-9
+) -> LengthPathResult:
+    """A path from ``start`` to the pose ``goal`` of exactly ``length`` (to ``tol``).
+
+    Parameters
+    ----------
+    start, goal : array_like, shape (3,)
+        Configurations (x, y, heading), global frame.
+    radius : float
+        Turning radius (length).
+    length : float
+        Required path length (length); must be >= the shortest length.
+    """
+    start = tuple(float(v) for v in np.asarray(start, float))
+    goal = tuple(float(v) for v in np.asarray(goal, float))
+    shortest = path_to_pose(start, goal, radius)
+    extra = length - shortest.length
+    if extra < -tol:
+        return LengthPathResult(None, math.nan, "",
+                                f"length {length} is below the shortest {shortest.length}")
+    if extra <= tol:
+        return LengthPathResult(shortest, abs(extra), "shortest")
+    circle = TWO_PI * radius
+    loops = math.floor(extra / circle)
+    rem = extra - loops * circle
+    if rem <= tol:  # whole loops return to the start state
+        p = DubinsPath(start, radius, "L" + shortest.word, (loops * circle,) + shortest.segments)
+        return LengthPathResult(p, abs(p.length - length), "loiter-L")
+    for kind in ("L", "R", "S"):
+        span = circle if kind != "S" else max(rem, 1e-12)
+        # for a straight prefix s in (0, rem]: g(s) = s + L(s) - (shortest + rem)
+        amounts = np.linspace(0.0, span, N_SCAN + 1)
+        states = _prefix_states(start, kind, amounts, radius)
+        g = amounts + length_to_pose(states, goal, radius) - (shortest.length + rem)
+        for k in np.flatnonzero((g[:-1] < 0) & (g[1:] >= 0)):
+            code = {"L": 1, "R": -1, "S": 0}[kind]
+            s = _bisect_prefix(*start, code, amounts[k], amounts[k + 1], radius, *goal,
+                               shortest.length + rem, 80)
+            tail = path_to_pose(_prefix_states(start, kind, s, radius), goal, radius)
+            word = ("L" if loops else "") + kind + tail.word
+            segs = ((loops * circle,) if loops else ()) + (s,) + tail.segments
+            p = DubinsPath(start, radius, word, segs)
+            err = abs(p.length - length)
+            if err <= tol:
+                return LengthPathResult(p, err, f"loiter-{kind}" if kind != "S" else "straight")
+    return LengthPathResult(None, math.nan, "", "no loiter/straight prefix gives the length")
