@@ -193,10 +193,175 @@ def _run_analyze(args) -> int:
     return 0
 
 
+# ------------------------------------------------------------------------------ simulate
+
+
+def _angle_list(text: str) -> float:
+    return finite_float("--arrivals")(text)
+
+
+def _add_simulate(sub) -> None:
+    p = sub.add_parser(
+        "simulate",
+        help="play a sequence of games with exact trajectories (paper's Algorithm 1)",
+        description="Play the sequential game with exact Dubins trajectories. Give the "
+        "arrival angles (rad) with --arrivals, or draw --n of them from --seed.",
+    )
+    add_param_args(p)
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--arrivals", nargs="+", type=_angle_list, metavar="PHI",
+                   help="arrival angles in radians (default: the paper's 1.1 0.2 -2)")
+    g.add_argument("--n", type=positive_int("--n"), help="number of random arrivals")
+    p.add_argument("--seed", type=int, default=0, help="seed for --n and random sides")
+    p.add_argument("--reading", choices=("pointwise", "head-on"), default="head-on")
+    p.add_argument("--side", choices=("ccw", "cw", "random"), default="ccw",
+                   help="which mirror capture point the intruder takes (paper: ccw)")
+    p.add_argument("--plot", metavar="FILE", help="draw the trajectories to FILE (.png/.pdf)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+
+
+def _run_simulate(args) -> int:
+    import numpy as np
+
+    from experiments.simulate import simulate
+
+    params = params_from_args(args)
+    if args.n is not None:
+        arrivals = np.random.default_rng(args.seed).uniform(-np.pi, np.pi, args.n)
+    else:
+        arrivals = args.arrivals if args.arrivals is not None else [1.1, 0.2, -2.0]
+    sim = simulate(arrivals, params, args.reading, capture_side=args.side, seed=args.seed)
+    if args.plot:
+        from experiments.outputs import atomic_write
+        from paper_figures.plots import plot_simulation
+
+        atomic_write(args.plot, lambda tmp: plot_simulation(sim, tmp))
+    if args.json:
+        print_json(sim.to_json())
+        return 0
+    print(f"reading {sim.reading}: r_D* = {sim.analysis.r_D}, t_A* = {sim.analysis.t_A}")
+    print(f"{'#':>3} {'phi':>8} {'outcome':8} {'appear':>10} {'engage':>10} {'end':>10} "
+          f"{'end point':>22} {'heading':>8}  violations")
+    for g in sim.games:
+        eng = "-" if g.t_engage is None else f"{g.t_engage:10.4f}"
+        pt = f"({g.x_end[0]:.4f}, {g.x_end[1]:.4f})"
+        print(f"{g.index + 1:>3} {g.phi:8.4f} {g.outcome:8} {g.t_appear:10.4f} {eng:>10} "
+              f"{g.t_end:10.4f} {pt:>22} {g.defender_heading_end:8.4f}  "
+              f"{'; '.join(g.violations) or 'none'}")
+    return 0
+
+
+# ------------------------------------------------------------------------------ montecarlo
+
+
+def _add_montecarlo(sub) -> None:
+    p = sub.add_parser(
+        "montecarlo",
+        help="the paper's Monte Carlo: capture percentage vs arrivals, against theory",
+    )
+    add_param_args(p)
+    p.add_argument("--trials", type=positive_int("--trials"), default=100)
+    p.add_argument("--arrivals", type=positive_int("--arrivals"), default=200)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--mode", choices=("trajectory", "chain"), default="trajectory")
+    p.add_argument("--reading", choices=("pointwise", "head-on"), default="head-on")
+    p.add_argument("--workers", type=positive_int("--workers"), default=None,
+                   help="processes (default: all cores)")
+    p.add_argument("--plot", metavar="FILE", help="draw the curves to FILE (.png/.pdf)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+
+
+def _run_montecarlo(args) -> int:
+    import numpy as np
+
+    from experiments.montecarlo import run_montecarlo
+
+    params = params_from_args(args)
+    mc = run_montecarlo(params, args.reading, args.trials, args.arrivals, args.seed,
+                        args.mode, args.workers, progress=sys.stderr.isatty())
+    if args.plot:
+        from experiments.outputs import atomic_write
+        from paper_figures.plots import plot_montecarlo
+
+        atomic_write(args.plot, lambda tmp: plot_montecarlo(mc, tmp))
+    if args.json:
+        print_json(mc.to_json())
+        return 0
+    z = mc.z_scores()
+    print(f"{args.mode} mode, reading {args.reading}: {args.trials} trials x "
+          f"{args.arrivals} arrivals, seed {args.seed}; p1* = {mc.p1:.6f}, p2* = {mc.p2:.6f}")
+    print(f"{'n':>5} {'mean %':>9} {'stderr':>8} {'theory %':>9} {'z':>6}")
+    for n in sorted({1, 2, 3, 5, 10, 50, 100, args.arrivals} & set(range(1, args.arrivals + 1))):
+        print(f"{n:>5} {mc.empirical_mean[n - 1]:9.3f} {mc.stderr[n - 1]:8.3f} "
+              f"{mc.theory[n - 1]:9.3f} {z[n - 1]:6.2f}")
+    print(f"percentage(inf) = {mc.percentage_inf:.4f} %; max |z| over n: "
+          f"{np.nanmax(np.abs(z)) if np.isfinite(z).any() else float('nan'):.2f}; "
+          f"games with violations: {mc.violations}")
+    return 0
+
+
+# ------------------------------------------------------------------------------ validate
+
+
+def _add_validate(sub) -> None:
+    p = sub.add_parser(
+        "validate",
+        help="closed forms against CasADi minimum-time problems on random cases",
+    )
+    p.add_argument("--n", type=positive_int("--n"), default=1000, help="number of cases")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", metavar="DIR", default=None,
+                   help="write validation_cases.csv and validation.png here")
+    p.add_argument("--json", action="store_true", help="print JSON")
+
+
+def _run_validate(args) -> int:
+    from experiments.outputs import atomic_write
+    from experiments.validate import (
+        format_report,
+        report_to_json,
+        run_validation,
+        write_csv,
+        write_figure,
+    )
+
+    report = run_validation(args.n, args.seed, progress=True)
+    if args.out:
+        from pathlib import Path
+
+        out = Path(args.out)
+        atomic_write(out / "validation_cases.csv", lambda tmp: write_csv(report, tmp))
+        atomic_write(out / "validation.png", lambda tmp: write_figure(report, tmp))
+    if args.json:
+        print_json(report_to_json(report))
+    else:
+        print(format_report(report))
+    bad = report.closed_form_beaten or report.ocp_failures
+    return 1 if bad else 0
+
+
+# ------------------------------------------------------------------------------ bench
+
+
+def _add_bench(sub) -> None:
+    p = sub.add_parser("bench", help="throughput of the closed forms against OMPL")
+    p.add_argument("--quick", action="store_true", help="10^5 sizes instead of 10^6")
+
+
+def _run_bench(args) -> int:
+    from experiments.bench import main as bench_main
+
+    return bench_main(["--quick"] if args.quick else [])
+
+
 # ------------------------------------------------------------------------------ main
 
 _SUBCOMMANDS: dict[str, tuple[Callable, Callable]] = {
     "analyze": (_add_analyze, _run_analyze),
+    "simulate": (_add_simulate, _run_simulate),
+    "montecarlo": (_add_montecarlo, _run_montecarlo),
+    "validate": (_add_validate, _run_validate),
+    "bench": (_add_bench, _run_bench),
     "path": (_add_path, _run_path),
 }
 

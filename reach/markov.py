@@ -61,6 +61,7 @@ from numpy.typing import ArrayLike, NDArray
 __all__ = [
     "INDEXINGS",
     "ChainSample",
+    "outcomes_from_uniforms",
     "Indexing",
     "TwoStateChain",
     "sample_chain",
@@ -416,6 +417,15 @@ def _run_chain(u: NDArray[np.float64], p1: float, p2: float) -> NDArray[np.bool_
         flips = cn - np.where(has, np.take_along_axis(cn, at, axis=1), 0)
         x ^= (flips & 1).astype(bool)
     return x
+
+
+def outcomes_from_uniforms(u: NDArray[np.float64], p1: float, p2: float) -> NDArray[np.bool_]:
+    """Capture outcomes (trials x games) of the game process driven by uniforms ``u`` in [0, 1).
+
+    Game ``i`` captures iff ``u[:, i] < p_s``, ``s`` the state before it (``S1`` first).
+    """
+    u = np.atleast_2d(np.asarray(u, dtype=float))
+    return _run_chain(u, _check_probability("p1", p1), _check_probability("p2", p2))
 
 
 def sample_chain(
