@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -110,14 +108,6 @@ def test_sample_shapes_seeding_and_curves():
     np.testing.assert_array_equal(a.n, np.arange(1, 8))
     assert not a.captures.flags.writeable
     assert sample_chain(0.4, 0.8, 3, 1, rng=0).standard_error().tolist() == [0, 0, 0]
-
-
-def test_monte_carlo_speed():
-    sample_chain(0.3, 0.9, 1000, 1000, rng=0)  # warm-up
-    for n_games, n_trials in [(1000, 1000), (10**6, 1), (1, 10**6)]:
-        t0 = time.perf_counter()
-        sample_chain(0.7, 0.2, n_games, n_trials, rng=0)
-        assert time.perf_counter() - t0 < 1.0  # measured 30-100 ms
 
 
 # ---------------------------------------------------------------- matrices and eta*

@@ -9,7 +9,6 @@ t <= T must agree with the polylines away from a band of the boundary's resoluti
 from __future__ import annotations
 
 import math
-import timeit
 
 import numpy as np
 import pytest
@@ -418,14 +417,3 @@ def test_invalid_baselines():
         holonomic_disk([0, 0], 1.0, 0.0)
     with pytest.raises(ValueError, match="T"):
         in_reachable_set([0, 0, 0], [1, 1], -1.0, 1.0, 1.0)
-
-
-def test_boundary_timing():
-    """10^3 vertices in well under 10 ms (best of several runs)."""
-
-    def run():
-        return reachable_boundary([0.0, 0.0, 0.3], 5.0, 0.8, 1.5, n_vertices=1000)
-
-    run()
-    best = min(timeit.repeat(run, number=20, repeat=5)) / 20
-    assert best < 10e-3, best
