@@ -155,8 +155,11 @@ def pose_word(x: float, y: float, b: float, segments: bool):
     # |c3 - c2| = 2. For centre distance D <= 4 the two roots c2 = c1 + 2 e(base +- delta),
     # cos(delta) = D / 4, have middle arcs pi - 2 delta and pi + 2 delta; the heading
     # condition gives t + q from the middle arc, so each root's length is bounded below
-    # before any atan2. Both roots are always considered.
+    # before any atan2. Both roots are considered unless best <= pi: an optimal CCC has a
+    # middle arc > pi (Dubins 1957), so then no CCC root can be shorter than the optimum.
     for w in (4, 5):  # RLR: right end circles, left middle; LRL: the mirror
+        if best <= math.pi:
+            break
         if w == 4:
             vx = rfx
             vy = rfy + 1.0
