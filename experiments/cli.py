@@ -13,6 +13,7 @@ import json
 import math
 import sys
 from collections.abc import Callable, Sequence
+from pathlib import Path
 
 __all__ = ["UsageError", "main"]
 
@@ -193,6 +194,36 @@ def _run_analyze(args) -> int:
     return 0
 
 
+# ------------------------------------------------------------------------------ check
+
+
+def _add_check(sub) -> None:
+    p = sub.add_parser(
+        "check",
+        help="the paper's parametric assumptions and the conditions behind them",
+        description="Check Assumption 1 (at the head-on engagement of each reading of r_D*, "
+        "and as worded, by a seeded search), Assumption 2 as printed, and the exact "
+        "conditions behind them: the reset, the capture inside the TSR, no deadlock. "
+        "Exit status 0 when every check holds, 1 when one does not (the report says "
+        "which), 2 on invalid input.",
+    )
+    add_param_args(p)
+    p.add_argument("--json", action="store_true", help="print JSON")
+
+
+def _run_check(args) -> int:
+    from experiments.check import check_to_json, format_check
+    from reach.assumptions import check_assumptions
+
+    params = params_from_args(args)
+    report = check_assumptions(params)
+    if args.json:
+        print_json(check_to_json(report))
+    else:
+        print(format_check(report))
+    return 0 if report.holds else 1
+
+
 # ------------------------------------------------------------------------------ simulate
 
 
@@ -354,14 +385,95 @@ def _run_bench(args) -> int:
     return bench_main(["--quick"] if args.quick else [])
 
 
+# ------------------------------------------------------------------------------ sweep
+
+
+def _axis(text: str) -> tuple[str, tuple[float, ...]]:
+    """NAME=START:STOP:COUNT, NAME=V1,V2,... or NAME=V."""
+    name, sep, spec = text.partition("=")
+    if not sep or not name:
+        raise UsageError(f"sweep axis {text!r}: expected NAME=START:STOP:COUNT or NAME=V1,V2")
+    label = f"sweep axis {name}"
+    try:
+        if ":" in spec:
+            parts = spec.split(":")
+            if len(parts) != 3:
+                raise UsageError(f"{label}: expected START:STOP:COUNT, got {spec!r}")
+            a, b = finite_float(label)(parts[0]), finite_float(label)(parts[1])
+            n = positive_int(f"{label} COUNT")(parts[2])
+            vals = (a,) if n == 1 else tuple(a + (b - a) * k / (n - 1) for k in range(n))
+        else:
+            vals = tuple(finite_float(label)(v) for v in spec.split(","))
+    except argparse.ArgumentTypeError as exc:
+        raise UsageError(str(exc)) from None
+    return name, vals
+
+
+def _add_sweep(sub) -> None:
+    p = sub.add_parser(
+        "sweep",
+        help="the analysis and the checks over a parameter grid (local processes or Dask)",
+        description="Sweep any subset of r_T rho_T rho_A nu omega_A omega_D: "
+        "NAME=START:STOP:COUNT or NAME=V1,V2,... (one value: fixed). The rest: flags or the "
+        "paper's values. Re-running with the same inputs reuses finished points.",
+    )
+    p.add_argument("axes", nargs="+", metavar="NAME=SPEC")
+    add_param_args(p)
+    p.add_argument("--reading", choices=("pointwise", "head-on", "both"), default="both")
+    p.add_argument("--out", metavar="DIR", default="out/sweep")
+    p.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                   help="Dask distributed scheduler address (default: local processes)")
+    p.add_argument("--workers", type=positive_int("--workers"), default=None)
+    p.add_argument("--no-checks", action="store_true",
+                   help="skip the assumption checks per point (they cost most of a point)")
+    p.add_argument("--json", action="store_true", help="print a JSON summary")
+
+
+def _run_sweep(args) -> int:
+    from experiments.sweep import SweepSpec, run_sweep
+
+    axes = [_axis(a) for a in args.axes]
+    names = [n for n, _ in axes]
+    if len(set(names)) != len(names):
+        raise UsageError("sweep: an axis is given twice")
+    base = params_from_args(args).as_dict()  # flags / file, validated; paper values else
+    swept = tuple((n, v) for n, v in axes if len(v) > 1)
+    base.update({n: v[0] for n, v in axes if len(v) == 1})
+    if not swept:  # only single values: a one-point sweep
+        swept = tuple((n, v) for n, v in axes)
+    fixed = tuple((k, base[k]) for k in _PARAM_FLAGS if k not in dict(swept))
+    readings = ("pointwise", "head-on") if args.reading == "both" else (args.reading,)
+    spec = SweepSpec(swept, fixed, readings, checks=not args.no_checks)
+    res = run_sweep(spec, args.out, workers=args.workers, scheduler=args.scheduler,
+                    progress=True)
+    if len(spec.axes) == 2:
+        from paper_figures.sweep_plot import plot_heatmaps
+
+        plot_heatmaps(res, Path(args.out) / "heatmaps")
+    summary = {
+        "table": str(res.table), "manifest": str(res.manifest), "n_points": res.n_points,
+        "computed": res.n_computed, "reused": res.n_reused,
+        "invalid": sum(r["status"] == "invalid" for r in res.rows),
+        "errors": sum(r["status"] == "error" for r in res.rows),
+    }
+    if args.json:
+        print_json(summary)
+    else:
+        for k, v in summary.items():
+            print(f"{k:10} {v}")
+    return 0
+
+
 # ------------------------------------------------------------------------------ main
 
 _SUBCOMMANDS: dict[str, tuple[Callable, Callable]] = {
     "analyze": (_add_analyze, _run_analyze),
+    "check": (_add_check, _run_check),
     "simulate": (_add_simulate, _run_simulate),
     "montecarlo": (_add_montecarlo, _run_montecarlo),
     "validate": (_add_validate, _run_validate),
     "bench": (_add_bench, _run_bench),
+    "sweep": (_add_sweep, _run_sweep),
     "path": (_add_path, _run_path),
 }
 
@@ -379,10 +491,18 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point; returns the exit status (0 ok, 1 a check failed, 2 invalid input)."""
+    """Entry point; returns the exit status (0 ok, 1 a check failed, 2 invalid input,
+    3 valid input the grid method cannot resolve)."""
     try:
         args = build_parser().parse_args(argv)
         return _SUBCOMMANDS[args.command][1](args)
+    except RuntimeError as exc:  # valid parameters, out of the method's reach
+        dom = sys.modules.get("reach.dominance")  # imported lazily by the subcommands
+        if dom is None or not isinstance(exc, dom.ResolutionError):
+            raise
+        msg = " ".join(str(exc).split())
+        print(f"dubins-defense: cannot compute: {msg}", file=sys.stderr)
+        return 3
     except (UsageError, ValueError, argparse.ArgumentTypeError) as exc:
         msg = " ".join(str(exc).split())
         print(f"dubins-defense: error: {msg}", file=sys.stderr)
