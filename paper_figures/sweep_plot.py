@@ -57,7 +57,7 @@ def plot_heatmaps(result, folder: str | Path) -> list[Path]:
                                                hatch="///", lw=0, ec="w"))
         ax.set_xlabel(xa)
         ax.set_ylabel(ya)
-        ax.set_title(f"{key}  (hatched: a check fails; grey: invalid)", fontsize=7)
+        ax.set_title(f"{key}\nhatched: a check fails; grey: invalid; blank: undefined", fontsize=6)
         path = folder / f"{key.replace('.', '_')}.png"
         out.append(atomic_write(path, lambda tmp, f=fig: f.savefig(tmp, dpi=150)))
         plt.close(fig)

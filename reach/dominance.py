@@ -25,11 +25,25 @@ from .dubins import DubinsTimeField
 from .params import GameParams
 
 __all__ = [
+    "MAX_GRID_POINTS",
     "DominanceBoundary",
     "DominanceRegion",
     "ExtremePoint",
+    "ResolutionError",
     "dominance_region",
 ]
+
+MAX_GRID_POINTS = 4_000_000  # largest fine grid _boundary builds (about 0.5 GB peak)
+
+
+class ResolutionError(RuntimeError):
+    """Valid parameters whose dominance region the grid method cannot resolve.
+
+    Raised, instead of allocating an unbounded grid, when resolving C at the requested
+    spacing would need more than :data:`MAX_GRID_POINTS` grid points (a region much larger
+    than the turning radii: nu close to 1, a turning radius tiny or huge compared to the
+    region). The message names the sizes involved.
+    """
 
 TimeField = Callable[[ArrayLike, ArrayLike], tuple[NDArray[np.float64], NDArray[np.float64]]]
 
@@ -221,6 +235,13 @@ def _boundary(region: DominanceRegion, spacing: float | None) -> DominanceBounda
         raise ValueError(f"spacing must be > 0, got {spacing}")
     nx = int(math.ceil((hi[0] - lo[0]) / h)) + 3
     ny = int(math.ceil((hi[1] - lo[1]) / h)) + 3
+    if nx * ny > MAX_GRID_POINTS:
+        raise ResolutionError(
+            f"dominance region: resolving C needs a {nx} x {ny} grid (spacing {h:.3g} over a "
+            f"{extent:.3g}-wide window; R_A={rA:.3g}, R_D={rD:.3g}), more than "
+            f"{MAX_GRID_POINTS} points; these parameters are outside what the grid method "
+            "resolves"
+        )
     xs = lo[0] - h + h * np.arange(nx)
     ys = lo[1] - h + h * np.arange(ny)
     loops = grid_loops(region.margin, xs, ys)

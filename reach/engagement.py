@@ -24,7 +24,13 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import brentq
 
-from .dominance import DominanceBoundary, DominanceRegion, dominance_region, refine_along_boundary
+from .dominance import (
+    DominanceBoundary,
+    DominanceRegion,
+    ResolutionError,
+    dominance_region,
+    refine_along_boundary,
+)
 from .params import GameParams
 
 __all__ = [
@@ -204,6 +210,10 @@ def _pointwise_radius(params: GameParams, boundary: DominanceBoundary | None) ->
             p, v = refine_along_boundary(reg.margin_at, y, int(k), neg_upper, h, 1e-12)
             if best is None or v < best[1]:
                 best = (p, v)
+    if best is None:
+        # no boundary vertex near the end of the blocked interval lies within r_T of the
+        # axis (r_T below the grid spacing): bracket where the gap closes instead
+        best = _touching_by_distance(boundary, rT, r0, h, rmax)
     p, v = best
     r = -v
     if abs(r - r0) > 2 * h:
@@ -211,6 +221,23 @@ def _pointwise_radius(params: GameParams, boundary: DominanceBoundary | None) ->
     free = ((r, free[0][1]),) + tuple(free[1:])
     closest = (float(p[0] + r), float(p[1]))
     return EngagementRadius("pointwise", r, _t_A(params, r), closest, free, note)
+
+
+def _touching_by_distance(boundary, rT, r0, h, rmax):
+    """(point of C_0, -r) where the distance from (-r, 0) to C_0 rises through r_T near r0."""
+
+    def gap(r):
+        return boundary.closest_to((-r, 0.0)).distance - rT
+
+    a, b = max(r0 - 2 * h, 0.0), min(r0 + 2 * h, rmax)
+    if not gap(a) <= 0.0 < gap(b):
+        raise ResolutionError(
+            f"pointwise r_D*: cannot locate where C leaves the target near r = {r0:.6g} "
+            f"(r_T = {rT:.3g} against a boundary grid spacing of {h:.3g})"
+        )
+    r = brentq(gap, a, b, xtol=1e-12, rtol=1e-14)
+    q = boundary.closest_to((-r, 0.0)).point
+    return np.asarray(q, float), -r
 
 
 def _runs(mask: NDArray[np.bool_]) -> list[NDArray[np.intp]]:
