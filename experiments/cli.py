@@ -464,6 +464,35 @@ def _run_sweep(args) -> int:
     return 0
 
 
+# ------------------------------------------------------------------------------ figures
+
+
+def _figure_list(text: str) -> list[int]:
+    try:
+        nums = [int(t) for t in text.split(",") if t.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"--only must be comma-separated figure numbers, got {text!r}") from None
+    if not nums or any(n < 1 or n > 9 for n in nums):
+        raise argparse.ArgumentTypeError(f"--only: figure numbers are 1..9, got {text!r}")
+    return nums
+
+
+def _add_figures(sub) -> None:
+    p = sub.add_parser("figures", help="regenerate the paper's figures (PDF and PNG)")
+    p.add_argument("--out", metavar="DIR", default="paper_figures/out")
+    p.add_argument("--only", type=_figure_list, default=None, metavar="3,5")
+    p.add_argument("--quick", action="store_true", help="reduced Monte Carlo and OCP sizes")
+
+
+def _run_figures(args) -> int:
+    from paper_figures.make_all import make_all
+
+    for path in make_all(args.out, only=args.only, quick=args.quick):
+        print(path)
+    return 0
+
+
 # ------------------------------------------------------------------------------ main
 
 _SUBCOMMANDS: dict[str, tuple[Callable, Callable]] = {
@@ -474,6 +503,7 @@ _SUBCOMMANDS: dict[str, tuple[Callable, Callable]] = {
     "validate": (_add_validate, _run_validate),
     "bench": (_add_bench, _run_bench),
     "sweep": (_add_sweep, _run_sweep),
+    "figures": (_add_figures, _run_figures),
     "path": (_add_path, _run_path),
 }
 
