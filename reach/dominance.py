@@ -244,7 +244,13 @@ def _boundary(region: DominanceRegion, spacing: float | None) -> DominanceBounda
         )
     xs = lo[0] - h + h * np.arange(nx)
     ys = lo[1] - h + h * np.arange(ny)
-    loops = grid_loops(region.margin, xs, ys)
+    try:
+        loops = grid_loops(region.margin, xs, ys)
+    except ValueError as exc:  # C reaches past the window the coarse pass located
+        raise ResolutionError(
+            f"dominance region: {exc} (the coarse pass, spacing {coarse_h:.3g}, missed part "
+            f"of C; R_A={rA:.3g}, R_D={rD:.3g})"
+        ) from None
     return DominanceBoundary(region, tuple(loops), float(h))
 
 
