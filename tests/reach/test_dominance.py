@@ -1,0 +1,416 @@
+"""Tests for reach.dominance: the boundary of C = {t_A <= t_D}, its area and its extremes.
+
+Every expectation comes from an oracle that does not use the boundary under test: times
+recomputed with reach.dubins.time_to_point, membership of offset points, a seeded Monte
+Carlo estimate of the area, an even-odd point-in-polygon test over all loops, brute force
+over dense samples of C, and the Apollonius disk of the holonomic limit (paper, Section
+"Finite Time Reachability and Dominance Region").
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+
+from reach.dominance import dominance_region
+from reach.dubins import time_to_point
+from reach.engagement import head_on
+from reach.params import GameParams
+
+LEVEL = 1e-9  # residual below which a boundary vertex is on the level curve t_A = t_D
+
+# Three random valid configurations (drawn once with numpy.random.default_rng(20240611) from
+# nu ~ U(0.5, 0.8), omega_A ~ U(0.8, 2), omega_D ~ U(0.4, 1.2), positions in [-4, 4]^2 at
+# distance 2..5, headings ~ U(-pi, pi); rounded). Not head-on: arbitrary positions/headings.
+RANDOM_CONFIGS = {
+    "random-a": (dict(nu=0.566, omega_A=1.361, omega_D=1.193),
+                 (0.371, -3.527, -2.689), (0.013, -0.066, -0.423)),
+    "random-b": (dict(nu=0.659, omega_A=1.237, omega_D=0.652),
+                 (2.221, 1.087, 1.092), (1.529, 3.007, -0.098)),
+    "random-c": (dict(nu=0.612, omega_A=1.169, omega_D=0.427),
+                 (2.051, -3.263, -0.75), (2.243, 0.01, 1.421)),
+}
+CASES = ["paper-head-on-r0", *RANDOM_CONFIGS]
+
+
+def _region(name):
+    if name == "paper-head-on-r0":
+        p = GameParams.paper()
+        return p, head_on(p, 0.0).region("local")
+    kw, xi_A, xi_D = RANDOM_CONFIGS[name]
+    p = GameParams.paper().replace(**kw)
+    return p, dominance_region(p, xi_A, xi_D)
+
+
+@functools.cache
+def _case(name):
+    p, reg = _region(name)
+    return p, reg, reg.boundary()
+
+
+@pytest.fixture(scope="module", params=CASES)
+def case(request):
+    """(params, region, boundary) for one configuration, computed once per module."""
+    return _case(request.param)
+
+
+def _times(p, reg, pts):
+    """(t_A, t_D) recomputed directly from reach.dubins.time_to_point."""
+    tA, _ = time_to_point(np.asarray(reg.xi_A), pts, p.nu, p.omega_A)
+    tD, _ = time_to_point(np.asarray(reg.xi_D), pts, 1.0, p.omega_D)
+    return tA, tD
+
+
+def _edges(boundary, loops=None):
+    """All polygon edges of all loops (or of ``loops``), shape (m, 2, 2)."""
+    segs = [np.stack([lp.vertices, np.roll(lp.vertices, -1, axis=0)], axis=1)
+            for lp in (boundary.loops if loops is None else loops)]
+    return np.concatenate(segs)
+
+
+def _even_odd(points, edges, chunk=1000):
+    """Even-odd point-in-polygon over every edge of every loop (horizontal ray to +x)."""
+    x1, y1 = edges[None, :, 0, 0], edges[None, :, 0, 1]
+    x2, y2 = edges[None, :, 1, 0], edges[None, :, 1, 1]
+    out = np.empty(len(points), dtype=bool)
+    for s in range(0, len(points), chunk):
+        px, py = points[s : s + chunk, 0:1], points[s : s + chunk, 1:2]
+        crosses = (y1 > py) != (y2 > py)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xint = x1 + (py - y1) * (x2 - x1) / (y2 - y1)
+        out[s : s + chunk] = (np.count_nonzero(crosses & (px < xint), axis=1) % 2) == 1
+    return out
+
+
+def _dist_to_edges(points, edges):
+    """Distance from each point to the polygon edges, from below: the edges are densified
+    to 16 points each and the KD-tree distance is reduced by the largest gap."""
+    t = np.linspace(0.0, 1.0, 16, endpoint=False)[None, :, None]
+    dense = (edges[:, None, 0] + t * (edges[:, None, 1] - edges[:, None, 0])).reshape(-1, 2)
+    gap = float(np.max(np.linalg.norm(edges[:, 1] - edges[:, 0], axis=1))) / 16
+    d, _ = cKDTree(dense).query(points)
+    return d - gap
+
+
+def _bbox(boundary, pad):
+    v = boundary.vertices()
+    return v.min(axis=0) - pad, v.max(axis=0) + pad
+
+
+# ----------------------------------------------------------------------------- level curve
+
+
+def test_boundary_has_level_vertices(case):
+    _, _, b = case
+    assert b.loops, "no boundary found"
+    res = np.concatenate([lp.residual for lp in b.loops])
+    # the bulk of the boundary is the level curve t_A = t_D (jumps only on turning circles)
+    assert np.mean(res <= LEVEL) > 0.5
+
+
+def test_level_vertices_satisfy_tA_eq_tD_recomputed(case):
+    p, reg, b = case
+    for lp in b.loops:
+        lv = lp.vertices[lp.residual <= LEVEL]
+        if len(lv) == 0:
+            continue
+        tA, tD = _times(p, reg, lv)
+        assert np.max(np.abs(tA - tD)) <= 1e-9
+
+
+def test_residual_is_a_lower_bound_of_the_vertex_margin(case):
+    """|t_A - t_D| recomputed at a vertex is at least its recorded residual (the smaller
+    |margin| of the two ends of the final bisection bracket, the vertex being one end), so
+    a vertex flagged as a jump really has a large |t_A - t_D|."""
+    p, reg, b = case
+    for lp in b.loops:
+        tA, tD = _times(p, reg, lp.vertices)
+        assert np.all(lp.residual <= np.abs(tA - tD) + 1e-12)
+
+
+def test_normal_offsets_classify_inside_and_outside(case):
+    """At level vertices whose neighbours are level too, the point 1e-6 along the left
+    normal (the loops keep C on their left) is in C and the point 1e-6 to the right is not."""
+    _, reg, b = case
+    eps = 1e-6
+    n_checked = 0
+    for lp in b.loops:
+        v, res = lp.vertices, lp.residual
+        nxt, prv = np.roll(v, -1, axis=0), np.roll(v, 1, axis=0)
+        ok = (res <= LEVEL) & (np.roll(res, -1) <= LEVEL) & (np.roll(res, 1) <= LEVEL)
+        chord = nxt - prv
+        w = np.linalg.norm(chord, axis=1)
+        ok &= w > 1e-3 * b.spacing
+        u = chord[ok] / w[ok, None]
+        nrm = np.stack([-u[:, 1], u[:, 0]], axis=1)
+        base = v[ok]
+        inside = reg.contains(base + eps * nrm)
+        outside = reg.contains(base - eps * nrm)
+        bad_in = np.flatnonzero(~inside)
+        bad_out = np.flatnonzero(outside)
+        assert bad_in.size == 0, f"left offsets outside C at {base[bad_in][:5]}"
+        assert bad_out.size == 0, f"right offsets inside C at {base[bad_out][:5]}"
+        n_checked += len(base)
+    assert n_checked > 100
+
+
+# ----------------------------------------------------------------------------- area
+
+
+def test_area_matches_monte_carlo(case):
+    _, reg, b = case
+    lo, hi = _bbox(b, 2 * b.spacing)
+    rng = np.random.default_rng(11)
+    n = 400_000
+    pts = lo + (hi - lo) * rng.random((n, 2))
+    frac = float(np.mean(reg.contains(pts)))
+    box = float(np.prod(hi - lo))
+    est = frac * box
+    se = box * math.sqrt(frac * (1 - frac) / n)
+    assert abs(b.area - est) <= 4 * se, (b.area, est, se)
+
+
+def test_loop_orientation_outer_ccw_holes_cw(case):
+    """Outer loops run counter-clockwise (positive area), holes clockwise, and every hole
+    lies inside some outer loop (its first vertex is inside by the even-odd rule)."""
+    _, _, b = case
+    assert b.n_components >= 1 and b.area > 0
+    assert b.n_components == sum(lp.signed_area > 0 for lp in b.loops)
+    outer = [lp for lp in b.loops if not lp.is_hole]
+    for lp in b.loops:
+        if lp.is_hole:
+            q = lp.vertices[:1]
+            assert any(_even_odd(q, _edges(b, [o]))[0] for o in outer)
+
+
+# ----------------------------------------------------------------------------- membership
+
+
+def test_grid_membership_matches_even_odd_polygon(case):
+    _, reg, b = case
+    lo, hi = _bbox(b, 3 * b.spacing)
+    # an independent grid, not aligned with the boundary's grid
+    n = 150
+    xs = np.linspace(lo[0], hi[0], n) + 0.37 * b.spacing
+    ys = np.linspace(lo[1], hi[1], n) - 0.21 * b.spacing
+    X, Y = np.meshgrid(xs, ys)
+    pts = np.column_stack([X.ravel(), Y.ravel()])
+    edges = _edges(b)
+    member = reg.contains(pts)
+    pip = _even_odd(pts, edges)
+    far = _dist_to_edges(pts, edges) > 2 * b.spacing
+    assert far.sum() > 0.5 * len(pts)
+    disagree = far & (member != pip)
+    assert not disagree.any(), f"{disagree.sum()} far points disagree, e.g. {pts[disagree][:5]}"
+    assert member.any() and not member.all()  # the grid sees both sides
+
+
+def test_no_component_outside_the_loops(case):
+    """Membership on a dense grid over the provable bounding disk finds nothing of C far
+    from the loops (no missed component)."""
+    _, reg, b = case
+    Rb = reg.bounding_radius()
+    c = np.asarray(reg.xi_A[:2])
+    n = 401
+    xs = np.linspace(c[0] - Rb, c[0] + Rb, n)
+    X, Y = np.meshgrid(xs, xs - c[0] + c[1])
+    pts = np.column_stack([X.ravel(), Y.ravel()])
+    lo, hi = _bbox(b, 2 * b.spacing)
+    outside_box = np.any((pts < lo) | (pts > hi), axis=1)
+    assert not reg.contains(pts[outside_box]).any()
+
+
+# ----------------------------------------------------------------------------- extremes
+
+
+_GRID_CACHE: dict = {}
+
+
+def _dense_C_samples(reg, b, around, radius, seed):
+    """Points of C: a grid at spacing/2 over the loops' box (computed once per boundary),
+    plus 100k random points in a disk of ``radius`` about ``around``; also the mean
+    spacing of the random points."""
+    key = id(b)
+    if key not in _GRID_CACHE:
+        lo, hi = _bbox(b, b.spacing)
+        h = 0.5 * b.spacing
+        X, Y = np.meshgrid(np.arange(lo[0], hi[0], h), np.arange(lo[1], hi[1], h))
+        grid = np.column_stack([X.ravel(), Y.ravel()])
+        _GRID_CACHE[key] = (b, grid[reg.contains(grid)])  # keep b alive: id stays unique
+    g = _GRID_CACHE[key][1]
+    rng = np.random.default_rng(seed)
+    m = 100_000
+    r = radius * np.sqrt(rng.random(m))
+    a = 2 * np.pi * rng.random(m)
+    local = np.asarray(around) + np.column_stack([r * np.cos(a), r * np.sin(a)])
+    return g, local[reg.contains(local)], math.sqrt(math.pi * radius**2 / m)
+
+
+def _centres(reg, b):
+    """Centres for closest_to: the origin, a far point, points beside and behind the agents.
+
+    Centres within 1 of the defender are left out: C comes arbitrarily close to the
+    defender's own position (see test_closest_to_defender_position_sees_the_thin_horn).
+    """
+    v = b.vertices()
+    xA, xD = np.asarray(reg.xi_A[:2]), np.asarray(reg.xi_D[:2])
+    u = (xD - xA) / np.linalg.norm(xD - xA)
+    m = v.mean(axis=0)
+    rng = np.random.default_rng(5)
+    out = v[rng.choice(len(v), 3, replace=False)]
+    cands = [
+        np.zeros(2),
+        m + 2.0 * np.ptp(v, axis=0),
+        xD + 3.0 * u,
+        xA + 2.5 * np.array([-u[1], u[0]]),
+        *(q + 0.7 * (q - m) / np.linalg.norm(q - m) for q in out),  # just outside the hull
+    ]
+    return [c for c in cands if np.linalg.norm(c - xD) > 1.0]
+
+
+def test_closest_to_vs_brute_force(case):
+    _, reg, b = case
+    n_outside = 0
+    for k, c in enumerate(_centres(reg, b)):
+        ex = b.closest_to(c)
+        if bool(reg.contains(c)):
+            assert ex.inside and ex.distance == 0.0
+            continue
+        n_outside += 1
+        assert not ex.inside
+        assert ex.distance == pytest.approx(math.dist(ex.point, c), abs=1e-12)
+        g, loc, res = _dense_C_samples(reg, b, ex.point, 3 * b.spacing, seed=100 + k)
+        d_all = np.linalg.norm(np.concatenate([g, loc]) - c, axis=1)
+        # nothing of C is closer than the claimed closest point
+        assert d_all.min() >= ex.distance - 1e-6, (c, d_all.min(), ex.distance)
+        # and C comes as close as claimed, to the sampling resolution
+        assert len(loc) > 0
+        assert np.linalg.norm(loc - c, axis=1).min() <= ex.distance + 3 * res, (c, ex)
+    assert n_outside >= 3
+
+
+def test_farthest_from_vs_brute_force(case):
+    _, reg, b = case
+    c = np.asarray(reg.xi_A[:2])
+    ex = b.farthest_from(c)
+    g, loc, res = _dense_C_samples(reg, b, ex.point, 3 * b.spacing, seed=7)
+    d_all = np.linalg.norm(np.concatenate([g, loc]) - c, axis=1)
+    assert d_all.max() <= ex.distance + 1e-6, (d_all.max(), ex.distance)
+    assert np.linalg.norm(loc - c, axis=1).max() >= ex.distance - 3 * res
+
+
+def test_closest_to_a_centre_inside_C():
+    _, reg, b = _case("paper-head-on-r0")
+    c = np.asarray(reg.xi_A[:2]) - [0.5, 0.0]  # just ahead of the intruder, inside C
+    assert bool(reg.contains(c))
+    ex = b.closest_to(c)
+    assert ex.inside and ex.distance == 0.0
+
+
+# ----------------------------------------------------------------------------- holonomic limit
+
+
+def _apollonius(nu, xA, xD):
+    alpha = 1.0 / (1.0 - nu**2)
+    beta, gamma = nu**2 * alpha, nu * alpha
+    return alpha * xA - beta * xD, gamma * np.linalg.norm(xA - xD)
+
+
+def _hausdorff_to_circle(vertices, centre, radius):
+    d1 = np.abs(np.linalg.norm(vertices - centre, axis=1) - radius).max()
+    a = np.linspace(0, 2 * np.pi, 4000, endpoint=False)
+    circ = centre + radius * np.column_stack([np.cos(a), np.sin(a)])
+    d2 = max(np.linalg.norm(vertices - q, axis=1).min() for q in circ[::4])
+    return max(d1, d2)
+
+
+@pytest.fixture(scope="module")
+def holonomic_sequence():
+    nu = 0.7
+    xi_A = (0.5, -0.3, 2.1)
+    xi_D = (4.2, 1.1, -0.7)
+    centre, rho = _apollonius(nu, np.array(xi_A[:2]), np.array(xi_D[:2]))
+    out = []
+    for s in (1.0, 3.0, 9.0):
+        p = GameParams.paper().replace(nu=nu, omega_A=1.5 * s, omega_D=1.0 * s)
+        reg = dominance_region(p, xi_A, xi_D)
+        b = reg.boundary(spacing=min(0.08, 0.5 * p.R_D))
+        out.append((p, reg, b, _hausdorff_to_circle(b.vertices(), centre, rho)))
+    return centre, rho, out
+
+
+def test_holonomic_limit_hausdorff_shrinks(holonomic_sequence):
+    centre, rho, seq = holonomic_sequence
+    H = [h for *_, h in seq]
+    assert H[0] > H[1] > H[2], H
+    # O(R) convergence: each 3x smaller radius at least halves the distance
+    assert H[1] <= 0.5 * H[0] and H[2] <= 0.5 * H[1], H
+    # a priori bound: turning costs the defender at most pi R_D and the intruder at most
+    # pi / omega_A over the straight-line (holonomic) times, and |grad(t_D - t_A)| >=
+    # 1/nu - 1, so the boundary moves by at most (pi R_D + pi / omega_A) / (1/nu - 1)
+    p, _, b, _ = seq[-1]
+    bound = (math.pi * p.R_D + math.pi / p.omega_A) / (1 / p.nu - 1) + 2 * b.spacing
+    assert H[-1] <= bound, (H, bound)
+
+
+def test_holonomic_limit_area_approaches_disk(holonomic_sequence):
+    centre, rho, seq = holonomic_sequence
+    disk = math.pi * rho**2
+    err = [abs(b.area - disk) / disk for _, _, b, _ in seq]
+    assert err[0] > err[1] > err[2], err
+    assert err[2] <= 0.5 * err[1] and err[2] < 0.1, err
+    # one component, no holes, in the limit
+    assert seq[-1][2].n_components == 1 and len(seq[-1][2].loops) == 1
+
+
+# ----------------------------------------------------------------------------- known defect
+
+
+@pytest.fixture(scope="module")
+def paper_r0():
+    return _case("paper-head-on-r0")
+
+
+def test_C_comes_arbitrarily_close_to_the_defender(paper_r0):
+    """Oracle for the two xfails below: points just beside the defender lie inside its
+    turning circles, so t_D there is about 2 pi R_D, far above t_A; they are in C."""
+    p, reg, _ = paper_r0
+    pts = np.array([[1e-3, 5e-4], [1e-3, -5e-4], [-1e-3, 0.0]])
+    tA, tD = _times(p, reg, pts)
+    assert np.all(tD > tA)
+    assert reg.contains(pts).all()
+    # while straight ahead the defender is first: a horn of the complement of C
+    assert not reg.contains(np.array([[0.1, 0.0], [0.2, 0.0]])).any()
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="the horn of the complement of C ahead of the defender (half-width ~ x^2 / (2 R_D)) "
+    "is thinner than the grid and is filled: closest_to(x_D) returns 0.198 though C comes "
+    "within 1e-3 of x_D",
+)
+def test_closest_to_defender_position_sees_the_thin_horn(paper_r0):
+    _, reg, b = paper_r0
+    xD = np.asarray(reg.xi_D[:2])
+    ex = b.closest_to(xD)
+    probe = np.array([[1e-3, 5e-4]])
+    assert bool(reg.contains(probe)[0])
+    assert ex.distance <= float(np.linalg.norm(probe - xD)) + 1e-6, ex
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="the same filled horn: (0.1, 0) is not in C (t_D = 0.1) but lies inside the "
+    "boundary polygons, more than 2 grid spacings from every edge",
+)
+def test_boundary_polygon_excludes_the_defender_horn(paper_r0):
+    _, reg, b = paper_r0
+    q = np.array([[0.1, 0.0]])
+    assert not bool(reg.contains(q)[0])
+    edges = _edges(b)
+    far = _dist_to_edges(q, edges)[0] > 2 * b.spacing
+    assert not (far and _even_odd(q, edges)[0])
