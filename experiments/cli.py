@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -23,6 +24,14 @@ class UsageError(ValueError):
 
 
 class _Parser(argparse.ArgumentParser):
+    # argparse takes "-1e3" and "-inf" for options (its negative-number pattern has no
+    # exponent); no flag here looks like a number, so read them as values
+    _NEGATIVE = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$|^-(inf|infinity|nan)$", re.I)
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = self._NEGATIVE
+
     def error(self, message: str) -> None:  # one line, exit 2, no usage dump
         raise UsageError(message)
 
@@ -145,6 +154,8 @@ def params_from_args(args):
             raise UsageError(f"--params: cannot read {args.params}: {exc.strerror}") from None
         except tomllib.TOMLDecodeError as exc:
             raise UsageError(f"--params: {args.params} is not valid TOML: {exc}") from None
+        except UnicodeDecodeError as exc:
+            raise UsageError(f"--params: {args.params} is not UTF-8 text (TOML): {exc}") from None
         for k, v in data.items():
             if isinstance(v, bool) or not isinstance(v, int | float):
                 raise UsageError(f"--params: {k} must be a number, got {v!r}")

@@ -319,8 +319,31 @@ class DubinsPath:
         return self.at(s)
 
 
+MAX_RADII = 1e150  # farthest goal, in turning radii, the closed forms represent
+
+
+def _check_scale(start: ArrayLike, target: ArrayLike, radius: float) -> None:
+    """Refuse a goal too many turning radii away (squares of it overflow in the kernels)."""
+    s = np.asarray(start, float).reshape(-1)
+    t = np.asarray(target, float).reshape(-1)
+    if s.size < 2 or t.size < 2 or not (np.all(np.isfinite(s)) and np.all(np.isfinite(t))):
+        return  # the shape / finiteness checks in the solver report it
+    with np.errstate(over="ignore", invalid="ignore"):
+        ratio = float(np.hypot(t[0] - s[0], t[1] - s[1])) / float(radius)
+    if not ratio < MAX_RADII:  # also inf and nan
+        raise ValueError(
+            f"the goal is {ratio:.3g} turning radii from the start (radius {float(radius):.3g}); "
+            f"the closed forms represent at most {MAX_RADII:.0e}: rescale the problem"
+        )
+
+
 def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath:
-    """The shortest path from ``start`` to the pose ``goal`` (one case, global frame)."""
+    """The shortest path from ``start`` to the pose ``goal`` (one case, global frame).
+
+    Raises ``ValueError`` when the goal is more than :data:`MAX_RADII` turning radii away.
+    """
+    _radius_array(radius)
+    _check_scale(start, goal, radius)
     sol = solve_to_pose(np.asarray(start, float)[None], np.asarray(goal, float)[None], radius)
     segs = tuple(float(v) for v in sol.segments.reshape(-1, 3)[0])
     return DubinsPath(
@@ -332,7 +355,12 @@ def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath
 
 
 def path_to_point(start: ArrayLike, point: ArrayLike, radius: float) -> DubinsPath:
-    """The shortest path from ``start`` to ``point`` with the final heading free."""
+    """The shortest path from ``start`` to ``point`` with the final heading free.
+
+    Raises ``ValueError`` when the point is more than :data:`MAX_RADII` turning radii away.
+    """
+    _radius_array(radius)
+    _check_scale(start, point, radius)
     sol = solve_to_point(np.asarray(start, float)[None], np.asarray(point, float)[None], radius)
     segs = tuple(float(v) for v in sol.segments.reshape(-1, 2)[0])
     return DubinsPath(

@@ -15,10 +15,18 @@ __all__ = ["GameParams", "check_positive_finite"]
 def check_positive_finite(name: str, value: float) -> float:
     """Return ``value`` as a float, or raise ``ValueError`` naming ``name``.
 
-    The condition is ``0 < value < inf`` (NaN fails it).
+    The condition is ``0 < value < inf`` (NaN fails it). Strings, bytes and booleans are not
+    numbers here; an integer too large for a float is not finite.
     """
+    t = type(value)
+    if isinstance(value, str | bytes | bool) or (
+        t.__module__ == "numpy" and t.__name__ in ("bool", "bool_")
+    ):
+        raise ValueError(f"{name} must be a real number, got {value!r}")
     try:
         v = float(value)
+    except OverflowError:
+        raise ValueError(f"{name} must be finite, got an integer too large for a float") from None
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be a real number, got {value!r}") from None
     if not math.isfinite(v):
