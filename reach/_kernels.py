@@ -82,7 +82,9 @@ def _ccw_within(vx: float, vy: float, norm: float, c: float, s: float, m: float)
     tol = ANGLE_SNAP * norm
     cross_m = vx * s - vy * c  # > 0 when v is clockwise of e(m)
     if m <= math.pi:
-        return vy >= -tol and cross_m >= -tol
+        # the two half-planes meet in the wedge [0, m] and, for m near 0, also in the
+        # opposite ray; a non-negative component along the bisector e(0) + e(m) excludes it
+        return vy >= -tol and cross_m >= -tol and vx * (1.0 + c) + vy * s >= -tol
     return not (vy < -tol and cross_m < -tol)
 
 

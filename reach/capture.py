@@ -30,6 +30,9 @@ __all__ = ["CapturePoint", "capture_point"]
 
 LEVEL_TOL = 1e-9  # |t_A - t_D| below which a boundary vertex is a simultaneous arrival
 COARSE_ANGLES = 360  # arrival angles per candidate in the first (coarse) pass
+MAX_EXACT = 300  # candidates evaluated exactly after the coarse pass (a subsample beyond)
+FLAT_TOL = 1e-9  # |theta_G| values within this (rad) tie
+PLATEAU_SPACINGS = 3.0  # ties farther apart than this many grid spacings: not unique
 
 
 @dataclass(frozen=True)
@@ -119,28 +122,39 @@ def capture_point(
     _, _, _, psi = reg.times(pts)
     xi = np.column_stack([pts, psi])
     J = _coarse_measures(xi, r_D, t_A, wD)
+    # The coarse pass resolves |theta_G| to one grid step: every candidate within that of
+    # the coarse minimum is evaluated exactly (a subsample when there are very many).
     step = 2 * math.pi / COARSE_ANGLES
-    jmin = float(J.min())
-    if float(J.max()) - jmin < 0.5 * step:
-        # flat: check the extremes of the coarse pass exactly, then report the range
-        exact = [guarding_arc(xi[k], r_D, t_A, wD).measure for k in (0, len(xi) - 1)]
-        rads = np.hypot(pts[:, 0], pts[:, 1])
-        thc = np.mod(np.arctan2(pts[:, 1], pts[:, 0]) - psi + math.pi, 2 * math.pi) - math.pi
-        tD = reg.times(pts)[1]
+    tied = np.flatnonzero(J <= float(J.min()) + 1.5 * step)
+    if len(tied) > MAX_EXACT:
+        keep = np.unique(np.linspace(0, len(tied) - 1, MAX_EXACT).round().astype(int))
+        tied = np.union1d(tied[keep], [int(np.argmin(J))])
+    exact = np.array([guarding_arc(xi[k], r_D, t_A, wD).measure for k in tied])
+    emin = float(exact.min())
+    flat = tied[exact <= emin + FLAT_TOL]
+    # A plateau: minimizers spread along the boundary (mirror pairs folded onto y >= 0)
+    # farther than a few grid spacings; then the capture point is not unique.
+    fold = np.column_stack([pts[:, 0], np.abs(pts[:, 1])])
+    spread = float(np.max(np.linalg.norm(fold[flat] - fold[flat[0]], axis=1)))
+    if spread > PLATEAU_SPACINGS * boundary.spacing:
+        sel = pts[flat]
+        rads = np.hypot(sel[:, 0], sel[:, 1])
+        thc = np.mod(np.arctan2(sel[:, 1], sel[:, 0]) - psi[flat] + math.pi, 2 * math.pi) - math.pi
+        tD = reg.times(sel)[1]
         ranges = {
             "radius": (float(rads.min()), float(rads.max())),
             "theta_cap": (float(thc.min()), float(thc.max())),
             "capture_time": (float(tD.min()), float(tD.max())),
         }
         return CapturePoint(
-            None, None, None, None, None, None, float(min(exact)), False, ranges, len(cands),
-            note=f"|theta_G| is constant ({min(exact):.6g} rad) over all {len(cands)} "
-            "candidate boundary points: the capture point is not unique",
+            None, None, None, None, None, None, emin, False, ranges, len(cands),
+            note=f"|theta_G| takes its minimum {emin:.6g} rad on {len(flat)} of "
+            f"{len(tied)} exactly evaluated candidates spread over {spread:.3g} along the "
+            "boundary: the capture point is not unique",
         )
-    # refine the best few coarse candidates with the exact guarding-arc measure
-    order = np.argsort(J, kind="stable")
+    # refine the best exact candidates along the boundary
     best = None
-    for idx in order[: min(6, len(order))]:
+    for idx in tied[np.argsort(exact, kind="stable")][:3]:
         li, k = cands[idx]
         lp = boundary.loops[li]
 

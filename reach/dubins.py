@@ -61,7 +61,13 @@ def _broadcast(start, target, radius, width):
     start = _configs("start", start, 3)
     target = _configs("goal" if width == 3 else "point", target, width)
     r = _radius_array(radius)
-    shape = np.broadcast_shapes(start.shape[:-1], target.shape[:-1], r.shape)
+    try:
+        shape = np.broadcast_shapes(start.shape[:-1], target.shape[:-1], r.shape)
+    except ValueError:
+        raise ValueError(
+            f"start {start.shape}, {'goal' if width == 3 else 'point'} {target.shape} and "
+            f"radius {r.shape} do not broadcast over their leading axes"
+        ) from None
     n = math.prod(shape)
     s = np.ascontiguousarray(np.broadcast_to(start, shape + (3,)).reshape(n, 3))
     g = np.ascontiguousarray(np.broadcast_to(target, shape + (width,)).reshape(n, width))
@@ -163,19 +169,27 @@ def length_to_point(
     return sol.length, sol.heading
 
 
+def _speed_rate(speed: float, turn_rate: float) -> tuple[float, float]:
+    from .params import check_positive_finite
+
+    return check_positive_finite("speed", speed), check_positive_finite("turn_rate", turn_rate)
+
+
 def time_to_pose(
     start: ArrayLike, goal: ArrayLike, speed: float, turn_rate: float
 ) -> NDArray[np.float64]:
     """Minimum time to a pose for speed ``speed`` and turn-rate bound ``turn_rate``."""
-    return length_to_pose(start, goal, speed / turn_rate) / speed
+    v, w = _speed_rate(speed, turn_rate)
+    return length_to_pose(start, goal, v / w) / v
 
 
 def time_to_point(
     start: ArrayLike, point: ArrayLike, speed: float, turn_rate: float
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Minimum time to a point (free heading) and the arrival heading."""
-    L, h = length_to_point(start, point, speed / turn_rate)
-    return L / speed, h
+    v, w = _speed_rate(speed, turn_rate)
+    L, h = length_to_point(start, point, v / w)
+    return L / v, h
 
 
 @dataclass(frozen=True)
@@ -322,6 +336,22 @@ class DubinsPath:
 MAX_RADII = 1e150  # farthest goal, in turning radii, the closed forms represent
 
 
+def _one(name: str, a: ArrayLike, width: int) -> NDArray[np.float64]:
+    """One configuration of shape (width,), or ValueError (the path functions take one)."""
+    arr = np.asarray(a, dtype=float)
+    if arr.shape != (width,):
+        raise ValueError(f"{name} must be one configuration of shape ({width},), got shape "
+                         f"{arr.shape}; use the batched functions for many")
+    return arr
+
+
+def _one_radius(radius) -> float:
+    r = np.asarray(radius, dtype=float)
+    if r.shape != ():
+        raise ValueError(f"radius must be a scalar for a single path, got shape {r.shape}")
+    return float(_radius_array(r))
+
+
 def _check_scale(start: ArrayLike, target: ArrayLike, radius: float) -> None:
     """Refuse a goal too many turning radii away (squares of it overflow in the kernels)."""
     s = np.asarray(start, float).reshape(-1)
@@ -342,9 +372,10 @@ def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath
 
     Raises ``ValueError`` when the goal is more than :data:`MAX_RADII` turning radii away.
     """
-    _radius_array(radius)
+    start, goal = _one("start", start, 3), _one("goal", goal, 3)
+    radius = _one_radius(radius)
     _check_scale(start, goal, radius)
-    sol = solve_to_pose(np.asarray(start, float)[None], np.asarray(goal, float)[None], radius)
+    sol = solve_to_pose(start[None], goal[None], radius)
     segs = tuple(float(v) for v in sol.segments.reshape(-1, 3)[0])
     return DubinsPath(
         tuple(float(v) for v in np.asarray(start, float)),
@@ -359,9 +390,10 @@ def path_to_point(start: ArrayLike, point: ArrayLike, radius: float) -> DubinsPa
 
     Raises ``ValueError`` when the point is more than :data:`MAX_RADII` turning radii away.
     """
-    _radius_array(radius)
+    start, point = _one("start", start, 3), _one("point", point, 2)
+    radius = _one_radius(radius)
     _check_scale(start, point, radius)
-    sol = solve_to_point(np.asarray(start, float)[None], np.asarray(point, float)[None], radius)
+    sol = solve_to_point(start[None], point[None], radius)
     segs = tuple(float(v) for v in sol.segments.reshape(-1, 2)[0])
     return DubinsPath(
         tuple(float(v) for v in np.asarray(start, float)),

@@ -131,12 +131,6 @@ def test_time_field_scalar_fast_path_matches_batch():
         assert abs(math.remainder(h - H[i], 2 * math.pi)) <= 1e-12
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug: time_to_pose/time_to_point do not validate speed and turn_rate: "
-    "(-1, -1) gives a negative time, turn_rate=0 raises ZeroDivisionError, and speed=0 or "
-    "NaN raise a ValueError that names 'radius', not the parameter passed",
-)
 @pytest.mark.parametrize(
     "speed, rate, name",
     [
@@ -154,11 +148,6 @@ def test_time_forms_validate_speed_and_rate(speed, rate, name):
         D.time_to_point(S, P, speed, rate)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug: path_to_pose/path_to_point are for one case but a batched goal/point is "
-    "accepted and only the first path returned; a batched start or radius raises TypeError",
-)
 @pytest.mark.parametrize(
     "call, name",
     [
@@ -174,11 +163,6 @@ def test_path_functions_reject_batches(call, name):
         call()
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bug: incompatible leading shapes raise numpy's broadcast ValueError, which says "
-    "'arg 0'/'arg 1' instead of naming start, goal or radius",
-)
 @pytest.mark.parametrize(
     "call",
     [

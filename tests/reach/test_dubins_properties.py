@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from reach import dubins as D
@@ -33,21 +33,6 @@ config = st.tuples(coord, coord, angle)
 point = st.tuples(coord, coord)
 
 SWAP = str.maketrans("LR", "RL")
-
-
-def _behind_same_heading(s, g) -> bool:
-    """Goal on the start's heading line behind it, with the start's heading (mod 2 pi).
-
-    reach.dubins returns the straight-ahead distance there (see the strict xfail
-    ``test_goal_directly_behind_same_heading`` in test_dubins_regressions.py); the properties
-    exclude this one configuration so that they keep checking everything else. Remove the
-    ``assume`` calls once that bug is fixed.
-    """
-    c, sn = math.cos(s[2]), math.sin(s[2])
-    dx, dy = g[0] - s[0], g[1] - s[1]
-    along, across = c * dx + sn * dy, -sn * dx + c * dy
-    same = abs(math.remainder(g[2] - s[2], 2 * math.pi)) <= 1e-9
-    return same and along < 0 and abs(across) <= 1e-9 * max(1.0, abs(along))
 
 
 def _tol(*cfgs, R):
@@ -72,7 +57,6 @@ def test_point_length_at_least_euclidean(s, p, R):
 @SETTINGS
 @given(config, point, radius, angle)
 def test_pose_length_at_least_point_length(s, p, R, h):
-    assume(not _behind_same_heading(s, (*p, h)))
     Lpose = float(D.length_to_pose(s, (*p, h), R))
     Lpt, _ = D.length_to_point(s, p, R)
     assert Lpose >= float(Lpt) - _tol(s, p, R=R)
@@ -86,7 +70,6 @@ def _mirror(c):
 @given(config, config, radius)
 def test_pose_mirror_swaps_left_and_right(s, g, R):
     """Mirrored problem: same length; its path, mirrored back, is an optimal path of ours."""
-    assume(not _behind_same_heading(s, g))
     p = D.path_to_pose(s, g, R)
     m = D.path_to_pose(_mirror(s), _mirror(g), R)
     tol = _tol(s, g, R=R)

@@ -7,7 +7,8 @@
   4R apart, a point 3R from a circle centre (CC), each within and beyond CLIP_TOL;
 - co-located start and goal (length 0, or the loop: a closed form derived below);
 - radius-vs-curvature unit mistakes;
-- a goal directly behind the start with the same heading (a strict xfail: a bug).
+- a goal directly behind the start with the same heading (once a bug in the LSL/RSR wedge
+  test, which gave the straight-ahead length).
 
 Oracles: OMPL (skipped cleanly without it), the shooting brute force of conftest, closed
 forms, and explicit feasible paths (upper bounds).
@@ -199,14 +200,6 @@ def test_goal_just_behind_on_circle_within_snap():
                 _assert_path_ends_on(p, g, R, pos_tol=2 * D.ANGLE_SNAP, head_tol=2 * D.ANGLE_SNAP)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=AssertionError,
-    reason="bug: pose_word's LSL/RSR wedge test (_ccw_within) treats a centre vector "
-    "pointing backwards as inside the empty wedge [0, mod2pi(b)] when mod2pi(b) ~ 0, so a "
-    "goal directly behind with the start's heading gets the straight-ahead length |d| "
-    "(path ends 2|d| from the goal) instead of |d| + 2 pi R",
-)
 @pytest.mark.parametrize("d", [0.5, 1.0, 4.0, 100.0])
 @pytest.mark.parametrize("dh", [0.0, 1e-13, TWO_PI])
 def test_goal_directly_behind_same_heading(d, dh):
@@ -219,7 +212,7 @@ def test_goal_directly_behind_same_heading(d, dh):
 
 
 def test_goal_directly_behind_same_heading_brute_force(oracles):
-    """The expected value of the xfail above, from two independent oracles (passes)."""
+    """The expected value of the test above, from two independent oracles."""
     s, g, R = (0.0, 0.0, 0.0), (-4.0, 0.0, 0.0), 1.0
     bf, _ = oracles.brute_force_pose(s, g, R)
     assert abs(bf - (4.0 + TWO_PI)) <= 1e-9
