@@ -30,7 +30,7 @@ __all__ = ["CapturePoint", "capture_point"]
 
 LEVEL_TOL = 1e-9  # |t_A - t_D| below which a boundary vertex is a simultaneous arrival
 COARSE_ANGLES = 360  # arrival angles per candidate in the first (coarse) pass
-MAX_EXACT = 300  # candidates evaluated exactly after the coarse pass (a subsample beyond)
+MAX_EXACT = 2000  # candidates evaluated exactly after the coarse pass (a subsample beyond)
 FLAT_TOL = 1e-9  # |theta_G| values within this (rad) tie
 PLATEAU_SPACINGS = 3.0  # ties farther apart than this many grid spacings: not unique
 

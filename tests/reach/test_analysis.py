@@ -74,7 +74,12 @@ def test_p2_is_guarding_arc_fraction_at_capture_state(paper, reading):
     p = paper.params
     r = paper[reading]
     cap = r.capture
-    assert cap is not None and cap.unique
+    assert cap is not None
+    if not cap.unique:
+        # a tied minimum (pointwise reading, paper's parameters): p2* is the common minimum
+        assert cap.point is None and cap.ranges
+        assert r.p2 * TWO_PI == pytest.approx(cap.guarding_measure, abs=1e-12)
+        return
     state = (cap.radius, 0.0, -cap.theta_cap)
     arc = guarding_arc(state, r.r_D, r.t_A, p.omega_D)
     assert r.p2 == pytest.approx(arc.fraction, abs=1e-12)
@@ -135,10 +140,15 @@ def test_json_shape_and_values(paper):
         assert rec["r_D_star"] == r.r_D and rec["t_A_star"] == r.t_A
         assert rec["p1"] == r.p1 and rec["p2"] == r.p2
         assert rec["percentage_inf"] == r.percentage_inf
-        assert rec["capture_point_local"] == list(r.capture.point)
-        assert rec["capture_radius"] == r.capture.radius
-        assert rec["theta_cap"] == r.capture.theta_cap
-        assert rec["capture_time"] == r.capture.capture_time
+        if r.capture.unique:
+            assert rec["capture_point_local"] == list(r.capture.point)
+            assert rec["capture_radius"] == r.capture.radius
+            assert rec["theta_cap"] == r.capture.theta_cap
+            assert rec["capture_time"] == r.capture.capture_time
+        else:  # undefined: null, with the note and the ranges
+            assert rec["capture_point_local"] is None and rec["capture_radius"] is None
+            assert "not unique" in rec["note"]
+            assert set(rec["capture_ranges"]) == {"radius", "theta_cap", "capture_time"}
         assert rec["guarding_arc_centre"] == [list(iv) for iv in r.arc_centre.intervals]
         for iv in rec["guarding_arc_centre"]:
             assert len(iv) == 2 and iv[0] < iv[1]

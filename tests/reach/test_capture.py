@@ -28,14 +28,7 @@ PARAMS = {
 }
 CASES = [(n, r) for n in PARAMS for r in ("pointwise", "head-on")]
 # Known failures of the minimization (found by these tests; see the report).
-SUBOPTIMAL = {
-    ("random-b", "pointwise"): (
-        "capture_point returns x_cap = (18.391, 1.996) with |theta_G| = 2.093982, but the "
-        "boundary vertex (18.421, 1.835) has 2.092546: 42 candidates tie at the coarse "
-        "(360-angle) minimum, only the first 6 in boundary order (y in [-2.23, -2.05]) are "
-        "refined, each within about one vertex spacing, so |y| = 1.83 is never reached"
-    ),
-}
+SUBOPTIMAL: dict = {}  # (params, reading) -> reason, for known suboptimal results
 
 
 @functools.cache
@@ -206,14 +199,6 @@ def test_flat_objective_is_reported_not_unique():
     assert lo == pytest.approx(rad.min()) and hi == pytest.approx(rad.max())
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="pointwise reading on the paper's parameters: |theta_G| = 0 at 1478 of the 1500 "
-    "candidate vertices (min 0, max 0.0103 rad), so the minimizer is a whole piece of the "
-    "boundary; capture_point reports unique=True and one arbitrary point "
-    "(x_cap = (18.87, 4.33)) because its flatness test compares max - min with half a "
-    "coarse step instead of checking for ties at the minimum",
-)
 def test_pointwise_capture_point_with_tied_minimum_is_not_unique():
     p = PARAMS["paper"]
     res = _result("paper", "pointwise")
