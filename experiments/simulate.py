@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike
+from scipy.optimize import minimize_scalar
 
 from reach.analysis import ReadingResult, analyze
 from reach.dubins import DubinsPath, path_to_point, time_to_pose
@@ -123,14 +124,16 @@ def _radial_piece(params: GameParams, phi: float, t0: float, r0: float, r1: floa
     return Piece(t0, params.nu, DubinsPath(start, params.R_A, "S", (r0 - r1,)))
 
 
-def _first_crossing(f, t0, t1, lipschitz, n=256, tol=1e-10):
+def _first_crossing(f, t0, t1, lipschitz, n=256, tol=1e-10, depth=0):
     """The first t in [t0, t1] where f(t) <= 0, to ``tol``, or None.
 
     ``f`` is vectorized with Lipschitz constant ``lipschitz`` (for a distance between the
     agents, the sum of their speeds). On a sample interval [a, b], f >= (f(a) + f(b)) / 2 -
-    lipschitz (b - a) / 2, so an interval whose bound is positive holds no crossing; the
-    others are resampled (in time order) until they are shorter than ``tol``. Touches of 0
-    narrower than ``tol`` are not reported.
+    lipschitz (b - a) / 2, so an interval whose bound is positive holds no crossing. Runs of
+    the other intervals are resampled in time order; after two levels (where a near-touch
+    of 0 would otherwise multiply the intervals) a run is settled by a bounded minimization.
+    A sampled sign change is refined by bisection (the returned time has f <= 0). Touches
+    of 0 narrower than ``tol`` are not reported.
     """
     if t1 <= t0:
         return None
@@ -138,13 +141,38 @@ def _first_crossing(f, t0, t1, lipschitz, n=256, tol=1e-10):
     v = f(ts)
     if v[0] <= 0:
         return float(t0)
+
+    def scalar(t):
+        return float(f(np.array([t]))[0])
+
+    def root(a, b):  # f(a) > 0 >= f(b): bisect, keeping the end where f <= 0
+        while b - a > tol:
+            m = 0.5 * (a + b)
+            if scalar(m) <= 0:
+                b = m
+            else:
+                a = m
+        return float(b)
+
     bound = 0.5 * (v[:-1] + v[1:]) - 0.5 * lipschitz * (ts[1] - ts[0])
-    for j in np.flatnonzero(bound <= 0):
-        if ts[j + 1] - ts[j] <= tol:
-            if v[j + 1] <= 0:
-                return float(ts[j + 1])
+    sus = np.flatnonzero(bound <= 0)
+    if sus.size == 0:
+        return None
+    for run in np.split(sus, np.flatnonzero(np.diff(sus) > 1) + 1):
+        a, b = ts[run[0]], ts[run[-1] + 1]
+        neg = np.flatnonzero(v[run[0] + 1 : run[-1] + 2] <= 0)
+        if neg.size:  # a sampled sign change: v > 0 at the sample before
+            j = run[0] + 1 + neg[0]
+            return root(ts[j - 1], ts[j])
+        if b - a <= tol:
             continue
-        hit = _first_crossing(f, ts[j], ts[j + 1], lipschitz, 16, tol)
+        if depth >= 2:
+            res = minimize_scalar(scalar, bounds=(a, b), method="bounded",
+                                  options={"xatol": tol})
+            if res.fun <= 0:
+                return root(a, res.x)
+            continue
+        hit = _first_crossing(f, a, b, lipschitz, 16, tol, depth + 1)
         if hit is not None:
             return hit
     return None

@@ -81,20 +81,43 @@ def _prefix_states(start, kind, amounts, radius):
     return np.stack([xs, ys, ps], axis=-1)
 
 
+def _ends_on(path: DubinsPath, goal, tol: float) -> bool:
+    x, y, psi = path.end
+    scale = max(1.0, path.length, abs(goal[0]), abs(goal[1]))
+    return (math.hypot(x - goal[0], y - goal[1]) <= tol * scale
+            and abs(math.remainder(psi - goal[2], TWO_PI)) <= tol * scale / path.radius)
+
+
 def path_of_length(
     start: ArrayLike, goal: ArrayLike, radius: float, length: float, tol: float = 1e-9
 ) -> LengthPathResult:
     """A path from ``start`` to the pose ``goal`` of exactly ``length`` (to ``tol``).
+
+    Families tried in turn: a loiter arc on the left (then right) turning circle of any
+    length (whole loops included, which return to the start), then the shortest path; a
+    straight prefix of up to the whole extra length, then the shortest path. Every
+    candidate is checked by exact integration to end on the goal with the length asked.
 
     Parameters
     ----------
     start, goal : array_like, shape (3,)
         Configurations (x, y, heading), global frame.
     radius : float
-        Turning radius (length).
+        Turning radius (length), > 0.
     length : float
         Required path length (length); must be >= the shortest length.
+
+    Returns
+    -------
+    LengthPathResult
+        With ``path`` None and a message when no family gives the length (some lengths
+        just above the shortest are infeasible for a Dubins vehicle).
     """
+    from .params import check_positive_finite
+
+    radius = check_positive_finite("radius", radius)
+    if not math.isfinite(length):
+        raise ValueError(f"length must be finite, got {length}")
     start = tuple(float(v) for v in np.asarray(start, float))
     goal = tuple(float(v) for v in np.asarray(goal, float))
     shortest = path_to_pose(start, goal, radius)
@@ -107,24 +130,26 @@ def path_of_length(
     circle = TWO_PI * radius
     loops = math.floor(extra / circle)
     rem = extra - loops * circle
-    if rem <= tol:  # whole loops return to the start state
-        p = DubinsPath(start, radius, "L" + shortest.word, (loops * circle,) + shortest.segments)
-        return LengthPathResult(p, abs(p.length - length), "loiter-L")
     for kind in ("L", "R", "S"):
-        span = circle if kind != "S" else max(rem, 1e-12)
-        # for a straight prefix s in (0, rem]: g(s) = s + L(s) - (shortest + rem)
-        amounts = np.linspace(0.0, span, N_SCAN + 1)
+        if kind == "S":
+            base, span = 0.0, extra  # one straight prefix, no loops
+        else:
+            base, span = loops * circle, circle  # whole loops, then an arc of up to one more
+            if rem <= tol:
+                p = DubinsPath(start, radius, kind + shortest.word,
+                               (base,) + shortest.segments)
+                if _ends_on(p, goal, 1e-8):
+                    return LengthPathResult(p, abs(p.length - length), f"loiter-{kind}")
+        amounts = base + np.linspace(0.0, span, N_SCAN + 1)
         states = _prefix_states(start, kind, amounts, radius)
-        g = amounts + length_to_pose(states, goal, radius) - (shortest.length + rem)
+        g = amounts + length_to_pose(states, goal, radius) - length
+        code = {"L": 1, "R": -1, "S": 0}[kind]
         for k in np.flatnonzero((g[:-1] < 0) & (g[1:] >= 0)):
-            code = {"L": 1, "R": -1, "S": 0}[kind]
-            s = _bisect_prefix(*start, code, amounts[k], amounts[k + 1], radius, *goal,
-                               shortest.length + rem, 80)
-            tail = path_to_pose(_prefix_states(start, kind, s, radius), goal, radius)
-            word = ("L" if loops else "") + kind + tail.word
-            segs = ((loops * circle,) if loops else ()) + (s,) + tail.segments
-            p = DubinsPath(start, radius, word, segs)
+            s_ = _bisect_prefix(*start, code, amounts[k], amounts[k + 1], radius, *goal,
+                                length, 80)
+            tail = path_to_pose(tuple(_prefix_states(start, kind, s_, radius)), goal, radius)
+            p = DubinsPath(start, radius, kind + tail.word, (float(s_),) + tail.segments)
             err = abs(p.length - length)
-            if err <= tol:
+            if err <= tol * max(1.0, length) and _ends_on(p, goal, 1e-8):
                 return LengthPathResult(p, err, f"loiter-{kind}" if kind != "S" else "straight")
-    return LengthPathResult(None, math.nan, "", "no loiter/straight prefix gives the length")
+    return LengthPathResult(None, math.nan, "", "no loiter or straight prefix gives the length")

@@ -358,9 +358,6 @@ def test_pointwise_every_game_breaches_without_violations(pointwise_run):
         assert g.x_end == pytest.approx(_rot((PAPER.r_T, 0.0), phi), abs=1e-12)
 
 
-@pytest.mark.xfail(strict=True, reason="a defender already at the centre 'returns' there on "
-                   "path_of_length(centre, centre, R_D, 25), which succeeds with a path ending "
-                   "12.43 from the centre; no violation is recorded (games 1 and 3)")
 def test_pointwise_defender_at_centre_at_each_breach(pointwise_run):
     _, sim = pointwise_run
     far = []

@@ -175,9 +175,6 @@ def test_refused_lengths_have_a_witness(start, goal, radius, length, oracles):
     assert _straight_prefix_witness(start, goal, radius, length, oracles) is not None
 
 
-@pytest.mark.xfail(strict=True, reason="path_of_length refuses feasible lengths: its straight "
-                   "prefix is scanned only on [0, rem] (rem < 2 pi R after whole loops), so a "
-                   "needed straight longer than one circle is never tried")
 @pytest.mark.parametrize("start,goal,radius,length", REFUSED_FEASIBLE)
 def test_feasible_lengths_are_constructed(start, goal, radius, length, oracles):
     res = path_of_length(start, goal, radius, length)
@@ -198,9 +195,6 @@ def test_start_equal_goal_zero_length_and_whole_loops():
     assert math.hypot(end[0] - 1.0, end[1] - 2.0) <= TOL
 
 
-@pytest.mark.xfail(strict=True, reason="start == goal: path_of_length returns success with a "
-                   "path that ends up to 2 * (length remainder) away from the goal (straight "
-                   "family, tail from reach.dubins.path_to_pose for a goal directly behind)")
 @pytest.mark.parametrize("loops", [0.5, 1.5, 2.5])
 def test_start_equal_goal_paths_end_on_the_goal(loops, oracles):
     """From a pose back to itself no length in (0, 2 pi R) exists (Fenchel: a closed curve
@@ -217,10 +211,6 @@ def test_start_equal_goal_paths_end_on_the_goal(loops, oracles):
         _check_exact(res.path, start, start, radius, length, oracles)
 
 
-@pytest.mark.xfail(strict=True, reason="reach.dubins: for a goal directly behind the start "
-                   "with the same heading, pose_word's LSL wedge test (_ccw_within with m = 0 "
-                   "and v antiparallel to e(0)) accepts t + q = 0, giving the straight "
-                   "forward path of length d")
 @pytest.mark.parametrize("d", [0.5, 6.1, 20.0])
 def test_root_cause_shortest_path_to_a_pose_directly_behind(d, oracles):
     radius = 1.0
