@@ -168,7 +168,7 @@ def _first_crossing(f, t0, t1, lipschitz, n=256, tol=1e-10, depth=0):
             continue
         if depth >= 2:
             res = minimize_scalar(scalar, bounds=(a, b), method="bounded",
-                                  options={"xatol": tol})
+                                  options={"xatol": max(tol, 1e-7 * (b - a))})
             if res.fun <= 0:
                 return root(a, res.x)
             continue

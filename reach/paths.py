@@ -22,7 +22,7 @@ from .dubins import DubinsPath, _integrate, length_to_pose, path_to_pose
 __all__ = ["LengthPathResult", "path_of_length"]
 
 TWO_PI = 2.0 * math.pi
-N_SCAN = 720
+N_SCAN = 256  # prefix lengths sampled to bracket the exact length (bisection refines)
 
 
 @dataclass(frozen=True)
