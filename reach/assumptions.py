@@ -65,6 +65,7 @@ from scipy.spatial import ConvexHull, QhullError, cKDTree
 from scipy.stats import qmc
 
 from .analysis import Analysis, ReadingResult, analyze_reading
+from .capture import LEVEL_TOL
 from .dominance import DominanceRegion, ResolutionError, dominance_region
 from .dubins import time_to_point
 from .engagement import READINGS
@@ -331,30 +332,69 @@ def _assumption2(params: GameParams) -> Check:
                  _DEPENDS["assumption2"])
 
 
-def _capture_configs(rr: ReadingResult):
-    """(radii, theta_caps) of the capture configuration(s), and a note; None if undefined."""
+def _moot(rr: ReadingResult) -> str:
+    if rr.p1 == 0.0:
+        return ("; moot for this reading: p1* = 0, so no intruder is ever captured and the "
+                "defender never reaches the capture circle")
+    return ""
+
+
+def _capture_radii(rr: ReadingResult):
+    """(min, max) radius of the capture point(s) and a note; None when undefined."""
+    cap = rr.capture
+    if cap is None:
+        return None
+    if cap.unique:
+        return cap.radius, cap.radius, ""
+    if cap.ranges:
+        lo, hi = cap.ranges["radius"]
+        return lo, hi, (f"capture point not unique ({cap.note}); r_cap over the minimizers in "
+                        f"[{lo:.6g}, {hi:.6g}], worst case used")
+    return None
+
+
+def _capture_states(params: GameParams, rr: ReadingResult):
+    """(radii, theta_caps) of the capture configuration(s) and a note; None when undefined.
+
+    For a non-unique capture point: every capture candidate (a simultaneous-arrival boundary
+    point of C outside the target and inside the TSR, as in :mod:`reach.capture`), a superset
+    of the minimizers; without the boundary, the box of the minimizers' ranges.
+    """
     cap = rr.capture
     if cap is None:
         return None
     if cap.unique:
         return np.array([cap.radius]), np.array([cap.theta_cap]), ""
-    if cap.ranges:
-        rlo, rhi = cap.ranges["radius"]
-        tlo, thi = cap.ranges["theta_cap"]
-        r = np.linspace(rlo, rhi, 61)
-        t = np.linspace(tlo, thi, 61)
-        R, T = np.meshgrid(r, t)
-        return (R.ravel(), T.ravel(),
-                "capture point not unique: worst case over the box of its radius range "
-                f"[{rlo:.6g}, {rhi:.6g}] and theta_cap range [{tlo:.6g}, {thi:.6g}] (conservative)")
-    return None
+    if not cap.ranges:
+        return None
+    b = rr.boundary
+    if b is not None:
+        pts = []
+        for lp in b.loops:
+            rad = np.hypot(lp.vertices[:, 0], lp.vertices[:, 1])
+            ok = (lp.residual <= LEVEL_TOL) & (rad > params.r_T) & (rad < params.r_spawn)
+            pts.append(lp.vertices[ok])
+        pts = np.concatenate(pts) if pts else np.empty((0, 2))
+        if len(pts):
+            psi = b.region.times(pts)[3]
+            theta = np.mod(np.arctan2(pts[:, 1], pts[:, 0]) - psi + math.pi, 2 * math.pi) - math.pi
+            return (np.hypot(pts[:, 0], pts[:, 1]), theta,
+                    f"capture point not unique ({cap.note}); worst case over all {len(pts)} "
+                    "capture candidates (simultaneous-arrival boundary points of C inside the "
+                    "TSR), a superset of the minimizers: conservative")
+    rlo, rhi = cap.ranges["radius"]
+    tlo, thi = cap.ranges["theta_cap"]
+    R, T = np.meshgrid(np.linspace(rlo, rhi, 61), np.linspace(tlo, thi, 61))
+    return (R.ravel(), T.ravel(),
+            f"capture point not unique ({cap.note}); worst case over the box of its radius range "
+            f"[{rlo:.6g}, {rhi:.6g}] and theta_cap range [{tlo:.6g}, {thi:.6g}] (conservative)")
 
 
 def _reset(params: GameParams, rr: ReadingResult | None, slug: str, why: str) -> Check:
     name = f"reset_{slug}"
     if rr is None or rr.capture is None:
         return _undefined(name, "reset", why or "no capture point (r_D* undefined)")
-    cc = _capture_configs(rr)
+    cc = _capture_states(params, rr)
     if cc is None:
         return _undefined(name, "reset", f"no capture point: {rr.capture.note}")
     radii, thetas, extra = cc
@@ -370,7 +410,8 @@ def _reset(params: GameParams, rr: ReadingResult | None, slug: str, why: str) ->
             "against rho_T / nu, the intruder's time from the TSR boundary circle to the target "
             "circle (radius r_T)")
     if extra:
-        note += "; " + extra
+        note += f"; {extra}; return times in [{times.min():.6g}, {lhs:.6g}]"
+    note += _moot(rr)
     return Check(name, bool(lhs <= rhs), lhs, rhs, rhs - lhs, note, _DEPENDS["reset"])
 
 
@@ -378,18 +419,17 @@ def _capture_inside(params: GameParams, rr: ReadingResult | None, slug: str, why
     name = f"capture_inside_tsr_{slug}"
     if rr is None or rr.capture is None:
         return _undefined(name, "inside", why or "no capture point (r_D* undefined)")
-    cc = _capture_configs(rr)
-    if cc is None:
+    cr = _capture_radii(rr)
+    if cr is None:
         return _undefined(name, "inside", f"no capture point: {rr.capture.note}")
-    radii, _, extra = cc
-    lo, hi = float(radii.min()), float(radii.max())
+    lo, hi, extra = cr
     rhs = params.r_spawn
     margin = min(rhs - hi, lo - params.r_T)
     note = f"r_T = {params.r_T:.6g} < r_cap < r_T + rho_T"
     if extra:
-        note += f"; r_cap in [{lo:.6g}, {hi:.6g}]; " + extra
-    return Check(name, bool(margin > 0), hi if lo - params.r_T > rhs - hi else lo, rhs, margin,
-                 note, _DEPENDS["inside"])
+        note += "; " + extra
+    lhs = hi if lo - params.r_T > rhs - hi else lo  # the end nearer its bound
+    return Check(name, bool(margin > 0), lhs, rhs, margin, note + _moot(rr), _DEPENDS["inside"])
 
 
 def _deadlock(params: GameParams, rr: ReadingResult | None, slug: str, why: str) -> Check:
@@ -398,12 +438,11 @@ def _deadlock(params: GameParams, rr: ReadingResult | None, slug: str, why: str)
         return _undefined(name, "deadlock", why or "r_D* undefined")
     rh = rho_hat(params)
     r_D = float(rr.r_D)
-    cc = _capture_configs(rr) if rr.capture is not None else None
-    if cc is None:
+    cr = _capture_radii(rr) if rr.capture is not None else None
+    if cr is None:
         return _undefined(name, "deadlock", "no capture point, so the defender's radius when "
                           "the next intruder appears is not defined")
-    radii, _, extra = cc
-    r_cap = float(radii.max())
+    _, r_cap, extra = cr
     lhs = max(r_D, r_cap)
     holds = r_D <= rh and r_cap < rh
     note = (f"defender radius when an intruder is on the TSR boundary circle: r_D* = {r_D:.6g} "
@@ -412,6 +451,8 @@ def _deadlock(params: GameParams, rr: ReadingResult | None, slug: str, why: str)
             "iff r_cap >= rho_hat); rhs = rho_hat")
     if extra:
         note += "; " + extra
+    if r_cap >= rh:
+        note += _moot(rr)
     return Check(name, bool(holds), lhs, rh, rh - lhs, note, _DEPENDS["deadlock"])
 
 
