@@ -419,3 +419,19 @@ def sample_path(x, y, psi, radius, kinds, segs, s, out):
         out[i, 0] = cx
         out[i, 1] = cy
         out[i, 2] = cp
+
+
+@_jit
+def pose_solve(x0, y0, psi0, radius, x, y, psi):
+    """Scalar shortest path to a pose (global frame): (length, word, t, p, q) in length."""
+    lx, ly = _to_local(x0, y0, psi0, x, y, radius)
+    L, w, t, p, q = pose_word(lx, ly, psi - psi0, True)
+    return L * radius, w, t * radius, p * radius, q * radius
+
+
+@_jit
+def point_solve(x0, y0, psi0, radius, x, y):
+    """Scalar shortest path to a point (global frame): (length, word, t, u, heading)."""
+    lx, ly = _to_local(x0, y0, psi0, x, y, radius)
+    L, w, t, u, h = point_word(lx, ly)
+    return L * radius, w, t * radius, u * radius, wrap_pi(h + psi0)

@@ -342,6 +342,8 @@ def _one(name: str, a: ArrayLike, width: int) -> NDArray[np.float64]:
     if arr.shape != (width,):
         raise ValueError(f"{name} must be one configuration of shape ({width},), got shape "
                          f"{arr.shape}; use the batched functions for many")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got {arr.tolist()}")
     return arr
 
 
@@ -375,14 +377,8 @@ def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath
     start, goal = _one("start", start, 3), _one("goal", goal, 3)
     radius = _one_radius(radius)
     _check_scale(start, goal, radius)
-    sol = solve_to_pose(start[None], goal[None], radius)
-    segs = tuple(float(v) for v in sol.segments.reshape(-1, 3)[0])
-    return DubinsPath(
-        tuple(float(v) for v in np.asarray(start, float)),
-        float(radius),
-        POSE_WORDS[int(sol.word.ravel()[0])],
-        segs,
-    )
+    _, w, t, p, q = K.pose_solve(*start, radius, *goal)
+    return DubinsPath(tuple(float(v) for v in start), radius, POSE_WORDS[w], (t, p, q))
 
 
 def path_to_point(start: ArrayLike, point: ArrayLike, radius: float) -> DubinsPath:
@@ -393,11 +389,5 @@ def path_to_point(start: ArrayLike, point: ArrayLike, radius: float) -> DubinsPa
     start, point = _one("start", start, 3), _one("point", point, 2)
     radius = _one_radius(radius)
     _check_scale(start, point, radius)
-    sol = solve_to_point(start[None], point[None], radius)
-    segs = tuple(float(v) for v in sol.segments.reshape(-1, 2)[0])
-    return DubinsPath(
-        tuple(float(v) for v in np.asarray(start, float)),
-        float(radius),
-        POINT_WORDS[int(sol.word.ravel()[0])],
-        segs,
-    )
+    _, w, t, u, _ = K.point_solve(*start, radius, *point)
+    return DubinsPath(tuple(float(v) for v in start), radius, POINT_WORDS[w], (t, u))
