@@ -47,8 +47,10 @@ The checks, for each reading of r_D* (:data:`reach.engagement.READINGS`; ``<read
     r_D* + rho_A, is not outside the circle): lhs = max(r_D*, r_cap), rhs = rho_hat.
 
 When a capture point is not unique (:class:`reach.capture.CapturePoint` gives ranges), the
-per-reading checks use the worst case over the box of ranges of the capture radius and
-theta_cap (conservative: the box contains every candidate). A check that cannot be
+checks take the worst case: the capture-radius range of the minimizers for
+``capture_inside_tsr`` and ``deadlock``, and for ``reset`` the longest return time over every
+capture candidate (a superset of the minimizers, so conservative). When p1* = 0 no capture
+ever happens and these checks are flagged moot in their notes. A check that cannot be
 evaluated (r_D* undefined, no capture point, a region the grid cannot resolve) has
 ``holds = None`` and says why.
 """
