@@ -1,0 +1,114 @@
+"""Fig. 5: the critical configuration at t_A*, one panel per reading of r_D*.
+
+Global frame, the paper's first arrival (phi = 1.1 rad) with the defender starting at the
+target centre heading 0. Drawn from the analysis (:func:`reach.analysis.analyze`): the
+defender (blue) at the engagement pose (r_D* e_phi, heading phi), the intruder (red) at
+(r_D* + rho_A) e_phi heading in, with its sensing disk; the intruder's radial path from its
+arrival point; the intruder's dominance region C at that configuration (the analysis's
+boundary, local frame, rotated by phi for display); the circle of radius r_D*; and the
+defender's shortest Dubins path to the engagement pose (:func:`reach.dubins.path_to_pose`,
+dotted, as in the paper), with its length tau against t_A*. (A Dubins defender cannot wait:
+when tau < t_A* it flies a path of exactly t_A*, see :mod:`reach.paths`; the figure shows the
+shortest one, as the paper does.) The point where C comes closest to the target is marked:
+under the pointwise reading C touches the target there; under the head-on reading only the
+straight meeting point is on the target circle and C reaches into the target.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from matplotlib.patches import Circle, Patch
+
+from reach.dubins import path_to_pose
+
+from . import _common
+from . import style as S
+from .plots import draw_agent, draw_arena, draw_path, draw_region, region_polylines, rotate
+from .style import plt
+
+NAME = "fig05_critical"
+PHI = 1.1
+START = (0.0, 0.0, 0.0)
+XLIM = (-13.0, 23.0)  # display window (length units): the target, C and the arrival point
+YLIM = (-12.0, 31.5)
+
+
+def draw_critical(ax, res, params, phi: float = PHI, start=START) -> None:
+    """Draw the critical configuration of one :class:`reach.analysis.ReadingResult`."""
+    draw_arena(ax, params, labels=False)
+    ax.set_xlim(*XLIM)
+    ax.set_ylim(*YLIM)
+    ax.set_aspect("equal")
+    ax.set_title(S.READING_LABEL[res.reading], fontsize=7.5)
+    if res.r_D is None:
+        ax.text(0.5, 0.5, "r_D* undefined:\n" + "\n".join(res.notes), transform=ax.transAxes,
+                ha="center", va="center", fontsize=6)
+        return
+    r, tA = res.r_D, res.t_A
+    ax.add_patch(Circle((0, 0), r, fill=False, ls=(0, (1, 1.5)), lw=0.6, color="0.35"))
+    draw_region(ax, region_polylines(res.boundary, angle=phi), lw=0.8)
+    u = (math.cos(phi), math.sin(phi))
+    xd = (r * u[0], r * u[1])
+    xa = ((r + params.rho_A) * u[0], (r + params.rho_A) * u[1])
+    spawn = (params.r_spawn * u[0], params.r_spawn * u[1])
+    ax.add_patch(Circle(xa, params.rho_A, fill=False, ec=S.INTRUDER, lw=0.6, ls=(0, (3, 2)),
+                        zorder=5))
+    ax.plot([spawn[0], xa[0]], [spawn[1], xa[1]], color=S.INTRUDER, lw=0.9, ls=(0, (4, 2)),
+            zorder=4)
+    ax.plot(*spawn, "v", color=S.INTRUDER, ms=3.5, zorder=5)
+    path = path_to_pose(start, (xd[0], xd[1], phi), params.R_D)
+    draw_path(ax, path, step=0.05, color=S.DEFENDER, lw=1.3, ls=(0, (1, 1.2)), zorder=6)
+    draw_agent(ax, start[:2], start[2], S.DEFENDER, arrow=2.5, size=3.0, hollow=True)
+    draw_agent(ax, xd, phi, S.DEFENDER, arrow=3.0, size=4.0, zorder=8)
+    draw_agent(ax, xa, phi + math.pi, S.INTRUDER, arrow=3.0, size=4.0, zorder=8)
+    cp = res.radius.closest_point
+    if cp is not None:
+        g = rotate(cp, phi)
+        ax.plot(*g, "P", color=S.TARGET_EDGE, ms=5, mec="k", mew=0.4, zorder=9)
+    near = res.boundary.closest_to((0.0, 0.0))
+    dmin = 0.0 if near.inside else near.distance
+    if abs(dmin - params.r_T) <= 1e-6 * params.r_T:
+        meets = "touches"
+    else:
+        meets = "meets" if dmin < params.r_T else "misses"
+    ok = path.length <= tA
+    verdict = "reachable in time" if ok else "not reachable in time"
+    rel = "$\\leq$" if ok else "$>$"
+    txt = (f"$r_D^*={r:.2f}$, $t_A^*={tA:.2f}$\n"
+           f"$\\tau$ = {path.length:.2f} ({path.word}) {rel} $t_A^*$: {verdict}\n"
+           f"min$|\\mathbf{{x}}|$ over $\\mathcal{{C}}$ = {dmin:.2f}: "
+           f"$\\mathcal{{C}}$ {meets} the target\n"
+           f"$p_1^*={res.p1:.3f}$")
+    ax.text(0.98, 0.02, txt, transform=ax.transAxes, fontsize=6, va="bottom", ha="right",
+            bbox=dict(boxstyle="square,pad=0.2", fc="white", ec="0.6", lw=0.4, alpha=0.9))
+    ax.set_xticks([-10, 0, 10, 20])
+    ax.set_yticks([-10, 0, 10, 20, 30])
+
+
+def make(out_dir: str | Path, quick: bool = False, cache: dict | None = None) -> list[Path]:
+    """Draw Fig. 5 into ``out_dir``; returns the files written (pdf, png)."""
+    an = _common.analysis(cache)
+    p = an.params
+    fig, axes = plt.subplots(1, len(an.readings), figsize=(S.DOUBLE, 4.3), squeeze=False)
+    for ax, res in zip(axes[0], an.readings.values(), strict=True):
+        draw_critical(ax, res, p)
+        ax.set_xlabel("$x$")
+    axes[0][0].set_ylabel("$y$")
+    handles = [
+        plt.Line2D([], [], marker="o", color=S.DEFENDER, ls="none", ms=4,
+                   label="defender at $\\xi_D^*$"),
+        plt.Line2D([], [], marker="o", color=S.INTRUDER, ls="none", ms=4,
+                   label="intruder at $t_A^*$"),
+        plt.Line2D([], [], color=S.DEFENDER, ls=(0, (1, 1.2)), lw=1.3,
+                   label="defender's shortest path from the centre"),
+        plt.Line2D([], [], color=S.INTRUDER, ls=(0, (4, 2)), label="intruder's radial path"),
+        Patch(facecolor=S.C_FILL, edgecolor=S.C_EDGE, label="$\\mathcal{C}(\\xi_A,\\xi_D)$"),
+        plt.Line2D([], [], color="0.35", ls=(0, (1, 1.5)), lw=0.6,
+                   label="circle of radius $r_D^*$"),
+        plt.Line2D([], [], marker="P", color=S.TARGET_EDGE, ls="none", ms=5, mec="k", mew=0.4,
+                   label="point that fixes $r_D^*$ (on the target circle)"),
+    ]
+    fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=6.2)
+    return S.save(fig, out_dir, NAME)

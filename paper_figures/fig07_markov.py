@@ -1,0 +1,79 @@
+"""Fig. 7: the two-state Markov chain of the defender's state between games.
+
+S1: the defender at the target centre; S2: on the capture circle. The labels follow the
+paper's text and the transition matrix of its Remark (and :class:`reach.markov.TwoStateChain`):
+from S1 the intruder is captured with probability p1*, which moves the defender to S2
+(S1 -> S2: p1*; S1 self-loop: 1 - p1*); from S2 a capture keeps it there (self-loop p2*) and a
+breach resets it (S2 -> S1: 1 - p2*).
+
+Caption note: the paper's own figure swaps the two labels on S1 (self-loop p1*, S1 -> S2
+1 - p1*), which contradicts its text and matrix; this figure uses the text's labels. Below
+the diagram, the values of p1*, p2* and percentage(inf) under each reading of r_D*
+(:func:`reach.analysis.analyze`).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from matplotlib.patches import Circle, FancyArrowPatch
+
+from . import _common
+from . import style as S
+from .style import plt
+
+NAME = "fig07_markov"
+R_NODE = 0.42
+
+
+def _arrow(ax, a, b, rad, label, label_xy, **kw):
+    ax.add_patch(FancyArrowPatch(a, b, connectionstyle=f"arc3,rad={rad}", arrowstyle="-|>",
+                                 mutation_scale=9, lw=0.9, color="k", shrinkA=0, shrinkB=0,
+                                 **kw))
+    ax.text(*label_xy, label, ha="center", va="center", fontsize=8,
+            bbox=dict(boxstyle="round,pad=0.12", fc="white", ec="none"))
+
+
+def draw_chain(ax) -> None:
+    """The chain's diagram, labelled as in the paper's text and matrix."""
+    x1, x2, y = 0.0, 3.0, 0.0
+    for x, name in ((x1, "$S_1$"), (x2, "$S_2$")):
+        ax.add_patch(Circle((x, y), R_NODE, fc="white", ec="k", lw=1.1, zorder=3))
+        ax.text(x, y, name, ha="center", va="center", fontsize=10, zorder=4)
+    ax.text(x1, y - R_NODE - 0.16, "target centre", ha="center", va="top", fontsize=6.5,
+            color="0.3")
+    ax.text(x2, y - R_NODE - 0.16, "capture circle", ha="center", va="top", fontsize=6.5,
+            color="0.3")
+    d = 0.30  # vertical offset of the two arcs' ends on the nodes
+    _arrow(ax, (x1 + 0.3, y + d), (x2 - 0.3, y + d), -0.35, "$p_1^*$", (1.5, 0.78))
+    _arrow(ax, (x2 - 0.3, y - d), (x1 + 0.3, y - d), -0.35, "$1-p_2^*$", (1.5, -0.78))
+    # self-loops on the outer sides
+    _arrow(ax, (x1 - 0.3, y + d), (x1 - 0.3, y - d), 1.9, "$1-p_1^*$", (x1 - 1.18, y))
+    _arrow(ax, (x2 + 0.3, y - d), (x2 + 0.3, y + d), 1.9, "$p_2^*$", (x2 + 1.08, y))
+    ax.set_xlim(-1.75, 4.75)
+    ax.set_ylim(-1.25, 1.2)
+    ax.set_aspect("equal")
+    ax.axis("off")
+
+
+def make(out_dir: str | Path, quick: bool = False, cache: dict | None = None) -> list[Path]:
+    """Draw Fig. 7 into ``out_dir``; returns the files written (pdf, png)."""
+    an = _common.analysis(cache)
+    fig = plt.figure(figsize=(S.SINGLE, 1.85))
+    gs = fig.add_gridspec(2, 1, height_ratios=[3.2, 1.0])
+    draw_chain(fig.add_subplot(gs[0]))
+    ax = fig.add_subplot(gs[1])
+    ax.axis("off")
+    rows = []
+    for name, res in an.readings.items():
+        def f(v):
+            return "undefined" if v is None else f"{v:.3f}"
+        pinf = res.percentage_inf
+        rows.append([name, f(res.p1), f(res.p2), "undefined" if pinf is None else f"{pinf:.2f} %"])
+    tab = ax.table(cellText=rows, colLabels=["reading", "$p_1^*$", "$p_2^*$",
+                                              "percentage($\\infty$)"],
+                   loc="center", cellLoc="center", edges="horizontal")
+    tab.auto_set_font_size(False)
+    tab.set_fontsize(6.5)
+    tab.scale(1.0, 1.0)
+    return S.save(fig, out_dir, NAME)

@@ -1,0 +1,373 @@
+"""Reusable drawing functions for the paper figures and the CLI's ``--plot`` options.
+
+Everything here draws result objects of the toolkit (Dubins paths, dominance boundaries,
+simulations, Monte Carlo results); nothing recomputes the mathematics. Frames are the ones
+of the objects drawn (global, target at the origin, unless a caller transforms the vertices
+for display: a rotation or a translation of a drawn polygon is a change of frame, not a new
+computation).
+
+The CLI imports exactly :func:`plot_simulation` and :func:`plot_montecarlo`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+from matplotlib.collections import LineCollection
+from matplotlib.patches import Circle, PathPatch, Wedge
+from matplotlib.path import Path as MplPath
+
+from . import style as S
+from .style import plt
+
+__all__ = [
+    "draw_agent",
+    "draw_arena",
+    "draw_montecarlo",
+    "draw_path",
+    "draw_region",
+    "draw_simulation",
+    "defer_labels",
+    "finalize",
+    "place_labels",
+    "plot_montecarlo",
+    "plot_simulation",
+    "region_polylines",
+    "rotate",
+]
+
+
+# ------------------------------------------------------------------------------ geometry
+
+
+def rotate(xy, angle: float) -> np.ndarray:
+    """Rotate points (..., 2) about the origin by ``angle`` (rad, counter-clockwise)."""
+    c, s = math.cos(angle), math.sin(angle)
+    xy = np.asarray(xy, dtype=float)
+    return np.stack([c * xy[..., 0] - s * xy[..., 1], s * xy[..., 0] + c * xy[..., 1]], -1)
+
+
+def region_polylines(boundary, shift=(0.0, 0.0), angle: float = 0.0) -> list[np.ndarray]:
+    """The loops of a :class:`reach.dominance.DominanceBoundary` as vertex arrays.
+
+    ``shift`` is added first, then the points are rotated by ``angle``: the change of frame
+    from the head-on local frame (engagement on the +x axis) to the global one.
+    """
+    return [rotate(lp.vertices + np.asarray(shift, float), angle) for lp in boundary.loops]
+
+
+# ------------------------------------------------------------------------------ drawing
+
+
+def draw_arena(ax, params, *, tsr_fill: bool = False, labels: bool = True, lw: float = 1.0):
+    """Target disk (green) and the TSR boundary circle r_T + rho_T (brown), global frame.
+
+    Returns the legend handles (target, TSR boundary).
+    """
+    if tsr_fill:
+        ax.add_patch(Circle((0, 0), params.r_spawn, facecolor=S.TSR_FILL, edgecolor="none",
+                            zorder=0))
+    tgt = ax.add_patch(Circle((0, 0), params.r_T, facecolor=S.TARGET_FILL,
+                              edgecolor=S.TARGET_EDGE, lw=0.8 * lw, zorder=1,
+                              label="target $r_T$" if labels else None))
+    tsr = ax.add_patch(Circle((0, 0), params.r_spawn, facecolor="none", edgecolor=S.TSR_EDGE,
+                              lw=lw, zorder=1,
+                              label="TSR boundary $r_T+\\rho_T$" if labels else None))
+    return tgt, tsr
+
+
+def draw_region(ax, polylines: Sequence[np.ndarray], *, label: str | None = "$\\mathcal{C}$",
+                fill: str = S.C_FILL, edge: str = S.C_EDGE, lw: float = 0.9, alpha: float = 0.85,
+                zorder: float = 3):
+    """Fill a region bounded by closed loops (outer counter-clockwise, holes clockwise).
+
+    The loops form one compound path, so holes stay empty (non-zero winding). Returns the
+    patch.
+    """
+    verts, codes = [], []
+    for p in polylines:
+        p = np.asarray(p, float)
+        if len(p) < 3:
+            continue
+        verts.extend(p.tolist() + [p[0].tolist()])
+        codes.extend([MplPath.MOVETO] + [MplPath.LINETO] * (len(p) - 1) + [MplPath.CLOSEPOLY])
+    if not verts:
+        return None
+    patch = PathPatch(MplPath(verts, codes), facecolor=fill, edgecolor=edge, lw=lw,
+                      alpha=alpha, zorder=zorder, label=label)
+    ax.add_patch(patch)
+    return patch
+
+
+def draw_agent(ax, xy, heading: float | None, color: str, *, arrow: float = 1.5,
+               marker: str = "o", size: float = 4.0, label: str | None = None,
+               zorder: float = 6, hollow: bool = False):
+    """A dot at ``xy`` with a heading arrow of length ``arrow`` (data units)."""
+    x, y = float(xy[0]), float(xy[1])
+    h = ax.plot([x], [y], marker, ms=size, color=color, zorder=zorder, label=label,
+                mfc="white" if hollow else color, mew=0.9, ls="none")[0]
+    if heading is not None and arrow > 0:
+        tip = (x + arrow * math.cos(heading), y + arrow * math.sin(heading))
+        ax.annotate("", xy=tip, xytext=(x, y), zorder=zorder,
+                    arrowprops=dict(arrowstyle="-|>", color=color, lw=0.9,
+                                    mutation_scale=7, shrinkA=0, shrinkB=0))
+    return h
+
+
+def draw_path(ax, path, *, step: float = 0.02, **kw):
+    """Plot a :class:`reach.dubins.DubinsPath` (sampled exactly every ``step``)."""
+    pts = path.sample(step) if path.length > 0 else np.array([path.start])
+    return ax.plot(pts[:, 0], pts[:, 1], **kw)[0]
+
+
+def turning_circles(ax, config, radius: float, **kw):
+    """Both turning circles of a configuration (x, y, heading), dashed by default."""
+    x, y, h = (float(v) for v in config)
+    kw = {"fill": False, "ls": (0, (3, 2)), "lw": 0.6, "color": "0.45", **kw}
+    for side in (1.0, -1.0):
+        c = (x - side * radius * math.sin(h), y + side * radius * math.cos(h))
+        ax.add_patch(Circle(c, radius, **kw))
+
+
+def arc_circle(ax, config, radius: float, kind: str, **kw):
+    """The turning circle an arc of ``kind`` ('L' or 'R') starting at ``config`` runs on."""
+    x, y, h = (float(v) for v in config)
+    side = 1.0 if kind == "L" else -1.0
+    c = (x - side * radius * math.sin(h), y + side * radius * math.cos(h))
+    kw = {"fill": False, "ls": (0, (3, 2)), "lw": 0.6, "color": "0.45", **kw}
+    ax.add_patch(Circle(c, radius, **kw))
+
+
+def guarding_wedges(ax, intervals, radius: float, width: float, **kw):
+    """Draw guarding-arc intervals (lo, hi) in radians as a ring segment at ``radius``."""
+    out = []
+    for lo, hi in intervals:
+        out.append(ax.add_patch(Wedge((0, 0), radius + width / 2, math.degrees(lo),
+                                      math.degrees(hi), width=width, **kw)))
+    return out
+
+
+def place_labels(ax, items, *, dist: float = 9.0, fontsize: float = 6.5, avoid=()):
+    """Place text labels next to points without overlapping each other.
+
+    The figure's layout must be final (see :func:`finalize`): the labels are offset in
+    points from data positions, so a later change of the axes' size would move them.
+
+    Parameters
+    ----------
+    ax : Axes
+        Its limits must be final.
+    items : iterable of (xy, text, color, direction)
+        ``direction`` (rad, screen angle) is the preferred side; eight sides are tried in
+        order of closeness to it, then two farther rings (with a leader line), and the first
+        free one is kept.
+    dist : float
+        Offset from the point (points).
+    avoid : iterable of (x, y)
+        Data points the labels should not cover (e.g. markers).
+    """
+    fig = ax.figure
+    renderer = fig.canvas.get_renderer()
+    placed = []
+    marks = [ax.transData.transform(p) for p in avoid]
+    ax_box = ax.get_window_extent(renderer)
+    texts = []
+    for xy, text, color, direction in items:
+        best = None
+        for ring in (1.0, 1.8, 2.6):
+            for k in range(8):
+                d = direction + (k + 1) // 2 * (1 if k % 2 else -1) * math.pi / 4
+                dx, dy = math.cos(d) * dist * ring, math.sin(d) * dist * ring
+                ha = "left" if dx > 1 else ("right" if dx < -1 else "center")
+                va = "bottom" if dy > 1 else ("top" if dy < -1 else "center")
+                t = ax.annotate(text, xy=xy, xytext=(dx, dy), textcoords="offset points",
+                                ha=ha, va=va, fontsize=fontsize, color=color, zorder=9,
+                                arrowprops=dict(arrowstyle="-", lw=0.4, color=color,
+                                                shrinkA=0, shrinkB=1.5) if ring > 1 else None,
+                                bbox=dict(boxstyle="square,pad=0.05", fc="white", ec="none",
+                                          alpha=0.75))
+                bb = t.get_window_extent(renderer).expanded(1.04, 1.08)
+                free = (all(not bb.overlaps(o) for o in placed)
+                        and ax_box.contains(bb.x0, bb.y0) and ax_box.contains(bb.x1, bb.y1)
+                        and not any(bb.contains(mx, my) for mx, my in marks))
+                if free:
+                    best = (t, bb)
+                    break
+                t.remove()
+            if best:
+                break
+        if best is None:  # nothing free: keep the preferred side
+            d = direction
+            t = ax.annotate(text, xy=xy, xytext=(math.cos(d) * dist, math.sin(d) * dist),
+                            textcoords="offset points", fontsize=fontsize, color=color,
+                            zorder=9)
+            best = (t, t.get_window_extent(renderer))
+        placed.append(best[1])
+        texts.append(best[0])
+    return texts
+
+
+_PENDING = "_paper_figures_pending_labels"
+
+
+def defer_labels(ax, items, avoid=()) -> None:
+    """Queue labels for :func:`finalize` (placed once the layout is fixed)."""
+    setattr(ax, _PENDING, (list(items), list(avoid)))
+
+
+def finalize(fig) -> None:
+    """Fix the figure's layout, then place every queued label (:func:`defer_labels`).
+
+    The layout engine is run once and switched off, so that saving does not move the axes
+    after the labels were placed against them.
+    """
+    pending = [(ax, getattr(ax, _PENDING)) for ax in fig.axes if hasattr(ax, _PENDING)]
+    if not pending:
+        return
+    fig.canvas.draw()
+    fig.set_layout_engine("none")
+    for ax, (items, avoid) in pending:
+        place_labels(ax, items, avoid=avoid)
+        delattr(ax, _PENDING)
+
+
+# ------------------------------------------------------------------------------ simulation
+
+
+def _pieces_xy(pieces, step):
+    pts = [p.path.sample(step)[:, :2] if p.path.length > 0 else np.array([p.path.start[:2]])
+           for p in pieces]
+    return np.concatenate(pts) if pts else np.empty((0, 2))
+
+
+def draw_simulation(ax, sim, *, label_games: int = 3, legend_games: int = 6,
+                    step: float = 0.05, legend: bool = True, title: bool = True):
+    """Trajectories of a :class:`experiments.simulate.Simulation` (global frame).
+
+    Defender per game in blue, teal, cyan; intruders in red, purple, orange (cycled); the
+    target and the TSR boundary; time labels t_0 (intruder appears), t_A* (engagement),
+    t_cap (capture) or t_b (breach) for the first ``label_games`` games. The labels are
+    placed by :func:`finalize`, which the caller runs once the figure is complete.
+    """
+    p = sim.params
+    draw_arena(ax, p, labels=False)
+    lim = p.r_spawn * 1.2
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+    ax.set_aspect("equal")
+    labels, marks = [], []
+    handles = []
+    for g in sim.games:
+        i = g.index
+        dc = S.DEFENDER_GAMES[i % len(S.DEFENDER_GAMES)]
+        ic = S.INTRUDER_GAMES[i % len(S.INTRUDER_GAMES)]
+        d_xy = _pieces_xy(g.defender, step)
+        a_xy = _pieces_xy(g.intruder, step)
+        hd = ax.plot(d_xy[:, 0], d_xy[:, 1], color=dc, lw=1.1, zorder=4)[0]
+        ha = ax.plot(a_xy[:, 0], a_xy[:, 1], color=ic, lw=1.0, zorder=4)[0]
+        if i < legend_games:
+            handles.append((hd, ha, f"game {i + 1}: {g.outcome}"))
+        spawn = g.intruder[0].path.start[:2]
+        ax.plot(*spawn, "v", color=ic, ms=3.5, zorder=5)
+        marks.append(spawn)
+        out = math.atan2(spawn[1], spawn[0])
+        if i == 0:
+            d0 = g.defender[0].path.start
+            draw_agent(ax, d0[:2], d0[2], dc, arrow=2.5, size=3.5)
+            marks.append(d0[:2])
+        if i >= label_games:
+            continue
+        if i == 0:
+            labels.append((d0[:2], f"$t_0={g.t_appear:.2f}$", dc, -math.pi / 2))
+        labels.append((spawn, f"$t_0={g.t_appear:.2f}$", ic, out))
+        if g.outcome == "capture":
+            xe = g.defender[0].at(g.t_engage)
+            ax.plot(*xe[:2], "o", color=dc, ms=3, zorder=5)
+            xa = g.intruder[0].at(g.t_engage)
+            ax.plot(*xa[:2], "o", color=ic, ms=3, mfc="white", zorder=5)
+            xc = g.x_end
+            ax.plot(*xc, "*", color=dc, ms=6, zorder=6, mec="k", mew=0.3)
+            marks += [xe[:2], xa[:2], xc]
+            labels.append((xe[:2], f"$t_A^*={g.t_engage:.2f}$", dc, out + math.pi / 2))
+            labels.append((xc, f"$t_{{\\rm cap}}={g.t_end:.2f}$", dc, out - math.pi / 2))
+        else:
+            xb = g.intruder[-1].at(g.intruder[-1].t1)[:2]
+            ax.plot(*xb, "X", color=ic, ms=4.5, zorder=6, mec="k", mew=0.3)
+            marks.append(xb)
+            labels.append((xb, f"$t_b={g.t_end:.2f}$", ic, out + math.pi))
+    defer_labels(ax, labels, avoid=marks)
+    if legend and handles:
+        from matplotlib.legend_handler import HandlerTuple
+
+        hs = [(hd, ha) for hd, ha, _ in handles]
+        ls = [t for _, _, t in handles]
+        if len(sim.games) > legend_games:
+            ls[-1] += f" (+{len(sim.games) - legend_games} more)"
+        ax.legend(hs, ls, handler_map={tuple: HandlerTuple(ndivide=None, pad=0.3)},
+                  loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=3 if len(hs) <= 3 else 2,
+                  fontsize=6, handlelength=2.6, borderaxespad=0.0, columnspacing=1.0,
+                  title="defender / intruder", title_fontsize=6)
+    ax.set_xlabel("$x$")
+    ax.set_ylabel("$y$")
+    if title:
+        ax.set_title(f"{S.READING_LABEL.get(sim.reading, sim.reading)}")
+
+
+def plot_simulation(sim, path: str | Path) -> Path:
+    """Draw the trajectories of ``sim`` (a Simulation) and save to ``path``.
+
+    The format is taken from the suffix of ``path``.
+    """
+    fig, ax = plt.subplots(figsize=(S.SINGLE, S.SINGLE + 0.2))
+    draw_simulation(ax, sim)
+    finalize(fig)
+    fig.savefig(path)
+    plt.close(fig)
+    return Path(path)
+
+
+# ------------------------------------------------------------------------------ Monte Carlo
+
+
+def draw_montecarlo(ax, mc, *, legend: bool = True, title: bool = True, max_trials: int = 500):
+    """Capture percentage vs number of arrivals of a :class:`MonteCarloResult`.
+
+    Grey: each trial (up to ``max_trials``); magenta: empirical mean; cyan: theory
+    percentage(n); dashed: percentage(inf).
+    """
+    pct = np.asarray(mc.percentage)
+    trials, n_arr = pct.shape
+    n = np.arange(1, n_arr + 1)
+    segs = [np.column_stack([n, row]) for row in pct[:max_trials]]
+    ax.add_collection(LineCollection(segs, colors=S.MC_TRIAL, lw=0.35, alpha=0.6, zorder=1,
+                                     label=f"trials ({trials})"))
+    ax.plot(n, mc.empirical_mean, color=S.MC_MEAN, lw=1.3, zorder=3, label="empirical mean")
+    ax.plot(n, mc.theory, color=S.MC_THEORY, lw=1.1, ls=(0, (4, 1.5)), zorder=4,
+            label="theory percentage($n$)")
+    ax.axhline(mc.percentage_inf, color="k", lw=0.8, ls="--", zorder=2,
+               label=f"percentage($\\infty$) = {mc.percentage_inf:.2f} %")
+    ax.set_xlim(1, n_arr)
+    ax.set_ylim(-3, 103)
+    ax.set_xlabel("number of arrivals $n$")
+    ax.set_ylabel("capture percentage (%)")
+    if legend:
+        # keep the legend off the curves: they settle near percentage(inf)
+        ax.legend(loc="lower right" if mc.percentage_inf > 50 else "upper right", fontsize=6)
+    if title:
+        ax.set_title(f"{S.READING_LABEL.get(mc.reading, mc.reading)}\n"
+                     f"$p_1^*={mc.p1:.3f}$, $p_2^*={mc.p2:.3f}$; {mc.mode} mode")
+    if mc.violations:
+        ax.text(0.02, 0.03, f"{mc.violations} game(s) flagged by the simulator's checks",
+                transform=ax.transAxes, fontsize=6, color="0.25", va="bottom")
+
+
+def plot_montecarlo(mc, path: str | Path) -> Path:
+    """Draw a Monte Carlo result and save to ``path`` (format from its suffix)."""
+    fig, ax = plt.subplots(figsize=(S.SINGLE, 2.5))
+    draw_montecarlo(ax, mc)
+    fig.savefig(path)
+    plt.close(fig)
+    return Path(path)

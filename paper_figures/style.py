@@ -1,0 +1,133 @@
+"""One style for every figure: headless backend, IEEE two-column sizes, fonts, colours.
+
+Import this module before ``matplotlib.pyplot`` (it selects the Agg backend). Sizes follow the
+IEEE two-column template: a single column is 3.5 in wide, the full text width 7.16 in.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+
+from experiments.outputs import atomic_write  # noqa: E402
+
+__all__ = [
+    "C_EDGE",
+    "C_FILL",
+    "DEFENDER",
+    "DEFENDER_GAMES",
+    "DOUBLE",
+    "INTRUDER",
+    "INTRUDER_GAMES",
+    "READING_LABEL",
+    "SENSING_FILL",
+    "SINGLE",
+    "TARGET_EDGE",
+    "TARGET_FILL",
+    "TSR_EDGE",
+    "TSR_FILL",
+    "apply",
+    "save",
+]
+
+#: Width of one IEEE column and of the full text (inches).
+SINGLE = 3.5
+DOUBLE = 7.16
+
+# Agents and regions (the paper's colour code).
+DEFENDER = "#1f4fbf"  # blue
+INTRUDER = "#d62728"  # red
+TARGET_FILL = "#b7e1a1"  # green
+TARGET_EDGE = "#2e7d32"
+TSR_EDGE = "#8c510a"  # brown
+TSR_FILL = "#f3e6cf"
+SENSING_FILL = "#f8c9c4"  # light red: the intruder's sensing disk
+C_EDGE = "black"  # the dominance region C: black line, light fill
+C_FILL = "#d9d9d9"
+ARC = "#d01c8b"  # magenta: guarding arc
+ARC_L = "#e6a800"  # yellow: its lower end angle L
+ARC_U = "#00572a"  # dark green: its upper end angle U
+MC_TRIAL = "#b3b3b3"  # grey per-trial curves
+MC_MEAN = "#e7298a"  # magenta empirical mean
+MC_THEORY = "#00bcd4"  # cyan theory
+
+#: Per-game colours of the trajectories (paper, Fig. 8): defender blue, teal, cyan;
+#: intruders red, purple, orange; cycled for longer sequences.
+DEFENDER_GAMES = ("#1f4fbf", "#008080", "#00b7d6")
+INTRUDER_GAMES = ("#d62728", "#7b3294", "#f28e00")
+
+#: How each reading of r_D* is named in titles.
+READING_LABEL = {
+    "pointwise": "pointwise reading (all of $\\mathcal{C}$)",
+    "head-on": "head-on reading (paper's numbers)",
+}
+
+_RC = {
+    "font.size": 8,
+    "axes.titlesize": 8,
+    "axes.labelsize": 8,
+    "xtick.labelsize": 7,
+    "ytick.labelsize": 7,
+    "legend.fontsize": 6.5,
+    "legend.frameon": True,
+    "legend.framealpha": 0.9,
+    "legend.borderpad": 0.3,
+    "legend.handlelength": 1.6,
+    "lines.linewidth": 1.0,
+    "lines.markersize": 4,
+    "axes.linewidth": 0.6,
+    "xtick.major.width": 0.6,
+    "ytick.major.width": 0.6,
+    "xtick.major.size": 2.5,
+    "ytick.major.size": 2.5,
+    "font.family": "serif",
+    "font.serif": ["DejaVu Serif"],
+    "mathtext.fontset": "dejavuserif",
+    "pdf.fonttype": 42,
+    "ps.fonttype": 42,
+    "savefig.dpi": 300,
+    "figure.dpi": 150,
+    "figure.constrained_layout.use": True,
+}
+
+
+def apply() -> None:
+    """Set the shared rcParams (idempotent)."""
+    plt.rcParams.update(_RC)
+
+
+apply()
+
+
+def save(fig, out_dir: str | Path, name: str, formats: Iterable[str] = ("pdf", "png")
+         ) -> list[Path]:
+    """Write ``fig`` as ``out_dir/name.<fmt>`` for each format, atomically, and close it.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    out_dir : str or Path
+        Output folder (created if needed).
+    name : str
+        File stem, e.g. ``"fig03_reachable_sets"``.
+    formats : iterable of str
+        File suffixes; the format is taken from the suffix.
+
+    Returns
+    -------
+    list of Path
+        The files written, in the order of ``formats``.
+    """
+    out = []
+    try:
+        for fmt in formats:
+            out.append(atomic_write(Path(out_dir) / f"{name}.{fmt}", fig.savefig))
+    finally:
+        plt.close(fig)
+    return out
