@@ -127,20 +127,27 @@ def guarding_arc(
 
     R = speed / omega_D
     step = TWO_PI / n_grid
-    grid = -math.pi + step * np.arange(n_grid)
-    inside = _ok_grid(xi[0], xi[1], xi[2], R, speed, r_D, t_A, grid)
+    grid = _sample_angles(xi, r_D, speed * t_A, R, n_grid)
+    args = (xi[0], xi[1], xi[2], R, speed, r_D, t_A)
+    tau = _tau_grid(*args[:6], grid)
+    inside = tau <= t_A
+    nxt_phi = np.roll(grid, -1)
+    nxt_phi[-1] += TWO_PI  # the cyclic successor of each sample
+    gaps = nxt_phi - grid
+    n_iter = int(math.ceil(math.log2(max(step, float(gaps.max())) / tol))) + 1
+    dips = _dips(args, grid, nxt_phi, tau, inside, n_iter)
     if inside.all():
         return GuardingArc(xi, r_D, t_A, omega_D, ((-math.pi, math.pi),), tol)
-    if not inside.any():
+    if not inside.any() and not dips:
         return GuardingArc(xi, r_D, t_A, omega_D, (), tol)
-    # changes between grid[k] and grid[k+1] (cyclically), refined by bisection
+    # changes between each sample and its successor, refined by bisection
     nxt = np.roll(inside, -1)
     k_up = np.flatnonzero(~inside & nxt)  # entering the arc
     k_dn = np.flatnonzero(inside & ~nxt)  # leaving it
-    n_iter = int(math.ceil(math.log2(step / tol))) + 1
-    args = (xi[0], xi[1], xi[2], R, speed, r_D, t_A)
-    lo = _bisect(*args, grid[k_up] + step, grid[k_up], n_iter)  # inside end first
-    hi = _bisect(*args, grid[k_dn], grid[k_dn] + step, n_iter)
+    lo = _bisect(*args, nxt_phi[k_up], grid[k_up], n_iter)  # inside end first
+    hi = _bisect(*args, grid[k_dn], nxt_phi[k_dn], n_iter)
+    lo = np.concatenate([lo, [a for a, _ in dips]])
+    hi = np.concatenate([hi, [b for _, b in dips]])
     # pair each entry with the next exit (cyclically)
     lo = np.sort(lo)
     hi_sorted = np.sort(hi)
@@ -155,18 +162,99 @@ def guarding_arc(
 
 
 @K._jit
-def _ok(x0, y0, psi0, R, v, r_D, t_A, phi):
-    """tau(xi_D, phi) <= t_A (scalar)."""
-    L = K.pose_length(x0, y0, psi0, R, r_D * math.cos(phi), r_D * math.sin(phi), phi)
-    return L / v <= t_A
+def _tau(x0, y0, psi0, R, v, r_D, phi):
+    """tau(xi_D, phi) (scalar, time)."""
+    return K.pose_length(x0, y0, psi0, R, r_D * math.cos(phi), r_D * math.sin(phi), phi) / v
 
 
 @K._jit
-def _ok_grid(x0, y0, psi0, R, v, r_D, t_A, phis):
-    out = np.empty(phis.shape[0], dtype=np.bool_)
+def _tau_grid(x0, y0, psi0, R, v, r_D, phis):
+    out = np.empty(phis.shape[0])
     for i in range(phis.shape[0]):
-        out[i] = _ok(x0, y0, psi0, R, v, r_D, t_A, phis[i])
+        out[i] = _tau(x0, y0, psi0, R, v, r_D, phis[i])
     return out
+
+
+@K._jit
+def _golden_min(x0, y0, psi0, R, v, r_D, a, b, n_iter):
+    """(argmin, min) of tau on [a, b] by golden-section search."""
+    g = 0.5 * (math.sqrt(5.0) - 1.0)
+    c = b - g * (b - a)
+    d = a + g * (b - a)
+    fc = _tau(x0, y0, psi0, R, v, r_D, c)
+    fd = _tau(x0, y0, psi0, R, v, r_D, d)
+    for _ in range(n_iter):
+        if fc < fd:
+            b, d, fd = d, c, fc
+            c = b - g * (b - a)
+            fc = _tau(x0, y0, psi0, R, v, r_D, c)
+        else:
+            a, c, fc = c, d, fd
+            d = a + g * (b - a)
+            fd = _tau(x0, y0, psi0, R, v, r_D, d)
+    return (c, fc) if fc < fd else (d, fd)
+
+
+NEAR_RADII = 2.0  # engagement points closer than this many turning radii are sampled finely
+NEAR_REFINE = 16  # fine samples per grid step there
+MAX_EXTRA = 20  # at most this many times n_grid extra samples
+
+
+def _sample_angles(xi, r_D, reach, R, n_grid):
+    """Sorted arrival angles in [-pi, pi): the uniform grid plus a fine grid where the
+    engagement point is within min(reach, NEAR_RADII R) of the defender.
+
+    Close to the defender the pose time tau(phi) has wells narrower than the grid (a short,
+    almost straight path exists only for a narrow range of phi; elsewhere a loop is
+    needed), so that range is sampled NEAR_REFINE times more densely.
+    """
+    step = TWO_PI / n_grid
+    grid = -math.pi + step * np.arange(n_grid)
+    d0 = math.hypot(xi[0], xi[1])
+    near = min(reach, NEAR_RADII * R)
+    # |x_D - r_D e(phi)| <= near  <=>  cos(phi - angle(x_D)) >= (d0^2 + r_D^2 - near^2)/(2 d0 r_D)
+    if d0 == 0.0:
+        if abs(r_D) > near:
+            return grid
+        fine = grid
+    else:
+        c = (d0 * d0 + r_D * r_D - near * near) / (2.0 * d0 * r_D)
+        if c > 1.0:
+            return grid
+        half = math.pi if c <= -1.0 else math.acos(c)
+        centre = math.atan2(xi[1], xi[0])
+        n_fine = min(int(math.ceil(2 * half / step)) * NEAR_REFINE, MAX_EXTRA * n_grid)
+        fine = centre + np.linspace(-half, half, n_fine + 1)
+    fine = np.mod(fine + math.pi, TWO_PI) - math.pi
+    return np.unique(np.concatenate([grid, fine]))
+
+
+def _dips(args, grid, nxt_phi, tau, inside, n_iter):
+    """Smooth wells narrower than the sampling: at each local minimum of tau between two
+    outside samples that lies within the local variation of tau above t_A, minimize tau;
+    a minimum <= t_A is an arc, whose ends are found by bisection. Returns [(lo, hi)]."""
+    t_A = args[6]
+    prev, nxt = np.roll(tau, 1), np.roll(tau, -1)
+    var = np.maximum(np.abs(prev - tau), np.abs(nxt - tau))
+    cand = np.flatnonzero(~inside & ~np.roll(inside, 1) & ~np.roll(inside, -1)
+                          & (tau <= prev) & (tau <= nxt) & (tau - t_A < var))
+    # cyclic predecessor of each sample
+    prev_phi = np.where(np.arange(len(grid)) == 0, np.roll(grid, 1) - TWO_PI, np.roll(grid, 1))
+    out = []
+    for k in cand:
+        a, b = float(prev_phi[k]), float(nxt_phi[k])
+        phi, val = _golden_min(*args[:6], a, b, 80)
+        if val <= t_A:
+            lo = _bisect(*args, np.array([phi]), np.array([a]), n_iter)[0]
+            hi = _bisect(*args, np.array([phi]), np.array([b]), n_iter)[0]
+            out.append((float(lo), float(hi)))
+    return out
+
+
+@K._jit
+def _ok(x0, y0, psi0, R, v, r_D, t_A, phi):
+    """tau(xi_D, phi) <= t_A (scalar)."""
+    return _tau(x0, y0, psi0, R, v, r_D, phi) <= t_A
 
 
 @K._jit

@@ -205,12 +205,9 @@ def test_bad_inputs_raise_naming_the_argument():
         guarding_arc((0, 0, math.nan), 1.0, 1.0, 0.5)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="documented resolution limit: an arc 0.0019 rad wide (< 2 pi / 1440 = 0.0044) "
-    "falls between the grid angles and guarding_arc returns the empty set",
-)
 def test_narrow_arc_is_not_missed():
+    """An arc 0.0019 rad wide, narrower than the grid step 2 pi / 1440 = 0.0044 (was missed
+    before the local-minimum search)."""
     xi = (-0.25636131116937666, -10.402784399299932, -1.7438196924917424)
     r_D, t_A, w = 10.81103237259816, 3.1002815863702766, 0.5200087718951762
     inside = engagement_time(np.asarray(xi), PHI, r_D, w) <= t_A
