@@ -153,7 +153,7 @@ def guarding_arc(
     hi_sorted = np.sort(hi)
     intervals = []
     for a in lo:
-        later = hi_sorted[hi_sorted > a]
+        later = hi_sorted[hi_sorted >= a]  # an exit equal to the entry: a single angle
         b = later[0] if later.size else hi_sorted[0] + TWO_PI
         a_w = float(np.mod(a + math.pi, TWO_PI) - math.pi)
         intervals.append((a_w, a_w + float(b - a)))

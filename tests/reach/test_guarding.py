@@ -214,3 +214,14 @@ def test_narrow_arc_is_not_missed():
     assert inside.sum() >= 5  # the dense samples see an arc
     arc = guarding_arc(xi, r_D, t_A, w)
     assert abs(arc.measure - inside.mean() * TWO_PI) <= 4 * STEP
+
+
+def test_single_reachable_angle_is_not_the_whole_circle():
+    """A defender already at the engagement pose of phi = 0, with the pointwise t_A*: only
+    angles near 0 qualify; a single inside sample once became the whole circle."""
+    p = GameParams.paper()
+    e = engagement_radius(p, "pointwise")
+    arc = guarding_arc((e.r_D, 0.0, 0.0), e.r_D, e.t_A, p.omega_D)
+    dense = engagement_time(np.array([e.r_D, 0.0, 0.0]), PHI, e.r_D, p.omega_D) <= e.t_A
+    assert arc.fraction <= dense.mean() + 4 / len(PHI)
+    assert arc.contains(np.array([0.0]))[0]
