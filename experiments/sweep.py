@@ -27,6 +27,10 @@ from experiments.outputs import atomic_write
 __all__ = ["SweepResult", "SweepSpec", "evaluate_point", "run_sweep"]
 
 PARAM_NAMES = ("r_T", "rho_T", "rho_A", "nu", "omega_A", "omega_D")
+# A lighter search behind assumption1_as_worded than check's default (12 shapes, not 48):
+# it costs most of a point otherwise. A point where it finds no witness says so in its note.
+SWEEP_SEARCH = {"n_shapes": 12, "n_refine": 1, "max_evals": 15, "n_verify": 2, "seed": 0}
+
 READING_FIELDS = (
     "r_D_star", "t_A_star", "p1", "p2", "percentage_inf",
     "capture_radius", "theta_cap", "capture_time",
@@ -78,6 +82,7 @@ class SweepSpec:
             "fixed": dict(self.fixed),
             "readings": list(self.readings),
             "checks": self.checks,
+            "as_worded_search": SWEEP_SEARCH if self.checks else None,
         }
 
 
@@ -115,9 +120,10 @@ def evaluate_point(
                 row[f"{reading}.{f}"] = rec[f]
         if checks:
             from reach.analysis import Analysis
-            from reach.assumptions import check_assumptions
+            from reach.assumptions import SearchOptions, check_assumptions
 
-            report = check_assumptions(params, Analysis(params, results))
+            report = check_assumptions(params, Analysis(params, results),
+                                       SearchOptions(**SWEEP_SEARCH))
             for c in report.checks:
                 row[f"check.{c.name}.holds"] = bool(c.holds)
                 row[f"check.{c.name}.margin"] = _num(c.margin)
