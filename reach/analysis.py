@@ -81,11 +81,22 @@ class Analysis:
         return self.readings[reading]
 
 
-def analyze_reading(params: GameParams, reading: str) -> ReadingResult:
-    """Run the pipeline for one reading of r_D*."""
+def base_boundary(params: GameParams) -> DominanceBoundary:
+    """C at the head-on configuration with r = 0 (local frame). C at radius r is this set
+    translated by (r, 0), so one boundary serves every reading."""
+    return head_on(params, 0.0).region("local").boundary()
+
+
+def analyze_reading(
+    params: GameParams, reading: str, base: DominanceBoundary | None = None
+) -> ReadingResult:
+    """Run the pipeline for one reading of r_D*.
+
+    ``base``: :func:`base_boundary` of ``params``, computed when not given.
+    """
     notes = []
+    b0 = base_boundary(params) if base is None else base
     if reading == "pointwise":
-        b0 = head_on(params, 0.0).region("local").boundary()
         rad = engagement_radius(params, "pointwise", boundary=b0)
     else:
         rad = engagement_radius(params, reading)
@@ -93,11 +104,7 @@ def analyze_reading(params: GameParams, reading: str) -> ReadingResult:
         notes.append(f"r_D* undefined: {rad.note}")
         return ReadingResult(reading, rad, None, None, None, None, None, None, None, tuple(notes))
     r_D, t_A = rad.r_D, rad.t_A
-    if reading == "pointwise":
-        # C(r) is C(0) translated by r along the axis: reuse its boundary
-        boundary = _translated(b0, head_on(params, r_D))
-    else:
-        boundary = head_on(params, r_D).region("local").boundary()
+    boundary = _translated(b0, head_on(params, r_D))
     cap = capture_point(params, r_D, t_A, boundary=boundary)
     arc0 = guarding_arc((0.0, 0.0, 0.0), r_D, t_A, params.omega_D)
     p1 = arc0.fraction
@@ -138,4 +145,5 @@ def analyze(params: GameParams | None = None, reading: str = "both") -> Analysis
         names = (reading,)
     else:
         raise ValueError(f"reading must be one of both, {', '.join(READINGS)}; got {reading!r}")
-    return Analysis(params, {name: analyze_reading(params, name) for name in names})
+    b0 = base_boundary(params)
+    return Analysis(params, {name: analyze_reading(params, name, b0) for name in names})

@@ -30,7 +30,7 @@ __all__ = ["CapturePoint", "capture_point"]
 
 LEVEL_TOL = 1e-9  # |t_A - t_D| below which a boundary vertex is a simultaneous arrival
 COARSE_ANGLES = 360  # arrival angles per candidate in the first (coarse) pass
-MAX_EXACT = 2000  # candidates evaluated exactly after the coarse pass (a subsample beyond)
+MAX_EXACT = 300  # candidates evaluated exactly after the coarse pass (a subsample beyond)
 FLAT_TOL = 1e-9  # |theta_G| values within this (rad) tie
 PLATEAU_SPACINGS = 3.0  # ties farther apart than this many grid spacings: not unique
 
@@ -126,9 +126,15 @@ def capture_point(
     # the coarse minimum is evaluated exactly (a subsample when there are very many).
     step = 2 * math.pi / COARSE_ANGLES
     tied = np.flatnonzero(J <= float(J.min()) + 1.5 * step)
+    rad_all = np.hypot(pts[:, 0], pts[:, 1])
+    thc_all = np.mod(np.arctan2(pts[:, 1], pts[:, 0]) - psi + math.pi, 2 * math.pi) - math.pi
+    tD_all = reg.times(pts)[1]
     if len(tied) > MAX_EXACT:
+        # an even subsample, the coarse minimizer, and the tied candidates at the extremes
+        # of the reported ranges (so a plateau's ranges are those of the whole tie)
         keep = np.unique(np.linspace(0, len(tied) - 1, MAX_EXACT).round().astype(int))
-        tied = np.union1d(tied[keep], [int(np.argmin(J))])
+        ext = [tied[f(v[tied])] for v in (rad_all, thc_all, tD_all) for f in (np.argmin, np.argmax)]
+        tied = np.union1d(tied[keep], [int(np.argmin(J)), *ext])
     exact = np.array([guarding_arc(xi[k], r_D, t_A, wD).measure for k in tied])
     emin = float(exact.min())
     flat = tied[exact <= emin + FLAT_TOL]
@@ -137,10 +143,7 @@ def capture_point(
     fold = np.column_stack([pts[:, 0], np.abs(pts[:, 1])])
     spread = float(np.max(np.linalg.norm(fold[flat] - fold[flat[0]], axis=1)))
     if spread > PLATEAU_SPACINGS * boundary.spacing:
-        sel = pts[flat]
-        rads = np.hypot(sel[:, 0], sel[:, 1])
-        thc = np.mod(np.arctan2(sel[:, 1], sel[:, 0]) - psi[flat] + math.pi, 2 * math.pi) - math.pi
-        tD = reg.times(sel)[1]
+        rads, thc, tD = rad_all[flat], thc_all[flat], tD_all[flat]
         ranges = {
             "radius": (float(rads.min()), float(rads.max())),
             "theta_cap": (float(thc.min()), float(thc.max())),
