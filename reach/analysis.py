@@ -115,8 +115,8 @@ def analyze_reading(
         p2 = arc_cap.fraction
     elif cap.guarding_measure is not None:
         p2 = cap.guarding_measure / (2 * math.pi)
-        notes.append("p2* from the (constant) guarding-arc measure over all candidate "
-                     "capture points; the capture point itself is not unique")
+        notes.append("p2* is the minimum |theta_G|, attained along a stretch of the boundary "
+                     "(the capture point is not unique)")
     else:
         notes.append(f"no capture point: {cap.note}")
     chain = None
