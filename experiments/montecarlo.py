@@ -13,12 +13,12 @@ from __future__ import annotations
 
 import math
 import os
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
 
+from experiments.outputs import process_pool
 from reach.analysis import ReadingResult, analyze
 from reach.markov import outcomes_from_uniforms
 from reach.params import GameParams
@@ -151,7 +151,7 @@ def run_montecarlo(
                 violations += v
                 bar.update(1)
         else:
-            with ProcessPoolExecutor(workers) as ex:
+            with process_pool(workers) as ex:
                 for idx, (c, v) in zip(order, ex.map(_trajectory_trials, jobs), strict=True):
                     caps[idx] = c
                     violations += v

@@ -1,4 +1,4 @@
-"""Atomic output files: write to a temporary name in the same folder, then rename.
+"""Output files written atomically (temporary name, then rename), and a fork-safe process pool.
 
 A run that fails part-way leaves no partial file behind.
 """
@@ -34,3 +34,16 @@ def atomic_write(path: str | Path, write: Callable[[Path], object]) -> Path:
         tmp_path.unlink(missing_ok=True)
         raise
     return path
+
+
+def process_pool(workers: int):
+    """A process pool whose workers are started fresh ("spawn"), not forked.
+
+    The compiled kernels run on an OpenMP thread pool once a batch is large; GNU OpenMP
+    does not survive fork(), so a forked worker that runs a large batch is killed
+    ("fork() called from a process already using GNU OpenMP").
+    """
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    return ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"))

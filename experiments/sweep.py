@@ -17,12 +17,11 @@ import json
 import math
 import os
 from collections.abc import Iterable, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
-from experiments.outputs import atomic_write
+from experiments.outputs import atomic_write, process_pool
 
 __all__ = ["SweepResult", "SweepSpec", "evaluate_point", "run_sweep"]
 
@@ -255,7 +254,7 @@ def _execute(todo, readings, checks, workers, scheduler) -> Iterable[tuple[str, 
         for key, p in todo:
             yield key, evaluate_point(p, readings, checks)
         return
-    with ProcessPoolExecutor(workers) as ex:
+    with process_pool(workers) as ex:
         futs = {ex.submit(evaluate_point, p, readings, checks): key for key, p in todo}
         from concurrent.futures import as_completed
 

@@ -114,3 +114,15 @@ def test_point_keys_are_stable_and_distinct():
     keys = {point_key(p, ("head-on",), False) for p in pts}
     assert len(keys) == 4
     assert point_key(pts[0], ("head-on",), False) != point_key(pts[0], ("head-on",), True)
+
+
+def test_process_workers_survive_a_parent_that_used_the_parallel_kernels(tmp_path):
+    """GNU OpenMP does not survive fork(): workers must be spawned, not forked."""
+    import numpy as np
+
+    from reach.dubins import length_to_point
+
+    length_to_point((0.0, 0.0, 0.0), np.random.default_rng(0).uniform(-5, 5, (50_000, 2)), 1.0)
+    spec = SweepSpec((("nu", (0.7, 0.8)),), (), ("head-on",), checks=False)
+    res = run_sweep(spec, tmp_path / "sweep_spawn", workers=2)
+    assert res.n_computed == 2 and all(r["status"] == "ok" for r in res.rows)
