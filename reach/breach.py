@@ -1,0 +1,428 @@
+"""Breach certificates: intruder paths into the target with the largest certificate margin.
+
+A breach path runs from the intruder's configuration into the open target disk; it counts
+up to its first entry point (the intruder has breached there). Its certificate margin
+(:mod:`reach.certificate`) over that stretch, when positive, proves that no defender
+strategy can capture the intruder before it breaches: the engagement is lost for the
+defender whatever it does. Frame: that of the configurations and the target centre (the
+callers use the head-on local frame, target at the origin).
+
+The search (:func:`breach_search`) scores candidate families with the compiled event
+checks of :mod:`reach._lattice` (exact outside the defender's turning circles, where the
+margin decreases, and at every circle entry; sampled inside), refines the best of each
+family by Nelder-Mead over its continuous parameters, and re-certifies every reported
+path with :func:`reach.certificate.path_margin` (exact along the path):
+
+- ``point``: the intruder's shortest path to a point of the target circle (angle phi);
+- ``pose``: its shortest path to a pose on the target circle (angle phi, heading psi);
+- ``gate``: its shortest path to a pose on a defender turning circle (angle theta,
+  heading psi), then its shortest path to a point of the target circle (angle phi);
+- ``lattice``: the lattice paths of a :class:`reach.guaranteed.GuaranteedRegion` that
+  enter the target, the best by their running margin.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numba as nb
+import numpy as np
+from numpy.typing import ArrayLike
+from scipy.optimize import minimize
+
+from . import _kernels as K
+from . import _lattice as KL
+from .certificate import Margin, path_margin
+from .dubins import DubinsPath, DubinsTimeField, path_to_point, path_to_pose
+from .params import GameParams
+
+__all__ = ["BreachCandidate", "BreachSearch", "breach_search", "head_on_breach",
+           "truncate_at_disk"]
+
+_INSIDE_SAMPLES = 8  # samples per defender radius inside its circles
+
+
+@dataclass(frozen=True)
+class BreachCandidate:
+    """One breach path and its exact certificate.
+
+    Attributes
+    ----------
+    family : str
+        ``point``, ``pose``, ``gate`` or ``lattice``.
+    parameters : tuple of float
+        The family's parameters (point: phi; pose: phi, psi; gate: circle, theta, psi;
+        the gate family: circle, theta, psi, phi; lattice: state index), angles in rad.
+    path : DubinsPath
+        The path, truncated at its first entry into the target disk.
+    margin : Margin
+        Its certificate (exact along the path).
+    """
+
+    family: str
+    parameters: tuple[float, ...]
+    path: DubinsPath
+    margin: Margin
+
+    @property
+    def value(self) -> float:
+        return self.margin.value
+
+    @property
+    def entry(self) -> tuple[float, float]:
+        x, y, _ = self.path.end
+        return (x, y)
+
+
+@dataclass(frozen=True)
+class BreachSearch:
+    """Result of :func:`breach_search`.
+
+    Attributes
+    ----------
+    xi_A, xi_D : tuple of float
+    target_centre : tuple of float
+    target_radius : float
+    best : BreachCandidate or None
+        The largest certified margin found (None when no candidate enters the target).
+    by_family : dict of str to BreachCandidate
+        The best of each family.
+    n_candidates : int
+        Candidate paths scored.
+    n_positive : int
+        Of those, with a positive screening margin.
+    wall_time : float
+    """
+
+    xi_A: tuple[float, float, float]
+    xi_D: tuple[float, float, float]
+    target_centre: tuple[float, float]
+    target_radius: float
+    best: BreachCandidate | None
+    by_family: dict = field(default_factory=dict)
+    n_candidates: int = 0
+    n_positive: int = 0
+    wall_time: float = 0.0
+
+    @property
+    def breached(self) -> bool:
+        """True when a breach path with a positive certified margin was found."""
+        return self.best is not None and self.best.value > 0.0
+
+    @property
+    def margin(self) -> float:
+        return math.nan if self.best is None else self.best.value
+
+
+# ----------------------------------------------------------------------- compiled scoring
+
+
+@nb.njit(cache=True, nogil=True)
+def _first_entry(x, y, psi, R, k1, l1, k2, l2, k3, l3, tc):
+    """Arc length of the first entry into the target disk tc = (cx, cy, r), or -1."""
+    hits = np.empty(4)
+    cx_, cy_, cp_ = x, y, psi
+    off = 0.0
+    best = -1.0
+    if (x - tc[0]) ** 2 + (y - tc[1]) ** 2 < tc[2] ** 2:
+        return 0.0
+    for seg in range(3):
+        k = k1 if seg == 0 else (k2 if seg == 1 else k3)
+        ln = l1 if seg == 0 else (l2 if seg == 1 else l3)
+        if ln <= 0.0:
+            continue
+        nh = KL._hits(cx_, cy_, cp_, R, k, ln, tc[0], tc[1], tc[2], hits, 0)
+        for q in range(nh):
+            if best < 0.0 or off + hits[q] < best:
+                best = off + hits[q]
+        if best >= 0.0:
+            return best
+        cx_, cy_, cp_ = KL._advance(cx_, cy_, cp_, R, k, ln)
+        off += ln
+    return best
+
+
+@nb.njit(cache=True, nogil=True)
+def _truncated(k1, l1, k2, l2, k3, l3, s):
+    a1 = min(l1, s)
+    a2 = min(l2, max(s - l1, 0.0))
+    a3 = min(l3, max(s - l1 - l2, 0.0))
+    return k1, a1, k2, a2, k3, a3
+
+
+@nb.njit(cache=True, nogil=True)
+def _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, gpsi):
+    """(margin up to the target entry or -inf if none, entered?, end state, time) of the
+    shortest path to the pose (gx, gy, gpsi)."""
+    lx, ly = K._to_local(xA, yA, psiA, gx, gy, RA)
+    L, w, t, p, q = K.pose_word(lx, ly, gpsi - psiA, True)
+    kk = KL._POSE_KINDS[w]
+    l1, l2, l3 = t * RA, p * RA, q * RA
+    s = _first_entry(xA, yA, psiA, RA, kk[0], l1, kk[1], l2, kk[2], l3, tc)
+    n = max(2, int(math.ceil(L * RA / dfd[3] * 8)))
+    if s >= 0.0:
+        a = _truncated(kk[0], l1, kk[1], l2, kk[2], l3, s)
+        lo, _ = KL.piece_margin(xA, yA, psiA, RA, a[0], a[1], a[2], a[3], a[4], a[5], 0.0, nu,
+                                dfd, n, -1e300)
+        return lo, True, s / nu
+    lo, _ = KL.piece_margin(xA, yA, psiA, RA, kk[0], l1, kk[1], l2, kk[2], l3, 0.0, nu, dfd, n,
+                            -1e300)
+    return lo, False, L * RA / nu
+
+
+@nb.njit(cache=True, nogil=True)
+def _point_leg_score(ax, ay, apsi, t0, RA, nu, dfd, tc, px, py):
+    """Margin of the shortest leg from (ax, ay, apsi) at time t0 towards (px, py), up to its
+    first entry into the target disk (-1e300 when it does not enter)."""
+    k1, l1, k2, l2, L = KL.leg(ax, ay, apsi, RA, px, py)
+    s = _first_entry(ax, ay, apsi, RA, k1, l1, k2, l2, 0, 0.0, tc)
+    if s < 0.0:
+        return -1e300
+    a = _truncated(k1, l1, k2, l2, 0, 0.0, s)
+    n = max(2, int(math.ceil(s / dfd[3] * 8)))
+    lo, _ = KL.piece_margin(ax, ay, apsi, RA, a[0], a[1], a[2], a[3], 0, 0.0, t0, nu, dfd, n,
+                            -1e300)
+    return lo
+
+
+@nb.njit(cache=True, nogil=True)
+def _gate_score(xA, yA, psiA, RA, nu, dfd, tc, c, theta, psi, phi):
+    RD = dfd[3]
+    gx = dfd[5 + 2 * c] + RD * (1.0 + 1e-9) * math.cos(theta)
+    gy = dfd[6 + 2 * c] + RD * (1.0 + 1e-9) * math.sin(theta)
+    a, entered, T = _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, psi)
+    if entered:
+        return a
+    b = _point_leg_score(gx, gy, psi, T, RA, nu, dfd, tc, tc[0] + tc[2] * math.cos(phi),
+                         tc[1] + tc[2] * math.sin(phi))
+    return min(a, b)
+
+
+@nb.njit(cache=True, nogil=True, parallel=True)
+def _score_poses(xA, yA, psiA, RA, nu, dfd, tc, phi, psi):
+    out = np.empty(phi.shape[0])
+    for i in nb.prange(phi.shape[0]):
+        gx = tc[0] + tc[2] * math.cos(phi[i])
+        gy = tc[1] + tc[2] * math.sin(phi[i])
+        v, entered, _ = _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, psi[i])
+        out[i] = v if entered else -1e300
+    return out
+
+
+@nb.njit(cache=True, nogil=True, parallel=True)
+def _score_points(xA, yA, psiA, RA, nu, dfd, tc, phi):
+    out = np.empty(phi.shape[0])
+    for i in nb.prange(phi.shape[0]):
+        out[i] = _point_leg_score(xA, yA, psiA, 0.0, RA, nu, dfd, tc,
+                                  tc[0] + tc[2] * math.cos(phi[i]),
+                                  tc[1] + tc[2] * math.sin(phi[i]))
+    return out
+
+
+@nb.njit(cache=True, nogil=True, parallel=True)
+def _score_gates(xA, yA, psiA, RA, nu, dfd, tc, circ, theta, psi, phi):
+    out = np.empty(theta.shape[0])
+    for i in nb.prange(theta.shape[0]):
+        out[i] = _gate_score(xA, yA, psiA, RA, nu, dfd, tc, circ[i], theta[i], psi[i], phi[i])
+    return out
+
+
+# ----------------------------------------------------------------------- paths and search
+
+
+def truncate_at_disk(
+    path: DubinsPath, centre: ArrayLike, radius: float, step: float | None = None
+) -> DubinsPath | None:
+    """``path`` cut at its first entry into the open disk (None when it never enters).
+
+    The entry is located on samples every ``step`` (default radius_path / 50) and refined
+    by bisection to 1e-13.
+    """
+    c = np.asarray(centre, float)
+    step = path.radius / 50 if step is None else step
+    n = max(int(math.ceil(path.length / step)), 1)
+    u = np.linspace(0.0, path.length, n + 1)
+    xy = path.at(u)[:, :2]
+    ins = np.hypot(xy[:, 0] - c[0], xy[:, 1] - c[1]) < radius
+    k = np.flatnonzero(ins)
+    if k.size == 0:
+        return None
+    k = int(k[0])
+    if k == 0:
+        return DubinsPath(path.start, path.radius, path.word[:1], (0.0,))
+    a, b = float(u[k - 1]), float(u[k])
+    while b - a > 1e-13 * max(1.0, path.length):
+        m = 0.5 * (a + b)
+        x, y = path.at(np.array([m]))[0, :2]
+        if math.hypot(x - c[0], y - c[1]) < radius:
+            b = m
+        else:
+            a = m
+    word, segs, acc = [], [], 0.0
+    for ch, sg in zip(path.word, path.segments, strict=True):
+        take = min(sg, b - acc)
+        if take <= 0:
+            break
+        word.append(ch)
+        segs.append(take)
+        acc += take
+    return DubinsPath(path.start, path.radius, "".join(word), tuple(segs))
+
+
+def _concat(a: DubinsPath, b: DubinsPath) -> DubinsPath:
+    return DubinsPath(a.start, a.radius, a.word + b.word, a.segments + b.segments)
+
+
+def _certify(family, params_, path, tc, speed_A, field_D, xi_D):
+    tr = truncate_at_disk(path, tc[:2], tc[2])
+    if tr is None:
+        return None
+    return BreachCandidate(family, tuple(float(v) for v in params_), tr,
+                           path_margin(tr, speed_A, field_D, xi_D))
+
+
+def breach_search(
+    xi_A: ArrayLike,
+    xi_D: ArrayLike,
+    field_A: DubinsTimeField,
+    field_D: DubinsTimeField,
+    target_centre: ArrayLike,
+    target_radius: float,
+    *,
+    n_angles: int = 180,
+    n_headings: int = 64,
+    n_aims: int = 24,
+    lattice=None,
+    n_refine: int = 3,
+) -> BreachSearch:
+    """Search intruder paths into the target disk for the largest certificate margin.
+
+    Parameters
+    ----------
+    xi_A, xi_D : array_like, shape (3,)
+        Intruder and defender configurations at time 0 (one frame).
+    field_A, field_D : DubinsTimeField
+    target_centre : array_like, shape (2,)
+    target_radius : float
+    n_angles : int
+        Target-circle angles phi (point, pose families) and defender-circle angles theta
+        (gate family, every other one) on the grids.
+    n_headings : int
+        Headings psi on the grids (pose family; every other one for the gate family, whose
+        gate angles are every other phi).
+    n_aims : int
+        Target-circle points the gate family's second leg aims at.
+    lattice : GuaranteedRegion, optional
+        Adds the ``lattice`` family (its paths that enter the target).
+    n_refine : int
+        Grid candidates per family refined by Nelder-Mead.
+    """
+    t0 = time.perf_counter()
+    xi_A = tuple(float(v) for v in np.asarray(xi_A, float))
+    xi_D = tuple(float(v) for v in np.asarray(xi_D, float))
+    tc = np.array([*np.asarray(target_centre, float), float(target_radius)])
+    dfd = KL.defender_array(xi_D, field_D.radius, field_D.speed)
+    RA, nu = field_A.radius, field_A.speed
+    args = (xi_A[0], xi_A[1], xi_A[2], RA, nu, dfd, tc)
+    phi = -math.pi + 2 * math.pi * np.arange(n_angles) / n_angles
+    psi = -math.pi + 2 * math.pi * np.arange(n_headings) / n_headings
+
+    def centre_pt(f):
+        return (tc[0] + tc[2] * math.cos(f), tc[1] + tc[2] * math.sin(f))
+
+    families = {}
+    # point
+    s_pt = _score_points(*args, phi)
+    families["point"] = (s_pt, [(f,) for f in phi])
+    # pose
+    PH, PS = np.meshgrid(phi, psi, indexing="ij")
+    s_po = _score_poses(*args, PH.ravel().copy(), PS.ravel().copy())
+    families["pose"] = (s_po, list(zip(PH.ravel(), PS.ravel(), strict=True)))
+    # gate: every gate pose, aimed at n_aims points of the target circle
+    aims = -math.pi + 2 * math.pi * np.arange(n_aims) / n_aims
+    th_g = -math.pi + 2 * math.pi * np.arange(n_angles // 2) / (n_angles // 2)
+    C, TH, GS, AI = np.meshgrid(np.array([0, 1]), th_g, psi[::2], aims, indexing="ij")
+    s_ga = _score_gates(*args, C.ravel().astype(np.int64), TH.ravel().copy(), GS.ravel().copy(),
+                        AI.ravel().copy())
+    families["gate"] = (s_ga, list(zip(C.ravel(), TH.ravel(), GS.ravel(), AI.ravel(),
+                                       strict=True)))
+    n_cand = len(s_pt) + len(s_po) + len(s_ga)
+    n_pos = int((s_pt > 0).sum() + (s_po > 0).sum() + (s_ga > 0).sum())
+
+    def build(family, prm):
+        if family == "point":
+            return path_to_point(xi_A, centre_pt(prm[0]), RA)
+        if family == "pose":
+            return path_to_pose(xi_A, (*centre_pt(prm[0]), prm[1]), RA)
+        c, th, ps, ai = int(prm[0]), prm[1], prm[2], prm[3]
+        gx = dfd[5 + 2 * c] + dfd[3] * (1 + 1e-9) * math.cos(th)
+        gy = dfd[6 + 2 * c] + dfd[3] * (1 + 1e-9) * math.sin(th)
+        a = path_to_pose(xi_A, (gx, gy, ps), RA)
+        return _concat(a, path_to_point((gx, gy, ps), centre_pt(ai), RA))
+
+    def score(family, prm):
+        if family == "point":
+            return float(_score_points(*args, np.array([prm[0]]))[0])
+        if family == "pose":
+            return float(_score_poses(*args, np.array([prm[0]]), np.array([prm[1]]))[0])
+        return float(_score_gates(*args, np.array([int(prm[0])], np.int64), np.array([prm[1]]),
+                                  np.array([prm[2]]), np.array([prm[3]]))[0])
+
+    by_family = {}
+    for name, (sc, prms) in families.items():
+        best = None
+        for i in np.argsort(-sc, kind="stable")[:n_refine]:
+            if sc[i] <= -1e299:
+                continue
+            prm = tuple(float(v) for v in prms[i])
+            if name == "gate":
+                c = prm[0]
+                res = minimize(lambda z, c=c: -score("gate", (c, *z)), prm[1:],
+                               method="Nelder-Mead", options={"xatol": 1e-10, "fatol": 1e-13})
+                prm = (c, *res.x)
+            else:
+                res = minimize(lambda z, name=name: -score(name, tuple(z)), prm,
+                               method="Nelder-Mead", options={"xatol": 1e-10, "fatol": 1e-13})
+                prm = tuple(res.x)
+            cand = _certify(name, prm, build(name, prm), tc, nu, field_D, xi_D)
+            if cand is not None and (best is None or cand.value > best.value):
+                best = cand
+        if best is not None:
+            by_family[name] = best
+    if lattice is not None:
+        best = _lattice_best(lattice, tc, nu, field_D, xi_D, n_refine)
+        if best is not None:
+            by_family["lattice"] = best
+    overall = max(by_family.values(), key=lambda c: c.value, default=None)
+    return BreachSearch(xi_A, xi_D, (float(tc[0]), float(tc[1])), float(tc[2]), overall,
+                        by_family, n_cand, n_pos, time.perf_counter() - t0)
+
+
+def _lattice_best(region, tc, nu, field_D, xi_D, n_best):
+    r = np.hypot(region.x - tc[0], region.y - tc[1])
+    ins = r < tc[2]
+    par = np.maximum(region.parent, 0)
+    first = np.flatnonzero(ins & ~ins[par] & (region.parent >= 0))
+    if first.size == 0:
+        return None
+    best = None
+    for s in first[np.argsort(-region.margin[first], kind="stable")][:n_best]:
+        cand = _certify("lattice", (float(s),), region.path_to_state(int(s)), tc, nu, field_D,
+                        xi_D)
+        if cand is not None and (best is None or cand.value > best.value):
+            best = cand
+    return best
+
+
+def head_on_breach(params: GameParams, r: float, lattice=None, **kw) -> BreachSearch:
+    """:func:`breach_search` at the head-on engagement with the defender at radius ``r``
+    (local frame: target disk of radius r_T at the origin)."""
+    from .engagement import head_on
+
+    e = head_on(params, r)
+    return breach_search(e.xi_A_local, e.xi_D_local, DubinsTimeField(params.nu, params.omega_A),
+                         DubinsTimeField(1.0, params.omega_D), (0.0, 0.0), params.r_T,
+                         lattice=lattice, **kw)
+
