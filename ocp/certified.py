@@ -71,7 +71,7 @@ __all__ = [
     "td_surrogate",
 ]
 
-DEFAULT_CERTIFIED_MESH = Mesh(intervals=10, degree=3)
+DEFAULT_CERTIFIED_MESH = Mesh(intervals=20, degree=3)
 ENDPOINT_TOL = 1e-6
 """Largest accepted endpoint miss of the exactly replayed control, in intruder radii."""
 TIE_BREAK = 1e-4
@@ -169,7 +169,7 @@ def td_surrogate(
     field_D: DubinsTimeField,
     lower: ArrayLike,
     upper: ArrayLike,
-    spacing: float = 0.025,
+    spacing: float = 0.0125,
 ) -> TDSurrogate:
     """Build the t_D surrogates; the outside one over the window [lower, upper]."""
     xi_D = tuple(float(v) for v in np.asarray(xi_D, float))

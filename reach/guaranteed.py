@@ -449,6 +449,13 @@ class GuaranteedRegion:
         k = int(np.argmin(d))
         return (float(v[k, 0]), float(v[k, 1])), float(d[k])
 
+    def cell_loops(self) -> tuple[Loop, ...]:
+        """Boundary of the reached cells alone (no anchor field): vertices half-way between a
+        reached and an unreached cell centre; the plain lattice's answer."""
+        if "cell_loops" not in self._cache:
+            self._cache["cell_loops"] = tuple(_cell_loops(self))
+        return self._cache["cell_loops"]
+
     def meets_disk(self, centre: ArrayLike, radius: float) -> bool:
         """Whether G meets the open disk (by the boundary, or the centre lying in G)."""
         return self.closest_to(centre)[1] < radius

@@ -1,0 +1,328 @@
+"""Lattice (a) against the path-constrained OCP (b) on the guaranteed region G.
+
+For one head-on engagement (local frame) and a list of lattice resolutions:
+
+- **Boundary points.** ``n_boundary`` points are drawn (seeded) on the boundary of G from the
+  finest lattice, half on the stretches where G's boundary is not C's (where the path
+  constraint matters: the region behind the defender), half uniformly, plus the point of G
+  farthest along -x (the tip that sets the guaranteed r_D*). Along each point's outward normal
+  the OCP's largest certified margin M(delta) is evaluated at ``offsets`` and its sign change
+  refined by Brent's method: that is the OCP boundary point.
+- **Classification.** At every evaluated point p = base + delta n, the OCP says p in G iff it
+  found a path with exact certificate margin > 0; each lattice says p in G iff its anchor
+  field is > 0. Both are certificates (inner approximations), so a disagreement means one of
+  them missed a certified path.
+- **Boundary distance.** The distance from each OCP boundary point to each lattice's
+  boundary polygon.
+
+Each resolution is reported twice: ``cells`` (the plain lattice: reached cells, their
+indicator's contour; timing without the boundary step) and ``field`` (with the anchor
+field and its traced boundary, :mod:`reach.guaranteed`).
+
+``run_study`` returns a :class:`GuaranteedStudy`; ``format_study`` prints the tables.
+``python -m experiments.guaranteed_study [--quick]`` runs the paper's engagement.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+from scipy.spatial import cKDTree
+
+from reach.dubins import DubinsTimeField
+from reach.engagement import engagement_radius, head_on
+from reach.guaranteed import GuaranteedRegion, LatticeResolution, head_on_guaranteed
+from reach.params import GameParams
+
+__all__ = [
+    "DEFAULT_RESOLUTIONS",
+    "BoundaryProbe",
+    "GuaranteedStudy",
+    "ResolutionRow",
+    "format_study",
+    "run_study",
+    "study_to_json",
+]
+
+DEFAULT_RESOLUTIONS = (
+    LatticeResolution(0.1, 16),
+    LatticeResolution(0.07, 24),
+    LatticeResolution(0.05, 32),
+    LatticeResolution(0.025, 64),
+)
+
+
+@dataclass(frozen=True)
+class BoundaryProbe:
+    """One boundary point of the reference lattice and what the OCP says along its normal.
+
+    Attributes
+    ----------
+    base : tuple of float
+        The boundary point (local frame).
+    normal : tuple of float
+        Outward unit normal there.
+    kind : str
+        ``"constrained"`` (G's boundary away from C's), ``"uniform"`` or ``"tip"``.
+    offsets : tuple of float
+        Signed offsets delta evaluated (length, > 0 outward).
+    ocp_margin : tuple of float
+        The OCP's largest exact certificate margin at base + delta n (time; NaN when no
+        seed converged).
+    ocp_offset : float or None
+        The OCP boundary: the root of the margin along the normal (None without a sign
+        change).
+    lattice_in : dict of str to tuple of bool
+        Per "resolution method" label (method ``field``: the anchor field; ``cells``: the
+        reached cells alone): the lattice's classification at each offset.
+    distance : dict of str to float
+        Per label: distance from the OCP boundary point to that lattice boundary polygon.
+    """
+
+    base: tuple[float, float]
+    normal: tuple[float, float]
+    kind: str
+    offsets: tuple[float, ...]
+    ocp_margin: tuple[float, ...]
+    ocp_offset: float | None
+    lattice_in: dict
+    distance: dict
+
+
+@dataclass(frozen=True)
+class ResolutionRow:
+    """Per-resolution figures: timing, size, agreement with the OCP, boundary distance."""
+
+    label: str
+    spacing: float
+    headings: int
+    n_states: int
+    search_seconds: float
+    boundary_seconds: float
+    total_seconds: float
+    area: float
+    tip_x: float
+    n_points: int
+    n_agree: int
+    distance_median: float
+    distance_p90: float
+    distance_max: float
+
+    @property
+    def agreement(self) -> float:
+        return self.n_agree / self.n_points if self.n_points else math.nan
+
+
+@dataclass(frozen=True)
+class GuaranteedStudy:
+    params: GameParams
+    r: float
+    rows: tuple[ResolutionRow, ...]
+    probes: tuple[BoundaryProbe, ...]
+    ocp_solves: int
+    ocp_seconds: float
+    seed: int
+
+
+def _normals(v: np.ndarray) -> np.ndarray:
+    t = np.roll(v, -1, axis=0) - np.roll(v, 1, axis=0)
+    n = np.column_stack([t[:, 1], -t[:, 0]])
+    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
+
+
+def _dense(loops, step):
+    pts = []
+    for lp in loops:
+        v = np.vstack([lp.vertices, lp.vertices[:1]])
+        for a, b in zip(v[:-1], v[1:], strict=True):
+            n = max(1, int(math.ceil(np.linalg.norm(b - a) / step)))
+            pts.append(a + (b - a) * np.linspace(0, 1, n, endpoint=False)[:, None])
+    return np.vstack(pts) if pts else np.empty((0, 2))
+
+
+def _pick(region: GuaranteedRegion, c_loops, n, rng):
+    """(base, normal, kind) of n boundary points: half where G's boundary is not C's."""
+    V = np.concatenate([lp.vertices for lp in region.loops])
+    N = np.concatenate([_normals(lp.vertices) for lp in region.loops])
+    dC, _ = cKDTree(_dense(c_loops, region.spacing / 10)).query(V)
+    constrained = np.flatnonzero(dC > 2 * region.spacing)
+    out = []
+    k_tip = int(np.argmin(V[:, 0]))
+    out.append((V[k_tip], np.array([-1.0, 0.0]), "tip"))
+    n_c = n // 2 if constrained.size else 0
+    for k in rng.choice(constrained, size=min(n_c, constrained.size), replace=False):
+        out.append((V[k], N[k], "constrained"))
+    for k in rng.choice(len(V), size=n - n_c, replace=False):
+        out.append((V[k], N[k], "uniform"))
+    return out
+
+
+def run_study(
+    params: GameParams | None = None,
+    r: float | None = None,
+    resolutions=DEFAULT_RESOLUTIONS,
+    *,
+    n_boundary: int = 16,
+    offsets: tuple[float, ...] = (-0.04, -0.015, 0.015, 0.04),
+    seed: int = 0,
+    max_seeds: int = 6,
+    progress: bool = False,
+) -> GuaranteedStudy:
+    """Compare the lattice at ``resolutions`` with the OCP (module docstring).
+
+    The last resolution is the reference whose boundary supplies the probe points.
+    """
+    from ocp.certified import solve_certified, td_surrogate
+
+    params = GameParams.paper() if params is None else params
+    if r is None:
+        r = float(engagement_radius(params, "head-on").r_D)
+    regions = []
+    for res in resolutions:
+        regions.append(head_on_guaranteed(params, r, res))
+        if progress:
+            print(f"lattice {res.label()}: {regions[-1].timings['total']:.1f} s", flush=True)
+    ref = regions[-1]
+    e = head_on(params, r)
+    C = e.region("local").boundary()
+    rng = np.random.default_rng(seed)
+    picks = _pick(ref, C.loops, n_boundary, rng)
+    fA = DubinsTimeField(params.nu, params.omega_A)
+    fD = DubinsTimeField(1.0, params.omega_D)
+    v = C.vertices()
+    sur = td_surrogate(e.xi_D_local, fD, v.min(0) - 2.0, v.max(0) + 2.0)
+    t0 = time.perf_counter()
+    n_solve = [0]
+
+    def M(p):
+        n_solve[0] += 1
+        res = solve_certified(e.xi_A_local, fA, sur, p, max_seeds=max_seeds)
+        return res.margin
+
+    dense = {}
+    for res, g in zip(resolutions, regions, strict=True):
+        dense[res.label() + " field"] = cKDTree(_dense(g.loops, g.spacing / 20))
+        dense[res.label() + " cells"] = cKDTree(_dense(g.cell_loops(), g.spacing / 20))
+    probes = []
+    for i, (base, nrm, kind) in enumerate(picks):
+        offs = list(offsets)
+        ms = [M(base + d * nrm) for d in offs]
+        root = None
+        sgn = [math.isfinite(m) and m > 0 for m in ms]
+        for a in range(len(offs) - 1):
+            if sgn[a] and not sgn[a + 1] and math.isfinite(ms[a + 1]):
+                root = brentq(lambda d, nrm=nrm, base=base: M(base + d * nrm),
+                              offs[a], offs[a + 1], xtol=2e-4)
+                break
+        pts = np.array([base + d * nrm for d in offs])
+        lat = {}
+        for res, g in zip(resolutions, regions, strict=True):
+            for meth in ("field", "cells"):
+                lat[f"{res.label()} {meth}"] = tuple(bool(x) for x in g.contains(pts, meth))
+        dist = {}
+        if root is not None:
+            q = base + root * nrm
+            dist = {k: float(tree.query(q)[0]) for k, tree in dense.items()}
+        probes.append(BoundaryProbe(tuple(float(x) for x in base),
+                                    tuple(float(x) for x in nrm), kind, tuple(offs),
+                                    tuple(float(m) for m in ms),
+                                    None if root is None else float(root), lat, dist))
+        if progress:
+            print(f"probe {i + 1}/{len(picks)} {kind} at ({base[0]:.3f}, {base[1]:.3f}): "
+                  f"OCP boundary offset {root}", flush=True)
+    rows = []
+    for (res, g), meth in ((rg, m) for m in ("cells", "field")
+                           for rg in zip(resolutions, regions, strict=True)):
+        lab = f"{res.label()} {meth}"
+        agree = total = 0
+        for pr in probes:
+            for m, li in zip(pr.ocp_margin, pr.lattice_in[lab], strict=True):
+                if not math.isfinite(m):
+                    continue
+                total += 1
+                agree += (m > 0) == li
+        d = np.array([pr.distance[lab] for pr in probes if lab in pr.distance])
+        loops = g.loops if meth == "field" else g.cell_loops()
+        V = np.concatenate([lp.vertices for lp in loops])
+        area = float(sum(lp.signed_area for lp in loops))
+        bsec = g.timings["boundary"] if meth == "field" else 0.0
+        rows.append(ResolutionRow(
+            lab, res.spacing, res.headings, g.n_states, g.timings["search"], bsec,
+            g.timings["window"] + g.timings["search"] + bsec, area, float(V[:, 0].min()), total,
+            agree, *(float(np.percentile(d, q)) if d.size else math.nan for q in (50, 90, 100)),
+        ))
+    return GuaranteedStudy(params, float(r), tuple(rows), tuple(probes), n_solve[0],
+                           time.perf_counter() - t0, seed)
+
+
+def study_to_json(st: GuaranteedStudy) -> dict:
+    def f(x):
+        return None if x is None or not math.isfinite(x) else float(x)
+
+    return {
+        "params": st.params.as_dict(),
+        "r": st.r,
+        "seed": st.seed,
+        "ocp_solves": st.ocp_solves,
+        "ocp_seconds": st.ocp_seconds,
+        "rows": [{**{k: (f(v) if isinstance(v, float) else v) for k, v in vars(row).items()},
+                  "agreement": f(row.agreement)} for row in st.rows],
+        "probes": [{"base": list(p.base), "normal": list(p.normal), "kind": p.kind,
+                    "offsets": list(p.offsets), "ocp_margin": [f(m) for m in p.ocp_margin],
+                    "ocp_offset": f(p.ocp_offset),
+                    "lattice_in": {k: list(v) for k, v in p.lattice_in.items()},
+                    "distance": p.distance} for p in st.probes],
+    }
+
+
+def format_study(st: GuaranteedStudy) -> str:
+    head = ("resolution", "states", "search s", "boundary s", "total s", "area G", "tip x",
+            "agree", "dist med", "dist p90", "dist max")
+    lines = [head]
+    for r in st.rows:
+        lines.append((r.label, str(r.n_states), f"{r.search_seconds:.2f}",
+                      f"{r.boundary_seconds:.2f}", f"{r.total_seconds:.2f}", f"{r.area:.4f}",
+                      f"{r.tip_x:.4f}", f"{r.n_agree}/{r.n_points}", f"{r.distance_median:.4f}",
+                      f"{r.distance_p90:.4f}", f"{r.distance_max:.4f}"))
+    w = [max(len(x[i]) for x in lines) for i in range(len(head))]
+    out = ["  ".join(c.ljust(k) for c, k in zip(row, w, strict=True)) for row in lines]
+    out.insert(1, "  ".join("-" * k for k in w))
+    n_root = sum(p.ocp_offset is not None for p in st.probes)
+    out.append("")
+    out.append(f"engagement r = {st.r:.6g}; {len(st.probes)} boundary probes ({n_root} with an "
+               f"OCP boundary point), {st.ocp_solves} OCP solves in {st.ocp_seconds:.0f} s")
+    out.append("agree: lattice and OCP classifications equal at the probe offsets; dist: "
+               "distance from the OCP boundary point to the lattice boundary polygon")
+    return "\n".join(out)
+
+
+def main(argv=None) -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="two coarse resolutions, 6 probes")
+    ap.add_argument("--json", help="also write the study as JSON to this file")
+    a = ap.parse_args(argv)
+    if a.quick:
+        st = run_study(resolutions=(LatticeResolution(0.07, 24), LatticeResolution(0.05, 32)),
+                       n_boundary=6, progress=True)
+    else:
+        st = run_study(progress=True)
+    print(format_study(st))
+    if a.json:
+        import json
+        from pathlib import Path
+
+        from .outputs import atomic_write
+
+        atomic_write(Path(a.json), lambda p: p.write_text(json.dumps(study_to_json(st),
+                                                                     indent=1)))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

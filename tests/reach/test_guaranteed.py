@@ -1,0 +1,180 @@
+"""Tests for reach.guaranteed (the lattice's G), reach.breach and their agreement with the OCP.
+
+Oracles: the closed-form minimum times (G is inside C), exact re-certification of every
+reported path by :func:`reach.certificate.path_margin`, the intruder's own shortest paths
+(a point they certify must lie in G), the translation property G(r) = G(0) + (r, 0) behind
+the guaranteed r_D*, and the path-constrained OCP of :mod:`ocp.certified` on a few points.
+Small lattices (h = 0.1, K = 16), seeded samples.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+import pytest
+
+from reach.breach import head_on_breach, truncate_at_disk
+from reach.certificate import path_margin
+from reach.dubins import DubinsTimeField, length_to_point, path_to_point
+from reach.guaranteed import LatticeResolution, head_on_guaranteed
+from reach.params import GameParams
+
+P = GameParams.paper()
+RES = LatticeResolution(0.1, 16)
+R_PAPER = 25 / 3  # the paper's engagement radius (head-on reading)
+FD = DubinsTimeField(1.0, P.omega_D)
+OTHER = GameParams(r_T=5.358, rho_T=12.648, rho_A=4.915, nu=0.606, omega_A=1.803,
+                   omega_D=1.187)
+
+
+@functools.cache
+def region(which="paper"):
+    if which == "paper":
+        return head_on_guaranteed(P, R_PAPER, RES)
+    return head_on_guaranteed(OTHER, 3.0, RES)
+
+
+@pytest.mark.parametrize("which", ["paper", "other"])
+def test_G_is_inside_C(which):
+    g = region(which)
+    params = P if which == "paper" else OTHER
+    pts = g.node_positions()
+    tA, _ = length_to_point(np.asarray(g.xi_A), pts, params.R_A)
+    tA = tA / params.nu
+    tD, _ = FD.__class__(1.0, params.omega_D)(g.xi_D, pts)
+    s = g.times
+    assert np.all(tA <= s + 1e-9)  # the node is reached at s, never before the minimum time
+    assert np.all(s < tD)  # ... and strictly before the defender can be there
+    assert not g.truncated
+
+
+@pytest.mark.parametrize("which", ["paper", "other"])
+def test_lattice_paths_are_certified_exactly(which):
+    g = region(which)
+    params = P if which == "paper" else OTHER
+    fD = DubinsTimeField(1.0, params.omega_D)
+    rng = np.random.default_rng(11)
+    for i in rng.choice(g.n_states, 40, replace=False):
+        path = g.path_to_state(int(i))
+        x, y, _ = path.end
+        assert math.hypot(x - g.x[i], y - g.y[i]) < 1e-9
+        assert path.length == pytest.approx(g.steps[i] * g.primitive_length, rel=1e-12)
+        m = path_margin(path, params.nu, fD, g.xi_D)
+        assert m.value > 0
+        assert m.value >= g.margin[i] - 1e-6  # the kernels' running margin is not optimistic
+
+
+def test_shortest_path_certified_points_are_in_G():
+    g = region()
+    rng = np.random.default_rng(5)
+    V = g.vertices()
+    pts = rng.uniform(V.min(0), V.max(0), (300, 2))
+    n = 0
+    for q in pts:
+        m = path_margin(path_to_point(g.xi_A, q, P.R_A), P.nu, FD, g.xi_D).value
+        if m > 1e-9:
+            n += 1
+            assert g.contains(q[None])[0], (q, m)
+            if m > 0.3:  # at the lattice's resolution (K = 16 headings: paths a few % longer
+                # than the shortest), the plain lattice reaches it too, within two cells
+                i, j = g.cell_index(q)
+                nx, ny = g.shape
+                near = g.reached[max(j - 2, 0):min(j + 3, ny), max(i - 2, 0):min(i + 3, nx)]
+                assert near.any(), q
+    assert n > 50
+
+
+def test_field_paths_are_certified_exactly():
+    g = region()
+    rng = np.random.default_rng(6)
+    V = g.vertices()
+    pts = rng.uniform(V.min(0), V.max(0), (200, 2))
+    f, _ = g.certified_margin(pts)
+    inside = pts[f > 0][:30]
+    assert len(inside) >= 20
+    for q in inside:
+        path, fq = g.path_to(q)
+        x, y, _ = path.end
+        assert math.hypot(x - q[0], y - q[1]) < 1e-7
+        assert path_margin(path, P.nu, FD, g.xi_D).value > 0
+
+
+def test_boundary_separates_field_signs():
+    g = region()
+    assert g.boundary_kind == "field" and g.loops
+    for lp in g.loops:
+        v = lp.vertices
+        t = np.roll(v, -1, 0) - np.roll(v, 1, 0)
+        nrm = np.column_stack([t[:, 1], -t[:, 0]])
+        nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
+        out, _ = g.certified_margin(v + g.spacing * nrm)
+        ins, _ = g.certified_margin(v - g.spacing * nrm)
+        need = 0.9 if lp.is_hole else 0.98
+        assert (out <= 0).mean() >= need and (ins > 0).mean() >= need
+    assert 0 < g.area <= head_on_area_C() + 1e-6
+
+
+@functools.cache
+def head_on_area_C():
+    from reach.engagement import head_on
+
+    return head_on(P, R_PAPER).region("local").boundary().area
+
+
+def test_breach_of_the_paper_engagement():
+    b = head_on_breach(P, R_PAPER, n_angles=90, n_headings=32, n_aims=12)
+    assert b.breached and b.margin > 0.2
+    best = b.best
+    # the reported path is exactly re-certified and ends on the target circle
+    assert path_margin(best.path, P.nu, FD, b.xi_D).value == pytest.approx(best.value, abs=1e-9)
+    x, y, _ = best.path.end
+    assert math.hypot(x, y) == pytest.approx(P.r_T, abs=1e-9)
+
+
+def test_translation_behind_the_guaranteed_radius():
+    # G(r) = G(0) + (r, 0): the tip of G at r = 0 sets where G leaves the target
+    g0 = head_on_guaranteed(P, 0.0, RES, boundary="cells")
+    tip = g0.x.min()
+    g1 = region()
+    assert g1.x.min() == pytest.approx(tip + R_PAPER, abs=2 * RES.spacing)
+    # just below the radius where the tip touches the target, a certified breach exists
+    r_touch = P.r_T - tip
+    assert head_on_breach(P, r_touch - 0.3, n_angles=60, n_headings=24, n_aims=8).breached
+
+
+def test_truncate_at_disk():
+    path = path_to_point((15.0, 0.0, math.pi), (0.0, 0.0), P.R_A)
+    tr = truncate_at_disk(path, (0.0, 0.0), 10.0)
+    x, y, _ = tr.end
+    assert math.hypot(x, y) == pytest.approx(10.0, abs=1e-9)
+    assert truncate_at_disk(path_to_point((15.0, 0.0, 0.0), (20.0, 0.0), P.R_A),
+                            (0.0, 0.0), 10.0) is None
+
+
+def test_invalid_resolution():
+    with pytest.raises(ValueError, match="spacing"):
+        LatticeResolution(-0.1, 16)
+    with pytest.raises(ValueError, match="headings"):
+        LatticeResolution(0.1, 4)
+
+
+def test_ocp_agrees_with_the_lattice_on_a_few_points():
+    pytest.importorskip("casadi")
+    from ocp.certified import solve_certified, td_surrogate
+    from ocp.mesh import Mesh
+    from reach.engagement import head_on
+
+    g = region()
+    e = head_on(P, R_PAPER)
+    sur = td_surrogate(e.xi_D_local, FD, (-5.0, -5.5), (16.5, 5.5), spacing=0.05)
+    fA = DubinsTimeField(P.nu, P.omega_A)
+    # inside and outside G, away from its boundary: behind the defender (through a gate),
+    # inside a turning circle, and in C but not in G
+    pts = np.array([[0.0, 2.0], [9.0, -2.0], [-3.5, 0.0], [12.0, 3.0]])
+    f, _ = g.certified_margin(pts)
+    for q, fq in zip(pts, f, strict=True):
+        res = solve_certified(e.xi_A_local, fA, sur, q, mesh=Mesh(10, 3), max_seeds=4,
+                              stop_at=0.0 if fq > 0 else None)
+        assert res.in_G == (fq > 0), (q, fq, res.margin)
