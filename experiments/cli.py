@@ -188,7 +188,10 @@ def _add_analyze(sub) -> None:
         "of the target, which the paper's printed numbers follow).",
     )
     add_param_args(p)
-    p.add_argument("--reading", choices=("pointwise", "head-on", "both"), default="both")
+    p.add_argument("--reading", choices=("pointwise", "head-on", "guaranteed", "both", "all"),
+                   default="both",
+                   help="both = pointwise and head-on (default); all adds 'guaranteed' "
+                   "(certified breaches only; lattice searches, tens of seconds)")
     p.add_argument("--json", action="store_true", help="print JSON")
 
 
@@ -475,6 +478,45 @@ def _run_sweep(args) -> int:
     return 0
 
 
+# ------------------------------------------------------------------------------ guaranteed
+
+
+def _add_guaranteed(sub) -> None:
+    p = sub.add_parser(
+        "guaranteed",
+        help="the intruder's guaranteed region G and a breach-certificate search",
+        description="G: points the intruder reaches on a trajectory the defender provably "
+        "cannot meet (positive margin t_D(x_A(s)) - s all the way), at the head-on "
+        "engagement with radius --r (default: the head-on r_D*, the paper's engagement).",
+    )
+    add_param_args(p)
+    p.add_argument("--r", type=finite_float("--r"), default=None,
+                   help="engagement radius (default: the head-on r_D*)")
+    p.add_argument("--no-radius", action="store_true",
+                   help="skip the guaranteed reading of r_D* (one more lattice)")
+    p.add_argument("--plot", metavar="FILE", help="draw G, C and the best breach path")
+    p.add_argument("--json", action="store_true", help="print JSON")
+
+
+def _run_guaranteed(args) -> int:
+    from experiments.guaranteed import format_report, report_to_json, run_guaranteed
+
+    params = params_from_args(args)
+    if args.r is not None and args.r < 0:
+        raise UsageError(f"--r must be >= 0, got {args.r}")
+    rep = run_guaranteed(params, args.r, with_radius=not args.no_radius)
+    if args.plot:
+        from experiments.outputs import atomic_write
+        from paper_figures.guaranteed_plot import plot_guaranteed
+
+        atomic_write(args.plot, lambda tmp: plot_guaranteed(rep, tmp))
+    if args.json:
+        print_json(report_to_json(rep))
+    else:
+        print(format_report(rep))
+    return 0
+
+
 # ------------------------------------------------------------------------------ figures
 
 
@@ -515,6 +557,7 @@ _SUBCOMMANDS: dict[str, tuple[Callable, Callable]] = {
     "bench": (_add_bench, _run_bench),
     "sweep": (_add_sweep, _run_sweep),
     "figures": (_add_figures, _run_figures),
+    "guaranteed": (_add_guaranteed, _run_guaranteed),
     "path": (_add_path, _run_path),
 }
 

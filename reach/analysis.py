@@ -103,8 +103,22 @@ def analyze_reading(
     if rad.r_D is None:
         notes.append(f"r_D* undefined: {rad.note}")
         return ReadingResult(reading, rad, None, None, None, None, None, None, None, tuple(notes))
+    boundary = _translated(b0, head_on(params, rad.r_D))
+    return reading_from_radius(params, reading, rad, boundary, notes)
+
+
+def reading_from_radius(
+    params: GameParams,
+    reading: str,
+    rad: EngagementRadius,
+    boundary: DominanceBoundary,
+    notes: list[str] | None = None,
+) -> ReadingResult:
+    """The rest of the pipeline once a reading has fixed r_D* (``rad``, defined): the
+    capture point on ``boundary`` (C at the engagement, local frame), the guarding arcs,
+    p1*, p2* and the chain."""
+    notes = list(notes or [])
     r_D, t_A = rad.r_D, rad.t_A
-    boundary = _translated(b0, head_on(params, r_D))
     cap = capture_point(params, r_D, t_A, boundary=boundary)
     arc0 = guarding_arc((0.0, 0.0, 0.0), r_D, t_A, params.omega_D)
     p1 = arc0.fraction
@@ -137,13 +151,30 @@ def _translated(b0: DominanceBoundary, eng) -> DominanceBoundary:
 
 
 def analyze(params: GameParams | None = None, reading: str = "both") -> Analysis:
-    """Run the analysis under ``reading`` ('pointwise', 'head-on' or 'both')."""
+    """Run the analysis under ``reading``.
+
+    ``reading``: 'pointwise', 'head-on', 'guaranteed', 'both' (pointwise and head-on, the
+    default: the two readings of the paper's definition) or 'all' (the three; the
+    guaranteed reading runs lattice searches and takes tens of seconds).
+    """
     params = GameParams.paper() if params is None else params
-    if reading == "both":
-        names = READINGS
-    elif reading in READINGS:
+    groups = {"both": READINGS, "all": (*READINGS, "guaranteed")}
+    if reading in groups:
+        names = groups[reading]
+    elif reading in (*READINGS, "guaranteed"):
         names = (reading,)
     else:
-        raise ValueError(f"reading must be one of both, {', '.join(READINGS)}; got {reading!r}")
+        raise ValueError(
+            "reading must be one of pointwise, head-on, guaranteed, both, all; "
+            f"got {reading!r}"
+        )
     b0 = base_boundary(params)
-    return Analysis(params, {name: analyze_reading(params, name, b0) for name in names})
+    out = {}
+    for name in names:
+        if name == "guaranteed":
+            from .guaranteed import analyze_guaranteed
+
+            out[name] = analyze_guaranteed(params)
+        else:
+            out[name] = analyze_reading(params, name, b0)
+    return Analysis(params, out)

@@ -21,12 +21,17 @@ Method (frame: that of xi_A and xi_D, e.g. the head-on local frame; lengths, tim
    checks: exact outside the defender's turning circles, where the margin strictly
    decreases, and at every circle entry; sampled inside the circles).
 2. **Anchor field** (:func:`reach._lattice.anchor_field`): the margin of the best path made
-   of a lattice path to an anchor state followed by the intruder's exact shortest leg to p,
+   of a path to an anchor state followed by the intruder's exact shortest leg to p,
    f(p) = max_a min(margin of the path to a, certified margin of the leg a -> p). The anchors
    are the start, every state that has just entered a defender turning circle (the paths
-   behind the defender pass these "gates") and the states in the cells around p. f > 0 is a
-   certificate that p is in G (up to the sampled checks inside the circles); the leg removes
-   the lattice's time quantization and heading wiggle over the last stretch.
+   behind the defender pass these "gates"; each gate's lattice path is replaced by the
+   intruder's exact shortest path to the same pose when that one is certified too) and the
+   states in the cells around p. Where the sign of f decides the boundary, the gate pose of
+   the best gate anchor of each circle is then optimized continuously (Nelder-Mead over the
+   angle on the circle and the heading, :func:`reach._lattice.refine_gate`): the two-leg
+   path start -> gate pose -> p, both legs exact shortest paths. f > 0 is a certificate that
+   p is in G (up to the sampled checks inside the circles); the legs remove the lattice's
+   time quantization and heading wiggle.
 3. **Boundary**: f is evaluated at the cell centres in a band around the reached cells,
    flood-filled outward while f > 0 and inward while f <= 0, and the loops of {f >= 0} are
    traced by :func:`reach.contour.grid_loops` on the bilinear interpolant of those values
@@ -864,9 +869,6 @@ def analyze_guaranteed(
         Reading ``guaranteed``, ``boundary`` the boundary of C at r_D* (local frame).
     """
     from .analysis import ReadingResult
-    from .capture import capture_point
-    from .guarding import guarding_arc
-    from .markov import TwoStateChain
 
     params = GameParams.paper() if params is None else params
     rad = guaranteed_engagement_radius(params, resolution, region)
@@ -878,29 +880,8 @@ def analyze_guaranteed(
         notes.append(f"r_D* undefined: {rad.note}")
         return ReadingResult("guaranteed", rad, None, None, None, None, None, None, None,
                              tuple(notes))
+    from .analysis import reading_from_radius
     from .engagement import head_on
 
-    r_D, t_A = rad.r_D, rad.t_A
-    boundary = head_on(params, r_D).region("local").boundary()
-    cap = capture_point(params, r_D, t_A, boundary=boundary)
-    arc0 = guarding_arc((0.0, 0.0, 0.0), r_D, t_A, params.omega_D)
-    p1 = arc0.fraction
-    arc_cap = None
-    p2 = None
-    if cap.unique:
-        arc_cap = guarding_arc((cap.radius, 0.0, -cap.theta_cap), r_D, t_A, params.omega_D)
-        p2 = arc_cap.fraction
-    elif cap.guarding_measure is not None:
-        p2 = cap.guarding_measure / (2 * math.pi)
-        notes.append("p2* from the (constant) guarding-arc measure over all candidate capture "
-                     "points; the capture point itself is not unique")
-    else:
-        notes.append(f"no capture point: {cap.note}")
-    chain = None
-    if p2 is not None:
-        chain = TwoStateChain(p1, p2)
-    elif p1 == 0.0:
-        chain = TwoStateChain(0.0, 0.0)
-        notes.append("p1* = 0: the chain never leaves S1, so p2* does not matter")
-    return ReadingResult("guaranteed", rad, boundary, cap, arc0, arc_cap, p1, p2, chain,
-                         tuple(notes))
+    boundary = head_on(params, rad.r_D).region("local").boundary()
+    return reading_from_radius(params, "guaranteed", rad, boundary, notes)
