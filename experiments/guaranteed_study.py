@@ -212,12 +212,19 @@ def run_study(
         offs = list(offsets)
         ms = [M(base + d * nrm) for d in offs]
         root = None
-        sgn = [math.isfinite(m) and m > 0 for m in ms]
-        for a in range(len(offs) - 1):
-            if sgn[a] and not sgn[a + 1] and math.isfinite(ms[a + 1]):
-                root = brentq(lambda d, nrm=nrm, base=base: M(base + d * nrm),
-                              offs[a], offs[a + 1], xtol=2e-4)
-                break
+        pos = [i for i, m in enumerate(ms) if math.isfinite(m) and m > 0]
+        neg = [i for i, m in enumerate(ms) if math.isfinite(m) and m <= 0]
+        if pos and neg and min(neg) > max(pos):
+            a, b = max(pos), min(neg)
+
+            def along(d, nrm=nrm, base=base):
+                m = M(base + d * nrm)
+                return m if math.isfinite(m) else -1.0  # no converged seed: not certified
+
+            try:
+                root = brentq(along, offs[a], offs[b], xtol=2e-4)
+            except ValueError:
+                root = None
         pts = np.array([base + d * nrm for d in offs])
         lat = {}
         for res, g in zip(resolutions, regions, strict=True):

@@ -18,7 +18,10 @@ path with :func:`reach.certificate.path_margin` (exact along the path):
 - ``gate``: its shortest path to a pose on a defender turning circle (angle theta,
   heading psi), then its shortest path to a point of the target circle (angle phi);
 - ``lattice``: the lattice paths of a :class:`reach.guaranteed.GuaranteedRegion` that
-  enter the target, the best by their running margin.
+  enter the target, the best by their running margin;
+- ``field``: the anchor-field paths of that region (a path to an anchor, or the two-leg path
+  through an optimized gate pose, then the shortest leg) to points of the target circle
+  (angle phi, refined by bounded Brent on the field).
 """
 
 from __future__ import annotations
@@ -51,10 +54,11 @@ class BreachCandidate:
     Attributes
     ----------
     family : str
-        ``point``, ``pose``, ``gate`` or ``lattice``.
+        ``point``, ``pose``, ``gate``, ``lattice`` or ``field``.
     parameters : tuple of float
         The family's parameters (point: phi; pose: phi, psi; gate: circle, theta, psi;
-        the gate family: circle, theta, psi, phi; lattice: state index), angles in rad.
+        the gate family: circle, theta, psi, phi; lattice: state index; field: phi), angles
+        in rad.
     path : DubinsPath
         The path, truncated at its first entry into the target disk.
     margin : Margin
@@ -235,7 +239,8 @@ def _score_gates(xA, yA, psiA, RA, nu, dfd, tc, circ, theta, psi, phi):
 def truncate_at_disk(
     path: DubinsPath, centre: ArrayLike, radius: float, step: float | None = None
 ) -> DubinsPath | None:
-    """``path`` cut at its first entry into the open disk (None when it never enters).
+    """``path`` cut at its first entry into the open disk (None when it never enters; a path
+    ending on the circle, to 1e-9 relative, enters at its end).
 
     The entry is located on samples every ``step`` (default radius_path / 50) and refined
     by bisection to 1e-13.
@@ -248,6 +253,9 @@ def truncate_at_disk(
     ins = np.hypot(xy[:, 0] - c[0], xy[:, 1] - c[1]) < radius
     k = np.flatnonzero(ins)
     if k.size == 0:
+        # a path that ends on the target circle enters there
+        if math.hypot(xy[-1, 0] - c[0], xy[-1, 1] - c[1]) <= radius * (1 + 1e-9):
+            return path
         return None
     k = int(k[0])
     if k == 0:
@@ -315,7 +323,7 @@ def breach_search(
     n_aims : int
         Target-circle points the gate family's second leg aims at.
     lattice : GuaranteedRegion, optional
-        Adds the ``lattice`` family (its paths that enter the target).
+        Adds the ``lattice`` and ``field`` families (its paths into the target).
     n_refine : int
         Grid candidates per family refined by Nelder-Mead.
     """
@@ -395,6 +403,9 @@ def breach_search(
         best = _lattice_best(lattice, tc, nu, field_D, xi_D, n_refine)
         if best is not None:
             by_family["lattice"] = best
+        best = _field_best(lattice, tc, nu, field_D, xi_D, phi, n_refine)
+        if best is not None:
+            by_family["field"] = best
     overall = max(by_family.values(), key=lambda c: c.value, default=None)
     return BreachSearch(xi_A, xi_D, (float(tc[0]), float(tc[1])), float(tc[2]), overall,
                         by_family, n_cand, n_pos, time.perf_counter() - t0)
@@ -411,6 +422,32 @@ def _lattice_best(region, tc, nu, field_D, xi_D, n_best):
     for s in first[np.argsort(-region.margin[first], kind="stable")][:n_best]:
         cand = _certify("lattice", (float(s),), region.path_to_state(int(s)), tc, nu, field_D,
                         xi_D)
+        if cand is not None and (best is None or cand.value > best.value):
+            best = cand
+    return best
+
+
+def _field_best(region, tc, nu, field_D, xi_D, phi, n_best):
+    from scipy.optimize import minimize_scalar
+
+    pts = np.column_stack([tc[0] + tc[2] * np.cos(phi), tc[1] + tc[2] * np.sin(phi)])
+    f, _ = region.certified_margin(pts)
+    dphi = phi[1] - phi[0]
+    best = None
+    for i in np.argsort(-f, kind="stable")[:n_best]:
+        def neg(a):
+            q = np.array([[tc[0] + tc[2] * math.cos(a), tc[1] + tc[2] * math.sin(a)]])
+            return -float(region.certified_margin(q)[0][0])
+
+        res = minimize_scalar(neg, bounds=(phi[i] - dphi, phi[i] + dphi), method="bounded",
+                              options={"xatol": 1e-10})
+        a = res.x if -res.fun >= f[i] else phi[i]
+        q = (tc[0] + tc[2] * math.cos(a), tc[1] + tc[2] * math.sin(a))
+        try:
+            path, _ = region.path_to(q)
+        except ValueError:
+            continue
+        cand = _certify("field", (float(a),), path, tc, nu, field_D, xi_D)
         if cand is not None and (best is None or cand.value > best.value):
             best = cand
     return best

@@ -133,7 +133,9 @@ class LatticeResolution:
         return f"h={self.spacing:g}, K={self.headings}"
 
 
-DEFAULT_RESOLUTION = LatticeResolution(spacing=0.025, headings=64)
+DEFAULT_RESOLUTION = LatticeResolution(spacing=0.05, headings=32)
+"""The default: on the paper's engagement ~5 s, boundary within 0.0014 of the OCP's at 90 %
+of the probed points (``experiments.guaranteed_study``)."""
 
 
 @dataclass(frozen=True, eq=False)

@@ -151,6 +151,9 @@ def test_truncate_at_disk():
     assert math.hypot(x, y) == pytest.approx(10.0, abs=1e-9)
     assert truncate_at_disk(path_to_point((15.0, 0.0, 0.0), (20.0, 0.0), P.R_A),
                             (0.0, 0.0), 10.0) is None
+    # a path ending on the circle enters there
+    onto = path_to_point((15.0, 0.0, math.pi), (10.0, 0.0), P.R_A)
+    assert truncate_at_disk(onto, (0.0, 0.0), 10.0) is onto
 
 
 def test_invalid_resolution():
