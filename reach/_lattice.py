@@ -485,8 +485,7 @@ def refine_gate(xA, yA, psiA, RA, nu, dfd, c, theta, psi, px, py, tdp, n_per_RD,
     return F[k], P[k, 0], P[k, 1]
 
 
-@nb.njit(cache=True, nogil=True, parallel=True)
-def gate_field(px, py, c, theta, psi, xA, yA, psiA, RA, nu, dfd, n_per_RD, d_theta, d_psi,
+def _gate_field(px, py, c, theta, psi, xA, yA, psiA, RA, nu, dfd, n_per_RD, d_theta, d_psi,
                max_eval):
     """:func:`refine_gate` at many points (in parallel); returns (value, theta, psi)."""
     n = px.shape[0]
@@ -501,8 +500,7 @@ def gate_field(px, py, c, theta, psi, xA, yA, psiA, RA, nu, dfd, n_per_RD, d_the
     return out, th, ps
 
 
-@nb.njit(cache=True, nogil=True, parallel=True)
-def anchor_field(px, py, gx, gy, gpsi, gt, gm, gc, sx, sy, spsi, st, sm, cell_start,
+def _anchor_field(px, py, gx, gy, gpsi, gt, gm, gc, sx, sy, spsi, st, sm, cell_start,
                  cell_order, nx, ny, x0, y0, h, w, RA, nu, dfd, n_per_RD, floor):
     """f(p) = max(floor, max over anchors a of min(margin of a, certified margin of the
     shortest leg a -> p)).
@@ -554,3 +552,27 @@ def anchor_field(px, py, gx, gy, gpsi, gt, gm, gc, sx, sy, spsi, st, sm, cell_st
         out[q] = best
         arg[q] = bi
     return out, arg, glob
+
+
+PARALLEL_MIN = 64
+"""Batches at least this large run on every core; smaller ones serially (a parallel launch
+costs milliseconds when another process holds a core)."""
+
+
+def _dispatch(body, batch_arg: int = 0):
+    """Serial and parallel compilations of ``body``, chosen by the length of its argument
+    number ``batch_arg``."""
+    serial = nb.njit(cache=True, nogil=True)(body)
+    parallel = nb.njit(cache=True, nogil=True, parallel=True)(body)
+
+    def run(*args):
+        return (parallel if args[batch_arg].shape[0] >= PARALLEL_MIN else serial)(*args)
+
+    run.__doc__ = body.__doc__
+    run.serial = serial
+    run.parallel = parallel
+    return run
+
+
+gate_field = _dispatch(_gate_field)
+anchor_field = _dispatch(_anchor_field)

@@ -204,8 +204,7 @@ def _gate_score(xA, yA, psiA, RA, nu, dfd, tc, c, theta, psi, phi):
     return min(a, b)
 
 
-@nb.njit(cache=True, nogil=True, parallel=True)
-def _score_poses(xA, yA, psiA, RA, nu, dfd, tc, phi, psi):
+def _score_poses_body(xA, yA, psiA, RA, nu, dfd, tc, phi, psi):
     out = np.empty(phi.shape[0])
     for i in nb.prange(phi.shape[0]):
         gx = tc[0] + tc[2] * math.cos(phi[i])
@@ -215,8 +214,7 @@ def _score_poses(xA, yA, psiA, RA, nu, dfd, tc, phi, psi):
     return out
 
 
-@nb.njit(cache=True, nogil=True, parallel=True)
-def _score_points(xA, yA, psiA, RA, nu, dfd, tc, phi):
+def _score_points_body(xA, yA, psiA, RA, nu, dfd, tc, phi):
     out = np.empty(phi.shape[0])
     for i in nb.prange(phi.shape[0]):
         out[i] = _point_leg_score(xA, yA, psiA, 0.0, RA, nu, dfd, tc,
@@ -225,12 +223,16 @@ def _score_points(xA, yA, psiA, RA, nu, dfd, tc, phi):
     return out
 
 
-@nb.njit(cache=True, nogil=True, parallel=True)
-def _score_gates(xA, yA, psiA, RA, nu, dfd, tc, circ, theta, psi, phi):
+def _score_gates_body(xA, yA, psiA, RA, nu, dfd, tc, circ, theta, psi, phi):
     out = np.empty(theta.shape[0])
     for i in nb.prange(theta.shape[0]):
         out[i] = _gate_score(xA, yA, psiA, RA, nu, dfd, tc, circ[i], theta[i], psi[i], phi[i])
     return out
+
+
+_score_poses = KL._dispatch(_score_poses_body, -1)
+_score_points = KL._dispatch(_score_points_body, -1)
+_score_gates = KL._dispatch(_score_gates_body, -1)
 
 
 # ----------------------------------------------------------------------- paths and search
@@ -370,13 +372,15 @@ def breach_search(
         a = path_to_pose(xi_A, (gx, gy, ps), RA)
         return _concat(a, path_to_point((gx, gy, ps), centre_pt(ai), RA))
 
-    def score(family, prm):
+    def score(family, prm):  # one candidate: the compiled scalar scores, no parallel launch
         if family == "point":
-            return float(_score_points(*args, np.array([prm[0]]))[0])
+            q = centre_pt(prm[0])
+            return float(_point_leg_score(*args[:3], 0.0, RA, nu, dfd, tc, q[0], q[1]))
         if family == "pose":
-            return float(_score_poses(*args, np.array([prm[0]]), np.array([prm[1]]))[0])
-        return float(_score_gates(*args, np.array([int(prm[0])], np.int64), np.array([prm[1]]),
-                                  np.array([prm[2]]), np.array([prm[3]]))[0])
+            q = centre_pt(prm[0])
+            v, entered, _ = _pose_score(*args, q[0], q[1], prm[1])
+            return float(v) if entered else -1e300
+        return float(_gate_score(*args, int(prm[0]), prm[1], prm[2], prm[3]))
 
     by_family = {}
     for name, (sc, prms) in families.items():

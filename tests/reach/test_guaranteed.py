@@ -181,3 +181,23 @@ def test_ocp_agrees_with_the_lattice_on_a_few_points():
         res = solve_certified(e.xi_A_local, fA, sur, q, mesh=Mesh(10, 3), max_seeds=4,
                               stop_at=0.0 if fq > 0 else None)
         assert res.in_G == (fq > 0), (q, fq, res.margin)
+
+
+def test_guaranteed_reading_between_the_others():
+    from reach.engagement import engagement_radius
+    from reach.guaranteed import analyze_guaranteed
+
+    g0 = head_on_guaranteed(P, 0.0, RES)
+    res = analyze_guaranteed(P, RES, region=g0)
+    assert res.reading == "guaranteed"
+    r = res.r_D
+    # G is inside C, so the guaranteed r_D* is at most the pointwise one; the paper's
+    # head-on engagement is breached (test above), so it lies above the head-on reading
+    assert engagement_radius(P, "head-on").r_D < r <= engagement_radius(P, "pointwise").r_D
+    assert res.t_A == pytest.approx((P.r_T + P.rho_T - P.rho_A - r) / P.nu)
+    # the touching point lies on the target circle, at r_D* the breach margin changes sign
+    x, y = res.radius.closest_point
+    assert math.hypot(x, y) == pytest.approx(P.r_T, abs=1e-6)
+    lo = head_on_breach(P, r - 0.02, lattice=head_on_guaranteed(P, r - 0.02, RES))
+    hi = head_on_breach(P, r + 0.02, lattice=head_on_guaranteed(P, r + 0.02, RES))
+    assert lo.breached and not hi.breached
