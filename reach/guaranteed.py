@@ -55,6 +55,7 @@ from . import _lattice as KL
 from .contour import Loop, grid_loops
 from .dominance import ResolutionError, dominance_region
 from .dubins import DubinsPath, DubinsTimeField
+from .engagement import _complement, _runs
 from .params import GameParams
 
 __all__ = [
@@ -733,27 +734,6 @@ def _field_loops(region: GuaranteedRegion) -> tuple[list[Loop], int]:
 
 
 # -------------------------------------------------------------------------- r_D* reading
-
-
-def _runs(mask: NDArray[np.bool_]) -> list[NDArray[np.intp]]:
-    idx = np.flatnonzero(mask)
-    if idx.size == 0:
-        return []
-    return np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1)
-
-
-def _complement(intervals, lo, hi):
-    """[lo, hi] minus the union of the closed ``intervals``, as sorted (a, b) pairs."""
-    out, cur = [], lo
-    for a, b in sorted(intervals):
-        if a > cur:
-            out.append((cur, min(a, hi)))
-        cur = max(cur, b)
-        if cur >= hi:
-            break
-    if cur < hi:
-        out.append((cur, hi))
-    return [(a, b) for a, b in out if b > a]
 
 
 def guaranteed_engagement_radius(
