@@ -46,4 +46,13 @@ def process_pool(workers: int):
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
-    return ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"))
+    return ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
+                               initializer=_one_kernel_thread)
+
+
+def _one_kernel_thread() -> None:
+    """Worker initializer: one numba thread per process (the processes are the parallelism;
+    several OpenMP pools on the same cores spin against each other)."""
+    import numba
+
+    numba.set_num_threads(1)
