@@ -387,6 +387,16 @@ def pose_length(x0: float, y0: float, psi0: float, radius: float, x: float, y: f
 
 
 @_jit
+def advance(x, y, psi, kind, step, radius):
+    """The configuration after ``step`` (length) along one segment: kind +1 L, -1 R, 0 S."""
+    if kind == 0:
+        return x + step * math.cos(psi), y + step * math.sin(psi), psi
+    p1 = psi + kind * step / radius
+    return (x + kind * radius * (math.sin(p1) - math.sin(psi)),
+            y - kind * radius * (math.cos(p1) - math.cos(psi)), p1)
+
+
+@_jit
 def sample_path(x, y, psi, radius, kinds, segs, s, out):
     """Configurations at arc lengths ``s`` (sorted or not, clipped to the path) along a path
     of segments ``kinds`` (+1 L, -1 R, 0 S) with lengths ``segs``; headings unwrapped."""
@@ -403,16 +413,7 @@ def sample_path(x, y, psi, radius, kinds, segs, s, out):
             last = k == n - 1
             d = si - acc
             step = d if (d < seg or last) else seg
-            kk = kinds[k]
-            if kk == 0:
-                nx = cx + step * math.cos(cp)
-                ny = cy + step * math.sin(cp)
-                np_ = cp
-            else:
-                np_ = cp + kk * step / radius
-                nx = cx + kk * radius * (math.sin(np_) - math.sin(cp))
-                ny = cy - kk * radius * (math.cos(np_) - math.cos(cp))
-            cx, cy, cp = nx, ny, np_
+            cx, cy, cp = advance(cx, cy, cp, kinds[k], step, radius)
             if d < seg:
                 break
             acc += seg

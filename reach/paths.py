@@ -52,14 +52,7 @@ class LengthPathResult:
 @K._jit
 def _prefix_gap(x, y, psi, k, m, R, gx, gy, gpsi, target):
     """m + L(state after a prefix of length m of kind k (+1 L, -1 R, 0 S), goal) - target."""
-    if k == 0:
-        x1 = x + m * math.cos(psi)
-        y1 = y + m * math.sin(psi)
-        p1 = psi
-    else:
-        p1 = psi + k * m / R
-        x1 = x + k * R * (math.sin(p1) - math.sin(psi))
-        y1 = y - k * R * (math.cos(p1) - math.cos(psi))
+    x1, y1, p1 = K.advance(x, y, psi, k, m, R)
     return m + K.pose_length(x1, y1, p1, R, gx, gy, gpsi) - target
 
 
