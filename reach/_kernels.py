@@ -19,6 +19,7 @@ Numerical tolerances (stated, used everywhere):
 from __future__ import annotations
 
 import math
+import types
 
 import numba as nb
 import numpy as np
@@ -340,9 +341,24 @@ def _point_batch(start, point, radius, out_len, out_head, out_word, out_seg):
 PARALLEL_MIN = 20000
 
 
+def variant(body, suffix: str):
+    """A copy of ``body`` under its own qualified name.
+
+    numba's on-disk cache keys entries by qualified name, source line and signature, not
+    by compile flags: a serial and a parallel compilation of the same function share one
+    cache entry, and whichever was cached first is loaded for both. Distinct names keep
+    the two variants apart.
+    """
+    f = types.FunctionType(body.__code__, body.__globals__, body.__name__ + suffix,
+                           body.__defaults__, body.__closure__)
+    f.__qualname__ = body.__qualname__ + suffix
+    f.__doc__ = body.__doc__
+    return f
+
+
 def _dispatch(body):
-    serial = nb.njit(cache=True, nogil=True)(body)
-    parallel = nb.njit(cache=True, nogil=True, parallel=True)(body)
+    serial = nb.njit(cache=True, nogil=True)(variant(body, "_serial"))
+    parallel = nb.njit(cache=True, nogil=True, parallel=True)(variant(body, "_parallel"))
 
     def run(*args):
         return (parallel if args[-1].shape[0] >= PARALLEL_MIN else serial)(*args)

@@ -562,8 +562,8 @@ costs milliseconds when another process holds a core)."""
 def _dispatch(body, batch_arg: int = 0):
     """Serial and parallel compilations of ``body``, chosen by the length of its argument
     number ``batch_arg``."""
-    serial = nb.njit(cache=True, nogil=True)(body)
-    parallel = nb.njit(cache=True, nogil=True, parallel=True)(body)
+    serial = nb.njit(cache=True, nogil=True)(K.variant(body, "_serial"))
+    parallel = nb.njit(cache=True, nogil=True, parallel=True)(K.variant(body, "_parallel"))
 
     def run(*args):
         return (parallel if args[batch_arg].shape[0] >= PARALLEL_MIN else serial)(*args)
