@@ -8,8 +8,11 @@ A seed is the path of one Dubins word (:mod:`ocp.words`), every word, optimal or
 generic straight-line guess. A word seed is solved in two stages on the same NLP:
 
 1. ``word``: the control of each phase fixed to the word's letter (L: +omega, R: -omega,
-   S: 0); only the phase durations and states move. This converges to the word's geometry
-   with the switches exactly on phase boundaries, so the collocation is accurate.
+   S: 0); the durations and states then solve a square system (one duration per phase, as
+   many terminal equations), which Newton solves from the sampled path
+   (:meth:`Transcription.project_word`, ~0.6 ms), giving the word's discrete geometry with
+   the switches exactly on phase boundaries, and the multipliers there. Where Newton fails,
+   IPOPT solves this fixed-control problem instead (~2.4 ms, mostly solver setup).
 2. ``free``: warm-started from stage 1, every interval's control is released to
    [-omega, omega]. The NLP is then the full minimum-time problem (any piecewise-constant
    control) and IPOPT either certifies the word's path as a local minimum or descends to a
@@ -174,12 +177,17 @@ def _multistart(kind, start, target, speed, turn_rate, mesh, seeds, t_max) -> OC
         if sd is not None:
             dur, ctl, sts = _seed_guess(tr, sd, s0, R)
             x0 = tr.pack(dur, ctl, sts)
-            out1, status, it = _run(tr, tr.cold, x0, par, ctl)
-            iters += it
-            if status == "Solve_Succeeded":
-                lam = (np.asarray(out1["lam_x"]).ravel(), np.asarray(out1["lam_g"]).ravel())
-                out, status, it = _run(tr, tr.warm, np.asarray(out1["x"]).ravel(), par, None,
-                                       lam)
+            projected = tr.project_word(x0, par, ctl)
+            status = "Solve_Succeeded"
+            if projected is None:  # Newton failed: let IPOPT solve the fixed word
+                out1, status, it = _run(tr, tr.cold, x0, par, ctl)
+                iters += it
+                if status == "Solve_Succeeded":
+                    projected = (np.asarray(out1["x"]).ravel(),
+                                 np.asarray(out1["lam_x"]).ravel(),
+                                 np.asarray(out1["lam_g"]).ravel())
+            if projected is not None:
+                out, status, it = _run(tr, tr.warm, projected[0], par, None, projected[1:])
             else:
                 out, status, it = _run(tr, tr.cold, x0, par, None)
             iters += it

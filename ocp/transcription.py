@@ -66,6 +66,10 @@ class Transcription:
         ``nlpsol`` instances of the same NLP (warm: IPOPT warm-start options).
     lbx, ubx, lbg, ubg : ndarray
         Default bounds (control free in [-1, 1]).
+    project : casadi.Function
+        ``(z0, p, u) -> (z, residual, lam_eq, lam_u)``: Newton on the equality constraints
+        in the non-control variables ``z`` (durations and states) with the controls ``u``
+        fixed, and the multipliers there (see :meth:`project_word`).
     build_time : float
         Seconds spent building (symbolic NLP plus both solvers).
     """
@@ -79,6 +83,7 @@ class Transcription:
     ubx: NDArray[np.float64]
     lbg: NDArray[np.float64]
     ubg: NDArray[np.float64]
+    project: ca.Function
     build_time: float
 
     @property
@@ -108,6 +113,47 @@ class Transcription:
                 end = states[p, (k + 1) * (d + 1)]
                 parts += [np.atleast_1d(controls[p, k]), col.ravel(), end]
         return np.concatenate(parts)
+
+    def z_index(self) -> NDArray[np.int64]:
+        """Indices of the non-control variables (durations and states), increasing."""
+        mask = np.ones(self.n_var, bool)
+        mask[self.u_index().ravel()] = False
+        return np.flatnonzero(mask)
+
+    def project_word(self, x0: NDArray, par: NDArray, controls: NDArray, tol: float = 1e-12):
+        """The discrete solution of a fixed word, and its KKT multipliers, by Newton.
+
+        With every interval's control fixed (``controls``, shape (n_phase, intervals)), the
+        collocation, continuity and terminal equations determine the durations and states;
+        Newton from ``x0`` finds them, and the multipliers of the minimum-time NLP at that
+        point follow from the stationarity condition grad f + J^T lam_g + lam_x = 0 with
+        ``lam_x`` zero on the durations and states (their bounds inactive). This replaces an
+        IPOPT solve of the fixed-control problem, which spends ~2 ms of setup on a problem
+        that has a single feasible point.
+
+        Returns
+        -------
+        (x, lam_x, lam_g) or None
+            Decision vector and multipliers in the NLP's layout, or None when Newton did not
+            bring the residual (max norm) below ``tol`` or a duration came out negative.
+        """
+        zi, ui = self.z_index(), self.u_index().ravel()
+        u = np.asarray(controls, float).ravel()
+        try:
+            z, res, lam_eq, lam_u = (np.asarray(v).ravel()
+                                     for v in self.project(np.asarray(x0)[zi], par, u))
+        except RuntimeError:
+            return None
+        ok = np.all(np.isfinite(z)) and np.all(np.isfinite(lam_eq))
+        if not ok or np.max(np.abs(res)) > tol or np.min(z[: self.n_phase]) < -tol:
+            return None
+        x = np.empty(self.n_var)
+        x[zi], x[ui] = z, u
+        lam_x = np.zeros(self.n_var)
+        lam_x[ui] = lam_u
+        lam_g = np.zeros(len(self.lbg))
+        lam_g[: len(lam_eq)] = lam_eq  # the two total-time bounds are inactive
+        return x, lam_x, lam_g
 
     def unpack(self, w: NDArray, start_heading: float):
         """Inverse of :meth:`pack`: (durations, controls, states) from a decision vector."""
@@ -139,6 +185,7 @@ def _build(kind: str, mesh: Mesh) -> Transcription:
     par = ca.SX.sym("p", 1 + n_tgt + 2)  # start heading, target, T_lo, T_hi
     T = ca.SX.sym("T", n_phase)
     w, g = [T], []
+    us, zs = [], [T]
     lbx, ubx = [0.0] * n_phase, [np.inf] * n_phase
     xk = ca.vertcat(0.0, 0.0, par[0])
     for p in range(n_phase):
@@ -148,6 +195,8 @@ def _build(kind: str, mesh: Mesh) -> Transcription:
             xc = ca.SX.sym(f"xc_{p}_{k}", 3 * d)
             xe = ca.SX.sym(f"xe_{p}_{k}", 3)
             w += [u, xc, xe]
+            us.append(u)
+            zs += [xc, xe]
             lbx += [-1.0] + [-np.inf] * (3 * d + 3)
             ubx += [1.0] + [np.inf] * (3 * d + 3)
             pts = [xk] + [xc[3 * j : 3 * j + 3] for j in range(d)]
@@ -171,11 +220,36 @@ def _build(kind: str, mesh: Mesh) -> Transcription:
     nlp = {"x": ca.vertcat(*w), "f": total, "g": ca.vertcat(*g), "p": par}
     cold = ca.nlpsol(f"ocp_{kind}_cold", "ipopt", nlp, dict(_BASE_OPTS))
     warm = ca.nlpsol(f"ocp_{kind}_warm", "ipopt", nlp, {**_BASE_OPTS, **_WARM_OPTS})
+    project = _word_projection(kind, ca.vertcat(*zs), par, ca.vertcat(*us),
+                               ca.vertcat(*g)[:n_eq], n_phase)
     return Transcription(
         kind, mesh, n_phase, cold, warm,
         np.array(lbx), np.array(ubx), np.array(lbg), np.array(ubg),
-        time.perf_counter() - t0,
+        project, time.perf_counter() - t0,
     )
+
+
+def _word_projection(kind, z, par, u, eq, n_phase) -> ca.Function:
+    """``(z0, p, u) -> (z, residual, lam_eq, lam_u)`` for a fixed control ``u``.
+
+    Newton (dense-free: CasADi's sparse LU) solves eq(z; p, u) = 0 from ``z0``; the
+    multipliers solve J_z^T lam_eq = -grad_z f, with f = sum of the durations (the first
+    ``n_phase`` entries of z), and lam_u = -J_u^T lam_eq.
+    """
+    residual = ca.Function(f"eq_{kind}", [z, par, u], [eq])
+    newton = ca.rootfinder(f"newton_{kind}", "newton", residual,
+                           {"abstol": 1e-13, "max_iter": 30, "error_on_fail": False})
+    jac = ca.Function(f"eq_jac_{kind}", [z, par, u],
+                      [eq, ca.jacobian(eq, z), ca.jacobian(eq, u)])
+    z0 = ca.MX.sym("z0", z.shape[0])
+    p = ca.MX.sym("p", par.shape[0])
+    uu = ca.MX.sym("u", u.shape[0])
+    zs = newton(z0, p, uu)
+    res, jz, ju = jac(zs, p, uu)
+    grad = ca.DM.zeros(z.shape[0])
+    grad[:n_phase] = 1.0
+    lam_eq = ca.solve(jz.T, -grad, "csparse")
+    return ca.Function(f"project_{kind}", [z0, p, uu], [zs, res, lam_eq, -ju.T @ lam_eq])
 
 
 @lru_cache(maxsize=16)
