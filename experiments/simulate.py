@@ -26,6 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import minimize_scalar
 
+from experiments._contact import separation_bounds
 from reach.analysis import ReadingResult, analyze
 from reach.dubins import DubinsPath, path_to_point, time_to_pose
 from reach.params import GameParams
@@ -124,21 +125,63 @@ def _radial_piece(params: GameParams, phi: float, t0: float, r0: float, r1: floa
     return Piece(t0, params.nu, DubinsPath(start, params.R_A, "S", (r0 - r1,)))
 
 
+class _Separation:
+    """f(t) = |x_a(t) - x_b(t)| - offset for two motions (``b`` None: the origin).
+
+    Calling it gives f at the times; :meth:`with_bounds` also gives, per interval between
+    consecutive times, a lower bound of f over the interval: the Lipschitz bound, and the
+    second-order expansion |d(t)| >= |d(a) + d'(a) (t - a)| - A (t - a)^2 / 2 from either
+    end, A bounding |d''| (a Dubins motion at speed v on radius R accelerates by at most
+    v^2 / R); see :func:`experiments._contact.separation_bounds`. Near a contact at a window
+    end, where the Lipschitz bound alone needs levels of resampling, the expansion certifies
+    the approach in one pass.
+    """
+
+    def __init__(self, a: Piece, b: Piece | None, offset: float) -> None:
+        self.offset = float(offset)
+        self._a = _motion(a)
+        self._b = _motion(b) if b is not None else self._a
+        self._has_b = b is not None
+        self.lipschitz = a.speed + (b.speed if b is not None else 0.0)
+
+    def with_bounds(self, ts):
+        ts = np.ascontiguousarray(ts, dtype=float)
+        f = np.empty(ts.shape[0])
+        bound = np.empty(max(ts.shape[0] - 1, 0))
+        separation_bounds(ts, *self._a, *self._b, self._has_b, self.offset, f, bound)
+        return f, bound
+
+    def __call__(self, ts):
+        return self.with_bounds(np.atleast_1d(ts))[0]
+
+
+def _motion(piece: Piece):
+    p = piece.path
+    return ((float(p.start[0]), float(p.start[1]), float(p.start[2]), float(p.radius),
+             p._kinds, p._segs), (float(piece.t0), float(piece.speed)))
+
+
 def _first_crossing(f, t0, t1, lipschitz, n=256, tol=1e-10, depth=0):
     """The first t in [t0, t1] where f(t) <= 0, to ``tol``, or None.
 
     ``f`` is vectorized with Lipschitz constant ``lipschitz`` (for a distance between the
     agents, the sum of their speeds). On a sample interval [a, b], f >= (f(a) + f(b)) / 2 -
-    lipschitz (b - a) / 2, so an interval whose bound is positive holds no crossing. Runs of
-    the other intervals are resampled in time order; after two levels (where a near-touch
-    of 0 would otherwise multiply the intervals) a run is settled by a bounded minimization.
-    A sampled sign change is refined by bisection (the returned time has f <= 0). Touches
-    of 0 narrower than ``tol`` are not reported.
+    lipschitz (b - a) / 2, so an interval whose bound is positive holds no crossing; an ``f``
+    with a ``with_bounds(ts) -> (values, interval lower bounds)`` method (a
+    :class:`_Separation`) supplies sharper bounds itself. Runs of the other intervals are
+    resampled in time order; after two levels (where a near-touch of 0 would otherwise
+    multiply the intervals) a run is settled by a bounded minimization. A sampled sign change
+    is refined by bisection (the returned time has f <= 0). Touches of 0 narrower than
+    ``tol`` are not reported.
     """
     if t1 <= t0:
         return None
     ts = np.linspace(t0, t1, n + 1)
-    v = f(ts)
+    if hasattr(f, "with_bounds"):
+        v, bound = f.with_bounds(ts)
+    else:
+        v = f(ts)
+        bound = 0.5 * (v[:-1] + v[1:]) - 0.5 * lipschitz * (ts[1] - ts[0])
     if v[0] <= 0:
         return float(t0)
 
@@ -154,7 +197,6 @@ def _first_crossing(f, t0, t1, lipschitz, n=256, tol=1e-10, depth=0):
                 a = m
         return float(b)
 
-    bound = 0.5 * (v[:-1] + v[1:]) - 0.5 * lipschitz * (ts[1] - ts[0])
     sus = np.flatnonzero(bound <= 0)
     if sus.size == 0:
         return None
@@ -200,11 +242,8 @@ def _play_game(params, res: ReadingResult, index, phi, t0, xi_D, side, rng):
         d_piece = Piece(t0, 1.0, lp.path)
         a_piece = _radial_piece(params, phi, t0, r_s, r_D + params.rho_A)
 
-        def gap(ts):
-            return (np.linalg.norm(d_piece.at(ts)[..., :2] - a_piece.at(ts)[..., :2], axis=-1)
-                    - params.rho_A - SENSE_TOL)
-
-        t_sense = _first_crossing(gap, t0, te - 1e-9, 1.0 + params.nu)
+        gap = _Separation(d_piece, a_piece, params.rho_A + SENSE_TOL)
+        t_sense = _first_crossing(gap, t0, te - 1e-9, gap.lipschitz)
         if t_sense is not None:
             violations.append(f"defender sensed by the intruder at t={t_sense:.6f} "
                               f"before the engagement at t={te:.6f}")
@@ -232,18 +271,13 @@ def _play_game(params, res: ReadingResult, index, phi, t0, xi_D, side, rng):
             violations.append(f"agents do not meet: distance {np.linalg.norm(end_a - end_d):.3e}")
         t_stop = min(ta_piece.t1, td_piece.t1)
 
-        def sep(ts):
-            d = td_piece.at(ts)[..., :2] - ta_piece.at(ts)[..., :2]
-            return np.linalg.norm(d, axis=-1) - 1e-7
-
-        t_meet = _first_crossing(sep, te + 1e-6, t_stop - 1e-3, 1.0 + params.nu)
+        sep = _Separation(td_piece, ta_piece, 1e-7)
+        t_meet = _first_crossing(sep, te + 1e-6, t_stop - 1e-3, sep.lipschitz)
         if t_meet is not None:
             violations.append(f"agents meet early at t={t_meet:.6f}")
 
-        def outside(ts):
-            return np.linalg.norm(ta_piece.at(ts)[..., :2], axis=-1) - params.r_T
-
-        t_br = _first_crossing(outside, te, ta_piece.t1, params.nu)
+        outside = _Separation(ta_piece, None, params.r_T)
+        t_br = _first_crossing(outside, te, ta_piece.t1, outside.lipschitz)
         if t_br is not None:
             violations.append(f"intruder breaches at t={t_br:.6f} before the capture")
         heading = float(math.remainder(float(td_piece.at(t_cap)[2]), 2 * math.pi))
@@ -274,11 +308,8 @@ def _play_game(params, res: ReadingResult, index, phi, t0, xi_D, side, rng):
         end_state = p.end
     d_piece = pieces[0]
 
-    def gap(ts):
-        return (np.linalg.norm(d_piece.at(ts)[..., :2] - a_piece.at(ts)[..., :2], axis=-1)
-                - params.rho_A - SENSE_TOL)
-
-    t_sense = _first_crossing(gap, t0, t_breach, 1.0 + params.nu)
+    gap = _Separation(d_piece, a_piece, params.rho_A + SENSE_TOL)
+    t_sense = _first_crossing(gap, t0, t_breach, gap.lipschitz)
     if t_sense is not None:
         violations.append(f"returning defender sensed by the intruder at t={t_sense:.6f}")
     x_b = (params.r_T * math.cos(phi), params.r_T * math.sin(phi))

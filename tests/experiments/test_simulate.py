@@ -508,3 +508,62 @@ def test_first_crossing_smooth_against_brute_force():
                 lo = mid
         assert got is not None and abs(got - hi) <= 1e-9, (got, hi)
     assert checked >= 20
+
+
+# ------------------------------------------------------------------- _Separation bounds
+def _random_piece(rng, t_lo, t_hi):
+    from experiments.simulate import Piece
+    from reach.dubins import DubinsPath
+
+    word = "".join(rng.choice(list("LSR"), size=int(rng.integers(1, 4))))
+    segs = tuple(float(v) for v in rng.uniform(0.0, 4.0, len(word)))
+    start = (float(rng.uniform(-5, 5)), float(rng.uniform(-5, 5)),
+             float(rng.uniform(-math.pi, math.pi)))
+    path = DubinsPath(start, float(rng.uniform(0.2, 3.0)), word, segs)
+    return Piece(float(rng.uniform(t_lo, t_hi)), float(rng.uniform(0.2, 1.5)), path)
+
+
+def test_separation_bounds_are_lower_bounds_of_the_exact_distance():
+    """Each interval bound is below the distance sampled densely with the independent
+    integrator, on random motions that start, turn, switch and stop inside the window."""
+    from experiments.simulate import _Separation
+
+    rng = np.random.default_rng(23)
+    tight = 0
+    for _ in range(300):
+        a = _random_piece(rng, -1.0, 2.0)
+        b = _random_piece(rng, -1.0, 2.0) if rng.random() < 0.8 else None
+        offset = float(rng.uniform(0.0, 3.0))
+        t0, t1 = sorted(rng.uniform(-1.0, 8.0, 2))
+        ts = np.sort(np.r_[t0, t1, rng.uniform(t0, t1, int(rng.integers(0, 30)))])
+        f, bound = _Separation(a, b, offset).with_bounds(ts)
+        for i in range(len(ts) - 1):
+            dense = np.linspace(ts[i], ts[i + 1], 400)
+            xa = _pose_at(a, dense)[:, :2]
+            xb = _pose_at(b, dense)[:, :2] if b is not None else 0.0 * xa
+            true_min = float(np.min(np.linalg.norm(xa - xb, axis=1)) - offset)
+            assert bound[i] <= true_min + 1e-9, (i, bound[i], true_min)
+            tight += bound[i] > true_min - 1e-3
+        xa = _pose_at(a, ts)[:, :2]
+        xb = _pose_at(b, ts)[:, :2] if b is not None else 0.0 * xa
+        np.testing.assert_allclose(f, np.linalg.norm(xa - xb, axis=1) - offset, atol=1e-9)
+    assert tight > 100  # the bounds are not vacuous
+
+
+def test_separation_certifies_an_approach_to_contact_in_one_pass():
+    """Head-on approach to distance exactly rho at the window end (the engagement): the
+    expansion bound proves no earlier contact from the first 257 samples."""
+    from experiments.simulate import Piece, _Separation
+    from reach.dubins import DubinsPath
+
+    d = Piece(0.0, 1.0, DubinsPath((0.0, 0.0, 0.0), 2.0, "S", (10.0,)))
+    a = Piece(0.0, 0.8, DubinsPath((3.0 + 18.0, 0.0, math.pi), 0.5, "S", (8.0,)))
+    sep = _Separation(d, a, 3.0)
+    calls = []
+    orig = sep.with_bounds
+    sep.with_bounds = lambda ts: calls.append(len(ts)) or orig(ts)
+    assert _first_crossing(sep, 0.0, 10.0 - 1e-9, sep.lipschitz) is None
+    assert calls == [257]
+    # and the contact itself is found when the window reaches it
+    hit = _first_crossing(sep, 0.0, 10.0, sep.lipschitz)
+    assert hit is not None and abs(hit - 10.0) <= 1e-9
