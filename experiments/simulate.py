@@ -28,7 +28,7 @@ from scipy.optimize import minimize_scalar
 
 from experiments._contact import separation_bounds
 from reach.analysis import ReadingResult, analyze
-from reach.dubins import DubinsPath, path_to_point, time_to_pose
+from reach.dubins import DubinsPath, path_to_point, path_to_pose
 from reach.params import GameParams
 from reach.paths import path_of_length
 
@@ -229,7 +229,7 @@ def _play_game(params, res: ReadingResult, index, phi, t0, xi_D, side, rng):
     tau = None
     if engage:
         goal = (r_D * math.cos(phi), r_D * math.sin(phi), phi)
-        tau = float(time_to_pose(xi_D, goal, 1.0, params.omega_D))
+        tau = path_to_pose(xi_D, goal, params.R_D).length  # speed 1: length = time
         engage = tau <= t_A
     if engage:
         te = t0 + t_A

@@ -336,18 +336,29 @@ class DubinsPath:
 MAX_RADII = 1e150  # farthest goal, in turning radii, the closed forms represent
 
 
-def _one(name: str, a: ArrayLike, width: int) -> NDArray[np.float64]:
-    """One configuration of shape (width,), or ValueError (the path functions take one)."""
+def _one(name: str, a: ArrayLike, width: int) -> tuple[float, ...]:
+    """One configuration of shape (width,) as floats, or ValueError (the path functions
+    take one). Tuples and lists of numbers skip numpy (the simulator's per-game calls)."""
+    if isinstance(a, tuple | list) and len(a) == width:
+        try:
+            vals = tuple(float(v) for v in a)
+        except (TypeError, ValueError):
+            vals = None
+        if vals is not None and all(math.isfinite(v) for v in vals):
+            return vals
     arr = np.asarray(a, dtype=float)
     if arr.shape != (width,):
         raise ValueError(f"{name} must be one configuration of shape ({width},), got shape "
                          f"{arr.shape}; use the batched functions for many")
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite, got {arr.tolist()}")
-    return arr
+    return tuple(float(v) for v in arr)
 
 
 def _one_radius(radius) -> float:
+    if isinstance(radius, float | int) and not isinstance(radius, bool):
+        if math.isfinite(radius) and radius > 0:
+            return float(radius)
     r = np.asarray(radius, dtype=float)
     if r.shape != ():
         raise ValueError(f"radius must be a scalar for a single path, got shape {r.shape}")
@@ -356,6 +367,10 @@ def _one_radius(radius) -> float:
 
 def _check_scale(start: ArrayLike, target: ArrayLike, radius: float) -> None:
     """Refuse a goal too many turning radii away (squares of it overflow in the kernels)."""
+    if isinstance(start, tuple) and isinstance(target, tuple):  # validated floats
+        ratio = math.hypot(target[0] - start[0], target[1] - start[1]) / float(radius)
+        if ratio < MAX_RADII:
+            return
     s = np.asarray(start, float).reshape(-1)
     t = np.asarray(target, float).reshape(-1)
     if s.size < 2 or t.size < 2 or not (np.all(np.isfinite(s)) and np.all(np.isfinite(t))):
@@ -378,7 +393,7 @@ def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath
     radius = _one_radius(radius)
     _check_scale(start, goal, radius)
     _, w, t, p, q = K.pose_solve(*start, radius, *goal)
-    return DubinsPath(tuple(float(v) for v in start), radius, POSE_WORDS[w], (t, p, q))
+    return DubinsPath(start, radius, POSE_WORDS[w], (t, p, q))
 
 
 def path_to_point(start: ArrayLike, point: ArrayLike, radius: float) -> DubinsPath:
@@ -390,4 +405,4 @@ def path_to_point(start: ArrayLike, point: ArrayLike, radius: float) -> DubinsPa
     radius = _one_radius(radius)
     _check_scale(start, point, radius)
     _, w, t, u, _ = K.point_solve(*start, radius, *point)
-    return DubinsPath(tuple(float(v) for v in start), radius, POINT_WORDS[w], (t, u))
+    return DubinsPath(start, radius, POINT_WORDS[w], (t, u))

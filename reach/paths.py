@@ -17,7 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _kernels as K
-from .dubins import DubinsPath, _integrate, length_to_pose, path_to_pose
+from .dubins import DubinsPath, path_to_pose
 
 __all__ = ["LengthPathResult", "path_of_length"]
 
@@ -68,10 +68,17 @@ def _bisect_prefix(x, y, psi, k, a, b, R, gx, gy, gpsi, target, n_iter):
     return b
 
 
-def _prefix_states(start, kind, amounts, radius):
-    x, y, psi = start
-    xs, ys, ps = _integrate(x, y, psi, kind, amounts, radius)
-    return np.stack([xs, ys, ps], axis=-1)
+@K._jit
+def _scan_prefix_gaps(x, y, psi, k, amounts, R, gx, gy, gpsi, target, out):
+    """_prefix_gap at every prefix length in ``amounts`` (the bracketing scan)."""
+    for i in range(amounts.shape[0]):
+        out[i] = _prefix_gap(x, y, psi, k, amounts[i], R, gx, gy, gpsi, target)
+
+
+def _shortest(start, goal, radius) -> DubinsPath:
+    """path_to_pose without its input checks (the caller's inputs are validated floats)."""
+    _, w, t, p, q = K.pose_solve(*start, radius, *goal)
+    return DubinsPath(start, radius, K.POSE_WORDS[w], (t, p, q))
 
 
 def _ends_on(path: DubinsPath, goal, tol: float) -> bool:
@@ -134,13 +141,14 @@ def path_of_length(
                 if _ends_on(p, goal, 1e-8):
                     return LengthPathResult(p, abs(p.length - length), f"loiter-{kind}")
         amounts = base + np.linspace(0.0, span, N_SCAN + 1)
-        states = _prefix_states(start, kind, amounts, radius)
-        g = amounts + length_to_pose(states, goal, radius) - length
         code = {"L": 1, "R": -1, "S": 0}[kind]
+        g = np.empty(N_SCAN + 1)
+        _scan_prefix_gaps(*start, code, amounts, radius, *goal, length, g)
         for k in np.flatnonzero((g[:-1] < 0) & (g[1:] >= 0)):
             s_ = _bisect_prefix(*start, code, amounts[k], amounts[k + 1], radius, *goal,
                                 length, 80)
-            tail = path_to_pose(tuple(_prefix_states(start, kind, s_, radius)), goal, radius)
+            mid = tuple(float(v) for v in K.advance(*start, code, s_, radius))
+            tail = _shortest(mid, goal, radius)
             p = DubinsPath(start, radius, kind + tail.word, (float(s_),) + tail.segments)
             err = abs(p.length - length)
             if err <= tol * max(1.0, length) and _ends_on(p, goal, 1e-8):
