@@ -133,12 +133,14 @@ def _generic_guess(tr: Transcription, psi0: float, tgt_local):
 
 
 def _run(tr: Transcription, solver, x0, par, ubound, lam=None):
-    lbx, ubx = tr.lbx.copy(), tr.ubx.copy()
-    if ubound is not None:
+    if ubound is None:
+        args = dict(x0=x0, p=par, **tr.default_bounds)
+    else:  # controls fixed to ``ubound``
+        lbx, ubx = tr.lbx.copy(), tr.ubx.copy()
         idx = tr.u_index()
         lbx[idx] = ubound
         ubx[idx] = ubound
-    args = dict(x0=x0, p=par, lbx=lbx, ubx=ubx, lbg=tr.lbg, ubg=tr.ubg)
+        args = dict(x0=x0, p=par, lbx=lbx, ubx=ubx, lbg=tr.lbg, ubg=tr.ubg)
     if lam is not None:
         args["lam_x0"], args["lam_g0"] = lam
     out = solver(**args)

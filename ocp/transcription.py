@@ -19,7 +19,7 @@ with a fixed bang/straight control per phase (a word) or with the control free i
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import casadi as ca
 import numpy as np
@@ -85,6 +85,12 @@ class Transcription:
     ubg: NDArray[np.float64]
     project: ca.Function
     build_time: float
+
+    @cached_property
+    def default_bounds(self) -> dict[str, ca.DM]:
+        """lbx, ubx, lbg, ubg as CasADi matrices, converted once (a conversion from numpy
+        costs ~60 us per argument per solve)."""
+        return {k: ca.DM(getattr(self, k)) for k in ("lbx", "ubx", "lbg", "ubg")}
 
     @property
     def n_var(self) -> int:
