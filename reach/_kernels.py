@@ -36,31 +36,30 @@ POINT_WORDS = ("LS", "RS", "LR", "RL")
 _jit = nb.njit(cache=True, fastmath=False, nogil=True)
 
 
-# atan on [0, 1]: nearest node c = k / 8 from a table, then atan(z) = atan(c) + atan(u),
-# u = (z - c) / (1 + z c), |u| <= 1/16, by its odd Taylor series to u^15 (error < 1e-19).
-_ATAN_NODES = np.array([math.atan(k / 8.0) for k in range(9)])
+# atan on [0, 1]: nearest node c = k / 64 from a table, then atan(z) = atan(c) + atan(u),
+# u = (z - c) / (1 + z c), |u| <= 1/128, by its odd Taylor series to u^7 (error < 2e-20).
+_ATAN_NODES = np.array([math.atan(k / 64.0) for k in range(65)])
 
 
 @_jit
 def atan2(y: float, x: float) -> float:
-    """atan2 to within 2 ulp (checked against libm in the tests), several times faster here."""
+    """atan2 to within 2 ulp (checked against libm in the tests), several times faster here.
+
+    Branch-free but for the origin: octant selection by min/max and selects.
+    """
     ax = abs(x)
     ay = abs(y)
-    if ax == 0.0 and ay == 0.0:
+    hi = max(ax, ay)
+    if hi == 0.0:
         return math.atan2(y, x)  # the signed-zero conventions
-    swap = ay > ax
-    z = ax / ay if swap else ay / ax
-    k = int(z * 8.0 + 0.5)
-    c = k / 8.0
+    z = min(ax, ay) / hi
+    k = int(z * 64.0 + 0.5)
+    c = k * (1.0 / 64.0)
     u = (z - c) / (1.0 + z * c)
     u2 = u * u
-    poly = u * (1.0 + u2 * (-1.0 / 3.0 + u2 * (1.0 / 5.0 + u2 * (-1.0 / 7.0 + u2 * (
-        1.0 / 9.0 + u2 * (-1.0 / 11.0 + u2 * (1.0 / 13.0 + u2 * (-1.0 / 15.0))))))))
-    r = _ATAN_NODES[k] + poly
-    if swap:
-        r = HALF_PI - r
-    if x < 0.0:
-        r = math.pi - r
+    r = _ATAN_NODES[k] + u * (1.0 + u2 * (-1.0 / 3.0 + u2 * (1.0 / 5.0 + u2 * (-1.0 / 7.0))))
+    r = HALF_PI - r if ay > ax else r
+    r = math.pi - r if x < 0.0 else r
     return math.copysign(r, y)
 
 
@@ -176,15 +175,20 @@ def pose_word(x: float, y: float, b: float, segments: bool):
         delta = math.acos(cd)
         if best <= math.pi - 2.0 * delta:  # no root can beat best
             continue
-        sd = math.sin(delta)
-        ux, uy = (vx / D, vy / D) if D > 0.0 else (1.0, 0.0)
         base = -10.0  # atan2(v), computed once, only if a root survives its bound
         for sgn in (-1.0, 1.0):
-            ex = ux * cd - sgn * uy * sd  # e(a), a = base + sgn * delta
-            ey = uy * cd + sgn * ux * sd
-            # w1 = c1 - c2, w2 = c3 - c2 (both halved): the sense of the turn between them
-            # says which root has the long middle arc.
-            cr = (-ex) * (vy / 2.0 - ey) - (-ey) * (vx / 2.0 - ex)
+            # Which root has the long middle arc: the sense of the turn from c1 - c2 to
+            # c3 - c2 is -(e(a) x v) / 2 = sgn * D * sin(delta) / 2, so it is the sgn = +1
+            # root for LRL and sgn = -1 for RLR. Below D = 1e-9 rounding decides the sign
+            # of the cross product: it is evaluated as before.
+            if D > 1e-9:
+                cr = sgn
+            else:
+                sd = math.sin(delta)
+                ux, uy = (vx / D, vy / D) if D > 0.0 else (1.0, 0.0)
+                ex = ux * cd - sgn * uy * sd  # e(a), a = base + sgn * delta
+                ey = uy * cd + sgn * ux * sd
+                cr = (-ex) * (vy / 2.0 - ey) - (-ey) * (vx / 2.0 - ex)
             if w == 5:
                 p = math.pi - 2.0 * delta if cr <= 0.0 else math.pi + 2.0 * delta
                 tq = mod2pi(b + p)  # LRL heading: t - p + q = b (mod 2 pi)
