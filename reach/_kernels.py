@@ -34,6 +34,8 @@ POSE_WORDS = ("LSL", "LSR", "RSL", "RSR", "RLR", "LRL")
 POINT_WORDS = ("LS", "RS", "LR", "RL")
 
 _jit = nb.njit(cache=True, fastmath=False, nogil=True)
+# for helpers LLVM would not inline on its own (numba-IR inlining into each caller)
+_jit_inline = nb.njit(cache=True, fastmath=False, nogil=True, inline="always")
 
 
 # atan on [0, 1]: nearest node c = k / 64 from a table, then atan(z) = atan(c) + atan(u),
@@ -63,10 +65,59 @@ def atan2(y: float, x: float) -> float:
     return math.copysign(r, y)
 
 
+# sin and cos together: reduction by k pi/2 in two parts (the first has 33 bits, so k times it
+# is exact for |k| < 2^20) and fdlibm's polynomial kernels on [-pi/4, pi/4] (errors < 1 ulp).
+_PIO2_1 = 1.57079632673412561417e+00
+_PIO2_1T = 6.07710050650619224932e-11
+_INV_PIO2 = 6.36619772367581382433e-01
+_SINCOS_MAX = 1e5  # beyond this, libm (the reduction's error grows with k)
+
+
+@_jit_inline
+def sincos(a: float):
+    """(sin a, cos a), within 1 ulp of libm plus 1e-20 absolute (checked in the tests).
+
+    Branch-free for |a| <= 1e5 (libm's branches on the argument range mispredict on
+    random angles); libm beyond that and for non-finite ``a``.
+    """
+    if not abs(a) <= _SINCOS_MAX:
+        return math.sin(a), math.cos(a)
+    k = np.floor(a * _INV_PIO2 + 0.5)
+    r = a - k * _PIO2_1
+    w = k * _PIO2_1T
+    x = r - w
+    y = (r - x) - w  # x + y = a - k pi/2
+    # the polynomials in Estrin's scheme: shorter dependency chains than Horner's
+    z = x * x
+    zz = z * z
+    v = z * x
+    ps = (8.33333333332248946124e-03 + z * -1.98412698298579493134e-04) + zz * (
+        (2.75573137070700676789e-06 + z * -2.50507602534068634195e-08)
+        + zz * 1.58969099521155010221e-10)
+    sn = x - ((z * (0.5 * y - v * ps) - y) - v * -1.66666666666666324348e-01)
+    pc = z * ((4.16666666666666019037e-02 + z * -1.38888888888741095749e-03)
+              + zz * 2.48015872894767294178e-05) + (zz * zz) * (
+        (-2.75573143513906633035e-07 + z * 2.08757232129817482790e-09)
+        + zz * -1.13596475577881948265e-11)
+    hz = 0.5 * z
+    om = 1.0 - hz
+    cs = om + (((1.0 - om) - hz) + (z * pc - x * y))
+    # quadrant k mod 4 = 2 h + o, applied by exact arithmetic: LLVM turns selects on it into
+    # branches, mispredicted on random angles
+    h2 = np.floor(k * 0.5)
+    o = k - 2.0 * h2
+    h = h2 - 2.0 * np.floor(k * 0.25)
+    s1 = sn * (1.0 - o) - cs * (0.0 - o)  # exact (one term is +0), keeps sin(-0) = -0
+    c1 = cs * (1.0 - o) + sn * o
+    return s1 * (1.0 - 2.0 * h), c1 * (1.0 - 2.0 * abs(h - o))
+
+
 @_jit
 def mod2pi(a: float) -> float:
     """Reduce ``a`` to [0, 2*pi), snapping rounding artefacts at the wrap to 0."""
-    r = a - TWO_PI * math.floor(a / TWO_PI)
+    # np.floor stays a float (math.floor's int costs two conversions); the product differs
+    # from a / TWO_PI by an ulp, which moves the floor only within ~1e-15 of the wrap
+    r = a - TWO_PI * np.floor(a * (1.0 / TWO_PI))
     if r >= TWO_PI - ANGLE_SNAP:
         return 0.0
     return r
@@ -96,8 +147,7 @@ def pose_word(x: float, y: float, b: float, segments: bool):
     best length. With ``segments=False`` the arcs (t, q) of an LSL/RSR winner are not
     computed (returned as 0): its length p + t + q is known from a wedge test.
     """
-    sb = math.sin(b)
-    cb = math.cos(b)
+    sb, cb = sincos(b)
     # goal circle centres (left, right); the start circles are (0, 1) and (0, -1)
     lfx = x - sb
     lfy = y + cb
@@ -290,8 +340,7 @@ def point_word(x: float, y: float):
 
 @_jit
 def _to_local(x0, y0, psi0, x1, y1, radius):
-    c = math.cos(psi0)
-    s = math.sin(psi0)
+    s, c = sincos(psi0)
     dx = x1 - x0
     dy = y1 - y0
     return (c * dx + s * dy) / radius, (-s * dx + c * dy) / radius

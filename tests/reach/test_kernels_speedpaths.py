@@ -76,3 +76,30 @@ def test_long_ccc_root_is_the_sign_rule():
                 continue
             longs = _cross_rule(w, d * math.cos(a), d * math.sin(a))
             assert longs == ([False, True] if w == 5 else [True, False])
+
+
+@nb.njit
+def _sincos_loop(a, s, c):
+    for i in range(a.shape[0]):
+        s[i], c[i] = K.sincos(a[i])
+
+
+@pytest.mark.parametrize("span", [1.0, 10.0, 1e3, 1e5, 1e7])
+def test_sincos_within_1_ulp_of_libm(span):
+    rng = np.random.default_rng(11)
+    a = rng.uniform(-span, span, 10**6)
+    k = np.arange(-8, 9)
+    a = np.concatenate([a, k * (math.pi / 2), k * (math.pi / 4), np.nextafter(k * (math.pi / 4), 9)])
+    s = np.empty_like(a)
+    c = np.empty_like(a)
+    _sincos_loop(a, s, c)
+    for got, ref in ((s, np.sin(a)), (c, np.cos(a))):
+        assert np.all(np.abs(got - ref) <= np.spacing(np.abs(ref)) + 1e-20)
+
+
+def test_sincos_special_values():
+    s, c = K.sincos(-0.0)
+    assert (s, c) == (0.0, 1.0) and math.copysign(1.0, s) == -1.0
+    assert K.sincos(0.0) == (0.0, 1.0)
+    for a in (math.inf, -math.inf, math.nan):
+        assert all(math.isnan(v) for v in K.sincos(a))
