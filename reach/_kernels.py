@@ -140,6 +140,40 @@ def _ccw_within(vx: float, vy: float, norm: float, c: float, s: float, m: float)
 
 
 @_jit
+def _octant(wx: float, wy: float) -> float:
+    """Lower edge (a multiple of pi/4) of the octant of angle(w) in [0, 2 pi), no atan2.
+
+    By rotations and float selects (branch-free). Bounds built on it allow 1e-9 for
+    rounding and for ``mod2pi``'s snap of angles just below 2 pi to 0.
+    """
+    neg = wy < 0.0
+    lo = math.pi if neg else 0.0
+    ux = -wx if neg else wx
+    uy = -wy if neg else wy
+    left = ux < 0.0
+    lo = lo + HALF_PI if left else lo
+    ux, uy = (uy, -ux) if left else (ux, uy)
+    return lo + 0.25 * math.pi if uy > ux else lo
+
+
+@_jit
+def _arc_pair_bound(wx: float, wy: float, m: float) -> float:
+    """Lower bound of t + mod2pi(t - m), t = mod2pi(angle(w)), from the octant of w alone.
+
+    For LSR (m = mod b) and RSL (m = mod -b, w mirrored) the arcs satisfy that relation, so
+    a word can be skipped before its atan2. t + mod(t - m) is 2 t - m (+ 2 pi when t < m).
+    """
+    lo = _octant(wx, wy)
+    a = lo - 1e-9
+    hi = lo + 0.25 * math.pi + 1e-9
+    up = 2.0 * a - m + TWO_PI  # t in [a, m)
+    r = 2.0 * a - m if a >= m else (up if hi < m else min(up, m))
+    if lo > 1.5 * math.pi + 0.5:  # last octant: t may snap to 0, then t + q = mod(-m)
+        r = min(r, (TWO_PI - m if m > 0.0 else 0.0))
+    return r - 1e-9
+
+
+@_jit
 def pose_word(x: float, y: float, b: float, segments: bool):
     """Shortest path to the pose (x, y, b); returns (length, word, t, p, q).
 
@@ -176,16 +210,19 @@ def pose_word(x: float, y: float, b: float, segments: bool):
     if L < best:
         best, bw, bp = L, 3, p
     # LSR / RSL: inner tangents (need centre distance >= 2); t - q = +-b (mod 2 pi) with
-    # t, q >= 0, so t + q >= min(mod b, mod -b): a bound that often skips the atan2.
+    # t, q >= 0, so t + q >= min(mod b, mod -b); the octant of the tangent direction gives
+    # a tighter bound (_arc_pair_bound). Both often skip the atan2.
     turn = min(mb, mnb)
     vx = rfx
     vy = rfy - 1.0
     d2 = vx * vx + vy * vy - 4.0
     if d2 >= -4.0 * CLIP_TOL:
         p = math.sqrt(max(d2, 0.0))
-        if p + turn < best:
-            # in the frame of the straight the centre offset is (p, -2)
-            th = atan2(vy * p + 2.0 * vx, vx * p - 2.0 * vy)
+        # in the frame of the straight the centre offset is (p, -2)
+        wx = vx * p - 2.0 * vy
+        wy = vy * p + 2.0 * vx
+        if p + turn < best and p + _arc_pair_bound(wx, wy, mb) < best:
+            th = atan2(wy, wx)
             t = mod2pi(th)
             q = mod2pi(th - b)
             if t + p + q < best:
@@ -195,9 +232,11 @@ def pose_word(x: float, y: float, b: float, segments: bool):
     d2 = vx * vx + vy * vy - 4.0
     if d2 >= -4.0 * CLIP_TOL:
         p = math.sqrt(max(d2, 0.0))
-        if p + turn < best:
-            # centre offset (p, 2)
-            th = atan2(vy * p - 2.0 * vx, vx * p + 2.0 * vy)
+        # centre offset (p, 2)
+        wx = vx * p + 2.0 * vy
+        wy = vy * p - 2.0 * vx
+        if p + turn < best and p + _arc_pair_bound(wx, -wy, mnb) < best:
+            th = atan2(wy, wx)
             t = mod2pi(-th)
             q = mod2pi(b - th)
             if t + p + q < best:
@@ -300,10 +339,14 @@ def point_word(x: float, y: float):
     r2 = qx * qx + qy * qy - 1.0
     if r2 >= -2.0 * CLIP_TOL:
         s = math.sqrt(max(r2, 0.0))
-        th = atan2(qy * s - qx, qx * s + qy)
-        t = mod2pi(-th)
-        if t + s < best:
-            best, bw, bt, bu, bh = t + s, 1, t, s, th
+        wx = qx * s + qy
+        wy = qy * s - qx
+        lo = _octant(wx, -wy)  # t = mod(-th) >= lo, or 0 if snapped in the last octant
+        if s + (lo - 1e-9 if lo < 1.5 * math.pi + 0.5 else 0.0) < best:
+            th = atan2(wy, wx)
+            t = mod2pi(-th)
+            if t + s < best:
+                best, bw, bt, bu, bh = t + s, 1, t, s, th
     # CC words (Bui et al. 1994): the second circle touches the first and passes through the
     # point, so its centre is 2 from the first centre and 1 from the point. CC is optimal
     # only for points inside (or on) a turning circle, with a second arc > pi; it is tried

@@ -1,6 +1,7 @@
 """The fast replacements inside :mod:`reach._kernels` against libm and the geometry they skip.
 
 - ``atan2`` (table + short series, branch-free octants) within 2 ulp of ``math.atan2``.
+- The octant bound that lets LSR / RSL skip their atan2 never exceeds t + q.
 - The long CCC root is chosen by the sign of the root (``sgn``), not by a cross product:
   the cross product's sign is that of ``sgn`` wherever it is not rounding noise.
 """
@@ -89,7 +90,8 @@ def test_sincos_within_1_ulp_of_libm(span):
     rng = np.random.default_rng(11)
     a = rng.uniform(-span, span, 10**6)
     k = np.arange(-8, 9)
-    a = np.concatenate([a, k * (math.pi / 2), k * (math.pi / 4), np.nextafter(k * (math.pi / 4), 9)])
+    edges = k * (math.pi / 4)
+    a = np.concatenate([a, k * (math.pi / 2), edges, np.nextafter(edges, 9)])
     s = np.empty_like(a)
     c = np.empty_like(a)
     _sincos_loop(a, s, c)
@@ -103,3 +105,28 @@ def test_sincos_special_values():
     assert K.sincos(0.0) == (0.0, 1.0)
     for a in (math.inf, -math.inf, math.nan):
         assert all(math.isnan(v) for v in K.sincos(a))
+
+
+@nb.njit
+def _arc_pair_gap(wx, wy, m, out):
+    for i in range(wx.shape[0]):
+        t = K.mod2pi(K.atan2(wy[i], wx[i]))
+        q = K.mod2pi(t - m[i])
+        out[i] = t + q - K._arc_pair_bound(wx[i], wy[i], m[i])
+
+
+def test_arc_pair_bound_is_a_lower_bound():
+    rng = np.random.default_rng(5)
+    n = 10**6
+    ang = np.concatenate([rng.uniform(-math.pi, math.pi, n),
+                          np.arange(-8, 9) * (math.pi / 4), [-1e-12, 1e-12, -1e-17]])
+    wx = np.cos(ang) * np.exp(rng.uniform(-5, 5, ang.size))
+    wy = np.sin(ang) * np.exp(rng.uniform(-5, 5, ang.size))
+    m = rng.uniform(0.0, 2 * math.pi, ang.size)
+    # m at, and within rounding of, the angle itself (q snapped to 0) and at 0
+    m[: n // 10] = np.mod(ang[: n // 10], 2 * math.pi)
+    m[n // 10: n // 5] = np.mod(ang[n // 10: n // 5] + 1e-12, 2 * math.pi)
+    m[n // 5: n // 5 + 1000] = 0.0
+    gap = np.empty(ang.size)
+    _arc_pair_gap(wx, wy, m, gap)
+    assert gap.min() >= 0.0
