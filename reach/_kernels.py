@@ -29,6 +29,9 @@ HALF_PI = 0.5 * math.pi
 ANGLE_SNAP = 1e-10
 CLIP_TOL = 1e-10
 CC_MARGIN = (1.0 + 1e-6) ** 2  # squared distance (radii) from a circle centre
+# short CCC roots are tried only this near (radii, squared radii, radians) to the
+# degenerate configurations where the tolerances let them win (see pose_word)
+_SHORT_CCC_NEAR = 1e-4
 
 POSE_WORDS = ("LSL", "LSR", "RSL", "RSR", "RLR", "LRL")
 POINT_WORDS = ("LS", "RS", "LR", "RL")
@@ -174,80 +177,24 @@ def _arc_pair_bound(wx: float, wy: float, m: float) -> float:
 
 
 @_jit
-def pose_word(x: float, y: float, b: float, segments: bool):
-    """Shortest path to the pose (x, y, b); returns (length, word, t, p, q).
+def _acos_lower(x: float) -> float:
+    """A lower bound of acos(x) for x in [0, 1], without acos (for pruning only).
 
-    Words are evaluated in order of cost and skipped once a cheap lower bound reaches the
-    best length. With ``segments=False`` the arcs (t, q) of an LSL/RSR winner are not
-    computed (returned as 0): its length p + t + q is known from a wedge test.
+    acos(x) = 2 asin(s), s = sqrt((1 - x) / 2), and asin's Taylor series has positive
+    coefficients, so its first terms bound it from below; 1e-12 covers rounding.
     """
-    sb, cb = sincos(b)
-    # goal circle centres (left, right); the start circles are (0, 1) and (0, -1)
-    lfx = x - sb
-    lfy = y + cb
-    rfx = x + sb
-    rfy = y - cb
-    mb = mod2pi(b)
-    mnb = mod2pi(-b)
-    best = math.inf
-    bw = -1
-    bt = 0.0
-    bp = 0.0
-    bq = 0.0
+    s = math.sqrt(0.5 * (1.0 - x))
+    s2 = s * s
+    return 2.0 * s * (1.0 + s2 * (1.0 / 6.0 + s2 * (3.0 / 40.0))) - 1e-12
 
-    # LSL: t = mod(th), q = mod(b - th), so t + q = mod(b), or + 2 pi when mod(th) > mod(b).
-    vx = lfx
-    vy = lfy - 1.0
-    p = math.sqrt(vx * vx + vy * vy)
-    L = p + mb + (0.0 if _ccw_within(vx, vy, p, cb, sb, mb) else TWO_PI)
-    if L < best:
-        best, bw, bp = L, 0, p
-    # RSR: mirror image: t + q = mod(-b), or + 2 pi when mod(-th) > mod(-b).
-    vx = rfx
-    vy = rfy + 1.0
-    p = math.sqrt(vx * vx + vy * vy)
-    L = p + mnb + (0.0 if _ccw_within(vx, -vy, p, cb, -sb, mnb) else TWO_PI)
-    if L < best:
-        best, bw, bp = L, 3, p
-    # LSR / RSL: inner tangents (need centre distance >= 2); t - q = +-b (mod 2 pi) with
-    # t, q >= 0, so t + q >= min(mod b, mod -b); the octant of the tangent direction gives
-    # a tighter bound (_arc_pair_bound). Both often skip the atan2.
-    turn = min(mb, mnb)
-    vx = rfx
-    vy = rfy - 1.0
-    d2 = vx * vx + vy * vy - 4.0
-    if d2 >= -4.0 * CLIP_TOL:
-        p = math.sqrt(max(d2, 0.0))
-        # in the frame of the straight the centre offset is (p, -2)
-        wx = vx * p - 2.0 * vy
-        wy = vy * p + 2.0 * vx
-        if p + turn < best and p + _arc_pair_bound(wx, wy, mb) < best:
-            th = atan2(wy, wx)
-            t = mod2pi(th)
-            q = mod2pi(th - b)
-            if t + p + q < best:
-                best, bw, bt, bp, bq = t + p + q, 1, t, p, q
-    vx = lfx
-    vy = lfy + 1.0
-    d2 = vx * vx + vy * vy - 4.0
-    if d2 >= -4.0 * CLIP_TOL:
-        p = math.sqrt(max(d2, 0.0))
-        # centre offset (p, 2)
-        wx = vx * p + 2.0 * vy
-        wy = vy * p - 2.0 * vx
-        if p + turn < best and p + _arc_pair_bound(wx, -wy, mnb) < best:
-            th = atan2(wy, wx)
-            t = mod2pi(-th)
-            q = mod2pi(b - th)
-            if t + p + q < best:
-                best, bw, bt, bp, bq = t + p + q, 2, t, p, q
 
-    # CCC words: the middle circle (centre c2) touches both end circles, |c2 - c1| = 2,
-    # |c3 - c2| = 2. For centre distance D <= 4 the two roots c2 = c1 + 2 e(base +- delta),
-    # cos(delta) = D / 4, have middle arcs pi - 2 delta and pi + 2 delta; the heading
-    # condition gives t + q from the middle arc, so each root's length is bounded below
-    # before any atan2. Both roots are considered unless best <= pi: an optimal CCC has a
-    # middle arc > pi (Dubins 1957), so then no CCC root can be shorter than the optimum.
+@_jit
+def _ccc_both_roots(lfx, lfy, rfx, rfy, b, best, bw, bt, bp, bq):
+    """Both roots of both CCC words against the incumbent (best, bw, bt, bp, bq).
+
+    For the rare pairs near the degenerate configurations where a short root can win
+    (see pose_word); elsewhere only the long root is tried.
+    """
     for w in (4, 5):  # RLR: right end circles, left middle; LRL: the mirror
         if best <= math.pi:
             break
@@ -262,8 +209,6 @@ def pose_word(x: float, y: float, b: float, segments: bool):
             continue
         cd = min(D / 4.0, 1.0)
         delta = math.acos(cd)
-        if best <= math.pi - 2.0 * delta:  # no root can beat best
-            continue
         base = -10.0  # atan2(v), computed once, only if a root survives its bound
         for sgn in (-1.0, 1.0):
             # Which root has the long middle arc: the sense of the turn from c1 - c2 to
@@ -294,6 +239,137 @@ def pose_word(x: float, y: float, b: float, segments: bool):
                 q = mod2pi(b - t + p)
             else:
                 t = mod2pi(HALF_PI - a)
+                q = mod2pi(p - b - t)
+            if t + p + q < best:
+                best, bw, bt, bp, bq = t + p + q, w, t, p, q
+    return best, bw, bt, bp, bq
+
+
+@_jit
+def pose_word(x: float, y: float, b: float, segments: bool):
+    """Shortest path to the pose (x, y, b); returns (length, word, t, p, q).
+
+    Words are evaluated in order of cost and skipped once a cheap lower bound reaches the
+    best length; of each CCC word only the long root (middle arc > pi) is tried, except
+    near the degenerate configurations where the tolerances let a short root win. With
+    ``segments=False`` the arcs (t, q) of an LSL/RSR winner are not computed (returned as
+    0): its length p + t + q is known from a wedge test.
+    """
+    sb, cb = sincos(b)
+    # goal circle centres (left, right); the start circles are (0, 1) and (0, -1)
+    lfx = x - sb
+    lfy = y + cb
+    rfx = x + sb
+    rfy = y - cb
+    mb = mod2pi(b)
+    mnb = mod2pi(-b)
+    best = math.inf
+    bw = -1
+    bt = 0.0
+    bp = 0.0
+    bq = 0.0
+
+    # LSL: t = mod(th), q = mod(b - th), so t + q = mod(b), or + 2 pi when mod(th) > mod(b).
+    vx = lfx
+    vy = lfy - 1.0
+    p = math.sqrt(vx * vx + vy * vy)
+    d_lrl = p  # LSL's straight is LRL's centre distance
+    L = p + mb + (0.0 if _ccw_within(vx, vy, p, cb, sb, mb) else TWO_PI)
+    if L < best:
+        best, bw, bp = L, 0, p
+    # RSR: mirror image: t + q = mod(-b), or + 2 pi when mod(-th) > mod(-b).
+    vx = rfx
+    vy = rfy + 1.0
+    p = math.sqrt(vx * vx + vy * vy)
+    d_rlr = p  # and RLR's
+    L = p + mnb + (0.0 if _ccw_within(vx, -vy, p, cb, -sb, mnb) else TWO_PI)
+    if L < best:
+        best, bw, bp = L, 3, p
+    # LSR / RSL: inner tangents (need centre distance >= 2); t - q = +-b (mod 2 pi) with
+    # t, q >= 0, so t + q >= min(mod b, mod -b); the octant of the tangent direction gives
+    # a tighter bound (_arc_pair_bound). Both often skip the atan2.
+    turn = min(mb, mnb)
+    vx = rfx
+    vy = rfy - 1.0
+    d2 = vx * vx + vy * vy - 4.0
+    e2_lsr = d2  # ~0 near the LR / RL paths a short CCC root may give (see below)
+    if d2 >= -4.0 * CLIP_TOL:
+        p = math.sqrt(max(d2, 0.0))
+        # in the frame of the straight the centre offset is (p, -2)
+        wx = vx * p - 2.0 * vy
+        wy = vy * p + 2.0 * vx
+        if p + turn < best and p + _arc_pair_bound(wx, wy, mb) < best:
+            th = atan2(wy, wx)
+            t = mod2pi(th)
+            q = mod2pi(th - b)
+            if t + p + q < best:
+                best, bw, bt, bp, bq = t + p + q, 1, t, p, q
+    vx = lfx
+    vy = lfy + 1.0
+    d2 = vx * vx + vy * vy - 4.0
+    e2_rsl = d2
+    if d2 >= -4.0 * CLIP_TOL:
+        p = math.sqrt(max(d2, 0.0))
+        # centre offset (p, 2)
+        wx = vx * p + 2.0 * vy
+        wy = vy * p - 2.0 * vx
+        if p + turn < best and p + _arc_pair_bound(wx, -wy, mnb) < best:
+            th = atan2(wy, wx)
+            t = mod2pi(-th)
+            q = mod2pi(b - th)
+            if t + p + q < best:
+                best, bw, bt, bp, bq = t + p + q, 2, t, p, q
+
+    # CCC words: the middle circle (centre c2) touches both end circles, |c2 - c1| = 2,
+    # |c3 - c2| = 2. For centre distance D <= 4 the two roots c2 = c1 + 2 e(base +- delta),
+    # cos(delta) = D / 4, have middle arcs pi - 2 delta (short) and pi + 2 delta (long); the
+    # heading condition gives t + q from the middle arc, so each root's length is bounded
+    # below before any atan2 (the long one, pi + 2 delta, even before the acos). An optimal
+    # CCC has a middle arc > pi (Dubins 1957): nothing is tried once best <= pi, and a short
+    # root is never strictly shorter than the optimum, which the other candidates give
+    # exactly except where the tolerances decide them. Only there can a short root win:
+    # - an end arc of ~2 pi - 1e-10 snapped to 0: the path is then LR or RL, with LSR's or
+    #   RSL's centre distance within ~1e-10 of 2, possibly just outside CLIP_TOL;
+    # - the goal circle on a start circle (D ~ 0 = LSL's or RSR's straight), where the
+    #   LSL / RSR wedge test is decided by rounding (the direction of a ~1e-16 vector);
+    # - b within ANGLE_SNAP of a multiple of 2 pi, where mod2pi's snap of mod(b) or mod(-b)
+    #   to 0 makes LSL / RSR a full turn instead of 2 pi - |b|.
+    # Both roots are evaluated (_ccc_both_roots) within _SHORT_CCC_NEAR of those, far
+    # beyond the ~1e-9 they need and hardly ever on random pairs; elsewhere the long one.
+    if min(d_lrl, d_rlr, abs(e2_lsr), abs(e2_rsl), turn) < _SHORT_CCC_NEAR:
+        best, bw, bt, bp, bq = _ccc_both_roots(lfx, lfy, rfx, rfy, b, best, bw, bt, bp, bq)
+    else:
+        for w in (4, 5):  # RLR: right end circles, left middle; LRL: the mirror
+            if best <= math.pi:
+                break
+            if w == 4:
+                vx = rfx
+                vy = rfy + 1.0
+                D = d_rlr
+            else:
+                vx = lfx
+                vy = lfy - 1.0
+                D = d_lrl
+            if D > 4.0 * (1.0 + CLIP_TOL):
+                continue
+            cd = min(D / 4.0, 1.0)
+            # the long root is >= pi + 2 delta (t + q >= 0): this skips acos and atan2
+            if best <= math.pi + 2.0 * _acos_lower(cd):
+                continue
+            delta = math.acos(cd)
+            p = math.pi + 2.0 * delta
+            if w == 5:
+                tq = mod2pi(b + p)  # LRL heading: t - p + q = b (mod 2 pi)
+            else:
+                tq = mod2pi(p - b)  # RLR heading: -t + p - q = b (mod 2 pi)
+            if p + tq >= best:
+                continue
+            # the long root: sgn = +1 for LRL, -1 for RLR (see _ccc_both_roots); D > 1e-9
+            if w == 5:
+                t = mod2pi(atan2(vy, vx) + delta + HALF_PI)
+                q = mod2pi(b - t + p)
+            else:
+                t = mod2pi(HALF_PI - (atan2(vy, vx) - delta))
                 q = mod2pi(p - b - t)
             if t + p + q < best:
                 best, bw, bt, bp, bq = t + p + q, w, t, p, q

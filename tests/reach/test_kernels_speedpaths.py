@@ -4,6 +4,8 @@
 - The octant bound that lets LSR / RSL skip their atan2 never exceeds t + q.
 - The long CCC root is chosen by the sign of the root (``sgn``), not by a cross product:
   the cross product's sign is that of ``sgn`` wherever it is not rounding noise.
+- The acos-free bound that skips a long CCC root never exceeds its length, and the short
+  CCC roots (tried only near degenerate configurations) never beat the result elsewhere.
 """
 
 from __future__ import annotations
@@ -130,3 +132,130 @@ def test_arc_pair_bound_is_a_lower_bound():
     gap = np.empty(ang.size)
     _arc_pair_gap(wx, wy, m, gap)
     assert gap.min() >= 0.0
+
+
+@nb.njit
+def _acos_lower_loop(x, out):
+    for i in range(x.shape[0]):
+        out[i] = K._acos_lower(x[i])
+
+
+def test_acos_lower_is_a_lower_bound():
+    rng = np.random.default_rng(13)
+    x = np.concatenate([rng.uniform(0.0, 1.0, 10**6), 1.0 - np.exp(rng.uniform(-40, 0, 10**5)),
+                        np.linspace(0.0, 1.0, 10001), [0.0, 1.0, np.nextafter(1.0, 0.0)]])
+    lo = np.empty_like(x)
+    _acos_lower_loop(x, lo)
+    gap = np.arccos(x) - lo
+    assert gap.min() >= 0.0
+    assert gap.max() < 0.05  # and tight enough to prune (the worst case is at x = 0)
+
+
+@nb.njit
+def _long_root_gap(x, y, b, out):
+    """Long CCC root length minus its bound pi + 2 _acos_lower(D / 4), per word (nan if D > 4)."""
+    for i in range(x.shape[0]):
+        sb, cb = math.sin(b[i]), math.cos(b[i])
+        for w in (4, 5):
+            if w == 4:
+                vx, vy = x[i] + sb, y[i] - cb + 1.0
+            else:
+                vx, vy = x[i] - sb, y[i] + cb - 1.0
+            D = math.sqrt(vx * vx + vy * vy)
+            if D > 4.0:
+                out[i, w - 4] = np.nan
+                continue
+            cd = min(D / 4.0, 1.0)
+            delta = math.acos(cd)
+            p = math.pi + 2.0 * delta
+            if w == 5:
+                t = K.mod2pi(K.atan2(vy, vx) + delta + K.HALF_PI)
+                q = K.mod2pi(b[i] - t + p)
+            else:
+                t = K.mod2pi(K.HALF_PI - (K.atan2(vy, vx) - delta))
+                q = K.mod2pi(p - b[i] - t)
+            out[i, w - 4] = t + p + q - (math.pi + 2.0 * K._acos_lower(cd))
+
+
+def _degenerate_poses(rng, n):
+    """Goals on and near turning circles, co-located, b on multiples of 2 pi, D near 0 and 4."""
+    a = rng.uniform(-math.pi, math.pi, n)
+    k = rng.integers(-3, 4, n) * 2 * math.pi
+    tiny = rng.choice([0.0, 1e-16, -1e-16, 1e-11, -1e-11, 1e-9, -1e-9], n)
+    eps = np.exp(rng.uniform(math.log(1e-17), math.log(1e-1), n)) * rng.choice([0.0, 1.0], n)
+    phi = rng.uniform(-math.pi, math.pi, n)
+    r4 = 4 * (1 + rng.choice([-1, 1], n) * np.exp(rng.uniform(-40, -7, n)))
+    r2 = 2 * (1 + rng.choice([-1, 1], n) * np.exp(rng.uniform(-40, -7, n)))
+    sets = [
+        (np.sin(a), 1 - np.cos(a), a + k + tiny),  # on the left start circle, tangent
+        (np.sin(a), np.cos(a) - 1, -a + k + tiny),  # on the right start circle, tangent
+        (np.sin(a), 1 - np.cos(a), rng.uniform(-7, 7, n)),
+        (np.zeros(n), np.zeros(n), k + tiny),  # co-located
+        (rng.uniform(-5, 5, n), np.zeros(n), k + tiny),  # on the x axis, b ~ 2 pi k
+        (rng.uniform(-5, 5, n), rng.uniform(-5, 5, n), k),
+        (np.sin(a) + eps * np.cos(phi), 1 - np.cos(a) + eps * np.sin(phi), a),  # LRL D ~ 0
+        (-np.sin(a) + eps * np.cos(phi), np.cos(a) - 1 + eps * np.sin(phi), a),  # RLR D ~ 0
+        (np.sin(a) + r4 * np.cos(phi), 1 - np.cos(a) + r4 * np.sin(phi), a),  # LRL D ~ 4
+        (-np.sin(a) + r4 * np.cos(phi), np.cos(a) - 1 + r4 * np.sin(phi), a),  # RLR D ~ 4
+        (-np.sin(a) + r2 * np.cos(phi), np.cos(a) + 1 + r2 * np.sin(phi), a),  # LSR d ~ 2
+        (np.sin(a) + r2 * np.cos(phi), -1 - np.cos(a) + r2 * np.sin(phi), a),  # RSL d ~ 2
+    ]
+    return [np.ascontiguousarray(np.concatenate(c)) for c in zip(*sets, strict=True)]
+
+
+def test_long_ccc_bound_never_exceeds_the_long_root():
+    rng = np.random.default_rng(17)
+    n = 10**5
+    x, y, b = _degenerate_poses(rng, n)
+    x = np.concatenate([x, rng.uniform(-5, 5, 10**6)])
+    y = np.concatenate([y, rng.uniform(-5, 5, 10**6)])
+    b = np.concatenate([b, rng.uniform(-math.pi, math.pi, 10**6)])
+    gap = np.empty((x.size, 2))
+    _long_root_gap(x, y, b, gap)
+    assert np.nanmin(gap) >= 0.0
+
+
+@nb.njit
+def _short_root_gain(x, y, b, out):
+    """How much both CCC roots improve on pose_word's result (> 0: pose_word missed one)."""
+    for i in range(x.shape[0]):
+        L, w, t, p, q = K.pose_word(x[i], y[i], b[i], True)
+        sb, cb = K.sincos(b[i])
+        both = K._ccc_both_roots(x[i] - sb, y[i] + cb, x[i] + sb, y[i] - cb, b[i],
+                                 L, w, t, p, q)[0]
+        out[i] = L - both
+
+
+def test_short_ccc_roots_never_win_outside_their_gate():
+    rng = np.random.default_rng(19)
+    n = 10**5
+    x, y, b = _degenerate_poses(rng, n)
+    # around the gate (D, d^2 - 4 and the turn within 1e-6..1e-2 of degenerate)
+    g = np.exp(rng.uniform(math.log(1e-6), math.log(1e-2), n))
+    a = rng.uniform(-math.pi, math.pi, n)
+    phi = rng.uniform(-math.pi, math.pi, n)
+    rg = np.sqrt(4 + rng.choice([-1, 1], n) * g)
+    xs = [x, np.sin(a) + g * np.cos(phi), -np.sin(a) + rg * np.cos(phi),
+          rng.uniform(-2, 2, n) * g, rng.uniform(-5, 5, 10**6)]
+    ys = [y, 1 - np.cos(a) + g * np.sin(phi), np.cos(a) + 1 + rg * np.sin(phi),
+          np.zeros(n), rng.uniform(-5, 5, 10**6)]
+    bs = [b, a, a, rng.choice([-1, 1], n) * g, rng.uniform(-math.pi, math.pi, 10**6)]
+    x, y, b = (np.ascontiguousarray(np.concatenate(v)) for v in (xs, ys, bs))
+    gain = np.empty(x.size)
+    _short_root_gain(x, y, b, gain)
+    assert gain.max() <= 1e-12
+
+
+@pytest.mark.parametrize("x, y, b, length", [
+    # LSR's centre distance 2 (1 - 5e-11), just outside CLIP_TOL: RL..R with a snapped arc
+    (0.7813237627250895, 0.37586496789795487, 0.8920102020275653, 0.896776899686814),
+    (0.6708732680942434, -0.2560600176620025, -0.6499908331656252, 0.7338735499960389),
+    # b within ANGLE_SNAP of 0: mod2pi's snap makes RSR / LSL a full turn too long
+    (-0.0011703853454105102, 0.0, -9.874831238243372e-11, 6.284355692344199),
+    # goals on a start circle, heading tangent (pure arcs): LSL / RSR's straight ~1e-16
+    (0.017489520148697382, 0.00015295335488019202, 6.300675719076335, 0.017490411896848856),
+    (0.011261219675052635, -6.340954467010107e-05, -6.294446764873613, 0.011261457704025979),
+])
+def test_degenerate_pairs_the_short_ccc_roots_decide(x, y, b, length):
+    assert K.pose_word(x, y, b, False)[0] == pytest.approx(length, rel=1e-14)
+    assert K.pose_word(x, y, b, True)[0] == pytest.approx(length, rel=1e-14)
