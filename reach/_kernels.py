@@ -177,15 +177,26 @@ def _arc_pair_bound(wx: float, wy: float, m: float) -> float:
 
 
 @_jit
-def _acos_lower(x: float) -> float:
-    """A lower bound of acos(x) for x in [0, 1], without acos (for pruning only).
+def _long_ccc_bound(cd: float, c: float) -> float:
+    """Lower bound of p + mod2pi(c + p), p = pi + 2 acos(cd), for cd in [0, 1], no acos.
 
-    acos(x) = 2 asin(s), s = sqrt((1 - x) / 2), and asin's Taylor series has positive
-    coefficients, so its first terms bound it from below; 1e-12 covers rounding.
+    That is the long CCC root's length bound (t + q = mod(c + p) with c = b for LRL and
+    -b for RLR), used to skip its acos and atan2. acos(cd) = 2 asin(s), s^2 = (1 - cd) / 2
+    <= 1/2; asin's Taylor coefficients are positive and decreasing, so its terms to s^5
+    bound it from below and the rest is at most (5/112) s^7 / (1 - s^2). Over the
+    resulting interval [lo, hi] of p, p + mod(c + p) grows but for one drop at a wrap of
+    c + p, after which it is at least the p of the wrap. 1e-9 covers rounding and the
+    snap of mod2pi.
     """
-    s = math.sqrt(0.5 * (1.0 - x))
-    s2 = s * s
-    return 2.0 * s * (1.0 + s2 * (1.0 / 6.0 + s2 * (3.0 / 40.0))) - 1e-12
+    s2 = 0.5 * (1.0 - cd)
+    s = math.sqrt(s2)
+    head = s * (1.0 + s2 * (1.0 / 6.0 + s2 * (3.0 / 40.0)))
+    tail = (5.0 / 112.0) * s * (s2 * s2 * s2) / (1.0 - s2)
+    lo = math.pi + 4.0 * head  # p = pi + 4 asin(s)
+    m = mod2pi(c + lo)
+    if m + 4.0 * tail >= TWO_PI - 1e-9:  # c + p may wrap within [lo, hi]
+        m = min(m, TWO_PI - m)
+    return lo + m - 1e-9
 
 
 @_jit
@@ -353,8 +364,8 @@ def pose_word(x: float, y: float, b: float, segments: bool):
             if D > 4.0 * (1.0 + CLIP_TOL):
                 continue
             cd = min(D / 4.0, 1.0)
-            # the long root is >= pi + 2 delta (t + q >= 0): this skips acos and atan2
-            if best <= math.pi + 2.0 * _acos_lower(cd):
+            # the long root's p + mod(t + q) bounded below without acos: skips acos and atan2
+            if _long_ccc_bound(cd, b if w == 5 else -b) >= best:
                 continue
             delta = math.acos(cd)
             p = math.pi + 2.0 * delta

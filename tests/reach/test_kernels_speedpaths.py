@@ -135,25 +135,8 @@ def test_arc_pair_bound_is_a_lower_bound():
 
 
 @nb.njit
-def _acos_lower_loop(x, out):
-    for i in range(x.shape[0]):
-        out[i] = K._acos_lower(x[i])
-
-
-def test_acos_lower_is_a_lower_bound():
-    rng = np.random.default_rng(13)
-    x = np.concatenate([rng.uniform(0.0, 1.0, 10**6), 1.0 - np.exp(rng.uniform(-40, 0, 10**5)),
-                        np.linspace(0.0, 1.0, 10001), [0.0, 1.0, np.nextafter(1.0, 0.0)]])
-    lo = np.empty_like(x)
-    _acos_lower_loop(x, lo)
-    gap = np.arccos(x) - lo
-    assert gap.min() >= 0.0
-    assert gap.max() < 0.05  # and tight enough to prune (the worst case is at x = 0)
-
-
-@nb.njit
 def _long_root_gap(x, y, b, out):
-    """Long CCC root length minus its bound pi + 2 _acos_lower(D / 4), per word (nan if D > 4)."""
+    """Per CCC word, the long root's t + p + q and p + mod(t + q), less _long_ccc_bound."""
     for i in range(x.shape[0]):
         sb, cb = math.sin(b[i]), math.cos(b[i])
         for w in (4, 5):
@@ -164,6 +147,7 @@ def _long_root_gap(x, y, b, out):
             D = math.sqrt(vx * vx + vy * vy)
             if D > 4.0:
                 out[i, w - 4] = np.nan
+                out[i, w - 2] = np.nan
                 continue
             cd = min(D / 4.0, 1.0)
             delta = math.acos(cd)
@@ -171,10 +155,39 @@ def _long_root_gap(x, y, b, out):
             if w == 5:
                 t = K.mod2pi(K.atan2(vy, vx) + delta + K.HALF_PI)
                 q = K.mod2pi(b[i] - t + p)
+                tq = K.mod2pi(b[i] + p)
+                lb = K._long_ccc_bound(cd, b[i])
             else:
                 t = K.mod2pi(K.HALF_PI - (K.atan2(vy, vx) - delta))
                 q = K.mod2pi(p - b[i] - t)
-            out[i, w - 4] = t + p + q - (math.pi + 2.0 * K._acos_lower(cd))
+                tq = K.mod2pi(p - b[i])
+                lb = K._long_ccc_bound(cd, -b[i])
+            out[i, w - 4] = t + p + q - lb
+            out[i, w - 2] = p + tq - lb
+
+
+@nb.njit
+def _bound_gap(cd, c, out):
+    for i in range(cd.shape[0]):
+        p = math.pi + 2.0 * math.acos(cd[i])
+        out[i] = p + K.mod2pi(c[i] + p) - K._long_ccc_bound(cd[i], c[i])
+
+
+def test_long_ccc_bound_over_cd_and_the_wrap():
+    rng = np.random.default_rng(13)
+    n = 10**6
+    cd = np.concatenate([rng.uniform(0.0, 1.0, n), 1.0 - np.exp(rng.uniform(-40, 0, n // 10)),
+                         np.linspace(0.0, 1.0, 10001), [0.0, 1.0, np.nextafter(1.0, 0.0)]])
+    p = math.pi + 2.0 * np.arccos(cd)
+    # c puts c + p at, just before and just after a wrap, and anywhere
+    k = rng.integers(-2, 3, cd.size) * 2 * math.pi
+    off = rng.choice([0.0, 1e-16, -1e-16, 1e-11, -1e-11, 1e-9, -1e-9, 1e-3, -1e-3], cd.size)
+    c = np.where(rng.uniform(size=cd.size) < 0.5, k - p + off, rng.uniform(-7, 7, cd.size))
+    gap = np.empty_like(cd)
+    _bound_gap(cd, c, gap)
+    assert gap.min() >= 0.0
+    far = np.abs(np.mod(c + p + math.pi, 2 * math.pi) - math.pi) > 0.1  # no wrap nearby
+    assert gap[far].max() < 0.05  # and tight enough to prune
 
 
 def _degenerate_poses(rng, n):
@@ -210,7 +223,7 @@ def test_long_ccc_bound_never_exceeds_the_long_root():
     x = np.concatenate([x, rng.uniform(-5, 5, 10**6)])
     y = np.concatenate([y, rng.uniform(-5, 5, 10**6)])
     b = np.concatenate([b, rng.uniform(-math.pi, math.pi, 10**6)])
-    gap = np.empty((x.size, 2))
+    gap = np.empty((x.size, 4))
     _long_root_gap(x, y, b, gap)
     assert np.nanmin(gap) >= 0.0
 
