@@ -263,8 +263,9 @@ def pose_word(x: float, y: float, b: float, segments: bool):
     Words are evaluated in order of cost and skipped once a cheap lower bound reaches the
     best length; of each CCC word only the long root (middle arc > pi) is tried, except
     near the degenerate configurations where the tolerances let a short root win. With
-    ``segments=False`` the arcs (t, q) of an LSL/RSR winner are not computed (returned as
-    0): its length p + t + q is known from a wedge test.
+    ``segments=False`` the arcs (t, q) of an LSL/RSR winner, and of an LRL/RLR winner
+    from its long root, are not computed (returned as 0): the length p + t + q is known
+    from a wedge test.
     """
     sb, cb = sincos(b)
     # goal circle centres (left, right); the start circles are (0, 1) and (0, -1)
@@ -375,16 +376,39 @@ def pose_word(x: float, y: float, b: float, segments: bool):
                 tq = mod2pi(p - b)  # RLR heading: -t + p - q = b (mod 2 pi)
             if p + tq >= best:
                 continue
-            # the long root: sgn = +1 for LRL, -1 for RLR (see _ccc_both_roots); D > 1e-9
+            # the long root, sgn = +1 for LRL and -1 for RLR (see _ccc_both_roots; here
+            # D >= _SHORT_CCC_NEAR). t + q is tq, or tq + 2 pi when t > tq: decided by a
+            # wedge test on the direction of t, from cos / sin of delta and 2 delta, so no
+            # atan2 (t itself only for a winner's segments). The test's edges (t ~ 0 or
+            # q ~ 0, i.e. an LR / RL path) are pairs with LSR's or RSL's d^2 - 4 ~ 0, which
+            # take _ccc_both_roots: here t and q are well inside (0, 2 pi).
+            sd = math.sqrt((1.0 - cd) * (1.0 + cd))
+            c2 = (cd - sd) * (cd + sd)
+            s2 = 2.0 * cd * sd
             if w == 5:
-                t = mod2pi(atan2(vy, vx) + delta + HALF_PI)
-                q = mod2pi(b - t + p)
+                # e(t) = e(a + pi/2), a = base + delta; e(tq) = -e(b + 2 delta)
+                inside = _ccw_within(-(vy * cd + vx * sd), vx * cd - vy * sd, D,
+                                     sb * s2 - cb * c2, -(sb * c2 + cb * s2), tq)
             else:
-                t = mod2pi(HALF_PI - (atan2(vy, vx) - delta))
-                q = mod2pi(p - b - t)
-            if t + p + q < best:
-                best, bw, bt, bp, bq = t + p + q, w, t, p, q
+                # mirrored: e(-t) = e(a - pi/2), a = base - delta; e(tq) = -e(2 delta - b)
+                inside = _ccw_within(vy * cd - vx * sd, vx * cd + vy * sd, D,
+                                     -(c2 * cb + s2 * sb), c2 * sb - s2 * cb, tq)
+            L = p + tq + (0.0 if inside else TWO_PI)
+            if L < best:
+                best, bw, bt, bp, bq = L, w, delta, p, -1.0  # bq < 0: arcs still to find
 
+    if bq < 0.0:  # a long CCC root won here: bt holds its delta, t + q = best - p
+        if segments:
+            if bw == 5:
+                t = mod2pi(atan2(lfy - 1.0, lfx) + bt + HALF_PI)
+            else:
+                t = mod2pi(HALF_PI - (atan2(rfy + 1.0, rfx) - bt))
+            tq = best - bp
+            bt = min(t, tq)
+            bq = tq - bt
+        else:
+            bt = 0.0
+            bq = 0.0
     if segments and (bw == 0 or bw == 3):
         # the winner's arcs, consistent with the wedge test that fixed t + q
         if bw == 0:

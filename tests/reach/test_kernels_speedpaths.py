@@ -5,7 +5,8 @@
 - The long CCC root is chosen by the sign of the root (``sgn``), not by a cross product:
   the cross product's sign is that of ``sgn`` wherever it is not rounding noise.
 - The acos-free bound that skips a long CCC root never exceeds its length, and the short
-  CCC roots (tried only near degenerate configurations) never beat the result elsewhere.
+  CCC roots (tried only near degenerate configurations) never beat the result elsewhere;
+  the long root's t + q decided by a wedge test (no atan2) agrees with atan2's.
 """
 
 from __future__ import annotations
@@ -272,3 +273,46 @@ def test_short_ccc_roots_never_win_outside_their_gate():
 def test_degenerate_pairs_the_short_ccc_roots_decide(x, y, b, length):
     assert K.pose_word(x, y, b, False)[0] == pytest.approx(length, rel=1e-14)
     assert K.pose_word(x, y, b, True)[0] == pytest.approx(length, rel=1e-14)
+
+
+@nb.njit
+def _ccc_wedge_vs_atan2(x, y, b, out):
+    """For LRL / RLR winners: the length (no atan2), the long root's t + p + q by atan2, and
+    the t + p + q of segments=True; nan for other winners."""
+    for i in range(x.shape[0]):
+        L, w, _, _, _ = K.pose_word(x[i], y[i], b[i], False)
+        out[i, :] = np.nan
+        if w < 4:
+            continue
+        _, _, t1, p1, q1 = K.pose_word(x[i], y[i], b[i], True)
+        sb, cb = math.sin(b[i]), math.cos(b[i])
+        if w == 4:
+            vx, vy = x[i] + sb, y[i] - cb + 1.0
+        else:
+            vx, vy = x[i] - sb, y[i] + cb - 1.0
+        delta = math.acos(min(math.sqrt(vx * vx + vy * vy) / 4.0, 1.0))
+        p = math.pi + 2.0 * delta
+        if w == 5:
+            t = K.mod2pi(K.atan2(vy, vx) + delta + K.HALF_PI)
+            q = K.mod2pi(b[i] - t + p)
+        else:
+            t = K.mod2pi(K.HALF_PI - (K.atan2(vy, vx) - delta))
+            q = K.mod2pi(p - b[i] - t)
+        out[i, 0] = L
+        out[i, 1] = t + p + q
+        out[i, 2] = t1 + p1 + q1
+
+
+def test_long_ccc_wedge_test_agrees_with_atan2():
+    rng = np.random.default_rng(23)
+    n = 10**6
+    x = np.concatenate([rng.uniform(-5, 5, n), rng.uniform(-1, 1, n)])
+    y = np.concatenate([rng.uniform(-5, 5, n), rng.uniform(-1, 1, n)])
+    b = np.concatenate([rng.uniform(-math.pi, math.pi, n), rng.uniform(-7, 7, n)])
+    out = np.empty((x.size, 3))
+    _ccc_wedge_vs_atan2(x, y, b, out)
+    ccc = ~np.isnan(out[:, 0])
+    assert ccc.sum() > n // 20
+    L, ref, seg = out[ccc].T
+    assert np.abs(L - ref).max() <= 1e-12 * L.max()
+    assert np.abs(L - seg).max() <= 1e-12 * L.max()
