@@ -115,6 +115,34 @@ def sincos(a: float):
     return s1 * (1.0 - 2.0 * h), c1 * (1.0 - 2.0 * abs(h - o))
 
 
+# acos on [0, 1] by fdlibm's rational approximation of asin (errors < 1 ulp there)
+_PIO2_LO = 6.12323399573676603587e-17
+
+
+@_jit
+def _asin_ratio(z: float) -> float:
+    """fdlibm's R(z), asin(s) = s + s R(s^2) for s in [0, 1/2]."""
+    p = z * (1.66666666666666657415e-01 + z * (-3.25565818622400915405e-01 + z * (
+        2.01212532134862925881e-01 + z * (-4.00555345006794114027e-02 + z * (
+            7.91534994289814532176e-04 + z * 3.47933107596021167570e-05)))))
+    q = 1.0 + z * (-2.40339491173441421878e+00 + z * (2.02094576023350569471e+00 + z * (
+        -6.88283971605453293030e-01 + z * 7.70381505559019352791e-02)))
+    return p / q
+
+
+@_jit
+def acos01(x: float) -> float:
+    """acos(x) for x in [0, 1], within 1 ulp of libm (checked in the tests), faster here.
+
+    fdlibm's two ranges: pi/2 - asin(x) up to 1/2, 2 asin(sqrt((1 - x) / 2)) above
+    (without fdlibm's split of the square root into high and low parts: still <= 1 ulp).
+    """
+    if x > 0.5:
+        z = (1.0 - x) * 0.5
+        s = math.sqrt(z)
+        return 2.0 * (s + s * _asin_ratio(z))
+    return HALF_PI - (x - (_PIO2_LO - x * _asin_ratio(x * x)))
+
 @_jit
 def mod2pi(a: float) -> float:
     """Reduce ``a`` to [0, 2*pi), snapping rounding artefacts at the wrap to 0."""
@@ -368,7 +396,7 @@ def pose_word(x: float, y: float, b: float, segments: bool):
             # the long root's p + mod(t + q) bounded below without acos: skips acos and atan2
             if _long_ccc_bound(cd, b if w == 5 else -b) >= best:
                 continue
-            delta = math.acos(cd)
+            delta = acos01(cd)
             p = math.pi + 2.0 * delta
             if w == 5:
                 tq = mod2pi(b + p)  # LRL heading: t - p + q = b (mod 2 pi)

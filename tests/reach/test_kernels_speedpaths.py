@@ -7,6 +7,7 @@
 - The acos-free bound that skips a long CCC root never exceeds its length, and the short
   CCC roots (tried only near degenerate configurations) never beat the result elsewhere;
   the long root's t + q decided by a wedge test (no atan2) agrees with atan2's.
+- ``acos01`` (fdlibm's rational, no libm call) within 1 ulp of ``math.acos`` on [0, 1].
 """
 
 from __future__ import annotations
@@ -316,3 +317,22 @@ def test_long_ccc_wedge_test_agrees_with_atan2():
     L, ref, seg = out[ccc].T
     assert np.abs(L - ref).max() <= 1e-12 * L.max()
     assert np.abs(L - seg).max() <= 1e-12 * L.max()
+
+
+@nb.njit
+def _acos01_loop(x, out):
+    for i in range(x.shape[0]):
+        out[i] = K.acos01(x[i])
+
+
+def test_acos01_within_1_ulp_of_libm():
+    rng = np.random.default_rng(29)
+    x = np.concatenate([rng.uniform(0.0, 1.0, 10**6), 1.0 - np.exp(rng.uniform(-40, 0, 10**5)),
+                        np.exp(rng.uniform(-40, 0, 10**5)), np.linspace(0.0, 1.0, 100001),
+                        np.nextafter(0.5, [0.0, 1.0]), [0.0, 0.5, 1.0, np.nextafter(1.0, 0.0)]])
+    out = np.empty_like(x)
+    _acos01_loop(x, out)
+    ref = np.arccos(x)
+    assert out[-2] == 0.0 and out[-4] == ref[-4]
+    ok = ref > 0.0
+    assert _ulps(out[ok], ref[ok]).max() <= 1.0
