@@ -163,11 +163,13 @@ def _ccw_within(vx: float, vy: float, norm: float, c: float, s: float, m: float)
     """
     tol = ANGLE_SNAP * norm
     cross_m = vx * s - vy * c  # > 0 when v is clockwise of e(m)
-    if m <= math.pi:
-        # the two half-planes meet in the wedge [0, m] and, for m near 0, also in the
-        # opposite ray; a non-negative component along the bisector e(0) + e(m) excludes it
-        return vy >= -tol and cross_m >= -tol and vx * (1.0 + c) + vy * s >= -tol
-    return not (vy < -tol and cross_m < -tol)
+    # m <= pi: the two half-planes meet in the wedge [0, m] and, for m near 0, also in the
+    # opposite ray; a non-negative component along the bisector e(0) + e(m) excludes it.
+    # m > pi: the union of the half-planes. Both as one min / max compared once: branches
+    # on m and on v (the short-circuit and / or) mispredict on random poses.
+    inner = min(min(vy, cross_m), vx * (1.0 + c) + vy * s)
+    outer = max(vy, cross_m)
+    return (inner if m <= math.pi else outer) >= -tol
 
 
 @_jit

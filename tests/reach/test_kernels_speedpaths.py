@@ -8,6 +8,8 @@
   CCC roots (tried only near degenerate configurations) never beat the result elsewhere;
   the long root's t + q decided by a wedge test (no atan2) agrees with atan2's.
 - ``acos01`` (fdlibm's rational, no libm call) within 1 ulp of ``math.acos`` on [0, 1].
+- The wedge test ``_ccw_within`` (one min / max, no short circuit) decides as the
+  short-circuit form it replaced, on random vectors and at its tolerance edges.
 """
 
 from __future__ import annotations
@@ -336,3 +338,44 @@ def test_acos01_within_1_ulp_of_libm():
     assert out[-2] == 0.0 and out[-4] == ref[-4]
     ok = ref > 0.0
     assert _ulps(out[ok], ref[ok]).max() <= 1.0
+
+
+def _ccw_within_ref(vx, vy, norm, c, s, m):
+    """The short-circuit form _ccw_within had before it was made branch-free."""
+    tol = K.ANGLE_SNAP * norm
+    cross_m = vx * s - vy * c
+    if m <= math.pi:
+        return vy >= -tol and cross_m >= -tol and vx * (1.0 + c) + vy * s >= -tol
+    return not (vy < -tol and cross_m < -tol)
+
+
+@nb.njit
+def _ccw_within_loop(vx, vy, m, out):
+    for i in range(vx.shape[0]):
+        norm = math.sqrt(vx[i] * vx[i] + vy[i] * vy[i])
+        s, c = math.sin(m[i]), math.cos(m[i])
+        out[i] = K._ccw_within(vx[i], vy[i], norm, c, s, m[i])
+
+
+def test_ccw_within_decides_as_the_short_circuit_form():
+    rng = np.random.default_rng(31)
+    n = 200000
+    m = np.concatenate([rng.uniform(0.0, K.TWO_PI, n), np.full(n // 4, math.pi),
+                        np.full(n // 4, 0.0), np.nextafter(math.pi, [0.0, 7.0]).repeat(n // 8),
+                        rng.choice([1e-12, 1e-10, 1e-8], n // 4)])
+    k = m.size
+    th = rng.uniform(-math.pi, math.pi, k)
+    # directions on and around the wedge's edges (0, m, their opposites) within ~tol
+    edge = rng.integers(0, 5, k)
+    base = np.choose(edge, [th, np.zeros(k), m, np.full(k, math.pi), m + math.pi])
+    jit = rng.choice([0.0, 1.0], k) * rng.choice([-1, 1], k) * np.exp(rng.uniform(-30, -18, k))
+    r = np.exp(rng.uniform(-3, 4, k))
+    vx = r * np.cos(base + jit)
+    vy = r * np.sin(base + jit)
+    out = np.empty(k, np.bool_)
+    _ccw_within_loop(vx, vy, m, out)
+    norm = np.sqrt(vx * vx + vy * vy)
+    ref = np.array([_ccw_within_ref(vx[i], vy[i], norm[i], math.cos(m[i]), math.sin(m[i]), m[i])
+                    for i in range(k)])
+    assert (out == ref).all()
+    assert 0.2 < out.mean() < 0.8  # both outcomes, many near the edges
