@@ -37,7 +37,10 @@ POSE_WORDS = ("LSL", "LSR", "RSL", "RSR", "RLR", "LRL")
 POINT_WORDS = ("LS", "RS", "LR", "RL")
 
 _jit = nb.njit(cache=True, fastmath=False, nogil=True)
-# for helpers LLVM would not inline on its own (numba-IR inlining into each caller)
+# for helpers LLVM would not inline on its own (numba-IR inlining into each caller): also
+# pose_word and _to_local, which LLVM keeps as calls in the batch loops; inlined, the
+# length-only loop loses the call overhead and the tuple through memory, and its
+# instructions schedule across the frame change and the words (~8 ns/pair of ~165)
 _jit_inline = nb.njit(cache=True, fastmath=False, nogil=True, inline="always")
 
 
@@ -286,7 +289,7 @@ def _ccc_both_roots(lfx, lfy, rfx, rfy, b, best, bw, bt, bp, bq):
     return best, bw, bt, bp, bq
 
 
-@_jit
+@_jit_inline
 def pose_word(x: float, y: float, b: float, segments: bool):
     """Shortest path to the pose (x, y, b); returns (length, word, t, p, q).
 
@@ -522,7 +525,7 @@ def point_word(x: float, y: float):
     return best, bw, bt, bu, bh
 
 
-@_jit
+@_jit_inline
 def _to_local(x0, y0, psi0, x1, y1, radius):
     s, c = sincos(psi0)
     dx = x1 - x0
