@@ -176,6 +176,20 @@ def _ccw_within(vx: float, vy: float, norm: float, c: float, s: float, m: float)
 
 
 @_jit
+def _wedge_sides(vx: float, vy: float, c: float, s: float):
+    """_ccw_within's two sides (inner, outer) for (c, s) = (cos m, sin m), m not yet known.
+
+    inner <= outer, so outer < -tol means outside whichever m <= pi or m > pi holds, and
+    for sin m clearly > 0 (so m <= pi) inner < -tol does: the long CCC root's wedge test
+    can then run before the acos that gives m (the same expressions as _ccw_within).
+    """
+    cross_m = vx * s - vy * c
+    inner = min(min(vy, cross_m), vx * (1.0 + c) + vy * s)
+    outer = max(vy, cross_m)
+    return inner, outer
+
+
+@_jit
 def _octant(wx: float, wy: float) -> float:
     """Lower edge (a multiple of pi/4) of the octant of angle(w) in [0, 2 pi), no atan2.
 
@@ -381,7 +395,12 @@ def pose_word(x: float, y: float, b: float, segments: bool):
     #   to 0 makes LSL / RSR a full turn instead of 2 pi - |b|.
     # Both roots are evaluated (_ccc_both_roots) within _SHORT_CCC_NEAR of those, far
     # beyond the ~1e-9 they need and hardly ever on random pairs; elsewhere the long one.
-    if min(d_lrl, d_rlr, abs(e2_lsr), abs(e2_rsl), turn) < _SHORT_CCC_NEAR:
+    # no CCC word at all when both centre distances exceed 4 (most far pairs): one
+    # well-predicted branch instead of the gate and the loop's two tests
+    dm = min(d_lrl, d_rlr)
+    if dm > 4.0 * (1.0 + CLIP_TOL):
+        pass
+    elif min(dm, min(abs(e2_lsr), abs(e2_rsl)), turn) < _SHORT_CCC_NEAR:
         best, bw, bt, bp, bq = _ccc_both_roots(lfx, lfy, rfx, rfy, b, best, bw, bt, bp, bq)
     else:
         for w in (4, 5):  # RLR: right end circles, left middle; LRL: the mirror
@@ -399,15 +418,8 @@ def pose_word(x: float, y: float, b: float, segments: bool):
                 continue
             cd = min(D / 4.0, 1.0)
             # the long root's p + mod(t + q) bounded below without acos: skips acos and atan2
-            if _long_ccc_bound(cd, b if w == 5 else -b) >= best:
-                continue
-            delta = acos01(cd)
-            p = math.pi + 2.0 * delta
-            if w == 5:
-                tq = mod2pi(b + p)  # LRL heading: t - p + q = b (mod 2 pi)
-            else:
-                tq = mod2pi(p - b)  # RLR heading: -t + p - q = b (mod 2 pi)
-            if p + tq >= best:
+            lb = _long_ccc_bound(cd, b if w == 5 else -b)
+            if lb >= best:
                 continue
             # the long root, sgn = +1 for LRL and -1 for RLR (see _ccc_both_roots; here
             # D >= _SHORT_CCC_NEAR). t + q is tq, or tq + 2 pi when t > tq: decided by a
@@ -420,12 +432,30 @@ def pose_word(x: float, y: float, b: float, segments: bool):
             s2 = 2.0 * cd * sd
             if w == 5:
                 # e(t) = e(a + pi/2), a = base + delta; e(tq) = -e(b + 2 delta)
-                inside = _ccw_within(-(vy * cd + vx * sd), vx * cd - vy * sd, D,
-                                     sb * s2 - cb * c2, -(sb * c2 + cb * s2), tq)
+                ctq = sb * s2 - cb * c2
+                stq = -(sb * c2 + cb * s2)
+                inner, outer = _wedge_sides(-(vy * cd + vx * sd), vx * cd - vy * sd, ctq, stq)
             else:
                 # mirrored: e(-t) = e(a - pi/2), a = base - delta; e(tq) = -e(2 delta - b)
-                inside = _ccw_within(vy * cd - vx * sd, vx * cd + vy * sd, D,
-                                     -(c2 * cb + s2 * sb), c2 * sb - s2 * cb, tq)
+                ctq = -(c2 * cb + s2 * sb)
+                stq = c2 * sb - s2 * cb
+                inner, outer = _wedge_sides(vy * cd - vx * sd, vx * cd + vy * sd, ctq, stq)
+            ntol = -ANGLE_SNAP * D  # minus _ccw_within's tolerance (norm D)
+            # Before the acos (tq unknown, its cos / sin known): outside for sure when outer
+            # fails, or when inner fails with sin(tq) > 1e-6 (then tq <= pi for sure: tq and
+            # its sine are off by ~1e-15, mod2pi's snap moves tq by 1e-10). Then t + q =
+            # tq + 2 pi, the length is >= lb + 2 pi, and the root (68% of those reaching
+            # here lose, mostly so) is skipped without its acos. Only a skip: the test that
+            # counts is the one below, as before, on the same inner / outer.
+            if (inner if stq > 1e-6 else outer) < ntol and lb + TWO_PI >= best:
+                continue
+            delta = acos01(cd)
+            p = math.pi + 2.0 * delta
+            if w == 5:
+                tq = mod2pi(b + p)  # LRL heading: t - p + q = b (mod 2 pi)
+            else:
+                tq = mod2pi(p - b)  # RLR heading: -t + p - q = b (mod 2 pi)
+            inside = (inner if tq <= math.pi else outer) >= ntol  # = _ccw_within(.., tq)
             L = p + tq + (0.0 if inside else TWO_PI)
             if L < best:
                 best, bw, bt, bp, bq = L, w, delta, p, -1.0  # bq < 0: arcs still to find

@@ -10,6 +10,10 @@
 - ``acos01`` (fdlibm's rational, no libm call) within 1 ulp of ``math.acos`` on [0, 1].
 - The wedge test ``_ccw_within`` (one min / max, no short circuit) decides as the
   short-circuit form it replaced, on random vectors and at its tolerance edges.
+- The long CCC root's wedge test run before its acos (``_wedge_sides``, with tq <= pi
+  decided by sin(tq) > 1e-6) says "outside" only where ``_ccw_within`` does, and a root
+  it skips is never shorter than ``_long_ccc_bound`` + 2 pi; a version that trusts the
+  inner side for any tq fails both.
 """
 
 from __future__ import annotations
@@ -379,3 +383,104 @@ def test_ccw_within_decides_as_the_short_circuit_form():
                     for i in range(k)])
     assert (out == ref).all()
     assert 0.2 < out.mean() < 0.8  # both outcomes, many near the edges
+
+
+@nb.njit
+def _wedge_sides_loop(vx, vy, m, thr, out):
+    """_ccw_within, and the pre-acos rule's "outside" (selection by sin m > thr)."""
+    for i in range(vx.shape[0]):
+        norm = math.sqrt(vx[i] * vx[i] + vy[i] * vy[i])
+        s, c = math.sin(m[i]), math.cos(m[i])
+        inner, outer = K._wedge_sides(vx[i], vy[i], c, s)
+        ntol = -K.ANGLE_SNAP * norm
+        out[i, 0] = K._ccw_within(vx[i], vy[i], norm, c, s, m[i])
+        out[i, 1] = (inner if m[i] <= math.pi else outer) >= ntol
+        out[i, 2] = (inner if s > thr else outer) < ntol
+
+
+@pytest.mark.parametrize("thr, sound", [(1e-6, True), (-2.0, False)])
+def test_wedge_sides_before_acos_only_says_outside_where_ccw_within_does(thr, sound):
+    rng = np.random.default_rng(37)
+    n = 200000
+    near_pi = np.nextafter(math.pi, [0.0, 7.0]).repeat(n // 8)
+    m = np.concatenate([rng.uniform(0.0, K.TWO_PI, n), np.full(n // 4, math.pi), near_pi,
+                        np.full(n // 4, 0.0), rng.choice([1e-12, 1e-10, 1e-8, 1e-7], n // 4),
+                        K.TWO_PI - rng.choice([1e-8, 1e-7, 1e-6, 1e-3], n // 4),
+                        math.pi + rng.choice([-1e-6, -1e-8, 1e-8, 1e-6], n // 4)])
+    k = m.size
+    th = rng.uniform(-math.pi, math.pi, k)
+    edge = rng.integers(0, 5, k)
+    base = np.choose(edge, [th, np.zeros(k), m, np.full(k, math.pi), m + math.pi])
+    jit = rng.choice([0.0, 1.0], k) * rng.choice([-1, 1], k) * np.exp(rng.uniform(-30, -5, k))
+    r = np.exp(rng.uniform(-3, 4, k))
+    vx = r * np.cos(base + jit)
+    vy = r * np.sin(base + jit)
+    out = np.empty((k, 3), np.bool_)
+    _wedge_sides_loop(vx, vy, m, thr, out)
+    within, same, pre_out = out.T
+    assert (within == same).all()  # the sides are _ccw_within's
+    wrong = pre_out & within
+    if sound:
+        assert not wrong.any()
+        assert pre_out.mean() > 0.2  # and it skips often
+    else:
+        assert wrong.any()
+
+
+@nb.njit
+def _pre_acos_skip_gap(x, y, b, thr, out):
+    """Per CCC word whose long root the pre-acos rule skips (as in pose_word, selection by
+    sin(tq) > thr): the root's t + p + q by atan2 less lb + 2 pi; nan where not skipped."""
+    for i in range(x.shape[0]):
+        sb, cb = K.sincos(b[i])
+        for w in (4, 5):
+            out[i, w - 4] = np.nan
+            if w == 4:
+                vx, vy = x[i] + sb, y[i] - cb + 1.0
+            else:
+                vx, vy = x[i] - sb, y[i] + cb - 1.0
+            D = math.sqrt(vx * vx + vy * vy)
+            if D > 4.0 or D < K._SHORT_CCC_NEAR:
+                continue
+            cd = min(D / 4.0, 1.0)
+            sd = math.sqrt((1.0 - cd) * (1.0 + cd))
+            c2 = (cd - sd) * (cd + sd)
+            s2 = 2.0 * cd * sd
+            if w == 5:
+                stq = -(sb * c2 + cb * s2)
+                inner, outer = K._wedge_sides(-(vy * cd + vx * sd), vx * cd - vy * sd,
+                                              sb * s2 - cb * c2, stq)
+            else:
+                stq = c2 * sb - s2 * cb
+                inner, outer = K._wedge_sides(vy * cd - vx * sd, vx * cd + vy * sd,
+                                              -(c2 * cb + s2 * sb), stq)
+            if (inner if stq > thr else outer) >= -K.ANGLE_SNAP * D:
+                continue
+            delta = math.acos(cd)
+            p = math.pi + 2.0 * delta
+            if w == 5:
+                t = K.mod2pi(K.atan2(vy, vx) + delta + K.HALF_PI)
+                q = K.mod2pi(b[i] - t + p)
+                lb = K._long_ccc_bound(cd, b[i])
+            else:
+                t = K.mod2pi(K.HALF_PI - (K.atan2(vy, vx) - delta))
+                q = K.mod2pi(p - b[i] - t)
+                lb = K._long_ccc_bound(cd, -b[i])
+            out[i, w - 4] = t + p + q - (lb + K.TWO_PI)
+
+
+@pytest.mark.parametrize("thr, sound", [(1e-6, True), (-2.0, False)])
+def test_pre_acos_skip_never_exceeds_the_long_root(thr, sound):
+    rng = np.random.default_rng(41)
+    n = 10**6
+    x = np.concatenate([rng.uniform(-5, 5, n), rng.uniform(-1, 1, n)])
+    y = np.concatenate([rng.uniform(-5, 5, n), rng.uniform(-1, 1, n)])
+    b = np.concatenate([rng.uniform(-math.pi, math.pi, n), rng.uniform(-7, 7, n)])
+    gap = np.empty((x.size, 2))
+    _pre_acos_skip_gap(x, y, b, thr, gap)
+    skipped = ~np.isnan(gap)
+    assert skipped.sum() > n // 10
+    if sound:
+        assert gap[skipped].min() >= 0.0
+    else:
+        assert gap[skipped].min() < -1.0
