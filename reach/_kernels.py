@@ -417,10 +417,9 @@ def pose_word(x: float, y: float, b: float, segments: bool):
             if D > 4.0 * (1.0 + CLIP_TOL):
                 continue
             cd = min(D / 4.0, 1.0)
-            # the long root's p + mod(t + q) bounded below without acos: skips acos and atan2
+            # the long root's p + mod(t + q) bounded below without acos (skips acos and
+            # atan2), tested below together with the wedge test
             lb = _long_ccc_bound(cd, b if w == 5 else -b)
-            if lb >= best:
-                continue
             # the long root, sgn = +1 for LRL and -1 for RLR (see _ccc_both_roots; here
             # D >= _SHORT_CCC_NEAR). t + q is tq, or tq + 2 pi when t > tq: decided by a
             # wedge test on the direction of t, from cos / sin of delta and 2 delta, so no
@@ -444,10 +443,11 @@ def pose_word(x: float, y: float, b: float, segments: bool):
             # Before the acos (tq unknown, its cos / sin known): outside for sure when outer
             # fails, or when inner fails with sin(tq) > 1e-6 (then tq <= pi for sure: tq and
             # its sine are off by ~1e-15, mod2pi's snap moves tq by 1e-10). Then t + q =
-            # tq + 2 pi, the length is >= lb + 2 pi, and the root (68% of those reaching
-            # here lose, mostly so) is skipped without its acos. Only a skip: the test that
-            # counts is the one below, as before, on the same inner / outer.
-            if (inner if stq > 1e-6 else outer) < ntol and lb + TWO_PI >= best:
+            # tq + 2 pi and the length is >= lb + 2 pi: most roots that would lose after the
+            # acos are skipped before it. Only a skip: the test that counts is the one below,
+            # as before, on the same inner / outer. One branch for both bounds (lb and
+            # lb + 2 pi): two mispredict more (~2 ns/pair near).
+            if lb + (TWO_PI if (inner if stq > 1e-6 else outer) < ntol else 0.0) >= best:
                 continue
             delta = acos01(cd)
             p = math.pi + 2.0 * delta
