@@ -683,10 +683,12 @@ def advance(x, y, psi, kind, step, radius):
 
 
 @_jit
-def sample_path(x, y, psi, radius, kinds, segs, s, out):
-    """Configurations at arc lengths ``s`` (sorted or not, clipped to the path) along a path
-    of segments ``kinds`` (+1 L, -1 R, 0 S) with lengths ``segs``; headings unwrapped."""
-    n = kinds.shape[0]
+def sample_pieces(x, y, psi, signs, radii, segs, s, out):
+    """Configurations at arc lengths ``s`` (sorted or not, clipped to the path) along pieces
+    that turn with sign ``signs[k]`` (+1 L, -1 R, 0 S) on radius ``radii[k]`` (ignored for
+    straights) for lengths ``segs[k]``; headings unwrapped. Each point is integrated
+    exactly from the start through the pieces it passes."""
+    n = signs.shape[0]
     total = 0.0
     for k in range(n):
         total += segs[k]
@@ -699,13 +701,20 @@ def sample_path(x, y, psi, radius, kinds, segs, s, out):
             last = k == n - 1
             d = si - acc
             step = d if (d < seg or last) else seg
-            cx, cy, cp = advance(cx, cy, cp, kinds[k], step, radius)
+            cx, cy, cp = advance(cx, cy, cp, signs[k], step, radii[k])
             if d < seg:
                 break
             acc += seg
         out[i, 0] = cx
         out[i, 1] = cy
         out[i, 2] = cp
+
+
+@_jit
+def sample_path(x, y, psi, radius, kinds, segs, s, out):
+    """:func:`sample_pieces` for a Dubins path: segments ``kinds`` (+1 L, -1 R, 0 S), every
+    arc on ``radius``."""
+    sample_pieces(x, y, psi, kinds, np.full(kinds.shape[0], radius), segs, s, out)
 
 
 @_jit

@@ -25,11 +25,11 @@ from dataclasses import dataclass
 from functools import cached_property
 from typing import Protocol
 
-import numba as nb
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import minimize_scalar
 
+from . import _kernels as K
 from .dubins import DubinsPath, DubinsTimeField
 
 __all__ = [
@@ -51,38 +51,6 @@ class PathLike(Protocol):
     def length(self) -> float: ...
 
     def at(self, s: ArrayLike) -> NDArray[np.float64]: ...
-
-
-@nb.njit(cache=True, nogil=True)
-def _sample_curvature(x, y, psi, kappa, segs, s, out):
-    """Configurations at arc lengths ``s`` along constant-curvature pieces (exact)."""
-    n = kappa.shape[0]
-    total = 0.0
-    for k in range(n):
-        total += segs[k]
-    for i in range(s.shape[0]):
-        si = min(max(s[i], 0.0), total)
-        cx, cy, cp = x, y, psi
-        acc = 0.0
-        for k in range(n):
-            seg = segs[k]
-            d = si - acc
-            step = d if (d < seg or k == n - 1) else seg
-            kk = kappa[k]
-            if kk == 0.0:
-                cx += step * math.cos(cp)
-                cy += step * math.sin(cp)
-            else:
-                p1 = cp + kk * step
-                cx += (math.sin(p1) - math.sin(cp)) / kk
-                cy -= (math.cos(p1) - math.cos(cp)) / kk
-                cp = p1
-            if d < seg:
-                break
-            acc += seg
-        out[i, 0] = cx
-        out[i, 1] = cy
-        out[i, 2] = cp
 
 
 @dataclass(frozen=True)
@@ -123,7 +91,10 @@ class CurvaturePath:
 
     @cached_property
     def _arrays(self):
-        return np.array(self.curvatures, float), np.array(self.segments, float)
+        """Turn signs, radii (1 / |curvature|; 1 for straights, unused) and lengths."""
+        kap = np.array(self.curvatures, float)
+        radii = np.where(kap != 0.0, 1.0 / np.where(kap != 0.0, np.abs(kap), 1.0), 1.0)
+        return np.sign(kap), radii, np.array(self.segments, float)
 
     def at(self, s: ArrayLike) -> NDArray[np.float64]:
         """Configurations at arc lengths ``s`` (clipped to [0, length]); shape s.shape + (3,),
@@ -131,8 +102,7 @@ class CurvaturePath:
         s = np.asarray(s, dtype=float)
         flat = np.ascontiguousarray(s.reshape(-1))
         out = np.empty((flat.size, 3))
-        kap, seg = self._arrays
-        _sample_curvature(*(float(v) for v in self.start), kap, seg, flat, out)
+        K.sample_pieces(*(float(v) for v in self.start), *self._arrays, flat, out)
         return out.reshape(s.shape + (3,))
 
     @property
