@@ -136,8 +136,9 @@ class BenchReport:
     boundary_vertices : int or None
         Number of vertices the boundary call returned.
     kernels_sha1 : str
-        First 12 hex digits of the SHA-1 of ``reach/_kernels.py`` as measured (the kernels
-        change; this says which version the figures belong to).
+        First 12 hex digits of the SHA-1 of ``reach/_kernels.py`` and
+        ``reach/_pose_lanes.py`` together, as measured (the kernels change; this says which
+        version the figures belong to).
     """
 
     n_pose: int
@@ -382,7 +383,7 @@ def run_benchmarks(
     """
     import numba
 
-    from reach import _kernels
+    from reach import _kernels, _pose_lanes
     from reach.dubins import length_to_point, length_to_pose
 
     for name, v in (("n_pose", n_pose), ("n_point", n_point), ("n_vertices", n_vertices),
@@ -474,7 +475,8 @@ def run_benchmarks(
         boundary=boundary,
         boundary_status=status,
         boundary_vertices=n_out,
-        kernels_sha1=hashlib.sha1(Path(_kernels.__file__).read_bytes()).hexdigest()[:12],
+        kernels_sha1=hashlib.sha1(b"".join(
+            Path(m.__file__).read_bytes() for m in (_kernels, _pose_lanes))).hexdigest()[:12],
     )
 
 
@@ -515,7 +517,7 @@ def format_bench(report: BenchReport) -> str:
         "dubins-defense benchmark (one run; per-item times, min and median over "
         f"{r.repeats} repeats)",
         f"machine: {r.cpu_count} CPUs, numba threads {r.threads}; load average (1/5/15 min) "
-        f"before {load}, after {load2}; reach/_kernels.py sha1 {r.kernels_sha1}",
+        f"before {load}, after {load2}; kernels sha1 {r.kernels_sha1}",
         f"R = {r.radius:g}; starts uniform in a {START_SIDE:g}R square, headings uniform; "
         f"goals/points uniform in a square of side {NEAR_SIDE:g}R (near) or "
         f"{FAR_SIDE:g}R (far) around the start",

@@ -44,31 +44,49 @@ _jit = nb.njit(cache=True, fastmath=False, nogil=True)
 _jit_inline = nb.njit(cache=True, fastmath=False, nogil=True, inline="always")
 
 
-# atan on [0, 1]: nearest node c = k / 64 from a table, then atan(z) = atan(c) + atan(u),
-# u = (z - c) / (1 + z c), |u| <= 1/128, by its odd Taylor series to u^7 (error < 2e-20).
-_ATAN_NODES = np.array([math.atan(k / 64.0) for k in range(65)])
+# atan on [0, 1] as Cephes: lo / hi on [0, 0.66], pi / 4 + atan((lo - hi) / (lo + hi)) above,
+# by a rational approximation in w^2 (relative error below 2.2e-16); _QUARTER_PI_LO is the
+# low part of pi / 4. No table: a lookup does not vectorize (reach._pose_lanes).
+_ATAN_P = (-8.750608600031904122785e-01, -1.615753718733365076637e01,
+           -7.500855792314704667340e01, -1.228866684490136173410e02,
+           -6.485021904942025371773e01)
+_ATAN_Q = (2.485846490142306297962e01, 1.650270098316988542046e02,
+           4.328810604912902668951e02, 4.853903996359136964868e02,
+           1.945506571482613964425e02)
+_QUARTER_PI_LO = 0.5 * 6.123233995736765886130e-17
 
 
-@_jit
-def atan2(y: float, x: float) -> float:
-    """atan2 to within 2 ulp (checked against libm in the tests), several times faster here.
+@_jit_inline
+def atan2_nonzero(y: float, x: float) -> float:
+    """atan2 off the origin, without branches or tables; within 2 ulp of libm (tested).
 
-    Branch-free but for the origin: octant selection by min/max and selects.
+    For finite arguments below 8e307 in magnitude (lo + hi must not overflow). At the
+    origin it returns 0 whatever the zeros' signs (libm: +-0 or +-pi).
     """
     ax = abs(x)
     ay = abs(y)
     hi = max(ax, ay)
-    if hi == 0.0:
-        return math.atan2(y, x)  # the signed-zero conventions
-    z = min(ax, ay) / hi
-    k = int(z * 64.0 + 0.5)
-    c = k * (1.0 / 64.0)
-    u = (z - c) / (1.0 + z * c)
-    u2 = u * u
-    r = _ATAN_NODES[k] + u * (1.0 + u2 * (-1.0 / 3.0 + u2 * (1.0 / 5.0 + u2 * (-1.0 / 7.0))))
+    lo = min(ax, ay)
+    big = lo > 0.66 * hi
+    w = (lo - hi if big else lo) / (lo + hi if big else hi)  # one division
+    w = w if w == w else 0.0  # 0 / 0 at the origin
+    w2 = w * w
+    p = (((_ATAN_P[0] * w2 + _ATAN_P[1]) * w2 + _ATAN_P[2]) * w2 + _ATAN_P[3]) * w2 + _ATAN_P[4]
+    q = ((((w2 + _ATAN_Q[0]) * w2 + _ATAN_Q[1]) * w2 + _ATAN_Q[2]) * w2 + _ATAN_Q[3]) * w2 \
+        + _ATAN_Q[4]
+    r = w + w * (w2 * p / q)
+    r = (0.25 * math.pi + (r + _QUARTER_PI_LO)) if big else r
     r = HALF_PI - r if ay > ax else r
     r = math.pi - r if x < 0.0 else r
     return math.copysign(r, y)
+
+
+@_jit
+def atan2(y: float, x: float) -> float:
+    """atan2 within 2 ulp of libm (checked in the tests), faster here; libm's signed zeros."""
+    if x == 0.0 and y == 0.0:
+        return math.atan2(y, x)  # the signed-zero conventions
+    return atan2_nonzero(y, x)
 
 
 # sin and cos together: reduction by k pi/2 in two parts (the first has 33 bits, so k times it
@@ -88,6 +106,12 @@ def sincos(a: float):
     """
     if not abs(a) <= _SINCOS_MAX:
         return math.sin(a), math.cos(a)
+    return sincos_reduced(a)
+
+
+@_jit_inline
+def sincos_reduced(a: float):
+    """:func:`sincos` for |a| <= ``_SINCOS_MAX`` only (no test of the range): branch-free."""
     k = np.floor(a * _INV_PIO2 + 0.5)
     r = a - k * _PIO2_1
     w = k * _PIO2_1T
@@ -646,12 +670,14 @@ point_batch = _dispatch(_point_batch)
 
 def warmup() -> None:
     """Compile (or load from cache) every kernel once."""
+    from ._pose_lanes import pose_length_lanes  # it imports this module
     s = np.zeros((1, 3))
     g = np.ones((1, 3))
     r = np.ones(1)
     for mode in ("serial", "parallel"):
         getattr(pose_batch, mode)(s, g, r, np.empty(1), np.empty(1, np.int64), np.empty((1, 3)))
         getattr(pose_length_batch, mode)(s, g, r, np.empty(1))
+        getattr(pose_length_lanes, mode)(s, g, r, np.empty(1))
         getattr(point_batch, mode)(s, g[:, :2].copy(), r, np.empty(1), np.empty(1),
                                    np.empty(1, np.int64), np.empty((1, 2)))
 

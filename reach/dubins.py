@@ -20,6 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as K
 from ._kernels import ANGLE_SNAP, CLIP_TOL, POINT_WORDS, POSE_WORDS
+from ._pose_lanes import pose_length_lanes
 
 __all__ = [
     "ANGLE_SNAP",
@@ -92,7 +93,7 @@ def length_to_pose(start: ArrayLike, goal: ArrayLike, radius: ArrayLike) -> NDAr
     """
     s, g, r, shape = _broadcast(start, goal, radius, 3)
     out = np.empty(len(r))
-    K.pose_length_batch(s, g, r, out)
+    pose_length_lanes(s, g, r, out)
     return out.reshape(shape)
 
 

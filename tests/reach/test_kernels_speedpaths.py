@@ -1,6 +1,6 @@
 """The fast replacements inside :mod:`reach._kernels` against libm and the geometry they skip.
 
-- ``atan2`` (table + short series, branch-free octants) within 2 ulp of ``math.atan2``.
+- ``atan2`` (Cephes's rational atan, branch-free octants) within 2 ulp of ``math.atan2``.
 - The octant bound that lets LSR / RSL skip their atan2 never exceeds t + q.
 - The long CCC root is chosen by the sign of the root (``sgn``), not by a cross product:
   the cross product's sign is that of ``sgn`` wherever it is not rounding noise.
@@ -42,10 +42,11 @@ def test_atan2_within_2_ulp_of_libm():
     n = 10**6
     y = rng.standard_normal(n) * np.exp(rng.uniform(-20, 20, n))
     x = rng.standard_normal(n) * np.exp(rng.uniform(-20, 20, n))
-    # octant edges, axes and the table nodes
-    k = np.arange(65) / 64.0
-    y = np.concatenate([y, k, -k, np.ones(65), [1.0, -1.0, 0.0, 0.0, 1e-300, 5e-324]])
-    x = np.concatenate([x, np.ones(65), np.ones(65), -k, [1.0, -1.0, 1.0, -1.0, -1.0, 1.0]])
+    # octant edges, axes, a grid on [0, 1] and the edge of the reduction's two ranges
+    k = np.concatenate([np.arange(65) / 64.0, 0.66 + np.arange(-4, 5) * 2.0**-52])
+    one = np.ones(len(k))
+    y = np.concatenate([y, k, -k, one, [1.0, -1.0, 0.0, 0.0, 1e-300, 5e-324]])
+    x = np.concatenate([x, one, one, -k, [1.0, -1.0, 1.0, -1.0, -1.0, 1.0]])
     out = np.empty_like(y)
     _atan2_loop(y, x, out)
     ref = np.arctan2(y, x)

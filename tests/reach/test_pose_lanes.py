@@ -1,0 +1,202 @@
+"""The length-only lane kernel (:mod:`reach._pose_lanes`) against the pruned scalar kernel.
+
+The oracle is :func:`reach._kernels.pose_length_batch`, which evaluates the words one at a
+time and skips those a lower bound excludes; the lane kernel evaluates every word without
+branches. They share each word's expressions, so they must agree bit for bit: on random
+pairs, on the degenerate configurations (which the lane kernel hands back to the scalar
+one), at block edges, and in both the serial and the parallel variants. Agreement with an
+independent implementation (OMPL) is tested through ``length_to_pose`` in
+``test_dubins_peer.py``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from reach import _kernels as K
+from reach import _pose_lanes as P
+
+
+def _scalar(start, goal, radius):
+    out = np.empty(len(radius))
+    K.pose_length_batch.serial(start, goal, radius, out)
+    return out
+
+
+def _lanes(start, goal, radius, mode="serial"):
+    out = np.empty(len(radius))
+    getattr(P.pose_length_lanes, mode)(start, goal, radius, out)
+    return out
+
+
+def _flags(start, goal, radius):
+    """The lane loop's flags (pairs handed back to the scalar kernel), for one block."""
+    n = len(radius)
+    rows = [np.ascontiguousarray(a) for a in (*start.T, *goal.T, radius)]
+    out = np.empty(n)
+    flag = np.empty(n, np.uint8)
+    P._lengths_in_lanes(*rows, out, flag)
+    return flag.astype(bool)
+
+
+def _random_pairs(rng, n, side):
+    start = np.column_stack([rng.uniform(-50, 50, (n, 2)), rng.uniform(-math.pi, math.pi, n)])
+    goal = np.column_stack([start[:, :2] + rng.uniform(-side / 2, side / 2, (n, 2)),
+                            rng.uniform(-4 * math.pi, 4 * math.pi, n)])
+    radius = np.exp(rng.uniform(math.log(0.2), math.log(5.0), n))
+    return start, goal, radius
+
+
+def _to_global(rng, local, b):
+    """Pairs from goals (x, y, b) in the start's frame at unit radius: random start poses
+    and radii, goal positions and headings rotated, scaled and translated accordingly."""
+    n = len(b)
+    start = np.column_stack([rng.uniform(-20, 20, (n, 2)), rng.uniform(-math.pi, math.pi, n)])
+    radius = np.exp(rng.uniform(math.log(0.5), math.log(3.0), n))
+    c, s = np.cos(start[:, 2]), np.sin(start[:, 2])
+    gx = start[:, 0] + radius * (c * local[:, 0] - s * local[:, 1])
+    gy = start[:, 1] + radius * (s * local[:, 0] + c * local[:, 1])
+    return start, np.column_stack([gx, gy, start[:, 2] + b]), radius
+
+
+_EPS = np.array([0.0, 1e-15, -1e-15, 1e-10, -1e-10, 1e-9, -1e-9, 1e-6, -1e-6, 1e-4, -1e-4,
+                 1e-3, -1e-3])
+
+
+def _degenerate_local(rng, n_each=300):
+    """Goals in the start's frame near every configuration the gate or a tolerance decides:
+    b ~ 2 pi k, LSR / RSL centre distance ~ 2, LRL / RLR centre distance ~ 0 and ~ 4, goals
+    on a start circle, co-located start and goal."""
+    goals = []
+
+    def eps():
+        return rng.choice(_EPS, n_each)
+
+    def phi():
+        return rng.uniform(-math.pi, math.pi, n_each)
+
+    def heading():
+        return rng.uniform(-math.pi, math.pi, n_each)
+
+    # b near a multiple of 2 pi, positions near the start
+    b = 2 * math.pi * rng.integers(-2, 3, n_each) + eps()
+    goals.append(np.column_stack([rng.uniform(-5, 5, (n_each, 2)), b]))
+    # centre of a goal circle at a given offset from a start circle
+    for start_centre, goal_side, radius_to in (((0.0, -1.0), +1, 2.0),   # LSR ~ LR
+                                               ((0.0, 1.0), -1, 2.0),    # RSL ~ RL
+                                               ((0.0, 1.0), -1, 0.0),    # LRL D ~ 0
+                                               ((0.0, -1.0), +1, 0.0),   # RLR D ~ 0
+                                               ((0.0, 1.0), -1, 4.0),    # LRL D ~ 4
+                                               ((0.0, -1.0), +1, 4.0)):  # RLR D ~ 4
+        b = heading()
+        f = phi()
+        rho = radius_to + eps()
+        cx = start_centre[0] + rho * np.cos(f)
+        cy = start_centre[1] + rho * np.sin(f)
+        # the goal circle of side goal_side (-1 left, +1 right) has centre
+        # (x, y) + goal_side * (sin b, -cos b)
+        x = cx - goal_side * np.sin(b)
+        y = cy + goal_side * np.cos(b)
+        goals.append(np.column_stack([x, y, b]))
+    # goals on a start circle, and at the start itself
+    th = phi()
+    side = rng.choice([-1.0, 1.0], n_each)
+    goals.append(np.column_stack([np.sin(th), side * (1 - np.cos(th)), heading()]))
+    goals.append(np.column_stack([rng.choice(_EPS, (n_each, 2)), rng.choice(
+        [0.0, 1e-12, -1e-12, math.pi, -math.pi, 2 * math.pi], n_each)]))
+    local = np.concatenate(goals)
+    return local[:, :2], local[:, 2]
+
+
+@pytest.mark.parametrize("side", [10.0, 100.0, 1000.0])
+def test_lanes_equal_scalar_kernel_on_random_pairs(side):
+    rng = np.random.default_rng(int(side))
+    start, goal, radius = _random_pairs(rng, 200_000, side)
+    ref = _scalar(start, goal, radius)
+    np.testing.assert_array_equal(_lanes(start, goal, radius), ref)
+    np.testing.assert_array_equal(_lanes(start, goal, radius, "parallel"), ref)
+
+
+def test_lanes_equal_scalar_kernel_on_degenerate_pairs():
+    rng = np.random.default_rng(11)
+    local, b = _degenerate_local(rng)
+    for _ in range(3):
+        start, goal, radius = _to_global(rng, local, b)
+        np.testing.assert_array_equal(_lanes(start, goal, radius), _scalar(start, goal, radius))
+    # and in the start's own frame, where no rounding moves the configuration off its edge
+    n = len(b)
+    start = np.zeros((n, 3))
+    goal = np.column_stack([local, b])
+    radius = np.ones(n)
+    np.testing.assert_array_equal(_lanes(start, goal, radius), _scalar(start, goal, radius))
+
+
+def test_gate_flags_degenerate_pairs_and_few_random_ones():
+    """Near b = 2 pi k (within the gate's 1e-4) every pair whose CCC words are feasible is
+    handed back; on random pairs hardly any are."""
+    rng = np.random.default_rng(5)
+    n = 200
+    b = rng.choice([0.0, 1e-9, -3e-5, 2 * math.pi + 5e-5], n)
+    start = np.zeros((n, 3))
+    goal = np.column_stack([rng.uniform(-1.5, 1.5, (n, 2)), b])  # both D <= 4 here
+    assert _flags(start, goal, np.ones(n)).all()
+    s, g, r = _random_pairs(rng, 100_000, 10.0)
+    assert _flags(s, g, r).mean() < 1e-3
+
+
+def test_headings_beyond_the_branch_free_sincos_range_are_handed_back():
+    rng = np.random.default_rng(3)
+    n = 1000
+    start, goal, radius = _random_pairs(rng, n, 10.0)
+    start[:, 2] += 1e6 * rng.choice([-1.0, 1.0], n)
+    goal[:, 2] = start[:, 2] + rng.uniform(-math.pi, math.pi, n)
+    goal[::2, 2] += 3e5  # b itself beyond the range for half of them
+    assert _flags(start, goal, radius).all()
+    np.testing.assert_array_equal(_lanes(start, goal, radius), _scalar(start, goal, radius))
+
+
+@pytest.mark.parametrize("n", [0, 1, P.BLOCK - 1, P.BLOCK, P.BLOCK + 1, 3 * P.BLOCK + 7])
+def test_block_edges(n):
+    rng = np.random.default_rng(n)
+    start, goal, radius = _random_pairs(rng, n, 10.0)
+    ref = _scalar(start, goal, radius)
+    np.testing.assert_array_equal(_lanes(start, goal, radius), ref)
+    np.testing.assert_array_equal(_lanes(start, goal, radius, "parallel"), ref)
+
+
+_coord = st.one_of(st.floats(-30, 30), st.sampled_from([0.0, 1.0, -1.0, 2.0, -2.0, 4.0]))
+_angle = st.one_of(st.floats(-20, 20),
+                   st.sampled_from([0.0, math.pi, -math.pi, 2 * math.pi, 1e-12, -1e-12]))
+
+
+@settings(max_examples=300, deadline=None, derandomize=True)
+@given(x0=_coord, y0=_coord, p0=_angle, x1=_coord, y1=_coord, p1=_angle,
+       r=st.floats(0.05, 20.0))
+def test_lanes_equal_scalar_kernel_on_single_pairs(x0, y0, p0, x1, y1, p1, r):
+    start = np.array([[x0, y0, p0]])
+    goal = np.array([[x1, y1, p1]])
+    radius = np.array([r])
+    assert _lanes(start, goal, radius)[0] == _scalar(start, goal, radius)[0]
+
+
+def test_acos01_lanes_equals_acos01_bit_for_bit():
+    import numba as nb
+
+    @nb.njit
+    def both(x, a, b):
+        for i in range(x.shape[0]):
+            a[i] = P.acos01_lanes(x[i])
+            b[i] = K.acos01(x[i])
+
+    rng = np.random.default_rng(2)
+    x = np.concatenate([rng.uniform(0, 1, 100_000), [0.0, 0.5, np.nextafter(0.5, 1), 1.0,
+                                                     np.nextafter(1.0, 0), 5e-324]])
+    a = np.empty_like(x)
+    b = np.empty_like(x)
+    both(x, a, b)
+    np.testing.assert_array_equal(a, b)
