@@ -137,7 +137,7 @@ class BenchReport:
         Number of vertices the boundary call returned.
     kernels_sha1 : str
         First 12 hex digits of the SHA-1 of ``reach/_kernels.py`` and
-        ``reach/_pose_lanes.py`` together, as measured (the kernels change; this says which
+        ``reach/_lanes.py`` together, as measured (the kernels change; this says which
         version the figures belong to).
     """
 
@@ -383,7 +383,7 @@ def run_benchmarks(
     """
     import numba
 
-    from reach import _kernels, _pose_lanes
+    from reach import _kernels, _lanes
     from reach.dubins import length_to_point, length_to_pose
 
     for name, v in (("n_pose", n_pose), ("n_point", n_point), ("n_vertices", n_vertices),
@@ -476,7 +476,7 @@ def run_benchmarks(
         boundary_status=status,
         boundary_vertices=n_out,
         kernels_sha1=hashlib.sha1(b"".join(
-            Path(m.__file__).read_bytes() for m in (_kernels, _pose_lanes))).hexdigest()[:12],
+            Path(m.__file__).read_bytes() for m in (_kernels, _lanes))).hexdigest()[:12],
     )
 
 

@@ -46,7 +46,7 @@ _jit_inline = nb.njit(cache=True, fastmath=False, nogil=True, inline="always")
 
 # atan on [0, 1] as Cephes: lo / hi on [0, 0.66], pi / 4 + atan((lo - hi) / (lo + hi)) above,
 # by a rational approximation in w^2 (relative error below 2.2e-16); _QUARTER_PI_LO is the
-# low part of pi / 4. No table: a lookup does not vectorize (reach._pose_lanes).
+# low part of pi / 4. No table: a lookup does not vectorize (reach._lanes).
 _ATAN_P = (-8.750608600031904122785e-01, -1.615753718733365076637e01,
            -7.500855792314704667340e01, -1.228866684490136173410e02,
            -6.485021904942025371773e01)
@@ -670,7 +670,7 @@ point_batch = _dispatch(_point_batch)
 
 def warmup() -> None:
     """Compile (or load from cache) every kernel once."""
-    from ._pose_lanes import pose_length_lanes  # it imports this module
+    from ._lanes import point_lanes, pose_length_lanes  # it imports this module
     s = np.zeros((1, 3))
     g = np.ones((1, 3))
     r = np.ones(1)
@@ -678,8 +678,9 @@ def warmup() -> None:
         getattr(pose_batch, mode)(s, g, r, np.empty(1), np.empty(1, np.int64), np.empty((1, 3)))
         getattr(pose_length_batch, mode)(s, g, r, np.empty(1))
         getattr(pose_length_lanes, mode)(s, g, r, np.empty(1))
-        getattr(point_batch, mode)(s, g[:, :2].copy(), r, np.empty(1), np.empty(1),
-                                   np.empty(1, np.int64), np.empty((1, 2)))
+        for point_kernel in (point_batch, point_lanes):
+            getattr(point_kernel, mode)(s, g[:, :2].copy(), r, np.empty(1), np.empty(1),
+                                        np.empty(1, np.int64), np.empty((1, 2)))
 
 
 @_jit

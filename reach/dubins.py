@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as K
 from ._kernels import ANGLE_SNAP, CLIP_TOL, POINT_WORDS, POSE_WORDS
-from ._pose_lanes import pose_length_lanes
+from ._lanes import point_lanes, pose_length_lanes
 
 __all__ = [
     "ANGLE_SNAP",
@@ -138,7 +138,7 @@ def solve_to_point(start: ArrayLike, point: ArrayLike, radius: ArrayLike) -> Poi
     s, g, r, shape = _broadcast(start, point, radius, 2)
     n = len(r)
     L, h, w, seg = np.empty(n), np.empty(n), np.empty(n, np.int64), np.empty((n, 2))
-    K.point_batch(s, g, r, L, h, w, seg)
+    point_lanes(s, g, r, L, h, w, seg)
     return PointSolution(
         L.reshape(shape), h.reshape(shape), w.reshape(shape), seg.reshape(shape + (2,))
     )

@@ -8,12 +8,13 @@ cached first was loaded for both, and the "parallel" kernels of a run were silen
 
 import pytest
 
-from reach import _kernels, _lattice, _pose_lanes, breach
+from reach import _kernels, _lanes, _lattice, breach
 
 DISPATCHERS = {
     "pose_batch": _kernels.pose_batch,
     "pose_length_batch": _kernels.pose_length_batch,
-    "pose_length_lanes": _pose_lanes.pose_length_lanes,
+    "pose_length_lanes": _lanes.pose_length_lanes,
+    "point_lanes": _lanes.point_lanes,
     "point_batch": _kernels.point_batch,
     "gate_field": _lattice.gate_field,
     "anchor_field": _lattice.anchor_field,

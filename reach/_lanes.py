@@ -1,21 +1,30 @@
-"""Shortest length to poses in SIMD lanes: all six words, selects instead of branches.
+"""Dubins batch kernels in SIMD lanes: every candidate word, selects instead of branches.
 
-:func:`reach._kernels.pose_word` skips words by lower bounds. On random pairs those
-branches mispredict, and they keep its loop scalar. Here every pair evaluates every word
-(of each CCC word only the long root, as pose_word does away from degenerate cases), and
-each choice is a select, so LLVM vectorizes the loop: 4 doubles per AVX2 instruction.
-The result is the same minimum over the same candidates, computed by the same expressions,
-so it is pose_word's length bit for bit (tested).
+:func:`reach._kernels.pose_word` and :func:`reach._kernels.point_word` skip words by lower
+bounds. On random inputs those branches mispredict, and they keep the batch loops scalar.
+Here every pair evaluates every word it can need, and each choice is a select, so LLVM
+vectorizes the loop: 4 doubles per AVX2 instruction. The result is the same choice among
+the same candidates, computed by the same expressions, so it equals the scalar kernels'
+bit for bit (tested).
 
-Frame and units as in :mod:`reach._kernels`: the inputs are global poses and radii, the
-output lengths are in the same length unit.
+- :data:`pose_length_lanes`: shortest length to poses (all six words; of each CCC word the
+  long root, as pose_word away from degenerate cases).
+- :data:`point_lanes`: shortest path to points, final heading free (LS and RS; CC words
+  only inside or near a turning circle, left to point_word).
 
-Some pairs are not done in lanes. They are flagged, and pose_word recomputes them after
-each block:
+Frame and units as in :mod:`reach._kernels`: the inputs are global configurations and
+radii, the outputs are lengths in the same unit and global headings.
 
-- pairs near the degenerate configurations where pose_word tries both CCC roots (the gate
+Inputs are transposed to rows in blocks of :data:`BLOCK` (the (n, 3) arrays do not
+vectorize). Some inputs are not done in lanes: they are flagged, and the scalar kernel
+redoes them after each block:
+
+- poses near the degenerate configurations where pose_word tries both CCC roots (the gate
   on ``_SHORT_CCC_NEAR``);
-- angles beyond the range of the branch-free sincos (``_SINCOS_MAX``), or non-finite ones.
+- points where point_word tries a CC word (within ``CC_MARGIN`` of a turning circle, with
+  no CS path of length <= pi);
+- start headings, or pose heading differences, beyond the branch-free sincos's range
+  (``_SINCOS_MAX``), or non-finite.
 """
 
 from __future__ import annotations
@@ -29,7 +38,7 @@ from . import _kernels as K
 
 TWO_PI = K.TWO_PI
 HALF_PI = K.HALF_PI
-BLOCK = 256  # pairs transposed to lanes at a time (7 rows of BLOCK doubles: stays in L1)
+BLOCK = 256  # inputs transposed to rows at a time (a few rows of BLOCK doubles: in L1)
 
 # numba-IR inlined into the lane loop and lowered with its flags: error_model="numpy", so
 # a division is a division, not a test for zero that raises (a branch the loop vectorizer
@@ -46,6 +55,7 @@ _mod2pi = _in_lanes(K.mod2pi)
 _ccw_within = _in_lanes(K._ccw_within)
 _wedge_sides = _in_lanes(K._wedge_sides)
 _asin_ratio = _in_lanes(K._asin_ratio)
+_wrap_pi = _in_lanes(K.wrap_pi)
 
 @_lane
 def acos01_lanes(x: float) -> float:
@@ -142,23 +152,30 @@ def _lengths_in_lanes(x0, y0, psi0, x1, y1, psi1, radius, out, flag):
         flag[j] = 1 if (gate or not tame) else 0
 
 
+@_lane
+def _to_rows(start, target, radius, i0, m, n_rows):
+    """Rows (start x, y, heading, target columns, radius, then spare rows) of the block of
+    m inputs from i0: the lane loops load 4 inputs at once from contiguous rows."""
+    rows = np.empty((n_rows, m))
+    w = target.shape[1]
+    for j in range(m):
+        i = i0 + j
+        for c in range(3):
+            rows[c, j] = start[i, c]
+        for c in range(w):
+            rows[3 + c, j] = target[i, c]
+        rows[3 + w, j] = radius[i]
+    return rows
+
+
 def _pose_length_lanes(start, goal, radius, out):
     """Batched shortest length to poses (length only); all inputs flat, same length n."""
     n = out.shape[0]
     for k in nb.prange((n + BLOCK - 1) // BLOCK):
         i0 = k * BLOCK
         m = min(BLOCK, n - i0)
-        rows = np.empty((7, m))
+        rows = _to_rows(start, goal, radius, i0, m, 7)
         flag = np.empty(m, np.uint8)
-        for j in range(m):  # to rows: the lane loop then loads 4 pairs at once
-            i = i0 + j
-            rows[0, j] = start[i, 0]
-            rows[1, j] = start[i, 1]
-            rows[2, j] = start[i, 2]
-            rows[3, j] = goal[i, 0]
-            rows[4, j] = goal[i, 1]
-            rows[5, j] = goal[i, 2]
-            rows[6, j] = radius[i]
         block = out[i0:i0 + m]
         _lengths_in_lanes(rows[0], rows[1], rows[2], rows[3], rows[4], rows[5], rows[6],
                           block, flag)
@@ -170,3 +187,74 @@ def _pose_length_lanes(start, goal, radius, out):
 
 
 pose_length_lanes = K._dispatch(_pose_length_lanes)
+
+
+@nb.njit(cache=True, fastmath=False, nogil=True, error_model="numpy")
+def _points_in_lanes(x0, y0, psi0, x1, y1, radius, length, heading, word, t, u, flag):
+    """Shortest free-heading paths for the points of one block (1-D contiguous rows), as
+    point_word's LS / RS; flag[j] = 1 marks a point that point_word must redo."""
+    for j in range(length.shape[0]):
+        R = radius[j]
+        a = psi0[j]
+        s0, c0 = K.sincos_reduced(a)
+        dx = x1[j] - x0[j]
+        dy = y1[j] - y0[j]
+        x = (c0 * dx + s0 * dy) / R  # as _kernels._to_local
+        y = (-s0 * dx + c0 * dy) / R
+        # LS: tangent from the left circle (0, 1); offset (s, -1) in the straight's frame
+        qy = y - 1.0
+        d2_l = x * x + qy * qy  # squared distance to the circle's centre
+        r2_l = d2_l - 1.0
+        s_l = math.sqrt(max(r2_l, 0.0))
+        th_l = K.atan2_nonzero(qy * s_l + x, x * s_l - qy)
+        t_l = _mod2pi(th_l)
+        L_l = t_l + s_l if r2_l >= -2.0 * K.CLIP_TOL else math.inf
+        # RS: offset (s, 1)
+        qy = y + 1.0
+        d2_r = x * x + qy * qy
+        r2_r = d2_r - 1.0
+        s_r = math.sqrt(max(r2_r, 0.0))
+        th_r = K.atan2_nonzero(qy * s_r - x, x * s_r + qy)
+        t_r = _mod2pi(-th_r)
+        L_r = t_r + s_r if r2_r >= -2.0 * K.CLIP_TOL else math.inf
+        right = L_r < L_l  # point_word keeps LS on a tie
+        best = L_r if right else L_l
+        length[j] = best * R
+        heading[j] = _wrap_pi((th_r if right else th_l) + a)
+        word[j] = 1 if right else 0
+        t[j] = (t_r if right else t_l) * R
+        u[j] = (s_r if right else s_l) * R
+        cc = best > math.pi and min(d2_l, d2_r) <= K.CC_MARGIN  # point_word's CC condition
+        flag[j] = 1 if (cc or not abs(a) <= K._SINCOS_MAX) else 0
+
+
+def _point_lanes(start, point, radius, out_len, out_head, out_word, out_seg):
+    """Batched shortest paths to points, final heading free; all inputs flat, same length n.
+    The outputs as :func:`reach._kernels.point_batch`'s."""
+    n = out_len.shape[0]
+    for k in nb.prange((n + BLOCK - 1) // BLOCK):
+        i0 = k * BLOCK
+        m = min(BLOCK, n - i0)
+        rows = _to_rows(start, point, radius, i0, m, 8)  # rows 6, 7: the segments
+        word = np.empty(m, np.int64)
+        flag = np.empty(m, np.uint8)
+        _points_in_lanes(rows[0], rows[1], rows[2], rows[3], rows[4], rows[5],
+                         out_len[i0:i0 + m], out_head[i0:i0 + m], word, rows[6], rows[7],
+                         flag)
+        for j in range(m):
+            i = i0 + j
+            if flag[j]:
+                L, w, t, u, h = K.point_solve(start[i, 0], start[i, 1], start[i, 2],
+                                              radius[i], point[i, 0], point[i, 1])
+                out_len[i] = L
+                out_head[i] = h
+                out_word[i] = w
+                out_seg[i, 0] = t
+                out_seg[i, 1] = u
+            else:
+                out_word[i] = word[j]
+                out_seg[i, 0] = rows[6, j]
+                out_seg[i, 1] = rows[7, j]
+
+
+point_lanes = K._dispatch(_point_lanes)

@@ -1,12 +1,13 @@
-"""The length-only lane kernel (:mod:`reach._pose_lanes`) against the pruned scalar kernel.
+"""The lane kernels (:mod:`reach._lanes`) against the pruned scalar kernels.
 
-The oracle is :func:`reach._kernels.pose_length_batch`, which evaluates the words one at a
-time and skips those a lower bound excludes; the lane kernel evaluates every word without
-branches. They share each word's expressions, so they must agree bit for bit: on random
-pairs, on the degenerate configurations (which the lane kernel hands back to the scalar
-one), at block edges, and in both the serial and the parallel variants. Agreement with an
-independent implementation (OMPL) is tested through ``length_to_pose`` in
-``test_dubins_peer.py``.
+The oracles are :func:`reach._kernels.pose_length_batch` and
+:func:`reach._kernels.point_batch`, which evaluate the words one at a time and skip those
+a lower bound excludes; the lane kernels evaluate every word without branches. They share
+each word's expressions, so they must agree bit for bit: on random inputs, on the
+degenerate configurations (which the lane kernels hand back to the scalar ones), at block
+edges, and in both the serial and the parallel variants. Agreement with independent
+methods (OMPL; the minimum over final headings) is tested through the public API in
+``test_dubins_peer.py`` and ``test_dubins_free_heading.py``.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from reach import _kernels as K
-from reach import _pose_lanes as P
+from reach import _lanes as P
 
 
 def _scalar(start, goal, radius):
@@ -200,3 +201,98 @@ def test_acos01_lanes_equals_acos01_bit_for_bit():
     b = np.empty_like(x)
     both(x, a, b)
     np.testing.assert_array_equal(a, b)
+
+
+# ---- free final heading -------------------------------------------------------------
+
+
+def _point_outputs(kernel, start, point, radius):
+    n = len(radius)
+    out = (np.empty(n), np.empty(n), np.empty(n, np.int64), np.empty((n, 2)))
+    kernel(start, point, radius, *out)
+    return out
+
+
+def _assert_points_equal(start, point, radius):
+    ref = _point_outputs(K.point_batch.serial, start, point, radius)
+    for mode in ("serial", "parallel"):
+        got = _point_outputs(getattr(P.point_lanes, mode), start, point, radius)
+        for name, g, r in zip(("length", "heading", "word", "segments"), got, ref, strict=True):
+            np.testing.assert_array_equal(g, r, err_msg=f"{name} ({mode})")
+
+
+def _point_flags(start, point, radius):
+    n = len(radius)
+    rows = [np.ascontiguousarray(a) for a in (*start.T, *point.T, radius)]
+    outs = [np.empty(n), np.empty(n), np.empty(n, np.int64), np.empty(n), np.empty(n)]
+    flag = np.empty(n, np.uint8)
+    P._points_in_lanes(*rows, *outs, flag)
+    return flag.astype(bool)
+
+
+@pytest.mark.parametrize("side", [3.0, 10.0, 100.0])
+def test_point_lanes_equal_scalar_kernel_on_random_points(side):
+    rng = np.random.default_rng(int(10 * side))
+    start, goal, radius = _random_pairs(rng, 200_000, side)
+    _assert_points_equal(start, goal[:, :2].copy(), radius)
+
+
+def test_point_lanes_equal_scalar_kernel_on_degenerate_points():
+    """Points on and near the turning circles (CC's margin and the CS feasibility edge
+    included), at the start, and on the circles' axis."""
+    rng = np.random.default_rng(17)
+    n = 400
+    side = rng.choice([-1.0, 1.0], n)
+    th = rng.uniform(-math.pi, math.pi, n)
+    rho = np.concatenate([1.0 + rng.choice(_EPS, n // 2),
+                          math.sqrt(K.CC_MARGIN) * (1.0 + rng.choice(_EPS, n // 2))])
+    local = [np.column_stack([rho * np.sin(th), side * (1.0 - rho * np.cos(th))]),
+             rng.choice(_EPS, (n, 2)),
+             np.column_stack([rng.choice(_EPS, n), rng.choice([2.0, -2.0, 1.0, -1.0], n)])]
+    local = np.concatenate(local)
+    b = np.zeros(len(local))
+    for _ in range(3):
+        start, goal, radius = _to_global(rng, local, b)
+        _assert_points_equal(start, goal[:, :2].copy(), radius)
+    m = len(local)
+    _assert_points_equal(np.zeros((m, 3)), local, np.ones(m))
+
+
+def test_point_flags_inside_the_circles_and_few_far_ones():
+    rng = np.random.default_rng(8)
+    n = 300
+    side = rng.choice([-1.0, 1.0], n)
+    th = rng.uniform(-math.pi, math.pi, n)
+    rho = rng.uniform(0.0, 0.99, n)  # inside a circle: no CS path, CC needed
+    point = np.column_stack([rho * np.sin(th), side * (1.0 - rho * np.cos(th))])
+    assert _point_flags(np.zeros((n, 3)), point, np.ones(n)).all()
+    # elsewhere only points in or at a circle: a small share, none farther than its margin
+    s, g, r = _random_pairs(rng, 100_000, 100.0)
+    flagged = _point_flags(s, g[:, :2].copy(), r)
+    assert 0 < flagged.mean() < 1e-2
+    normal = np.column_stack([-np.sin(s[:, 2]), np.cos(s[:, 2])])
+    dist = np.minimum(np.linalg.norm(g[:, :2] - (s[:, :2] + r[:, None] * normal), axis=1),
+                      np.linalg.norm(g[:, :2] - (s[:, :2] - r[:, None] * normal), axis=1))
+    assert np.all(dist[flagged] <= r[flagged] * (1.0 + 1e-6) + 1e-9)
+
+
+def test_point_headings_beyond_the_branch_free_sincos_range_are_handed_back():
+    rng = np.random.default_rng(4)
+    start, goal, radius = _random_pairs(rng, 500, 10.0)
+    start[:, 2] += 3e5 * rng.choice([-1.0, 1.0], 500)
+    point = goal[:, :2].copy()
+    assert _point_flags(start, point, radius).all()
+    _assert_points_equal(start, point, radius)
+
+
+@pytest.mark.parametrize("n", [0, 1, P.BLOCK - 1, P.BLOCK, P.BLOCK + 1, 2 * P.BLOCK + 3])
+def test_point_block_edges(n):
+    rng = np.random.default_rng(100 + n)
+    start, goal, radius = _random_pairs(rng, n, 3.0)
+    _assert_points_equal(start, goal[:, :2].copy(), radius)
+
+
+@settings(max_examples=300, deadline=None, derandomize=True)
+@given(x0=_coord, y0=_coord, p0=_angle, x1=_coord, y1=_coord, r=st.floats(0.05, 20.0))
+def test_point_lanes_equal_scalar_kernel_on_single_points(x0, y0, p0, x1, y1, r):
+    _assert_points_equal(np.array([[x0, y0, p0]]), np.array([[x1, y1]]), np.array([r]))
