@@ -76,6 +76,25 @@ def _broadcast(start, target, radius, width):
     return s, g, rr, shape
 
 
+def _refuse_overflow(length, start, target, radius, name: str) -> None:
+    """Raise where a batched length is not finite: with finite inputs and radii that means
+    a square overflowed in the kernels, the target being ~1e154 turning radii away or more
+    (the single-path functions refuse beyond :data:`MAX_RADII`). One pass over ``length``
+    when all is well."""
+    if np.isfinite(np.sum(length)):
+        return
+    bad = np.flatnonzero(~np.isfinite(length))
+    if len(bad) == 0:  # the sum overflowed, not a length
+        return
+    i = int(bad[0])
+    with np.errstate(over="ignore"):
+        ratio = float(np.hypot(*(target[i, :2] - start[i, :2]))) / float(radius[i])
+    raise ValueError(
+        f"{name} {i} (flattened) is {ratio:.3g} turning radii from its start (radius "
+        f"{float(radius[i]):.3g}); the closed forms overflow beyond ~1e154: rescale the problem"
+    )
+
+
 def length_to_pose(start: ArrayLike, goal: ArrayLike, radius: ArrayLike) -> NDArray[np.float64]:
     """Shortest Dubins length from ``start`` to the pose ``goal``.
 
@@ -90,10 +109,17 @@ def length_to_pose(start: ArrayLike, goal: ArrayLike, radius: ArrayLike) -> NDAr
     -------
     ndarray, shape (...)
         Length of the shortest of the six words LSL, LSR, RSL, RSR, RLR, LRL.
+
+    Raises
+    ------
+    ValueError
+        For bad shapes or values, and for a goal so many turning radii away (~1e154) that
+        the closed forms overflow.
     """
     s, g, r, shape = _broadcast(start, goal, radius, 3)
     out = np.empty(len(r))
     pose_length_lanes(s, g, r, out)
+    _refuse_overflow(out, s, g, r, "goal")
     return out.reshape(shape)
 
 
@@ -130,6 +156,7 @@ def solve_to_pose(start: ArrayLike, goal: ArrayLike, radius: ArrayLike) -> PoseS
     n = len(r)
     L, w, seg = np.empty(n), np.empty(n, np.int64), np.empty((n, 3))
     K.pose_batch(s, g, r, L, w, seg)
+    _refuse_overflow(L, s, g, r, "goal")
     return PoseSolution(L.reshape(shape), w.reshape(shape), seg.reshape(shape + (3,)))
 
 
@@ -139,6 +166,7 @@ def solve_to_point(start: ArrayLike, point: ArrayLike, radius: ArrayLike) -> Poi
     n = len(r)
     L, h, w, seg = np.empty(n), np.empty(n), np.empty(n, np.int64), np.empty((n, 2))
     point_lanes(s, g, r, L, h, w, seg)
+    _refuse_overflow(L, s, g, r, "point")
     return PointSolution(
         L.reshape(shape), h.reshape(shape), w.reshape(shape), seg.reshape(shape + (2,))
     )

@@ -534,3 +534,20 @@ def test_time_forms_use_radius_speed_over_rate():
     assert abs(float(tf) - float(Lp) / speed) <= 1e-12 and float(hf) == float(hp)
     assert abs(float(field.to_pose(s, g)) - L / speed) <= 1e-12
     assert abs(float(D.length_to_pose(s, g, 0.25)) - L) > 1.0
+
+
+@pytest.mark.parametrize("call", ["length_to_pose", "solve_to_pose", "length_to_point"])
+def test_batched_forms_refuse_a_goal_whose_squares_overflow(call):
+    """Regression: 1e160 turning radii away, the batched forms returned inf (the squares in
+    the kernels overflow); they now raise, naming the goal's index, as the single-path forms
+    do. Just below the overflow the length is the distance."""
+    start = np.zeros((3, 3))
+    goal = np.array([[1.0, 0.0, 0.0], [1e160, 0.0, 0.0], [1e153, 0.0, 0.0]])
+    target = goal if call != "length_to_point" else goal[:, :2]
+    with pytest.raises(ValueError, match=r"(goal|point) 1 \(flattened\) is 1e\+160 turning radii"):
+        getattr(D, call)(start, target, 1.0)
+    L = D.length_to_pose(start[[0, 2]], goal[[0, 2]], 1.0)
+    assert L[1] == 1e153
+    # the same through a tiny radius
+    with pytest.raises(ValueError, match="turning radii"):
+        getattr(D, call)(start[:1], target[:1], 1e-160)
