@@ -16,6 +16,11 @@ What is measured (times per pair / point / call, in ns unless stated):
   states followed by ``sp.distance`` (what a user with arrays of poses pays per pair). Both
   include the Python loop, which is the only way OMPL's Python binding can be called.
 - **Free heading** (:func:`reach.dubins.length_to_point`): random points, near and far.
+- **Lane kernels vs the scalar kernels** (baseline): the kernels behind the two figures
+  above (:mod:`reach._lanes`, every word branch-free, vectorized) against the pruned
+  scalar kernels they replaced (:func:`reach._kernels.pose_length_batch`,
+  :func:`reach._kernels.point_batch`), called directly on the same flat arrays (no input
+  checks), interleaved; both give the same numbers bit for bit (tested).
 - **Reachable-set boundary** (``reach.reachable.reachable_boundary``), if that module and
   function exist with the expected signature; otherwise reported as not available.
 - **Threads**: ``numba.get_num_threads()``, and the near pose and point figures again with
@@ -129,6 +134,11 @@ class BenchReport:
         OMPL: set the six coordinates, then ``sp.distance``, per pair.
     ompl_max_abs_diff : float or None
         Largest |ours - OMPL| over both subsamples (length): shows both computed the same.
+    kernel_pose_scalar_near, kernel_pose_lanes_near, kernel_pose_scalar_far,
+    kernel_pose_lanes_far, kernel_point_scalar_near, kernel_point_lanes_near,
+    kernel_point_scalar_far, kernel_point_lanes_far : Timing
+        Kernel calls without input checks: the scalar (pruned) kernels and the lane
+        kernels, per pair / point, with ``threads`` numba threads.
     boundary : Timing or None
         ``reachable_boundary`` per call (``n`` = 1), None if not available.
     boundary_status : str
@@ -163,6 +173,14 @@ class BenchReport:
     ompl_set_distance_near: Timing | None
     ompl_set_distance_far: Timing | None
     ompl_max_abs_diff: float | None
+    kernel_pose_scalar_near: Timing
+    kernel_pose_lanes_near: Timing
+    kernel_pose_scalar_far: Timing
+    kernel_pose_lanes_far: Timing
+    kernel_point_scalar_near: Timing
+    kernel_point_lanes_near: Timing
+    kernel_point_scalar_far: Timing
+    kernel_point_lanes_far: Timing
     boundary: Timing | None
     boundary_status: str
     boundary_vertices: int | None
@@ -190,6 +208,12 @@ class BenchReport:
             return None
         ours = getattr(self, f"pose_{case}")
         return getattr(theirs, f"{stat}_ns") / getattr(ours, f"{stat}_ns")
+
+    def lanes_speedup(self, kind: str, case: str = "near", stat: str = "median") -> float:
+        """Scalar kernel time / lane kernel time per item, ``kind`` "pose" or "point"."""
+        scalar = getattr(self, f"kernel_{kind}_scalar_{case}")
+        lanes = getattr(self, f"kernel_{kind}_lanes_{case}")
+        return getattr(scalar, f"{stat}_ns") / getattr(lanes, f"{stat}_ns")
 
 
 # ------------------------------------------------------------------------------ data
@@ -353,6 +377,26 @@ def _boundary_timing(n_vertices: int, repeats: int) -> tuple[Timing | None, str,
 # ------------------------------------------------------------------------------ run
 
 
+def _kernel_jobs(
+    case: str, poses, points, radius: float
+) -> dict[str, tuple[Callable[[], object], int]]:
+    """The scalar and lane kernels on one distribution's (``case``) flat arrays."""
+    from reach import _kernels, _lanes
+
+    s, g = poses
+    sp, p = points
+    n, m = len(s), len(sp)
+    r, rp = np.full(n, radius), np.full(m, radius)
+    out = np.empty(n)
+    outs = (np.empty(m), np.empty(m), np.empty(m, np.int64), np.empty((m, 2)))
+    return {
+        f"kernel_pose_scalar_{case}": (lambda: _kernels.pose_length_batch(s, g, r, out), n),
+        f"kernel_pose_lanes_{case}": (lambda: _lanes.pose_length_lanes(s, g, r, out), n),
+        f"kernel_point_scalar_{case}": (lambda: _kernels.point_batch(sp, p, rp, *outs), m),
+        f"kernel_point_lanes_{case}": (lambda: _lanes.point_lanes(sp, p, rp, *outs), m),
+    }
+
+
 def run_benchmarks(
     n_pose: int = 10**6,
     n_point: int = 10**6,
@@ -437,6 +481,8 @@ def run_benchmarks(
     t.update(_time_interleaved(
         {f"point_{case}": (point_fn(case), n_point) for case in ("near", "far")}, repeats
     ))
+    for case in ("near", "far"):
+        t.update(_time_interleaved(_kernel_jobs(case, poses[case], points[case], radius), repeats))
     threads = numba.get_num_threads()
     try:
         numba.set_num_threads(1)
@@ -472,6 +518,7 @@ def run_benchmarks(
         ompl_set_distance_near=t["ompl_set_distance_near"],
         ompl_set_distance_far=t["ompl_set_distance_far"],
         ompl_max_abs_diff=max_diff,
+        **{k: v for k, v in t.items() if k.startswith("kernel_")},
         boundary=boundary,
         boundary_status=status,
         boundary_vertices=n_out,
@@ -544,6 +591,20 @@ def format_bench(report: BenchReport) -> str:
         f"  {'near':34}{_ns(r.point_near)}",
         f"  {'far':34}{_ns(r.point_far)}",
         f"  {'near, 1 thread':34}{_ns(r.point_near_1thread)}",
+        "",
+        f"lane kernels vs the scalar kernels they replaced (kernel calls, no input checks, "
+        f"{r.threads} threads)",
+    ]
+    for kind in ("pose", "point"):
+        for case in ("near", "far"):
+            lines += [
+                f"  {f'{kind} {case} scalar':34}{_ns(getattr(r, f'kernel_{kind}_scalar_{case}'))}",
+                f"  {f'{kind} {case} lanes':34}{_ns(getattr(r, f'kernel_{kind}_lanes_{case}'))}",
+                f"  {f'{kind} {case} ratio scalar / lanes':34}"
+                f"{r.lanes_speedup(kind, case):6.1f}x (median)  "
+                f"{r.lanes_speedup(kind, case, 'min'):6.1f}x (min)",
+            ]
+    lines += [
         "",
         f"reachable-set boundary, {r.n_vertices} vertices requested (target < 10 ms): "
         f"start {BOUNDARY_CASE['start']}, T {BOUNDARY_CASE['T']:g}, "

@@ -33,8 +33,10 @@ def _positive_finite(name: str, v: float) -> None:
 
 def test_timings_positive_finite(report):
     timings = [f.name for f in dataclasses.fields(report) if f.type in ("Timing", "Timing | None")]
+    kernels = {f"kernel_{k}_{v}_{c}" for k in ("pose", "point") for v in ("scalar", "lanes")
+               for c in ("near", "far")}
     assert {"pose_near", "pose_far", "point_near", "point_far", "pose_near_1thread",
-            "point_near_1thread", "ompl_distance_near", "boundary"} <= set(timings)
+            "point_near_1thread", "ompl_distance_near", "boundary"} | kernels <= set(timings)
     for name in timings:
         t = getattr(report, name)
         if t is None:  # optional peer / module not there
@@ -65,6 +67,14 @@ def test_ompl_figures_when_installed(report):
     assert report.ompl_max_abs_diff is not None and report.ompl_max_abs_diff < 1e-6
 
 
+def test_lane_kernel_ratios_reported(report):
+    for kind in ("pose", "point"):
+        for case in ("near", "far"):
+            assert getattr(report, f"kernel_{kind}_lanes_{case}").n == 2000
+            _positive_finite(f"{kind} {case}", report.lanes_speedup(kind, case))
+            _positive_finite(f"{kind} {case} min", report.lanes_speedup(kind, case, "min"))
+
+
 def test_boundary_reported_either_way(report):
     if report.boundary is None:
         assert report.boundary_status.startswith("not available")
@@ -76,7 +86,7 @@ def test_boundary_reported_either_way(report):
 def test_format_mentions_every_section(report):
     text = format_bench(report)
     for needle in ("length_to_pose", "length_to_point", "boundary", "load average",
-                   "numba threads", "1 thread"):
+                   "numba threads", "1 thread", "scalar / lanes"):
         assert needle in text
 
 
