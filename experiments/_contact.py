@@ -15,6 +15,7 @@ import numba as nb
 import numpy as np
 
 from reach import _kernels as K
+from reach import _numba_cache  # noqa: F401  (before the first cache=True kernel)
 
 __all__ = ["separation_bounds"]
 

@@ -24,6 +24,8 @@ import types
 import numba as nb
 import numpy as np
 
+from . import _numba_cache  # noqa: F401  (before the first cache=True kernel)
+
 TWO_PI = 2.0 * math.pi
 HALF_PI = 0.5 * math.pi
 ANGLE_SNAP = 1e-10

@@ -35,6 +35,7 @@ import numba as nb
 import numpy as np
 
 from . import _kernels as K
+from . import _numba_cache  # noqa: F401  (before the first cache=True kernel)
 
 TWO_PI = K.TWO_PI
 HALF_PI = K.HALF_PI

@@ -36,6 +36,7 @@ import numba as nb
 import numpy as np
 
 from . import _kernels as K
+from . import _numba_cache  # noqa: F401  (before the first cache=True kernel)
 
 _jit = nb.njit(cache=True, nogil=True)
 _BISECT = 50

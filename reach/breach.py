@@ -37,6 +37,7 @@ from scipy.optimize import minimize
 
 from . import _kernels as K
 from . import _lattice as KL
+from . import _numba_cache  # noqa: F401  (before the first cache=True kernel)
 from .certificate import Margin, path_margin
 from .dubins import DubinsPath, DubinsTimeField, path_to_point, path_to_pose
 from .params import GameParams
