@@ -254,7 +254,7 @@ def _kinds(structure: str) -> tuple[str, str, str]:
 def _build(surrogate: TDSurrogate, structure: str, mesh: Mesh, radius_A: float,
            turn_rate_A: float) -> _NLP:
     d, n = mesh.degree, mesh.intervals
-    C, D = mesh.coefficients
+    lo, hi = mesh.interval_bounds()
     tau = mesh.tau
     kinds = _kinds(structure)
     n_phase = len(kinds)
@@ -288,22 +288,13 @@ def _build(surrogate: TDSurrogate, structure: str, mesh: Mesh, radius_A: float,
         h = T[p] / n
         td = fns[kind]
         for k in range(n):
-            u = ca.MX.sym(f"u_{p}_{k}")
-            xc = ca.MX.sym(f"xc_{p}_{k}", 3 * d)
-            xe = ca.MX.sym(f"xe_{p}_{k}", 3)
+            u, xc, xe, pts, residuals = mesh.interval(ca.MX, f"{p}_{k}", xk, h)
             w += [u, xc, xe]
-            lbx += [-1.0] + [-np.inf] * (3 * d + 3)
-            ubx += [1.0] + [np.inf] * (3 * d + 3)
-            pts = [xk] + [xc[3 * j : 3 * j + 3] for j in range(d)]
-            for j in range(1, d + 1):
-                slope = sum(C[r, j] * pts[r] for r in range(d + 1))
-                f = ca.vertcat(ca.cos(pts[j][2]), ca.sin(pts[j][2]), u)
-                g.append(slope - h * f)
-                lbg += [0.0] * 3
-                ubg += [0.0] * 3
-            g.append(sum(D[r] * pts[r] for r in range(d + 1)) - xe)
-            lbg += [0.0] * 3
-            ubg += [0.0] * 3
+            lbx += lo
+            ubx += hi
+            g += residuals
+            lbg += [0.0] * (3 * len(residuals))
+            ubg += [0.0] * (3 * len(residuals))
             times = [t_acc + (k + tau[j]) * h for j in range(1, d + 1)] + [t_acc + (k + 1) * h]
             for st, tt in zip([*pts[1:], xe], times, strict=True):
                 add(td(phys(st)) * turn_rate_A - tt - m, 0.0, np.inf)

@@ -191,7 +191,7 @@ def _build(kind: str, mesh: Mesh) -> Transcription:
     n_phase = 2 if kind == "point" else 3
     n_tgt = 2 if kind == "point" else 3
     d, n = mesh.degree, mesh.intervals
-    C, D = mesh.coefficients
+    lo, hi = mesh.interval_bounds()
     par = ca.SX.sym("p", 1 + n_tgt + 2)  # start heading, target, T_lo, T_hi
     T = ca.SX.sym("T", n_phase)
     w, g = [T], []
@@ -201,20 +201,13 @@ def _build(kind: str, mesh: Mesh) -> Transcription:
     for p in range(n_phase):
         h = T[p] / n
         for k in range(n):
-            u = ca.SX.sym(f"u_{p}_{k}")
-            xc = ca.SX.sym(f"xc_{p}_{k}", 3 * d)
-            xe = ca.SX.sym(f"xe_{p}_{k}", 3)
+            u, xc, xe, _, residuals = mesh.interval(ca.SX, f"{p}_{k}", xk, h)
             w += [u, xc, xe]
             us.append(u)
             zs += [xc, xe]
-            lbx += [-1.0] + [-np.inf] * (3 * d + 3)
-            ubx += [1.0] + [np.inf] * (3 * d + 3)
-            pts = [xk] + [xc[3 * j : 3 * j + 3] for j in range(d)]
-            for j in range(1, d + 1):
-                slope = sum(C[r, j] * pts[r] for r in range(d + 1))
-                f = ca.vertcat(ca.cos(pts[j][2]), ca.sin(pts[j][2]), u)
-                g.append(slope - h * f)
-            g.append(sum(D[r] * pts[r] for r in range(d + 1)) - xe)
+            lbx += lo
+            ubx += hi
+            g += residuals
             xk = xe
     n_eq = 3 * (d + 1) * n * n_phase
     g.append(xk[0:2] - par[1:3])
