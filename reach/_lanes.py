@@ -58,6 +58,7 @@ _wedge_sides = _in_lanes(K._wedge_sides)
 _asin_ratio = _in_lanes(K._asin_ratio)
 _wrap_pi = _in_lanes(K.wrap_pi)
 
+
 @_lane
 def acos01_lanes(x: float) -> float:
     """:func:`reach._kernels.acos01` with its two ranges as selects (same values, bit for bit)."""
