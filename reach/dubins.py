@@ -5,8 +5,17 @@ counter-clockwise positive. ``radius`` is the minimum turning radius R = v / ome
 lengths are in the same unit, and time = length / speed.
 
 The batched functions broadcast their arguments (NumPy rules over the leading axes) and run
-compiled kernels (:mod:`reach._kernels`); the ``path_*`` functions return one
+compiled kernels (:mod:`reach._lanes` for lengths and free-heading paths, vectorized;
+:mod:`reach._kernels` for full paths to poses and the cases the lanes hand back; both
+give the same numbers bit for bit); the ``path_*`` functions return one
 :class:`DubinsPath` that can be sampled exactly.
+
+Scale: the kernels work in turning radii, and their tolerances (``ANGLE_SNAP``,
+``CLIP_TOL``: 1e-10) are in radii and radians. A target within ~1e-10 R of a turning
+circle is treated as on it, so for a target ~1e-10 R from the start (R ~ 1e10 times the
+distance) the answer is decided by that tolerance, not by the geometry. At the other end,
+squares overflow for targets ~1e154 R away: the batched forms raise there, the single-path
+forms beyond :data:`MAX_RADII`.
 """
 
 from __future__ import annotations
