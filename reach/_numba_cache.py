@@ -6,13 +6,14 @@ kernels use ``reach._kernels``'s atan2, sincos, mod2pi; the lattice and breach k
 the Dubins kernels) is loaded stale from the cache after an edit to that other file: the
 edit shows up in one module and not in its callers, until the cache is deleted.
 
-Importing this module (every module with ``cache=True`` kernels does, before its first
-decorator) puts a locator in front of numba's: for functions defined in
-:data:`KERNEL_SOURCES`, the freshness stamp is numba's own together with a digest of the
-contents of all those files, so an edit to any of them recompiles every cached kernel of
-the package once. Cache paths and file names are numba's (the inner locator's). The hook
-uses numba's internal list ``CacheImpl._locator_classes`` (``_CacheImpl`` in older numba
-releases); where that is missing nothing is installed and numba's behaviour is unchanged.
+Importing this module (``reach._kernels`` does, before its first decorator, and every
+other module with cached kernels imports that one or this one first) puts a locator in
+front of numba's: for functions defined in :data:`KERNEL_SOURCES`, the freshness stamp is
+numba's own together with a digest of the contents of all those files, so an edit to any
+of them recompiles every cached kernel of the package once. Cache paths and file names
+are numba's (the inner locator's). The hook uses numba's internal list
+``CacheImpl._locator_classes`` (``_CacheImpl`` in older numba releases); where that is
+missing nothing is installed and numba's behaviour is unchanged.
 """
 
 from __future__ import annotations
@@ -29,10 +30,12 @@ KERNEL_SOURCES = (
     "reach/_lanes.py",
     "reach/_lattice.py",
     "reach/breach.py",
+    "reach/guarding.py",
+    "reach/paths.py",
     "experiments/_contact.py",
 )
-"""Files (relative to the project root) that define ``cache=True`` kernels; a test checks
-that no other file of the packages does."""
+"""Files (relative to the project root) that define cached kernels; a test checks that
+every cached dispatcher of the packages comes from one of them."""
 
 
 @functools.cache

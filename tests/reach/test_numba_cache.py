@@ -21,7 +21,40 @@ ROOT = Path(_numba_cache.__file__).resolve().parent.parent
 _CACHED = re.compile(r"^[^#]*\bcache=True", re.MULTILINE)
 
 
-def test_every_file_with_cached_kernels_is_listed():
+def _cached_dispatchers():
+    """Every numba dispatcher with an on-disk cache in the modules of the packages (also
+    the serial / parallel variants behind reach._kernels._dispatch)."""
+    import importlib
+    import pkgutil
+
+    from numba.core.registry import CPUDispatcher
+
+    found = {}
+    for package in ("reach", "experiments", "ocp", "paper_figures"):
+        pkg = importlib.import_module(package)
+        names = [package] + [f"{package}.{m.name}" for m in pkgutil.iter_modules(pkg.__path__)]
+        for name in names:
+            module = importlib.import_module(name)
+            for obj in vars(module).values():
+                for d in (obj, getattr(obj, "serial", None), getattr(obj, "parallel", None)):
+                    if isinstance(d, CPUDispatcher) and d._cache.__class__.__name__ != "NullCache":
+                        found[id(d)] = d
+    return list(found.values())
+
+
+def test_every_cached_kernel_comes_from_a_listed_file_and_uses_the_locator():
+    dispatchers = _cached_dispatchers()
+    assert len(dispatchers) > 40
+    files = set()
+    for d in dispatchers:
+        rel = Path(d.py_func.__code__.co_filename).resolve().relative_to(ROOT).as_posix()
+        files.add(rel)
+        assert rel in _numba_cache.KERNEL_SOURCES, d.py_func.__qualname__
+        assert isinstance(d._cache._impl.locator, _numba_cache.KernelSourcesLocator), rel
+    assert files == set(_numba_cache.KERNEL_SOURCES)  # and no file is listed for nothing
+
+
+def test_every_file_that_mentions_cache_true_is_listed():
     found = set()
     for package in ("reach", "experiments", "ocp", "paper_figures"):
         for path in (ROOT / package).rglob("*.py"):
@@ -29,7 +62,7 @@ def test_every_file_with_cached_kernels_is_listed():
                 continue
             if _CACHED.search(path.read_text()):
                 found.add(path.relative_to(ROOT).as_posix())
-    assert found == set(_numba_cache.KERNEL_SOURCES)
+    assert found <= set(_numba_cache.KERNEL_SOURCES)
 
 
 @pytest.mark.parametrize("dispatcher", [
