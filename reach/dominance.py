@@ -20,6 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq, minimize_scalar
 
+from ._horn import cut_defender_horn
 from .contour import Loop, grid_loops
 from .dubins import DubinsTimeField
 from .params import GameParams
@@ -251,6 +252,7 @@ def _boundary(region: DominanceRegion, spacing: float | None) -> DominanceBounda
             f"dominance region: {exc} (the coarse pass, spacing {coarse_h:.3g}, missed part "
             f"of C; R_A={rA:.3g}, R_D={rD:.3g})"
         ) from None
+    loops = cut_defender_horn(region, loops, h)  # thinner than the grid near x_D
     return DominanceBoundary(region, tuple(loops), float(h))
 
 

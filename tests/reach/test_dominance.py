@@ -367,7 +367,7 @@ def test_holonomic_limit_area_approaches_disk(holonomic_sequence):
     assert seq[-1][2].n_components == 1 and len(seq[-1][2].loops) == 1
 
 
-# ----------------------------------------------------------------------------- known defect
+# ----------------------------------------------------------------------------- defender horn
 
 
 @pytest.fixture(scope="module")
@@ -376,7 +376,7 @@ def paper_r0():
 
 
 def test_C_comes_arbitrarily_close_to_the_defender(paper_r0):
-    """Oracle for the two xfails below: points just beside the defender lie inside its
+    """Oracle for the horn tests below: points just beside the defender lie inside its
     turning circles, so t_D there is about 2 pi R_D, far above t_A; they are in C."""
     p, reg, _ = paper_r0
     pts = np.array([[1e-3, 5e-4], [1e-3, -5e-4], [-1e-3, 0.0]])
@@ -387,13 +387,9 @@ def test_C_comes_arbitrarily_close_to_the_defender(paper_r0):
     assert not reg.contains(np.array([[0.1, 0.0], [0.2, 0.0]])).any()
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="the horn of the complement of C ahead of the defender (half-width ~ x^2 / (2 R_D)) "
-    "is thinner than the grid and is filled: closest_to(x_D) returns 0.198 though C comes "
-    "within 1e-3 of x_D",
-)
 def test_closest_to_defender_position_sees_the_thin_horn(paper_r0):
+    """Regression: the horn (half-width ~ x^2 / (2 R_D)) is thinner than the grid near x_D;
+    it was filled, and closest_to(x_D) returned 0.198 though C comes within 1e-3 of x_D."""
     _, reg, b = paper_r0
     xD = np.asarray(reg.xi_D[:2])
     ex = b.closest_to(xD)
@@ -402,15 +398,31 @@ def test_closest_to_defender_position_sees_the_thin_horn(paper_r0):
     assert ex.distance <= float(np.linalg.norm(probe - xD)) + 1e-6, ex
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="the same filled horn: (0.1, 0) is not in C (t_D = 0.1) but lies inside the "
-    "boundary polygons, more than 2 grid spacings from every edge",
-)
-def test_boundary_polygon_excludes_the_defender_horn(paper_r0):
-    _, reg, b = paper_r0
-    q = np.array([[0.1, 0.0]])
-    assert not bool(reg.contains(q)[0])
+def _segment_distance(points, edges):
+    """Exact distance from each point to the nearest polygon edge."""
+    a, b = edges[None, :, 0], edges[None, :, 1]
+    d = b - a
+    t = np.clip(np.sum((points[:, None] - a) * d, -1) / np.maximum(np.sum(d * d, -1), 1e-300),
+                0.0, 1.0)
+    return np.min(np.linalg.norm(points[:, None] - (a + t[..., None] * d), axis=-1), axis=1)
+
+
+def test_boundary_polygon_follows_the_defender_horn(paper_r0):
+    """Regression: points on the heading ray (not in C) were inside the polygons, more
+    than 2 grid spacings from every edge. Now, along the horn and beside it (inside the
+    turning circles, in C), the even-odd polygon test agrees with membership wherever a
+    point is more than 1e-5 from the edges (the chordal error between the cut's stations
+    is ~1e-6)."""
+    p, reg, b = paper_r0
+    RD = 1.0 / p.omega_D
+    s = np.linspace(0.005, 0.6, 120)
+    half = RD - np.sqrt(RD**2 - s**2)  # the cusp between the circles
+    pts = np.concatenate([np.column_stack([s, f * half]) for f in (0.0, 0.5, -0.5, 3.0, -3.0)])
+    member = reg.contains(pts)
+    assert not member[: len(s)].any() and member[-2 * len(s):].mean() > 0.9
     edges = _edges(b)
-    far = _dist_to_edges(q, edges)[0] > 2 * b.spacing
-    assert not (far and _even_odd(q, edges)[0])
+    clear = _segment_distance(pts, edges) > 1e-5
+    assert clear.mean() > 0.8
+    pip = _even_odd(pts, edges)
+    bad = clear & (pip != member)
+    assert not bad.any(), pts[bad][:5]
