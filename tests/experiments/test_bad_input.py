@@ -123,8 +123,8 @@ def test_param_flag_random_values(cmd, name, text, eq):
         assert_rejected(argv, *spellings(name))
     else:
         msg = assert_rejected(argv, *spellings(bad))
-        if bad == "rho_A":
-            assert "rho_T" in msg
+        if bad == "rho_A" and not (name == "rho_A" and not v > 0):
+            assert "rho_T" in msg  # the violated condition is rho_A < rho_T, not rho_A > 0
 
 
 @pytest.mark.parametrize("cmd", PARAM_COMMANDS, ids=lambda c: c[0])
