@@ -524,9 +524,13 @@ def point_word(x: float, y: float):
     bh = 0.0
     # LS: tangent from the left circle (0, 1) to the point; offset (s, -1) in the
     # frame of the straight.
+    # r2 = |q|^2 - 1 as x^2 + y (y -+ 2): without the cancellation of the 1s, which near
+    # the start (|x|, |y| << 1) costs up to an ulp of 1 in r2, enough to put the straight
+    # (s ~ |x|) 1e-9 long and the arc just below 2 pi instead of 0 (a full loop for a point
+    # 2e-8 radii ahead)
     qx = x
     qy = y - 1.0
-    r2 = qx * qx + qy * qy - 1.0
+    r2 = x * x + y * (y - 2.0)
     if r2 >= -2.0 * CLIP_TOL:
         s = math.sqrt(max(r2, 0.0))
         th = atan2(qy * s + qx, qx * s - qy)
@@ -536,7 +540,7 @@ def point_word(x: float, y: float):
     # RS: offset (s, 1).
     qx = x
     qy = y + 1.0
-    r2 = qx * qx + qy * qy - 1.0
+    r2 = x * x + y * (y + 2.0)
     if r2 >= -2.0 * CLIP_TOL:
         s = math.sqrt(max(r2, 0.0))
         wx = qx * s + qy

@@ -206,7 +206,7 @@ def _points_in_lanes(x0, y0, psi0, x1, y1, radius, length, heading, word, t, u, 
         # LS: tangent from the left circle (0, 1); offset (s, -1) in the straight's frame
         qy = y - 1.0
         d2_l = x * x + qy * qy  # squared distance to the circle's centre
-        r2_l = d2_l - 1.0
+        r2_l = x * x + y * (y - 2.0)  # d2_l - 1 without cancellation (as point_word)
         s_l = math.sqrt(max(r2_l, 0.0))
         th_l = K.atan2_nonzero(qy * s_l + x, x * s_l - qy)
         t_l = _mod2pi(th_l)
@@ -214,7 +214,7 @@ def _points_in_lanes(x0, y0, psi0, x1, y1, radius, length, heading, word, t, u, 
         # RS: offset (s, 1)
         qy = y + 1.0
         d2_r = x * x + qy * qy
-        r2_r = d2_r - 1.0
+        r2_r = x * x + y * (y + 2.0)
         s_r = math.sqrt(max(r2_r, 0.0))
         th_r = K.atan2_nonzero(qy * s_r - x, x * s_r + qy)
         t_r = _mod2pi(-th_r)

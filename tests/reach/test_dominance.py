@@ -426,3 +426,30 @@ def test_boundary_polygon_follows_the_defender_horn(paper_r0):
     pip = _even_odd(pts, edges)
     bad = clear & (pip != member)
     assert not bad.any(), pts[bad][:5]
+
+
+def test_heading_ray_ahead_of_the_defender_classified_on_random_configurations():
+    """On seeded random configurations, points on the defender's heading ray from 1e-4 to
+    2 grid spacings ahead are inside the polygons exactly when they are in C: wherever C
+    surrounds x_D the horn is cut in. Fails without the cut, and without the free-heading
+    kernels' fix for points just ahead of the start (which made the ray look as if it
+    entered C at ~1e-8 ahead: the cut then took the horn for a pocket and left it filled,
+    in 9 of 60 configurations of a seeded search)."""
+    rng = np.random.default_rng(77)
+    n_cut = 0
+    for _ in range(12):
+        kw = dict(nu=rng.uniform(0.4, 0.9), omega_A=rng.uniform(0.6, 2.5),
+                  omega_D=rng.uniform(0.3, 1.5))
+        p = GameParams.paper().replace(**kw)
+        d, th = rng.uniform(1.0, 6.0), rng.uniform(-math.pi, math.pi)
+        xi_D = (0.0, 0.0, rng.uniform(-math.pi, math.pi))
+        xi_A = (d * math.cos(th), d * math.sin(th), rng.uniform(-math.pi, math.pi))
+        reg = dominance_region(p, xi_A, xi_D)
+        b = reg.boundary()
+        e = np.array([math.cos(xi_D[2]), math.sin(xi_D[2])])
+        s = np.geomspace(1e-4, 2 * b.spacing, 40)
+        pts = s[:, None] * e
+        member = reg.contains(pts)
+        np.testing.assert_array_equal(_even_odd(pts, _edges(b)), member, err_msg=str(kw))
+        n_cut += bool(np.any(np.all(b.vertices() == 0.0, axis=1)))  # the tip at x_D
+    assert n_cut >= 4  # the case is exercised

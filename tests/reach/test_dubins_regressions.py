@@ -551,3 +551,21 @@ def test_batched_forms_refuse_a_goal_whose_squares_overflow(call):
     # the same through a tiny radius
     with pytest.raises(ValueError, match="turning radii"):
         getattr(D, call)(start[:1], target[:1], 1e-160)
+
+
+def test_points_just_ahead_of_the_start_take_the_straight():
+    """Regression: for points ~2e-8 radii straight ahead the free-heading length was a full
+    loop (2 pi R). r2 = |q|^2 - 1 lost an ulp of 1 to cancellation, the straight came out
+    1e-9 too long and the first arc just below 2 pi instead of 0. Seen as a jump of t_D to
+    2 pi R_D right in front of the defender in the dominance region."""
+    rng = np.random.default_rng(23)
+    d = np.logspace(-12, -3, 181)
+    for psi in rng.uniform(-math.pi, math.pi, 60):
+        for R in (0.8, 1.0, 3.7):
+            pts = np.column_stack([d * math.cos(psi), d * math.sin(psi)])
+            start = np.array([0.3, -0.2, psi])
+            L, h = D.length_to_point(start, start[:2] + pts, R)
+            assert np.all(np.abs(L - d) <= 1e-9 * d + 1e-15), (psi, R, d[np.argmax(L - d)])
+            assert np.all(np.abs(np.angle(np.exp(1j * (h - psi)))) <= 1e-6)
+            g = np.column_stack([start[:2] + pts, np.full(len(d), psi)])
+            assert np.all(np.abs(D.length_to_pose(start, g, R) - d) <= 1e-9 * d + 1e-15)
