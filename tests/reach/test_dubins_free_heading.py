@@ -46,13 +46,18 @@ def _local_points(kind: str, rng: np.random.Generator, n: int) -> np.ndarray:
     if kind == "cusp":
         x = rng.uniform(-0.2, 0.2, n)
         return np.column_stack([x, rng.uniform(-1, 1, n) * (1 - np.sqrt(1 - x * x))])
+    if kind == "tiny":  # 1e-9..1e-2 radii from the start, off the cusps ahead and behind
+        r = 10 ** rng.uniform(-9, -2, n)
+        a = rng.choice([-1.0, 1.0], n) * rng.uniform(0.1, math.pi - 0.1, n)
+        return np.column_stack([r * np.cos(a), r * np.sin(a)])
     if kind == "within_4R":
         r, a = 4 * np.sqrt(rng.uniform(0, 1, n)), rng.uniform(-math.pi, math.pi, n)
         return np.column_stack([r * np.cos(a), r * np.sin(a)])
     raise ValueError(kind)
 
 
-KINDS = ("far", "inside_left", "inside_right", "near_circles", "behind", "cusp", "within_4R")
+KINDS = ("far", "inside_left", "inside_right", "near_circles", "behind", "cusp", "within_4R",
+         "tiny")
 
 
 def _cases(kind: str, seed: int):
