@@ -65,7 +65,8 @@ def _first_exit(origin, e, loops):
 def _edge_points(margin, rays, offsets):
     """Per station, the horn edge on the side ``offsets`` (vectors, length = the first try):
     bisection between the ray point (outside C) and the nearest of offsets, offsets / 2, ...
-    down to 1/64 of it that is in C. Returns (points, residuals, found)."""
+    down to 1/64 of it that is in C; stations with none are left out. Returns (points,
+    residuals)."""
     n = len(rays)
     probe = np.array(rays + offsets)
     found = np.zeros(n, dtype=bool)
@@ -75,8 +76,7 @@ def _edge_points(margin, rays, offsets):
         if found.all():
             break
         probe = np.where(found[:, None], probe, rays + 0.5 * (probe - rays))
-    pts, res = bisect_segments(margin, probe[found], rays[found])
-    return pts, res, found
+    return bisect_segments(margin, probe[found], rays[found])
 
 
 def cut_defender_horn(region, loops: list[Loop], spacing: float) -> list[Loop]:
@@ -115,13 +115,12 @@ def cut_defender_horn(region, loops: list[Loop], spacing: float) -> list[Loop]:
     if np.any(region.margin(rays) >= 0):
         return loops  # the ray enters C before the exit: a pocket
     width = np.minimum(spacing, s_exit)
-    right, res_r, ok_r = _edge_points(region.margin, rays, -width * nrm)
-    left, res_l, ok_l = _edge_points(region.margin, rays, width * nrm)
+    right, res_r = _edge_points(region.margin, rays, -width * nrm)
+    left, res_l = _edge_points(region.margin, rays, width * nrm)
     # v[i] lies right of the ray: right edge inward, the tip x_D, left edge outward
     tip_res = float(abs(region.margin(xD)))
     inlet = np.concatenate([right[::-1], xD[None], left])
     inlet_res = np.concatenate([res_r[::-1], [tip_res], res_l])
-    del ok_r, ok_l  # stations without an edge point are left out of the inlet
     cut = Loop(np.concatenate([v[: i + 1], inlet, v[i + 1:]]),
                np.concatenate([loops[k].residual[: i + 1], inlet_res,
                                loops[k].residual[i + 1:]]))

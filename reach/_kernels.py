@@ -330,6 +330,30 @@ def _ccc_both_roots(lfx, lfy, rfx, rfy, b, best, bw, bt, bp, bq):
 
 
 @_jit_inline
+def long_root_wedge(vx: float, vy: float, cd: float, sb: float, cb: float, lrl: bool):
+    """The long CCC root's wedge test sides (inner, outer) and sin(tq), before its acos.
+
+    (vx, vy): goal circle centre less the start's (left circles for LRL, ``lrl``; right
+    for RLR); cd = cos(delta) = D / 4; (sb, cb) = (sin b, cos b). From cos / sin of delta
+    and 2 delta only, so no atan2 (see pose_word).
+    """
+    sd = math.sqrt((1.0 - cd) * (1.0 + cd))
+    c2 = (cd - sd) * (cd + sd)
+    s2 = 2.0 * cd * sd
+    if lrl:
+        # e(t) = e(a + pi/2), a = base + delta; e(tq) = -e(b + 2 delta)
+        ctq = sb * s2 - cb * c2
+        stq = -(sb * c2 + cb * s2)
+        inner, outer = _wedge_sides(-(vy * cd + vx * sd), vx * cd - vy * sd, ctq, stq)
+    else:
+        # mirrored: e(-t) = e(a - pi/2), a = base - delta; e(tq) = -e(2 delta - b)
+        ctq = -(c2 * cb + s2 * sb)
+        stq = c2 * sb - s2 * cb
+        inner, outer = _wedge_sides(vy * cd - vx * sd, vx * cd + vy * sd, ctq, stq)
+    return inner, outer, stq
+
+
+@_jit_inline
 def pose_word(x: float, y: float, b: float, segments: bool):
     """Shortest path to the pose (x, y, b); returns (length, word, t, p, q).
 
@@ -452,19 +476,7 @@ def pose_word(x: float, y: float, b: float, segments: bool):
             # atan2 (t itself only for a winner's segments). The test's edges (t ~ 0 or
             # q ~ 0, i.e. an LR / RL path) are pairs with LSR's or RSL's d^2 - 4 ~ 0, which
             # take _ccc_both_roots: here t and q are well inside (0, 2 pi).
-            sd = math.sqrt((1.0 - cd) * (1.0 + cd))
-            c2 = (cd - sd) * (cd + sd)
-            s2 = 2.0 * cd * sd
-            if w == 5:
-                # e(t) = e(a + pi/2), a = base + delta; e(tq) = -e(b + 2 delta)
-                ctq = sb * s2 - cb * c2
-                stq = -(sb * c2 + cb * s2)
-                inner, outer = _wedge_sides(-(vy * cd + vx * sd), vx * cd - vy * sd, ctq, stq)
-            else:
-                # mirrored: e(-t) = e(a - pi/2), a = base - delta; e(tq) = -e(2 delta - b)
-                ctq = -(c2 * cb + s2 * sb)
-                stq = c2 * sb - s2 * cb
-                inner, outer = _wedge_sides(vy * cd - vx * sd, vx * cd + vy * sd, ctq, stq)
+            inner, outer, stq = long_root_wedge(vx, vy, cd, sb, cb, w == 5)
             ntol = -ANGLE_SNAP * D  # minus _ccw_within's tolerance (norm D)
             # Before the acos (tq unknown, its cos / sin known): outside for sure when outer
             # fails, or when inner fails with sin(tq) > 1e-6 (then tq <= pi for sure: tq and

@@ -54,7 +54,6 @@ def _in_lanes(f):
 
 _mod2pi = _in_lanes(K.mod2pi)
 _ccw_within = _in_lanes(K._ccw_within)
-_wedge_sides = _in_lanes(K._wedge_sides)
 _asin_ratio = _in_lanes(K._asin_ratio)
 _wrap_pi = _in_lanes(K.wrap_pi)
 
@@ -77,15 +76,7 @@ def _long_root(vx, vy, D, sb, cb, b, lrl):
     for RLR), D its norm; (sb, cb) = (sin b, cos b).
     """
     cd = min(D / 4.0, 1.0)
-    sd = math.sqrt((1.0 - cd) * (1.0 + cd))
-    c2 = (cd - sd) * (cd + sd)
-    s2 = 2.0 * cd * sd
-    if lrl:
-        inner, outer = _wedge_sides(-(vy * cd + vx * sd), vx * cd - vy * sd,
-                                    sb * s2 - cb * c2, -(sb * c2 + cb * s2))
-    else:
-        inner, outer = _wedge_sides(vy * cd - vx * sd, vx * cd + vy * sd,
-                                    -(c2 * cb + s2 * sb), c2 * sb - s2 * cb)
+    inner, outer, _ = K.long_root_wedge(vx, vy, cd, sb, cb, lrl)
     p = math.pi + 2.0 * acos01_lanes(cd)
     tq = _mod2pi(b + p) if lrl else _mod2pi(p - b)
     inside = (inner if tq <= math.pi else outer) >= -K.ANGLE_SNAP * D
