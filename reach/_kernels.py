@@ -34,6 +34,9 @@ CC_MARGIN = (1.0 + 1e-6) ** 2  # squared distance (radii) from a circle centre
 # short CCC roots are tried only this near (radii, squared radii, radians) to the
 # degenerate configurations where the tolerances let them win (see pose_word)
 _SHORT_CCC_NEAR = 1e-4
+# mod b + mod -b (radians) below which b = 0 (mod 2 pi) to the rounding of the reduction
+# (|b| up to ~100); see snap_turn
+_TURN_ROUNDING = 1e-13
 
 POSE_WORDS = ("LSL", "LSR", "RSL", "RSR", "RLR", "LRL")
 POINT_WORDS = ("LS", "RS", "LR", "RL")
@@ -330,6 +333,17 @@ def _ccc_both_roots(lfx, lfy, rfx, rfy, b, best, bw, bt, bp, bq):
 
 
 @_jit_inline
+def snap_turn(mb: float, mnb: float) -> float:
+    """min(mod b, mod -b) where mod2pi may have snapped one of them (pose_word's gate).
+
+    1 (not near) where mod b + mod -b <= _TURN_ROUNDING, i.e. b = 0 (mod 2 pi) to rounding:
+    a snap there moves an LSL / RSR length by less than that, so no short CCC root can win
+    by more (pairs with equal headings, common in structured inputs, keep the fast path).
+    """
+    return min(mb, mnb) if mb + mnb > _TURN_ROUNDING else 1.0
+
+
+@_jit_inline
 def long_root_wedge(vx: float, vy: float, cd: float, sb: float, cb: float, lrl: bool):
     """The long CCC root's wedge test sides (inner, outer) and sin(tq), before its acos.
 
@@ -443,6 +457,7 @@ def pose_word(x: float, y: float, b: float, segments: bool):
     #   LSL / RSR wedge test is decided by rounding (the direction of a ~1e-16 vector);
     # - b within ANGLE_SNAP of a multiple of 2 pi, where mod2pi's snap of mod(b) or mod(-b)
     #   to 0 makes LSL / RSR a full turn instead of 2 pi - |b|.
+    #   (Not b = 0 mod 2 pi to rounding, where a snap moves a length by < 1e-13: snap_turn.)
     # Both roots are evaluated (_ccc_both_roots) within _SHORT_CCC_NEAR of those, far
     # beyond the ~1e-9 they need and hardly ever on random pairs; elsewhere the long one.
     # no CCC word at all when both centre distances exceed 4 (most far pairs): one
@@ -450,7 +465,7 @@ def pose_word(x: float, y: float, b: float, segments: bool):
     dm = min(d_lrl, d_rlr)
     if dm > 4.0 * (1.0 + CLIP_TOL):
         pass
-    elif min(dm, min(abs(e2_lsr), abs(e2_rsl)), turn) < _SHORT_CCC_NEAR:
+    elif min(dm, min(abs(e2_lsr), abs(e2_rsl)), snap_turn(mb, mnb)) < _SHORT_CCC_NEAR:
         best, bw, bt, bp, bq = _ccc_both_roots(lfx, lfy, rfx, rfy, b, best, bw, bt, bp, bq)
     else:
         for w in (4, 5):  # RLR: right end circles, left middle; LRL: the mirror

@@ -139,7 +139,8 @@ def _lengths_in_lanes(x0, y0, psi0, x1, y1, psi1, radius, out, flag):
         out[j] = best * R
         # pose_word's gate to _ccc_both_roots, and sincos_reduced's range
         dm = min(d_lrl, d_rlr)
-        near = min(min(dm, min(abs(e2_lsr), abs(e2_rsl))), min(mb, mnb)) < K._SHORT_CCC_NEAR
+        near = (min(min(dm, min(abs(e2_lsr), abs(e2_rsl))), K.snap_turn(mb, mnb))
+                < K._SHORT_CCC_NEAR)
         gate = near and dm <= 4.0 * (1.0 + K.CLIP_TOL)
         tame = abs(a) <= K._SINCOS_MAX and abs(b) <= K._SINCOS_MAX
         flag[j] = 1 if (gate or not tame) else 0

@@ -203,7 +203,7 @@ def _degenerate_poses(rng, n):
     """Goals on and near turning circles, co-located, b on multiples of 2 pi, D near 0 and 4."""
     a = rng.uniform(-math.pi, math.pi, n)
     k = rng.integers(-3, 4, n) * 2 * math.pi
-    tiny = rng.choice([0.0, 1e-16, -1e-16, 1e-11, -1e-11, 1e-9, -1e-9], n)
+    tiny = rng.choice([0.0, 1e-16, -1e-16, 5e-14, -5e-14, 1e-11, -1e-11, 1e-9, -1e-9], n)
     eps = np.exp(rng.uniform(math.log(1e-17), math.log(1e-1), n)) * rng.choice([0.0, 1.0], n)
     phi = rng.uniform(-math.pi, math.pi, n)
     r4 = 4 * (1 + rng.choice([-1, 1], n) * np.exp(rng.uniform(-40, -7, n)))

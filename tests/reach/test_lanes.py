@@ -138,16 +138,30 @@ def test_lanes_equal_scalar_kernel_on_degenerate_pairs():
 
 
 def test_gate_flags_degenerate_pairs_and_few_random_ones():
-    """Near b = 2 pi k (within the gate's 1e-4) every pair whose CCC words are feasible is
-    handed back; on random pairs hardly any are."""
+    """Near b = 2 pi k (within the gate's 1e-4, b not 0 mod 2 pi) every pair whose CCC words
+    are feasible is handed back; on random pairs hardly any are."""
     rng = np.random.default_rng(5)
     n = 200
-    b = rng.choice([0.0, 1e-9, -3e-5, 2 * math.pi + 5e-5], n)
+    b = rng.choice([1e-9, -3e-5, -5e-11, 2 * math.pi + 5e-5], n)
     start = np.zeros((n, 3))
     goal = np.column_stack([rng.uniform(-1.5, 1.5, (n, 2)), b])  # both D <= 4 here
     assert _flags(start, goal, np.ones(n)).all()
     s, g, r = _random_pairs(rng, 100_000, 10.0)
     assert _flags(s, g, r).mean() < 1e-3
+
+
+def test_equal_headings_stay_in_lanes():
+    """b = 0 (mod 2 pi) to rounding snaps nothing (snap_turn): such near pairs are not handed
+    back for the turn alone, and give the scalar kernel's numbers."""
+    rng = np.random.default_rng(6)
+    n = 2000
+    start = np.column_stack([rng.uniform(-9, 9, (n, 2)), rng.uniform(-math.pi, math.pi, n)])
+    goal = np.column_stack([start[:, :2] + rng.uniform(-1.5, 1.5, (n, 2)), start[:, 2]])
+    goal[1::2, 2] += 2 * math.pi * rng.choice([-2, -1, 1, 3], n // 2)
+    assert _flags(start, goal, np.ones(n)).mean() < 0.01
+    goal[:, 2] += 1e-9  # within the gate again
+    assert _flags(start, goal, np.ones(n)).all()
+    np.testing.assert_array_equal(_lanes(start, goal, np.ones(n)), _scalar(start, goal, np.ones(n)))
 
 
 def test_headings_beyond_the_branch_free_sincos_range_are_handed_back():
