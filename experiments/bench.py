@@ -15,6 +15,8 @@ What is measured (times per pair / point / call, in ns unless stated):
   on states prepared beforehand (the peer's best case), and (b) ``setXY`` / ``setYaw`` on two
   states followed by ``sp.distance`` (what a user with arrays of poses pays per pair). Both
   include the Python loop, which is the only way OMPL's Python binding can be called.
+  Also ours on the near pairs with each goal heading set to its start's (structured
+  inputs with b = 0: the CCC gate's degenerate turn, which these must not pay for).
 - **Free heading** (:func:`reach.dubins.length_to_point`): random points, near and far.
 - **Lane kernels vs the scalar kernels** (baseline): the kernels behind the two figures
   above (:mod:`reach._lanes`, every word branch-free, vectorized) against the pruned
@@ -128,6 +130,9 @@ class BenchReport:
         ``length_to_point`` per point.
     pose_near_1thread, point_near_1thread : Timing
         The same near figures with one numba thread.
+    pose_near_equal_heading : Timing
+        ``length_to_pose`` on the near pairs with each goal heading set to its start's
+        (b = 0: structured inputs, near the degenerate configurations of the CCC gate).
     ompl_distance_near, ompl_distance_far : Timing or None
         OMPL ``sp.distance`` on prepared states, per pair (None if OMPL is not installed).
     ompl_set_distance_near, ompl_set_distance_far : Timing or None
@@ -168,6 +173,7 @@ class BenchReport:
     point_far: Timing
     pose_near_1thread: Timing
     point_near_1thread: Timing
+    pose_near_equal_heading: Timing
     ompl_distance_near: Timing | None
     ompl_distance_far: Timing | None
     ompl_set_distance_near: Timing | None
@@ -451,6 +457,9 @@ def run_benchmarks(
         s, g = poses[case]
         return lambda: length_to_pose(s, g, radius)
 
+    s, g = poses["near"]
+    g_equal = np.column_stack([g[:, :2], s[:, 2]])
+
     def point_fn(case: str) -> Callable[[], object]:
         s, p = points[case]
         return lambda: length_to_point(s, p, radius)
@@ -466,6 +475,9 @@ def run_benchmarks(
     max_diff: float | None = None
     for case in ("near", "far"):  # ours and the peer interleaved, round by round
         jobs = {f"pose_{case}": (pose_fn(case), n_pose)}
+        if case == "near":
+            jobs["pose_near_equal_heading"] = (
+                lambda: length_to_pose(poses["near"][0], g_equal, radius), n_pose)
         if ompl_ok:
             s, g = (a[:n_ompl] for a in poses[case])
             prepared, set_and_distance, theirs = _ompl_jobs(s, g, radius)
@@ -513,6 +525,7 @@ def run_benchmarks(
         point_far=t["point_far"],
         pose_near_1thread=t["pose_near_1thread"],
         point_near_1thread=t["point_near_1thread"],
+        pose_near_equal_heading=t["pose_near_equal_heading"],
         ompl_distance_near=t["ompl_distance_near"],
         ompl_distance_far=t["ompl_distance_far"],
         ompl_set_distance_near=t["ompl_set_distance_near"],
@@ -585,6 +598,7 @@ def format_bench(report: BenchReport) -> str:
     if r.ompl_max_abs_diff is not None:
         lines.append(f"  max |ours - OMPL| on the subsamples: {r.ompl_max_abs_diff:.3g}")
     lines += [
+        f"  {'near ours, goal heading = start':34}{_ns(r.pose_near_equal_heading)}",
         f"  {'near ours, 1 thread':34}{_ns(r.pose_near_1thread)}",
         "",
         f"free heading: length_to_point, {r.n_point} points (target <= 100 ns)",

@@ -36,7 +36,8 @@ def test_timings_positive_finite(report):
     kernels = {f"kernel_{k}_{v}_{c}" for k in ("pose", "point") for v in ("scalar", "lanes")
                for c in ("near", "far")}
     assert {"pose_near", "pose_far", "point_near", "point_far", "pose_near_1thread",
-            "point_near_1thread", "ompl_distance_near", "boundary"} | kernels <= set(timings)
+            "point_near_1thread", "pose_near_equal_heading", "ompl_distance_near",
+            "boundary"} | kernels <= set(timings)
     for name in timings:
         t = getattr(report, name)
         if t is None:  # optional peer / module not there
