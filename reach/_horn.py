@@ -1,18 +1,26 @@
-"""The horn of the defender's side of C ahead of the defender, cut into grid-located loops.
+"""The thin horns of C and of its complement at the two vehicles, cut into the grid loops.
 
-Near its own position x_D the defender is first only in a cusp: straight ahead t_D is the
-distance, while just beside the heading line the points lie inside its turning circles,
-where t_D is about 2 pi R_D (a CC path). When the intruder gets there sooner than that, C
-surrounds x_D, and the complement of C near x_D is a horn between the two circles, of
-half-width about s^2 / (2 R_D) at distance s ahead. A grid of spacing h misses it where it
-is thinner than h, that is up to s ~ sqrt(2 R_D h): the loops then run around x_D as if
-the horn were part of C.
+Near its own position x a vehicle is first only in a cusp: straight ahead its time is the
+distance, while just beside its heading line the points lie inside its turning circles,
+where its time is about 2 pi R (a CC path). So where the other vehicle gets there sooner,
+the vehicle's side of C near x is a horn between its two circles, of half-width about
+s^2 / (2 R) at distance s ahead:
 
-:func:`cut_defender_horn` detects that case (x_D, never in C, inside the polygons) and
-cuts the horn into the loop the heading ray leaves through: an inlet from that loop edge
-to x_D along the horn's two edges, each edge point found by bisection on the normal to the
-ray (the edges are the turning circles, where t_D jumps, or the level curve t_A = t_D).
-Frame and units: those of the region.
+- at the defender, a horn of the complement of C, when C surrounds x_D;
+- at the intruder, a horn of C, when the defender reaches the points beside x_A first
+  (as in the paper's head-on engagement).
+
+A grid of spacing h misses a horn where it is thinner than h, that is up to s ~ sqrt(2 R h):
+the loops then run around x_D as if its horn were part of C, and leave the part of C ahead
+of x_A out, x_A itself included.
+
+:func:`cut_horns` detects that case (the vehicle's position classified wrongly by the
+polygons) and cuts the horn into the loop its heading ray crosses first: a sliver from that
+loop edge to the vehicle's position along the horn's two edges, each edge point found by
+bisection on the normal to the ray (the edges are the turning circles, where a time jumps,
+or the level curve t_A = t_D). Loops smaller than the grid that the ray crosses before that
+edge (grid points that happened to fall inside the horn) are part of the horn and are
+dropped. Frame and units: those of the region.
 """
 
 from __future__ import annotations
@@ -24,7 +32,7 @@ from numpy.typing import NDArray
 
 from .contour import Loop, bisect_segments
 
-__all__ = ["cut_defender_horn"]
+__all__ = ["cut_horns"]
 
 _N_GEOMETRIC = 24  # stations from 1e-8 s* to s* / 8, geometrically spaced
 _N_LINEAR = 48  # then to s* (1 - 1e-3), evenly
@@ -62,65 +70,101 @@ def _first_exit(origin, e, loops):
     return best
 
 
-def _edge_points(margin, rays, offsets):
-    """Per station, the horn edge on the side ``offsets`` (vectors, length = the first try):
-    bisection between the ray point (outside C) and the nearest of offsets, offsets / 2, ...
-    down to 1/64 of it that is in C; stations with none are left out. Returns (points,
-    residuals)."""
+def _banks(margin, rays, offset, ray_in_C: bool):
+    """Per station, the horn's two edges: bisection between the ray point and the nearest of
+    ray +- offset, +- offset / 2, ... down to 1/64 of it whose membership of C differs from
+    the ray's (``ray_in_C``); stations with none are left out. Both sides in one pass (one
+    margin call per step). Returns (right, right residuals, left, left residuals), the
+    points on the C side, ``offset`` pointing left."""
     n = len(rays)
-    probe = np.array(rays + offsets)
-    found = np.zeros(n, dtype=bool)
+    base = np.concatenate([rays, rays])
+    probe = base + np.concatenate([np.broadcast_to(-offset, rays.shape),
+                                   np.broadcast_to(offset, rays.shape)])
+    found = np.zeros(2 * n, dtype=bool)
     for _ in range(7):
-        ins = margin(probe) >= 0
-        found |= ins
+        found |= (margin(probe) >= 0) != ray_in_C
         if found.all():
             break
-        probe = np.where(found[:, None], probe, rays + 0.5 * (probe - rays))
-    return bisect_segments(margin, probe[found], rays[found])
+        probe = np.where(found[:, None], probe, base + 0.5 * (probe - base))
+    ends = (base[found], probe[found]) if ray_in_C else (probe[found], base[found])
+    pts, res = bisect_segments(margin, *ends)
+    left = np.arange(2 * n)[found] >= n
+    return pts[~left], res[~left], pts[left], res[left]
 
 
-def cut_defender_horn(region, loops: list[Loop], spacing: float) -> list[Loop]:
-    """The loops with the defender's horn cut in, or the loops unchanged.
+def _within_corridor(lp: Loop, tip, e, s_max: float, half_width: float) -> bool:
+    """Whether every vertex of the loop lies ahead of the tip, within s_max along the ray
+    tip + s e and within half_width of it: a grid artefact of a horn along the ray."""
+    w = lp.vertices - tip
+    along = w @ e
+    across = w[:, 0] * e[1] - w[:, 1] * e[0]
+    return bool(np.all((along > 0) & (along <= s_max) & (np.abs(across) <= half_width)))
 
-    Unchanged when x_D is outside the polygons (the grid resolved the complement of C
-    around it), when the heading ray leaves them through no edge, or when the ray enters C
-    before it leaves the polygons (a pocket rather than a horn: not handled).
+
+def cut_horns(region, loops: list[Loop], spacing: float) -> list[Loop]:
+    """The loops with the horns at the defender and at the intruder cut in, where the grid
+    missed them (see the module docstring)."""
+    for xi in (region.xi_D, region.xi_A):
+        loops = _cut_horn(region, loops, spacing, xi)
+    return loops
+
+
+def _cut_horn(region, loops: list[Loop], spacing: float, xi) -> list[Loop]:
+    """The loops with the horn ahead of the configuration ``xi`` (a vehicle's) cut in, or
+    the loops unchanged.
+
+    Unchanged when the polygons classify the vehicle's position as C does (the grid
+    resolved it), when the heading ray crosses no edge but those of loops within the horn,
+    or when the ray's membership of C changes before the edge it crosses (a pocket rather
+    than a horn: not handled).
 
     Parameters
     ----------
     region : DominanceRegion
-        Gives ``margin`` (t_D - t_A) and the defender configuration ``xi_D``.
+        Gives ``margin`` (t_D - t_A).
     loops : list of Loop
         From :func:`reach.contour.grid_loops` on ``region.margin``: C on the left.
     spacing : float
         Their grid spacing (length): the width from which the edges are bracketed.
+    xi : tuple of float
+        The vehicle's configuration (x, y, heading).
     """
-    xD = np.asarray(region.xi_D[:2], dtype=float)
-    psi = float(region.xi_D[2])
-    e = np.array([math.cos(psi), math.sin(psi)])
+    tip = np.asarray(xi[:2], dtype=float)
+    e = np.array([math.cos(xi[2]), math.sin(xi[2])])
     nrm = np.array([-e[1], e[0]])  # left of the heading
-    if not loops or region.margin(xD) >= 0 or not _inside_polygons(xD, loops):
+    in_C = bool(region.margin(tip) >= 0)
+    if not loops or _inside_polygons(tip, loops) == in_C:
         return loops
-    exit_ = _first_exit(xD, e, loops)
-    if exit_ is None:
-        return loops
-    k, i, s_exit = exit_
+    original, loops = loops, list(loops)
+    while True:  # (the dropped loops lie ahead of the tip: its classification stays)
+        exit_ = _first_exit(tip, e, loops)
+        if exit_ is None:
+            return original
+        k, i, s_exit = exit_
+        if not _within_corridor(loops[k], tip, e, s_exit + 2 * spacing, 1.5 * spacing):
+            break
+        del loops[k]  # a grid point inside the horn: the cut below covers it
     v = loops[k].vertices
     d = v[(i + 1) % len(v)] - v[i]
-    if e[0] * d[1] - e[1] * d[0] <= 0:  # C must be on the ray's near side of that edge
-        return loops
+    # the polygons must be wrong on the ray's near side of that edge: C there (on the
+    # edge's left) for the complement's horn, not C for C's horn
+    if (e[0] * d[1] - e[1] * d[0] > 0) == in_C:
+        return original
     s = np.concatenate([s_exit * np.geomspace(1e-8, 1 / 8, _N_GEOMETRIC, endpoint=False),
                         s_exit * np.linspace(1 / 8, 1 - 1e-3, _N_LINEAR)])
-    rays = xD + s[:, None] * e
-    if np.any(region.margin(rays) >= 0):
-        return loops  # the ray enters C before the exit: a pocket
+    rays = tip + s[:, None] * e
+    if np.any((region.margin(rays) >= 0) != in_C):
+        return original  # the ray's membership changes before the edge: a pocket
     width = np.minimum(spacing, s_exit)
-    right, res_r = _edge_points(region.margin, rays, -width * nrm)
-    left, res_l = _edge_points(region.margin, rays, width * nrm)
-    # v[i] lies right of the ray: right edge inward, the tip x_D, left edge outward
-    tip_res = float(abs(region.margin(xD)))
-    inlet = np.concatenate([right[::-1], xD[None], left])
-    inlet_res = np.concatenate([res_r[::-1], [tip_res], res_l])
+    right, res_r, left, res_l = _banks(region.margin, rays, width * nrm, in_C)
+    # from the bank on v[i]'s side inward to the tip, then the other bank outward
+    tip_res = float(abs(region.margin(tip)))
+    if nrm @ (v[i] - tip) < 0:  # v[i] right of the ray
+        inlet = np.concatenate([right[::-1], tip[None], left])
+        inlet_res = np.concatenate([res_r[::-1], [tip_res], res_l])
+    else:
+        inlet = np.concatenate([left[::-1], tip[None], right])
+        inlet_res = np.concatenate([res_l[::-1], [tip_res], res_r])
     cut = Loop(np.concatenate([v[: i + 1], inlet, v[i + 1:]]),
                np.concatenate([loops[k].residual[: i + 1], inlet_res,
                                loops[k].residual[i + 1:]]))

@@ -7,7 +7,8 @@ two configurations are given in (global or the head-on local frame); results are
 For Dubins agents C is not the Apollonius-like lobe of the holonomic case: it can have several
 components and holes, horns, and parts beside and behind the defender. Its boundary is
 located on a grid and refined onto the set's edge (:mod:`reach.contour`), never traced by rays
-from one agent.
+from one agent; the horns at the two agents, thinner than any grid near their tips, are then
+cut in along the agents' heading rays (:mod:`reach._horn`).
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq, minimize_scalar
 
-from ._horn import cut_defender_horn
+from ._horn import cut_horns
 from .contour import Loop, grid_loops
 from .dubins import DubinsTimeField
 from .params import GameParams
@@ -252,7 +253,7 @@ def _boundary(region: DominanceRegion, spacing: float | None) -> DominanceBounda
             f"dominance region: {exc} (the coarse pass, spacing {coarse_h:.3g}, missed part "
             f"of C; R_A={rA:.3g}, R_D={rD:.3g})"
         ) from None
-    loops = cut_defender_horn(region, loops, h)  # thinner than the grid near x_D
+    loops = cut_horns(region, loops, h)  # thinner than the grid near x_D and x_A
     return DominanceBoundary(region, tuple(loops), float(h))
 
 

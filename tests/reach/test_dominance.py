@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from reach.dominance import dominance_region
+from reach.dominance import ResolutionError, dominance_region
 from reach.dubins import time_to_point
 from reach.engagement import head_on
 from reach.params import GameParams
@@ -428,6 +428,36 @@ def test_boundary_polygon_follows_the_defender_horn(paper_r0):
     assert not bad.any(), pts[bad][:5]
 
 
+def _ray_agrees(reg, b, xi, upto):
+    """Points on the heading ray of ``xi`` from 1e-4 to ``upto`` ahead: inside the polygons
+    exactly when in C (the vehicle's own position, a vertex of the cut, left out)."""
+    e = np.array([math.cos(xi[2]), math.sin(xi[2])])
+    pts = np.asarray(xi[:2]) + np.geomspace(1e-4, upto, 60)[:, None] * e
+    member = reg.contains(pts)
+    pip = _even_odd(pts, _edges(b))
+    return member, pip
+
+
+def _seeded_regions(seed, n, nu, omega_A, omega_D, d):
+    """(kw, region, boundary) for n seeded random configurations, parameters uniform in the
+    given ranges, x_D = (0, 0, random heading), x_A at a distance in ``d``; configurations
+    the grid method refuses (ResolutionError) are skipped."""
+    rng = np.random.default_rng(seed)
+    for _ in range(n):
+        kw = dict(nu=rng.uniform(*nu), omega_A=rng.uniform(*omega_A),
+                  omega_D=rng.uniform(*omega_D))
+        p = GameParams.paper().replace(**kw)
+        r, th = rng.uniform(*d), rng.uniform(-math.pi, math.pi)
+        xi_D = (0.0, 0.0, rng.uniform(-math.pi, math.pi))
+        xi_A = (r * math.cos(th), r * math.sin(th), rng.uniform(-math.pi, math.pi))
+        reg = dominance_region(p, xi_A, xi_D)
+        try:
+            b = reg.boundary()
+        except ResolutionError:
+            continue
+        yield kw, reg, b
+
+
 def test_heading_ray_ahead_of_the_defender_classified_on_random_configurations():
     """On seeded random configurations, points on the defender's heading ray from 1e-4 to
     2 grid spacings ahead are inside the polygons exactly when they are in C: wherever C
@@ -435,21 +465,106 @@ def test_heading_ray_ahead_of_the_defender_classified_on_random_configurations()
     kernels' fix for points just ahead of the start (which made the ray look as if it
     entered C at ~1e-8 ahead: the cut then took the horn for a pocket and left it filled,
     in 9 of 60 configurations of a seeded search)."""
-    rng = np.random.default_rng(77)
     n_cut = 0
-    for _ in range(12):
-        kw = dict(nu=rng.uniform(0.4, 0.9), omega_A=rng.uniform(0.6, 2.5),
-                  omega_D=rng.uniform(0.3, 1.5))
-        p = GameParams.paper().replace(**kw)
-        d, th = rng.uniform(1.0, 6.0), rng.uniform(-math.pi, math.pi)
-        xi_D = (0.0, 0.0, rng.uniform(-math.pi, math.pi))
-        xi_A = (d * math.cos(th), d * math.sin(th), rng.uniform(-math.pi, math.pi))
-        reg = dominance_region(p, xi_A, xi_D)
-        b = reg.boundary()
-        e = np.array([math.cos(xi_D[2]), math.sin(xi_D[2])])
-        s = np.geomspace(1e-4, 2 * b.spacing, 40)
-        pts = s[:, None] * e
-        member = reg.contains(pts)
-        np.testing.assert_array_equal(_even_odd(pts, _edges(b)), member, err_msg=str(kw))
+    for kw, reg, b in _seeded_regions(77, 12, (0.4, 0.9), (0.6, 2.5), (0.3, 1.5), (1.0, 6.0)):
+        member, pip = _ray_agrees(reg, b, reg.xi_D, 2 * b.spacing)
+        np.testing.assert_array_equal(pip, member, err_msg=str(kw))
         n_cut += bool(np.any(np.all(b.vertices() == 0.0, axis=1)))  # the tip at x_D
     assert n_cut >= 4  # the case is exercised
+
+
+# Seeded search configurations (wider than RANDOM_CONFIGS) where grid points fell inside the
+# defender's horn: each made a loop smaller than the grid on the heading ray, the cut went
+# to that loop's edge, and the rest of the horn stayed filled (1 to 7 of 40 ray points
+# misclassified). x_D = (0, 0, heading).
+_STRAY_LOOP_CONFIGS = {
+    "seed123-0": (dict(nu=0.7435287111112932, omega_A=0.539934648885779,
+                       omega_D=0.5966477709907005),
+                  (-1.0107389530686774, -2.0119155110887785, 2.659955071471572),
+                  1.9609476186710184),
+    "seed123-9": (dict(nu=0.5843362350122183, omega_A=1.4300015554853012,
+                       omega_D=0.24002351825578191),
+                  (3.538040385041533, 3.474520092595404, -0.4063582228619236),
+                  2.8030132922303146),
+    "seed123-37": (dict(nu=0.737718909869231, omega_A=2.8787808552630314,
+                        omega_D=0.5777173924492496),
+                   (2.6107199834915313, -0.7308342123122047, -2.891982971003359),
+                   -2.2069323213593908),
+    "seed123-57": (dict(nu=0.7360034286664932, omega_A=1.3446559676292031,
+                        omega_D=0.6122828054909483),
+                   (3.8047538491564605, 1.963913039931918, 2.8871048851812082),
+                   1.6771210932760896),
+}
+
+
+@pytest.mark.parametrize("name", sorted(_STRAY_LOOP_CONFIGS))
+def test_defender_horn_cut_past_stray_grid_loops(name):
+    kw, xi_A, heading = _STRAY_LOOP_CONFIGS[name]
+    p = GameParams.paper().replace(**kw)
+    reg = dominance_region(p, xi_A, (0.0, 0.0, heading))
+    b = reg.boundary()
+    member, pip = _ray_agrees(reg, b, reg.xi_D, 0.3)
+    assert not member.any()  # the ray is in the horn all the way
+    np.testing.assert_array_equal(pip, member)
+
+
+def test_C_has_a_horn_ahead_of_the_intruder_at_the_paper_engagement(paper_r0):
+    """Oracle for the intruder horn tests: beside x_A (inside its turning circles) the
+    defender is first, straight ahead the intruder is."""
+    p, reg, _ = paper_r0
+    xA = np.asarray(reg.xi_A[:2])  # heading pi: ahead is -x
+    ahead = xA + np.array([[-0.05, 0.0], [-0.1, 0.0]])
+    beside = xA + np.array([[-0.05, 0.01], [-0.05, -0.01], [0.0, 0.02], [0.0, -0.02]])
+    tA, tD = _times(p, reg, beside)
+    assert np.all(tD < tA)
+    assert reg.contains(ahead).all() and not reg.contains(beside).any()
+
+
+def test_boundary_polygon_follows_the_intruder_horn(paper_r0):
+    """Regression: C's horn ahead of x_A (half-width ~ s^2 / (2 R_A)) is thinner than the
+    grid up to s ~ 0.14; the polygons left it out, x_A included. Now along the horn and
+    beside it the even-odd polygon test agrees with membership wherever a point is more
+    than 1e-5 from the edges."""
+    p, reg, b = paper_r0
+    RA = p.nu / p.omega_A
+    xA = np.asarray(reg.xi_A[:2])
+    s = np.linspace(0.005, 0.4, 120)
+    half = RA - np.sqrt(RA**2 - s**2)  # the cusp between the intruder's circles
+    local = np.concatenate([np.column_stack([s, f * half]) for f in (0.0, 0.5, -0.5, 3, -3)])
+    pts = xA - local * [1.0, -1.0]  # heading pi: ahead is -x, left is -y
+    member = reg.contains(pts)
+    assert member[: len(s)].all() and not member[-2 * len(s):].any()
+    clear = _segment_distance(pts, _edges(b)) > 1e-5
+    assert clear.mean() > 0.8
+    bad = clear & (_even_odd(pts, _edges(b)) != member)
+    assert not bad.any(), pts[bad][:5]
+
+
+def test_closest_to_a_point_beside_the_intruder_horn_vs_brute_force(paper_r0):
+    """From a point beside the horn ahead of x_A (not in C), closest_to agrees with a brute
+    force over a 1e-4 grid of membership. Before the intruder's horn was cut in, it found
+    the resolved part of C further ahead instead."""
+    _, reg, b = paper_r0
+    c = np.asarray(reg.xi_A[:2]) + [-0.08, 0.03]  # 0.08 ahead, 0.03 to the side
+    assert not bool(reg.contains(c[None])[0])
+    g = np.arange(-0.06, 0.06, 1e-4)
+    X, Y = np.meshgrid(c[0] + g, c[1] + g)
+    pts = np.column_stack([X.ravel(), Y.ravel()])
+    d = np.linalg.norm(pts[reg.contains(pts)] - c, axis=1)
+    assert d.size and d.min() < 0.05
+    ex = b.closest_to(c)
+    assert not ex.inside
+    assert d.min() - 1.5e-4 <= ex.distance <= d.min() + 1e-9, (ex, d.min())
+
+
+def test_heading_ray_ahead_of_the_intruder_classified_on_random_configurations():
+    """Seeded random configurations with an agile defender and a wide-turning intruder: on
+    the intruder's heading ray, from 1e-4 to 2 grid spacings ahead, points are inside the
+    polygons exactly when in C. Fails without the intruder's horn cut (in 51 of 142
+    configurations of the search that found it)."""
+    n_horn = 0
+    for kw, reg, b in _seeded_regions(5, 10, (0.3, 0.95), (0.4, 0.7), (1.4, 2.0), (0.5, 10.0)):
+        member, pip = _ray_agrees(reg, b, reg.xi_A, 2 * b.spacing)
+        np.testing.assert_array_equal(pip, member, err_msg=str(kw))
+        n_horn += bool(np.any(np.all(b.vertices() == np.asarray(reg.xi_A[:2]), axis=1)))
+    assert n_horn >= 4  # the case is exercised
