@@ -508,6 +508,58 @@ def test_defender_horn_cut_past_stray_grid_loops(name):
     np.testing.assert_array_equal(pip, member)
 
 
+# Seeded search configurations where the grid resolved the vehicle's own position but filled
+# (defender) or missed (intruder) a thin neck of its horn further along the heading ray:
+# (kw, xi_A, defender heading, vehicle whose ray is checked, how far).
+_NECK_CONFIGS = {
+    "seed7-227-D": (dict(nu=0.5051342432983972, omega_A=1.2402419651317458,
+                         omega_D=1.5031741444634592),
+                    (-0.06941470524351497, -0.5498491559531443, 2.2297524194787677),
+                    2.4910899104002517, "D", 0.3),
+    "seed7-187-D": (dict(nu=0.7326821590811208, omega_A=1.235722201367275,
+                         omega_D=1.384711410018285),
+                    (0.6775424996942264, 1.1057990310844872, 0.7364164844972381),
+                    0.47876961058648737, "D", 0.3),
+    "seed7-46-D": (dict(nu=0.7632391894399522, omega_A=2.5458408407801048,
+                        omega_D=1.8570295009934499),
+                   (-1.4015404699525944, -0.9119655120076631, -2.4079900218815613),
+                   3.065387554848603, "D", 0.3),
+    "seed123-228-D": (dict(nu=0.6390252364979951, omega_A=2.224931935385362,
+                           omega_D=0.6473558754474472),
+                      (-2.10848063349809, -5.30550903979927, -2.657473991847813),
+                      -2.4109947173774042, "D", 0.3),
+    "seed11-101-A": (dict(nu=0.894226105896893, omega_A=1.9912275034309985,
+                          omega_D=0.9832856439245068),
+                     (-2.5567675884364336, 1.577802853433313, 1.8819821073273513),
+                     1.664394012583192, "A", 0.1),
+    "seed11-135-A": (dict(nu=0.41831424307866566, omega_A=1.2001098722622423,
+                          omega_D=1.5243914164959387),
+                     (0.36743957541829747, -4.47214574682182, 2.156001808312065),
+                     2.705855343421929, "A", 0.1),
+}
+
+
+@pytest.mark.parametrize("name", sorted(_NECK_CONFIGS))
+def test_horn_neck_beyond_a_resolved_tip_is_cut_in(name):
+    kw, xi_A, heading, who, upto = _NECK_CONFIGS[name]
+    p = GameParams.paper().replace(**kw)
+    reg = dominance_region(p, xi_A, (0.0, 0.0, heading))
+    b = reg.boundary()
+    member, pip = _ray_agrees(reg, b, reg.xi_D if who == "D" else reg.xi_A, upto)
+    assert member.all() == (who == "A") and member.any() == (who == "A")  # one horn
+    np.testing.assert_array_equal(pip, member)
+    # and around the vehicle, wherever a point is half a grid spacing clear of the edges:
+    # the loops the cut split or joined are well formed (a wrong split or orientation
+    # flips whole regions; within h / 2 of the edges the grid's chords near corners,
+    # where a level curve meets a turning circle, stray by up to ~0.3 h)
+    rng = np.random.default_rng(3)
+    tip = np.asarray((reg.xi_D if who == "D" else reg.xi_A)[:2])
+    pts = tip + rng.uniform(-upto, upto, (4000, 2))
+    clear = _segment_distance(pts, _edges(b)) > 0.5 * b.spacing
+    assert clear.mean() > 0.3
+    np.testing.assert_array_equal(_even_odd(pts, _edges(b))[clear], reg.contains(pts)[clear])
+
+
 def test_C_has_a_horn_ahead_of_the_intruder_at_the_paper_engagement(paper_r0):
     """Oracle for the intruder horn tests: beside x_A (inside its turning circles) the
     defender is first, straight ahead the intruder is."""
