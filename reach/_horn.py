@@ -189,6 +189,12 @@ def _cut_tip(region, loops: list[Loop], spacing: float, tip, e, in_C: bool) -> l
     return [cut if j == k else lp for j, lp in enumerate(loops)]
 
 
+def _cyclic(first: int, last: int, n: int) -> NDArray[np.intp]:
+    """Indices first, first + 1, ..., last of a loop of n vertices, wrapping (all n when
+    last = first - 1)."""
+    return np.arange(first, first + (last - first) % n + 1) % n
+
+
 def _cut_necks(region, loops: list[Loop], spacing: float, tip, e, in_C: bool,
                max_cuts: int = 8) -> list[Loop]:
     """The loops with the stretches of the horn ahead of a correctly classified tip that
@@ -216,17 +222,14 @@ def _cut_necks(region, loops: list[Loop], spacing: float, tip, e, in_C: bool,
         # va[ia + 1] ... va[ia]
         vb, rb = loops[kb].vertices, loops[kb].residual
         if ka == kb:  # one loop, split in two
-            n = len(va)
-            one = np.r_[np.arange(ib + 1, n), np.arange(0, ia + 1)] if ib >= ia else \
-                np.arange(ib + 1, ia + 1)
-            two = np.arange(ia + 1, ib + 1) if ib >= ia else \
-                np.r_[np.arange(ia + 1, n), np.arange(0, ib + 1)]
+            one = _cyclic(ib + 1, ia, len(va))
+            two = _cyclic(ia + 1, ib, len(va))
             new = [Loop(np.concatenate([va[one], first]), np.concatenate([ra[one], res_f])),
                    Loop(np.concatenate([va[two], second[::-1]]),
                         np.concatenate([ra[two], res_s[::-1]]))]
         else:  # two loops, joined
-            a = np.r_[np.arange(ia + 1, len(va)), np.arange(0, ia + 1)]
-            b = np.r_[np.arange(ib + 1, len(vb)), np.arange(0, ib + 1)]
+            a = _cyclic(ia + 1, ia, len(va))
+            b = _cyclic(ib + 1, ib, len(vb))
             new = [Loop(np.concatenate([va[a], first, vb[b], second[::-1]]),
                         np.concatenate([ra[a], res_f, rb[b], res_s[::-1]]))]
         loops = [lp for j, lp in enumerate(loops) if j not in (ka, kb)] + new
