@@ -19,11 +19,11 @@ What is measured (times per pair / point / call, in ns unless stated):
   inputs with b = 0: the CCC gate's degenerate turn, which these must not pay for).
 - **Free heading** (:func:`reach.dubins.length_to_point`): random points, near and far.
 - **Lane kernels vs the scalar kernels** (baseline): the kernels behind the two figures
-  above (:mod:`reach._lanes`, every word branch-free, vectorized) against the pruned
-  scalar kernels they replaced (:func:`reach._kernels.pose_length_batch`,
-  :func:`reach._kernels.point_batch`), called directly on the same flat arrays (no input
+  above (:mod:`reach.dubins.lanes`, every word branch-free, vectorized) against the pruned
+  scalar kernels they replaced (:func:`reach.dubins.kernels.pose_length_batch`,
+  :func:`reach.dubins.kernels.point_batch`), called directly on the same flat arrays (no input
   checks), interleaved; both give the same numbers bit for bit (tested).
-- **Reachable-set boundary** (``reach.reachable.reachable_boundary``), if that module and
+- **Reachable-set boundary** (``reach.sets.reachable.reachable_boundary``), if that module and
   function exist with the expected signature; otherwise reported as not available.
 - **Threads**: ``numba.get_num_threads()``, and the near pose and point figures again with
   ``numba.set_num_threads(1)``.
@@ -353,14 +353,14 @@ def _ompl_jobs(
 
 
 def _boundary_timing(n_vertices: int, repeats: int) -> tuple[Timing | None, str, int | None]:
-    """Time ``reach.reachable.reachable_boundary`` if it exists with the expected signature."""
+    """Time ``reach.sets.reachable.reachable_boundary`` if it exists with the expected signature."""
     try:
-        from reach import reachable
+        from reach.sets import reachable
     except ImportError as exc:
-        return None, f"not available (reach.reachable: {exc})", None
+        return None, f"not available (reach.sets.reachable: {exc})", None
     fn = getattr(reachable, "reachable_boundary", None)
     if fn is None:
-        return None, "not available (no reach.reachable.reachable_boundary)", None
+        return None, "not available (no reach.sets.reachable.reachable_boundary)", None
     case = BOUNDARY_CASE
     args = (np.asarray(case["start"]), case["T"], case["speed"], case["turn_rate"])
     try:
@@ -387,7 +387,8 @@ def _kernel_jobs(
     case: str, poses, points, radius: float
 ) -> dict[str, tuple[Callable[[], object], int]]:
     """The scalar and lane kernels on one distribution's (``case``) flat arrays."""
-    from reach import _kernels, _lanes
+    from reach.dubins import kernels as _kernels
+    from reach.dubins import lanes as _lanes
 
     s, g = poses
     sp, p = points
@@ -420,7 +421,7 @@ def run_benchmarks(
     n_point : int
         Points per distribution for :func:`reach.dubins.length_to_point`.
     n_vertices : int
-        Vertices requested from ``reach.reachable.reachable_boundary``.
+        Vertices requested from ``reach.sets.reachable.reachable_boundary``.
     repeats : int
         Timed calls per figure (after one untimed warm-up call).
     seed : int
@@ -433,7 +434,8 @@ def run_benchmarks(
     """
     import numba
 
-    from reach import _kernels, _lanes
+    from reach.dubins import kernels as _kernels
+    from reach.dubins import lanes as _lanes
     from reach.dubins import length_to_point, length_to_pose
 
     for name, v in (("n_pose", n_pose), ("n_point", n_point), ("n_vertices", n_vertices),

@@ -1,6 +1,6 @@
 """Turn an assumption report into a human-readable table and a JSON-ready dict.
 
-Reads :class:`reach.assumptions.AssumptionReport` only; recomputes nothing.
+Reads :class:`reach.game.assumptions.AssumptionReport` only; recomputes nothing.
 """
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 from dataclasses import asdict
 
-from reach.assumptions import AssumptionReport, Check
+from reach.game.assumptions import AssumptionReport, Check
 
 __all__ = ["check_to_json", "format_check"]
 

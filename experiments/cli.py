@@ -197,7 +197,7 @@ def _add_analyze(sub) -> None:
 
 def _run_analyze(args) -> int:
     from experiments.report import analysis_to_json, format_analysis
-    from reach.analysis import analyze
+    from reach.game.analysis import analyze
 
     params = params_from_args(args)
     result = analyze(params, args.reading)
@@ -227,7 +227,7 @@ def _add_check(sub) -> None:
 
 def _run_check(args) -> int:
     from experiments.check import check_to_json, format_check
-    from reach.assumptions import check_assumptions
+    from reach.game.assumptions import check_assumptions
 
     params = params_from_args(args)
     report = check_assumptions(params)
@@ -581,7 +581,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = build_parser().parse_args(argv)
         return _SUBCOMMANDS[args.command][1](args)
     except RuntimeError as exc:  # valid parameters, out of the method's reach
-        dom = sys.modules.get("reach.dominance")  # imported lazily by the subcommands
+        dom = sys.modules.get("reach.sets.dominance")  # imported lazily by the subcommands
         if dom is None or not isinstance(exc, dom.ResolutionError):
             raise
         msg = " ".join(str(exc).split())

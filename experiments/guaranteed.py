@@ -2,8 +2,8 @@
 
 ``run_guaranteed(params, r)`` computes, in the head-on local frame at engagement radius r
 (target at the origin, defender (r, 0, 0), intruder (r + rho_A, 0, pi)): G by the lattice
-search (:mod:`reach.guaranteed`), its boundary, area and closest approach to the target,
-C for comparison, the breach certificate search (:mod:`reach.breach`), and optionally the
+search (:mod:`reach.certify.guaranteed`), its boundary, area and closest approach to the target,
+C for comparison, the breach certificate search (:mod:`reach.certify.breach`), and optionally the
 guaranteed reading of r_D*. ``report_to_json`` and ``format_report`` read the report; they
 recompute nothing. The CLI subcommand ``dubins-defense guaranteed`` wraps these.
 """
@@ -14,17 +14,18 @@ import math
 import time
 from dataclasses import dataclass
 
-from reach.breach import BreachSearch, head_on_breach
-from reach.dominance import DominanceBoundary
-from reach.engagement import EngagementRadius, engagement_radius, head_on
-from reach.guaranteed import (
+from reach.certify.breach import BreachSearch, head_on_breach
+from reach.certify.guaranteed import (
     DEFAULT_RESOLUTION,
     GuaranteedRegion,
     LatticeResolution,
-    guaranteed_engagement_radius,
     head_on_guaranteed,
 )
+from reach.game import guaranteed_engagement_radius
+from reach.game.engagement import EngagementRadius, engagement_radius
 from reach.params import GameParams
+from reach.sets import head_on
+from reach.sets.dominance import DominanceBoundary
 
 __all__ = ["GuaranteedReport", "format_report", "report_to_json", "run_guaranteed"]
 

@@ -17,7 +17,7 @@ For one head-on engagement (local frame) and a list of lattice resolutions:
 
 Each resolution is reported twice: ``cells`` (the plain lattice: reached cells, their
 indicator's contour; timing without the boundary step) and ``field`` (with the anchor
-field and its traced boundary, :mod:`reach.guaranteed`).
+field and its traced boundary, :mod:`reach.certify.guaranteed`).
 
 ``run_study`` returns a :class:`GuaranteedStudy`; ``format_study`` prints the tables.
 ``python -m experiments.guaranteed_study [--quick]`` runs the paper's engagement.
@@ -33,10 +33,11 @@ import numpy as np
 from scipy.optimize import brentq
 from scipy.spatial import cKDTree
 
+from reach.certify.guaranteed import GuaranteedRegion, LatticeResolution, head_on_guaranteed
 from reach.dubins import DubinsTimeField
-from reach.engagement import engagement_radius, head_on
-from reach.guaranteed import GuaranteedRegion, LatticeResolution, head_on_guaranteed
+from reach.game.engagement import engagement_radius
 from reach.params import GameParams
+from reach.sets import head_on
 
 __all__ = [
     "DEFAULT_RESOLUTIONS",
@@ -324,7 +325,7 @@ def main(argv=None) -> int:
         import json
         from pathlib import Path
 
-        from .outputs import atomic_write
+        from experiments.outputs import atomic_write
 
         atomic_write(Path(a.json), lambda p: p.write_text(json.dumps(study_to_json(st),
                                                                      indent=1)))

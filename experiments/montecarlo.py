@@ -19,8 +19,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from experiments.outputs import process_pool
-from reach.analysis import ReadingResult, analyze
-from reach.markov import outcomes_from_uniforms
+from reach.game import ReadingResult, analyze
+from reach.game.markov import outcomes_from_uniforms
 from reach.params import GameParams
 
 __all__ = ["MODES", "MonteCarloResult", "run_montecarlo"]

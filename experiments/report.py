@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import math
 
-from reach.analysis import Analysis, ReadingResult
+from reach.game import Analysis, ReadingResult
 
 __all__ = ["PAPER_VALUES", "analysis_to_json", "format_analysis", "reading_to_json"]
 

@@ -9,7 +9,7 @@ One game, for an intruder appearing at angle phi at time t0:
 - the intruder moves radially in at speed nu until it senses the defender (distance
   <= rho_A) or breaches (|x_A| < r_T);
 - if tau(xi_D, phi) <= t_A* (phi in the guarding arc), the defender follows a path of length
-  exactly t_A* (a Dubins vehicle cannot wait: loiter prefix, :func:`reach.paths.path_of_length`)
+  exactly t_A* (a Dubins vehicle cannot wait: loiter prefix, :func:`reach.dubins.path_of_length`)
   to the engagement pose (r_D* e_phi, phi), and must stay out of the intruder's sensing disk
   until then (checked); then both go to the capture point on their free-heading shortest
   paths and meet there (checked: the meeting time, no earlier meeting, no breach);
@@ -26,11 +26,11 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import minimize_scalar
 
-from experiments._contact import separation_bounds
-from reach.analysis import ReadingResult, analyze
 from reach.dubins import DubinsPath, path_to_point, path_to_pose
+from reach.dubins.given_length import path_of_length
+from reach.dubins.separation import separation_bounds
+from reach.game import ReadingResult, analyze
 from reach.params import GameParams
-from reach.paths import path_of_length
 
 __all__ = ["GameRecord", "Piece", "Simulation", "simulate"]
 
@@ -132,7 +132,7 @@ class _Separation:
     consecutive times, a lower bound of f over the interval: the Lipschitz bound, and the
     second-order expansion |d(t)| >= |d(a) + d'(a) (t - a)| - A (t - a)^2 / 2 from either
     end, A bounding |d''| (a Dubins motion at speed v on radius R accelerates by at most
-    v^2 / R); see :func:`experiments._contact.separation_bounds`. Near a contact at a window
+    v^2 / R); see :func:`reach.dubins.separation.separation_bounds`. Near a contact at a window
     end, where the Lipschitz bound alone needs levels of resampling, the expansion certifies
     the approach in one pass.
     """

@@ -46,7 +46,7 @@ class SweepSpec:
     axes: tuple[tuple[str, tuple[float, ...]], ...]
     fixed: tuple[tuple[str, float], ...] = ()
     readings: tuple[str, ...] = ("pointwise", "head-on")
-    checks: bool = True  # run reach.assumptions per point (the costly part of a point)
+    checks: bool = True  # run reach.game.assumptions per point (the costly part of a point)
 
     def __post_init__(self) -> None:
         names = [n for n, _ in self.axes] + [n for n, _ in self.fixed]
@@ -100,7 +100,7 @@ def evaluate_point(
     Never raises for bad parameters or a failed analysis; the record says what happened.
     """
     from experiments.report import reading_to_json
-    from reach.analysis import analyze_reading
+    from reach.game.analysis import analyze_reading
     from reach.params import GameParams
 
     row: dict = {k: float(values[k]) for k in PARAM_NAMES}
@@ -118,8 +118,8 @@ def evaluate_point(
             for f in READING_FIELDS:
                 row[f"{reading}.{f}"] = rec[f]
         if checks:
-            from reach.analysis import Analysis
-            from reach.assumptions import SearchOptions, check_assumptions
+            from reach.game.analysis import Analysis
+            from reach.game.assumptions import SearchOptions, check_assumptions
 
             report = check_assumptions(params, Analysis(params, results),
                                        SearchOptions(**SWEEP_SEARCH))

@@ -1,7 +1,7 @@
 """The intruder's path-constrained problem: ground truth of the guaranteed region G.
 
 For a target point p the NLP finds the intruder trajectory to p with the largest
-certificate margin m (:mod:`reach.certificate`):
+certificate margin m (:mod:`reach.certify.certificate`):
 
     max m   s.t.  intruder dynamics, x(0) = xi_A, x(T) = p,
                   t_D~(x(t)) - t >= m  at every collocation point and interval end,
@@ -16,7 +16,7 @@ collocation, piecewise-constant control, free phase durations.
 
 Events and phases. t_D is discontinuous only across the defender's two turning circles
 (it jumps up entering one), and outside them the margin strictly decreases along any
-intruder path (:mod:`reach._lattice`), so the path's structure is set by its circle
+intruder path (:mod:`reach.certify.lattice`), so the path's structure is set by its circle
 crossings. Each seed fixes one of three structures, and the phases follow it: ``direct``
 (three phases outside), ``via c`` (outside up to a point *on* circle c, inside c, outside
 again from a point on c) or ``into c`` (ending inside c). Phase ends at a crossing are
@@ -31,8 +31,8 @@ circle. The splines interpolate t_D at the nodes (spacing ``spacing``) and round
 (word switches, e.g. behind the defender along its axis) by O(spacing).
 
 The answer is never the surrogate's: the optimal control (piecewise constant) is replayed
-exactly as a :class:`reach.certificate.CurvaturePath` and its margin is computed with the
-closed form by :func:`reach.certificate.path_margin`. ``in_G`` is True only when that exact
+exactly as a :class:`reach.certify.certificate.CurvaturePath` and its margin is computed with the
+closed form by :func:`reach.certify.certificate.path_margin`. ``in_G`` is True only when that exact
 margin is > 0 and the replayed path ends within ``ENDPOINT_TOL`` R_A of p, so a True answer
 is a proof (the OCP, like the lattice, gives an inner approximation of G); a False answer
 means no seed converged to a certified path.
@@ -56,7 +56,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import RectBivariateSpline
 
-from reach.certificate import CurvaturePath, Margin, path_margin
+from reach.certify.certificate import CurvaturePath, Margin, path_margin
 from reach.dubins import DubinsPath, DubinsTimeField, path_to_point, path_to_pose
 
 from .mesh import Mesh
@@ -354,7 +354,7 @@ class CertifiedResult:
     path : CurvaturePath or None
         The replayed path (exact integration of the piecewise-constant control).
     certificate : Margin or None
-        :func:`reach.certificate.path_margin` of ``path``.
+        :func:`reach.certify.certificate.path_margin` of ``path``.
     endpoint_error : float
         Distance between the replayed end and the target (length).
     seed : str

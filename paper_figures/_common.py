@@ -7,8 +7,8 @@ once per run. A script called alone gets a fresh dict.
 
 from __future__ import annotations
 
-from reach.analysis import Analysis, analyze
-from reach.engagement import READINGS
+from reach.game import PAPER_READINGS as READINGS
+from reach.game.analysis import Analysis, analyze
 from reach.params import GameParams
 
 __all__ = ["READINGS", "analysis", "params"]
@@ -20,7 +20,7 @@ def params() -> GameParams:
 
 
 def analysis(cache: dict | None) -> Analysis:
-    """:func:`reach.analysis.analyze` of the paper's parameters, both readings, cached."""
+    """:func:`reach.game.analysis.analyze` of the paper's parameters, both readings, cached."""
     if cache is None:
         cache = {}
     if "analysis" not in cache:

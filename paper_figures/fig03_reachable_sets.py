@@ -2,7 +2,7 @@
 
 Left: nu_A = 0.9 and omega_A = 1, 1.5, 2; right: omega_A = 1 and nu_A = 0.3, 0.6, 0.9 (the
 paper's caption). The start is the origin, heading up. Curves: the exact closed-form boundary
-(:func:`reach.reachable.reachable_boundary`, CS/CC families, holes included).
+(:func:`reach.sets.reachable.reachable_boundary`, CS/CC families, holes included).
 
 Markers: the optimal-control ground truth. For a few vertices on the CS fronts of each
 boundary (where the boundary is the level set t = T), the minimum time t_OCP to that point is
@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from ocp import OCPTimeField
-from reach.reachable import reachable_boundary
+from reach.sets.reachable import reachable_boundary
 
 from . import style as S
 from .style import plt

@@ -7,14 +7,14 @@ the TSR boundary circle r_T + rho_T (brown). The cross marks the straight head-o
 point, where the two agents meet running straight at each other.
 
 How the configurations were chosen (by computation, not by hand). C is computed once, at the
-head-on configuration with r = 0 (:meth:`reach.engagement.HeadOnEngagement.region`, boundary
-by :meth:`reach.dominance.DominanceRegion.boundary`); at radius r it is the same set moved by r
-along the axis (both agents move; the time fields are translation invariant; reach.analysis
+head-on configuration with r = 0 (:meth:`reach.game.engagement.HeadOnEngagement.region`, boundary
+by :meth:`reach.sets.dominance.DominanceRegion.boundary`); at radius r it is the same set moved by r
+along the axis (both agents move; the time fields are translation invariant; reach.game.analysis
 reuses the boundary the same way). For every r on a grid of step 0.005 over [0, r_max],
 r_max = r_T + rho_T - rho_A, the engagement is classified:
 
 - *breach possible*: under the pointwise reading, C meets the target disk, i.e. r is not in
-  the feasible set of :func:`reach.engagement.engagement_radius` (``feasible_set``, computed
+  the feasible set of :func:`reach.game.engagement.engagement_radius` (``feasible_set``, computed
   over all of C); under the head-on reading, the straight meeting point lies inside the
   target (r < r_D* of that reading: the reading keeps only that point out of the target);
 - *escape possible*: C reaches beyond the TSR boundary circle (the largest |x| over the
@@ -26,7 +26,7 @@ radii in its class. When no radius produces a class with the paper's parameters,
 width rho_T is reduced step by step (C does not depend on it) until one does; the panel then
 says which rho_T it uses (such parameters need not satisfy the paper's assumptions). Each
 panel prints the closest and farthest distance of C from the target centre (refined on the
-boundary, :meth:`reach.dominance.DominanceBoundary.closest_to` / ``farthest_from``).
+boundary, :meth:`reach.sets.dominance.DominanceBoundary.closest_to` / ``farthest_from``).
 """
 
 from __future__ import annotations
@@ -38,7 +38,8 @@ import numpy as np
 from matplotlib.legend_handler import HandlerTuple
 from matplotlib.patches import Patch
 
-from reach.engagement import engagement_radius, head_on
+from reach.game.engagement import engagement_radius
+from reach.sets import head_on
 
 from . import _common
 from . import style as S

@@ -1,14 +1,14 @@
 """Fig. 5: the critical configuration at t_A*, one panel per reading of r_D*.
 
 Global frame, the paper's first arrival (phi = 1.1 rad) with the defender starting at the
-target centre heading 0. Drawn from the analysis (:func:`reach.analysis.analyze`): the
+target centre heading 0. Drawn from the analysis (:func:`reach.game.analysis.analyze`): the
 defender (blue) at the engagement pose (r_D* e_phi, heading phi), the intruder (red) at
 (r_D* + rho_A) e_phi heading in, with its sensing disk; the intruder's radial path from its
 arrival point; the intruder's dominance region C at that configuration (the analysis's
 boundary, local frame, rotated by phi for display); the circle of radius r_D*; and the
 defender's shortest Dubins path to the engagement pose (:func:`reach.dubins.path_to_pose`,
 dotted, as in the paper), with its length tau against t_A*. (A Dubins defender cannot wait:
-when tau < t_A* it flies a path of exactly t_A*, see :mod:`reach.paths`; the figure shows the
+when tau < t_A* it flies a path of exactly t_A* (:mod:`reach.dubins.given_length`); the figure shows
 shortest one, as the paper does.) The point where C comes closest to the target is marked:
 under the pointwise reading C touches the target there; under the head-on reading only the
 straight meeting point is on the target circle and C reaches into the target.
@@ -36,7 +36,7 @@ YLIM = (-12.0, 31.5)
 
 
 def draw_critical(ax, res, params, phi: float = PHI, start=START) -> None:
-    """Draw the critical configuration of one :class:`reach.analysis.ReadingResult`."""
+    """Draw the critical configuration of one :class:`reach.game.analysis.ReadingResult`."""
     draw_arena(ax, params, labels=False)
     ax.set_xlim(*XLIM)
     ax.set_ylim(*YLIM)

@@ -2,14 +2,14 @@
 
 Left, head-on local frame (target centre at the origin, engagement on the +x axis): C at the
 engagement at t_A* (the analysis's boundary), the capture point x_cap that solves the
-intruder's problem (:func:`reach.capture.capture_point`, the counter-clockwise one, filled
+intruder's problem (:func:`reach.game.capture.capture_point`, the counter-clockwise one, filled
 star) and its mirror image (hollow star), the defender's heading psi_cap on arrival (arrow),
 both agents' free-heading shortest paths from the engagement to x_cap
 (:func:`reach.dubins.path_to_point`) and the capture circle of radius |x_cap| (dashed).
 
 Right: the guarding arc theta_G of the defender state the analysis uses for p2*: on the
 capture circle, (r_cap, 0) with heading -theta_cap in the local frame
-(``ReadingResult.arc_capture``, :func:`reach.guarding.guarding_arc`). The arc of arrival
+(``ReadingResult.arc_capture``, :func:`reach.game.guarding.guarding_arc`). The arc of arrival
 angles is drawn in magenta on the TSR boundary circle, where intruders appear; its end
 angles L and U (``GuardingArc.end_angles``) in yellow and dark green. When the arc is empty
 (the pointwise reading with the paper's parameters: p2* = 0) the panel says so.

@@ -1,7 +1,7 @@
 """Fig. 7: the two-state Markov chain of the defender's state between games.
 
 S1: the defender at the target centre; S2: on the capture circle. The labels follow the
-paper's text and the transition matrix of its Remark (and :class:`reach.markov.TwoStateChain`):
+paper's text and the transition matrix of its Remark (and :class:`reach.game.markov.TwoStateChain`):
 from S1 the intruder is captured with probability p1*, which moves the defender to S2
 (S1 -> S2: p1*; S1 self-loop: 1 - p1*); from S2 a capture keeps it there (self-loop p2*) and a
 breach resets it (S2 -> S1: 1 - p2*).
@@ -9,7 +9,7 @@ breach resets it (S2 -> S1: 1 - p2*).
 Caption note: the paper's own figure swaps the two labels on S1 (self-loop p1*, S1 -> S2
 1 - p1*), which contradicts its text and matrix; this figure uses the text's labels. Below
 the diagram, the values of p1*, p2* and percentage(inf) under each reading of r_D*
-(:func:`reach.analysis.analyze`).
+(:func:`reach.game.analysis.analyze`).
 """
 
 from __future__ import annotations

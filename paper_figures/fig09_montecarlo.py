@@ -4,7 +4,7 @@ The paper's experiment: 100 trials of 200 uniformly random arrivals each, every 
 the trajectory simulator (:func:`experiments.montecarlo.run_montecarlo`, mode
 ``trajectory``, seed 0). Grey: each trial's cumulative capture percentage; magenta: their
 empirical mean; cyan: the chain's expected percentage(n) (start-of-game indexing,
-:mod:`reach.markov`); dashed: percentage(inf). ``quick`` runs 12 trials of 40 arrivals.
+:mod:`reach.game.markov`); dashed: percentage(inf). ``quick`` runs 12 trials of 40 arrivals.
 
 Under the pointwise reading the paper's parameters give p1* = 0: the defender at the centre
 can reach no engagement pose in time, so no intruder is ever captured and every curve is 0

@@ -51,7 +51,7 @@ def rotate(xy, angle: float) -> np.ndarray:
 
 
 def region_polylines(boundary, shift=(0.0, 0.0), angle: float = 0.0) -> list[np.ndarray]:
-    """The loops of a :class:`reach.dominance.DominanceBoundary` as vertex arrays.
+    """The loops of a :class:`reach.sets.dominance.DominanceBoundary` as vertex arrays.
 
     ``shift`` is added first, then the points are rotated by ``angle``: the change of frame
     from the head-on local frame (engagement on the +x axis) to the global one.

@@ -1,0 +1,80 @@
+"""dubins-defense: target defense against sequentially arriving Dubins intruders.
+
+The mathematics of the toolkit, in layers that import downward only::
+
+    reach.params    GameParams: r_T, rho_T, rho_A, nu, omega_A, omega_D (validated)
+      -> reach.dubins   closed-form Dubins times and paths; the TimeField contract
+      -> reach.sets     reachable sets, holonomic baselines, dominance regions C
+      -> reach.certify  path certificates, the guaranteed region G, breach search
+      -> reach.game     r_D* under each reading, capture point, guarding arcs, the chain,
+                        analyze, the paper's assumptions
+
+``ocp`` (CasADi minimum-time problems) plugs in wherever a :class:`TimeField` is expected;
+``experiments`` runs studies and the CLI; ``paper_figures`` draws results.
+
+Conventions: angles in radians, headings from +x counter-clockwise; lengths in the paper's
+units; the defender's speed is 1. Every function says its frame (global, or the head-on
+local frame with the target at the origin and the intruder arriving along +x).
+
+Example
+-------
+>>> import reach
+>>> a = reach.analyze(reach.GameParams.paper())
+>>> round(a["head-on"].r_D, 4)
+8.3333
+"""
+
+from reach.dubins import (
+    DubinsPath,
+    DubinsTimeField,
+    TimeField,
+    length_to_point,
+    length_to_pose,
+    path_of_length,
+    path_to_point,
+    path_to_pose,
+    time_to_point,
+    time_to_pose,
+)
+from reach.game import (
+    PAPER_READINGS,
+    READINGS,
+    Analysis,
+    AssumptionReport,
+    EngagementRadius,
+    ReadingResult,
+    TwoStateChain,
+    analyze,
+    check_assumptions,
+    engagement_radius,
+)
+from reach.params import GameParams
+from reach.sets import DominanceRegion, dominance_region, head_on, reachable_boundary
+
+__all__ = [
+    "PAPER_READINGS",
+    "READINGS",
+    "Analysis",
+    "AssumptionReport",
+    "DominanceRegion",
+    "DubinsPath",
+    "DubinsTimeField",
+    "EngagementRadius",
+    "GameParams",
+    "ReadingResult",
+    "TimeField",
+    "TwoStateChain",
+    "analyze",
+    "check_assumptions",
+    "dominance_region",
+    "engagement_radius",
+    "head_on",
+    "length_to_point",
+    "length_to_pose",
+    "path_of_length",
+    "path_to_point",
+    "path_to_pose",
+    "reachable_boundary",
+    "time_to_point",
+    "time_to_pose",
+]

@@ -381,8 +381,8 @@ def _no_nan(obj):
 @pytest.mark.parametrize("change", HARD, ids=lambda c: ",".join(f"{k}={v}" for k, v in c.items()))
 def test_analyze_hard_input_answers_or_refuses(change):
     from experiments.report import analysis_to_json
-    from reach.analysis import analyze
-    from reach.dominance import ResolutionError
+    from reach.game.analysis import analyze
+    from reach.sets.dominance import ResolutionError
 
     p = GameParams.paper().replace(**change)
     with time_limit(120):
@@ -399,7 +399,7 @@ def test_analyze_hard_input_answers_or_refuses(change):
                          ids=lambda c: ",".join(f"{k}={v}" for k, v in c.items()))
 def test_check_hard_input_answers_or_says_undefined(change):
     from experiments.check import check_to_json
-    from reach.assumptions import SearchOptions, check_assumptions
+    from reach.game.assumptions import SearchOptions, check_assumptions
 
     p = GameParams.paper().replace(**change)
     with time_limit(120):

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from experiments.montecarlo import _uniforms, run_montecarlo
-from reach.analysis import analyze
-from reach.markov import outcomes_from_uniforms
+from reach.game.analysis import analyze
+from reach.game.markov import outcomes_from_uniforms
 from reach.params import GameParams
 
 PAPER = GameParams.paper()

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from experiments.simulate import _first_crossing, simulate
-from reach.analysis import analyze
+from reach.game.analysis import analyze
 from reach.params import GameParams
 
 TWO_PI = 2.0 * math.pi
@@ -267,7 +267,7 @@ def test_json_records(example):
 def test_engagement_paths_of_length_t_A_over_the_guarding_arcs(head_on):
     """From both chain states, every guarded phi gets an exact path of length t_A*."""
     from reach.dubins import time_to_pose
-    from reach.paths import path_of_length
+    from reach.dubins.given_length import path_of_length
 
     cap = head_on.capture
     states = {"centre": (0.0, 0.0, 0.0), "capture": (*cap.point, cap.heading)}

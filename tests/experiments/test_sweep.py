@@ -45,7 +45,7 @@ def test_invalid_point_is_recorded_not_raised():
 
 
 def test_point_record_matches_analyze():
-    from reach.analysis import analyze
+    from reach.game.analysis import analyze
     from reach.params import GameParams
 
     p = SPEC.points()[3]

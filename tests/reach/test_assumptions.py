@@ -1,4 +1,4 @@
-"""reach.assumptions and `dubins-defense check`: the paper's parameters first, then the two
+"""reach.game.assumptions and `dubins-defense check`: the paper's parameters first, then the two
 sides of Assumption 2 recomputed independently, a set where it holds and one where it fails,
 and the reset check against reach.dubins.time_to_point."""
 
@@ -15,13 +15,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-import reach.assumptions as A
+import reach.game.assumptions as A
 from experiments.check import check_to_json, format_check
 from experiments.cli import main
-from reach.analysis import analyze
-from reach.dominance import dominance_region
 from reach.dubins import time_to_point
+from reach.game.analysis import analyze
 from reach.params import GameParams
+from reach.sets.dominance import dominance_region
 
 QUICK = A.SearchOptions(n_shapes=8, n_refine=1, max_evals=8, n_verify=2)
 PAPER = GameParams.paper()

@@ -1,7 +1,7 @@
-"""Tests for reach.capture: the intruder's choice of capture point on the boundary of C.
+"""Tests for reach.game.capture: the intruder's choice of capture point on the boundary of C.
 
 The objective |theta_G(x, psi_D(x))| is recomputed here for boundary vertices with
-reach.guarding.guarding_arc and the defender's arrival heading from reach.dubins.time_to_point;
+reach.game.guarding.guarding_arc and the defender's arrival heading from reach.dubins.time_to_point;
 the boundary near x_cap is re-parametrized here (root bracketing of t_D - t_A on normal lines).
 """
 
@@ -14,9 +14,9 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from reach.analysis import analyze_reading
 from reach.dubins import time_to_point
-from reach.guarding import guarding_arc
+from reach.game.analysis import analyze_reading
+from reach.game.guarding import guarding_arc
 from reach.params import GameParams
 
 LEVEL = 1e-9

@@ -1,4 +1,4 @@
-"""Tests for reach.certificate: the path margin against brute-force dense sampling.
+"""Tests for reach.certify.certificate: the path margin against brute-force dense sampling.
 
 Oracles: a dense sampling of m(u) = t_D(x_A(u)) - u / nu (200 001 samples; the exact
 infimum lies within L du of its minimum, L the Lipschitz bound of m between jumps), a
@@ -14,10 +14,10 @@ import math
 import numpy as np
 import pytest
 
-from reach.certificate import CurvaturePath, margin_profile, path_margin
+from reach.certify.certificate import CurvaturePath, margin_profile, path_margin
 from reach.dubins import DubinsTimeField, length_to_point, path_to_point, path_to_pose
-from reach.engagement import head_on
 from reach.params import GameParams
+from reach.sets import head_on
 
 P = GameParams.paper()
 FD = DubinsTimeField(1.0, P.omega_D)

@@ -1,4 +1,4 @@
-"""Tests for reach.dominance: the boundary of C = {t_A <= t_D}, its area and its extremes.
+"""Tests for reach.sets.dominance: the boundary of C = {t_A <= t_D}, its area and its extremes.
 
 Every expectation comes from an oracle that does not use the boundary under test: times
 recomputed with reach.dubins.time_to_point, membership of offset points, a seeded Monte
@@ -16,10 +16,10 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from reach.dominance import ResolutionError, dominance_region
 from reach.dubins import time_to_point
-from reach.engagement import head_on
 from reach.params import GameParams
+from reach.sets import head_on
+from reach.sets.dominance import ResolutionError, dominance_region
 
 LEVEL = 1e-9  # residual below which a boundary vertex is on the level curve t_A = t_D
 

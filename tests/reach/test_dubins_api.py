@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from reach import dubins as D
+import reach.dubins as D
 
 S = np.array([0.5, -1.0, 0.3])
 G = np.array([3.0, 2.0, -1.0])

@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize_scalar
 
-from reach import dubins as D
+import reach.dubins as D
 
 N_GRID = 721
 N_PER_KIND = 30

@@ -16,7 +16,7 @@ import math
 import numpy as np
 import pytest
 
-from reach import dubins as D
+import reach.dubins as D
 
 TWO_PI = 2.0 * math.pi
 N_CASES = 2000

@@ -19,7 +19,7 @@ import math
 import numpy as np
 import pytest
 
-from reach import dubins as D
+import reach.dubins as D
 
 pytest.importorskip("ompl")
 

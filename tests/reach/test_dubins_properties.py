@@ -17,7 +17,7 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from reach import dubins as D
+import reach.dubins as D
 
 SETTINGS = settings(
     derandomize=True,

@@ -1,4 +1,4 @@
-"""Tests for reach.engagement: the head-on configuration and both readings of r_D*.
+"""Tests for reach.game.engagement: the head-on configuration and both readings of r_D*.
 
 Oracles: C recomputed at r_D* +- 1e-4 (its closest point to the target and dense sampling
 of the target disk), the translation property C(r) = C(0) + (r, 0), a brute-force scan of
@@ -15,8 +15,10 @@ import numpy as np
 import pytest
 
 from reach.dubins import time_to_point
-from reach.engagement import READINGS, engagement_radius, head_on, r_max
+from reach.game import PAPER_READINGS as READINGS
+from reach.game.engagement import engagement_radius
 from reach.params import GameParams
+from reach.sets import head_on, r_max
 
 # Two random valid parameter sets (drawn once with numpy.random.default_rng(31), rounded)
 # besides the paper's.

@@ -1,7 +1,7 @@
-"""Tests for reach.guaranteed (the lattice's G), reach.breach and their agreement with the OCP.
+"""Tests for reach.certify.guaranteed (the lattice G), reach.certify.breach, and the OCP check.
 
 Oracles: the closed-form minimum times (G is inside C), exact re-certification of every
-reported path by :func:`reach.certificate.path_margin`, the intruder's own shortest paths
+reported path by :func:`reach.certify.certificate.path_margin`, the intruder's own shortest paths
 (a point they certify must lie in G), the translation property G(r) = G(0) + (r, 0) behind
 the guaranteed r_D*, and the path-constrained OCP of :mod:`ocp.certified` on a few points.
 Small lattices (h = 0.1, K = 16), seeded samples.
@@ -15,10 +15,10 @@ import math
 import numpy as np
 import pytest
 
-from reach.breach import head_on_breach, truncate_at_disk
-from reach.certificate import path_margin
+from reach.certify.breach import head_on_breach, truncate_at_disk
+from reach.certify.certificate import path_margin
+from reach.certify.guaranteed import LatticeResolution, head_on_guaranteed
 from reach.dubins import DubinsTimeField, length_to_point, path_to_point
-from reach.guaranteed import LatticeResolution, head_on_guaranteed
 from reach.params import GameParams
 
 P = GameParams.paper()
@@ -118,7 +118,7 @@ def test_boundary_separates_field_signs():
 
 @functools.cache
 def head_on_area_C():
-    from reach.engagement import head_on
+    from reach.sets import head_on
 
     return head_on(P, R_PAPER).region("local").boundary().area
 
@@ -167,7 +167,7 @@ def test_ocp_agrees_with_the_lattice_on_a_few_points():
     pytest.importorskip("casadi")
     from ocp.certified import solve_certified, td_surrogate
     from ocp.mesh import Mesh
-    from reach.engagement import head_on
+    from reach.sets import head_on
 
     g = region()
     e = head_on(P, R_PAPER)
@@ -184,8 +184,8 @@ def test_ocp_agrees_with_the_lattice_on_a_few_points():
 
 
 def test_guaranteed_reading_between_the_others():
-    from reach.engagement import engagement_radius
-    from reach.guaranteed import analyze_guaranteed
+    from reach.game import analyze_guaranteed
+    from reach.game.engagement import engagement_radius
 
     g0 = head_on_guaranteed(P, 0.0, RES)
     res = analyze_guaranteed(P, RES, region=g0)

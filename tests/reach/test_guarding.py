@@ -1,4 +1,4 @@
-"""Tests for reach.guarding: theta_G(xi_D) = {phi : tau(xi_D, phi) <= t_A*}.
+"""Tests for reach.game.guarding: theta_G(xi_D) = {phi : tau(xi_D, phi) <= t_A*}.
 
 Oracles: dense sampling of tau (20000 arrival angles through engagement_time), the sign of
 tau - t_A* on both sides of every interval end, and the rotational symmetry of the game
@@ -12,8 +12,8 @@ import math
 import numpy as np
 import pytest
 
-from reach.engagement import engagement_radius
-from reach.guarding import engagement_time, guarding_arc
+from reach.game.engagement import engagement_radius
+from reach.game.guarding import engagement_time, guarding_arc
 from reach.params import GameParams
 
 TWO_PI = 2 * math.pi

@@ -8,7 +8,10 @@ cached first was loaded for both, and the "parallel" kernels of a run were silen
 
 import pytest
 
-from reach import _kernels, _lanes, _lattice, breach
+from reach.certify import breach
+from reach.certify import lattice as _lattice
+from reach.dubins import kernels as _kernels
+from reach.dubins import lanes as _lanes
 
 DISPATCHERS = {
     "pose_batch": _kernels.pose_batch,

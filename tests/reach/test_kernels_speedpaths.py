@@ -1,4 +1,4 @@
-"""The fast replacements inside :mod:`reach._kernels` against libm and the geometry they skip.
+"""The fast replacements inside :mod:`reach.dubins.kernels` against libm and the geometry they skip.
 
 - ``atan2`` (Cephes's rational atan, branch-free octants) within 2 ulp of ``math.atan2``.
 - The octant bound that lets LSR / RSL skip their atan2 never exceeds t + q.
@@ -24,7 +24,7 @@ import numba as nb
 import numpy as np
 import pytest
 
-from reach import _kernels as K
+from reach.dubins import kernels as K
 
 
 @nb.njit

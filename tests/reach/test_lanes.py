@@ -1,7 +1,7 @@
-"""The lane kernels (:mod:`reach._lanes`) against the pruned scalar kernels.
+"""The lane kernels (:mod:`reach.dubins.lanes`) against the pruned scalar kernels.
 
-The oracles are :func:`reach._kernels.pose_length_batch` and
-:func:`reach._kernels.point_batch`, which evaluate the words one at a time and skip those
+The oracles are :func:`reach.dubins.kernels.pose_length_batch` and
+:func:`reach.dubins.kernels.point_batch`, which evaluate the words one at a time and skip those
 a lower bound excludes; the lane kernels evaluate every word without branches. They share
 each word's expressions, so they must agree bit for bit: on random inputs, on the
 degenerate configurations (which the lane kernels hand back to the scalar ones), at block
@@ -19,8 +19,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from reach import _kernels as K
-from reach import _lanes as P
+from reach.dubins import kernels as K
+from reach.dubins import lanes as P
 
 
 def _scalar(start, goal, radius):

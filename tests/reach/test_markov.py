@@ -1,4 +1,4 @@
-"""Tests for reach.markov: the two-state chain, both indexings, and the Monte Carlo."""
+"""Tests for reach.game.markov: the two-state chain, both indexings, and the Monte Carlo."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from reach.markov import TwoStateChain, _run_chain, sample_chain
+from reach.game.markov import TwoStateChain, _run_chain, sample_chain
 
 NS = np.array([1, 2, 3, 5, 10, 50])
 PAIRS = [(0.3, 0.9), (0.7, 0.2), (0.5, 0.5), (0.05, 0.95), (0.9, 0.6), (0.2, 0.1)]

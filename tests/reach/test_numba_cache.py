@@ -14,16 +14,20 @@ from pathlib import Path
 
 import pytest
 
-from experiments import _contact
-from reach import _kernels, _lanes, _lattice, _numba_cache, breach
+from reach.certify import breach
+from reach.certify import lattice as _lattice
+from reach.dubins import jit as _numba_cache
+from reach.dubins import kernels as _kernels
+from reach.dubins import lanes as _lanes
+from reach.dubins import separation as _contact
 
-ROOT = Path(_numba_cache.__file__).resolve().parent.parent
+ROOT = Path(_numba_cache.__file__).resolve().parents[2]
 _CACHED = re.compile(r"^[^#]*\bcache=True", re.MULTILINE)
 
 
 def _cached_dispatchers():
     """Every numba dispatcher with an on-disk cache in the modules of the packages (also
-    the serial / parallel variants behind reach._kernels._dispatch)."""
+    the serial / parallel variants behind reach.dubins.kernels._dispatch)."""
     import importlib
     import pkgutil
 
@@ -32,7 +36,8 @@ def _cached_dispatchers():
     found = {}
     for package in ("reach", "experiments", "ocp", "paper_figures"):
         pkg = importlib.import_module(package)
-        names = [package] + [f"{package}.{m.name}" for m in pkgutil.iter_modules(pkg.__path__)]
+        names = [package] + [m.name for m in pkgutil.walk_packages(pkg.__path__, f"{package}.")
+                             if not m.name.endswith("__main__")]
         for name in names:
             module = importlib.import_module(name)
             for obj in vars(module).values():
@@ -58,7 +63,7 @@ def test_every_file_that_mentions_cache_true_is_listed():
     found = set()
     for package in ("reach", "experiments", "ocp", "paper_figures"):
         for path in (ROOT / package).rglob("*.py"):
-            if path.name == "_numba_cache.py":
+            if path.name == "jit.py":
                 continue
             if _CACHED.search(path.read_text()):
                 found.add(path.relative_to(ROOT).as_posix())

@@ -1,4 +1,4 @@
-"""Tests for reach.paths.path_of_length: Dubins paths of an exactly prescribed length.
+"""Tests for reach.dubins.given_length.path_of_length: Dubins paths of an exactly prescribed length.
 
 Every returned path is checked by integrating its segments twice: with the path's own
 ``at`` (the compiled kernel) and with the closed-form oracle ``endpoint`` of
@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from reach.dubins import length_to_pose, path_to_pose
-from reach.paths import path_of_length
+from reach.dubins.given_length import path_of_length
 
 TWO_PI = 2.0 * math.pi
 TOL = 1e-9

@@ -1,4 +1,4 @@
-"""Tests for reach.reachable: the exact Dubins reachable-set boundary and the baselines.
+"""Tests for reach.sets.reachable: the exact Dubins reachable-set boundary and the baselines.
 
 Every check of the boundary goes through the closed-form time field (reach.dubins), which is
 tested against OMPL and brute force in its own tests: boundary vertices must have t = T,
@@ -18,7 +18,7 @@ from scipy.optimize import brentq
 from scipy.spatial import cKDTree
 
 from reach.dubins import DubinsTimeField
-from reach.reachable import (
+from reach.sets.reachable import (
     L_FRONTS_MEET,
     L_HOLES_END,
     ReachableBoundary,

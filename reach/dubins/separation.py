@@ -14,8 +14,8 @@ import math
 import numba as nb
 import numpy as np
 
-from reach import _kernels as K
-from reach import _numba_cache  # noqa: F401  (before the first cache=True kernel)
+from reach.dubins import jit  # noqa: F401  (before the first cache=True kernel)
+from reach.dubins import kernels as K
 
 __all__ = ["separation_bounds"]
 

@@ -45,8 +45,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
-from .dubins import DubinsTimeField
-from .params import check_positive_finite
+from reach.dubins import DubinsTimeField
+from reach.params import check_positive_finite
 
 __all__ = [
     "L_FRONTS_MEET",

@@ -1,6 +1,6 @@
 """Dubins batch kernels in SIMD lanes: every candidate word, selects instead of branches.
 
-:func:`reach._kernels.pose_word` and :func:`reach._kernels.point_word` skip words by lower
+:func:`~reach.dubins.kernels.pose_word` and :func:`~reach.dubins.kernels.point_word` skip words by
 bounds. On random inputs those branches mispredict, and they keep the batch loops scalar.
 Here every pair evaluates every word it can need, and each choice is a select, so LLVM
 vectorizes the loop: 4 doubles per AVX2 instruction. The result is the same choice among
@@ -12,7 +12,7 @@ bit for bit (tested).
 - :data:`point_lanes`: shortest path to points, final heading free (LS and RS; CC words
   only inside or near a turning circle, left to point_word).
 
-Frame and units as in :mod:`reach._kernels`: the inputs are global configurations and
+Frame and units as in :mod:`reach.dubins.kernels`: the inputs are global configurations and
 radii, the outputs are lengths in the same unit and global headings.
 
 Inputs are transposed to rows in blocks of :data:`BLOCK` (the (n, 3) arrays do not
@@ -34,8 +34,8 @@ import math
 import numba as nb
 import numpy as np
 
-from . import _kernels as K
-from . import _numba_cache  # noqa: F401  (before the first cache=True kernel)
+from reach.dubins import jit  # noqa: F401  (before the first cache=True kernel)
+from reach.dubins import kernels as K
 
 TWO_PI = K.TWO_PI
 HALF_PI = K.HALF_PI
@@ -60,7 +60,7 @@ _wrap_pi = _in_lanes(K.wrap_pi)
 
 @_lane
 def acos01_lanes(x: float) -> float:
-    """:func:`reach._kernels.acos01` with its two ranges as selects (same values, bit for bit)."""
+    """:func:`~reach.dubins.kernels.acos01` with its two ranges as selects (bit for bit)."""
     big = x > 0.5
     z = (1.0 - x) * 0.5 if big else x * x
     s = math.sqrt(z)
@@ -224,7 +224,7 @@ def _points_in_lanes(x0, y0, psi0, x1, y1, radius, length, heading, word, t, u, 
 
 def _point_lanes(start, point, radius, out_len, out_head, out_word, out_seg):
     """Batched shortest paths to points, final heading free; all inputs flat, same length n.
-    The outputs as :func:`reach._kernels.point_batch`'s."""
+    The outputs as :func:`reach.dubins.kernels.point_batch`'s."""
     n = out_len.shape[0]
     for k in nb.prange((n + BLOCK - 1) // BLOCK):
         i0 = k * BLOCK

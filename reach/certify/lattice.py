@@ -1,4 +1,4 @@
-"""Compiled kernels of the guaranteed-region search (:mod:`reach.guaranteed`).
+"""Compiled kernels of the guaranteed-region search (:mod:`reach.certify.guaranteed`).
 
 Frame: whatever frame the intruder and the defender share (the callers use the head-on local
 frame). Lengths in the paper's units, times in its time units, angles in radians.
@@ -22,7 +22,7 @@ at one of
   circle; checked numerically on 4e6 points), and m is evaluated at ``n`` uniform samples of
   the piece wherever that bound does not already exceed the running minimum: not a rigorous
   bound between samples (reported paths are re-certified by
-  :func:`reach.certificate.path_margin`).
+  :func:`reach.certify.certificate.path_margin`).
 
 The defender is packed into ``dfd`` = [x_D, y_D, psi_D, R_D, v_D, c_Lx, c_Ly, c_Rx, c_Ry,
 cos psi_D, sin psi_D] (``defender_array``).
@@ -35,8 +35,8 @@ import math
 import numba as nb
 import numpy as np
 
-from . import _kernels as K
-from . import _numba_cache  # noqa: F401  (before the first cache=True kernel)
+from reach.dubins import jit  # noqa: F401  (before the first cache=True kernel)
+from reach.dubins import kernels as K
 
 _jit = nb.njit(cache=True, nogil=True)
 _BISECT = 50

@@ -5,8 +5,8 @@ counter-clockwise positive. ``radius`` is the minimum turning radius R = v / ome
 lengths are in the same unit, and time = length / speed.
 
 The batched functions broadcast their arguments (NumPy rules over the leading axes) and run
-compiled kernels (:mod:`reach._lanes` for lengths and free-heading paths, vectorized;
-:mod:`reach._kernels` for full paths to poses and the cases the lanes hand back; both
+compiled kernels (:mod:`reach.dubins.lanes` for lengths and free-heading paths, vectorized;
+:mod:`reach.dubins.kernels` for full paths to poses and the cases the lanes hand back; both
 give the same numbers bit for bit); the ``path_*`` functions return one
 :class:`DubinsPath` that can be sampled exactly.
 
@@ -27,9 +27,10 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _kernels as K
-from ._kernels import ANGLE_SNAP, CLIP_TOL, POINT_WORDS, POSE_WORDS
-from ._lanes import point_lanes, pose_length_lanes
+from reach.dubins import kernels as K
+from reach.dubins.kernels import ANGLE_SNAP, CLIP_TOL, POINT_WORDS, POSE_WORDS
+from reach.dubins.lanes import point_lanes, pose_length_lanes
+from reach.params import check_positive_finite
 
 __all__ = [
     "ANGLE_SNAP",
@@ -37,7 +38,6 @@ __all__ = [
     "POINT_WORDS",
     "POSE_WORDS",
     "DubinsPath",
-    "DubinsTimeField",
     "length_to_point",
     "length_to_pose",
     "path_to_point",
@@ -208,8 +208,6 @@ def length_to_point(
 
 
 def _speed_rate(speed: float, turn_rate: float) -> tuple[float, float]:
-    from .params import check_positive_finite
-
     return check_positive_finite("speed", speed), check_positive_finite("turn_rate", turn_rate)
 
 
@@ -228,53 +226,6 @@ def time_to_point(
     v, w = _speed_rate(speed, turn_rate)
     L, h = length_to_point(start, point, v / w)
     return L / v, h
-
-
-@dataclass(frozen=True)
-class DubinsTimeField:
-    """Closed-form time field of one vehicle: start + targets -> times, arrival headings.
-
-    The OCP adapter in :mod:`ocp` has the same call shape, so reachable sets and dominance
-    regions can run on either.
-
-    Parameters
-    ----------
-    speed : float
-        Constant forward speed (length / time), > 0.
-    turn_rate : float
-        Turn-rate bound (rad / time), > 0.
-    """
-
-    speed: float
-    turn_rate: float
-
-    def __post_init__(self) -> None:
-        from .params import check_positive_finite
-
-        object.__setattr__(self, "speed", check_positive_finite("speed", self.speed))
-        object.__setattr__(self, "turn_rate", check_positive_finite("turn_rate", self.turn_rate))
-
-    @property
-    def radius(self) -> float:
-        return self.speed / self.turn_rate
-
-    def __call__(
-        self, start: ArrayLike, points: ArrayLike
-    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """Minimum times to ``points`` (..., 2) and arrival headings, global frame."""
-        L, h = length_to_point(start, points, self.radius)
-        return L / self.speed, h
-
-    def to_pose(self, start: ArrayLike, goals: ArrayLike) -> NDArray[np.float64]:
-        """Minimum times to poses ``goals`` (..., 3)."""
-        return length_to_pose(start, goals, self.radius) / self.speed
-
-    def at_point(
-        self, start: tuple[float, float, float], x: float, y: float
-    ) -> tuple[float, float]:
-        """Scalar fast path of ``__call__``: (time, arrival heading) to the point (x, y)."""
-        L, h = K.point_length(start[0], start[1], start[2], self.radius, x, y)
-        return L / self.speed, h
 
 
 # --------------------------------------------------------------------------- path objects

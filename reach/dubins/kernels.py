@@ -24,7 +24,7 @@ import types
 import numba as nb
 import numpy as np
 
-from . import _numba_cache  # noqa: F401  (before the first cache=True kernel)
+from reach.dubins import jit  # noqa: F401  (before the first cache=True kernel)
 
 TWO_PI = 2.0 * math.pi
 HALF_PI = 0.5 * math.pi
@@ -51,7 +51,7 @@ _jit_inline = nb.njit(cache=True, fastmath=False, nogil=True, inline="always")
 
 # atan on [0, 1] as Cephes: lo / hi on [0, 0.66], pi / 4 + atan((lo - hi) / (lo + hi)) above,
 # by a rational approximation in w^2 (relative error below 2.2e-16); _QUARTER_PI_LO is the
-# low part of pi / 4. No table: a lookup does not vectorize (reach._lanes).
+# low part of pi / 4. No table: a lookup does not vectorize (reach.dubins.lanes).
 _ATAN_P = (-8.750608600031904122785e-01, -1.615753718733365076637e01,
            -7.500855792314704667340e01, -1.228866684490136173410e02,
            -6.485021904942025371773e01)
@@ -703,7 +703,7 @@ point_batch = _dispatch(_point_batch)
 
 def warmup() -> None:
     """Compile (or load from cache) every kernel once."""
-    from ._lanes import point_lanes, pose_length_lanes  # it imports this module
+    from reach.dubins.lanes import point_lanes, pose_length_lanes  # it imports this module
     s = np.zeros((1, 3))
     g = np.ones((1, 3))
     r = np.ones(1)

@@ -6,9 +6,9 @@ two configurations are given in (global or the head-on local frame); results are
 
 For Dubins agents C is not the Apollonius-like lobe of the holonomic case: it can have several
 components and holes, horns, and parts beside and behind the defender. Its boundary is
-located on a grid and refined onto the set's edge (:mod:`reach.contour`), never traced by rays
+located on a grid and refined onto the set's edge (:mod:`reach.sets.contour`), never traced by rays
 from one agent; the horns at the two agents, thinner than any grid near their tips, are then
-cut in along the agents' heading rays (:mod:`reach._horn`).
+cut in along the agents' heading rays (:mod:`reach.sets.horns`).
 """
 
 from __future__ import annotations
@@ -21,10 +21,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq, minimize_scalar
 
-from ._horn import cut_horns
-from .contour import Loop, grid_loops
-from .dubins import DubinsTimeField
-from .params import GameParams
+from reach.dubins import DubinsTimeField
+from reach.params import GameParams
+from reach.sets.contour import Loop, grid_loops
+from reach.sets.horns import cut_horns
 
 __all__ = [
     "MAX_GRID_POINTS",

@@ -2,11 +2,11 @@
 
 numba keys the freshness of a cached function on its own source file only (modification
 time and size). A kernel in one file that calls or inlines helpers from another (the lane
-kernels use ``reach._kernels``'s atan2, sincos, mod2pi; the lattice and breach kernels use
+kernels use ``reach.dubins.kernels``'s atan2, sincos, mod2pi; the lattice and breach kernels use
 the Dubins kernels) is loaded stale from the cache after an edit to that other file: the
 edit shows up in one module and not in its callers, until the cache is deleted.
 
-Importing this module (``reach._kernels`` does, before its first decorator, and every
+Importing this module (``reach.dubins.kernels`` does, before its first decorator, and every
 other module with cached kernels imports that one or this one first) puts a locator in
 front of numba's: for functions defined in :data:`KERNEL_SOURCES`, the freshness stamp is
 numba's own together with a digest of the contents of all those files, so an edit to any
@@ -24,15 +24,15 @@ from pathlib import Path
 
 from numba.core import caching
 
-_ROOT = Path(__file__).resolve().parent.parent
+_ROOT = Path(__file__).resolve().parents[2]
 KERNEL_SOURCES = (
-    "reach/_kernels.py",
-    "reach/_lanes.py",
-    "reach/_lattice.py",
-    "reach/breach.py",
-    "reach/guarding.py",
-    "reach/paths.py",
-    "experiments/_contact.py",
+    "reach/dubins/kernels.py",
+    "reach/dubins/lanes.py",
+    "reach/dubins/separation.py",
+    "reach/certify/lattice.py",
+    "reach/certify/breach.py",
+    "reach/game/guarding.py",
+    "reach/dubins/given_length.py",
 )
 """Files (relative to the project root) that define cached kernels; a test checks that
 every cached dispatcher of the packages comes from one of them."""

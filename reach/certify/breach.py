@@ -2,22 +2,22 @@
 
 A breach path runs from the intruder's configuration into the open target disk; it counts
 up to its first entry point (the intruder has breached there). Its certificate margin
-(:mod:`reach.certificate`) over that stretch, when positive, proves that no defender
+(:mod:`reach.certify.certificate`) over that stretch, when positive, proves that no defender
 strategy can capture the intruder before it breaches: the engagement is lost for the
 defender whatever it does. Frame: that of the configurations and the target centre (the
 callers use the head-on local frame, target at the origin).
 
 The search (:func:`breach_search`) scores candidate families with the compiled event
-checks of :mod:`reach._lattice` (exact outside the defender's turning circles, where the
+checks of :mod:`reach.certify.lattice` (exact outside the defender's turning circles, where the
 margin decreases, and at every circle entry; sampled inside), refines the best of each
 family by Nelder-Mead over its continuous parameters, and re-certifies every reported
-path with :func:`reach.certificate.path_margin` (exact along the path):
+path with :func:`reach.certify.certificate.path_margin` (exact along the path):
 
 - ``point``: the intruder's shortest path to a point of the target circle (angle phi);
 - ``pose``: its shortest path to a pose on the target circle (angle phi, heading psi);
 - ``gate``: its shortest path to a pose on a defender turning circle (angle theta,
   heading psi), then its shortest path to a point of the target circle (angle phi);
-- ``lattice``: the lattice paths of a :class:`reach.guaranteed.GuaranteedRegion` that
+- ``lattice``: the lattice paths of a :class:`reach.certify.guaranteed.GuaranteedRegion` that
   enter the target, the best by their running margin;
 - ``field``: the anchor-field paths of that region (a path to an anchor, or the two-leg path
   through an optimized gate pose, then the shortest leg) to points of the target circle
@@ -35,12 +35,17 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import minimize
 
-from . import _kernels as K
-from . import _lattice as KL
-from . import _numba_cache  # noqa: F401  (before the first cache=True kernel)
-from .certificate import Margin, path_margin
-from .dubins import DubinsPath, DubinsTimeField, path_to_point, path_to_pose
-from .params import GameParams
+from reach.certify import lattice as KL
+from reach.certify.certificate import Margin, path_margin
+from reach.dubins import (
+    DubinsPath,
+    DubinsTimeField,
+    jit,  # noqa: F401  (before the first cache=True kernel)
+    path_to_point,
+    path_to_pose,
+)
+from reach.dubins import kernels as K
+from reach.params import GameParams
 
 __all__ = ["BreachCandidate", "BreachSearch", "breach_search", "head_on_breach",
            "truncate_at_disk"]
@@ -461,7 +466,7 @@ def _field_best(region, tc, nu, field_D, xi_D, phi, n_best):
 def head_on_breach(params: GameParams, r: float, lattice=None, **kw) -> BreachSearch:
     """:func:`breach_search` at the head-on engagement with the defender at radius ``r``
     (local frame: target disk of radius r_T at the origin)."""
-    from .engagement import head_on
+    from reach.sets import head_on
 
     e = head_on(params, r)
     return breach_search(e.xi_A_local, e.xi_D_local, DubinsTimeField(params.nu, params.omega_A),

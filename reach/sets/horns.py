@@ -34,7 +34,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from .contour import Loop, bisect_segments
+from reach.sets.contour import Loop, bisect_segments
 
 __all__ = ["cut_horns"]
 
@@ -113,7 +113,7 @@ def cut_horns(region, loops: list[Loop], spacing: float) -> list[Loop]:
     region : DominanceRegion
         Gives ``margin`` (t_D - t_A) and the configurations ``xi_D``, ``xi_A``.
     loops : list of Loop
-        From :func:`reach.contour.grid_loops` on ``region.margin``: C on the left.
+        From :func:`reach.sets.contour.grid_loops` on ``region.margin``: C on the left.
     spacing : float
         Their grid spacing (length): the width from which the edges are bracketed.
     """

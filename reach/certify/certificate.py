@@ -29,8 +29,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import minimize_scalar
 
-from . import _kernels as K
-from .dubins import DubinsPath, DubinsTimeField
+from reach.dubins import DubinsPath, DubinsTimeField
+from reach.dubins import kernels as K
 
 __all__ = [
     "CurvaturePath",

@@ -1,7 +1,7 @@
 """The intruder's guaranteed region G(xi_A, xi_D), by a lattice minimum-time search.
 
 G is the set of points the intruder reaches along a trajectory whose certificate margin
-(:mod:`reach.certificate`) is positive all the way: at every time t of the trajectory the
+(:mod:`reach.certify.certificate`) is positive all the way: at every time t of the trajectory the
 defender's free-heading minimum time to the intruder's position exceeds t, so no defender
 strategy, whatever it knows, can be there at that time. G is a subset of the dominance region
 C = {t_A <= t_D} (at a point of G the intruder arrives at some s >= t_A with s < t_D), and
@@ -10,7 +10,7 @@ run through points the defender reaches first.
 
 Method (frame: that of xi_A and xi_D, e.g. the head-on local frame; lengths, times, rad):
 
-1. **Lattice sweep** (:func:`reach._lattice.lattice_search`). States are (cell, heading):
+1. **Lattice sweep** (:func:`reach.certify.lattice.lattice_search`). States are (cell, heading):
    square cells of side ``spacing`` and ``headings`` exact headings psi_A + k 2 pi / K.
    Motion primitives are the right arc, the straight and the left arc of one length
    ell = arc_bins R_A 2 pi / K (an arc turns by exactly arc_bins heading bins), so every edge
@@ -20,7 +20,7 @@ Method (frame: that of xi_A and xi_D, e.g. the head-on local frame; lengths, tim
    minimum-time search; a primitive is admissible when its certified margin is > 0 (event
    checks: exact outside the defender's turning circles, where the margin strictly
    decreases, and at every circle entry; sampled inside the circles).
-2. **Anchor field** (:func:`reach._lattice.anchor_field`): the margin of the best path made
+2. **Anchor field** (:func:`reach.certify.lattice.anchor_field`): the margin of the best path made
    of a path to an anchor state followed by the intruder's exact shortest leg to p,
    f(p) = max_a min(margin of the path to a, certified margin of the leg a -> p). The anchors
    are the start, every state that has just entered a defender turning circle (the paths
@@ -28,13 +28,13 @@ Method (frame: that of xi_A and xi_D, e.g. the head-on local frame; lengths, tim
    intruder's exact shortest path to the same pose when that one is certified too) and the
    states in the cells around p. Where the sign of f decides the boundary, the gate pose of
    the best gate anchor of each circle is then optimized continuously (Nelder-Mead over the
-   angle on the circle and the heading, :func:`reach._lattice.refine_gate`): the two-leg
+   angle on the circle and the heading, :func:`reach.certify.lattice.refine_gate`): the two-leg
    path start -> gate pose -> p, both legs exact shortest paths. f > 0 is a certificate that
    p is in G (up to the sampled checks inside the circles); the legs remove the lattice's
    time quantization and heading wiggle.
 3. **Boundary**: f is evaluated at the cell centres in a band around the reached cells,
    flood-filled outward while f > 0 and inward while f <= 0, and the loops of {f >= 0} are
-   traced by :func:`reach.contour.grid_loops` on the bilinear interpolant of those values
+   traced by :func:`reach.sets.contour.grid_loops` on the bilinear interpolant of those values
    (vertices at the linear zero of f on each grid edge). ``boundary="cells"`` instead traces
    the reached-cell indicator (vertices half-way between a reached and an unreached centre).
 
@@ -51,20 +51,17 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _lattice as KL
-from .contour import Loop, grid_loops
-from .dominance import ResolutionError, dominance_region
-from .dubins import DubinsPath, DubinsTimeField
-from .engagement import _complement, _runs
-from .params import GameParams
+from reach.certify import lattice as KL
+from reach.dubins import DubinsPath, DubinsTimeField
+from reach.params import GameParams
+from reach.sets.contour import Loop, grid_loops
+from reach.sets.dominance import ResolutionError, dominance_region
 
 __all__ = [
     "DEFAULT_RESOLUTION",
     "MAX_LATTICE_BYTES",
     "GuaranteedRegion",
     "LatticeResolution",
-    "analyze_guaranteed",
-    "guaranteed_engagement_radius",
     "guaranteed_region",
     "head_on_guaranteed",
 ]
@@ -392,7 +389,7 @@ class GuaranteedRegion:
     def path_to_anchor(self, which: int) -> tuple[DubinsPath, tuple[float, float, float]]:
         """The path to an anchor as returned by :meth:`certified_margin` (global anchor
         g >= 0, or lattice state -(s + 2)), and the anchor's pose."""
-        from .dubins import POSE_WORDS
+        from reach.dubins import POSE_WORDS
 
         if which >= 0:
             g = self.anchors
@@ -411,7 +408,7 @@ class GuaranteedRegion:
     def path_to(self, point: ArrayLike) -> tuple[DubinsPath, float]:
         """The anchor-field path to ``point``: path to the best anchor (or refined gate
         pose) + shortest leg, and f there (its certified margin by the kernels' checks)."""
-        from .dubins import path_to_pose
+        from reach.dubins import path_to_pose
 
         p = np.asarray(point, float).reshape(2)
         f, arg, glob = self._field(p[None])
@@ -473,7 +470,7 @@ class GuaranteedRegion:
 
 
 def _window(xi_A, xi_D, field_A, field_D, h):
-    from .dominance import DominanceRegion
+    from reach.sets.dominance import DominanceRegion
 
     reg = DominanceRegion(tuple(xi_A), tuple(xi_D), field_A, field_D)
     b = reg.boundary()
@@ -501,7 +498,7 @@ def _entry_anchors(x, y, parent, margin, dfd):
 
 
 def _global_anchors(xi_A, field_A, dfd, x, y, headings, times, parent, margin):
-    """The global anchors, polished (:func:`reach._lattice.polish`), by decreasing margin."""
+    """The global anchors, polished (:func:`reach.certify.lattice.polish`), by decreasing margin."""
     idx = _entry_anchors(x, y, parent, margin, dfd)
     ax, ay, ap = x[idx], y[idx], headings[idx]
     t, m, w, segs = KL.polish(xi_A[0], xi_A[1], xi_A[2], field_A.radius, field_A.speed, dfd,
@@ -604,7 +601,7 @@ def head_on_guaranteed(
 ) -> GuaranteedRegion:
     """G at the head-on engagement with the defender at radius ``r`` (local frame: target at
     the origin, defender (r, 0, 0), intruder (r + rho_A, 0, pi))."""
-    from .engagement import head_on
+    from reach.sets import head_on
 
     e = head_on(params, r)
     reg = dominance_region(params, e.xi_A_local, e.xi_D_local)
@@ -734,136 +731,3 @@ def _field_loops(region: GuaranteedRegion) -> tuple[list[Loop], int]:
 
 
 # -------------------------------------------------------------------------- r_D* reading
-
-
-def guaranteed_engagement_radius(
-    params: GameParams,
-    resolution: LatticeResolution = DEFAULT_RESOLUTION,
-    region: GuaranteedRegion | None = None,
-    tol: float = 1e-8,
-):
-    """r_D* under the ``guaranteed`` reading: the smallest head-on engagement radius r in
-    [0, r_max] whose guaranteed region G misses the target disk.
-
-    G at radius r is G at radius 0 translated by (r, 0) (both agents move along the axis
-    together; local frame), so one lattice at r = 0 serves every r: the disk of radius r_T
-    about the origin meets G(r) iff the disk about (-r, 0) meets G(0). Each boundary vertex
-    y of G(0) blocks r in [-y1 - w, -y1 + w], w = sqrt(r_T^2 - y2^2), the centre lying in G
-    blocks r, and r_D* is the first free radius; it is then refined on G's boundary by
-    maximizing -y1 + sqrt(r_T^2 - y2^2) with the anchor field (the touching point).
-
-    Parameters
-    ----------
-    params : GameParams
-    resolution : LatticeResolution
-    region : GuaranteedRegion, optional
-        G at the head-on configuration with r = 0 (local frame); computed when not given.
-    tol : float
-        Tolerance of the refinement along the boundary (length).
-
-    Returns
-    -------
-    reach.engagement.EngagementRadius
-        Reading ``guaranteed``; ``closest_point`` is the touching point in the local frame
-        at r_D*; ``feasible_set`` the radii whose G misses the target (ends other than r_D*
-        to the boundary's accuracy).
-    """
-    from .dominance import refine_along_boundary
-    from .engagement import EngagementRadius, r_max
-
-    if region is None:
-        region = head_on_guaranteed(params, 0.0, resolution)
-    rT, rmax = params.r_T, r_max(params)
-    blocked = []
-    for lp in region.loops:
-        if lp.is_hole:
-            continue
-        y = lp.vertices
-        near = np.abs(y[:, 1]) <= rT
-        w = np.sqrt(np.maximum(rT**2 - y[:, 1] ** 2, 0.0))
-        lo, hi = -y[:, 0] - w, -y[:, 0] + w
-        for run in _runs(near):
-            blocked.append((float(lo[run].min()), float(hi[run].max())))
-    h = region.spacing
-    rs = np.arange(0.0, rmax + h, h)
-    centre_in = region.contains(np.stack([-rs, np.zeros_like(rs)], -1))
-    for run in _runs(centre_in):
-        blocked.append((float(rs[run].min()) - h, float(rs[run].max()) + h))
-    free = _complement(blocked, 0.0, rmax)
-    note = ("G from the lattice search with the anchor field "
-            f"({resolution.label()}); certified breaches only")
-    if not free:
-        return EngagementRadius("guaranteed", None, None, None, (),
-                                note + "; no head-on radius in [0, r_max] keeps G off the target")
-    r0 = free[0][0]
-    if r0 == 0.0:
-        t_A = (rmax - 0.0) / params.nu
-        return EngagementRadius("guaranteed", 0.0, t_A, None, tuple(free), note)
-
-    def margin(pt):
-        return float(region.certified_margin(np.asarray(pt, float)[None])[0][0])
-
-    def neg_upper(pt):
-        return -(-pt[0] + math.sqrt(max(rT**2 - pt[1] ** 2, 0.0)))
-
-    best = None
-    for lp in region.loops:
-        y = lp.vertices
-        ok = np.abs(y[:, 1]) <= rT
-        if lp.is_hole or not ok.any():
-            continue
-        u = np.where(ok, -y[:, 0] + np.sqrt(np.maximum(rT**2 - y[:, 1] ** 2, 0.0)), -np.inf)
-        cand = np.flatnonzero(np.abs(u - r0) <= 2 * h + 1e-12)
-        for k in cand[np.argsort(-u[cand])][:1]:
-            p, v = refine_along_boundary(margin, y, int(k), neg_upper, h, tol)
-            if best is None or v < best[1]:
-                best = (p, v)
-    if best is None:
-        best = (np.array([-r0 + rT, 0.0]), -r0)
-    p, v = best
-    r = max(-v, r0)
-    t_A = (rmax - r) / params.nu
-    free = ((r, free[0][1]),) + tuple(free[1:])
-    closest = (float(p[0] + r), float(p[1]))
-    return EngagementRadius("guaranteed", float(r), float(t_A), closest, free, note)
-
-
-def analyze_guaranteed(
-    params: GameParams | None = None,
-    resolution: LatticeResolution = DEFAULT_RESOLUTION,
-    region: GuaranteedRegion | None = None,
-):
-    """The analysis pipeline under the ``guaranteed`` reading of r_D*.
-
-    r_D* is :func:`guaranteed_engagement_radius`: the smallest head-on engagement radius at
-    which the intruder has no certified (open-loop, positive-margin) breach. It is a lower
-    bound on any radius at which the defender can guarantee a capture, and at most the
-    pointwise r_D* (G is a subset of C). The rest of the pipeline is the paper's, unchanged,
-    at that r_D* and t_A*: the capture point solves the paper's capture-point problem on the
-    boundary of C at the engagement (the paper's model of the full-information phase, where
-    the intruder picks where on dC it is met), then the guarding arcs and the Markov chain.
-    Note that at this r_D* C still meets the target (r_D* < pointwise r_D*): the capture
-    point answers "where would the meeting be", not "can the intruder be kept out".
-
-    Returns
-    -------
-    reach.analysis.ReadingResult
-        Reading ``guaranteed``, ``boundary`` the boundary of C at r_D* (local frame).
-    """
-    from .analysis import ReadingResult
-
-    params = GameParams.paper() if params is None else params
-    rad = guaranteed_engagement_radius(params, resolution, region)
-    notes = [
-        "capture point: the paper's capture-point problem on dC at the guaranteed r_D*; "
-        "C meets the target there (only certified breaches count under this reading)"
-    ]
-    if rad.r_D is None:
-        notes.append(f"r_D* undefined: {rad.note}")
-        return ReadingResult("guaranteed", rad, None, None, None, None, None, None, None,
-                             tuple(notes))
-    from .analysis import reading_from_radius
-    from .engagement import head_on
-
-    boundary = head_on(params, rad.r_D).region("local").boundary()
-    return reading_from_radius(params, "guaranteed", rad, boundary, notes)

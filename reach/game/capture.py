@@ -20,11 +20,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .dominance import DominanceBoundary, refine_along_boundary
-from .dubins import length_to_pose
-from .engagement import head_on
-from .guarding import guarding_arc
-from .params import GameParams
+from reach.dubins import length_to_pose
+from reach.game.guarding import guarding_arc
+from reach.params import GameParams
+from reach.sets import head_on
+from reach.sets.dominance import DominanceBoundary, refine_along_boundary
 
 __all__ = ["CapturePoint", "capture_point"]
 

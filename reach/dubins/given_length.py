@@ -16,8 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _kernels as K
-from .dubins import DubinsPath, path_to_pose
+from reach.dubins import kernels as K
+from reach.dubins.shortest import DubinsPath, path_to_pose
 
 __all__ = ["LengthPathResult", "path_of_length"]
 
@@ -113,7 +113,7 @@ def path_of_length(
         With ``path`` None and a message when no family gives the length (some lengths
         just above the shortest are infeasible for a Dubins vehicle).
     """
-    from .params import check_positive_finite
+    from reach.params import check_positive_finite
 
     radius = check_positive_finite("radius", radius)
     if not math.isfinite(length):

@@ -17,9 +17,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _kernels as K
-from .dubins import length_to_pose
-from .params import check_positive_finite
+from reach.dubins import kernels as K
+from reach.dubins import length_to_pose
+from reach.params import check_positive_finite
 
 __all__ = ["GuardingArc", "guarding_arc", "engagement_time"]
 

@@ -2,14 +2,14 @@
 
 Every check is a :class:`Check`: whether it holds, its two sides and the margin (positive
 exactly when it holds), a note, and which later results rest on it. Frames: the head-on
-local frame of :mod:`reach.engagement` (target at the origin, arrival angle 0) for the
+local frame of :mod:`reach.game.engagement` (target at the origin, arrival angle 0) for the
 per-reading checks; the global frame (target at the origin) for the witness of
 Assumption 1 as worded. Lengths in the paper's units, times with the defender's speed 1.
 
 Notation: rho_hat = r_T + rho_T - rho_A, the largest radius from which a defender cannot be
 sensed by an intruder on the TSR boundary circle (radius r_T + rho_T).
 
-The checks, for each reading of r_D* (:data:`reach.engagement.READINGS`; ``<reading>`` is
+The checks, for each reading of r_D* (:data:`reach.game.readings.PAPER_READINGS`; ``<reading>`` is
 ``pointwise`` or ``head_on``):
 
 ``assumption1_head_on_<reading>_disjoint``
@@ -46,7 +46,7 @@ The checks, for each reading of r_D* (:data:`reach.engagement.READINGS`; ``<read
     more than rho_A from the defender) and r_D* <= rho_hat (the engaging intruder, at
     r_D* + rho_A, is not outside the circle): lhs = max(r_D*, r_cap), rhs = rho_hat.
 
-When a capture point is not unique (:class:`reach.capture.CapturePoint` gives ranges), the
+When a capture point is not unique (:class:`reach.game.capture.CapturePoint` gives ranges), the
 checks take the worst case: the capture-radius range of the minimizers for
 ``capture_inside_tsr`` and ``deadlock``, and for ``reset`` the longest return time over every
 capture candidate (a superset of the minimizers, so conservative). When p1* = 0 no capture
@@ -66,12 +66,12 @@ from scipy.optimize import minimize
 from scipy.spatial import ConvexHull, QhullError, cKDTree
 from scipy.stats import qmc
 
-from .analysis import Analysis, ReadingResult, analyze_reading
-from .capture import LEVEL_TOL
-from .dominance import DominanceRegion, ResolutionError, dominance_region
-from .dubins import time_to_point
-from .engagement import READINGS
-from .params import GameParams
+from reach.dubins import time_to_point
+from reach.game.analysis import Analysis, analyze_reading
+from reach.game.capture import LEVEL_TOL
+from reach.game.readings import PAPER_READINGS, ReadingResult
+from reach.params import GameParams
+from reach.sets.dominance import DominanceRegion, ResolutionError, dominance_region
 
 __all__ = [
     "TOUCH_TOL",
@@ -359,7 +359,7 @@ def _capture_states(params: GameParams, rr: ReadingResult):
     """(radii, theta_caps) of the capture configuration(s) and a note; None when undefined.
 
     For a non-unique capture point: every capture candidate (a simultaneous-arrival boundary
-    point of C outside the target and inside the TSR, as in :mod:`reach.capture`), a superset
+    point of C outside the target and inside the TSR, as in :mod:`reach.game.capture`), a superset
     of the minimizers; without the boundary, the box of the minimizers' ranges.
     """
     cap = rr.capture
@@ -701,7 +701,7 @@ def check_assumptions(
     ----------
     params : GameParams
     analysis : Analysis, optional
-        The result of :func:`reach.analysis.analyze` for ``params``; the per-reading checks
+        The result of :func:`reach.game.analysis.analyze` for ``params``; the per-reading checks
         cover the readings it has. When not given, both readings are run here.
     search : SearchOptions, optional
         Effort of the search behind ``assumption1_as_worded``.
@@ -720,7 +720,7 @@ def check_assumptions(
     search = SearchOptions() if search is None else search
     readings: dict[str, ReadingResult | None] = {}
     why: dict[str, str] = {}
-    for name in READINGS if analysis is None else tuple(analysis.readings):
+    for name in PAPER_READINGS if analysis is None else tuple(analysis.readings):
         if analysis is not None:
             readings[name] = analysis.readings[name]
             continue

@@ -1,0 +1,54 @@
+"""Closed-form Dubins shortest paths and the time fields built on them.
+
+Frame: global; a configuration is (x, y, heading), heading in radians from +x,
+counter-clockwise positive; ``radius`` is the minimum turning radius (length).
+
+- :mod:`~reach.dubins.shortest`: shortest lengths and paths to a pose (CSC/CCC) and to a
+  point with free final heading (CS/CC), batched, and the :class:`DubinsPath` object;
+- :mod:`~reach.dubins.time_field`: the :class:`TimeField` contract and the closed-form
+  :class:`DubinsTimeField`;
+- :mod:`~reach.dubins.given_length`: a path of exactly a given length to a pose;
+- :mod:`~reach.dubins.separation`: bounds on the distance between two moving vehicles;
+- :mod:`~reach.dubins.kernels`, :mod:`~reach.dubins.lanes`: the compiled kernels;
+  :mod:`~reach.dubins.jit`: the compiler plumbing (numba's cache).
+"""
+
+from reach.dubins.given_length import LengthPathResult, path_of_length
+from reach.dubins.separation import separation_bounds
+from reach.dubins.shortest import (
+    ANGLE_SNAP,
+    CLIP_TOL,
+    POINT_WORDS,
+    POSE_WORDS,
+    DubinsPath,
+    length_to_point,
+    length_to_pose,
+    path_to_point,
+    path_to_pose,
+    solve_to_point,
+    solve_to_pose,
+    time_to_point,
+    time_to_pose,
+)
+from reach.dubins.time_field import DubinsTimeField, TimeField
+
+__all__ = [
+    "ANGLE_SNAP",
+    "CLIP_TOL",
+    "POINT_WORDS",
+    "POSE_WORDS",
+    "DubinsPath",
+    "DubinsTimeField",
+    "LengthPathResult",
+    "TimeField",
+    "length_to_point",
+    "length_to_pose",
+    "path_of_length",
+    "path_to_point",
+    "path_to_pose",
+    "separation_bounds",
+    "solve_to_point",
+    "solve_to_pose",
+    "time_to_point",
+    "time_to_pose",
+]

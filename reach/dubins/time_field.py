@@ -1,0 +1,105 @@
+"""Time fields: a vehicle's minimum time from a start configuration to points and poses.
+
+:class:`TimeField` is the contract the sets (:mod:`reach.sets`) are built on;
+:class:`DubinsTimeField` satisfies it in closed form and :class:`ocp.OCPTimeField` by
+minimum-time optimal control, so a reachable set or a dominance region built on the OCP
+field is the ground truth for the one built on the closed form. Frame: global; a
+configuration is (x, y, heading), heading in radians from +x, counter-clockwise positive.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from reach.dubins.kernels import point_length
+from reach.dubins.shortest import length_to_point, length_to_pose
+from reach.params import check_positive_finite
+
+__all__ = ["DubinsTimeField", "TimeField"]
+
+
+@runtime_checkable
+class TimeField(Protocol):
+    """What a time field provides (frame: global; lengths, times, radians).
+
+    Attributes
+    ----------
+    speed : float
+        Constant forward speed (length / time).
+    turn_rate : float
+        Turn-rate bound (rad / time).
+    radius : float
+        Minimum turning radius speed / turn_rate (length).
+    """
+
+    speed: float
+    turn_rate: float
+
+    @property
+    def radius(self) -> float: ...
+
+    def __call__(
+        self, start: ArrayLike, points: ArrayLike
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Minimum times to ``points`` (..., 2), free final heading, and the arrival
+        headings (rad)."""
+        ...
+
+    def to_pose(self, start: ArrayLike, goals: ArrayLike) -> NDArray[np.float64]:
+        """Minimum times to the poses ``goals`` (..., 3)."""
+        ...
+
+    def at_point(self, start: tuple[float, float, float], x: float,
+                 y: float) -> tuple[float, float]:
+        """(time, arrival heading) to the one point (x, y)."""
+        ...
+
+
+@dataclass(frozen=True)
+class DubinsTimeField:
+    """Closed-form time field of one vehicle: start + targets -> times, arrival headings.
+
+    The OCP adapter in :mod:`ocp` has the same call shape, so reachable sets and dominance
+    regions can run on either.
+
+    Parameters
+    ----------
+    speed : float
+        Constant forward speed (length / time), > 0.
+    turn_rate : float
+        Turn-rate bound (rad / time), > 0.
+    """
+
+    speed: float
+    turn_rate: float
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "speed", check_positive_finite("speed", self.speed))
+        object.__setattr__(self, "turn_rate", check_positive_finite("turn_rate", self.turn_rate))
+
+    @property
+    def radius(self) -> float:
+        """Minimum turning radius speed / turn_rate (length)."""
+        return self.speed / self.turn_rate
+
+    def __call__(
+        self, start: ArrayLike, points: ArrayLike
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Minimum times to ``points`` (..., 2) and arrival headings, global frame."""
+        L, h = length_to_point(start, points, self.radius)
+        return L / self.speed, h
+
+    def to_pose(self, start: ArrayLike, goals: ArrayLike) -> NDArray[np.float64]:
+        """Minimum times to poses ``goals`` (..., 3)."""
+        return length_to_pose(start, goals, self.radius) / self.speed
+
+    def at_point(
+        self, start: tuple[float, float, float], x: float, y: float
+    ) -> tuple[float, float]:
+        """Scalar fast path of ``__call__``: (time, arrival heading) to the point (x, y)."""
+        L, h = point_length(start[0], start[1], start[2], self.radius, x, y)
+        return L / self.speed, h

@@ -1,0 +1,117 @@
+"""The whole pipeline in one call: r_D*, capture point, guarding arcs, Markov chain.
+
+For each reading of r_D* (:data:`reach.game.readings.READINGS`) the rest of the pipeline is
+run on that reading's r_D* and t_A*, so the effect of the paper's shortcut is visible end to
+end. Frame of every boundary: the head-on local frame at the engagement.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from reach.game.engagement import engagement_radius
+from reach.game.guaranteed_reading import analyze_guaranteed
+from reach.game.pipeline import reading_from_radius
+from reach.game.readings import ReadingResult, normalize_reading, resolve_readings
+from reach.params import GameParams
+from reach.sets.contour import Loop
+from reach.sets.dominance import DominanceBoundary
+from reach.sets.head_on import HeadOnEngagement, head_on
+
+__all__ = ["Analysis", "analyze", "analyze_reading", "base_boundary"]
+
+
+@dataclass(frozen=True)
+class Analysis:
+    """Results of :func:`analyze` for one parameter set.
+
+    Attributes
+    ----------
+    params : GameParams
+        The parameters analysed.
+    readings : dict of str to ReadingResult
+        One result per reading, keyed by the registry's names
+        (:data:`reach.game.readings.READINGS`); ``analysis["head_on"]`` also works.
+    """
+
+    params: GameParams
+    readings: dict[str, ReadingResult]
+
+    def __getitem__(self, reading: str) -> ReadingResult:
+        name = normalize_reading(reading)
+        if name not in self.readings:
+            raise KeyError(f"reading {name!r} was not analysed; this analysis has "
+                           f"{', '.join(self.readings)} (analyze(..., reading='all') has all)")
+        return self.readings[name]
+
+    def __repr__(self) -> str:
+        lines = [f"Analysis({self.params!r},"]
+        lines += [f"  {r!r}," for r in self.readings.values()]
+        return "\n".join(lines) + "\n)"
+
+
+def base_boundary(params: GameParams) -> DominanceBoundary:
+    """C at the head-on configuration with r = 0 (local frame). C at radius r is this set
+    translated by (r, 0), so one boundary serves every reading."""
+    return head_on(params, 0.0).region("local").boundary()
+
+
+def analyze_reading(
+    params: GameParams, reading: str, base: DominanceBoundary | None = None
+) -> ReadingResult:
+    """Run the pipeline for one of the paper's readings (``pointwise`` or ``head-on``).
+
+    Parameters
+    ----------
+    params : GameParams
+    reading : str
+        ``pointwise`` or ``head-on``.
+    base : DominanceBoundary, optional
+        :func:`base_boundary` of ``params``, computed when not given.
+    """
+    reading = normalize_reading(reading)
+    notes = []
+    b0 = base_boundary(params) if base is None else base
+    if reading == "pointwise":
+        rad = engagement_radius(params, "pointwise", boundary=b0)
+    else:
+        rad = engagement_radius(params, reading)
+    if rad.r_D is None:
+        notes.append(f"r_D* undefined: {rad.note}")
+        return ReadingResult.undefined(reading, rad, notes)
+    boundary = _translated(b0, head_on(params, rad.r_D))
+    return reading_from_radius(params, reading, rad, boundary, notes)
+
+
+def _translated(b0: DominanceBoundary, eng: HeadOnEngagement) -> DominanceBoundary:
+    shift = [eng.r, 0.0]
+    loops = tuple(Loop(lp.vertices + shift, lp.residual) for lp in b0.loops)
+    return DominanceBoundary(eng.region("local"), loops, b0.spacing)
+
+
+def analyze(params: GameParams | None = None, reading: str = "both") -> Analysis:
+    """Run the analysis under ``reading``.
+
+    Parameters
+    ----------
+    params : GameParams, optional
+        Default: the paper's simulation values.
+    reading : str
+        'pointwise', 'head-on', 'guaranteed', 'both' (pointwise and head-on, the default:
+        the two readings of the paper's definition) or 'all' (the three; the guaranteed
+        reading runs lattice searches and takes tens of seconds).
+
+    Returns
+    -------
+    Analysis
+    """
+    params = GameParams.paper() if params is None else params
+    names = resolve_readings(reading)
+    b0 = base_boundary(params)
+    out = {}
+    for name in names:
+        if name == "guaranteed":
+            out[name] = analyze_guaranteed(params)
+        else:
+            out[name] = analyze_reading(params, name, b0)
+    return Analysis(params, out)

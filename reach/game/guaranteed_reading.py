@@ -1,0 +1,143 @@
+"""The ``guaranteed`` reading of r_D*: the first head-on radius at which the breach search
+found no certified breach, and the paper's pipeline at that radius.
+
+What is computed is the smallest head-on engagement radius whose guaranteed region G
+(:mod:`reach.certify.guaranteed`, found by a lattice search) misses the target disk: the
+smallest radius at which the search found no certified breach. That is a lower bound on any
+radius at which capture could be guaranteed, not a proof that capture is guaranteed there;
+and the certificates are for point capture (the paper's model). Frame: the head-on local
+frame (:mod:`reach.sets.head_on`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from reach.certify.guaranteed import (
+    DEFAULT_RESOLUTION,
+    GuaranteedRegion,
+    LatticeResolution,
+    head_on_guaranteed,
+)
+from reach.game.engagement import EngagementRadius
+from reach.game.pipeline import reading_from_radius
+from reach.game.readings import ReadingResult
+from reach.params import GameParams
+from reach.sets.dominance import refine_along_boundary
+from reach.sets.free_radii import free_radii, touching_candidates
+from reach.sets.head_on import head_on, r_max
+
+__all__ = ["analyze_guaranteed", "guaranteed_engagement_radius"]
+
+
+def guaranteed_engagement_radius(
+    params: GameParams,
+    resolution: LatticeResolution = DEFAULT_RESOLUTION,
+    region: GuaranteedRegion | None = None,
+    tol: float = 1e-8,
+):
+    """r_D* under the ``guaranteed`` reading: the smallest head-on engagement radius r in
+    [0, r_max] whose guaranteed region G misses the target disk.
+
+    G at radius r is G at radius 0 translated by (r, 0) (both agents move along the axis
+    together; local frame), so one lattice at r = 0 serves every r: the disk of radius r_T
+    about the origin meets G(r) iff the disk about (-r, 0) meets G(0). Each boundary vertex
+    y of G(0) blocks r in [-y1 - w, -y1 + w], w = sqrt(r_T^2 - y2^2), the centre lying in G
+    blocks r, and r_D* is the first free radius; it is then refined on G's boundary by
+    maximizing -y1 + sqrt(r_T^2 - y2^2) with the anchor field (the touching point).
+
+    Parameters
+    ----------
+    params : GameParams
+    resolution : LatticeResolution
+    region : GuaranteedRegion, optional
+        G at the head-on configuration with r = 0 (local frame); computed when not given.
+    tol : float
+        Tolerance of the refinement along the boundary (length).
+
+    Returns
+    -------
+    reach.game.engagement.EngagementRadius
+        Reading ``guaranteed``; ``closest_point`` is the touching point in the local frame
+        at r_D*; ``feasible_set`` the radii whose G misses the target (ends other than r_D*
+        to the boundary's accuracy).
+    """
+    if region is None:
+        region = head_on_guaranteed(params, 0.0, resolution)
+    rT, rmax = params.r_T, r_max(params)
+    h = region.spacing
+    free = free_radii((lp.vertices for lp in region.loops if not lp.is_hole), rT, h,
+                      region.contains, rmax)
+    note = ("G from the lattice search with the anchor field "
+            f"({resolution.label()}); certified breaches only")
+    if not free:
+        return EngagementRadius(reading="guaranteed", r_D=None, t_A=None, closest_point=None,
+                                note=note + "; no head-on radius in [0, r_max] keeps G off "
+                                "the target")
+    r0 = free[0][0]
+    if r0 == 0.0:
+        t_A = (rmax - 0.0) / params.nu
+        return EngagementRadius(reading="guaranteed", r_D=0.0, t_A=t_A, closest_point=None,
+                                feasible_set=tuple(free), note=note)
+
+    def margin(pt):
+        return float(region.certified_margin(np.asarray(pt, float)[None])[0][0])
+
+    def neg_upper(pt):
+        return -(-pt[0] + math.sqrt(max(rT**2 - pt[1] ** 2, 0.0)))
+
+    best = None
+    for lp in region.loops:
+        if lp.is_hole:
+            continue
+        y = lp.vertices
+        for k in touching_candidates(y, rT, r0, h, 1):
+            p, v = refine_along_boundary(margin, y, int(k), neg_upper, h, tol)
+            if best is None or v < best[1]:
+                best = (p, v)
+    if best is None:
+        best = (np.array([-r0 + rT, 0.0]), -r0)
+    p, v = best
+    r = max(-v, r0)
+    t_A = (rmax - r) / params.nu
+    free = ((r, free[0][1]),) + tuple(free[1:])
+    closest = (float(p[0] + r), float(p[1]))
+    return EngagementRadius(reading="guaranteed", r_D=float(r), t_A=float(t_A),
+                            closest_point=closest, feasible_set=free, note=note)
+
+
+def analyze_guaranteed(
+    params: GameParams | None = None,
+    resolution: LatticeResolution = DEFAULT_RESOLUTION,
+    region: GuaranteedRegion | None = None,
+):
+    """The analysis pipeline under the ``guaranteed`` reading of r_D*.
+
+    r_D* is :func:`guaranteed_engagement_radius`: the smallest head-on engagement radius at
+    which the intruder has no certified (open-loop, positive-margin) breach. It is a lower
+    bound on any radius at which the defender can guarantee a capture, and at most the
+    pointwise r_D* (G is a subset of C). The rest of the pipeline is the paper's, unchanged,
+    at that r_D* and t_A*: the capture point solves the paper's capture-point problem on the
+    boundary of C at the engagement (the paper's model of the full-information phase, where
+    the intruder picks where on dC it is met), then the guarding arcs and the Markov chain.
+    Note that at this r_D* C still meets the target (r_D* < pointwise r_D*): the capture
+    point answers "where would the meeting be", not "can the intruder be kept out".
+
+    Returns
+    -------
+    reach.game.analysis.ReadingResult
+        Reading ``guaranteed``, ``boundary`` the boundary of C at r_D* (local frame).
+    """
+    params = GameParams.paper() if params is None else params
+    rad = guaranteed_engagement_radius(params, resolution, region)
+    notes = [
+        "capture point: the paper's capture-point problem on dC at the guaranteed r_D*; "
+        "C meets the target there (only certified breaches count under this reading)"
+    ]
+    if rad.r_D is None:
+        notes.append(f"r_D* undefined: {rad.note}")
+        return ReadingResult.undefined("guaranteed", rad, notes)
+    boundary = head_on(params, rad.r_D).region("local").boundary()
+    return reading_from_radius(params, "guaranteed", rad, boundary, notes)

@@ -1,0 +1,56 @@
+"""The rest of the pipeline once a reading has fixed r_D*: capture point, guarding arcs, chain.
+
+Frame: the head-on local frame at the engagement (:mod:`reach.sets.head_on`); lengths in the
+paper's units, times with the defender's speed 1, angles in radians.
+"""
+
+from __future__ import annotations
+
+import math
+
+from reach.game.capture import capture_point
+from reach.game.engagement import EngagementRadius
+from reach.game.guarding import guarding_arc
+from reach.game.markov import TwoStateChain
+from reach.game.readings import ReadingResult
+from reach.params import GameParams
+from reach.sets.dominance import DominanceBoundary
+
+__all__ = ["reading_from_radius"]
+
+
+def reading_from_radius(
+    params: GameParams,
+    reading: str,
+    rad: EngagementRadius,
+    boundary: DominanceBoundary,
+    notes: list[str] | None = None,
+) -> ReadingResult:
+    """The rest of the pipeline once a reading has fixed r_D* (``rad``, defined): the
+    capture point on ``boundary`` (C at the engagement, local frame), the guarding arcs,
+    p1*, p2* and the chain."""
+    notes = list(notes or [])
+    r_D, t_A = rad.r_D, rad.t_A
+    cap = capture_point(params, r_D, t_A, boundary=boundary)
+    arc0 = guarding_arc((0.0, 0.0, 0.0), r_D, t_A, params.omega_D)
+    p1 = arc0.fraction
+    arc_cap = None
+    p2 = None
+    if cap.unique:
+        arc_cap = guarding_arc((cap.radius, 0.0, -cap.theta_cap), r_D, t_A, params.omega_D)
+        p2 = arc_cap.fraction
+    elif cap.guarding_measure is not None:
+        p2 = cap.guarding_measure / (2 * math.pi)
+        notes.append("p2* is the minimum |theta_G|, attained along a stretch of the boundary "
+                     "(the capture point is not unique)")
+    else:
+        notes.append(f"no capture point: {cap.note}")
+    chain = None
+    if p2 is not None:
+        chain = TwoStateChain(p1, p2)
+    elif p1 == 0.0:
+        chain = TwoStateChain(0.0, 0.0)
+        notes.append("p1* = 0: the chain never leaves S1, so p2* does not matter")
+    return ReadingResult(reading=reading, radius=rad, boundary=boundary, capture=cap,
+                         arc_centre=arc0, arc_capture=arc_cap, p1=p1, p2=p2, chain=chain,
+                         notes=tuple(notes))

@@ -1,0 +1,105 @@
+"""Engagement radii at which a set, moved along the head-on axis, misses the target disk.
+
+Frame: the head-on local frame at r = 0 (:mod:`reach.sets.head_on`). A set S(r) = S_0 +
+(r, 0) (the dominance region C, or the guaranteed region G) meets the target disk of radius
+r_T about the origin iff the disk about (-r, 0) meets S_0: iff it meets a boundary point of
+S_0, or its centre lies in S_0. A boundary vertex y blocks r in [-y1 - w, -y1 + w] with
+w = sqrt(r_T^2 - y2^2); the first radius left free is the set's engagement radius, refined
+on the boundary by maximizing :func:`disk_reach`. Used by the pointwise and the guaranteed
+readings of r_D*.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["disk_reach", "free_radii", "interval_complement", "touching_candidates", "true_runs"]
+
+
+def true_runs(mask: NDArray[np.bool_]) -> list[NDArray[np.intp]]:
+    """Index arrays of the maximal runs of True in ``mask`` (not cyclic)."""
+    idx = np.flatnonzero(mask)
+    if idx.size == 0:
+        return []
+    cuts = np.flatnonzero(np.diff(idx) > 1) + 1
+    return np.split(idx, cuts)
+
+
+def interval_complement(intervals, lo: float, hi: float) -> list[tuple[float, float]]:
+    """[lo, hi] minus the union of closed ``intervals``, as sorted (a, b) pairs."""
+    out = []
+    cur = lo
+    for a, b in sorted(intervals):
+        if a > cur:
+            out.append((cur, min(a, hi)))
+        cur = max(cur, b)
+        if cur >= hi:
+            break
+    if cur < hi:
+        out.append((cur, hi))
+    return [(a, b) for a, b in out if b > a]
+
+
+def disk_reach(y: NDArray[np.float64], r_T: float) -> NDArray[np.float64]:
+    """-y1 + sqrt(r_T^2 - y2^2): the largest r at which the target disk still touches the
+    point y of S_0 (length; meaningful where |y2| <= r_T)."""
+    return -y[..., 0] + np.sqrt(np.maximum(r_T**2 - y[..., 1] ** 2, 0.0))
+
+
+def free_radii(
+    vertex_loops: Iterable[NDArray[np.float64]],
+    r_T: float,
+    spacing: float,
+    contains: Callable[[NDArray[np.float64]], NDArray[np.bool_]],
+    r_max: float,
+) -> list[tuple[float, float]]:
+    """The radii in [0, r_max] at which S(r) misses the target disk, as sorted intervals.
+
+    Parameters
+    ----------
+    vertex_loops : iterable of (n, 2) arrays
+        Boundary vertices of S_0 (local frame at r = 0), loop by loop.
+    r_T : float
+        Target radius (length).
+    spacing : float
+        Grid spacing of the boundary (length): the centre test is sampled at this step and
+        each centre-in run is widened by it.
+    contains : callable
+        Membership of S_0 for (m, 2) points.
+    r_max : float
+        Largest engagement radius (length).
+    """
+    blocked = []
+    for y in vertex_loops:
+        near = np.abs(y[:, 1]) <= r_T
+        if not near.any():
+            continue
+        # consecutive runs of blocking vertices give one interval each (a continuous curve
+        # piece blocks an interval of r)
+        w = np.sqrt(np.maximum(r_T**2 - y[:, 1] ** 2, 0.0))
+        lo, hi = -y[:, 0] - w, -y[:, 0] + w
+        for run in true_runs(near):
+            blocked.append((float(lo[run].min()), float(hi[run].max())))
+    h = spacing
+    rs = np.arange(0.0, r_max + h, h)
+    centre_in = contains(np.stack([-rs, np.zeros_like(rs)], axis=-1))
+    for run in true_runs(centre_in):
+        blocked.append((float(rs[run].min()) - h, float(rs[run].max()) + h))
+    return interval_complement(blocked, 0.0, r_max)
+
+
+def touching_candidates(
+    y: NDArray[np.float64], r_T: float, r0: float, spacing: float, count: int
+) -> NDArray[np.intp]:
+    """Indices of the (at most ``count``) vertices of one loop whose :func:`disk_reach` is
+    within two grid spacings of the first free radius ``r0``, best first: the starts of the
+    refinement of r_D* along the boundary."""
+    ok = np.abs(y[:, 1]) <= r_T
+    if not ok.any():
+        return np.empty(0, np.intp)
+    u = np.where(ok, disk_reach(y, r_T), -np.inf)
+    cand = np.flatnonzero(np.abs(u - r0) <= 2 * spacing + 1e-12)
+    return cand[np.argsort(-u[cand])][:count]

@@ -1,0 +1,100 @@
+"""Behaviour pinned across refactorings: today's CLI output equals the stored golden output.
+
+The golden files (``tests/data/golden``, see its README) were written once by the code
+before the restructuring of ``reach`` into layers; every number must agree to 1e-9
+(relative, absolute below 1), every string and flag exactly; wall-clock timings are skipped.
+This proves the refactoring changed no result; it proves nothing about correctness.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+GOLDEN = Path(__file__).resolve().parents[1] / "data" / "golden"
+PARAMS = {
+    "paper": [],
+    "A": ["--nu", "0.6", "--omega-A", "1.0", "--omega-D", "0.8"],
+    "B": ["--r-T", "5", "--rho-T", "15", "--rho-A", "2", "--nu", "0.9", "--omega-A", "2",
+          "--omega-D", "0.3"],
+}
+TIMINGS = {"wall_time", "median_solve_time", "median_seed_time", "build_time", "timings"}
+TOL = 1e-9
+
+
+def run(*args: str, ok=(0,)) -> dict:
+    proc = subprocess.run([sys.executable, "-m", "experiments.cli", *args, "--json"],
+                          capture_output=True, text=True, timeout=900)
+    assert proc.returncode in ok, proc.stderr
+    return json.loads(proc.stdout)
+
+
+def golden(name: str) -> dict:
+    return json.loads((GOLDEN / f"{name}.json").read_text())
+
+
+def assert_same(new, old, path="$"):
+    """``new`` has every key of ``old`` with the same value (numbers to TOL); extra keys of
+    ``new`` are allowed (results may grow)."""
+    if isinstance(old, dict):
+        assert isinstance(new, dict), path
+        for k, v in old.items():
+            if k in TIMINGS:
+                continue
+            assert k in new, f"{path}.{k} missing"
+            assert_same(new[k], v, f"{path}.{k}")
+    elif isinstance(old, list):
+        assert isinstance(new, list) and len(new) == len(old), f"{path}: length"
+        for i, (a, b) in enumerate(zip(new, old, strict=True)):
+            assert_same(a, b, f"{path}[{i}]")
+    elif isinstance(old, bool) or old is None or isinstance(old, str):
+        assert new == old, f"{path}: {new!r} != {old!r}"
+    elif isinstance(old, int | float):
+        assert isinstance(new, int | float) and not isinstance(new, bool), path
+        assert math.isclose(new, old, rel_tol=TOL, abs_tol=TOL), f"{path}: {new!r} != {old!r}"
+    else:  # pragma: no cover
+        raise TypeError(f"{path}: {type(old)}")
+
+
+def test_assert_same_can_fail():
+    with pytest.raises(AssertionError):
+        assert_same({"a": [1.0, 2.0]}, {"a": [1.0, 2.0 + 1e-6]})
+    with pytest.raises(AssertionError):
+        assert_same({"a": "x"}, {"a": "y", "b": 1})
+
+
+@pytest.mark.parametrize("which", sorted(PARAMS))
+def test_analyze_paper_readings_unchanged(which):
+    new = run("analyze", *PARAMS[which])
+    old = golden(f"analyze_{which}")
+    old["readings"] = {k: v for k, v in old["readings"].items() if k != "guaranteed"}
+    assert_same(new, old)
+
+
+@pytest.mark.slow
+def test_analyze_guaranteed_reading_unchanged():
+    new = run("analyze", "--reading", "guaranteed")
+    assert_same(new["readings"]["guaranteed"], golden("analyze_paper")["readings"]["guaranteed"])
+
+
+@pytest.mark.parametrize("which", sorted(PARAMS))
+def test_check_unchanged(which):
+    assert_same(run("check", *PARAMS[which], ok=(0, 1)), golden(f"check_{which}"))
+
+
+def test_three_arrival_simulation_unchanged():
+    assert_same(run("simulate"), golden("simulate_paper"))
+
+
+def test_validate_30_unchanged():
+    assert_same(run("validate", "--n", "30", "--seed", "0"), golden("validate_30"))
+
+
+@pytest.mark.slow
+def test_guaranteed_unchanged():
+    assert_same(run("guaranteed"), golden("guaranteed_paper"))
