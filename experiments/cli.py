@@ -268,7 +268,7 @@ def _add_simulate(sub) -> None:
 def _run_simulate(args) -> int:
     import numpy as np
 
-    from experiments.simulate import simulate
+    from experiments.simulation.simulate import simulate
 
     params = params_from_args(args)
     if args.n is not None:
@@ -277,7 +277,7 @@ def _run_simulate(args) -> int:
         arrivals = args.arrivals if args.arrivals is not None else [1.1, 0.2, -2.0]
     sim = simulate(arrivals, params, args.reading, capture_side=args.side, seed=args.seed)
     if args.plot:
-        from experiments.outputs import atomic_write
+        from experiments.io import atomic_write
         from paper_figures.plots import plot_simulation
 
         atomic_write(args.plot, lambda tmp: plot_simulation(sim, tmp))
@@ -319,13 +319,13 @@ def _add_montecarlo(sub) -> None:
 def _run_montecarlo(args) -> int:
     import numpy as np
 
-    from experiments.montecarlo import run_montecarlo
+    from experiments.simulation.montecarlo import run_montecarlo
 
     params = params_from_args(args)
     mc = run_montecarlo(params, args.reading, args.trials, args.arrivals, args.seed,
                         args.mode, args.workers, progress=sys.stderr.isatty())
     if args.plot:
-        from experiments.outputs import atomic_write
+        from experiments.io import atomic_write
         from paper_figures.plots import plot_montecarlo
 
         atomic_write(args.plot, lambda tmp: plot_montecarlo(mc, tmp))
@@ -361,8 +361,8 @@ def _add_validate(sub) -> None:
 
 
 def _run_validate(args) -> int:
-    from experiments.outputs import atomic_write
-    from experiments.validate import (
+    from experiments.io import atomic_write
+    from experiments.studies.validate import (
         format_report,
         report_to_json,
         run_validation,
@@ -394,7 +394,7 @@ def _add_bench(sub) -> None:
 
 
 def _run_bench(args) -> int:
-    from experiments.bench import main as bench_main
+    from experiments.studies.bench import main as bench_main
 
     return bench_main(["--quick"] if args.quick else [])
 
@@ -444,7 +444,7 @@ def _add_sweep(sub) -> None:
 
 
 def _run_sweep(args) -> int:
-    from experiments.sweep import SweepSpec, run_sweep
+    from experiments.studies.sweep import SweepSpec, run_sweep
 
     axes = [_axis(a) for a in args.axes]
     names = [n for n, _ in axes]
@@ -499,14 +499,14 @@ def _add_guaranteed(sub) -> None:
 
 
 def _run_guaranteed(args) -> int:
-    from experiments.guaranteed import format_report, report_to_json, run_guaranteed
+    from experiments.studies.guaranteed import format_report, report_to_json, run_guaranteed
 
     params = params_from_args(args)
     if args.r is not None and args.r < 0:
         raise UsageError(f"--r must be >= 0, got {args.r}")
     rep = run_guaranteed(params, args.r, with_radius=not args.no_radius)
     if args.plot:
-        from experiments.outputs import atomic_write
+        from experiments.io import atomic_write
         from paper_figures.guaranteed_plot import plot_guaranteed
 
         atomic_write(args.plot, lambda tmp: plot_guaranteed(rep, tmp))

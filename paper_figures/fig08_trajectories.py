@@ -2,7 +2,7 @@
 
 Arrivals phi = 1.1, 0.2, -2 rad (Section "Simulation Results"), the defender starting at the
 target centre heading 0, the counter-clockwise capture point (the paper's choice), played by
-the trajectory simulator (:func:`experiments.simulate.simulate`) on the analysis of each
+the trajectory simulator (:func:`experiments.simulation.simulate.simulate`) on the analysis of each
 reading. Defender per game in blue, teal, cyan; intruders in red, purple, orange; time
 labels t_0 (intruder appears), t_A* (engagement), t_cap (capture) and t_b (breach).
 
@@ -19,7 +19,7 @@ import math
 import textwrap
 from pathlib import Path
 
-from experiments.simulate import simulate
+from experiments.simulation.simulate import simulate
 
 from . import _common
 from . import style as S

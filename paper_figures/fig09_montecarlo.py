@@ -1,7 +1,7 @@
 """Fig. 9: Monte Carlo, capture percentage vs number of arrivals, one panel per reading.
 
 The paper's experiment: 100 trials of 200 uniformly random arrivals each, every game played by
-the trajectory simulator (:func:`experiments.montecarlo.run_montecarlo`, mode
+the trajectory simulator (:func:`experiments.simulation.montecarlo.run_montecarlo`, mode
 ``trajectory``, seed 0). Grey: each trial's cumulative capture percentage; magenta: their
 empirical mean; cyan: the chain's expected percentage(n) (start-of-game indexing,
 :mod:`reach.game.markov`); dashed: percentage(inf). ``quick`` runs 12 trials of 40 arrivals.
@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from experiments.montecarlo import run_montecarlo
+from experiments.simulation.montecarlo import run_montecarlo
 
 from . import _common
 from . import style as S

@@ -1,6 +1,6 @@
 """Figure of one engagement's guaranteed region G (``dubins-defense guaranteed --plot``).
 
-Reads an :class:`experiments.guaranteed.GuaranteedReport`; recomputes nothing. Head-on local
+Reads an :class:`experiments.studies.guaranteed.GuaranteedReport`; recomputes nothing. Head-on local
 frame: the target disk at the origin, the defender at (r, 0) heading +x, the intruder at
 (r + rho_A, 0) heading -x. Drawn: C's boundary (black) and its fill, G (green fill, dark
 green boundary), the target disk, the defender's turning circles, both agents, and the best
@@ -16,7 +16,7 @@ import numpy as np
 from matplotlib.patches import Circle, PathPatch  # noqa: E402
 from matplotlib.path import Path as MPath  # noqa: E402
 
-from experiments.outputs import atomic_write  # noqa: E402
+from experiments.io import atomic_write  # noqa: E402
 
 from . import style  # noqa: F401  (selects the Agg backend first)
 from .style import (
@@ -50,7 +50,7 @@ def _patch(loops, **kw):
 
 
 def plot_guaranteed(report, path: str | Path) -> Path:
-    """Draw ``report`` (a :class:`experiments.guaranteed.GuaranteedReport`) to ``path``.
+    """Draw ``report`` (a :class:`experiments.studies.guaranteed.GuaranteedReport`) to ``path``.
 
     The format follows the suffix (png, pdf, svg); the file is written atomically.
     """

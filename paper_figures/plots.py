@@ -245,7 +245,7 @@ def _pieces_xy(pieces, step):
 
 def draw_simulation(ax, sim, *, label_games: int = 3, legend_games: int = 6,
                     step: float = 0.05, legend: bool = True, title: bool = True):
-    """Trajectories of a :class:`experiments.simulate.Simulation` (global frame).
+    """Trajectories of a :class:`experiments.simulation.simulate.Simulation` (global frame).
 
     Defender per game in blue, teal, cyan; intruders in red, purple, orange (cycled); the
     target and the TSR boundary; time labels t_0 (intruder appears), t_A* (engagement),

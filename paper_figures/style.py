@@ -15,7 +15,7 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
 
-from experiments.outputs import atomic_write  # noqa: E402
+from experiments.io import atomic_write  # noqa: E402
 
 __all__ = [
     "C_EDGE",

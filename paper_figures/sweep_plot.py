@@ -1,6 +1,6 @@
 """Heatmaps of a two-axis parameter sweep, hatched where an assumption check fails.
 
-Reads a :class:`experiments.sweep.SweepResult`; recomputes nothing.
+Reads a :class:`experiments.studies.sweep.SweepResult`; recomputes nothing.
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from experiments.outputs import atomic_write  # noqa: E402
+from experiments.io import atomic_write  # noqa: E402
 
 __all__ = ["plot_heatmaps"]
 

@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from experiments.bench import (
+from experiments.studies.bench import (
     FAR_SIDE,
     NEAR_SIDE,
     BenchReport,

@@ -1,4 +1,4 @@
-"""Tests for experiments.montecarlo: both modes against the Markov analysis; seeding."""
+"""Tests for experiments.simulation.montecarlo: both modes against the Markov analysis; seeding."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from experiments.montecarlo import _uniforms, run_montecarlo
+from experiments.simulation.montecarlo import _uniforms, run_montecarlo
 from reach.game.analysis import analyze
 from reach.game.markov import outcomes_from_uniforms
 from reach.params import GameParams

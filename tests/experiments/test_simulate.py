@@ -1,4 +1,4 @@
-"""Tests for experiments.simulate: the paper's Algorithm 1 with exact trajectories.
+"""Tests for experiments.simulation.simulate: the paper's Algorithm 1 with exact trajectories.
 
 The trajectories are checked independently of the simulator's own checks: every Piece is
 re-integrated here in closed form (:func:`_pose_at`, no call into :mod:`reach`) and sampled
@@ -14,7 +14,7 @@ import math
 import numpy as np
 import pytest
 
-from experiments.simulate import _first_crossing, simulate
+from experiments.simulation.simulate import _first_crossing, simulate
 from reach.game.analysis import analyze
 from reach.params import GameParams
 
@@ -512,7 +512,7 @@ def test_first_crossing_smooth_against_brute_force():
 
 # ------------------------------------------------------------------- _Separation bounds
 def _random_piece(rng, t_lo, t_hi):
-    from experiments.simulate import Piece
+    from experiments.simulation.simulate import Piece
     from reach.dubins import DubinsPath
 
     word = "".join(rng.choice(list("LSR"), size=int(rng.integers(1, 4))))
@@ -526,7 +526,7 @@ def _random_piece(rng, t_lo, t_hi):
 def test_separation_bounds_are_lower_bounds_of_the_exact_distance():
     """Each interval bound is below the distance sampled densely with the independent
     integrator, on random motions that start, turn, switch and stop inside the window."""
-    from experiments.simulate import _Separation
+    from experiments.simulation.simulate import _Separation
 
     rng = np.random.default_rng(23)
     tight = 0
@@ -553,7 +553,7 @@ def test_separation_bounds_are_lower_bounds_of_the_exact_distance():
 def test_separation_certifies_an_approach_to_contact_in_one_pass():
     """Head-on approach to distance exactly rho at the window end (the engagement): the
     expansion bound proves no earlier contact from the first 257 samples."""
-    from experiments.simulate import Piece, _Separation
+    from experiments.simulation.simulate import Piece, _Separation
     from reach.dubins import DubinsPath
 
     d = Piece(0.0, 1.0, DubinsPath((0.0, 0.0, 0.0), 2.0, "S", (10.0,)))

@@ -12,7 +12,7 @@ import time
 
 import pytest
 
-from experiments.sweep import SweepSpec, evaluate_point, point_key, run_sweep
+from experiments.studies.sweep import SweepSpec, evaluate_point, point_key, run_sweep
 
 # a small grid, head-on reading only and no checks, so a point costs well under a second
 SPEC = SweepSpec((("nu", (0.7, 0.8)), ("omega_D", (0.45, 0.5))), (("rho_A", 3.0),),
@@ -80,7 +80,7 @@ def test_interrupted_sweep_resumes_to_the_same_table(local_run, tmp_path):
     """Kill a sweep after its first point lands; the rerun finishes with the same table."""
     out = tmp_path / "sweep_killed"
     script = textwrap.dedent(f"""
-        from experiments.sweep import SweepSpec, run_sweep
+        from experiments.studies.sweep import SweepSpec, run_sweep
         spec = SweepSpec({SPEC.axes!r}, {SPEC.fixed!r}, {SPEC.readings!r}, checks=False)
         run_sweep(spec, {str(out)!r}, workers=1)
     """)

@@ -4,7 +4,13 @@ from __future__ import annotations
 
 import json
 
-from experiments.validate import KINDS, format_report, report_to_json, run_validation, write_csv
+from experiments.studies.validate import (
+    KINDS,
+    format_report,
+    report_to_json,
+    run_validation,
+    write_csv,
+)
 
 
 def test_small_validation_run(tmp_path):

@@ -57,8 +57,8 @@ def test_make_all_rejects_unknown_figure(tmp_path):
 
 def test_cli_plot_functions(tmp_path, cache):
     """The two names the CLI imports draw a Simulation and a MonteCarloResult to any suffix."""
-    from experiments.montecarlo import run_montecarlo
-    from experiments.simulate import simulate
+    from experiments.simulation.montecarlo import run_montecarlo
+    from experiments.simulation.simulate import simulate
     from paper_figures import _common
     from paper_figures.plots import plot_montecarlo, plot_simulation
 

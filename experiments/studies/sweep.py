@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
-from experiments.outputs import atomic_write, process_pool
+from experiments.io import atomic_write, process_pool
 
 __all__ = ["SweepResult", "SweepSpec", "evaluate_point", "run_sweep"]
 

@@ -1,6 +1,6 @@
 """Throughput of the closed-form Dubins core against OMPL, all figures from one run.
 
-Run as ``python -m experiments.bench [--quick]`` (``--quick``: 10^5 pairs and points).
+Run as ``python -m experiments.studies.bench [--quick]`` (``--quick``: 10^5 pairs and points).
 Every figure is measured in the same process, one after the other, so the ratios compare
 runs under the same machine load; the load average (:func:`os.getloadavg`) is recorded
 before and after so a reader can judge the noise.
@@ -648,8 +648,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     unknown = [a for a in argv if a != "--quick"]
     if unknown:
-        print(f"experiments.bench: error: unknown argument {unknown[0]!r} "
-              "(usage: python -m experiments.bench [--quick])", file=sys.stderr)
+        print(f"experiments.studies.bench: error: unknown argument {unknown[0]!r} "
+              "(usage: python -m experiments.studies.bench [--quick])", file=sys.stderr)
         return 2
     sizes = QUICK_SIZES if "--quick" in argv else {}
     print(format_bench(run_benchmarks(**sizes)))

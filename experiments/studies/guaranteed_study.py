@@ -20,7 +20,7 @@ indicator's contour; timing without the boundary step) and ``field`` (with the a
 field and its traced boundary, :mod:`reach.certify.guaranteed`).
 
 ``run_study`` returns a :class:`GuaranteedStudy`; ``format_study`` prints the tables.
-``python -m experiments.guaranteed_study [--quick]`` runs the paper's engagement.
+``python -m experiments.studies.guaranteed_study [--quick]`` runs the paper's engagement.
 """
 
 from __future__ import annotations
@@ -325,7 +325,7 @@ def main(argv=None) -> int:
         import json
         from pathlib import Path
 
-        from experiments.outputs import atomic_write
+        from experiments.io import atomic_write
 
         atomic_write(Path(a.json), lambda p: p.write_text(json.dumps(study_to_json(st),
                                                                      indent=1)))

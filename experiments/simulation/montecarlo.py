@@ -5,7 +5,7 @@ arrival uniforms u (arrival angle phi = -pi + 2 pi u), so the results do not dep
 number of workers. Two modes:
 
 - ``trajectory``: every game is played by the trajectory simulator
-  (:mod:`experiments.simulate`);
+  (:mod:`experiments.simulation.simulate`);
 - ``chain``: the two-state chain is sampled directly (capture iff u < p of the state).
 """
 
@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from experiments.outputs import process_pool
+from experiments.io import process_pool
 from reach.game import ReadingResult, analyze
 from reach.game.markov import outcomes_from_uniforms
 from reach.params import GameParams
@@ -99,7 +99,7 @@ def _uniforms(seed: int, trials: int, arrivals: int) -> list[NDArray[np.float64]
 def _trajectory_trials(args) -> tuple[NDArray[np.bool_], int]:
     """Worker: play the trials whose uniforms are given; returns captures and violations."""
     params, reading, result, us = args
-    from experiments.simulate import simulate
+    from experiments.simulation.simulate import simulate
 
     caps = np.zeros((len(us), len(us[0]) if us else 0), dtype=bool)
     viol = 0

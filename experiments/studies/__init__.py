@@ -1,0 +1,2 @@
+"""Studies: closed forms against the OCPs (validate), parameter sweeps, the guaranteed region
+and its convergence study, and the benchmark against OMPL."""
