@@ -39,7 +39,7 @@ Method (frame: that of xi_A and xi_D, e.g. the head-on local frame; lengths, tim
    the reached-cell indicator (vertices half-way between a reached and an unreached centre).
 
 Resolution is a parameter (:class:`LatticeResolution`); the error of the boundary and its
-convergence are measured against the path-constrained OCP by ``experiments.guaranteed``.
+convergence are measured against the path-constrained OCP by ``experiments.studies.guaranteed``.
 """
 
 from __future__ import annotations
@@ -133,7 +133,7 @@ class LatticeResolution:
 
 DEFAULT_RESOLUTION = LatticeResolution(spacing=0.05, headings=32)
 """The default: on the paper's engagement ~5 s, boundary within 0.0014 of the OCP's at 90 %
-of the probed points (``experiments.guaranteed_study``)."""
+of the probed points (``experiments.studies.guaranteed_study``)."""
 
 
 @dataclass(frozen=True, eq=False)

@@ -3,7 +3,8 @@
 Frame: the head-on local frame (:mod:`reach.sets.head_on`) unless a function says global;
 lengths in the paper's units, times with the defender's speed 1, angles in radians.
 
-- :mod:`~reach.game.readings`: the registry of readings and :class:`ReadingResult`;
+- :mod:`~reach.game.readings`: the registry of readings; :mod:`~reach.game.reading_result`:
+  :class:`ReadingResult`, everything under one reading;
 - :mod:`~reach.game.engagement`: r_D* under the ``pointwise`` and ``head-on`` readings;
 - :mod:`~reach.game.guaranteed_reading`: r_D* under the ``guaranteed`` reading;
 - :mod:`~reach.game.capture`: the intruder's capture-point problem;
@@ -40,18 +41,24 @@ from reach.game.markov import (
     sample_chain,
 )
 from reach.game.pipeline import reading_from_radius
+from reach.game.reading_result import ReadingResult
 from reach.game.readings import (
+    GUARANTEED,
+    HEAD_ON,
     PAPER_READINGS,
+    POINTWISE,
     READING_GROUPS,
     READINGS,
-    ReadingResult,
     normalize_reading,
     resolve_readings,
 )
 
 __all__ = [
+    "GUARANTEED",
+    "HEAD_ON",
     "INDEXINGS",
     "PAPER_READINGS",
+    "POINTWISE",
     "READINGS",
     "READING_GROUPS",
     "TOUCH_TOL",

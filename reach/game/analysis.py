@@ -12,7 +12,8 @@ from dataclasses import dataclass
 from reach.game.engagement import engagement_radius
 from reach.game.guaranteed_reading import analyze_guaranteed
 from reach.game.pipeline import reading_from_radius
-from reach.game.readings import ReadingResult, normalize_reading, resolve_readings
+from reach.game.reading_result import ReadingResult
+from reach.game.readings import GUARANTEED, POINTWISE, normalize_reading, resolve_readings
 from reach.params import GameParams
 from reach.sets.contour import Loop
 from reach.sets.dominance import DominanceBoundary
@@ -72,8 +73,8 @@ def analyze_reading(
     reading = normalize_reading(reading)
     notes = []
     b0 = base_boundary(params) if base is None else base
-    if reading == "pointwise":
-        rad = engagement_radius(params, "pointwise", boundary=b0)
+    if reading == POINTWISE:
+        rad = engagement_radius(params, POINTWISE, boundary=b0)
     else:
         rad = engagement_radius(params, reading)
     if rad.r_D is None:
@@ -110,7 +111,7 @@ def analyze(params: GameParams | None = None, reading: str = "both") -> Analysis
     b0 = base_boundary(params)
     out = {}
     for name in names:
-        if name == "guaranteed":
+        if name == GUARANTEED:
             out[name] = analyze_guaranteed(params)
         else:
             out[name] = analyze_reading(params, name, b0)

@@ -69,7 +69,8 @@ from scipy.stats import qmc
 from reach.dubins import time_to_point
 from reach.game.analysis import Analysis, analyze_reading
 from reach.game.capture import LEVEL_TOL
-from reach.game.readings import PAPER_READINGS, ReadingResult
+from reach.game.reading_result import ReadingResult
+from reach.game.readings import PAPER_READINGS
 from reach.params import GameParams
 from reach.sets.dominance import DominanceRegion, ResolutionError, dominance_region
 

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
+from reach.game.readings import HEAD_ON, POINTWISE, normalize_reading
 from reach.params import GameParams
 from reach.sets.dominance import DominanceBoundary, ResolutionError, refine_along_boundary
 from reach.sets.free_radii import free_radii, touching_candidates
@@ -65,16 +66,17 @@ class EngagementRadius:
 
 
 def engagement_radius(
-    params: GameParams, reading: str = "pointwise", boundary: DominanceBoundary | None = None
+    params: GameParams, reading: str = POINTWISE, boundary: DominanceBoundary | None = None
 ) -> EngagementRadius:
     """r_D* under ``reading`` (see the module docstring).
 
     ``boundary``, for the pointwise reading, is the boundary of C at the head-on
     configuration with r = 0 (local frame); it is computed when not given.
     """
-    if reading in ("head-on", "head_on"):
+    reading = normalize_reading(reading)
+    if reading == HEAD_ON:
         return _head_on_radius(params)
-    if reading == "pointwise":
+    if reading == POINTWISE:
         return _pointwise_radius(params, boundary)
     raise ValueError(f"reading must be 'pointwise' or 'head-on' here, got {reading!r} "
                      "(the guaranteed reading is reach.game.guaranteed_engagement_radius)")
@@ -88,9 +90,9 @@ def _head_on_radius(params: GameParams) -> EngagementRadius:
     r = params.r_T - s
     note = "keeps only the straight head-on meeting point out of the target"
     if not 0.0 <= r <= r_max(params):
-        return EngagementRadius(reading="head-on", r_D=None, t_A=None, closest_point=None,
+        return EngagementRadius(reading=HEAD_ON, r_D=None, t_A=None, closest_point=None,
                                 note=note + "; outside [0, r_max]")
-    return EngagementRadius(reading="head-on", r_D=r, t_A=time_to_engagement(params, r),
+    return EngagementRadius(reading=HEAD_ON, r_D=r, t_A=time_to_engagement(params, r),
                             closest_point=(params.r_T, 0.0), note=note)
 
 
@@ -104,12 +106,12 @@ def _pointwise_radius(params: GameParams, boundary: DominanceBoundary | None) ->
     note = "computed over all of C, exact Dubins times"
     if not free:
         return EngagementRadius(
-            reading="pointwise", r_D=None, t_A=None, closest_point=None,
+            reading=POINTWISE, r_D=None, t_A=None, closest_point=None,
             note=note + "; no head-on engagement radius in [0, r_max] keeps C off the target",
         )
     r0 = free[0][0]
     if r0 == 0.0:
-        return EngagementRadius(reading="pointwise", r_D=0.0,
+        return EngagementRadius(reading=POINTWISE, r_D=0.0,
                                 t_A=time_to_engagement(params, 0.0), closest_point=None,
                                 feasible_set=tuple(free), note=note)
 
@@ -135,7 +137,7 @@ def _pointwise_radius(params: GameParams, boundary: DominanceBoundary | None) ->
         raise RuntimeError(f"pointwise r_D*: refinement moved {r0} to {r}; boundary too coarse")
     free = ((r, free[0][1]),) + tuple(free[1:])
     closest = (float(p[0] + r), float(p[1]))
-    return EngagementRadius(reading="pointwise", r_D=r, t_A=time_to_engagement(params, r),
+    return EngagementRadius(reading=POINTWISE, r_D=r, t_A=time_to_engagement(params, r),
                             closest_point=closest, feasible_set=free, note=note)
 
 

@@ -23,7 +23,8 @@ from reach.certify.guaranteed import (
 )
 from reach.game.engagement import EngagementRadius
 from reach.game.pipeline import reading_from_radius
-from reach.game.readings import ReadingResult
+from reach.game.reading_result import ReadingResult
+from reach.game.readings import GUARANTEED
 from reach.params import GameParams
 from reach.sets.dominance import refine_along_boundary
 from reach.sets.free_radii import free_radii, touching_candidates
@@ -73,13 +74,13 @@ def guaranteed_engagement_radius(
     note = ("G from the lattice search with the anchor field "
             f"({resolution.label()}); certified breaches only")
     if not free:
-        return EngagementRadius(reading="guaranteed", r_D=None, t_A=None, closest_point=None,
+        return EngagementRadius(reading=GUARANTEED, r_D=None, t_A=None, closest_point=None,
                                 note=note + "; no head-on radius in [0, r_max] keeps G off "
                                 "the target")
     r0 = free[0][0]
     if r0 == 0.0:
         t_A = (rmax - 0.0) / params.nu
-        return EngagementRadius(reading="guaranteed", r_D=0.0, t_A=t_A, closest_point=None,
+        return EngagementRadius(reading=GUARANTEED, r_D=0.0, t_A=t_A, closest_point=None,
                                 feasible_set=tuple(free), note=note)
 
     def margin(pt):
@@ -104,7 +105,7 @@ def guaranteed_engagement_radius(
     t_A = (rmax - r) / params.nu
     free = ((r, free[0][1]),) + tuple(free[1:])
     closest = (float(p[0] + r), float(p[1]))
-    return EngagementRadius(reading="guaranteed", r_D=float(r), t_A=float(t_A),
+    return EngagementRadius(reading=GUARANTEED, r_D=float(r), t_A=float(t_A),
                             closest_point=closest, feasible_set=free, note=note)
 
 
@@ -138,6 +139,6 @@ def analyze_guaranteed(
     ]
     if rad.r_D is None:
         notes.append(f"r_D* undefined: {rad.note}")
-        return ReadingResult.undefined("guaranteed", rad, notes)
+        return ReadingResult.undefined(GUARANTEED, rad, notes)
     boundary = head_on(params, rad.r_D).region("local").boundary()
-    return reading_from_radius(params, "guaranteed", rad, boundary, notes)
+    return reading_from_radius(params, GUARANTEED, rad, boundary, notes)

@@ -12,7 +12,7 @@ from reach.game.capture import capture_point
 from reach.game.engagement import EngagementRadius
 from reach.game.guarding import guarding_arc
 from reach.game.markov import TwoStateChain
-from reach.game.readings import ReadingResult
+from reach.game.reading_result import ReadingResult
 from reach.params import GameParams
 from reach.sets.dominance import DominanceBoundary
 
