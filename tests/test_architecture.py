@@ -142,6 +142,10 @@ def defined_private_names(t: ast.Module) -> set[str]:
     return {n for n in names if n.startswith("_") and not n.startswith("__")}
 
 
+def is_private(name: str) -> bool:
+    return name.startswith("_") and not name.startswith("__")
+
+
 def private_crossings(path: Path) -> list[str]:
     t = tree(path)
     own = defined_private_names(t)
@@ -151,11 +155,11 @@ def private_crossings(path: Path) -> list[str]:
             for a in node.names:
                 if a.name.startswith("_") and not a.name.startswith("__"):
                     found.append(f"{rel(path)}:{node.lineno}: from {node.module} import {a.name}")
-            if node.module and any(p.startswith("_") and not p.startswith("__") for p in node.module.split(".")):
+            if node.module and any(map(is_private, node.module.split("."))):
                 found.append(f"{rel(path)}:{node.lineno}: import of private {node.module}")
         elif isinstance(node, ast.Import):
             for a in node.names:
-                if any(p.startswith("_") and not p.startswith("__") for p in a.name.split(".")):
+                if any(map(is_private, a.name.split("."))):
                     found.append(f"{rel(path)}:{node.lineno}: import of private {a.name}")
         elif isinstance(node, ast.Attribute):
             a = node.attr

@@ -45,6 +45,7 @@ from reach.dubins import (
     path_to_pose,
 )
 from reach.dubins import kernels as K
+from reach.dubins.jit import by_size
 from reach.params import GameParams
 
 __all__ = ["BreachCandidate", "BreachSearch", "breach_search", "head_on_breach",
@@ -166,9 +167,9 @@ def _truncated(k1, l1, k2, l2, k3, l3, s):
 def _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, gpsi):
     """(margin up to the target entry or -inf if none, entered?, end state, time) of the
     shortest path to the pose (gx, gy, gpsi)."""
-    lx, ly = K._to_local(xA, yA, psiA, gx, gy, RA)
+    lx, ly = K.to_local(xA, yA, psiA, gx, gy, RA)
     L, w, t, p, q = K.pose_word(lx, ly, gpsi - psiA, True)
-    kk = KL._POSE_KINDS[w]
+    kk = KL.POSE_KINDS[w]
     l1, l2, l3 = t * RA, p * RA, q * RA
     s = _first_entry(xA, yA, psiA, RA, kk[0], l1, kk[1], l2, kk[2], l3, tc)
     n = max(2, int(math.ceil(L * RA / dfd[3] * 8)))
@@ -236,9 +237,9 @@ def _score_gates_body(xA, yA, psiA, RA, nu, dfd, tc, circ, theta, psi, phi):
     return out
 
 
-_score_poses = KL._dispatch(_score_poses_body, -1)
-_score_points = KL._dispatch(_score_points_body, -1)
-_score_gates = KL._dispatch(_score_gates_body, -1)
+_score_poses = by_size(_score_poses_body, -1)
+_score_points = by_size(_score_points_body, -1)
+_score_gates = by_size(_score_gates_body, -1)
 
 
 # ----------------------------------------------------------------------- paths and search

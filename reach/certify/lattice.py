@@ -37,6 +37,7 @@ import numpy as np
 
 from reach.dubins import jit  # noqa: F401  (before the first cache=True kernel)
 from reach.dubins import kernels as K
+from reach.dubins.jit import by_size
 
 _jit = nb.njit(cache=True, nogil=True)
 _BISECT = 50
@@ -321,7 +322,7 @@ def lattice_search(xA, yA, psiA, RA, nu, dfd, x0, y0, h, nx, ny, nk, m, n_sub, e
 def leg(ax, ay, apsi, RA, px, py):
     """The intruder's free-heading shortest path from (ax, ay, apsi) to (px, py) as two
     segments: (k1, l1, k2, l2, length)."""
-    lx, ly = K._to_local(ax, ay, apsi, px, py, RA)
+    lx, ly = K.to_local(ax, ay, apsi, px, py, RA)
     L, w, t, u, _ = K.point_word(lx, ly)
     if w == 0:
         return 1, t * RA, 0, u * RA, L * RA
@@ -332,7 +333,7 @@ def leg(ax, ay, apsi, RA, px, py):
     return -1, t * RA, 1, u * RA, L * RA
 
 
-_POSE_KINDS = np.array([[1, 0, 1], [1, 0, -1], [-1, 0, 1], [-1, 0, -1], [-1, 1, -1], [1, -1, 1]],
+POSE_KINDS = np.array([[1, 0, 1], [1, 0, -1], [-1, 0, 1], [-1, 0, -1], [-1, 1, -1], [1, -1, 1]],
                        dtype=np.int64)  # the order of reach.dubins.POSE_WORDS
 
 
@@ -351,12 +352,12 @@ def polish(xA, yA, psiA, RA, nu, dfd, ax, ay, apsi, at, am, n):
     word = np.full(m, -1, np.int64)
     segs = np.zeros((m, 3))
     for i in range(m):
-        lx, ly = K._to_local(xA, yA, psiA, ax[i], ay[i], RA)
+        lx, ly = K.to_local(xA, yA, psiA, ax[i], ay[i], RA)
         L, w, t, p, q = K.pose_word(lx, ly, apsi[i] - psiA, True)
         T = L * RA / nu
         if not T < at[i]:
             continue
-        kk = _POSE_KINDS[w]
+        kk = POSE_KINDS[w]
         lower, _ = piece_margin(xA, yA, psiA, RA, kk[0], t * RA, kk[1], p * RA, kk[2], q * RA,
                                 0.0, nu, dfd, n, 0.0)
         if lower > 0.0:
@@ -403,12 +404,12 @@ def gate_value(xA, yA, psiA, RA, nu, dfd, c, theta, psi, px, py, tdp, n_per_RD, 
     cy = dfd[6 + 2 * c]
     gx = cx + RD * (1.0 + 1e-9) * math.cos(theta)
     gy = cy + RD * (1.0 + 1e-9) * math.sin(theta)
-    lx, ly = K._to_local(xA, yA, psiA, gx, gy, RA)
+    lx, ly = K.to_local(xA, yA, psiA, gx, gy, RA)
     L, w, t, p, q = K.pose_word(lx, ly, psi - psiA, True)
     T = L * RA / nu
     if tdp - (T + math.hypot(px - gx, py - gy) / nu) <= floor:
         return -1e300
-    kk = _POSE_KINDS[w]
+    kk = POSE_KINDS[w]
     n = max(2, int(math.ceil(L * RA / RD * n_per_RD)))
     A, _ = piece_margin(xA, yA, psiA, RA, kk[0], t * RA, kk[1], p * RA, kk[2], q * RA, 0.0, nu,
                         dfd, n, floor)
@@ -560,20 +561,5 @@ PARALLEL_MIN = 64
 costs milliseconds when another process holds a core)."""
 
 
-def _dispatch(body, batch_arg: int = 0):
-    """Serial and parallel compilations of ``body``, chosen by the length of its argument
-    number ``batch_arg``."""
-    serial = nb.njit(cache=True, nogil=True)(K.variant(body, "_serial"))
-    parallel = nb.njit(cache=True, nogil=True, parallel=True)(K.variant(body, "_parallel"))
-
-    def run(*args):
-        return (parallel if args[batch_arg].shape[0] >= PARALLEL_MIN else serial)(*args)
-
-    run.__doc__ = body.__doc__
-    run.serial = serial
-    run.parallel = parallel
-    return run
-
-
-gate_field = _dispatch(_gate_field)
-anchor_field = _dispatch(_anchor_field)
+gate_field = by_size(_gate_field, 0, PARALLEL_MIN)
+anchor_field = by_size(_anchor_field, 0, PARALLEL_MIN)

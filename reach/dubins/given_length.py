@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from reach.dubins import kernels as K
+from reach.dubins.jit import compiled
 from reach.dubins.shortest import DubinsPath, path_to_pose
 
 __all__ = ["LengthPathResult", "path_of_length"]
@@ -49,14 +50,14 @@ class LengthPathResult:
         return self.path is not None
 
 
-@K._jit
+@compiled
 def _prefix_gap(x, y, psi, k, m, R, gx, gy, gpsi, target):
     """m + L(state after a prefix of length m of kind k (+1 L, -1 R, 0 S), goal) - target."""
     x1, y1, p1 = K.advance(x, y, psi, k, m, R)
     return m + K.pose_length(x1, y1, p1, R, gx, gy, gpsi) - target
 
 
-@K._jit
+@compiled
 def _bisect_prefix(x, y, psi, k, a, b, R, gx, gy, gpsi, target, n_iter):
     """Bisection of _prefix_gap on [a, b] (negative at a, non-negative at b); returns b."""
     for _ in range(n_iter):
@@ -68,7 +69,7 @@ def _bisect_prefix(x, y, psi, k, a, b, R, gx, gy, gpsi, target, n_iter):
     return b
 
 
-@K._jit
+@compiled
 def _scan_prefix_gaps(x, y, psi, k, amounts, R, gx, gy, gpsi, target, out):
     """_prefix_gap at every prefix length in ``amounts`` (the bracketing scan)."""
     for i in range(amounts.shape[0]):

@@ -20,8 +20,10 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import types
 from pathlib import Path
 
+import numba as nb
 from numba.core import caching
 
 _ROOT = Path(__file__).resolve().parents[2]
@@ -104,3 +106,45 @@ def install() -> bool:
 
 
 INSTALLED = install()
+
+
+compiled = nb.njit(cache=True, fastmath=False, nogil=True)
+"""The decorator of every cached kernel: nopython, on-disk cache, no GIL."""
+
+compiled_inline = nb.njit(cache=True, fastmath=False, nogil=True, inline="always")
+"""As :data:`compiled`, inlined into each caller at numba-IR level."""
+
+
+# Each batch loop is compiled twice: serial for small batches (a parallel launch costs
+# milliseconds when the other core is busy) and parallel for large ones.
+PARALLEL_MIN = 20000
+
+
+def variant(body, suffix: str):
+    """A copy of ``body`` under its own qualified name.
+
+    numba's on-disk cache keys entries by qualified name, source line and signature, not
+    by compile flags: a serial and a parallel compilation of the same function share one
+    cache entry, and whichever was cached first is loaded for both. Distinct names keep
+    the two variants apart.
+    """
+    f = types.FunctionType(body.__code__, body.__globals__, body.__name__ + suffix,
+                           body.__defaults__, body.__closure__)
+    f.__qualname__ = body.__qualname__ + suffix
+    f.__doc__ = body.__doc__
+    return f
+
+
+def by_size(body, batch_arg: int = -1, parallel_min: int = PARALLEL_MIN):
+    """``body`` compiled serial and parallel; a call runs the parallel one when its argument
+    number ``batch_arg`` has at least ``parallel_min`` rows."""
+    serial = nb.njit(cache=True, nogil=True)(variant(body, "_serial"))
+    parallel = nb.njit(cache=True, nogil=True, parallel=True)(variant(body, "_parallel"))
+
+    def run(*args):
+        return (parallel if args[batch_arg].shape[0] >= parallel_min else serial)(*args)
+
+    run.__doc__ = body.__doc__
+    run.serial = serial
+    run.parallel = parallel
+    return run

@@ -19,12 +19,11 @@ Numerical tolerances (stated, used everywhere):
 from __future__ import annotations
 
 import math
-import types
 
 import numba as nb
 import numpy as np
 
-from reach.dubins import jit  # noqa: F401  (before the first cache=True kernel)
+from reach.dubins.jit import by_size, compiled, compiled_inline
 
 TWO_PI = 2.0 * math.pi
 HALF_PI = 0.5 * math.pi
@@ -41,12 +40,10 @@ _TURN_ROUNDING = 1e-13
 POSE_WORDS = ("LSL", "LSR", "RSL", "RSR", "RLR", "LRL")
 POINT_WORDS = ("LS", "RS", "LR", "RL")
 
-_jit = nb.njit(cache=True, fastmath=False, nogil=True)
-# for helpers LLVM would not inline on its own (numba-IR inlining into each caller): also
-# pose_word and _to_local, which LLVM keeps as calls in the batch loops; inlined, the
-# length-only loop loses the call overhead and the tuple through memory, and its
-# instructions schedule across the frame change and the words (~8 ns/pair of ~165)
-_jit_inline = nb.njit(cache=True, fastmath=False, nogil=True, inline="always")
+# compiled_inline, for helpers LLVM would not inline on its own (numba-IR inlining into each
+# caller): also pose_word and to_local, which LLVM keeps as calls in the batch loops;
+# inlined, the length-only loop loses the call overhead and the tuple through memory, and
+# its instructions schedule across the frame change and the words (~8 ns/pair of ~165)
 
 
 # atan on [0, 1] as Cephes: lo / hi on [0, 0.66], pi / 4 + atan((lo - hi) / (lo + hi)) above,
@@ -61,7 +58,7 @@ _ATAN_Q = (2.485846490142306297962e01, 1.650270098316988542046e02,
 _QUARTER_PI_LO = 0.5 * 6.123233995736765886130e-17
 
 
-@_jit_inline
+@compiled_inline
 def atan2_nonzero(y: float, x: float) -> float:
     """atan2 off the origin, without branches or tables; within 2 ulp of libm (tested).
 
@@ -86,7 +83,7 @@ def atan2_nonzero(y: float, x: float) -> float:
     return math.copysign(r, y)
 
 
-@_jit
+@compiled
 def atan2(y: float, x: float) -> float:
     """atan2 within 2 ulp of libm (checked in the tests), faster here; libm's signed zeros."""
     if x == 0.0 and y == 0.0:
@@ -102,7 +99,7 @@ _INV_PIO2 = 6.36619772367581382433e-01
 _SINCOS_MAX = 1e5  # beyond this, libm (the reduction's error grows with k)
 
 
-@_jit_inline
+@compiled_inline
 def sincos(a: float):
     """(sin a, cos a), within 1 ulp of libm plus 1e-20 absolute (checked in the tests).
 
@@ -114,7 +111,7 @@ def sincos(a: float):
     return sincos_reduced(a)
 
 
-@_jit_inline
+@compiled_inline
 def sincos_reduced(a: float):
     """:func:`sincos` for |a| <= ``_SINCOS_MAX`` only (no test of the range): branch-free."""
     k = np.floor(a * _INV_PIO2 + 0.5)
@@ -151,7 +148,7 @@ def sincos_reduced(a: float):
 _PIO2_LO = 6.12323399573676603587e-17
 
 
-@_jit
+@compiled
 def _asin_ratio(z: float) -> float:
     """fdlibm's R(z), asin(s) = s + s R(s^2) for s in [0, 1/2]."""
     p = z * (1.66666666666666657415e-01 + z * (-3.25565818622400915405e-01 + z * (
@@ -162,7 +159,7 @@ def _asin_ratio(z: float) -> float:
     return p / q
 
 
-@_jit
+@compiled
 def acos01(x: float) -> float:
     """acos(x) for x in [0, 1], within 1 ulp of libm (checked in the tests), faster here.
 
@@ -175,7 +172,7 @@ def acos01(x: float) -> float:
         return 2.0 * (s + s * _asin_ratio(z))
     return HALF_PI - (x - (_PIO2_LO - x * _asin_ratio(x * x)))
 
-@_jit
+@compiled
 def mod2pi(a: float) -> float:
     """Reduce ``a`` to [0, 2*pi), snapping rounding artefacts at the wrap to 0."""
     # np.floor stays a float (math.floor's int costs two conversions); the product differs
@@ -186,7 +183,7 @@ def mod2pi(a: float) -> float:
     return r
 
 
-@_jit
+@compiled
 def _ccw_within(vx: float, vy: float, norm: float, c: float, s: float, m: float) -> bool:
     """Whether mod2pi(angle(v)) <= m, for m in [0, 2 pi) with (c, s) = (cos m, sin m).
 
@@ -204,7 +201,7 @@ def _ccw_within(vx: float, vy: float, norm: float, c: float, s: float, m: float)
     return (inner if m <= math.pi else outer) >= -tol
 
 
-@_jit
+@compiled
 def _wedge_sides(vx: float, vy: float, c: float, s: float):
     """_ccw_within's two sides (inner, outer) for (c, s) = (cos m, sin m), m not yet known.
 
@@ -218,7 +215,7 @@ def _wedge_sides(vx: float, vy: float, c: float, s: float):
     return inner, outer
 
 
-@_jit
+@compiled
 def _octant(wx: float, wy: float) -> float:
     """Lower edge (a multiple of pi/4) of the octant of angle(w) in [0, 2 pi), no atan2.
 
@@ -235,7 +232,7 @@ def _octant(wx: float, wy: float) -> float:
     return lo + 0.25 * math.pi if uy > ux else lo
 
 
-@_jit
+@compiled
 def _arc_pair_bound(wx: float, wy: float, m: float) -> float:
     """Lower bound of t + mod2pi(t - m), t = mod2pi(angle(w)), from the octant of w alone.
 
@@ -252,7 +249,7 @@ def _arc_pair_bound(wx: float, wy: float, m: float) -> float:
     return r - 1e-9
 
 
-@_jit
+@compiled
 def _long_ccc_bound(cd: float, c: float) -> float:
     """Lower bound of p + mod2pi(c + p), p = pi + 2 acos(cd), for cd in [0, 1], no acos.
 
@@ -275,7 +272,7 @@ def _long_ccc_bound(cd: float, c: float) -> float:
     return lo + m - 1e-9
 
 
-@_jit
+@compiled
 def _ccc_both_roots(lfx, lfy, rfx, rfy, b, best, bw, bt, bp, bq):
     """Both roots of both CCC words against the incumbent (best, bw, bt, bp, bq).
 
@@ -332,7 +329,7 @@ def _ccc_both_roots(lfx, lfy, rfx, rfy, b, best, bw, bt, bp, bq):
     return best, bw, bt, bp, bq
 
 
-@_jit_inline
+@compiled_inline
 def snap_turn(mb: float, mnb: float) -> float:
     """min(mod b, mod -b) where mod2pi may have snapped one of them (pose_word's gate).
 
@@ -343,7 +340,7 @@ def snap_turn(mb: float, mnb: float) -> float:
     return min(mb, mnb) if mb + mnb > _TURN_ROUNDING else 1.0
 
 
-@_jit_inline
+@compiled_inline
 def long_root_wedge(vx: float, vy: float, cd: float, sb: float, cb: float, lrl: bool):
     """The long CCC root's wedge test sides (inner, outer) and sin(tq), before its acos.
 
@@ -367,7 +364,7 @@ def long_root_wedge(vx: float, vy: float, cd: float, sb: float, cb: float, lrl: 
     return inner, outer, stq
 
 
-@_jit_inline
+@compiled_inline
 def pose_word(x: float, y: float, b: float, segments: bool):
     """Shortest path to the pose (x, y, b); returns (length, word, t, p, q).
 
@@ -537,7 +534,7 @@ def pose_word(x: float, y: float, b: float, segments: bool):
     return best, bw, bt, bp, bq
 
 
-@_jit
+@compiled
 def point_word(x: float, y: float):
     """Shortest path to the point (x, y), final heading free.
 
@@ -612,15 +609,15 @@ def point_word(x: float, y: float):
     return best, bw, bt, bu, bh
 
 
-@_jit_inline
-def _to_local(x0, y0, psi0, x1, y1, radius):
+@compiled_inline
+def to_local(x0, y0, psi0, x1, y1, radius):
     s, c = sincos(psi0)
     dx = x1 - x0
     dy = y1 - y0
     return (c * dx + s * dy) / radius, (-s * dx + c * dy) / radius
 
 
-@_jit
+@compiled
 def wrap_pi(a: float) -> float:
     """Reduce an angle to [-pi, pi)."""
     return a - TWO_PI * math.floor((a + math.pi) / TWO_PI)
@@ -631,7 +628,7 @@ def _pose_batch(start, goal, radius, out_len, out_word, out_seg):
     n = out_len.shape[0]
     for i in nb.prange(n):
         R = radius[i]
-        lx, ly = _to_local(start[i, 0], start[i, 1], start[i, 2], goal[i, 0], goal[i, 1], R)
+        lx, ly = to_local(start[i, 0], start[i, 1], start[i, 2], goal[i, 0], goal[i, 1], R)
         L, w, t, p, q = pose_word(lx, ly, goal[i, 2] - start[i, 2], True)
         out_len[i] = L * R
         out_word[i] = w
@@ -645,7 +642,7 @@ def _pose_length_batch(start, goal, radius, out_len):
     n = out_len.shape[0]
     for i in nb.prange(n):
         R = radius[i]
-        lx, ly = _to_local(start[i, 0], start[i, 1], start[i, 2], goal[i, 0], goal[i, 1], R)
+        lx, ly = to_local(start[i, 0], start[i, 1], start[i, 2], goal[i, 0], goal[i, 1], R)
         out_len[i] = pose_word(lx, ly, goal[i, 2] - start[i, 2], False)[0] * R
 
 
@@ -654,7 +651,7 @@ def _point_batch(start, point, radius, out_len, out_head, out_word, out_seg):
     n = out_len.shape[0]
     for i in nb.prange(n):
         R = radius[i]
-        lx, ly = _to_local(start[i, 0], start[i, 1], start[i, 2], point[i, 0], point[i, 1], R)
+        lx, ly = to_local(start[i, 0], start[i, 1], start[i, 2], point[i, 0], point[i, 1], R)
         L, w, t, u, h = point_word(lx, ly)
         out_len[i] = L * R
         out_head[i] = wrap_pi(h + start[i, 2])
@@ -663,42 +660,9 @@ def _point_batch(start, point, radius, out_len, out_head, out_word, out_seg):
         out_seg[i, 1] = u * R
 
 
-# Each batch loop is compiled twice: serial for small batches (a parallel launch costs
-# milliseconds when the other core is busy) and parallel for large ones.
-PARALLEL_MIN = 20000
-
-
-def variant(body, suffix: str):
-    """A copy of ``body`` under its own qualified name.
-
-    numba's on-disk cache keys entries by qualified name, source line and signature, not
-    by compile flags: a serial and a parallel compilation of the same function share one
-    cache entry, and whichever was cached first is loaded for both. Distinct names keep
-    the two variants apart.
-    """
-    f = types.FunctionType(body.__code__, body.__globals__, body.__name__ + suffix,
-                           body.__defaults__, body.__closure__)
-    f.__qualname__ = body.__qualname__ + suffix
-    f.__doc__ = body.__doc__
-    return f
-
-
-def _dispatch(body):
-    serial = nb.njit(cache=True, nogil=True)(variant(body, "_serial"))
-    parallel = nb.njit(cache=True, nogil=True, parallel=True)(variant(body, "_parallel"))
-
-    def run(*args):
-        return (parallel if args[-1].shape[0] >= PARALLEL_MIN else serial)(*args)
-
-    run.__doc__ = body.__doc__
-    run.serial = serial
-    run.parallel = parallel
-    return run
-
-
-pose_batch = _dispatch(_pose_batch)
-pose_length_batch = _dispatch(_pose_length_batch)
-point_batch = _dispatch(_point_batch)
+pose_batch = by_size(_pose_batch)
+pose_length_batch = by_size(_pose_length_batch)
+point_batch = by_size(_point_batch)
 
 
 def warmup() -> None:
@@ -716,23 +680,23 @@ def warmup() -> None:
                                         np.empty(1, np.int64), np.empty((1, 2)))
 
 
-@_jit
+@compiled
 def point_length(x0: float, y0: float, psi0: float, radius: float, x: float, y: float):
     """Scalar shortest free-heading length and arrival heading (global frame)."""
-    lx, ly = _to_local(x0, y0, psi0, x, y, radius)
+    lx, ly = to_local(x0, y0, psi0, x, y, radius)
     L, _, _, _, h = point_word(lx, ly)
     return L * radius, wrap_pi(h + psi0)
 
 
-@_jit
+@compiled
 def pose_length(x0: float, y0: float, psi0: float, radius: float, x: float, y: float,
                 psi: float) -> float:
     """Scalar shortest length to a pose (global frame)."""
-    lx, ly = _to_local(x0, y0, psi0, x, y, radius)
+    lx, ly = to_local(x0, y0, psi0, x, y, radius)
     return pose_word(lx, ly, psi - psi0, False)[0] * radius
 
 
-@_jit
+@compiled
 def advance(x, y, psi, kind, step, radius):
     """The configuration after ``step`` (length) along one segment: kind +1 L, -1 R, 0 S."""
     if kind == 0:
@@ -742,7 +706,7 @@ def advance(x, y, psi, kind, step, radius):
             y - kind * radius * (math.cos(p1) - math.cos(psi)), p1)
 
 
-@_jit
+@compiled
 def sample_pieces(x, y, psi, signs, radii, segs, s, out):
     """Configurations at arc lengths ``s`` (sorted or not, clipped to the path) along pieces
     that turn with sign ``signs[k]`` (+1 L, -1 R, 0 S) on radius ``radii[k]`` (ignored for
@@ -770,24 +734,24 @@ def sample_pieces(x, y, psi, signs, radii, segs, s, out):
         out[i, 2] = cp
 
 
-@_jit
+@compiled
 def sample_path(x, y, psi, radius, kinds, segs, s, out):
     """:func:`sample_pieces` for a Dubins path: segments ``kinds`` (+1 L, -1 R, 0 S), every
     arc on ``radius``."""
     sample_pieces(x, y, psi, kinds, np.full(kinds.shape[0], radius), segs, s, out)
 
 
-@_jit
+@compiled
 def pose_solve(x0, y0, psi0, radius, x, y, psi):
     """Scalar shortest path to a pose (global frame): (length, word, t, p, q) in length."""
-    lx, ly = _to_local(x0, y0, psi0, x, y, radius)
+    lx, ly = to_local(x0, y0, psi0, x, y, radius)
     L, w, t, p, q = pose_word(lx, ly, psi - psi0, True)
     return L * radius, w, t * radius, p * radius, q * radius
 
 
-@_jit
+@compiled
 def point_solve(x0, y0, psi0, radius, x, y):
     """Scalar shortest path to a point (global frame): (length, word, t, u, heading)."""
-    lx, ly = _to_local(x0, y0, psi0, x, y, radius)
+    lx, ly = to_local(x0, y0, psi0, x, y, radius)
     L, w, t, u, h = point_word(lx, ly)
     return L * radius, w, t * radius, u * radius, wrap_pi(h + psi0)

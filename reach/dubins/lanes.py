@@ -36,6 +36,7 @@ import numpy as np
 
 from reach.dubins import jit  # noqa: F401  (before the first cache=True kernel)
 from reach.dubins import kernels as K
+from reach.dubins.jit import by_size, variant
 
 TWO_PI = K.TWO_PI
 HALF_PI = K.HALF_PI
@@ -49,7 +50,7 @@ _lane = nb.njit(cache=True, fastmath=False, nogil=True, error_model="numpy", inl
 
 def _in_lanes(f):
     """The kernels' scalar helper ``f`` (same source), numba-IR inlined into the lane loop."""
-    return _lane(K.variant(f.py_func, "_lane"))
+    return _lane(variant(f.py_func, "_lane"))
 
 
 _mod2pi = _in_lanes(K.mod2pi)
@@ -112,7 +113,7 @@ def _lengths_in_lanes(x0, y0, psi0, x1, y1, psi1, radius, out, flag):
         s0, c0 = K.sincos_reduced(a)
         dx = x1[j] - x0[j]
         dy = y1[j] - y0[j]
-        x = (c0 * dx + s0 * dy) / R  # as _kernels._to_local
+        x = (c0 * dx + s0 * dy) / R  # as _kernels.to_local
         y = (-s0 * dx + c0 * dy) / R
         sb, cb = K.sincos_reduced(b)
         lfx = x - sb  # goal circle centres, left and right
@@ -180,7 +181,7 @@ def _pose_length_lanes(start, goal, radius, out):
                                          goal[i, 0], goal[i, 1], goal[i, 2])
 
 
-pose_length_lanes = K._dispatch(_pose_length_lanes)
+pose_length_lanes = by_size(_pose_length_lanes)
 
 
 @nb.njit(cache=True, fastmath=False, nogil=True, error_model="numpy")
@@ -193,7 +194,7 @@ def _points_in_lanes(x0, y0, psi0, x1, y1, radius, length, heading, word, t, u, 
         s0, c0 = K.sincos_reduced(a)
         dx = x1[j] - x0[j]
         dy = y1[j] - y0[j]
-        x = (c0 * dx + s0 * dy) / R  # as _kernels._to_local
+        x = (c0 * dx + s0 * dy) / R  # as _kernels.to_local
         y = (-s0 * dx + c0 * dy) / R
         # LS: tangent from the left circle (0, 1); offset (s, -1) in the straight's frame
         qy = y - 1.0
@@ -251,4 +252,4 @@ def _point_lanes(start, point, radius, out_len, out_head, out_word, out_seg):
                 out_seg[i, 1] = rows[7, j]
 
 
-point_lanes = K._dispatch(_point_lanes)
+point_lanes = by_size(_point_lanes)

@@ -19,6 +19,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from reach.dubins import kernels as K
 from reach.dubins import length_to_pose
+from reach.dubins.jit import compiled
 from reach.params import check_positive_finite
 
 __all__ = ["GuardingArc", "guarding_arc", "engagement_time"]
@@ -161,13 +162,13 @@ def guarding_arc(
     return GuardingArc(xi, r_D, t_A, omega_D, tuple(intervals), tol)
 
 
-@K._jit
+@compiled
 def _tau(x0, y0, psi0, R, v, r_D, phi):
     """tau(xi_D, phi) (scalar, time)."""
     return K.pose_length(x0, y0, psi0, R, r_D * math.cos(phi), r_D * math.sin(phi), phi) / v
 
 
-@K._jit
+@compiled
 def _tau_grid(x0, y0, psi0, R, v, r_D, phis):
     out = np.empty(phis.shape[0])
     for i in range(phis.shape[0]):
@@ -175,7 +176,7 @@ def _tau_grid(x0, y0, psi0, R, v, r_D, phis):
     return out
 
 
-@K._jit
+@compiled
 def _golden_min(x0, y0, psi0, R, v, r_D, a, b, n_iter):
     """(argmin, min) of tau on [a, b] by golden-section search."""
     g = 0.5 * (math.sqrt(5.0) - 1.0)
@@ -251,13 +252,13 @@ def _dips(args, grid, nxt_phi, tau, inside, n_iter):
     return out
 
 
-@K._jit
+@compiled
 def _ok(x0, y0, psi0, R, v, r_D, t_A, phi):
     """tau(xi_D, phi) <= t_A (scalar)."""
     return _tau(x0, y0, psi0, R, v, r_D, phi) <= t_A
 
 
-@K._jit
+@compiled
 def _bisect(x0, y0, psi0, R, v, r_D, t_A, inside_end, outside_end, n_iter):
     """Bisection between angles where tau <= t_A holds (first) and where it does not."""
     a = inside_end.copy()
