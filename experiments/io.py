@@ -1,16 +1,34 @@
-"""Output files written atomically (temporary name, then rename), and a fork-safe process pool.
+"""Where the studies touch the machine: atomic output files, worker processes, progress bars.
 
-A run that fails part-way leaves no partial file behind.
+- :func:`atomic_write`: a file appears whole or not at all (temporary name, then rename), so a
+  run that fails part-way leaves no partial file behind; :func:`save_figure` for a figure;
+- :func:`process_pool`: worker processes started fresh ("spawn"), one kernel thread each;
+- :func:`run_jobs`: one function over many jobs, inline or on the pool, results as they finish;
+- :func:`progress_bar`: a progress bar on stderr, or a silent one.
+
+Seeding is the caller's: a study that needs independent random streams per job spawns them
+from one ``numpy.random.SeedSequence`` and puts them in the jobs, so the results do not
+depend on the number of workers.
 """
 
 from __future__ import annotations
 
+import multiprocessing
 import os
+import sys
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
+from typing import TypeVar
 
-__all__ = ["atomic_write"]
+from tqdm import tqdm
+
+__all__ = ["atomic_write", "default_workers", "process_pool", "progress_bar", "run_jobs",
+           "save_figure"]
+
+J = TypeVar("J")
+R = TypeVar("R")
 
 
 def atomic_write(path: str | Path, write: Callable[[Path], object]) -> Path:
@@ -36,16 +54,26 @@ def atomic_write(path: str | Path, write: Callable[[Path], object]) -> Path:
     return path
 
 
-def process_pool(workers: int):
+def save_figure(fig, path: str | Path, **savefig_kw) -> Path:
+    """Write a matplotlib figure atomically (format from the suffix of ``path``)."""
+    return atomic_write(path, lambda tmp: fig.savefig(tmp, **savefig_kw))
+
+
+def default_workers(workers: int | None) -> int:
+    """``workers``, or every core when None; ``ValueError`` below 1."""
+    n = (os.cpu_count() or 1) if workers is None else workers
+    if n < 1:
+        raise ValueError(f"workers must be >= 1, got {n}")
+    return n
+
+
+def process_pool(workers: int) -> ProcessPoolExecutor:
     """A process pool whose workers are started fresh ("spawn"), not forked.
 
     The compiled kernels run on an OpenMP thread pool once a batch is large; GNU OpenMP
     does not survive fork(), so a forked worker that runs a large batch is killed
     ("fork() called from a process already using GNU OpenMP").
     """
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
-
     return ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
                                initializer=_one_kernel_thread)
 
@@ -53,6 +81,31 @@ def process_pool(workers: int):
 def _one_kernel_thread() -> None:
     """Worker initializer: one numba thread per process (the processes are the parallelism;
     several OpenMP pools on the same cores spin against each other)."""
-    import numba
+    import numba  # heavy (~0.4 s): only a worker process needs it, not every importer
 
     numba.set_num_threads(1)
+
+
+def run_jobs(fn: Callable[[J], R], jobs: Sequence[J], workers: int) -> Iterator[tuple[int, R]]:
+    """``(i, fn(jobs[i]))`` for every job, in the order they finish.
+
+    ``workers == 1`` runs them inline, in order; more run them on a :func:`process_pool`
+    (``fn`` and the jobs must pickle). An exception in a job propagates.
+    """
+    if workers < 1:
+        raise ValueError(f"workers must be >= 1, got {workers}")
+    if workers == 1:
+        for i, job in enumerate(jobs):
+            yield i, fn(job)
+        return
+    with process_pool(workers) as pool:
+        futures = {pool.submit(fn, job): i for i, job in enumerate(jobs)}
+        for fut in as_completed(futures):
+            yield futures[fut], fut.result()
+
+
+def progress_bar(total: int, desc: str, unit: str, enabled: bool = True) -> tqdm:
+    """A progress bar of ``total`` steps on stderr (call ``update(1)``, then ``close()``);
+    with ``enabled`` False it prints nothing."""
+    return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False,
+                disable=not enabled)

@@ -8,24 +8,19 @@ call shape of :class:`reach.dubins.DubinsTimeField`).
 Modules: :mod:`~ocp.mesh` (collocation mesh), :mod:`~ocp.words` (every word's path, the
 seeds), :mod:`~ocp.transcription` (the NLP, built once per target kind and mesh),
 :mod:`~ocp.solve` (multi-start), :mod:`~ocp.result` (result values),
-:mod:`~ocp.timefield` (adapter).
+:mod:`~ocp.timefield` (adapter), :mod:`~ocp.wordfree` (the word-free ground truth, no
+Dubins word anywhere), :mod:`~ocp.certified` (the intruder's path-constrained problem).
+
+The names are re-exported lazily (:func:`reach.exports.lazy_exports`): ``import ocp.wordfree``
+loads none of the word-seeded modules.
 """
 
-from .mesh import Mesh
-from .result import OCPResult, SeedAttempt
-from .solve import DEFAULT_MESH, default_time_bound, solve_to_point, solve_to_pose
-from .timefield import OCPSolveError, OCPTimeField
-from .transcription import get_transcription
+from reach.exports import lazy_exports
 
-__all__ = [
-    "DEFAULT_MESH",
-    "Mesh",
-    "OCPResult",
-    "OCPSolveError",
-    "OCPTimeField",
-    "SeedAttempt",
-    "default_time_bound",
-    "get_transcription",
-    "solve_to_point",
-    "solve_to_pose",
-]
+__all__, __getattr__, __dir__ = lazy_exports(__name__, {
+    "ocp.mesh": ("Mesh",),
+    "ocp.result": ("OCPResult", "SeedAttempt"),
+    "ocp.solve": ("DEFAULT_MESH", "default_time_bound", "solve_to_point", "solve_to_pose"),
+    "ocp.timefield": ("OCPSolveError", "OCPTimeField"),
+    "ocp.transcription": ("get_transcription",),
+})

@@ -31,8 +31,10 @@ circle. The splines interpolate t_D at the nodes (spacing ``spacing``) and round
 (word switches, e.g. behind the defender along its axis) by O(spacing).
 
 The answer is never the surrogate's: the optimal control (piecewise constant) is replayed
-exactly as a :class:`reach.certify.certificate.CurvaturePath` and its margin is computed with the
-closed form by :func:`reach.certify.certificate.path_margin`. ``in_G`` is True only when that exact
+exactly as a :class:`ReplayedPath` (start, curvatures, piece lengths) and its margin is
+computed by the caller's exact margin function ``margin`` (e.g. the closed-form
+:func:`reach.certify.certificate.path_margin` on the same pieces; ``ocp`` imports nothing of
+``reach.certify``, the layers forbid it). ``in_G`` is True only when that exact
 margin is > 0 and the replayed path ends within ``ENDPOINT_TOL`` R_A of p, so a True answer
 is a proof (the OCP, like the lattice, gives an inner approximation of G); a False answer
 means no seed converged to a certified path.
@@ -40,32 +42,34 @@ means no seed converged to a certified path.
 Seeds (multi-start): the intruder's paths of every point word to p (LS, RS, LR+-, RL+-),
 its shortest paths to the poses (p, psi_f) for ``n_headings`` arrival headings, two-leg
 Dubins paths through ``n_gates`` points of each defender turning circle, and the straight
-line. The seeds are ranked by their own exact certificate margin and the best
-``max_seeds`` (plus the straight line) are solved, the control free.
+line. The seeds are ranked by their own exact certificate margin (``margin`` with a coarse
+step) and the best ``max_seeds`` (plus the straight line) are solved, the control free.
 """
+
 
 from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
-from functools import lru_cache
+from collections.abc import Callable
+from dataclasses import dataclass
 
-import casadi as ca
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import RectBivariateSpline
+from numpy.typing import ArrayLike
 
-from reach.certify.certificate import CurvaturePath, Margin, path_margin
 from reach.dubins import DubinsPath, DubinsTimeField, path_to_point, path_to_pose
 
+from .certified_nlp import CertifiedNLP, build_certified_nlp
 from .mesh import Mesh
+from .surrogate import TDSurrogate, td_surrogate
 from .words import point_seeds
 
 __all__ = [
     "DEFAULT_CERTIFIED_MESH",
     "ENDPOINT_TOL",
     "CertifiedResult",
+    "MarginFunction",
+    "ReplayedPath",
     "TDSurrogate",
     "solve_certified",
     "td_surrogate",
@@ -74,254 +78,58 @@ __all__ = [
 DEFAULT_CERTIFIED_MESH = Mesh(intervals=20, degree=3)
 ENDPOINT_TOL = 1e-6
 """Largest accepted endpoint miss of the exactly replayed control, in intruder radii."""
-TIE_BREAK = 1e-4
-"""Weight of the total (nondimensional) time in the objective."""
-
-_OPTS = {
-    "expand": False,  # the spline is an MX node (no SX expansion)
-    "print_time": False,
-    "ipopt.print_level": 0,
-    "ipopt.sb": "yes",
-    "ipopt.tol": 1e-9,
-    "ipopt.constr_viol_tol": 1e-9,
-    "ipopt.max_iter": 500,
-    "ipopt.mu_strategy": "adaptive",
-}
 
 
-@dataclass(frozen=True, eq=False)
-class Spline2D:
-    """A bicubic interpolating spline on a grid (scipy) and its CasADi twin."""
-
-    knots: tuple[NDArray[np.float64], NDArray[np.float64]]
-    coefficients: NDArray[np.float64]
-    _scipy: RectBivariateSpline = field(repr=False)
-    _fn: dict = field(default_factory=dict, repr=False)
-
-    @classmethod
-    def fit(cls, xs, ys, values) -> Spline2D:
-        sp = RectBivariateSpline(xs, ys, values, kx=3, ky=3, s=0)
-        tx, ty = sp.get_knots()
-        coef = sp.get_coeffs().reshape(len(tx) - 4, len(ty) - 4).ravel(order="F")
-        return cls((tx, ty), coef, sp)
-
-    def __call__(self, points: ArrayLike) -> NDArray[np.float64]:
-        p = np.asarray(points, float)
-        return self._scipy.ev(p[..., 0], p[..., 1])
-
-    def casadi(self) -> ca.Function:
-        """One CasADi function (2,) -> value, shared by every call site of an NLP."""
-        if "fn" not in self._fn:
-            tx, ty = self.knots
-            xy = ca.MX.sym("xy", 2)
-            e = ca.bspline(xy, ca.DM(self.coefficients), [list(tx), list(ty)], [3, 3], 1, {})
-            self._fn["fn"] = ca.Function("spline", [xy], [e])
-        return self._fn["fn"]
-
-
-@dataclass(frozen=True, eq=False)
-class TDSurrogate:
-    """Smooth surrogates of the defender's free-heading time t_D (module docstring).
+@dataclass(frozen=True)
+class ReplayedPath:
+    """The exact replay of a piecewise-constant turn-rate control: constant-curvature pieces.
 
     Attributes
     ----------
-    xi_D : tuple of float
-        Defender configuration (frame of the problem).
-    field_D : DubinsTimeField
-    lower, upper : tuple of float
-        Window of the outside spline; beyond it the spline extrapolates (not meaningful).
-    spacing : float
-        Grid spacing (length).
-    centres : tuple of (float, float)
-        The defender's left and right turning-circle centres.
-    outside : Spline2D
-        For the outside phases.
-    inside : tuple of Spline2D
-        For the inside phases of circle 0 (left) and 1 (right).
+    start : tuple of float
+        Start configuration (x, y, heading), frame of the problem.
+    curvatures : tuple of float
+        Signed curvature of each piece (1 / length; > 0 turns left, 0 straight).
+    segments : tuple of float
+        Piece lengths (length units), >= 0.
     """
 
-    xi_D: tuple[float, float, float]
-    field_D: DubinsTimeField
-    lower: tuple[float, float]
-    upper: tuple[float, float]
-    spacing: float
-    centres: tuple[tuple[float, float], tuple[float, float]]
-    outside: Spline2D
-    inside: tuple[Spline2D, Spline2D]
+    start: tuple[float, float, float]
+    curvatures: tuple[float, ...]
+    segments: tuple[float, ...]
+
+    def __repr__(self) -> str:
+        return f"ReplayedPath({len(self.segments)} pieces, length {self.length:.6g})"
 
     @property
-    def radius(self) -> float:
-        return self.field_D.radius
-
-    def __call__(self, points: ArrayLike) -> NDArray[np.float64]:
-        """The outside surrogate at ``points`` (..., 2)."""
-        return self.outside(points)
-
-
-def _project(X, Y, cx, cy, r):
-    d = np.hypot(X - cx, Y - cy)
-    k = r / np.where(d > 0, d, 1.0)
-    return np.stack([cx + (X - cx) * k, cy + (Y - cy) * k], -1), d
-
-
-def td_surrogate(
-    xi_D: ArrayLike,
-    field_D: DubinsTimeField,
-    lower: ArrayLike,
-    upper: ArrayLike,
-    spacing: float = 0.0125,
-) -> TDSurrogate:
-    """Build the t_D surrogates; the outside one over the window [lower, upper]."""
-    xi_D = tuple(float(v) for v in np.asarray(xi_D, float))
-    lo = np.asarray(lower, float)
-    hi = np.asarray(upper, float)
-    R = field_D.radius
-    s, c = math.sin(xi_D[2]), math.cos(xi_D[2])
-    centres = ((xi_D[0] - R * s, xi_D[1] + R * c), (xi_D[0] + R * s, xi_D[1] - R * c))
-    xs = np.arange(lo[0], hi[0] + spacing, spacing)
-    ys = np.arange(lo[1], hi[1] + spacing, spacing)
-    X, Y = np.meshgrid(xs, ys, indexing="ij")
-    T, _ = field_D(xi_D, np.stack([X, Y], -1))
-    for cx, cy in centres:
-        proj, d = _project(X, Y, cx, cy, R * (1 + 1e-12))
-        ins = d < R
-        if ins.any():
-            Tp, _ = field_D(xi_D, proj[ins])
-            T[ins] = np.minimum(T[ins], Tp)
-    outside = Spline2D.fit(xs, ys, T)
-    inside = []
-    for cx, cy in centres:
-        bx = np.arange(cx - 1.25 * R, cx + 1.25 * R + spacing, spacing)
-        by = np.arange(cy - 1.25 * R, cy + 1.25 * R + spacing, spacing)
-        X, Y = np.meshgrid(bx, by, indexing="ij")
-        proj, d = _project(X, Y, cx, cy, R * (1 - 1e-6))
-        P = np.where((d < R * (1 - 1e-6))[..., None], np.stack([X, Y], -1), proj)
-        Ti, _ = field_D(xi_D, P)
-        inside.append(Spline2D.fit(bx, by, Ti))
-    return TDSurrogate(xi_D, field_D, (float(lo[0]), float(lo[1])), (float(hi[0]), float(hi[1])),
-                       float(spacing), centres, outside, tuple(inside))
-
-
-# ------------------------------------------------------------------------------- the NLP
-
-
-@dataclass(frozen=True, eq=False)
-class _NLP:
-    solver: ca.Function
-    lbx: NDArray[np.float64]
-    ubx: NDArray[np.float64]
-    lbg: NDArray[np.float64]
-    ubg: NDArray[np.float64]
-    n_phase: int
-    mesh: Mesh
+    def length(self) -> float:
+        return float(sum(self.segments))
 
     @property
-    def block(self) -> int:
-        return 1 + 3 * self.mesh.degree + 3
-
-    def pack(self, m, durations, controls, states):
-        d, n = self.mesh.degree, self.mesh.intervals
-        parts = [np.atleast_1d(float(m)), np.asarray(durations, float)]
-        for p in range(self.n_phase):
-            for k in range(n):
-                col = states[p, k * (d + 1) + 1 : (k + 1) * (d + 1)]
-                end = states[p, (k + 1) * (d + 1)]
-                parts += [np.atleast_1d(controls[p, k]), col.ravel(), end]
-        return np.concatenate(parts)
-
-    def unpack(self, w):
-        P, n = self.n_phase, self.mesh.intervals
-        w = np.asarray(w, float).ravel()
-        m = float(w[0])
-        durations = w[1 : 1 + P].copy()
-        blocks = w[1 + P :].reshape(P, n, self.block)
-        return m, durations, blocks[:, :, 0].copy()
+    def end(self) -> tuple[float, float, float]:
+        """End configuration, each piece integrated exactly (arc or straight)."""
+        x, y, psi = self.start
+        for k, s in zip(self.curvatures, self.segments, strict=True):
+            a = k * s
+            if abs(a) < 1e-12:
+                x, y = x + s * math.cos(psi + 0.5 * a), y + s * math.sin(psi + 0.5 * a)
+            else:
+                x += (math.sin(psi + a) - math.sin(psi)) / k
+                y -= (math.cos(psi + a) - math.cos(psi)) / k
+            psi += a
+        return (float(x), float(y), float(psi))
 
 
-STRUCTURES = ("direct", "via0", "via1", "into0", "into1")
-
-
-def _kinds(structure: str) -> tuple[str, str, str]:
-    if structure == "direct":
-        return ("out", "out", "out")
-    c = structure[-1]
-    if structure.startswith("via"):
-        return ("out", "in" + c, "out")
-    return ("out", "in" + c, "in" + c)
-
-
-@lru_cache(maxsize=16)
-def _build(surrogate: TDSurrogate, structure: str, mesh: Mesh, radius_A: float,
-           turn_rate_A: float) -> _NLP:
-    d, n = mesh.degree, mesh.intervals
-    lo, hi = mesh.interval_bounds()
-    tau = mesh.tau
-    kinds = _kinds(structure)
-    n_phase = len(kinds)
-    R2 = surrogate.radius ** 2
-    circ = None if structure == "direct" else int(structure[-1])
-    par = ca.MX.sym("p", 7)  # x0, y0, psi0, target x, y (nondim), T_hi, unused
-    m = ca.MX.sym("m")
-    T = ca.MX.sym("T", n_phase)
-    w, g, lbg, ubg = [m, T], [], [], []
-    lbx = [-np.inf] + [0.0] * n_phase
-    ubx = [np.inf] + [np.inf] * n_phase
-    xk = ca.vertcat(0.0, 0.0, par[2])
-    t_acc = 0
-    fns = {"out": surrogate.outside.casadi(), "in0": surrogate.inside[0].casadi(),
-           "in1": surrogate.inside[1].casadi()}
-
-    def phys(state):
-        return ca.vertcat(par[0] + radius_A * state[0], par[1] + radius_A * state[1])
-
-    def circle(state):  # (|x - c|^2 - R^2) / R^2 for the structure's circle
-        cx, cy = surrogate.centres[circ]
-        xy = phys(state)
-        return ((xy[0] - cx) ** 2 + (xy[1] - cy) ** 2 - R2) / R2
-
-    def add(expr, lo, hi):
-        g.append(expr)
-        lbg.append(lo)
-        ubg.append(hi)
-
-    for p, kind in enumerate(kinds):
-        h = T[p] / n
-        td = fns[kind]
-        for k in range(n):
-            u, xc, xe, pts, residuals = mesh.interval(ca.MX, f"{p}_{k}", xk, h)
-            w += [u, xc, xe]
-            lbx += lo
-            ubx += hi
-            g += residuals
-            lbg += [0.0] * (3 * len(residuals))
-            ubg += [0.0] * (3 * len(residuals))
-            times = [t_acc + (k + tau[j]) * h for j in range(1, d + 1)] + [t_acc + (k + 1) * h]
-            for st, tt in zip([*pts[1:], xe], times, strict=True):
-                add(td(phys(st)) * turn_rate_A - tt - m, 0.0, np.inf)
-                if circ is not None:
-                    if kind == "out":
-                        add(circle(st), 0.0, np.inf)
-                    else:
-                        add(circle(st), -np.inf, 0.0)
-            xk = xe
-        t_acc = t_acc + T[p]
-        if circ is not None and p < n_phase - 1 and kinds[p] != kinds[p + 1]:
-            add(circle(xk), 0.0, 0.0)  # the crossing lies on the circle
-    g.append(xk[0:2] - par[3:5])
-    lbg += [0.0, 0.0]
-    ubg += [0.0, 0.0]
-    total = ca.sum1(T)
-    add(total - par[5], -np.inf, 0.0)
-    nlp = {"x": ca.vertcat(*w), "f": -m + TIE_BREAK * total, "g": ca.vertcat(*g), "p": par}
-    solver = ca.nlpsol(f"certified_{structure}", "ipopt", nlp, dict(_OPTS))
-    return _NLP(solver, np.array(lbx), np.array(ubx), np.array(lbg), np.array(ubg), n_phase,
-                mesh)
+MarginFunction = Callable[[DubinsPath | ReplayedPath, float | None], float]
+"""``margin(path, step) -> float``: the exact certificate margin (time units) of an intruder
+path against the surrogate's defender; ``step`` a sampling step (length) for a coarse
+ranking, None for the exact value."""
 
 
 # ------------------------------------------------------------------------------- results
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class SeedRun:
     """One start of the multi-start: label, IPOPT status, the surrogate margin, and the
     exact margin of the replayed path (time units; NaN when IPOPT failed)."""
@@ -334,7 +142,7 @@ class SeedRun:
     wall_time: float
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class CertifiedResult:
     """The best certified path to a target point (module docstring).
 
@@ -351,10 +159,8 @@ class CertifiedResult:
         The NLP's own (surrogate) margin for that path.
     time : float
         Its arrival time (time units).
-    path : CurvaturePath or None
+    path : ReplayedPath or None
         The replayed path (exact integration of the piecewise-constant control).
-    certificate : Margin or None
-        :func:`reach.certify.certificate.path_margin` of ``path``.
     endpoint_error : float
         Distance between the replayed end and the target (length).
     seed : str
@@ -370,8 +176,7 @@ class CertifiedResult:
     margin: float
     nlp_margin: float
     time: float
-    path: CurvaturePath | None
-    certificate: Margin | None
+    path: ReplayedPath | None
     endpoint_error: float
     seed: str
     runs: tuple[SeedRun, ...]
@@ -439,7 +244,7 @@ def _structure(cfg, length, surrogate, step):
     return f"via{c}", (0.0, s_in, max(s_out, s_in), length)
 
 
-def _guess(nlp: _NLP, cfg, bounds, xi_A, radius):
+def _guess(nlp: CertifiedNLP, cfg, bounds, xi_A, radius):
     """Durations, controls, states (nondimensional) of a guess, phase p covering the arc
     lengths [bounds[p], bounds[p + 1]]."""
     P, n = nlp.n_phase, nlp.mesh.intervals
@@ -458,11 +263,11 @@ def _guess(nlp: _NLP, cfg, bounds, xi_A, radius):
     return durations, controls, states
 
 
-def _replay(nlp: _NLP, durations, controls, xi_A, radius) -> CurvaturePath:
+def _replay(nlp: CertifiedNLP, durations, controls, xi_A, radius) -> ReplayedPath:
     n = nlp.mesh.intervals
     seg = np.repeat(np.maximum(durations, 0.0) / n, n) * radius
     kap = controls.ravel() / radius
-    return CurvaturePath(tuple(float(v) for v in xi_A), tuple(float(k) for k in kap),
+    return ReplayedPath(tuple(float(v) for v in xi_A), tuple(float(k) for k in kap),
                          tuple(float(s) for s in seg))
 
 
@@ -471,6 +276,7 @@ def solve_certified(
     field_A: DubinsTimeField,
     surrogate: TDSurrogate,
     target: ArrayLike,
+    margin: MarginFunction,
     *,
     mesh: Mesh | None = None,
     n_headings: int = 8,
@@ -491,6 +297,9 @@ def solve_certified(
         The defender's smoothed time field (:func:`td_surrogate`); its window must contain
         the paths.
     target : array_like, shape (2,)
+    margin : MarginFunction
+        The exact certificate margin of a path (:data:`MarginFunction`); it is the answer,
+        the surrogate only steers the NLP.
     mesh : Mesh, optional
         Collocation mesh of each of the three phases (default
         :data:`DEFAULT_CERTIFIED_MESH`).
@@ -520,8 +329,7 @@ def solve_certified(
     runs = []
     best = None
     cands = _seeds(xi_A, tgt, R, n_headings, surrogate.xi_D, fD.radius, n_gates)
-    prior = [path_margin(pa, field_A.speed, fD, surrogate.xi_D, step=fD.radius / 20).value
-             for _, pa in cands]
+    prior = [margin(pa, fD.radius / 20) for _, pa in cands]
     order = np.argsort(-np.asarray(prior), kind="stable")
     if max_seeds is not None:
         order = order[:max_seeds]
@@ -530,13 +338,12 @@ def solve_certified(
     for label, cfg, length in guesses:
         t0 = time.perf_counter()
         structure, bounds = _structure(cfg, length, surrogate, min(R, fD.radius) / 40)
-        nlp = _build(surrogate, structure, mesh, R, w)
+        nlp = build_certified_nlp(surrogate, structure, mesh, R, w)
         dur, ctl, sts = _guess(nlp, cfg, bounds, xi_A, R)
         x0 = nlp.pack(0.0, dur, ctl, sts)
         out = nlp.solver(x0=x0, p=par, lbx=nlp.lbx, ubx=nlp.ubx, lbg=nlp.lbg, ubg=nlp.ubg)
         status = str(nlp.solver.stats()["return_status"])
-        margin = nlp_m = miss = math.nan
-        cert = None
+        m_exact = nlp_m = miss = math.nan
         cp = None
         if status in ("Solve_Succeeded", "Solved_To_Acceptable_Level"):
             m, dur, ctl = nlp.unpack(np.asarray(out["x"]).ravel())
@@ -544,20 +351,22 @@ def solve_certified(
             cp = _replay(nlp, dur, ctl, xi_A, R)
             end = cp.end
             miss = math.hypot(end[0] - tgt[0], end[1] - tgt[1])
-            cert = path_margin(cp, field_A.speed, fD, surrogate.xi_D)
-            margin = cert.value
+            m_exact = float(margin(cp, None))
         label = f"{label}/{structure}"
-        runs.append(SeedRun(label, status, nlp_m, margin, miss, time.perf_counter() - t0))
-        ok = math.isfinite(margin) and miss <= ENDPOINT_TOL * R * max(1.0, cp.length / R)
-        if ok and (best is None or margin > best[0]):
-            best = (margin, nlp_m, cp, cert, miss, label)
+        runs.append(SeedRun(label=label, status=status, nlp_margin=nlp_m, margin=m_exact,
+                            endpoint_error=miss, wall_time=time.perf_counter() - t0))
+        ok = math.isfinite(m_exact) and miss <= ENDPOINT_TOL * R * max(1.0, cp.length / R)
+        if ok and (best is None or m_exact > best[0]):
+            best = (m_exact, nlp_m, cp, miss, label)
         if stop_at is not None and best is not None and best[0] > stop_at:
             break
     if best is None:
-        return CertifiedResult(tgt, xi_A, surrogate.xi_D, False, math.nan, math.nan, math.nan,
-                               None, None, math.nan, "", tuple(runs),
-                               time.perf_counter() - wall0)
-    margin, nlp_m, cp, cert, miss, label = best
-    return CertifiedResult(tgt, xi_A, surrogate.xi_D, bool(margin > 0), float(margin),
-                           float(nlp_m), cp.length / field_A.speed, cp, cert, float(miss),
-                           label, tuple(runs), time.perf_counter() - wall0)
+        return CertifiedResult(target=tgt, xi_A=xi_A, xi_D=surrogate.xi_D, in_G=False,
+                               margin=math.nan, nlp_margin=math.nan, time=math.nan, path=None,
+                               endpoint_error=math.nan, seed="", runs=tuple(runs),
+                               wall_time=time.perf_counter() - wall0)
+    m_best, nlp_m, cp, miss, label = best
+    return CertifiedResult(target=tgt, xi_A=xi_A, xi_D=surrogate.xi_D, in_G=bool(m_best > 0),
+                           margin=float(m_best), nlp_margin=float(nlp_m),
+                           time=cp.length / field_A.speed, path=cp, endpoint_error=float(miss),
+                           seed=label, runs=tuple(runs), wall_time=time.perf_counter() - wall0)

@@ -12,7 +12,7 @@ from .mesh import Mesh
 __all__ = ["OCPResult", "SeedAttempt"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class SeedAttempt:
     """One start of the multi-start.
 
@@ -41,7 +41,7 @@ class SeedAttempt:
     wall_time: float
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class OCPResult:
     """Minimum-time solution to a point or pose, the best converged seed of a multi-start.
 

@@ -210,7 +210,8 @@ def _multistart(kind, start, target, speed, turn_rate, mesh, seeds, t_max) -> OC
                 T = float(np.sum(dur)) / turn_rate
                 if best is None or T < best[0] * (1.0 - _TIE_RTOL):
                     best = (T, label, iters, dur, ctl, sts, miss)
-        attempts.append(SeedAttempt(label, ok, status, T, iters, _time.perf_counter() - t0))
+        attempts.append(SeedAttempt(label=label, success=ok, status=status, time=T,
+                                    iterations=iters, wall_time=_time.perf_counter() - t0))
 
     base = dict(kind=kind, start=tuple(float(v) for v in s0), target=tuple(float(v) for v in g),
                 speed=float(speed), turn_rate=float(turn_rate), mesh=mesh,

@@ -18,6 +18,7 @@ with a fixed bang/straight control per phase (a word) or with the control free i
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 
@@ -54,7 +55,7 @@ _WARM_OPTS = {
 }
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, kw_only=True)
 class Transcription:
     """A built NLP and its two IPOPT solvers (cold start, warm start).
 
@@ -185,8 +186,6 @@ class Transcription:
 
 
 def _build(kind: str, mesh: Mesh) -> Transcription:
-    import time
-
     t0 = time.perf_counter()
     n_phase = 2 if kind == "point" else 3
     n_tgt = 2 if kind == "point" else 3
@@ -226,9 +225,9 @@ def _build(kind: str, mesh: Mesh) -> Transcription:
     project = _word_projection(kind, ca.vertcat(*zs), par, ca.vertcat(*us),
                                ca.vertcat(*g)[:n_eq], n_phase)
     return Transcription(
-        kind, mesh, n_phase, cold, warm,
-        np.array(lbx), np.array(ubx), np.array(lbg), np.array(ubg),
-        project, time.perf_counter() - t0,
+        kind=kind, mesh=mesh, n_phase=n_phase, cold=cold, warm=warm,
+        lbx=np.array(lbx), ubx=np.array(ubx), lbg=np.array(lbg), ubg=np.array(ubg),
+        project=project, build_time=time.perf_counter() - t0,
     )
 
 

@@ -10,14 +10,17 @@ are illustrative, not the output of a computation.
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Patch
 
-from . import _common
-from . import style as S
-from .plots import draw_agent, draw_arena
-from .style import plt
+from paper_figures import style as S
+from paper_figures.canvas import new_figure
+from paper_figures.plots import draw_agent, draw_arena
+from reach.params import GameParams
+
+__all__ = ["NAME", "draw"]
 
 NAME = "fig01_setting"
 
@@ -30,10 +33,10 @@ def _dimension(ax, p0, p1, text, color, offset=(0.0, 0.0), **kw):
             bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.8), **kw)
 
 
-def make(out_dir: str | Path, quick: bool = False, cache: dict | None = None) -> list[Path]:
-    """Draw Fig. 1 into ``out_dir``; returns the files written (pdf, png)."""
-    p = _common.params()
-    fig, ax = plt.subplots(figsize=(S.SINGLE, S.SINGLE))
+def draw(p: GameParams) -> Figure:
+    """Fig. 1 for the parameters ``p`` (the paper's: :meth:`GameParams.paper`)."""
+    fig = new_figure(figsize=(S.SINGLE, S.SINGLE))
+    ax = fig.subplots()
     draw_arena(ax, p, tsr_fill=True, labels=False)
     phi = math.radians(55)
     u = (math.cos(phi), math.sin(phi))
@@ -75,8 +78,8 @@ def make(out_dir: str | Path, quick: bool = False, cache: dict | None = None) ->
               label="target sensing region (TSR), width $\\rho_T$"),
         Patch(facecolor=S.SENSING_FILL, edgecolor=S.INTRUDER,
               label="intruder's sensing disk, radius $\\rho_A$"),
-        plt.Line2D([], [], marker="o", color=S.DEFENDER, ls="none", ms=4, label="defender"),
-        plt.Line2D([], [], marker="o", color=S.INTRUDER, ls="none", ms=4, label="intruder"),
+        Line2D([], [], marker="o", color=S.DEFENDER, ls="none", ms=4, label="defender"),
+        Line2D([], [], marker="o", color=S.INTRUDER, ls="none", ms=4, label="intruder"),
     ]
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.02), ncol=2,
               fontsize=6, columnspacing=0.8, handlelength=1.4)
@@ -85,4 +88,4 @@ def make(out_dir: str | Path, quick: bool = False, cache: dict | None = None) ->
     ax.set_ylim(-lim, lim)
     ax.set_aspect("equal")
     ax.axis("off")
-    return S.save(fig, out_dir, NAME)
+    return fig

@@ -8,35 +8,80 @@ arrival point; the intruder's dominance region C at that configuration (the anal
 boundary, local frame, rotated by phi for display); the circle of radius r_D*; and the
 defender's shortest Dubins path to the engagement pose (:func:`reach.dubins.path_to_pose`,
 dotted, as in the paper), with its length tau against t_A*. (A Dubins defender cannot wait:
-when tau < t_A* it flies a path of exactly t_A* (:mod:`reach.dubins.given_length`); the figure shows
-shortest one, as the paper does.) The point where C comes closest to the target is marked:
+when tau < t_A* it flies a path of exactly t_A* (:mod:`reach.dubins.given_length`); the figure
+shows the shortest one, as the paper does.) The point where C comes closest to the target is marked:
 under the pointwise reading C touches the target there; under the head-on reading only the
-straight meeting point is on the target circle and C reaches into the target.
+straight meeting point is on the target circle and C reaches into the target. The inputs of
+each panel (:class:`CriticalConfiguration`) are computed in :mod:`experiments.studies.figures`.
 """
 
 from __future__ import annotations
 
 import math
-from pathlib import Path
+from collections.abc import Sequence
+from dataclasses import dataclass
 
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Patch
 
-from reach.dubins import path_to_pose
+from paper_figures import style as S
+from paper_figures.canvas import new_figure
+from paper_figures.plots import (
+    draw_agent,
+    draw_arena,
+    draw_path,
+    draw_region,
+    region_polylines,
+    rotate,
+)
+from reach.dubins import DubinsPath
+from reach.game import ReadingResult
+from reach.params import GameParams
+from reach.sets import ExtremePoint
 
-from . import _common
-from . import style as S
-from .plots import draw_agent, draw_arena, draw_path, draw_region, region_polylines, rotate
-from .style import plt
+__all__ = ["NAME", "CriticalConfiguration", "draw", "draw_critical"]
 
 NAME = "fig05_critical"
-PHI = 1.1
-START = (0.0, 0.0, 0.0)
 XLIM = (-13.0, 23.0)  # display window (length units): the target, C and the arrival point
 YLIM = (-12.0, 31.5)
 
 
-def draw_critical(ax, res, params, phi: float = PHI, start=START) -> None:
-    """Draw the critical configuration of one :class:`reach.game.analysis.ReadingResult`."""
+@dataclass(frozen=True, kw_only=True)
+class CriticalConfiguration:
+    """What one panel of Fig. 5 draws: the engagement of one reading on one arrival.
+
+    Attributes
+    ----------
+    result : ReadingResult
+        The analysis under the reading (r_D*, t_A*, C at the engagement, p1*).
+    phi : float
+        The arrival angle (rad, global frame).
+    start : tuple of float
+        The defender's start (x, y, heading), global frame.
+    path : DubinsPath or None
+        The defender's shortest path from ``start`` to the engagement pose (global frame);
+        None when r_D* is undefined.
+    closest : ExtremePoint or None
+        The point of C at the engagement closest to the target centre (local frame),
+        refined on the boundary; None when r_D* is undefined.
+    """
+
+    result: ReadingResult
+    phi: float
+    start: tuple[float, float, float]
+    path: DubinsPath | None
+    closest: ExtremePoint | None
+
+    def __repr__(self) -> str:
+        tau = "-" if self.path is None else f"{self.path.length:.4g}"
+        return (f"CriticalConfiguration(reading={self.result.reading!r}, phi={self.phi:g}, "
+                f"tau={tau})")
+
+
+def draw_critical(ax, panel: CriticalConfiguration, params: GameParams) -> None:
+    """Draw the critical configuration of one reading into ``ax``."""
+    res, phi, start, path = panel.result, panel.phi, panel.start, panel.path
     draw_arena(ax, params, labels=False)
     ax.set_xlim(*XLIM)
     ax.set_ylim(*YLIM)
@@ -58,7 +103,6 @@ def draw_critical(ax, res, params, phi: float = PHI, start=START) -> None:
     ax.plot([spawn[0], xa[0]], [spawn[1], xa[1]], color=S.INTRUDER, lw=0.9, ls=(0, (4, 2)),
             zorder=4)
     ax.plot(*spawn, "v", color=S.INTRUDER, ms=3.5, zorder=5)
-    path = path_to_pose(start, (xd[0], xd[1], phi), params.R_D)
     draw_path(ax, path, step=0.05, color=S.DEFENDER, lw=1.3, ls=(0, (1, 1.2)), zorder=6)
     draw_agent(ax, start[:2], start[2], S.DEFENDER, arrow=2.5, size=3.0, hollow=True)
     draw_agent(ax, xd, phi, S.DEFENDER, arrow=3.0, size=4.0, zorder=8)
@@ -67,7 +111,7 @@ def draw_critical(ax, res, params, phi: float = PHI, start=START) -> None:
     if cp is not None:
         g = rotate(cp, phi)
         ax.plot(*g, "P", color=S.TARGET_EDGE, ms=5, mec="k", mew=0.4, zorder=9)
-    near = res.boundary.closest_to((0.0, 0.0))
+    near = panel.closest
     dmin = 0.0 if near.inside else near.distance
     if abs(dmin - params.r_T) <= 1e-6 * params.r_T:
         meets = "touches"
@@ -87,28 +131,27 @@ def draw_critical(ax, res, params, phi: float = PHI, start=START) -> None:
     ax.set_yticks([-10, 0, 10, 20, 30])
 
 
-def make(out_dir: str | Path, quick: bool = False, cache: dict | None = None) -> list[Path]:
-    """Draw Fig. 5 into ``out_dir``; returns the files written (pdf, png)."""
-    an = _common.analysis(cache)
-    p = an.params
-    fig, axes = plt.subplots(1, len(an.readings), figsize=(S.DOUBLE, 4.3), squeeze=False)
-    for ax, res in zip(axes[0], an.readings.values(), strict=True):
-        draw_critical(ax, res, p)
+def draw(panels: Sequence[CriticalConfiguration], params: GameParams) -> Figure:
+    """Fig. 5: one panel per reading."""
+    fig = new_figure(figsize=(S.DOUBLE, 4.3))
+    axes = fig.subplots(1, len(panels), squeeze=False)
+    for ax, panel in zip(axes[0], panels, strict=True):
+        draw_critical(ax, panel, params)
         ax.set_xlabel("$x$")
     axes[0][0].set_ylabel("$y$")
     handles = [
-        plt.Line2D([], [], marker="o", color=S.DEFENDER, ls="none", ms=4,
-                   label="defender at $\\xi_D^*$"),
-        plt.Line2D([], [], marker="o", color=S.INTRUDER, ls="none", ms=4,
-                   label="intruder at $t_A^*$"),
-        plt.Line2D([], [], color=S.DEFENDER, ls=(0, (1, 1.2)), lw=1.3,
-                   label="defender's shortest path from the centre"),
-        plt.Line2D([], [], color=S.INTRUDER, ls=(0, (4, 2)), label="intruder's radial path"),
+        Line2D([], [], marker="o", color=S.DEFENDER, ls="none", ms=4,
+               label="defender at $\\xi_D^*$"),
+        Line2D([], [], marker="o", color=S.INTRUDER, ls="none", ms=4,
+               label="intruder at $t_A^*$"),
+        Line2D([], [], color=S.DEFENDER, ls=(0, (1, 1.2)), lw=1.3,
+               label="defender's shortest path from the centre"),
+        Line2D([], [], color=S.INTRUDER, ls=(0, (4, 2)), label="intruder's radial path"),
         Patch(facecolor=S.C_FILL, edgecolor=S.C_EDGE, label="$\\mathcal{C}(\\xi_A,\\xi_D)$"),
-        plt.Line2D([], [], color="0.35", ls=(0, (1, 1.5)), lw=0.6,
-                   label="circle of radius $r_D^*$"),
-        plt.Line2D([], [], marker="P", color=S.TARGET_EDGE, ls="none", ms=5, mec="k", mew=0.4,
-                   label="point that fixes $r_D^*$ (on the target circle)"),
+        Line2D([], [], color="0.35", ls=(0, (1, 1.5)), lw=0.6,
+               label="circle of radius $r_D^*$"),
+        Line2D([], [], marker="P", color=S.TARGET_EDGE, ls="none", ms=5, mec="k", mew=0.4,
+               label="point that fixes $r_D^*$ (on the target circle)"),
     ]
     fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=6.2)
-    return S.save(fig, out_dir, NAME)
+    return fig

@@ -12,30 +12,56 @@ capture circle, (r_cap, 0) with heading -theta_cap in the local frame
 (``ReadingResult.arc_capture``, :func:`reach.game.guarding.guarding_arc`). The arc of arrival
 angles is drawn in magenta on the TSR boundary circle, where intruders appear; its end
 angles L and U (``GuardingArc.end_angles``) in yellow and dark green. When the arc is empty
-(the pointwise reading with the paper's parameters: p2* = 0) the panel says so.
+(the pointwise reading with the paper's parameters: p2* = 0) the panel says so. The paths
+to x_cap (:class:`CapturePaths`) are computed in :mod:`experiments.studies.figures`.
 """
 
 from __future__ import annotations
 
 import math
 import textwrap
-from pathlib import Path
+from collections.abc import Mapping
+from dataclasses import dataclass
 
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
 
-from reach.dubins import path_to_point
+from paper_figures import style as S
+from paper_figures.canvas import new_figure
+from paper_figures.plots import draw_agent, draw_arena, draw_path, draw_region, guarding_wedges
+from reach.dubins import DubinsPath
+from reach.game import Analysis, ReadingResult
+from reach.params import GameParams
 
-from . import _common
-from . import style as S
-from .plots import draw_agent, draw_arena, draw_path, draw_region, guarding_wedges
-from .style import plt
+__all__ = ["NAME", "CapturePaths", "draw", "draw_arc", "draw_capture"]
 
 NAME = "fig06_capture_and_arc"
 VIEW = (26.0, 15.0)
 
 
-def draw_capture(ax, res, params) -> None:
-    """Left panel: C at t_A*, x_cap, its mirror and psi_cap (local frame)."""
+@dataclass(frozen=True)
+class CapturePaths:
+    """Both agents' free-heading shortest paths from the engagement to x_cap (local frame).
+
+    Attributes
+    ----------
+    defender : DubinsPath
+        From (r_D*, 0, 0), turning radius R_D.
+    intruder : DubinsPath
+        From (r_D* + rho_A, 0, pi), turning radius R_A.
+    """
+
+    defender: DubinsPath
+    intruder: DubinsPath
+
+
+def draw_capture(ax, res: ReadingResult, params: GameParams,
+                 paths: CapturePaths | None) -> None:
+    """Left panel: C at t_A*, x_cap, its mirror and psi_cap (local frame).
+
+    ``paths`` are drawn when the capture point is unique (else they are None).
+    """
     draw_arena(ax, params, labels=False)
     ax.set_aspect("equal")
     if res.boundary is None or res.capture is None:
@@ -61,10 +87,8 @@ def draw_capture(ax, res, params) -> None:
                 va="bottom", ha="left", zorder=10,
                 bbox=dict(boxstyle="square,pad=0.15", fc="white", ec="0.6", lw=0.4, alpha=0.9))
     else:
-        draw_path(ax, path_to_point(xi_D, cap.point, params.R_D), color=S.DEFENDER, lw=1.0,
-                  ls=(0, (3, 1.5)), zorder=5)
-        draw_path(ax, path_to_point(xi_A, cap.point, params.R_A), color=S.INTRUDER, lw=1.0,
-                  ls=(0, (3, 1.5)), zorder=5)
+        draw_path(ax, paths.defender, color=S.DEFENDER, lw=1.0, ls=(0, (3, 1.5)), zorder=5)
+        draw_path(ax, paths.intruder, color=S.INTRUDER, lw=1.0, ls=(0, (3, 1.5)), zorder=5)
         ax.add_patch(Circle((0, 0), cap.radius, fill=False, ec=S.DEFENDER, lw=0.6,
                             ls=(0, (5, 3)), zorder=2))
         ax.plot(*cap.point, "*", ms=8, color=S.DEFENDER, mec="k", mew=0.4, zorder=9)
@@ -86,7 +110,7 @@ def draw_capture(ax, res, params) -> None:
     ax.set_title(f"$\\mathcal{{C}}$ at $t_A^*$, $r_D^*={r:.2f}$", fontsize=7)
 
 
-def draw_arc(ax, res, params) -> None:
+def draw_arc(ax, res: ReadingResult, params: GameParams) -> None:
     """Right panel: the guarding arc of the capture-circle defender state (local frame)."""
     draw_arena(ax, params, labels=False)
     lim = params.r_spawn + 4.5
@@ -133,31 +157,31 @@ def draw_arc(ax, res, params) -> None:
     ax.set_title("guarding arc $\\theta_G$ on the capture circle", fontsize=7)
 
 
-def make(out_dir: str | Path, quick: bool = False, cache: dict | None = None) -> list[Path]:
-    """Draw Fig. 6 into ``out_dir``; returns the files written (pdf, png)."""
-    an = _common.analysis(cache)
-    p = an.params
-    n = len(an.readings)
-    fig, axes = plt.subplots(n, 2, figsize=(S.DOUBLE, 2.2 * n + 0.35), squeeze=False,
-                             gridspec_kw={"width_ratios": [VIEW[0] / VIEW[1], 1.0]})
-    for row, res in zip(axes, an.readings.values(), strict=True):
-        draw_capture(row[0], res, p)
+def draw(analysis: Analysis, paths: Mapping[str, CapturePaths | None]) -> Figure:
+    """Fig. 6: one row per reading of ``analysis``; ``paths`` by reading."""
+    p = analysis.params
+    n = len(analysis.readings)
+    fig = new_figure(figsize=(S.DOUBLE, 2.2 * n + 0.35))
+    axes = fig.subplots(n, 2, squeeze=False,
+                        gridspec_kw={"width_ratios": [VIEW[0] / VIEW[1], 1.0]})
+    for row, (name, res) in zip(axes, analysis.readings.items(), strict=True):
+        draw_capture(row[0], res, p, paths[name])
         draw_arc(row[1], res, p)
         row[0].set_ylabel(S.READING_LABEL[res.reading].replace(" (", "\n("), fontsize=7)
         for ax in row:
             ax.tick_params(labelsize=6)
     handles = [
-        plt.Line2D([], [], marker="*", color=S.DEFENDER, mec="k", mew=0.4, ls="none", ms=7,
-                   label="$\\mathbf{x}_{\\rm cap}$"),
-        plt.Line2D([], [], marker="*", mfc="white", mec=S.DEFENDER, ls="none", ms=7,
-                   label="mirror solution"),
-        plt.Line2D([], [], color=S.DEFENDER, ls=(0, (3, 1.5)), label="defender to x$_{\\rm cap}$"),
-        plt.Line2D([], [], color=S.INTRUDER, ls=(0, (3, 1.5)), label="intruder to x$_{\\rm cap}$"),
-        plt.Line2D([], [], color=S.DEFENDER, ls=(0, (5, 3)), lw=0.6, label="capture circle"),
-        plt.Line2D([], [], color=S.ARC, lw=3, label="guarding arc $\\theta_G$"),
-        plt.Line2D([], [], color=S.ARC_L, lw=1.1, label="$L$"),
-        plt.Line2D([], [], color=S.ARC_U, lw=1.1, label="$U$"),
+        Line2D([], [], marker="*", color=S.DEFENDER, mec="k", mew=0.4, ls="none", ms=7,
+               label="$\\mathbf{x}_{\\rm cap}$"),
+        Line2D([], [], marker="*", mfc="white", mec=S.DEFENDER, ls="none", ms=7,
+               label="mirror solution"),
+        Line2D([], [], color=S.DEFENDER, ls=(0, (3, 1.5)), label="defender to x$_{\\rm cap}$"),
+        Line2D([], [], color=S.INTRUDER, ls=(0, (3, 1.5)), label="intruder to x$_{\\rm cap}$"),
+        Line2D([], [], color=S.DEFENDER, ls=(0, (5, 3)), lw=0.6, label="capture circle"),
+        Line2D([], [], color=S.ARC, lw=3, label="guarding arc $\\theta_G$"),
+        Line2D([], [], color=S.ARC_L, lw=1.1, label="$L$"),
+        Line2D([], [], color=S.ARC_U, lw=1.1, label="$U$"),
     ]
     fig.legend(handles=handles, loc="outside lower center", ncol=8, fontsize=6,
                handlelength=1.6, columnspacing=1.0)
-    return S.save(fig, out_dir, NAME)
+    return fig

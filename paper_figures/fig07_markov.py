@@ -14,13 +14,14 @@ the diagram, the values of p1*, p2* and percentage(inf) under each reading of r_
 
 from __future__ import annotations
 
-from pathlib import Path
-
+from matplotlib.figure import Figure
 from matplotlib.patches import Circle, FancyArrowPatch
 
-from . import _common
-from . import style as S
-from .style import plt
+from paper_figures import style as S
+from paper_figures.canvas import new_figure
+from reach.game import Analysis
+
+__all__ = ["NAME", "draw", "draw_chain"]
 
 NAME = "fig07_markov"
 R_NODE = 0.42
@@ -56,24 +57,26 @@ def draw_chain(ax) -> None:
     ax.axis("off")
 
 
-def make(out_dir: str | Path, quick: bool = False, cache: dict | None = None) -> list[Path]:
-    """Draw Fig. 7 into ``out_dir``; returns the files written (pdf, png)."""
-    an = _common.analysis(cache)
-    fig = plt.figure(figsize=(S.SINGLE, 1.85))
+def _value(v: float | None) -> str:
+    return "undefined" if v is None else f"{v:.3f}"
+
+
+def draw(analysis: Analysis) -> Figure:
+    """Fig. 7: the chain's diagram and the values of each reading of ``analysis``."""
+    fig = new_figure(figsize=(S.SINGLE, 1.85))
     gs = fig.add_gridspec(2, 1, height_ratios=[3.2, 1.0])
     draw_chain(fig.add_subplot(gs[0]))
     ax = fig.add_subplot(gs[1])
     ax.axis("off")
     rows = []
-    for name, res in an.readings.items():
-        def f(v):
-            return "undefined" if v is None else f"{v:.3f}"
+    for name, res in analysis.readings.items():
         pinf = res.percentage_inf
-        rows.append([name, f(res.p1), f(res.p2), "undefined" if pinf is None else f"{pinf:.2f} %"])
+        rows.append([name, _value(res.p1), _value(res.p2),
+                     "undefined" if pinf is None else f"{pinf:.2f} %"])
     tab = ax.table(cellText=rows, colLabels=["reading", "$p_1^*$", "$p_2^*$",
                                               "percentage($\\infty$)"],
                    loc="center", cellLoc="center", edges="horizontal")
     tab.auto_set_font_size(False)
     tab.set_fontsize(6.5)
     tab.scale(1.0, 1.0)
-    return S.save(fig, out_dir, NAME)
+    return fig

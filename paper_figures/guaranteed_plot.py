@@ -1,25 +1,22 @@
 """Figure of one engagement's guaranteed region G (``dubins-defense guaranteed --plot``).
 
-Reads an :class:`experiments.studies.guaranteed.GuaranteedReport`; recomputes nothing. Head-on local
-frame: the target disk at the origin, the defender at (r, 0) heading +x, the intruder at
-(r + rho_A, 0) heading -x. Drawn: C's boundary (black) and its fill, G (green fill, dark
-green boundary), the target disk, the defender's turning circles, both agents, and the best
-breach path with the point where its certificate margin is tightest.
+Reads an :class:`experiments.studies.guaranteed.GuaranteedReport`; recomputes nothing; the
+caller saves the Figure. Head-on local frame: the target disk at the origin, the defender at
+(r, 0) heading +x, the intruder at (r + rho_A, 0) heading -x. Drawn: C's boundary (black)
+and its fill, G (green fill, dark green boundary), the target disk, the defender's turning
+circles, both agents, and the best breach path with the point where its certificate margin
+is tightest.
 """
 
 from __future__ import annotations
 
-from pathlib import Path
-
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
-from matplotlib.patches import Circle, PathPatch  # noqa: E402
-from matplotlib.path import Path as MPath  # noqa: E402
+from matplotlib.figure import Figure
+from matplotlib.patches import Circle
 
-from experiments.io import atomic_write  # noqa: E402
-
-from . import style  # noqa: F401  (selects the Agg backend first)
-from .style import (
+from paper_figures.canvas import new_figure
+from paper_figures.plots import draw_region
+from paper_figures.style import (
     C_EDGE,
     C_FILL,
     DEFENDER,
@@ -29,44 +26,25 @@ from .style import (
     TARGET_FILL,
 )
 
-__all__ = ["plot_guaranteed"]
+__all__ = ["guaranteed_figure"]
 
 G_FILL = "#8fd18c"
 G_EDGE = "#1b5e20"
 BREACH = "#e7298a"
 
 
-def _patch(loops, **kw):
-    verts, codes = [], []
-    for lp in loops:
-        v = np.asarray(lp.vertices)
-        if len(v) < 3:
-            continue
-        verts += [*v, v[0]]
-        codes += [MPath.MOVETO] + [MPath.LINETO] * (len(v) - 1) + [MPath.CLOSEPOLY]
-    if not verts:
-        return None
-    return PathPatch(MPath(np.array(verts), codes), **kw)
-
-
-def plot_guaranteed(report, path: str | Path) -> Path:
-    """Draw ``report`` (a :class:`experiments.studies.guaranteed.GuaranteedReport`) to ``path``.
-
-    The format follows the suffix (png, pdf, svg); the file is written atomically.
-    """
+def guaranteed_figure(report) -> Figure:
+    """The figure of ``report`` (a :class:`experiments.studies.guaranteed.GuaranteedReport`)."""
     p = report.params
     r = report.r
-    fig, ax = plt.subplots(figsize=(DOUBLE, 0.42 * DOUBLE))
+    fig = new_figure(figsize=(DOUBLE, 0.42 * DOUBLE))
+    ax = fig.subplots()
     ax.add_patch(Circle((0, 0), p.r_T, facecolor=TARGET_FILL, edgecolor=TARGET_EDGE, lw=0.8,
                         alpha=0.5, zorder=0, label="target"))
-    c = _patch(report.dominance.loops, facecolor=C_FILL, edgecolor=C_EDGE, lw=0.7, zorder=1,
-               label=r"$\mathcal{C}$ (pointwise dominance)")
-    if c is not None:
-        ax.add_patch(c)
-    g = _patch(report.region.loops, facecolor=G_FILL, edgecolor=G_EDGE, lw=0.9, alpha=0.85,
-               zorder=2, label=r"$G$ (guaranteed, lattice)")
-    if g is not None:
-        ax.add_patch(g)
+    draw_region(ax, [lp.vertices for lp in report.dominance.loops], fill=C_FILL, edge=C_EDGE,
+                lw=0.7, alpha=None, zorder=1, label=r"$\mathcal{C}$ (pointwise dominance)")
+    draw_region(ax, [lp.vertices for lp in report.region.loops], fill=G_FILL, edge=G_EDGE,
+                lw=0.9, alpha=0.85, zorder=2, label=r"$G$ (guaranteed, lattice)")
     RD = p.R_D
     for cy in (RD, -RD):
         ax.add_patch(Circle((r, cy), RD, fill=False, ls=":", lw=0.7, color=DEFENDER, zorder=3))
@@ -100,6 +78,5 @@ def plot_guaranteed(report, path: str | Path) -> Path:
                  f"({report.region.resolution.label()}); "
                  + ("G meets the target" if report.meets_target else "G misses the target"))
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
-    out = atomic_write(Path(path), fig.savefig)
-    plt.close(fig)
-    return out
+    return fig
+

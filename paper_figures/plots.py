@@ -6,22 +6,24 @@ of the objects drawn (global, target at the origin, unless a caller transforms t
 for display: a rotation or a translation of a drawn polygon is a change of frame, not a new
 computation).
 
-The CLI imports exactly :func:`plot_simulation` and :func:`plot_montecarlo`.
+:func:`simulation_figure` and :func:`montecarlo_figure` make the figures of the CLI's
+``simulate --plot`` and ``montecarlo --plot``; the CLI saves them.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from pathlib import Path
 
 import numpy as np
 from matplotlib.collections import LineCollection
+from matplotlib.figure import Figure
+from matplotlib.legend_handler import HandlerTuple
 from matplotlib.patches import Circle, PathPatch, Wedge
 from matplotlib.path import Path as MplPath
 
-from . import style as S
-from .style import plt
+from paper_figures import style as S
+from paper_figures.canvas import new_figure
 
 __all__ = [
     "draw_agent",
@@ -32,11 +34,11 @@ __all__ = [
     "draw_simulation",
     "defer_labels",
     "finalize",
+    "montecarlo_figure",
     "place_labels",
-    "plot_montecarlo",
-    "plot_simulation",
     "region_polylines",
     "rotate",
+    "simulation_figure",
 ]
 
 
@@ -80,12 +82,13 @@ def draw_arena(ax, params, *, tsr_fill: bool = False, labels: bool = True, lw: f
 
 
 def draw_region(ax, polylines: Sequence[np.ndarray], *, label: str | None = "$\\mathcal{C}$",
-                fill: str = S.C_FILL, edge: str = S.C_EDGE, lw: float = 0.9, alpha: float = 0.85,
-                zorder: float = 3):
+                fill: str = S.C_FILL, edge: str = S.C_EDGE, lw: float = 0.9,
+                alpha: float | None = 0.85, zorder: float = 3):
     """Fill a region bounded by closed loops (outer counter-clockwise, holes clockwise).
 
-    The loops form one compound path, so holes stay empty (non-zero winding). Returns the
-    patch.
+    The loops form one compound path, so holes stay empty (non-zero winding); loops of
+    fewer than three vertices are skipped. ``alpha`` None: opaque. Returns the patch, or
+    None when no loop is left (nothing is drawn).
     """
     verts, codes = [], []
     for p in polylines:
@@ -300,8 +303,6 @@ def draw_simulation(ax, sim, *, label_games: int = 3, legend_games: int = 6,
             labels.append((xb, f"$t_b={g.t_end:.2f}$", ic, out + math.pi))
     defer_labels(ax, labels, avoid=marks)
     if legend and handles:
-        from matplotlib.legend_handler import HandlerTuple
-
         hs = [(hd, ha) for hd, ha, _ in handles]
         ls = [t for _, _, t in handles]
         if len(sim.games) > legend_games:
@@ -316,17 +317,13 @@ def draw_simulation(ax, sim, *, label_games: int = 3, legend_games: int = 6,
         ax.set_title(f"{S.READING_LABEL.get(sim.reading, sim.reading)}")
 
 
-def plot_simulation(sim, path: str | Path) -> Path:
-    """Draw the trajectories of ``sim`` (a Simulation) and save to ``path``.
-
-    The format is taken from the suffix of ``path``.
-    """
-    fig, ax = plt.subplots(figsize=(S.SINGLE, S.SINGLE + 0.2))
-    draw_simulation(ax, sim)
+def simulation_figure(sim) -> Figure:
+    """One column figure of the trajectories of ``sim`` (a Simulation)."""
+    fig = new_figure(figsize=(S.SINGLE, S.SINGLE + 0.2))
+    draw_simulation(fig.subplots(), sim)
     finalize(fig)
-    fig.savefig(path)
-    plt.close(fig)
-    return Path(path)
+    return fig
+
 
 
 # ------------------------------------------------------------------------------ Monte Carlo
@@ -364,10 +361,9 @@ def draw_montecarlo(ax, mc, *, legend: bool = True, title: bool = True, max_tria
                 transform=ax.transAxes, fontsize=6, color="0.25", va="bottom")
 
 
-def plot_montecarlo(mc, path: str | Path) -> Path:
-    """Draw a Monte Carlo result and save to ``path`` (format from its suffix)."""
-    fig, ax = plt.subplots(figsize=(S.SINGLE, 2.5))
-    draw_montecarlo(ax, mc)
-    fig.savefig(path)
-    plt.close(fig)
-    return Path(path)
+def montecarlo_figure(mc) -> Figure:
+    """One column figure of a :class:`MonteCarloResult` (:func:`draw_montecarlo`)."""
+    fig = new_figure(figsize=(S.SINGLE, 2.5))
+    draw_montecarlo(fig.subplots(), mc)
+    return fig
+

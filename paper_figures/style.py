@@ -1,23 +1,21 @@
-"""One style for every figure: headless backend, IEEE two-column sizes, fonts, colours.
+"""One style for every paper figure: IEEE two-column sizes, fonts, colours.
 
-Import this module before ``matplotlib.pyplot`` (it selects the Agg backend). Sizes follow the
-IEEE two-column template: a single column is 3.5 in wide, the full text width 7.16 in.
+Importing this module sets the shared rcParams (:func:`apply`), so every figure made
+afterwards (:func:`paper_figures.canvas.new_figure`) carries them. Sizes follow the IEEE
+two-column template: a single column is 3.5 in wide, the full text width 7.16 in. The
+readings' titles take their names from :mod:`reach.game.readings`.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable
-from pathlib import Path
-
 import matplotlib
 
-matplotlib.use("Agg")
-
-import matplotlib.pyplot as plt  # noqa: E402
-
-from experiments.io import atomic_write  # noqa: E402
+from reach.game.readings import HEAD_ON, POINTWISE
 
 __all__ = [
+    "ARC",
+    "ARC_L",
+    "ARC_U",
     "C_EDGE",
     "C_FILL",
     "DEFENDER",
@@ -25,6 +23,9 @@ __all__ = [
     "DOUBLE",
     "INTRUDER",
     "INTRUDER_GAMES",
+    "MC_MEAN",
+    "MC_THEORY",
+    "MC_TRIAL",
     "READING_LABEL",
     "SENSING_FILL",
     "SINGLE",
@@ -33,7 +34,6 @@ __all__ = [
     "TSR_EDGE",
     "TSR_FILL",
     "apply",
-    "save",
 ]
 
 #: Width of one IEEE column and of the full text (inches).
@@ -64,8 +64,8 @@ INTRUDER_GAMES = ("#d62728", "#7b3294", "#f28e00")
 
 #: How each reading of r_D* is named in titles.
 READING_LABEL = {
-    "pointwise": "pointwise reading (all of $\\mathcal{C}$)",
-    "head-on": "head-on reading (paper's numbers)",
+    POINTWISE: "pointwise reading (all of $\\mathcal{C}$)",
+    HEAD_ON: "head-on reading (paper's numbers)",
 }
 
 _RC = {
@@ -99,35 +99,7 @@ _RC = {
 
 def apply() -> None:
     """Set the shared rcParams (idempotent)."""
-    plt.rcParams.update(_RC)
+    matplotlib.rcParams.update(_RC)
 
 
 apply()
-
-
-def save(fig, out_dir: str | Path, name: str, formats: Iterable[str] = ("pdf", "png")
-         ) -> list[Path]:
-    """Write ``fig`` as ``out_dir/name.<fmt>`` for each format, atomically, and close it.
-
-    Parameters
-    ----------
-    fig : matplotlib.figure.Figure
-    out_dir : str or Path
-        Output folder (created if needed).
-    name : str
-        File stem, e.g. ``"fig03_reachable_sets"``.
-    formats : iterable of str
-        File suffixes; the format is taken from the suffix.
-
-    Returns
-    -------
-    list of Path
-        The files written, in the order of ``formats``.
-    """
-    out = []
-    try:
-        for fmt in formats:
-            out.append(atomic_write(Path(out_dir) / f"{name}.{fmt}", fig.savefig))
-    finally:
-        plt.close(fig)
-    return out

@@ -24,57 +24,17 @@ Example
 8.3333
 """
 
-from reach.dubins import (
-    DubinsPath,
-    DubinsTimeField,
-    TimeField,
-    length_to_point,
-    length_to_pose,
-    path_of_length,
-    path_to_point,
-    path_to_pose,
-    time_to_point,
-    time_to_pose,
-)
-from reach.game import (
-    PAPER_READINGS,
-    READINGS,
-    Analysis,
-    AssumptionReport,
-    EngagementRadius,
-    ReadingResult,
-    TwoStateChain,
-    analyze,
-    check_assumptions,
-    engagement_radius,
-)
-from reach.params import GameParams
-from reach.sets import DominanceRegion, dominance_region, head_on, reachable_boundary
+from reach.exports import lazy_exports
 
-__all__ = [
-    "PAPER_READINGS",
-    "READINGS",
-    "Analysis",
-    "AssumptionReport",
-    "DominanceRegion",
-    "DubinsPath",
-    "DubinsTimeField",
-    "EngagementRadius",
-    "GameParams",
-    "ReadingResult",
-    "TimeField",
-    "TwoStateChain",
-    "analyze",
-    "check_assumptions",
-    "dominance_region",
-    "engagement_radius",
-    "head_on",
-    "length_to_point",
-    "length_to_pose",
-    "path_of_length",
-    "path_to_point",
-    "path_to_pose",
-    "reachable_boundary",
-    "time_to_point",
-    "time_to_pose",
-]
+__all__, __getattr__, __dir__ = lazy_exports(__name__, {
+    "reach.dubins": (
+        "DubinsPath", "DubinsTimeField", "TimeField", "length_to_point", "length_to_pose",
+        "path_of_length", "path_to_point", "path_to_pose", "time_to_point", "time_to_pose",
+    ),
+    "reach.game": (
+        "Analysis", "AssumptionReport", "EngagementRadius", "PAPER_READINGS", "READINGS",
+        "ReadingResult", "TwoStateChain", "analyze", "check_assumptions", "engagement_radius",
+    ),
+    "reach.params": ("GameParams",),
+    "reach.sets": ("DominanceRegion", "dominance_region", "head_on", "reachable_boundary",),
+})

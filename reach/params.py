@@ -9,7 +9,9 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass, fields
 
-__all__ = ["GameParams", "check_positive_finite"]
+import numpy as np
+
+__all__ = ["GameParams", "check_positive_finite", "check_probability"]
 
 
 def check_positive_finite(name: str, value: float) -> float:
@@ -36,7 +38,25 @@ def check_positive_finite(name: str, value: float) -> float:
     return v
 
 
-@dataclass(frozen=True)
+def check_probability(name: str, value: float) -> float:
+    """Return ``value`` as a float in [0, 1], or raise ``ValueError`` naming ``name``.
+
+    Booleans are not numbers here.
+    """
+    if isinstance(value, bool | np.bool_):
+        raise ValueError(f"{name} must be a real number in [0, 1], got {value!r}")
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number in [0, 1], got {value!r}") from None
+    if not math.isfinite(v):
+        raise ValueError(f"{name} must be finite, got {v}")
+    if not 0.0 <= v <= 1.0:
+        raise ValueError(f"{name} must be in [0, 1], got {v}")
+    return v
+
+
+@dataclass(frozen=True, kw_only=True)
 class GameParams:
     """Parameters of the sequential target-defense game (Pourghorban & Maity).
 

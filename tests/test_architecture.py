@@ -263,6 +263,9 @@ def reading_literals(path: Path) -> list[str]:
     t = tree(path)
     exports = {id(n.value) for n in ast.walk(t) if isinstance(n, ast.Assign)
                and any(getattr(x, "id", None) == "__all__" for x in n.targets)}
+    # the lazy re-export tables of the package __init__s name functions, not readings
+    exports |= {id(sub) for n in ast.walk(t) if isinstance(n, ast.Call)
+                and getattr(n.func, "id", None) == "lazy_exports" for sub in ast.walk(n)}
     for node in ast.walk(t):
         hits = []
         if id(node) in exports:
@@ -289,3 +292,20 @@ def test_reading_names_come_from_the_registry():
     registry = ROOT / "reach" / "game" / "readings.py"
     found = [f for p in sources() if p != registry for f in reading_literals(p)]
     assert not found, "\n".join(found)
+
+
+# ----------------------------------------------------------------------------- exports
+
+
+@pytest.mark.parametrize("package", ["reach", "reach.dubins", "reach.sets", "reach.certify",
+                                     "reach.game"])
+def test_every_lazy_export_is_the_defining_modules_object(package):
+    import importlib
+    import inspect
+
+    pkg = importlib.import_module(package)
+    for name in pkg.__all__:
+        value = getattr(pkg, name)
+        assert not isinstance(value, type(pkg)), f"{package}.{name} is a module"
+        if inspect.isfunction(value) or inspect.isclass(value):
+            assert value.__module__.startswith("reach."), (package, name, value.__module__)

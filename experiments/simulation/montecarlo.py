@@ -12,44 +12,46 @@ number of workers. Two modes:
 from __future__ import annotations
 
 import math
-import os
 from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
 
-from experiments.io import process_pool
-from reach.game import ReadingResult, analyze
-from reach.game.markov import outcomes_from_uniforms
+from experiments.io import default_workers, progress_bar, run_jobs
+from experiments.simulation.simulate import simulate
+from reach.game import ChainSample, ReadingResult, analyze
+from reach.game.chain_sampling import outcomes_from_uniforms
+from reach.game.readings import HEAD_ON
 from reach.params import GameParams
 
-__all__ = ["MODES", "MonteCarloResult", "run_montecarlo"]
+__all__ = ["MODES", "MonteCarloResult", "run_montecarlo", "trial_uniforms"]
 
 MODES = ("trajectory", "chain")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class MonteCarloResult:
     """Per-trial capture-percentage curves and their comparison with theory.
 
     Attributes
     ----------
-    captures : ndarray of bool, shape (trials, arrivals)
-    percentage : ndarray, shape (trials, arrivals)
-        Cumulative capture percentage of each trial after n = 1..arrivals games.
+    sample : ChainSample
+        ``captures`` (bool, shape (trials, arrivals)) and ``percentage``, the cumulative
+        capture percentage of each trial after n = 1..arrivals games; read-only.
     theory : ndarray, shape (arrivals,)
         percentage(n) of the chain (start-of-game indexing).
     percentage_inf : float
     violations : int
         Games (trajectory mode) whose simulation recorded a violation.
+    p1, p2 : float
+        The chain's capture probabilities from the centre and from the capture circle.
     """
 
     params: GameParams
     reading: str
     mode: str
     seed: int
-    captures: NDArray[np.bool_] = field(repr=False)
-    percentage: NDArray[np.float64] = field(repr=False)
+    sample: ChainSample = field(repr=False)
     theory: NDArray[np.float64] = field(repr=False)
     percentage_inf: float
     violations: int
@@ -57,15 +59,28 @@ class MonteCarloResult:
     p2: float
 
     @property
+    def captures(self) -> NDArray[np.bool_]:
+        return self.sample.captures
+
+    @property
+    def percentage(self) -> NDArray[np.float64]:
+        return self.sample.percentage
+
+    @property
+    def trials(self) -> int:
+        return int(self.captures.shape[0])
+
+    @property
+    def arrivals(self) -> int:
+        return int(self.captures.shape[1])
+
+    @property
     def empirical_mean(self) -> NDArray[np.float64]:
-        return self.percentage.mean(axis=0)
+        return self.sample.mean()
 
     @property
     def stderr(self) -> NDArray[np.float64]:
-        t = self.percentage.shape[0]
-        if t < 2:
-            return np.zeros(self.percentage.shape[1])
-        return self.percentage.std(axis=0, ddof=1) / math.sqrt(t)
+        return self.sample.standard_error()
 
     def z_scores(self) -> NDArray[np.float64]:
         """(mean - theory) / stderr, NaN where the standard error is 0."""
@@ -73,34 +88,16 @@ class MonteCarloResult:
         with np.errstate(divide="ignore", invalid="ignore"):
             return np.where(se > 0, (self.empirical_mean - self.theory) / se, np.nan)
 
-    def to_json(self) -> dict:
-        return {
-            "params": self.params.as_dict(),
-            "reading": self.reading,
-            "mode": self.mode,
-            "seed": self.seed,
-            "trials": int(self.percentage.shape[0]),
-            "arrivals": int(self.percentage.shape[1]),
-            "p1": self.p1,
-            "p2": self.p2,
-            "violations": self.violations,
-            "empirical_mean": self.empirical_mean.tolist(),
-            "stderr": self.stderr.tolist(),
-            "theory": self.theory.tolist(),
-            "percentage_inf": [self.percentage_inf] * int(self.percentage.shape[1]),
-        }
 
-
-def _uniforms(seed: int, trials: int, arrivals: int) -> list[NDArray[np.float64]]:
+def trial_uniforms(seed: int, trials: int, arrivals: int) -> list[NDArray[np.float64]]:
+    """The arrival uniforms of each trial, one ``SeedSequence(seed)`` child per trial."""
     children = np.random.SeedSequence(seed).spawn(trials)
     return [np.random.default_rng(c).random(arrivals) for c in children]
 
 
-def _trajectory_trials(args) -> tuple[NDArray[np.bool_], int]:
+def _trajectory_trials(job) -> tuple[NDArray[np.bool_], int]:
     """Worker: play the trials whose uniforms are given; returns captures and violations."""
-    params, reading, result, us = args
-    from experiments.simulation.simulate import simulate
-
+    params, reading, result, us = job
     caps = np.zeros((len(us), len(us[0]) if us else 0), dtype=bool)
     viol = 0
     for i, u in enumerate(us):
@@ -112,7 +109,7 @@ def _trajectory_trials(args) -> tuple[NDArray[np.bool_], int]:
 
 def run_montecarlo(
     params: GameParams | None = None,
-    reading: str = "head-on",
+    reading: str = HEAD_ON,
     trials: int = 100,
     arrivals: int = 200,
     seed: int = 0,
@@ -121,7 +118,11 @@ def run_montecarlo(
     progress: bool = False,
     result: ReadingResult | None = None,
 ) -> MonteCarloResult:
-    """The paper's Monte Carlo experiment (100 trials x 200 arrivals by default)."""
+    """The paper's Monte Carlo experiment (100 trials x 200 arrivals by default).
+
+    ``workers`` processes play the trajectory mode (default: every core); ``progress`` shows a
+    progress bar on stderr.
+    """
     params = GameParams.paper() if params is None else params
     for name, v in (("trials", trials), ("arrivals", arrivals)):
         if isinstance(v, bool) or not isinstance(v, int | np.integer) or v < 1:
@@ -131,52 +132,32 @@ def run_montecarlo(
     res = result if result is not None else analyze(params, reading)[reading]
     if res.chain is None:
         raise ValueError(f"reading {reading!r}: the chain is undefined ({'; '.join(res.notes)})")
-    us = _uniforms(seed, trials, arrivals)
+    us = trial_uniforms(seed, trials, arrivals)
     violations = 0
     if mode == "chain":
         caps = outcomes_from_uniforms(np.array(us), res.chain.p1, res.chain.p2)
     else:
-        workers = os.cpu_count() or 1 if workers is None else workers
-        if workers < 1:
-            raise ValueError(f"workers must be >= 1, got {workers}")
-        chunks = [us[i::workers * 4] for i in range(min(trials, workers * 4))]
-        order = [list(range(i, trials, workers * 4)) for i in range(len(chunks))]
+        workers = default_workers(workers)
+        # trials dealt round-robin into 4 chunks per worker (balance; the result does not
+        # depend on the chunking: each trial has its own stream)
+        n_chunks = min(trials, workers * 4)
+        order = [list(range(i, trials, n_chunks)) for i in range(n_chunks)]
+        jobs = [(params, reading, res, [us[k] for k in idx]) for idx in order]
         caps = np.zeros((trials, arrivals), dtype=bool)
-        jobs = [(params, reading, res, c) for c in chunks]
-        bar = _progress(len(jobs), progress)
-        if workers == 1:
-            outs = map(_trajectory_trials, jobs)
-            for idx, (c, v) in zip(order, outs, strict=True):
-                caps[idx] = c
-                violations += v
-                bar.update(1)
-        else:
-            with process_pool(workers) as ex:
-                for idx, (c, v) in zip(order, ex.map(_trajectory_trials, jobs), strict=True):
-                    caps[idx] = c
-                    violations += v
-                    bar.update(1)
+        bar = progress_bar(len(jobs), "trials", "chunk", progress)
+        for i, (c, v) in run_jobs(_trajectory_trials, jobs, workers):
+            caps[order[i]] = c
+            violations += v
+            bar.update(1)
         bar.close()
     n = np.arange(1, arrivals + 1)
     pct = 100.0 * np.cumsum(caps, axis=1) / n
+    caps.flags.writeable = False
+    pct.flags.writeable = False
     return MonteCarloResult(
-        params, reading, mode, int(seed), caps, pct,
-        np.asarray(res.chain.percentage(n), dtype=float), float(res.chain.percentage_inf),
-        violations, float(res.chain.p1), float(res.chain.p2),
+        params=params, reading=reading, mode=mode, seed=int(seed),
+        sample=ChainSample(captures=caps, percentage=pct),
+        theory=np.asarray(res.chain.percentage(n), dtype=float),
+        percentage_inf=float(res.chain.percentage_inf), violations=violations,
+        p1=float(res.chain.p1), p2=float(res.chain.p2),
     )
-
-
-class _NoBar:
-    def update(self, n):
-        pass
-
-    def close(self):
-        pass
-
-
-def _progress(total, enabled):
-    if not enabled:
-        return _NoBar()
-    from tqdm import tqdm
-
-    return tqdm(total=total, desc="trials", unit="chunk", file=None, leave=False)

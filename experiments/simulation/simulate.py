@@ -30,9 +30,13 @@ from reach.dubins import DubinsPath, path_to_point, path_to_pose
 from reach.dubins.given_length import path_of_length
 from reach.dubins.separation import separation_bounds
 from reach.game import ReadingResult, analyze
+from reach.game.readings import HEAD_ON
 from reach.params import GameParams
 
-__all__ = ["GameRecord", "Piece", "Simulation", "simulate"]
+__all__ = ["CAPTURE_SIDES", "GameRecord", "Piece", "Separation", "Simulation", "first_crossing",
+           "simulate"]
+
+CAPTURE_SIDES = ("ccw", "cw", "random")
 
 SENSE_TOL = 1e-9  # distance slack in the sensing check (length)
 MEET_TOL = 1e-6  # the two agents coincide at capture to this (length)
@@ -55,7 +59,7 @@ class Piece:
         return self.path.at((np.asarray(t, float) - self.t0) * self.speed)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class GameRecord:
     """One game of the sequence.
 
@@ -76,21 +80,6 @@ class GameRecord:
     defender: tuple[Piece, ...] = field(repr=False)
     intruder: tuple[Piece, ...] = field(repr=False)
 
-    def to_json(self) -> dict:
-        return {
-            "index": self.index,
-            "phi": self.phi,
-            "outcome": self.outcome,
-            "t_appear": self.t_appear,
-            "t_engage": self.t_engage,
-            "t_end": self.t_end,
-            "x_engage": list(self.x_engage) if self.x_engage else None,
-            "x_end": list(self.x_end),
-            "defender_heading_end": self.defender_heading_end,
-            "predicted_capture_time": self.predicted_capture_time,
-            "violations": list(self.violations),
-        }
-
 
 @dataclass(frozen=True)
 class Simulation:
@@ -106,13 +95,17 @@ class Simulation:
     def outcomes(self) -> tuple[str, ...]:
         return tuple(g.outcome for g in self.games)
 
-    def to_json(self) -> dict:
-        return {
-            "params": self.params.as_dict(),
-            "reading": self.reading,
-            "capture_side": self.capture_side,
-            "games": [g.to_json() for g in self.games],
-        }
+    def __repr__(self) -> str:
+        n_cap = self.outcomes.count("capture")
+        n_viol = sum(1 for g in self.games if g.violations)
+        return (f"Simulation({self.reading}, {len(self.games)} games: {n_cap} captures, "
+                f"{len(self.games) - n_cap} breaches, {n_viol} with violations; "
+                f"capture side {self.capture_side})")
+
+
+def _wrap(angle: float) -> float:
+    """An angle (rad) reduced to [-pi, pi]."""
+    return math.remainder(angle, 2 * math.pi)
 
 
 def _rot(p, phi):
@@ -121,11 +114,11 @@ def _rot(p, phi):
 
 
 def _radial_piece(params: GameParams, phi: float, t0: float, r0: float, r1: float) -> Piece:
-    start = (r0 * math.cos(phi), r0 * math.sin(phi), math.remainder(phi + math.pi, 2 * math.pi))
+    start = (r0 * math.cos(phi), r0 * math.sin(phi), _wrap(phi + math.pi))
     return Piece(t0, params.nu, DubinsPath(start, params.R_A, "S", (r0 - r1,)))
 
 
-class _Separation:
+class Separation:
     """f(t) = |x_a(t) - x_b(t)| - offset for two motions (``b`` None: the origin).
 
     Calling it gives f at the times; :meth:`with_bounds` also gives, per interval between
@@ -155,20 +148,28 @@ class _Separation:
         return self.with_bounds(np.atleast_1d(ts))[0]
 
 
+# The kernels' code of a segment's turn (reach.dubins.kernels.sample_path: +1 L, -1 R, 0 S).
+# DubinsPath keeps the same arrays privately; until it makes them public, build them here.
+_TURN = {"L": 1, "R": -1, "S": 0}
+
+
 def _motion(piece: Piece):
+    """``piece`` as :func:`reach.dubins.separation_bounds` takes a motion."""
     p = piece.path
+    kinds = np.array([_TURN[c] for c in p.word], dtype=np.int64)
+    segs = np.array(p.segments, dtype=float)
     return ((float(p.start[0]), float(p.start[1]), float(p.start[2]), float(p.radius),
-             p._kinds, p._segs), (float(piece.t0), float(piece.speed)))
+             kinds, segs), (float(piece.t0), float(piece.speed)))
 
 
-def _first_crossing(f, t0, t1, lipschitz, n=256, tol=1e-10, depth=0):
+def first_crossing(f, t0, t1, lipschitz, n=256, tol=1e-10, depth=0):
     """The first t in [t0, t1] where f(t) <= 0, to ``tol``, or None.
 
     ``f`` is vectorized with Lipschitz constant ``lipschitz`` (for a distance between the
     agents, the sum of their speeds). On a sample interval [a, b], f >= (f(a) + f(b)) / 2 -
     lipschitz (b - a) / 2, so an interval whose bound is positive holds no crossing; an ``f``
     with a ``with_bounds(ts) -> (values, interval lower bounds)`` method (a
-    :class:`_Separation`) supplies sharper bounds itself. Runs of the other intervals are
+    :class:`Separation`) supplies sharper bounds itself. Runs of the other intervals are
     resampled in time order; after two levels (where a near-touch of 0 would otherwise
     multiply the intervals) a run is settled by a bounded minimization. A sampled sign change
     is refined by bisection (the returned time has f <= 0). Touches of 0 narrower than
@@ -214,7 +215,7 @@ def _first_crossing(f, t0, t1, lipschitz, n=256, tol=1e-10, depth=0):
             if res.fun <= 0:
                 return root(a, res.x)
             continue
-        hit = _first_crossing(f, a, b, lipschitz, 16, tol, depth + 1)
+        hit = first_crossing(f, a, b, lipschitz, 16, tol, depth + 1)
         if hit is not None:
             return hit
     return None
@@ -242,8 +243,8 @@ def _play_game(params, res: ReadingResult, index, phi, t0, xi_D, side, rng):
         d_piece = Piece(t0, 1.0, lp.path)
         a_piece = _radial_piece(params, phi, t0, r_s, r_D + params.rho_A)
 
-        gap = _Separation(d_piece, a_piece, params.rho_A + SENSE_TOL)
-        t_sense = _first_crossing(gap, t0, te - 1e-9, gap.lipschitz)
+        gap = Separation(d_piece, a_piece, params.rho_A + SENSE_TOL)
+        t_sense = first_crossing(gap, t0, te - 1e-9, gap.lipschitz)
         if t_sense is not None:
             violations.append(f"defender sensed by the intruder at t={t_sense:.6f} "
                               f"before the engagement at t={te:.6f}")
@@ -271,20 +272,22 @@ def _play_game(params, res: ReadingResult, index, phi, t0, xi_D, side, rng):
             violations.append(f"agents do not meet: distance {np.linalg.norm(end_a - end_d):.3e}")
         t_stop = min(ta_piece.t1, td_piece.t1)
 
-        sep = _Separation(td_piece, ta_piece, 1e-7)
-        t_meet = _first_crossing(sep, te + 1e-6, t_stop - 1e-3, sep.lipschitz)
+        sep = Separation(td_piece, ta_piece, 1e-7)
+        t_meet = first_crossing(sep, te + 1e-6, t_stop - 1e-3, sep.lipschitz)
         if t_meet is not None:
             violations.append(f"agents meet early at t={t_meet:.6f}")
 
-        outside = _Separation(ta_piece, None, params.r_T)
-        t_br = _first_crossing(outside, te, ta_piece.t1, outside.lipschitz)
+        outside = Separation(ta_piece, None, params.r_T)
+        t_br = first_crossing(outside, te, ta_piece.t1, outside.lipschitz)
         if t_br is not None:
             violations.append(f"intruder breaches at t={t_br:.6f} before the capture")
-        heading = float(math.remainder(float(td_piece.at(t_cap)[2]), 2 * math.pi))
+        heading = _wrap(float(td_piece.at(t_cap)[2]))
         rec = GameRecord(
-            index, phi, "capture", t0, te, t_cap, (goal[0], goal[1]),
-            (float(end_d[0]), float(end_d[1])), heading, pred, tuple(violations),
-            (d_piece, td_piece), (a_piece, ta_piece),
+            index=index, phi=phi, outcome="capture", t_appear=t0, t_engage=te, t_end=t_cap,
+            x_engage=(goal[0], goal[1]), x_end=(float(end_d[0]), float(end_d[1])),
+            defender_heading_end=heading, predicted_capture_time=pred,
+            violations=tuple(violations), defender=(d_piece, td_piece),
+            intruder=(a_piece, ta_piece),
         )
         return rec, (float(end_d[0]), float(end_d[1]), heading)
     # breach: the intruder goes straight in; the defender returns to the centre on time
@@ -308,14 +311,16 @@ def _play_game(params, res: ReadingResult, index, phi, t0, xi_D, side, rng):
         end_state = p.end
     d_piece = pieces[0]
 
-    gap = _Separation(d_piece, a_piece, params.rho_A + SENSE_TOL)
-    t_sense = _first_crossing(gap, t0, t_breach, gap.lipschitz)
+    gap = Separation(d_piece, a_piece, params.rho_A + SENSE_TOL)
+    t_sense = first_crossing(gap, t0, t_breach, gap.lipschitz)
     if t_sense is not None:
         violations.append(f"returning defender sensed by the intruder at t={t_sense:.6f}")
     x_b = (params.r_T * math.cos(phi), params.r_T * math.sin(phi))
     rec = GameRecord(
-        index, phi, "breach", t0, None, t_breach, None, x_b, float(end_state[2]), None,
-        tuple(violations), tuple(pieces), (a_piece,),
+        index=index, phi=phi, outcome="breach", t_appear=t0, t_engage=None, t_end=t_breach,
+        x_engage=None, x_end=x_b, defender_heading_end=float(end_state[2]),
+        predicted_capture_time=None, violations=tuple(violations), defender=tuple(pieces),
+        intruder=(a_piece,),
     )
     return rec, tuple(float(v) for v in end_state)
 
@@ -323,7 +328,7 @@ def _play_game(params, res: ReadingResult, index, phi, t0, xi_D, side, rng):
 def simulate(
     arrivals: ArrayLike,
     params: GameParams | None = None,
-    reading: str = "head-on",
+    reading: str = HEAD_ON,
     capture_side: str = "ccw",
     seed: int | np.random.Generator | None = 0,
     result: ReadingResult | None = None,
@@ -347,15 +352,16 @@ def simulate(
     phis = np.asarray(arrivals, dtype=float).ravel()
     if not np.all(np.isfinite(phis)):
         raise ValueError("arrivals must be finite numbers (radians)")
-    if capture_side not in ("ccw", "cw", "random"):
-        raise ValueError(f"capture_side must be 'ccw', 'cw' or 'random', got {capture_side!r}")
+    if capture_side not in CAPTURE_SIDES:
+        raise ValueError(f"capture_side must be one of {', '.join(CAPTURE_SIDES)}, "
+                         f"got {capture_side!r}")
     res = result if result is not None else analyze(params, reading)[reading]
     rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
     xi_D = (0.0, 0.0, 0.0)
     t = 0.0
     games = []
     for i, phi in enumerate(phis):
-        phi = math.remainder(float(phi), 2 * math.pi)
+        phi = _wrap(float(phi))
         rec, xi_D = _play_game(params, res, i, phi, t, xi_D, capture_side, rng)
         games.append(rec)
         t = rec.t_end

@@ -1,2 +1,3 @@
 """Studies: closed forms against the OCPs (validate), parameter sweeps, the guaranteed region
-and its convergence study, and the benchmark against OMPL."""
+and its convergence study, the benchmark against OMPL, and the paper's figures (figures:
+computes each figure's inputs and has paper_figures draw them)."""

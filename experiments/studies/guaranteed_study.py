@@ -19,8 +19,9 @@ Each resolution is reported twice: ``cells`` (the plain lattice: reached cells, 
 indicator's contour; timing without the boundary step) and ``field`` (with the anchor
 field and its traced boundary, :mod:`reach.certify.guaranteed`).
 
-``run_study`` returns a :class:`GuaranteedStudy`; ``format_study`` prints the tables.
-``python -m experiments.studies.guaranteed_study [--quick]`` runs the paper's engagement.
+``run_study`` returns a :class:`GuaranteedStudy` (``quick``: :data:`QUICK_RESOLUTIONS` and
+:data:`QUICK_BOUNDARY` probes); ``format_study`` prints the tables, ``study_to_json`` is the
+JSON. ``dubins-defense guaranteed-study [--quick]`` runs the paper's engagement.
 """
 
 from __future__ import annotations
@@ -33,6 +34,8 @@ import numpy as np
 from scipy.optimize import brentq
 from scipy.spatial import cKDTree
 
+from experiments.present import json_number
+from reach.certify.certificate import CurvaturePath, path_margin
 from reach.certify.guaranteed import GuaranteedRegion, LatticeResolution, head_on_guaranteed
 from reach.dubins import DubinsTimeField
 from reach.game.engagement import engagement_radius
@@ -41,6 +44,8 @@ from reach.sets import head_on
 
 __all__ = [
     "DEFAULT_RESOLUTIONS",
+    "QUICK_BOUNDARY",
+    "QUICK_RESOLUTIONS",
     "BoundaryProbe",
     "GuaranteedStudy",
     "ResolutionRow",
@@ -55,9 +60,13 @@ DEFAULT_RESOLUTIONS = (
     LatticeResolution(0.05, 32),
     LatticeResolution(0.025, 64),
 )
+QUICK_RESOLUTIONS = (LatticeResolution(0.07, 24), LatticeResolution(0.05, 32))
+"""Two coarse resolutions: the study's ``quick`` run."""
+QUICK_BOUNDARY = 6
+"""Boundary probes of the ``quick`` run (16 otherwise)."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class BoundaryProbe:
     """One boundary point of the reference lattice and what the OCP says along its normal.
 
@@ -94,7 +103,7 @@ class BoundaryProbe:
     distance: dict
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class ResolutionRow:
     """Per-resolution figures: timing, size, agreement with the OCP, boundary distance."""
 
@@ -118,8 +127,10 @@ class ResolutionRow:
         return self.n_agree / self.n_points if self.n_points else math.nan
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class GuaranteedStudy:
+    """Result of :func:`run_study`: one row per (resolution, method), the probes, OCP cost."""
+
     params: GameParams
     r: float
     rows: tuple[ResolutionRow, ...]
@@ -163,11 +174,12 @@ def _pick(region: GuaranteedRegion, c_loops, n, rng):
 
 
 def run_study(
+    quick: bool = False,
+    *,
     params: GameParams | None = None,
     r: float | None = None,
-    resolutions=DEFAULT_RESOLUTIONS,
-    *,
-    n_boundary: int = 16,
+    resolutions: tuple[LatticeResolution, ...] | None = None,
+    n_boundary: int | None = None,
     offsets: tuple[float, ...] = (-0.04, -0.015, 0.015, 0.04),
     seed: int = 0,
     max_seeds: int = 6,
@@ -176,9 +188,15 @@ def run_study(
     """Compare the lattice at ``resolutions`` with the OCP (module docstring).
 
     The last resolution is the reference whose boundary supplies the probe points.
+    ``quick`` picks :data:`QUICK_RESOLUTIONS` and :data:`QUICK_BOUNDARY` probes (else
+    :data:`DEFAULT_RESOLUTIONS` and 16) where ``resolutions`` / ``n_boundary`` are not given.
     """
-    from ocp.certified import solve_certified, td_surrogate
+    from ocp.certified import solve_certified, td_surrogate  # heavy (CasADi), optional
 
+    if resolutions is None:
+        resolutions = QUICK_RESOLUTIONS if quick else DEFAULT_RESOLUTIONS
+    if n_boundary is None:
+        n_boundary = QUICK_BOUNDARY if quick else 16
     params = GameParams.paper() if params is None else params
     if r is None:
         r = float(engagement_radius(params, "head-on").r_D)
@@ -186,7 +204,7 @@ def run_study(
     for res in resolutions:
         regions.append(head_on_guaranteed(params, r, res))
         if progress:
-            print(f"lattice {res.label()}: {regions[-1].timings['total']:.1f} s", flush=True)
+            print(f"lattice {res.label()}: {regions[-1].timings.total:.1f} s", flush=True)
     ref = regions[-1]
     e = head_on(params, r)
     C = e.region("local").boundary()
@@ -199,9 +217,15 @@ def run_study(
     t0 = time.perf_counter()
     n_solve = [0]
 
+    def exact_margin(path, step):
+        """The closed-form certificate margin of an OCP seed or replayed path."""
+        if not hasattr(path, "at"):  # the OCP's raw replay: start, curvatures, segments
+            path = CurvaturePath(path.start, path.curvatures, path.segments)
+        return path_margin(path, params.nu, fD, e.xi_D_local, step=step).value
+
     def M(p):
         n_solve[0] += 1
-        res = solve_certified(e.xi_A_local, fA, sur, p, max_seeds=max_seeds)
+        res = solve_certified(e.xi_A_local, fA, sur, p, exact_margin, max_seeds=max_seeds)
         return res.margin
 
     dense = {}
@@ -235,10 +259,11 @@ def run_study(
         if root is not None:
             q = base + root * nrm
             dist = {k: float(tree.query(q)[0]) for k, tree in dense.items()}
-        probes.append(BoundaryProbe(tuple(float(x) for x in base),
-                                    tuple(float(x) for x in nrm), kind, tuple(offs),
-                                    tuple(float(m) for m in ms),
-                                    None if root is None else float(root), lat, dist))
+        probes.append(BoundaryProbe(base=tuple(float(x) for x in base),
+                                    normal=tuple(float(x) for x in nrm), kind=kind,
+                                    offsets=tuple(offs), ocp_margin=tuple(float(m) for m in ms),
+                                    ocp_offset=None if root is None else float(root),
+                                    lattice_in=lat, distance=dist))
         if progress:
             print(f"probe {i + 1}/{len(picks)} {kind} at ({base[0]:.3f}, {base[1]:.3f}): "
                   f"OCP boundary offset {root}", flush=True)
@@ -257,20 +282,24 @@ def run_study(
         loops = g.loops if meth == "field" else g.cell_loops()
         V = np.concatenate([lp.vertices for lp in loops])
         area = float(sum(lp.signed_area for lp in loops))
-        bsec = g.timings["boundary"] if meth == "field" else 0.0
+        bsec = g.timings.boundary if meth == "field" else 0.0
+        med, p90, top = (float(np.percentile(d, q)) if d.size else math.nan
+                         for q in (50, 90, 100))
         rows.append(ResolutionRow(
-            lab, res.spacing, res.headings, g.n_states, g.timings["search"], bsec,
-            g.timings["window"] + g.timings["search"] + bsec, area, float(V[:, 0].min()), total,
-            agree, *(float(np.percentile(d, q)) if d.size else math.nan for q in (50, 90, 100)),
+            label=lab, spacing=res.spacing, headings=res.headings, n_states=g.n_states,
+            search_seconds=g.timings.search, boundary_seconds=bsec,
+            total_seconds=g.timings.window + g.timings.search + bsec, area=area,
+            tip_x=float(V[:, 0].min()), n_points=total, n_agree=agree, distance_median=med,
+            distance_p90=p90, distance_max=top,
         ))
-    return GuaranteedStudy(params, float(r), tuple(rows), tuple(probes), n_solve[0],
-                           time.perf_counter() - t0, seed)
+    return GuaranteedStudy(params=params, r=float(r), rows=tuple(rows), probes=tuple(probes),
+                           ocp_solves=n_solve[0], ocp_seconds=time.perf_counter() - t0,
+                           seed=seed)
 
 
 def study_to_json(st: GuaranteedStudy) -> dict:
-    def f(x):
-        return None if x is None or not math.isfinite(x) else float(x)
-
+    """JSON-safe dict (non-finite numbers -> None): params, r, seed, OCP cost, rows, probes."""
+    f = json_number
     return {
         "params": st.params.as_dict(),
         "r": st.r,
@@ -307,30 +336,3 @@ def format_study(st: GuaranteedStudy) -> str:
                "distance from the OCP boundary point to the lattice boundary polygon")
     return "\n".join(out)
 
-
-def main(argv=None) -> int:
-    import argparse
-
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true", help="two coarse resolutions, 6 probes")
-    ap.add_argument("--json", help="also write the study as JSON to this file")
-    a = ap.parse_args(argv)
-    if a.quick:
-        st = run_study(resolutions=(LatticeResolution(0.07, 24), LatticeResolution(0.05, 32)),
-                       n_boundary=6, progress=True)
-    else:
-        st = run_study(progress=True)
-    print(format_study(st))
-    if a.json:
-        import json
-        from pathlib import Path
-
-        from experiments.io import atomic_write
-
-        atomic_write(Path(a.json), lambda p: p.write_text(json.dumps(study_to_json(st),
-                                                                     indent=1)))
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

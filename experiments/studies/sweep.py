@@ -7,89 +7,39 @@ driver writes each finished point atomically to ``points/<key>.json`` under the 
 folder, so an interrupted sweep resumes where it stopped and its partial results are never
 corrupt. At the end the points are gathered into one tidy table (Parquet when pyarrow is
 installed, CSV otherwise) beside a JSON manifest of the inputs and the toolkit version.
+The grid (:class:`SweepSpec`) and the outcome (:class:`SweepResult`) are defined in
+:mod:`experiments.studies.sweep_grid`.
 """
 
 from __future__ import annotations
 
-import hashlib
-import itertools
+import csv
 import json
-import math
-import os
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
-from experiments.io import atomic_write, process_pool
+from experiments.io import atomic_write, default_workers, progress_bar, run_jobs
+from experiments.present import reading_to_json, sweep_spec_to_json
+from experiments.present.layout import json_number
+from experiments.studies.sweep_grid import (
+    PARAM_NAMES,
+    SWEEP_SEARCH,
+    SweepResult,
+    SweepSpec,
+    point_key,
+)
+from reach.game import Analysis, SearchOptions, analyze_reading, check_assumptions
+from reach.params import GameParams
 
-__all__ = ["SweepResult", "SweepSpec", "evaluate_point", "run_sweep"]
+__all__ = ["READING_FIELDS", "SweepResult", "SweepSpec", "evaluate_point", "point_key",
+           "run_sweep"]
 
-PARAM_NAMES = ("r_T", "rho_T", "rho_A", "nu", "omega_A", "omega_D")
-# A lighter search behind assumption1_as_worded than check's default (12 shapes, not 48):
-# it costs most of a point otherwise. A point where it finds no witness says so in its note.
-SWEEP_SEARCH = {"n_shapes": 12, "n_refine": 1, "max_evals": 15, "n_verify": 2, "seed": 0}
-
+# the quantities of a reading's JSON record (experiments.present) kept per point
 READING_FIELDS = (
     "r_D_star", "t_A_star", "p1", "p2", "percentage_inf",
     "capture_radius", "theta_cap", "capture_time",
 )
-
-
-@dataclass(frozen=True)
-class SweepSpec:
-    """The grid: swept axes (name -> values) over fixed values of the other parameters.
-
-    Parameters not named in ``axes`` or ``fixed`` take the paper's values.
-    """
-
-    axes: tuple[tuple[str, tuple[float, ...]], ...]
-    fixed: tuple[tuple[str, float], ...] = ()
-    readings: tuple[str, ...] = ("pointwise", "head-on")
-    checks: bool = True  # run reach.game.assumptions per point (the costly part of a point)
-
-    def __post_init__(self) -> None:
-        names = [n for n, _ in self.axes] + [n for n, _ in self.fixed]
-        for n in names:
-            if n not in PARAM_NAMES:
-                raise ValueError(f"unknown parameter {n!r}; sweepable: {', '.join(PARAM_NAMES)}")
-        if len(set(names)) != len(names):
-            raise ValueError("a parameter is given twice (swept and fixed, or swept twice)")
-        for n, vals in self.axes:
-            if len(vals) < 1:
-                raise ValueError(f"axis {n} has no values")
-            if not all(isinstance(v, int | float) and math.isfinite(v) for v in vals):
-                raise ValueError(f"axis {n}: values must be finite numbers")
-
-    def points(self) -> list[dict[str, float]]:
-        """Every grid point as a full parameter mapping (paper values filled in)."""
-        from reach.params import GameParams
-
-        base = GameParams.paper().as_dict()
-        base.update(dict(self.fixed))
-        names = [n for n, _ in self.axes]
-        out = []
-        for combo in itertools.product(*(vals for _, vals in self.axes)):
-            p = dict(base)
-            p.update(dict(zip(names, (float(v) for v in combo), strict=True)))
-            out.append(p)
-        return out
-
-    def to_json(self) -> dict:
-        return {
-            "axes": {n: list(v) for n, v in self.axes},
-            "fixed": dict(self.fixed),
-            "readings": list(self.readings),
-            "checks": self.checks,
-            "as_worded_search": SWEEP_SEARCH if self.checks else None,
-        }
-
-
-def point_key(values: dict[str, float], readings: Sequence[str], checks: bool = True) -> str:
-    """A stable file key for one grid point (its parameters, readings and checks flag)."""
-    text = json.dumps({"p": {k: float(values[k]) for k in PARAM_NAMES}, "r": list(readings),
-                       "c": bool(checks)}, sort_keys=True)
-    return hashlib.sha1(text.encode()).hexdigest()[:16]
 
 
 def evaluate_point(
@@ -99,10 +49,6 @@ def evaluate_point(
 
     Never raises for bad parameters or a failed analysis; the record says what happened.
     """
-    from experiments.report import reading_to_json
-    from reach.game.analysis import analyze_reading
-    from reach.params import GameParams
-
     row: dict = {k: float(values[k]) for k in PARAM_NAMES}
     try:
         params = GameParams(**{k: values[k] for k in PARAM_NAMES})
@@ -118,41 +64,16 @@ def evaluate_point(
             for f in READING_FIELDS:
                 row[f"{reading}.{f}"] = rec[f]
         if checks:
-            from reach.game.analysis import Analysis
-            from reach.game.assumptions import SearchOptions, check_assumptions
-
             report = check_assumptions(params, Analysis(params, results),
                                        SearchOptions(**SWEEP_SEARCH))
             for c in report.checks:
                 row[f"check.{c.name}.holds"] = bool(c.holds)
-                row[f"check.{c.name}.margin"] = _num(c.margin)
+                row[f"check.{c.name}.margin"] = json_number(c.margin)
     except Exception as exc:  # noqa: BLE001 - a sweep records every failure, never crashes
         row.update(status="error", reason=f"{type(exc).__name__}: {exc}")
         return row
     row.update(status="ok", reason="")
     return row
-
-
-def _num(x):
-    try:
-        x = float(x)
-    except (TypeError, ValueError):
-        return None
-    return x if math.isfinite(x) else None
-
-
-@dataclass(frozen=True)
-class SweepResult:
-    """Where a sweep wrote its outputs, and what it did."""
-
-    spec: SweepSpec
-    out_dir: Path
-    table: Path
-    manifest: Path
-    n_points: int
-    n_computed: int
-    n_reused: int
-    rows: tuple[dict, ...]
 
 
 def _version() -> str:
@@ -169,7 +90,7 @@ def _write_json(path: Path, obj) -> None:
     atomic_write(path, w)
 
 
-def _load_point(path: Path, values, readings) -> dict | None:
+def _load_point(path: Path, values) -> dict | None:
     try:
         rec = json.loads(path.read_text())
     except (OSError, ValueError):
@@ -209,13 +130,13 @@ def run_sweep(
     rows: dict[str, dict] = {}
     todo = []
     for key, p in zip(keys, points, strict=True):
-        rec = _load_point(pts_dir / f"{key}.json", p, readings)
+        rec = _load_point(pts_dir / f"{key}.json", p)
         if rec is None:
             todo.append((key, p))
         else:
             rows[key] = rec
     n_reused = len(rows)
-    bar = _bar(len(todo), progress)
+    bar = progress_bar(len(todo), "sweep", "point", progress)
     for key, rec in _execute(todo, readings, spec.checks, workers, scheduler):
         _write_json(pts_dir / f"{key}.json", rec)
         rows[key] = rec
@@ -225,13 +146,19 @@ def run_sweep(
     table = _write_table(out, ordered)
     manifest = out / "manifest.json"
     _write_json(manifest, {
-        "spec": spec.to_json(),
+        "spec": sweep_spec_to_json(spec),
         "version": _version(),
         "n_points": len(points),
         "table": table.name,
         "keys": keys,
     })
-    return SweepResult(spec, out, table, manifest, len(points), len(todo), n_reused, ordered)
+    return SweepResult(spec=spec, out_dir=out, table=table, manifest=manifest,
+                       n_points=len(points), n_computed=len(todo), n_reused=n_reused,
+                       rows=ordered)
+
+
+def _evaluate_job(job: tuple[dict, Sequence[str], bool]) -> dict:
+    return evaluate_point(*job)
 
 
 def _execute(todo, readings, checks, workers, scheduler) -> Iterable[tuple[str, dict]]:
@@ -239,6 +166,7 @@ def _execute(todo, readings, checks, workers, scheduler) -> Iterable[tuple[str, 
     if not todo:
         return
     if scheduler is not None:
+        # optional dependency (the dask extra), needed only with --scheduler
         from distributed import Client, as_completed
 
         with Client(scheduler) as client:
@@ -247,19 +175,9 @@ def _execute(todo, readings, checks, workers, scheduler) -> Iterable[tuple[str, 
             for fut in as_completed(futs):
                 yield futs[fut], fut.result()
         return
-    workers = (os.cpu_count() or 1) if workers is None else workers
-    if workers < 1:
-        raise ValueError(f"workers must be >= 1, got {workers}")
-    if workers == 1:
-        for key, p in todo:
-            yield key, evaluate_point(p, readings, checks)
-        return
-    with process_pool(workers) as ex:
-        futs = {ex.submit(evaluate_point, p, readings, checks): key for key, p in todo}
-        from concurrent.futures import as_completed
-
-        for fut in as_completed(futs):
-            yield futs[fut], fut.result()
+    jobs = [(p, readings, checks) for _, p in todo]
+    for i, rec in run_jobs(_evaluate_job, jobs, default_workers(workers)):
+        yield todo[i][0], rec
 
 
 def _write_table(out: Path, rows: Sequence[dict]) -> Path:
@@ -270,10 +188,9 @@ def _write_table(out: Path, rows: Sequence[dict]) -> Path:
             if k not in cols:
                 cols.append(k)
     try:
-        import pyarrow as pa
-        import pyarrow.parquet as pq
+        import pyarrow as pa  # optional dependency (the parquet extra)
+        import pyarrow.parquet as pq  # optional, as above
     except ImportError:
-        import csv
 
         def w(tmp: Path) -> None:
             with open(tmp, "w", newline="") as fh:
@@ -288,19 +205,3 @@ def _write_table(out: Path, rows: Sequence[dict]) -> Path:
         pq.write_table(pa.table({k: [r.get(k) for r in rows] for k in cols}), tmp)
 
     return atomic_write(out / "results.parquet", wp)
-
-
-class _NoBar:
-    def update(self, n):
-        pass
-
-    def close(self):
-        pass
-
-
-def _bar(total, enabled):
-    if not enabled:
-        return _NoBar()
-    from tqdm import tqdm
-
-    return tqdm(total=total, desc="sweep", unit="point", leave=False)

@@ -1,66 +1,95 @@
-"""Validation of the closed-form Dubins times (reach.dubins) against the OCP ground truth (ocp).
+"""Validation of the closed-form Dubins times (reach.dubins) against CasADi ground truths.
 
-Random cases of seven kinds, each with the paper's vehicles (defender speed 1, omega_D 0.5;
-intruder nu 0.8, omega_A 1.5) or random ones, alternately:
+Random cases of seven kinds (:mod:`experiments.studies.validate_cases`: points far, near,
+inside either turning circle, behind; poses; reachable-set and dominance-boundary points;
+the paper's vehicles and random ones), each checked in up to three ways:
 
-- ``pose``: pose targets within 6 R;
-- ``point_far`` (4-15 R), ``point_near`` (outside both turning circles, within 4 R),
-  ``point_inside`` (inside one turning circle), ``point_behind`` (local x < 0);
-- ``reach_boundary``: a point with closed-form time T, found by bisection along a random
-  ray from the start (the boundary of R(xi0, T)); the OCP time must equal T;
-- ``dominance_boundary``: a point where intruder and defender closed-form times are equal,
-  found by bisection on the segment from the intruder to the defender (the boundary of the
-  dominance region); both OCP times must agree.
+- **word-seeded check** (every case): the multi-start OCP of :mod:`ocp.solve`, seeded with
+  every Dubins word (:mod:`ocp.words`, the closed form's own formulas) and a straight line.
+  What it proves: the closed form picks the shortest of its candidate words and integrates
+  them right (to the collocation tolerance, :data:`BEATEN_TOL`). What it does not: a word
+  missing from both the closed form and :mod:`ocp.words` would go unseen.
+- **independent check** (the first ``independent`` cases; they cover every kind and both
+  vehicle sets): the word-free OCP of :mod:`ocp.wordfree`
+  (:mod:`experiments.studies.validate_checks`). What it proves: a search that knows no
+  Dubins word found no shorter path, to its discretisation bound 8 / N^2. What it does not:
+  it is a local search, so "no shorter path found", not a proof of optimality.
+- **knock-out study** (the first ``knockout`` cases, off by default): the word-seeded OCP
+  without the optimal word's seed, plus the word-free search, must still find the optimum:
+  evidence that the check above would catch a missing word.
 
-Frames: global; time units as in :mod:`reach.params`. Entry point :func:`run_validation`;
-writers :func:`write_csv`, :func:`write_figure`, :func:`report_to_json`,
-:func:`format_report`, :func:`write_all` (CSV and figure into a directory).
+The closed form under test is a parameter (``closed_form``, default :func:`closed_form`),
+so a deliberately broken one can show that the checks fail. Cases run in worker processes
+(:func:`experiments.io.run_jobs`); every case draws from its own ``SeedSequence`` child, so
+the numbers do not depend on the number of workers. Frames: global; time units as in
+:mod:`reach.params`. Entry point :func:`run_validation`; writers in
+:mod:`experiments.studies.validate_report`.
 """
 
 from __future__ import annotations
 
-import csv
 import math
-import sys
+import resource
 import time as _time
 from collections.abc import Callable
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
-from ocp import DEFAULT_MESH, Mesh, get_transcription
-from ocp import solve_to_point as ocp_point
-from ocp import solve_to_pose as ocp_pose
+from experiments.io import default_workers, progress_bar, run_jobs
+from experiments.studies.validate_cases import KINDS, CaseSpec, Target, case_kind, make_case_spec
+from experiments.studies.validate_checks import (
+    IndependentSolve,
+    IndependentSummary,
+    KnockoutSolve,
+    KnockoutSummary,
+    independent_solves,
+    knockout_solves,
+    summarize_independent,
+    summarize_knockout,
+)
+from ocp.mesh import Mesh
+from ocp.solve import DEFAULT_MESH
+from ocp.solve import solve_to_point as ocp_point
+from ocp.solve import solve_to_pose as ocp_pose
+from ocp.transcription import get_transcription
+from ocp.wordfree import DEFAULT_N
 from reach.dubins import solve_to_point as cf_point
 from reach.dubins import solve_to_pose as cf_pose
-from reach.params import GameParams
 
 __all__ = [
     "BEATEN_TOL",
+    "DEFAULT_INDEPENDENT",
     "KINDS",
     "Case",
+    "ClosedForm",
     "KindStats",
     "Solve",
     "ValidationReport",
-    "format_report",
-    "report_to_json",
+    "closed_form",
     "run_validation",
-    "write_all",
-    "write_csv",
-    "write_figure",
 ]
 
-KINDS = ("pose", "point_far", "point_near", "point_inside", "point_behind",
-         "reach_boundary", "dominance_boundary")
 BEATEN_TOL = 1e-6
-"""The OCP beats the closed form when shorter by more than this, relative."""
-_CONTINUITY_TOL = 1e-9  # bisection end accepted as a boundary point (relative time gap)
+"""The word-seeded OCP beats the closed form when shorter by more than this, relative."""
+DEFAULT_INDEPENDENT = 210
+"""Cases of the independent check by default: the first 210 (every kind, both vehicle sets,
+15 cases of each kind and set)."""
+
+ClosedForm = Callable[[tuple, tuple, float], tuple[float, str]]
+"""``closed_form(start, target, radius) -> (length, word)``: the shortest path's length and
+word to a point (x, y) or a pose (x, y, heading); the closed form under test."""
 
 
-@dataclass(frozen=True)
+def closed_form(start: tuple, target: tuple, radius: float) -> tuple[float, str]:
+    """The closed forms of :mod:`reach.dubins` (:data:`ClosedForm`)."""
+    cf = (cf_pose if len(target) == 3 else cf_point)(start, target, radius)
+    return float(cf.length), str(cf.words)
+
+
+@dataclass(frozen=True, kw_only=True)
 class Solve:
-    """One target solved both ways.
+    """One target solved both ways (closed form, word-seeded OCP).
 
     ``rel_err`` = |t_ocp - t_closed| / t_closed (NaN if the OCP failed); ``wall_time`` is
     the whole multi-start (s), ``seed_wall_times`` one entry per seed.
@@ -82,7 +111,7 @@ class Solve:
     seed_wall_times: tuple[float, ...]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Case:
     """One validation case.
 
@@ -106,6 +135,10 @@ class Case:
         The OCP was shorter than the closed form by more than :data:`BEATEN_TOL` (relative).
     failed : bool
         Some OCP solve failed.
+    independent : tuple of IndependentSolve or None
+        The word-free check of each solve, when this case is in its subset.
+    knockout : tuple of KnockoutSolve or None
+        The knock-out re-solve of each solve, when this case is in its subset.
     """
 
     index: int
@@ -117,9 +150,15 @@ class Case:
     rel_err: float
     beaten: bool
     failed: bool
+    independent: tuple[IndependentSolve, ...] | None = None
+    knockout: tuple[KnockoutSolve, ...] | None = None
+
+    def __repr__(self) -> str:
+        return (f"Case({self.index}, {self.kind}, {self.params}, rel_err={self.rel_err:.3g}, "
+                f"beaten={self.beaten}, failed={self.failed})")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class KindStats:
     """Summary of the cases of one kind (errors over converged cases only)."""
 
@@ -132,12 +171,15 @@ class KindStats:
     median_seed_time: float
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class ValidationReport:
     """Result of :func:`run_validation`.
 
     ``median_solve_time``: seconds per target (the whole multi-start) after the build;
-    ``median_seed_time``: seconds per seed; ``build_time``: the one-time NLP build (s).
+    ``median_seed_time``: seconds per seed (one IPOPT solve); ``build_time``: the one-time
+    NLP build in this process (s); ``wall_time``/``cpu_time``: the whole run (s; CPU of
+    this process and its finished workers). ``independent``/``knockout``: the other checks'
+    summaries (None when not run); ``sets``: the ground-truth sets (None when not run).
     """
 
     n: int
@@ -153,158 +195,74 @@ class ValidationReport:
     median_seed_time: float
     build_time: float
     wall_time: float
+    cpu_time: float = math.nan
+    workers: int = 1
+    independent: IndependentSummary | None = None
+    knockout: KnockoutSummary | None = None
+    sets: object | None = None
+
+    def __repr__(self) -> str:
+        return (f"ValidationReport(n={self.n}, seed={self.seed}, max_rel_err="
+                f"{self.max_rel_err:.3g}, beaten={len(self.closed_form_beaten)}, "
+                f"failures={len(self.ocp_failures)})")
 
 
-# ------------------------------------------------------------------------- case makers
+# ------------------------------------------------------------------------------ one case
 
 
-def _vehicle(rng, params: str) -> tuple[float, float]:
-    if params == "paper":
-        g = GameParams.paper()
-        return (1.0, g.omega_D) if rng.random() < 0.5 else (g.nu, g.omega_A)
-    return float(rng.uniform(0.3, 2.0)), float(rng.uniform(0.2, 3.0))
-
-
-def _start(rng) -> np.ndarray:
-    return np.r_[rng.uniform(-30.0, 30.0, 2), rng.uniform(-math.pi, math.pi)]
-
-
-def _to_global(start, xl, yl, R) -> np.ndarray:
-    c, s = math.cos(start[2]), math.sin(start[2])
-    return np.array([start[0] + R * (c * xl - s * yl), start[1] + R * (s * xl + c * yl)])
-
-
-def _outside_circles(xl, yl) -> bool:
-    return math.hypot(xl, yl - 1.0) > 1.0 and math.hypot(xl, yl + 1.0) > 1.0
-
-
-def _local_point(rng, kind: str) -> tuple[float, float]:
-    """A point in the start's local frame at unit radius, of the given kind."""
-    while True:
-        if kind == "point_inside":
-            r, a = math.sqrt(rng.random()) * 0.999, rng.uniform(-math.pi, math.pi)
-            side = 1.0 if rng.random() < 0.5 else -1.0
-            return r * math.cos(a), side + r * math.sin(a)
-        if kind == "point_far":
-            d, a = rng.uniform(4.0, 15.0), rng.uniform(-math.pi, math.pi)
-        elif kind == "point_near":
-            d, a = rng.uniform(0.2, 4.0), rng.uniform(-math.pi, math.pi)
-        else:  # behind
-            d, a = rng.uniform(0.5, 6.0), rng.uniform(0.5 * math.pi, 1.5 * math.pi)
-        xl, yl = d * math.cos(a), d * math.sin(a)
-        if _outside_circles(xl, yl) and not (kind == "point_behind" and xl >= 0):
-            return xl, yl
-
-
-def _bisect_crossing(f: Callable[[np.ndarray], np.ndarray], rng, n_grid=256):
-    """A root of f on [0, 1] by grid bracketing then bisection; None if only jumps.
-
-    ``f`` maps parameters (k,) to values (k,); a bracket is accepted when the bisection
-    ends where |f| is small (a continuous crossing, not a jump of the time field).
-    """
-    s = np.linspace(0.0, 1.0, n_grid)
-    v = f(s)
-    idx = np.flatnonzero((v[:-1] < 0) & (v[1:] >= 0) | (v[:-1] >= 0) & (v[1:] < 0))
-    for i in rng.permutation(idx):
-        lo, hi, flo = s[i], s[i + 1], v[i]
-        for _ in range(80):
-            mid = 0.5 * (lo + hi)
-            fm = f(np.array([mid]))[0]
-            if (fm < 0) == (flo < 0):
-                lo, flo = mid, fm
-            else:
-                hi = mid
-        yield 0.5 * (lo + hi)
-
-
-def _solve(role, speed, turn_rate, start, target, mesh) -> Solve:
-    R = speed / turn_rate
-    if len(target) == 3:
-        cf = cf_pose(start, target, R)
-        res = ocp_pose(start, target, speed, turn_rate, mesh=mesh)
-    else:
-        cf = cf_point(start, target, R)
-        res = ocp_point(start, target, speed, turn_rate, mesh=mesh)
-    t_cf = float(cf.length) / speed
+def _solve(tg: Target, mesh: Mesh, cf: ClosedForm) -> Solve:
+    length, word = cf(tg.start, tg.target, tg.speed / tg.turn_rate)
+    solve = ocp_pose if len(tg.target) == 3 else ocp_point
+    res = solve(tg.start, tg.target, tg.speed, tg.turn_rate, mesh=mesh)
+    t_cf = float(length) / tg.speed
     rel = abs(res.time - t_cf) / max(t_cf, 1e-12) if res.success else math.nan
-    return Solve(role, float(speed), float(turn_rate), tuple(map(float, start)),
-                 tuple(map(float, target)), t_cf, str(cf.words), float(res.time), res.seed,
-                 res.success, res.status, rel, res.wall_time, res.seed_wall_times)
+    return Solve(role=tg.role, speed=tg.speed, turn_rate=tg.turn_rate, start=tg.start,
+                 target=tg.target, t_closed=t_cf, word_closed=word, t_ocp=float(res.time),
+                 seed=res.seed, success=res.success, status=res.status, rel_err=rel,
+                 wall_time=res.wall_time, seed_wall_times=res.seed_wall_times)
 
 
-def _make_case(index, kind, params, rng, mesh) -> Case:
-    expected, boundary = math.nan, math.nan
-    if kind == "dominance_boundary":
-        while True:
-            if params == "paper":
-                g = GameParams.paper()
-                va, wa, wd = g.nu, g.omega_A, g.omega_D
-            else:
-                va, wa, wd = rng.uniform(0.3, 0.95), rng.uniform(0.3, 3.0), rng.uniform(0.2, 2.0)
-            sa = _start(rng)
-            d, a = rng.uniform(2.0, 20.0), rng.uniform(-math.pi, math.pi)
-            sd = np.r_[sa[:2] + d * np.array([math.cos(a), math.sin(a)]),
-                       rng.uniform(-math.pi, math.pi)]
+@dataclass(frozen=True, kw_only=True)
+class CaseJob:
+    """Everything a worker needs for case ``index`` (picklable)."""
 
-            def gap(s, sa=sa, sd=sd, va=va, wa=wa, wd=wd):
-                pts = sa[:2] + s[:, None] * (sd[:2] - sa[:2])
-                ta = cf_point(sa, pts, va / wa).length / va
-                td = cf_point(sd, pts, 1.0 / wd).length
-                return ta - td
+    index: int
+    seed: np.random.SeedSequence
+    mesh: Mesh
+    closed_form: ClosedForm
+    independent: bool
+    knockout: bool
+    n_intervals: int
 
-            for s in _bisect_crossing(gap, rng):
-                pt = sa[:2] + s * (sd[:2] - sa[:2])
-                ta = float(cf_point(sa, pt, va / wa).length) / va
-                if abs(gap(np.array([s]))[0]) <= _CONTINUITY_TOL * max(ta, 1.0):
-                    break
-            else:
-                continue
-            break
-        solves = (_solve("intruder", va, wa, sa, pt, mesh),
-                  _solve("defender", 1.0, wd, sd, pt, mesh))
-        expected = ta
-        if all(x.success for x in solves):
-            boundary = abs(solves[0].t_ocp - solves[1].t_ocp) / max(expected, 1e-12)
-    else:
-        v, w = _vehicle(rng, params)
-        R = v / w
-        start = _start(rng)
-        if kind == "pose":
-            d, a = rng.uniform(0.0, 6.0), rng.uniform(-math.pi, math.pi)
-            target = np.r_[_to_global(start, d * math.cos(a), d * math.sin(a), R),
-                           rng.uniform(-math.pi, math.pi)]
-        elif kind == "reach_boundary":
-            while True:
-                T = rng.uniform(0.3, 12.0) / w
-                a = rng.uniform(-math.pi, math.pi)
-                ray = v * T * np.array([math.cos(a), math.sin(a)])
 
-                def excess(s, start=start, ray=ray, T=T):
-                    return cf_point(start, start[:2] + s[:, None] * ray, R).length / v - T
-
-                found = None
-                for s in _bisect_crossing(excess, rng):
-                    if abs(excess(np.array([s]))[0]) <= _CONTINUITY_TOL * T:
-                        found = s
-                        break
-                if found is not None:
-                    break
-            target = start[:2] + found * ray
-            expected = T
-        else:
-            target = _to_global(start, *_local_point(rng, kind), R)
-        solves = (_solve("vehicle", v, w, start, target, mesh),)
-        if kind == "reach_boundary" and solves[0].success:
-            boundary = abs(solves[0].t_ocp - expected) / expected
-        if math.isnan(expected):
-            expected = solves[0].t_closed
+def run_case(job: CaseJob) -> Case:
+    """Build case ``job.index`` and run the checks the job asks for."""
+    kind, params = case_kind(job.index)
+    spec: CaseSpec = make_case_spec(job.index, kind, params,
+                                    np.random.default_rng(job.seed))
+    solves = tuple(_solve(tg, job.mesh, job.closed_form) for tg in spec.targets)
+    expected, boundary = spec.expected, math.nan
+    if kind == "dominance_boundary" and all(x.success for x in solves):
+        boundary = abs(solves[0].t_ocp - solves[1].t_ocp) / max(expected, 1e-12)
+    elif kind == "reach_boundary" and solves[0].success:
+        boundary = abs(solves[0].t_ocp - expected) / expected
+    if math.isnan(expected):
+        expected = solves[0].t_closed
     failed = not all(x.success for x in solves)
     beaten = any(x.success and (x.t_closed - x.t_ocp) > BEATEN_TOL * max(x.t_closed, 1e-12)
                  for x in solves)
     rel = math.nan if failed else max([x.rel_err for x in solves]
                                       + ([] if math.isnan(boundary) else [boundary]))
-    return Case(index, kind, params, solves, float(expected), float(boundary), float(rel),
-                bool(beaten), bool(failed))
+    ind = ko = None
+    if job.independent or job.knockout:
+        ind = independent_solves(spec.targets, [x.t_closed for x in solves], job.n_intervals,
+                                 seed=job.index)
+    if job.knockout:
+        ko = knockout_solves(spec.targets, solves, ind, job.mesh)
+    return Case(index=job.index, kind=kind, params=params, solves=solves,
+                expected=float(expected), boundary_err=float(boundary), rel_err=float(rel),
+                beaten=bool(beaten), failed=bool(failed),
+                independent=ind if job.independent else None, knockout=ko)
 
 
 # ------------------------------------------------------------------------------ runner
@@ -325,41 +283,67 @@ def _stats(cases) -> KindStats:
     )
 
 
-def run_validation(n: int, seed: int, progress: bool = True,
-                   mesh: Mesh | None = None) -> ValidationReport:
-    """Compare closed forms with the OCP on ``n`` random cases, the kinds in turn.
+def _count(name: str, value: int | None, n: int) -> int:
+    """A subset size: None means every case; else an integer >= 0, capped at ``n``."""
+    if value is None:
+        return n
+    if not (isinstance(value, int | np.integer) and value >= 0):
+        raise ValueError(f"{name} must be an integer >= 0 or None, got {value!r}")
+    return min(int(value), n)
+
+
+def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None = None, *,
+                   independent: int | None = 0, knockout: int = 0,
+                   n_intervals: int = DEFAULT_N, workers: int | None = 1,
+                   closed_form: ClosedForm = closed_form) -> ValidationReport:
+    """Compare the closed forms with the OCPs on ``n`` random cases, the kinds in turn.
 
     Parameters
     ----------
     n : int
         Number of cases (>= 1); case ``i`` has kind ``KINDS[i % 7]``, and the parameter set
-        alternates paper / random within each kind.
+        alternates paper / random every 7 cases.
     seed : int
         Seed of the case generator (one ``SeedSequence`` child per case).
     progress : bool
-        Show a tqdm progress bar on stderr.
+        Show a progress bar on stderr.
     mesh : Mesh, optional
-        OCP collocation mesh (default :data:`ocp.DEFAULT_MESH`).
+        Word-seeded OCP collocation mesh (default :data:`ocp.solve.DEFAULT_MESH`).
+    independent : int or None
+        The independent check on the first ``independent`` cases (None: all; 0: none).
+    knockout : int
+        The knock-out study on the first ``knockout`` cases (0: none).
+    n_intervals : int
+        Mesh intervals N of the word-free OCP.
+    workers : int or None
+        Worker processes (None: every core; 1: inline).
+    closed_form : ClosedForm
+        The closed form under test (default: :mod:`reach.dubins`).
     """
     if not (isinstance(n, int | np.integer) and n >= 1):
         raise ValueError(f"n must be an integer >= 1, got {n!r}")
+    n_ind = _count("independent", independent, n)
+    n_ko = _count("knockout", knockout, n)
+    workers = default_workers(workers)
     mesh = DEFAULT_MESH if mesh is None else mesh
-    wall0 = _time.perf_counter()
+    wall0, cpu0 = _time.perf_counter(), _cpu_now()
     t0 = _time.perf_counter()
     get_transcription("point", mesh)
     get_transcription("pose", mesh)
     build = _time.perf_counter() - t0
     children = np.random.SeedSequence(seed).spawn(n)
-    it = range(n)
-    if progress:
-        from tqdm import tqdm
-
-        it = tqdm(it, desc="validate", unit="case", file=sys.stderr)
-    cases = []
-    for i in it:
-        kind = KINDS[i % len(KINDS)]
-        params = "paper" if (i // len(KINDS)) % 2 == 0 else "random"
-        cases.append(_make_case(i, kind, params, np.random.default_rng(children[i]), mesh))
+    # the expensive cases first, so that the pool ends evenly
+    order = sorted(range(n), key=lambda i: (i >= max(n_ind, n_ko), i))
+    jobs = [CaseJob(index=i, seed=children[i], mesh=mesh, closed_form=closed_form,
+                    independent=i < n_ind, knockout=i < n_ko, n_intervals=n_intervals)
+            for i in order]
+    found: dict[int, Case] = {}
+    bar = progress_bar(n, "validate", "case", enabled=progress)
+    for _, case in run_jobs(run_case, jobs, workers):
+        found[case.index] = case
+        bar.update(1)
+    bar.close()
+    cases = [found[i] for i in range(n)]
     ok = np.array([c.rel_err for c in cases if not c.failed])
     seeds = [t for c in cases for x in c.solves for t in x.seed_wall_times]
     return ValidationReport(
@@ -373,153 +357,14 @@ def run_validation(n: int, seed: int, progress: bool = True,
         median_solve_time=float(np.median([x.wall_time for c in cases for x in c.solves])),
         median_seed_time=float(np.median(seeds)) if seeds else math.nan,
         build_time=build, wall_time=_time.perf_counter() - wall0,
+        cpu_time=_cpu_now() - cpu0, workers=workers,
+        independent=summarize_independent(cases, n_intervals) if n_ind else None,
+        knockout=summarize_knockout(cases) if n_ko else None,
     )
 
 
-# ------------------------------------------------------------------------------ writers
-
-
-def _num(v: float) -> float | None:
-    return None if v is None or not math.isfinite(v) else float(v)
-
-
-def _case_json(c: Case) -> dict:
-    return {
-        "index": c.index, "kind": c.kind, "params": c.params, "expected": _num(c.expected),
-        "boundary_err": _num(c.boundary_err), "rel_err": _num(c.rel_err),
-        "beaten": c.beaten, "failed": c.failed,
-        "solves": [{
-            "role": x.role, "speed": x.speed, "turn_rate": x.turn_rate,
-            "start": list(x.start), "target": list(x.target), "t_closed": _num(x.t_closed),
-            "word_closed": x.word_closed, "t_ocp": _num(x.t_ocp), "seed": x.seed,
-            "success": x.success, "status": x.status, "rel_err": _num(x.rel_err),
-            "wall_time": x.wall_time,
-        } for x in c.solves],
-    }
-
-
-def _stats_json(s: KindStats) -> dict:
-    return {k: (_num(v) if isinstance(v, float) else v) for k, v in s.__dict__.items()}
-
-
-def report_to_json(report: ValidationReport) -> dict:
-    """JSON-safe dict (NaN -> None) with keys cases, max_rel_err, median_rel_err,
-    closed_form_beaten, ocp_failures, per_kind, plus n, seed, timings and the mesh."""
-    return {
-        "cases": [_case_json(c) for c in report.cases],
-        "max_rel_err": _num(report.max_rel_err),
-        "median_rel_err": _num(report.median_rel_err),
-        "closed_form_beaten": [_case_json(c) for c in report.closed_form_beaten],
-        "ocp_failures": [_case_json(c) for c in report.ocp_failures],
-        "per_kind": {k: _stats_json(s) for k, s in report.per_kind.items()},
-        "n": report.n,
-        "seed": report.seed,
-        "median_solve_time": _num(report.median_solve_time),
-        "median_seed_time": _num(report.median_seed_time),
-        "build_time": report.build_time,
-        "wall_time": report.wall_time,
-        "mesh": {"intervals": report.mesh.intervals, "degree": report.mesh.degree,
-                 "scheme": report.mesh.scheme},
-    }
-
-
-def format_report(report: ValidationReport) -> str:
-    """A table per kind (one row each) and the totals."""
-    head = (f"{'kind':<20}{'n':>6}{'fail':>6}{'beaten':>8}{'max rel err':>14}"
-            f"{'median':>12}{'ms/target':>11}{'ms/seed':>9}")
-    rows = [f"validation of closed forms against the OCP: {report.n} cases, seed "
-            f"{report.seed}, mesh {report.mesh.intervals}x{report.mesh.degree} "
-            f"{report.mesh.scheme}", head, "-" * len(head)]
-    for k, s in report.per_kind.items():
-        rows.append(f"{k:<20}{s.n:>6}{s.n_failures:>6}{s.n_beaten:>8}{s.max_rel_err:>14.3e}"
-                    f"{s.median_rel_err:>12.3e}{1e3 * s.median_solve_time:>11.2f}"
-                    f"{1e3 * s.median_seed_time:>9.2f}")
-    rows.append("-" * len(head))
-    rows.append(f"{'all':<20}{report.n:>6}{len(report.ocp_failures):>6}"
-                f"{len(report.closed_form_beaten):>8}{report.max_rel_err:>14.3e}"
-                f"{report.median_rel_err:>12.3e}{1e3 * report.median_solve_time:>11.2f}"
-                f"{1e3 * report.median_seed_time:>9.2f}")
-    rows.append(f"NLP build {report.build_time:.3f} s (once); total {report.wall_time:.1f} s")
-    for c in report.closed_form_beaten:
-        rows.append(f"BEATEN case {c.index} ({c.kind}): " + "; ".join(
-            f"{x.role} closed {x.t_closed:.10g} ({x.word_closed}) ocp {x.t_ocp:.10g} "
-            f"({x.seed}) start {x.start} target {x.target}" for x in c.solves))
-    for c in report.ocp_failures:
-        rows.append(f"FAILED case {c.index} ({c.kind}): " + "; ".join(
-            f"{x.role} {x.status}" for x in c.solves if not x.success))
-    return "\n".join(rows)
-
-
-_CSV_SOLVE = ("role", "speed", "turn_rate", "x0", "y0", "psi0", "tx", "ty", "tpsi",
-              "t_closed", "word_closed", "t_ocp", "seed", "success", "status", "rel_err",
-              "wall_time")
-
-
-def write_csv(report: ValidationReport, path: str | Path) -> Path:
-    """One row per case; solve columns suffixed _1 and _2 (the second empty but for the
-    dominance boundary). Returns the path."""
-    path = Path(path)
-    cols = ["index", "kind", "params", "expected", "boundary_err", "rel_err", "beaten",
-            "failed"] + [f"{c}_{j}" for j in (1, 2) for c in _CSV_SOLVE]
-    with path.open("w", newline="") as fh:
-        wr = csv.writer(fh)
-        wr.writerow(cols)
-        for c in report.cases:
-            row = [c.index, c.kind, c.params, repr(c.expected), repr(c.boundary_err),
-                   repr(c.rel_err), int(c.beaten), int(c.failed)]
-            for j in range(2):
-                if j < len(c.solves):
-                    x = c.solves[j]
-                    tgt = list(x.target) + [""] * (3 - len(x.target))
-                    row += [x.role, repr(x.speed), repr(x.turn_rate), *map(repr, x.start),
-                            *(repr(v) if v != "" else "" for v in tgt), repr(x.t_closed),
-                            x.word_closed, repr(x.t_ocp), x.seed, int(x.success), x.status,
-                            repr(x.rel_err), repr(x.wall_time)]
-                else:
-                    row += [""] * len(_CSV_SOLVE)
-            wr.writerow(row)
-    return path
-
-
-def write_figure(report: ValidationReport, path: str | Path) -> Path:
-    """Closed-form vs OCP time scatter (by kind) and the histogram of log10 relative error."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    path = Path(path)
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.5))
-    for k in report.per_kind:
-        xs = [(x.t_closed, x.t_ocp) for c in report.cases if c.kind == k for x in c.solves
-              if x.success]
-        if xs:
-            a = np.array(xs)
-            ax1.scatter(a[:, 0], a[:, 1], s=6, label=k)
-    lim = max([x.t_closed for c in report.cases for x in c.solves] + [1.0])
-    ax1.plot([0, lim], [0, lim], "k-", lw=0.6)
-    ax1.set_xlabel("closed-form time")
-    ax1.set_ylabel("OCP time")
-    ax1.set_title("closed form vs OCP")
-    ax1.legend(fontsize=7, markerscale=2)
-    errs = np.array([x.rel_err for c in report.cases for x in c.solves if x.success])
-    errs = np.log10(np.maximum(errs, 1e-16))
-    ax2.hist(errs, bins=60)
-    ax2.axvline(-5, color="r", lw=0.8, label="1e-5 target")
-    ax2.set_xlabel("log10 relative error |t_ocp - t_closed| / t_closed")
-    ax2.set_ylabel("solves")
-    ax2.set_title(f"error distribution ({len(errs)} solves)")
-    ax2.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
-
-
-def write_all(report: ValidationReport, out_dir: str | Path) -> dict[str, Path]:
-    """Write ``validation_cases.csv`` and ``validation.png`` into ``out_dir`` (created if
-    missing); returns {"csv": path, "figure": path}."""
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    return {"csv": write_csv(report, out / "validation_cases.csv"),
-            "figure": write_figure(report, out / "validation.png")}
+def _cpu_now() -> float:
+    """CPU seconds (user + system) of this process and of its finished children."""
+    me = resource.getrusage(resource.RUSAGE_SELF)
+    ch = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return me.ru_utime + me.ru_stime + ch.ru_utime + ch.ru_stime

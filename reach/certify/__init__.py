@@ -6,42 +6,30 @@ radians. Point capture (the paper's model) throughout.
 - :mod:`~reach.certify.certificate`: the certificate margin of an intruder path against
   every defender strategy (the defender's free-heading minimum time along the path);
 - :mod:`~reach.certify.guaranteed`: the intruder's guaranteed region G by a lattice
-  minimum-time search (:mod:`~reach.certify.lattice` holds its compiled kernels);
-- :mod:`~reach.certify.breach`: a search for a certified breach of the target.
+  minimum-time search, built from :mod:`~reach.certify.resolution` (the lattice's
+  resolution), :mod:`~reach.certify.lattice_states` (the sweep's settled states),
+  :mod:`~reach.certify.anchor_field` (the certified field f over them, with the gate-pose
+  refinement) and :mod:`~reach.certify.field_boundary` (the loops of {f >= 0});
+- :mod:`~reach.certify.breach`: a search for a certified breach of the target, its
+  candidates in :mod:`~reach.certify.breach_candidates`;
+- :mod:`~reach.certify.defender`: the defender as the kernels see it;
+  :mod:`~reach.certify.lattice`: the compiled kernels of the lattice and the fields.
 """
 
-from reach.certify.breach import (
-    BreachCandidate,
-    BreachSearch,
-    breach_search,
-    head_on_breach,
-    truncate_at_disk,
-)
-from reach.certify.certificate import CurvaturePath, Margin, PathLike, margin_profile, path_margin
-from reach.certify.guaranteed import (
-    DEFAULT_RESOLUTION,
-    MAX_LATTICE_BYTES,
-    GuaranteedRegion,
-    LatticeResolution,
-    guaranteed_region,
-    head_on_guaranteed,
-)
+from reach.exports import lazy_exports
 
-__all__ = [
-    "DEFAULT_RESOLUTION",
-    "MAX_LATTICE_BYTES",
-    "BreachCandidate",
-    "BreachSearch",
-    "CurvaturePath",
-    "GuaranteedRegion",
-    "LatticeResolution",
-    "Margin",
-    "PathLike",
-    "breach_search",
-    "guaranteed_region",
-    "head_on_breach",
-    "head_on_guaranteed",
-    "margin_profile",
-    "path_margin",
-    "truncate_at_disk",
-]
+__all__, __getattr__, __dir__ = lazy_exports(__name__, {
+    "reach.certify.anchor_field": ("AnchorField", "Anchors",),
+    "reach.certify.breach": ("BreachSearch", "breach_search", "head_on_breach",),
+    "reach.certify.breach_candidates": ("BreachCandidate", "truncate_at_disk",),
+    "reach.certify.certificate": (
+        "CurvaturePath", "Margin", "PathLike", "margin_profile", "path_margin",
+    ),
+    "reach.certify.defender": ("DefenderModel",),
+    "reach.certify.guaranteed": (
+        "GuaranteedRegion", "LatticeTimings", "MAX_LATTICE_BYTES", "guaranteed_region",
+        "head_on_guaranteed",
+    ),
+    "reach.certify.lattice_states": ("LatticeStates",),
+    "reach.certify.resolution": ("DEFAULT_RESOLUTION", "LatticeResolution",),
+})

@@ -36,58 +36,28 @@ from numpy.typing import ArrayLike
 from scipy.optimize import minimize
 
 from reach.certify import lattice as KL
-from reach.certify.certificate import Margin, path_margin
-from reach.dubins import (
-    DubinsPath,
-    DubinsTimeField,
-    jit,  # noqa: F401  (before the first cache=True kernel)
-    path_to_point,
-    path_to_pose,
+from reach.certify.breach_candidates import (
+    BreachCandidate,
+    certified_candidate,
+    concatenate_paths,
+    field_candidate,
+    lattice_candidate,
 )
+from reach.certify.defender import DefenderModel
+from reach.certify.guaranteed import GuaranteedRegion
+from reach.dubins import DubinsTimeField, path_to_point, path_to_pose
 from reach.dubins import kernels as K
-from reach.dubins.jit import by_size
+from reach.dubins.jit import by_size, compiled
 from reach.params import GameParams
+from reach.sets.head_on_configuration import head_on
 
-__all__ = ["BreachCandidate", "BreachSearch", "breach_search", "head_on_breach",
-           "truncate_at_disk"]
+__all__ = ["BreachSearch", "breach_search", "head_on_breach"]
 
-_INSIDE_SAMPLES = 8  # samples per defender radius inside its circles
-
-
-@dataclass(frozen=True)
-class BreachCandidate:
-    """One breach path and its exact certificate.
-
-    Attributes
-    ----------
-    family : str
-        ``point``, ``pose``, ``gate``, ``lattice`` or ``field``.
-    parameters : tuple of float
-        The family's parameters (point: phi; pose: phi, psi; gate: circle, theta, psi;
-        the gate family: circle, theta, psi, phi; lattice: state index; field: phi), angles
-        in rad.
-    path : DubinsPath
-        The path, truncated at its first entry into the target disk.
-    margin : Margin
-        Its certificate (exact along the path).
-    """
-
-    family: str
-    parameters: tuple[float, ...]
-    path: DubinsPath
-    margin: Margin
-
-    @property
-    def value(self) -> float:
-        return self.margin.value
-
-    @property
-    def entry(self) -> tuple[float, float]:
-        x, y, _ = self.path.end
-        return (x, y)
+INSIDE_SAMPLES = 8
+"""Samples of a path per defender radius of length inside its turning circles."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class BreachSearch:
     """Result of :func:`breach_search`.
 
@@ -105,6 +75,7 @@ class BreachSearch:
     n_positive : int
         Of those, with a positive screening margin.
     wall_time : float
+        Seconds.
     """
 
     xi_A: tuple[float, float, float]
@@ -112,10 +83,16 @@ class BreachSearch:
     target_centre: tuple[float, float]
     target_radius: float
     best: BreachCandidate | None
-    by_family: dict = field(default_factory=dict)
+    by_family: dict[str, BreachCandidate] = field(default_factory=dict)
     n_candidates: int = 0
     n_positive: int = 0
     wall_time: float = 0.0
+
+    def __repr__(self) -> str:
+        fams = ", ".join(f"{k} {v.value:+.4g}" for k, v in self.by_family.items())
+        return (f"BreachSearch(breached={self.breached}, margin={self.margin:.6g}, "
+                f"best={None if self.best is None else self.best.family!r}, by family: "
+                f"{fams or 'none'}; {self.n_candidates} candidates)")
 
     @property
     def breached(self) -> bool:
@@ -130,7 +107,7 @@ class BreachSearch:
 # ----------------------------------------------------------------------- compiled scoring
 
 
-@nb.njit(cache=True, nogil=True)
+@compiled
 def _first_entry(x, y, psi, R, k1, l1, k2, l2, k3, l3, tc):
     """Arc length of the first entry into the target disk tc = (cx, cy, r), or -1."""
     hits = np.empty(4)
@@ -144,18 +121,18 @@ def _first_entry(x, y, psi, R, k1, l1, k2, l2, k3, l3, tc):
         ln = l1 if seg == 0 else (l2 if seg == 1 else l3)
         if ln <= 0.0:
             continue
-        nh = KL._hits(cx_, cy_, cp_, R, k, ln, tc[0], tc[1], tc[2], hits, 0)
+        nh = KL.circle_entries(cx_, cy_, cp_, R, k, ln, tc[0], tc[1], tc[2], hits, 0)
         for q in range(nh):
             if best < 0.0 or off + hits[q] < best:
                 best = off + hits[q]
         if best >= 0.0:
             return best
-        cx_, cy_, cp_ = KL._advance(cx_, cy_, cp_, R, k, ln)
+        cx_, cy_, cp_ = K.advance(cx_, cy_, cp_, k, ln, R)
         off += ln
     return best
 
 
-@nb.njit(cache=True, nogil=True)
+@compiled
 def _truncated(k1, l1, k2, l2, k3, l3, s):
     a1 = min(l1, s)
     a2 = min(l2, max(s - l1, 0.0))
@@ -163,7 +140,7 @@ def _truncated(k1, l1, k2, l2, k3, l3, s):
     return k1, a1, k2, a2, k3, a3
 
 
-@nb.njit(cache=True, nogil=True)
+@compiled
 def _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, gpsi):
     """(margin up to the target entry or -inf if none, entered?, end state, time) of the
     shortest path to the pose (gx, gy, gpsi)."""
@@ -172,7 +149,7 @@ def _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, gpsi):
     kk = KL.POSE_KINDS[w]
     l1, l2, l3 = t * RA, p * RA, q * RA
     s = _first_entry(xA, yA, psiA, RA, kk[0], l1, kk[1], l2, kk[2], l3, tc)
-    n = max(2, int(math.ceil(L * RA / dfd[3] * 8)))
+    n = max(2, int(math.ceil(L * RA / dfd[3] * INSIDE_SAMPLES)))
     if s >= 0.0:
         a = _truncated(kk[0], l1, kk[1], l2, kk[2], l3, s)
         lo, _ = KL.piece_margin(xA, yA, psiA, RA, a[0], a[1], a[2], a[3], a[4], a[5], 0.0, nu,
@@ -183,7 +160,7 @@ def _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, gpsi):
     return lo, False, L * RA / nu
 
 
-@nb.njit(cache=True, nogil=True)
+@compiled
 def _point_leg_score(ax, ay, apsi, t0, RA, nu, dfd, tc, px, py):
     """Margin of the shortest leg from (ax, ay, apsi) at time t0 towards (px, py), up to its
     first entry into the target disk (-1e300 when it does not enter)."""
@@ -192,17 +169,17 @@ def _point_leg_score(ax, ay, apsi, t0, RA, nu, dfd, tc, px, py):
     if s < 0.0:
         return -1e300
     a = _truncated(k1, l1, k2, l2, 0, 0.0, s)
-    n = max(2, int(math.ceil(s / dfd[3] * 8)))
+    n = max(2, int(math.ceil(s / dfd[3] * INSIDE_SAMPLES)))
     lo, _ = KL.piece_margin(ax, ay, apsi, RA, a[0], a[1], a[2], a[3], 0, 0.0, t0, nu, dfd, n,
                             -1e300)
     return lo
 
 
-@nb.njit(cache=True, nogil=True)
+@compiled
 def _gate_score(xA, yA, psiA, RA, nu, dfd, tc, c, theta, psi, phi):
     RD = dfd[3]
-    gx = dfd[5 + 2 * c] + RD * (1.0 + 1e-9) * math.cos(theta)
-    gy = dfd[6 + 2 * c] + RD * (1.0 + 1e-9) * math.sin(theta)
+    gx = dfd[5 + 2 * c] + RD * (1.0 + KL.GATE_OFFSET) * math.cos(theta)
+    gy = dfd[6 + 2 * c] + RD * (1.0 + KL.GATE_OFFSET) * math.sin(theta)
     a, entered, T = _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, psi)
     if entered:
         return a
@@ -242,62 +219,7 @@ _score_points = by_size(_score_points_body, -1)
 _score_gates = by_size(_score_gates_body, -1)
 
 
-# ----------------------------------------------------------------------- paths and search
-
-
-def truncate_at_disk(
-    path: DubinsPath, centre: ArrayLike, radius: float, step: float | None = None
-) -> DubinsPath | None:
-    """``path`` cut at its first entry into the open disk (None when it never enters; a path
-    ending on the circle, to 1e-9 relative, enters at its end).
-
-    The entry is located on samples every ``step`` (default radius_path / 50) and refined
-    by bisection to 1e-13.
-    """
-    c = np.asarray(centre, float)
-    step = path.radius / 50 if step is None else step
-    n = max(int(math.ceil(path.length / step)), 1)
-    u = np.linspace(0.0, path.length, n + 1)
-    xy = path.at(u)[:, :2]
-    ins = np.hypot(xy[:, 0] - c[0], xy[:, 1] - c[1]) < radius
-    k = np.flatnonzero(ins)
-    if k.size == 0:
-        # a path that ends on the target circle enters there
-        if math.hypot(xy[-1, 0] - c[0], xy[-1, 1] - c[1]) <= radius * (1 + 1e-9):
-            return path
-        return None
-    k = int(k[0])
-    if k == 0:
-        return DubinsPath(path.start, path.radius, path.word[:1], (0.0,))
-    a, b = float(u[k - 1]), float(u[k])
-    while b - a > 1e-13 * max(1.0, path.length):
-        m = 0.5 * (a + b)
-        x, y = path.at(np.array([m]))[0, :2]
-        if math.hypot(x - c[0], y - c[1]) < radius:
-            b = m
-        else:
-            a = m
-    word, segs, acc = [], [], 0.0
-    for ch, sg in zip(path.word, path.segments, strict=True):
-        take = min(sg, b - acc)
-        if take <= 0:
-            break
-        word.append(ch)
-        segs.append(take)
-        acc += take
-    return DubinsPath(path.start, path.radius, "".join(word), tuple(segs))
-
-
-def _concat(a: DubinsPath, b: DubinsPath) -> DubinsPath:
-    return DubinsPath(a.start, a.radius, a.word + b.word, a.segments + b.segments)
-
-
-def _certify(family, params_, path, tc, speed_A, field_D, xi_D):
-    tr = truncate_at_disk(path, tc[:2], tc[2])
-    if tr is None:
-        return None
-    return BreachCandidate(family, tuple(float(v) for v in params_), tr,
-                           path_margin(tr, speed_A, field_D, xi_D))
+# ----------------------------------------------------------------------- search
 
 
 def breach_search(
@@ -311,7 +233,7 @@ def breach_search(
     n_angles: int = 180,
     n_headings: int = 64,
     n_aims: int = 24,
-    lattice=None,
+    lattice: GuaranteedRegion | None = None,
     n_refine: int = 3,
 ) -> BreachSearch:
     """Search intruder paths into the target disk for the largest certificate margin.
@@ -340,7 +262,8 @@ def breach_search(
     xi_A = tuple(float(v) for v in np.asarray(xi_A, float))
     xi_D = tuple(float(v) for v in np.asarray(xi_D, float))
     tc = np.array([*np.asarray(target_centre, float), float(target_radius)])
-    dfd = KL.defender_array(xi_D, field_D.radius, field_D.speed)
+    defender = DefenderModel.from_field(xi_D, field_D)
+    dfd = defender.packed()
     RA, nu = field_A.radius, field_A.speed
     args = (xi_A[0], xi_A[1], xi_A[2], RA, nu, dfd, tc)
     phi = -math.pi + 2 * math.pi * np.arange(n_angles) / n_angles
@@ -374,10 +297,9 @@ def breach_search(
         if family == "pose":
             return path_to_pose(xi_A, (*centre_pt(prm[0]), prm[1]), RA)
         c, th, ps, ai = int(prm[0]), prm[1], prm[2], prm[3]
-        gx = dfd[5 + 2 * c] + dfd[3] * (1 + 1e-9) * math.cos(th)
-        gy = dfd[6 + 2 * c] + dfd[3] * (1 + 1e-9) * math.sin(th)
+        gx, gy = defender.gate_point(c, th)
         a = path_to_pose(xi_A, (gx, gy, ps), RA)
-        return _concat(a, path_to_point((gx, gy, ps), centre_pt(ai), RA))
+        return concatenate_paths(a, path_to_point((gx, gy, ps), centre_pt(ai), RA))
 
     def score(family, prm):  # one candidate: the compiled scalar scores, no parallel launch
         if family == "point":
@@ -405,72 +327,32 @@ def breach_search(
                 res = minimize(lambda z, name=name: -score(name, tuple(z)), prm,
                                method="Nelder-Mead", options={"xatol": 1e-10, "fatol": 1e-13})
                 prm = tuple(res.x)
-            cand = _certify(name, prm, build(name, prm), tc, nu, field_D, xi_D)
+            cand = certified_candidate(name, prm, build(name, prm), tc, nu, field_D, xi_D)
             if cand is not None and (best is None or cand.value > best.value):
                 best = cand
         if best is not None:
             by_family[name] = best
     if lattice is not None:
-        best = _lattice_best(lattice, tc, nu, field_D, xi_D, n_refine)
+        best = lattice_candidate(lattice, tc, nu, field_D, xi_D, n_refine)
         if best is not None:
             by_family["lattice"] = best
-        best = _field_best(lattice, tc, nu, field_D, xi_D, phi, n_refine)
+        best = field_candidate(lattice, tc, nu, field_D, xi_D, phi, n_refine)
         if best is not None:
             by_family["field"] = best
     overall = max(by_family.values(), key=lambda c: c.value, default=None)
-    return BreachSearch(xi_A, xi_D, (float(tc[0]), float(tc[1])), float(tc[2]), overall,
-                        by_family, n_cand, n_pos, time.perf_counter() - t0)
+    return BreachSearch(xi_A=xi_A, xi_D=xi_D, target_centre=(float(tc[0]), float(tc[1])),
+                        target_radius=float(tc[2]), best=overall, by_family=by_family,
+                        n_candidates=n_cand, n_positive=n_pos,
+                        wall_time=time.perf_counter() - t0)
 
 
-def _lattice_best(region, tc, nu, field_D, xi_D, n_best):
-    r = np.hypot(region.x - tc[0], region.y - tc[1])
-    ins = r < tc[2]
-    par = np.maximum(region.parent, 0)
-    first = np.flatnonzero(ins & ~ins[par] & (region.parent >= 0))
-    if first.size == 0:
-        return None
-    best = None
-    for s in first[np.argsort(-region.margin[first], kind="stable")][:n_best]:
-        cand = _certify("lattice", (float(s),), region.path_to_state(int(s)), tc, nu, field_D,
-                        xi_D)
-        if cand is not None and (best is None or cand.value > best.value):
-            best = cand
-    return best
 
 
-def _field_best(region, tc, nu, field_D, xi_D, phi, n_best):
-    from scipy.optimize import minimize_scalar
-
-    pts = np.column_stack([tc[0] + tc[2] * np.cos(phi), tc[1] + tc[2] * np.sin(phi)])
-    f, _ = region.certified_margin(pts)
-    dphi = phi[1] - phi[0]
-    best = None
-    for i in np.argsort(-f, kind="stable")[:n_best]:
-        def neg(a):
-            q = np.array([[tc[0] + tc[2] * math.cos(a), tc[1] + tc[2] * math.sin(a)]])
-            return -float(region.certified_margin(q)[0][0])
-
-        res = minimize_scalar(neg, bounds=(phi[i] - dphi, phi[i] + dphi), method="bounded",
-                              options={"xatol": 1e-10})
-        a = res.x if -res.fun >= f[i] else phi[i]
-        q = (tc[0] + tc[2] * math.cos(a), tc[1] + tc[2] * math.sin(a))
-        try:
-            path, _ = region.path_to(q)
-        except ValueError:
-            continue
-        cand = _certify("field", (float(a),), path, tc, nu, field_D, xi_D)
-        if cand is not None and (best is None or cand.value > best.value):
-            best = cand
-    return best
-
-
-def head_on_breach(params: GameParams, r: float, lattice=None, **kw) -> BreachSearch:
+def head_on_breach(params: GameParams, r: float, lattice: GuaranteedRegion | None = None,
+                   **kw) -> BreachSearch:
     """:func:`breach_search` at the head-on engagement with the defender at radius ``r``
     (local frame: target disk of radius r_T at the origin)."""
-    from reach.sets import head_on
-
     e = head_on(params, r)
     return breach_search(e.xi_A_local, e.xi_D_local, DubinsTimeField(params.nu, params.omega_A),
                          DubinsTimeField(1.0, params.omega_D), (0.0, 0.0), params.r_T,
                          lattice=lattice, **kw)
-

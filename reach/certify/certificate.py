@@ -80,6 +80,11 @@ class CurvaturePath:
         if not all(math.isfinite(s) and s >= 0 for s in self.segments):
             raise ValueError("segments must be finite and >= 0")
 
+    def __repr__(self) -> str:
+        x, y, p = self.start
+        return (f"CurvaturePath(start=({x:.6g}, {y:.6g}, {p:.6g}), {len(self.segments)} pieces, "
+                f"length {self.length:.6g})")
+
     @classmethod
     def from_dubins(cls, path: DubinsPath) -> CurvaturePath:
         k = {"L": 1.0 / path.radius, "R": -1.0 / path.radius, "S": 0.0}
@@ -111,7 +116,7 @@ class CurvaturePath:
         return (float(x), float(y), float(p))
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Margin:
     """The certificate of one intruder path against one defender.
 
@@ -154,6 +159,14 @@ class Margin:
     step: float
     n_refined: int
     jumps: tuple[float, ...] = ()
+
+    def __repr__(self) -> str:
+        x, y = self.point
+        where = " (at a jump of t_D)" if self.at_jump else (" (at the end)" if self.at_end
+                                                            else "")
+        return (f"Margin(value={self.value:.6g} at u={self.arc_length:.6g}{where}, point=("
+                f"{x:.6g}, {y:.6g}), t={self.time:.6g}, t_D={self.t_D:.6g}, "
+                f"{len(self.jumps)} jumps)")
 
     @property
     def positive(self) -> bool:

@@ -24,8 +24,17 @@ at one of
   bound between samples (reported paths are re-certified by
   :func:`reach.certify.certificate.path_margin`).
 
-The defender is packed into ``dfd`` = [x_D, y_D, psi_D, R_D, v_D, c_Lx, c_Ly, c_Rx, c_Ry,
-cos psi_D, sin psi_D] (``defender_array``).
+The defender is the packed array ``dfd`` = [x_D, y_D, psi_D, R_D, v_D, c_Lx, c_Ly, c_Rx,
+c_Ry, cos psi_D, sin psi_D] of :meth:`reach.certify.defender.DefenderModel.packed`; a gate
+pose on turning circle c (0 left, 1 right) sits at angle theta on it, pushed out by
+:data:`GATE_OFFSET` R_D. Segments are (kind, length) with kind +1 L, -1 R, 0 S, integrated
+by :func:`reach.dubins.kernels.advance`.
+
+Why this module is long: its kernels are one call graph compiled together (the margin
+events of :func:`piece_margin` under the sweep, the polishing of the anchors, the leg and
+gate margins, the Nelder-Mead over a gate pose, and the two batched fields over them), and
+it is one entry of numba's cache sources (:data:`reach.dubins.jit.KERNEL_SOURCES`); split,
+each part would be read only with the others open.
 """
 
 from __future__ import annotations
@@ -35,29 +44,21 @@ import math
 import numba as nb
 import numpy as np
 
-from reach.dubins import jit  # noqa: F401  (before the first cache=True kernel)
 from reach.dubins import kernels as K
-from reach.dubins.jit import by_size
+from reach.dubins.jit import by_size, compiled
 
-_jit = nb.njit(cache=True, nogil=True)
-_BISECT = 50
-
-
-def defender_array(xi_D, radius: float, speed: float) -> np.ndarray:
-    """Pack the defender (x, y, heading), turning radius and speed for the kernels."""
-    x, y, p = (float(v) for v in xi_D)
-    s, c = math.sin(p), math.cos(p)
-    return np.array([x, y, p, radius, speed, x - radius * s, y + radius * c,
-                     x + radius * s, y - radius * c, c, s])
+GATE_OFFSET = 1e-9
+"""Relative push of a gate pose off the defender's turning circle (outside, where t_D is
+the lower limit of its jump)."""
 
 
-@_jit
+@compiled
 def t_D(dfd, px, py):
     """The defender's free-heading minimum time to (px, py)."""
     return K.point_length(dfd[0], dfd[1], dfd[2], dfd[3], px, py)[0] / dfd[4]
 
 
-@_jit
+@compiled
 def inside(dfd, px, py):
     """1 / 2 when (px, py) is strictly inside the defender's left / right turning circle."""
     R2 = dfd[3] * dfd[3]
@@ -68,33 +69,24 @@ def inside(dfd, px, py):
     return 0
 
 
-@_jit
-def _advance(x, y, p, R, k, s):
-    """State after arc length s on one segment (k = +1 L, -1 R, 0 S), turning radius R."""
-    if k == 0:
-        return x + s * math.cos(p), y + s * math.sin(p), p
-    p1 = p + k * s / R
-    return x + k * R * (math.sin(p1) - math.sin(p)), y - k * R * (math.cos(p1) - math.cos(p)), p1
-
-
-@_jit
+@compiled
 def point3(x, y, psi, R, k1, l1, k2, l2, k3, l3, s):
     """(x, y, heading) at arc length s along up to three constant-turn segments."""
     a = min(s, l1)
-    x, y, psi = _advance(x, y, psi, R, k1, a)
+    x, y, psi = K.advance(x, y, psi, k1, a, R)
     r = s - a
     if r <= 0.0 or l2 + l3 <= 0.0:
         return x, y, psi
     a = min(r, l2)
-    x, y, psi = _advance(x, y, psi, R, k2, a)
+    x, y, psi = K.advance(x, y, psi, k2, a, R)
     r -= a
     if r <= 0.0 or l3 <= 0.0:
         return x, y, psi
-    return _advance(x, y, psi, R, k3, min(r, l3))
+    return K.advance(x, y, psi, k3, min(r, l3), R)
 
 
-@_jit
-def _hits(x, y, psi, R, k, ln, cx, cy, RD, out, n):
+@compiled
+def circle_entries(x, y, psi, R, k, ln, cx, cy, RD, out, n):
     """Arc lengths in (0, ln] where one segment (k = +1 L, -1 R, 0 S, from (x, y, psi))
     enters or touches the circle (cx, cy, RD); appended to ``out`` from index n."""
     tol = 1e-12 * (RD + R)
@@ -131,9 +123,7 @@ def _hits(x, y, psi, R, k, ln, cx, cy, RD, out, n):
         qx = ax + a * ex - sg * hh * ey
         qy = ay + a * ey + sg * hh * ex
         th = math.atan2(qy - ay, qx - ax)
-        dth = k * (th - phi0)
-        dth = dth - 2.0 * math.pi * math.floor(dth / (2.0 * math.pi))
-        sv = R * dth
+        sv = R * K.mod2pi(k * (th - phi0))
         if sv <= 0.0 or sv > ln:
             continue
         # entering when the velocity points into the defender's circle
@@ -146,7 +136,7 @@ def _hits(x, y, psi, R, k, ln, cx, cy, RD, out, n):
     return n
 
 
-@_jit
+@compiled
 def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
     """Certified lower margin over a piece of up to three segments entered at time t0.
 
@@ -170,11 +160,11 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
             continue
         n0 = nh
         for cidx in range(2):
-            nh = _hits(cx_, cy_, cp_, R, k, ln, dfd[5 + 2 * cidx], dfd[6 + 2 * cidx], RD, hits,
-                       nh)
+            nh = circle_entries(cx_, cy_, cp_, R, k, ln, dfd[5 + 2 * cidx], dfd[6 + 2 * cidx],
+                                RD, hits, nh)
         for q in range(n0, nh):
             hits[q] += off
-        cx_, cy_, cp_ = _advance(cx_, cy_, cp_, R, k, ln)
+        cx_, cy_, cp_ = K.advance(cx_, cy_, cp_, k, ln, R)
         off += ln
     lower = 1e300
     for q in range(nh):
@@ -210,14 +200,14 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
     return lower, v
 
 
-@_jit
+@compiled
 def _grow(a, n):
     b = np.empty(n, a.dtype)
     b[: a.shape[0]] = a
     return b
 
 
-@_jit
+@compiled
 def lattice_search(xA, yA, psiA, RA, nu, dfd, x0, y0, h, nx, ny, nk, m, n_sub, eps, max_states):
     """Breadth-first minimum-time sweep over the (cell, heading) lattice.
 
@@ -318,7 +308,7 @@ def lattice_search(xA, yA, psiA, RA, nu, dfd, x0, y0, h, nx, ny, nk, m, n_sub, e
             qm[:n].copy(), qd[:n].copy(), truncated)
 
 
-@_jit
+@compiled
 def leg(ax, ay, apsi, RA, px, py):
     """The intruder's free-heading shortest path from (ax, ay, apsi) to (px, py) as two
     segments: (k1, l1, k2, l2, length)."""
@@ -337,7 +327,7 @@ POSE_KINDS = np.array([[1, 0, 1], [1, 0, -1], [-1, 0, 1], [-1, 0, -1], [-1, 1, -
                        dtype=np.int64)  # the order of reach.dubins.POSE_WORDS
 
 
-@_jit
+@compiled
 def polish(xA, yA, psiA, RA, nu, dfd, ax, ay, apsi, at, am, n):
     """Replace anchors' lattice paths by the intruder's shortest path to the same pose.
 
@@ -370,7 +360,7 @@ def polish(xA, yA, psiA, RA, nu, dfd, ax, ay, apsi, at, am, n):
     return t_out, m_out, word, segs
 
 
-@_jit
+@compiled
 def leg_margin(ax, ay, apsi, t0, am, RA, nu, px, py, tdp, dfd, n_per_RD, floor):
     """min(am, certified margin of the shortest leg from an anchor state (reached at time t0
     along a path of certified margin am) to the point p, with tdp = t_D(p)); returns -1e300
@@ -390,20 +380,20 @@ def leg_margin(ax, ay, apsi, t0, am, RA, nu, px, py, tdp, dfd, n_per_RD, floor):
     return min(am, lower)
 
 
-@_jit
+@compiled
 def gate_value(xA, yA, psiA, RA, nu, dfd, c, theta, psi, px, py, tdp, n_per_RD, floor):
     """Certified margin of the two-leg path start -> gate pose -> p.
 
     The gate pose is the point at angle ``theta`` on the defender's turning circle ``c``
-    (0 left, 1 right; pushed out by 1e-9 R_D) with heading ``psi``; the first leg is the
+    (0 left, 1 right; pushed out by GATE_OFFSET R_D) with heading ``psi``; the first leg is the
     intruder's shortest path to that pose, the second its shortest path to p. Returns
     -1e300 when a bound shows it cannot beat ``floor``.
     """
     RD = dfd[3]
     cx = dfd[5 + 2 * c]
     cy = dfd[6 + 2 * c]
-    gx = cx + RD * (1.0 + 1e-9) * math.cos(theta)
-    gy = cy + RD * (1.0 + 1e-9) * math.sin(theta)
+    gx = cx + RD * (1.0 + GATE_OFFSET) * math.cos(theta)
+    gy = cy + RD * (1.0 + GATE_OFFSET) * math.sin(theta)
     lx, ly = K.to_local(xA, yA, psiA, gx, gy, RA)
     L, w, t, p, q = K.pose_word(lx, ly, psi - psiA, True)
     T = L * RA / nu
@@ -418,7 +408,7 @@ def gate_value(xA, yA, psiA, RA, nu, dfd, c, theta, psi, px, py, tdp, n_per_RD, 
     return leg_margin(gx, gy, psi, T, A, RA, nu, px, py, tdp, dfd, n_per_RD, floor)
 
 
-@_jit
+@compiled
 def refine_gate(xA, yA, psiA, RA, nu, dfd, c, theta, psi, px, py, tdp, n_per_RD, d_theta,
                 d_psi, max_eval):
     """Nelder-Mead maximum of :func:`gate_value` over the gate pose (theta, psi), from the

@@ -13,42 +13,15 @@ counter-clockwise positive; ``radius`` is the minimum turning radius (length).
   :mod:`~reach.dubins.jit`: the compiler plumbing (numba's cache).
 """
 
-from reach.dubins.given_length import LengthPathResult, path_of_length
-from reach.dubins.separation import separation_bounds
-from reach.dubins.shortest import (
-    ANGLE_SNAP,
-    CLIP_TOL,
-    POINT_WORDS,
-    POSE_WORDS,
-    DubinsPath,
-    length_to_point,
-    length_to_pose,
-    path_to_point,
-    path_to_pose,
-    solve_to_point,
-    solve_to_pose,
-    time_to_point,
-    time_to_pose,
-)
-from reach.dubins.time_field import DubinsTimeField, TimeField
+from reach.exports import lazy_exports
 
-__all__ = [
-    "ANGLE_SNAP",
-    "CLIP_TOL",
-    "POINT_WORDS",
-    "POSE_WORDS",
-    "DubinsPath",
-    "DubinsTimeField",
-    "LengthPathResult",
-    "TimeField",
-    "length_to_point",
-    "length_to_pose",
-    "path_of_length",
-    "path_to_point",
-    "path_to_pose",
-    "separation_bounds",
-    "solve_to_point",
-    "solve_to_pose",
-    "time_to_point",
-    "time_to_pose",
-]
+__all__, __getattr__, __dir__ = lazy_exports(__name__, {
+    "reach.dubins.given_length": ("LengthPathResult", "path_of_length",),
+    "reach.dubins.separation": ("separation_bounds",),
+    "reach.dubins.shortest": (
+        "ANGLE_SNAP", "CLIP_TOL", "DubinsPath", "POINT_WORDS", "POSE_WORDS", "length_to_point",
+        "length_to_pose", "path_to_point", "path_to_pose", "solve_to_point", "solve_to_pose",
+        "time_to_point", "time_to_pose",
+    ),
+    "reach.dubins.time_field": ("DubinsTimeField", "TimeField",),
+})

@@ -1,7 +1,7 @@
 """The paper's game: r_D* under each reading, capture point, guarding arcs, the chain.
 
-Frame: the head-on local frame (:mod:`reach.sets.head_on`) unless a function says global;
-lengths in the paper's units, times with the defender's speed 1, angles in radians.
+Frame: the head-on local frame (:mod:`reach.sets.head_on_configuration`) unless a function says
+global; lengths in the paper's units, times with the defender's speed 1, angles in radians.
 
 - :mod:`~reach.game.readings`: the registry of readings; :mod:`~reach.game.reading_result`:
   :class:`ReadingResult`, everything under one reading;
@@ -9,88 +9,40 @@ lengths in the paper's units, times with the defender's speed 1, angles in radia
 - :mod:`~reach.game.guaranteed_reading`: r_D* under the ``guaranteed`` reading;
 - :mod:`~reach.game.capture`: the intruder's capture-point problem;
 - :mod:`~reach.game.guarding`: the guarding arc theta_G;
-- :mod:`~reach.game.markov`: the two-state Markov chain of consecutive games;
+- :mod:`~reach.game.markov`: the two-state Markov chain of consecutive games, and
+  :mod:`~reach.game.chain_sampling` the game process simulated directly;
 - :mod:`~reach.game.pipeline`, :mod:`~reach.game.analysis`: everything for one reading,
   and :func:`analyze` for all;
-- :mod:`~reach.game.assumptions`: the paper's assumptions and the exact conditions.
+- :mod:`~reach.game.assumptions`: the paper's assumptions and the exact conditions
+  (:mod:`~reach.game.checks` one check; :mod:`~reach.game.as_worded` the search behind
+  Assumption 1 as worded); :mod:`~reach.game.angles`: angle wrapping for arrays.
 """
 
-from reach.game.analysis import Analysis, analyze, analyze_reading, base_boundary
-from reach.game.assumptions import (
-    TOUCH_TOL,
-    AssumptionReport,
-    Check,
-    SearchOptions,
-    Witness,
-    assumption2_sides,
-    check_assumptions,
-    reading_slug,
-    return_time,
-    rho_hat,
-)
-from reach.game.capture import CapturePoint, capture_point
-from reach.game.engagement import EngagementRadius, engagement_radius
-from reach.game.guaranteed_reading import analyze_guaranteed, guaranteed_engagement_radius
-from reach.game.guarding import GuardingArc, engagement_time, guarding_arc
-from reach.game.markov import (
-    INDEXINGS,
-    ChainSample,
-    Indexing,
-    TwoStateChain,
-    outcomes_from_uniforms,
-    sample_chain,
-)
-from reach.game.pipeline import reading_from_radius
-from reach.game.reading_result import ReadingResult
-from reach.game.readings import (
-    GUARANTEED,
-    HEAD_ON,
-    PAPER_READINGS,
-    POINTWISE,
-    READING_GROUPS,
-    READINGS,
-    normalize_reading,
-    resolve_readings,
-)
+from reach.exports import lazy_exports
 
-__all__ = [
-    "GUARANTEED",
-    "HEAD_ON",
-    "INDEXINGS",
-    "PAPER_READINGS",
-    "POINTWISE",
-    "READINGS",
-    "READING_GROUPS",
-    "TOUCH_TOL",
-    "Analysis",
-    "AssumptionReport",
-    "CapturePoint",
-    "ChainSample",
-    "Check",
-    "EngagementRadius",
-    "GuardingArc",
-    "Indexing",
-    "ReadingResult",
-    "SearchOptions",
-    "TwoStateChain",
-    "Witness",
-    "analyze",
-    "analyze_guaranteed",
-    "analyze_reading",
-    "assumption2_sides",
-    "base_boundary",
-    "capture_point",
-    "check_assumptions",
-    "engagement_radius",
-    "engagement_time",
-    "guaranteed_engagement_radius",
-    "guarding_arc",
-    "normalize_reading",
-    "outcomes_from_uniforms",
-    "reading_from_radius",
-    "reading_slug",
-    "resolve_readings",
-    "return_time",
-    "rho_hat",
-    "sample_chain",
-]
+__all__, __getattr__, __dir__ = lazy_exports(__name__, {
+    "reach.game.analysis": ("Analysis", "analyze", "analyze_reading", "base_boundary",),
+    "reach.game.as_worded": ("SearchOptions", "as_worded_check",),
+    "reach.game.assumptions": (
+        "AssumptionReport", "TOUCH_TOL", "assumption2_check", "assumption2_sides",
+        "check_assumptions", "return_time",
+    ),
+    "reach.game.capture": ("CapturePoint", "capture_point",),
+    "reach.game.chain_sampling": ("ChainSample", "outcomes_from_uniforms", "sample_chain",),
+    "reach.game.checks": ("Check", "Witness", "rho_hat",),
+    "reach.game.engagement": ("EngagementRadius", "engagement_radius",),
+    "reach.game.guaranteed_reading": ("analyze_guaranteed", "guaranteed_engagement_radius",),
+    "reach.game.guarding": ("GuardingArc", "engagement_time", "guarding_arc",),
+    "reach.game.markov": ("INDEXINGS", "Indexing", "TwoStateChain",),
+    "reach.game.outcomes": (
+        "BREACH_ONLY", "BREACH_OR_ESCAPE", "CAPTURE_ONLY", "ESCAPE_ONLY", "OUTCOMES",
+        "OutcomeExample", "OutcomeExamples", "OutcomeScan", "RADIUS_STEP", "RHO_T_FALLBACK",
+        "classify_outcomes", "outcome_examples",
+    ),
+    "reach.game.pipeline": ("reading_from_radius",),
+    "reach.game.reading_result": ("ReadingResult",),
+    "reach.game.readings": (
+        "GUARANTEED", "HEAD_ON", "PAPER_READINGS", "POINTWISE", "READINGS", "READING_GROUPS",
+        "normalize_reading", "reading_slug", "resolve_readings",
+    ),
+})

@@ -17,7 +17,7 @@ from reach.game.readings import GUARANTEED, POINTWISE, normalize_reading, resolv
 from reach.params import GameParams
 from reach.sets.contour import Loop
 from reach.sets.dominance import DominanceBoundary
-from reach.sets.head_on import HeadOnEngagement, head_on
+from reach.sets.head_on_configuration import HeadOnEngagement, head_on
 
 __all__ = ["Analysis", "analyze", "analyze_reading", "base_boundary"]
 

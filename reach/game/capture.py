@@ -16,15 +16,16 @@ range of the dependent quantities instead of one arbitrary point.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from reach.dubins import length_to_pose
+from reach.game.angles import wrap_angles
 from reach.game.guarding import guarding_arc
 from reach.params import GameParams
-from reach.sets import head_on
 from reach.sets.dominance import DominanceBoundary, refine_along_boundary
+from reach.sets.head_on_configuration import head_on
 
 __all__ = ["CapturePoint", "capture_point"]
 
@@ -35,7 +36,7 @@ FLAT_TOL = 1e-9  # |theta_G| values within this (rad) tie
 PLATEAU_SPACINGS = 3.0  # ties farther apart than this many grid spacings: not unique
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class CapturePoint:
     """Solution of the capture-point problem.
 
@@ -58,23 +59,23 @@ class CapturePoint:
         The minimum |theta_G(x, psi_D(x))| (rad); defined even when the minimizer is not.
     unique : bool
         False when the objective is flat over the candidates (then point etc. are None).
-    ranges : dict
-        For a non-unique minimizer: (min, max) of radius, theta_cap, capture_time over the
-        minimizing candidates.
+    ranges : dict of str to (float, float)
+        For a non-unique minimizer: (min, max) of ``radius``, ``theta_cap`` and
+        ``capture_time`` over the minimizing candidates; empty otherwise.
     n_candidates : int
     note : str
     """
 
-    point: tuple[float, float] | None
-    mirror: tuple[float, float] | None
-    heading: float | None
-    radius: float | None
-    theta_cap: float | None
-    capture_time: float | None
-    guarding_measure: float | None
-    unique: bool
-    ranges: dict
-    n_candidates: int
+    point: tuple[float, float] | None = None
+    mirror: tuple[float, float] | None = None
+    heading: float | None = None
+    radius: float | None = None
+    theta_cap: float | None = None
+    capture_time: float | None = None
+    guarding_measure: float | None = None
+    unique: bool = False
+    ranges: dict[str, tuple[float, float]] = field(default_factory=dict)
+    n_candidates: int = 0
     note: str = ""
 
 
@@ -114,10 +115,9 @@ def capture_point(
         rad = np.hypot(lp.vertices[:, 0], lp.vertices[:, 1])
         ok = (lp.residual <= LEVEL_TOL) & (rad > params.r_T) & (rad < params.r_T + params.rho_T)
         cands += [(li, int(k)) for k in np.flatnonzero(ok)]
-    empty = CapturePoint(None, None, None, None, None, None, None, False, {}, 0)
     if not cands:
-        return _replace(empty, note="no simultaneous-arrival boundary point of C lies outside "
-                        "the target and inside the TSR boundary")
+        return CapturePoint(note="no simultaneous-arrival boundary point of C lies outside "
+                            "the target and inside the TSR boundary")
     pts = np.array([boundary.loops[li].vertices[k] for li, k in cands])
     _, _, _, psi = reg.times(pts)
     xi = np.column_stack([pts, psi])
@@ -127,7 +127,7 @@ def capture_point(
     step = 2 * math.pi / COARSE_ANGLES
     tied = np.flatnonzero(J <= float(J.min()) + 1.5 * step)
     rad_all = np.hypot(pts[:, 0], pts[:, 1])
-    thc_all = np.mod(np.arctan2(pts[:, 1], pts[:, 0]) - psi + math.pi, 2 * math.pi) - math.pi
+    thc_all = wrap_angles(np.arctan2(pts[:, 1], pts[:, 0]) - psi)
     tD_all = reg.times(pts)[1]
     if len(tied) > MAX_EXACT:
         # an even subsample, the coarse minimizer, and the tied candidates at the extremes
@@ -150,7 +150,7 @@ def capture_point(
             "capture_time": (float(tD.min()), float(tD.max())),
         }
         return CapturePoint(
-            None, None, None, None, None, None, emin, False, ranges, len(cands),
+            guarding_measure=emin, unique=False, ranges=ranges, n_candidates=len(cands),
             note=f"|theta_G| takes its minimum {emin:.6g} rad on {len(flat)} of "
             f"{len(tied)} exactly evaluated candidates spread over {spread:.3g} along the "
             "boundary: the capture point is not unique",
@@ -175,23 +175,16 @@ def capture_point(
     tA_, tD_, _, h = reg.times(p[None])
     psi_cap = float(h[0])
     ang = math.atan2(p[1], p[0])
-    theta_cap = math.remainder(ang - psi_cap, 2 * math.pi)
+    theta_cap = float(wrap_angles(ang - psi_cap))
     return CapturePoint(
-        (float(p[0]), float(p[1])),
-        (float(p[0]), float(-p[1])),
-        psi_cap,
-        float(math.hypot(*p)),
-        float(theta_cap),
-        float(tD_[0]),
-        float(v),
-        True,
-        {},
-        len(cands),
+        point=(float(p[0]), float(p[1])),
+        mirror=(float(p[0]), float(-p[1])),
+        heading=psi_cap,
+        radius=float(math.hypot(*p)),
+        theta_cap=theta_cap,
+        capture_time=float(tD_[0]),
+        guarding_measure=float(v),
+        unique=True,
+        n_candidates=len(cands),
         note=f"|t_A - t_D| = {abs(float(tA_[0] - tD_[0])):.2e} at x_cap",
     )
-
-
-def _replace(cp: CapturePoint, **kw) -> CapturePoint:
-    from dataclasses import replace
-
-    return replace(cp, **kw)

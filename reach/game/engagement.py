@@ -1,7 +1,7 @@
 """The engagement radius r_D* under the paper's two readings, with the evidence for it.
 
-Frame: the head-on local frame of :mod:`reach.sets.head_on` (target at the origin, arrival
-angle 0); lengths in the paper's units, the defender's speed 1.
+Frame: the head-on local frame of :mod:`reach.sets.head_on_configuration` (target at the
+origin, arrival angle 0); lengths in the paper's units, the defender's speed 1.
 
 Two readings of r_D* (paper, eq. (optimization): the smallest r whose dominance region at the
 head-on configuration misses the target disk):
@@ -27,8 +27,8 @@ from scipy.optimize import brentq
 from reach.game.readings import HEAD_ON, POINTWISE, normalize_reading
 from reach.params import GameParams
 from reach.sets.dominance import DominanceBoundary, ResolutionError, refine_along_boundary
-from reach.sets.free_radii import free_radii, touching_candidates
-from reach.sets.head_on import head_on, r_max, time_to_engagement
+from reach.sets.head_on_configuration import head_on, r_max, time_to_engagement
+from reach.sets.target_clearance import free_radii, touching_candidates
 
 __all__ = ["EngagementRadius", "engagement_radius"]
 
@@ -78,7 +78,7 @@ def engagement_radius(
         return _head_on_radius(params)
     if reading == POINTWISE:
         return _pointwise_radius(params, boundary)
-    raise ValueError(f"reading must be 'pointwise' or 'head-on' here, got {reading!r} "
+    raise ValueError(f"reading must be {POINTWISE!r} or {HEAD_ON!r} here, got {reading!r} "
                      "(the guaranteed reading is reach.game.guaranteed_engagement_radius)")
 
 

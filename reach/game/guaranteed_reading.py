@@ -6,7 +6,7 @@ What is computed is the smallest head-on engagement radius whose guaranteed regi
 smallest radius at which the search found no certified breach. That is a lower bound on any
 radius at which capture could be guaranteed, not a proof that capture is guaranteed there;
 and the certificates are for point capture (the paper's model). Frame: the head-on local
-frame (:mod:`reach.sets.head_on`).
+frame (:mod:`reach.sets.head_on_configuration`).
 """
 
 from __future__ import annotations
@@ -27,8 +27,8 @@ from reach.game.reading_result import ReadingResult
 from reach.game.readings import GUARANTEED
 from reach.params import GameParams
 from reach.sets.dominance import refine_along_boundary
-from reach.sets.free_radii import free_radii, touching_candidates
-from reach.sets.head_on import head_on, r_max
+from reach.sets.head_on_configuration import head_on, r_max
+from reach.sets.target_clearance import free_radii, touching_candidates
 
 __all__ = ["analyze_guaranteed", "guaranteed_engagement_radius"]
 

@@ -20,6 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 from reach.dubins import kernels as K
 from reach.dubins import length_to_pose
 from reach.dubins.jit import compiled
+from reach.game.angles import wrap_angles
 from reach.params import check_positive_finite
 
 __all__ = ["GuardingArc", "guarding_arc", "engagement_time"]
@@ -36,7 +37,7 @@ def engagement_time(
     return length_to_pose(np.asarray(xi_D, float), goals, speed / omega_D) / speed
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class GuardingArc:
     """theta_G as a union of disjoint closed intervals of arrival angle.
 
@@ -59,6 +60,14 @@ class GuardingArc:
     omega_D: float
     intervals: tuple[tuple[float, float], ...]
     tol: float
+
+    def __repr__(self) -> str:
+        ivs = ", ".join(f"[{lo:.6g}, {hi:.6g}]" for lo, hi in self.intervals[:4])
+        more = f" +{len(self.intervals) - 4} more" if len(self.intervals) > 4 else ""
+        x, y, p = self.xi_D
+        return (f"GuardingArc(xi_D=({x:.6g}, {y:.6g}, {p:.6g}), r_D={self.r_D:.6g}, "
+                f"t_A={self.t_A:.6g}, measure={self.measure:.6g}, intervals={ivs or 'none'}"
+                f"{more})")
 
     @property
     def measure(self) -> float:
@@ -85,7 +94,7 @@ class GuardingArc:
     def end_angles(self) -> tuple[tuple[float, float], ...]:
         """The paper's L and U angles of each interval, wrapped to [-pi, pi)."""
         return tuple(
-            (lo, float(np.mod(hi + math.pi, TWO_PI) - math.pi)) for lo, hi in self.intervals
+            (lo, float(wrap_angles(hi))) for lo, hi in self.intervals
         )
 
 
@@ -138,9 +147,10 @@ def guarding_arc(
     n_iter = int(math.ceil(math.log2(max(step, float(gaps.max())) / tol))) + 1
     dips = _dips(args, grid, nxt_phi, tau, inside, n_iter)
     if inside.all():
-        return GuardingArc(xi, r_D, t_A, omega_D, ((-math.pi, math.pi),), tol)
+        return GuardingArc(xi_D=xi, r_D=r_D, t_A=t_A, omega_D=omega_D,
+                           intervals=((-math.pi, math.pi),), tol=tol)
     if not inside.any() and not dips:
-        return GuardingArc(xi, r_D, t_A, omega_D, (), tol)
+        return GuardingArc(xi_D=xi, r_D=r_D, t_A=t_A, omega_D=omega_D, intervals=(), tol=tol)
     # changes between each sample and its successor, refined by bisection
     nxt = np.roll(inside, -1)
     k_up = np.flatnonzero(~inside & nxt)  # entering the arc
@@ -156,10 +166,11 @@ def guarding_arc(
     for a in lo:
         later = hi_sorted[hi_sorted >= a]  # an exit equal to the entry: a single angle
         b = later[0] if later.size else hi_sorted[0] + TWO_PI
-        a_w = float(np.mod(a + math.pi, TWO_PI) - math.pi)
+        a_w = float(wrap_angles(a))
         intervals.append((a_w, a_w + float(b - a)))
     intervals.sort()
-    return GuardingArc(xi, r_D, t_A, omega_D, tuple(intervals), tol)
+    return GuardingArc(xi_D=xi, r_D=r_D, t_A=t_A, omega_D=omega_D, intervals=tuple(intervals),
+                       tol=tol)
 
 
 @compiled
@@ -226,7 +237,7 @@ def _sample_angles(xi, r_D, reach, R, n_grid):
         centre = math.atan2(xi[1], xi[0])
         n_fine = min(int(math.ceil(2 * half / step)) * NEAR_REFINE, MAX_EXTRA * n_grid)
         fine = centre + np.linspace(-half, half, n_fine + 1)
-    fine = np.mod(fine + math.pi, TWO_PI) - math.pi
+    fine = wrap_angles(fine)
     return np.unique(np.concatenate([grid, fine]))
 
 

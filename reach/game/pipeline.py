@@ -1,8 +1,7 @@
 """The rest of the pipeline once a reading has fixed r_D*: capture point, guarding arcs, chain.
 
-Frame: the head-on local frame at the engagement (:mod:`reach.sets.head_on`); lengths in the
-paper's units, times with the defender's speed 1, angles in radians.
-"""
+Frame: the head-on local frame at the engagement (:mod:`reach.sets.head_on_configuration`);
+lengths in the paper's units, times with the defender's speed 1, angles in radians."""
 
 from __future__ import annotations
 

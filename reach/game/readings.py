@@ -22,6 +22,7 @@ __all__ = [
     "READINGS",
     "READING_GROUPS",
     "normalize_reading",
+    "reading_slug",
     "resolve_readings",
 ]
 
@@ -71,3 +72,9 @@ def resolve_readings(name: str) -> tuple[str, ...]:
         raise ValueError(
             f"reading must be one of {', '.join((*READINGS, *READING_GROUPS))}; got {name!r}"
         ) from None
+
+
+def reading_slug(reading: str) -> str:
+    """The reading's name as an identifier, as in the names of the assumption checks
+    (``head-on`` -> ``head_on``)."""
+    return reading.replace("-", "_")

@@ -40,6 +40,10 @@ class Loop:
     vertices: NDArray[np.float64]
     residual: NDArray[np.float64]
 
+    def __repr__(self) -> str:
+        return (f"Loop({len(self.vertices)} vertices, signed area {self.signed_area:.6g}, "
+                f"max residual {float(np.max(self.residual, initial=0.0)):.3g})")
+
     @property
     def signed_area(self) -> float:
         """Shoelace area: > 0 for an outer boundary, < 0 for a hole."""

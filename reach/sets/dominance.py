@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -165,7 +165,11 @@ class DominanceBoundary:
     region: DominanceRegion
     loops: tuple[Loop, ...]
     spacing: float
-    _cache: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def __repr__(self) -> str:
+        return (f"DominanceBoundary({self.region!r}, {len(self.loops)} loop(s), "
+                f"{self.n_components} component(s), area {self.area:.6g}, "
+                f"spacing {self.spacing:.3g})")
 
     @property
     def area(self) -> float:
@@ -193,8 +197,9 @@ class DominanceBoundary:
 
     def _extreme(self, centre, tol, closest):
         c = np.asarray(centre, dtype=float)
+        cc = (float(c[0]), float(c[1]))
         if closest and bool(self.region.contains(c)):
-            return ExtremePoint(tuple(c), 0.0, tuple(c), inside=True)
+            return ExtremePoint(cc, 0.0, cc, inside=True)
         best = None
         for lp in self.loops:
             d = np.linalg.norm(lp.vertices - c, axis=1)
@@ -207,7 +212,7 @@ class DominanceBoundary:
             if best is None or cand[1] < best[1]:
                 best = cand
         point, val = best
-        return ExtremePoint(tuple(float(v) for v in point), abs(val), tuple(c))
+        return ExtremePoint(tuple(float(v) for v in point), abs(val), cc)
 
 
 def _boundary(region: DominanceRegion, spacing: float | None) -> DominanceBoundary:

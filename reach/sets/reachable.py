@@ -1,4 +1,4 @@
-"""Finite-time reachable sets of a Dubins vehicle, and the holonomic baselines.
+"""Finite-time reachable sets of a Dubins vehicle: membership and the exact boundary.
 
 The reachable set of a vehicle with speed v and turn-rate bound omega (turning radius
 R = v / omega) started at the configuration xi0 = (x0, y0, psi0) is
@@ -8,31 +8,13 @@ R = v / omega) started at the configuration xi0 = (x0, y0, psi0) is
 t the minimum time to the point x with the final heading free. Frame: global, headings in
 radians from +x, counter-clockwise positive; lengths in the units of ``speed * T``.
 
-Boundary (Cockayne & Hall 1975; optimal words from Bui, Soueres, Boissonnat & Laumond
-1994). Write L = v T / R = omega T for the normalised path length and work in the vehicle's
-frame at unit radius (start at the origin heading +x, turning circles centred at (0, +-1)).
-Every boundary point is either the end of an optimal path of length exactly L, of the words
-LS, RS (arc a, then straight L - a) or RL, LR (arc a, then the opposite arc L - a > pi, which
-ends inside a turning circle), or a point of a turning circle reached by a plain arc shorter
-than L, where t jumps (inside the circle the vehicle needs a loop) and the set stops although
-t < T there. The set is symmetric about the start's heading line; in the upper half
-
-- ``L <= pi``: LS front a in [0, L], then the left circle back to the start ("arc");
-- ``pi < L <= L_FRONTS_MEET``: LS front, then the RL curve a in [0, a_M] into the left
-  circle up to its second crossing M of the circle, then the circle back to the start
-  ("notch");
-- ``L_FRONTS_MEET < L < 2 pi``: the LS and RS fronts meet behind the start, which encloses one
-  hole (region behind the start and the two notches); outer boundary LS a in [0, a_1], hole
-  boundary LS a in [a_2, L], RL a in [0, a_M], circle arc ("hole");
-- ``2 pi <= L < L_HOLES_END``: two holes, one in each turning circle, each bounded by an RL
-  (LR) curve a in [a_P, a_M] and a circle arc ("two-holes");
-- ``L >= L_HOLES_END``: simply connected, bounded by the LS and RS fronts ("simple").
-
-Here a_1, a_2 are the roots of the LS front's crossing of the heading line,
-``1 - cos a + (L - a) sin a = 0``, and a_P, a_M are the roots of
-``2 sin(a / 2) + sin(L - 3 a / 2) = 0`` (the RL end point on the left circle). Every vertex is
-evaluated from these closed forms (no grid, no contouring), so its time is T to rounding;
-areas and lengths are closed-form integrals (Green's theorem on each piece).
+:func:`reachable_boundary` builds the boundary from the extremal path families (CS and CC,
+Cockayne & Hall 1975): in the vehicle's frame at unit radius it is made of closed-form
+pieces whose layout depends only on L = omega T (the regimes "arc", "notch", "hole",
+"two-holes", "simple"; :mod:`reach.sets.reachable_pieces`). Every vertex is evaluated from
+these closed forms (no grid, no contouring), so its time is T to rounding; areas and lengths
+are closed-form integrals (Green's theorem on each piece). The holonomic baselines are
+:mod:`reach.sets.holonomic`.
 """
 
 from __future__ import annotations
@@ -43,36 +25,26 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import brentq
 
 from reach.dubins import DubinsTimeField
 from reach.params import check_positive_finite
+from reach.sets.reachable_pieces import (
+    MIRROR_WORD,
+    loop_pieces,
+    piece_green,
+    piece_length,
+    piece_parameter,
+    piece_points,
+    regime_loops,
+)
 
 __all__ = [
-    "L_FRONTS_MEET",
-    "L_HOLES_END",
-    "ApolloniusCircle",
     "BoundaryLoop",
     "BoundaryPiece",
-    "Disk",
     "ReachableBoundary",
-    "apollonius_circle",
-    "holonomic_disk",
     "in_reachable_set",
     "reachable_boundary",
 ]
-
-TWO_PI = 2.0 * math.pi
-
-#: Normalised length omega*T at which the LS and RS fronts first meet behind the start (at
-#: (-R, 0) in the vehicle frame): 1 + 3 pi / 2. Beyond it the set has a hole.
-L_FRONTS_MEET = 1.0 + 1.5 * math.pi
-
-#: Normalised length omega*T from which the set is simply connected again (the two holes in
-#: the turning circles close): the double root of 2 sin(a/2) + sin(L - 3a/2) in a.
-L_HOLES_END = 6.59058035826409
-
-_ROOT_XTOL = 1e-15
 
 TimeField = Callable[[ArrayLike, ArrayLike], tuple[NDArray[np.float64], NDArray[np.float64]]]
 
@@ -169,7 +141,7 @@ class BoundaryPiece:
     length: float
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class BoundaryLoop:
     """One closed boundary curve of a reachable set, global frame.
 
@@ -205,12 +177,18 @@ class BoundaryLoop:
     length: float
     signed_area: float
 
+    def __repr__(self) -> str:
+        words = "".join(p.word for p in self.pieces)
+        return (f"BoundaryLoop({'hole' if self.hole else 'outer'}, {len(self.vertices)} "
+                f"vertices, pieces {words}, length {self.length:.6g}, signed area "
+                f"{self.signed_area:.6g})")
+
     def closed(self) -> NDArray[np.float64]:
         """Vertices with the first repeated at the end, shape (m + 1, 2)."""
         return np.vstack([self.vertices, self.vertices[:1]])
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class ReachableBoundary:
     """The exact boundary of the Dubins reachable set R(start, T), global frame.
 
@@ -236,6 +214,12 @@ class ReachableBoundary:
     turn_rate: float
     regime: str
     loops: tuple[BoundaryLoop, ...]
+
+    def __repr__(self) -> str:
+        x, y, p = (float(v) for v in self.start)
+        return (f"ReachableBoundary(start=({x:.6g}, {y:.6g}, {p:.6g}), T={self.T:.6g}, "
+                f"speed={self.speed:.6g}, turn_rate={self.turn_rate:.6g}, "
+                f"regime={self.regime!r}, {len(self.loops)} loop(s), area {self.area:.6g})")
 
     @property
     def radius(self) -> float:
@@ -273,153 +257,6 @@ class ReachableBoundary:
         return float(sum(loop.length for loop in self.loops))
 
 
-# --------------------------------------------------------------------------- pieces
-#
-# Unit radius, vehicle frame. Upper-half pieces are described by (word, p0, p1) with the
-# parameter running from p0 to p1 in traversal order (LS, RL: p increasing; "L": p
-# decreasing). Lower-half pieces are their mirror images (x, -y), traversed in reverse.
-
-
-def _ls(a, L):
-    """LS end points and the direction of increasing a, as (x, y, tx, ty)."""
-    sgm = L - a
-    ca, sa = np.cos(a), np.sin(a)
-    return sa + sgm * ca, 1.0 - ca + sgm * sa, -sa, ca
-
-
-def _rl(a, L):
-    u = L - 2.0 * a
-    ca, sa, cu, su = np.cos(a), np.sin(a), np.cos(u), np.sin(u)
-    dx, dy = ca - cu, -(sa + su)
-    norm = np.hypot(dx, dy)
-    return 2.0 * sa + su, 2.0 * ca - 1.0 - cu, dx / norm, dy / norm
-
-
-def _arc(phi, L):
-    c, s = np.cos(phi), np.sin(phi)
-    return s, 1.0 - c, c, s
-
-
-def _piece_length(word, p0, p1, L):
-    if word == "LS":  # speed L - a
-        return abs(0.5 * ((L - p0) ** 2 - (L - p1) ** 2))
-    if word == "RL":  # speed 4 sin((L - a) / 2), second arc L - a in (pi, 2 pi)
-        return abs(8.0 * (math.cos(0.5 * (L - p1)) - math.cos(0.5 * (L - p0))))
-    return abs(p1 - p0)
-
-
-def _piece_param(word, p0, p1, L, sigma):
-    """Parameter at arc length ``sigma`` from the piece's first point (towards p1)."""
-    sgn = math.copysign(1.0, p1 - p0)
-    if word == "LS":
-        return L - np.sqrt(np.maximum((L - p0) ** 2 - sgn * 2.0 * sigma, 0.0))
-    if word == "RL":
-        c = np.clip(math.cos(0.5 * (L - p0)) + sgn * sigma / 8.0, -1.0, 1.0)
-        return L - 2.0 * np.arccos(c)
-    return p0 + sgn * sigma
-
-
-def _piece_green(word, p0, p1, L):
-    """Closed-form integral of x dy - y dx along the upper piece from p0 to p1."""
-    if word == "LS":
-
-        def F(a):
-            s = L - a
-            return -(s**3) / 3.0 - s * math.cos(a) - math.sin(a)
-
-    elif word == "RL":
-
-        def F(a):
-            return -6.0 * a - 6.0 * math.sin(L - a) + 2.0 * math.sin(a) + math.sin(L - 2.0 * a)
-
-    else:
-
-        def F(p):
-            return p - math.sin(p)
-
-    return F(p1) - F(p0)
-
-
-_EVAL = {"LS": _ls, "RL": _rl, "L": _arc}
-_MIRROR = {"LS": "RS", "RL": "LR", "L": "R"}
-
-
-# --------------------------------------------------------------------------- structure
-
-
-def _y_ls(a, L):
-    return 1.0 - math.cos(a) + (L - a) * math.sin(a)
-
-
-def _g_rl(a, L):
-    return 2.0 * math.sin(0.5 * a) + math.sin(L - 1.5 * a)
-
-
-def _dg_rl(a, L):
-    return 0.5 * (2.0 * math.cos(0.5 * a) - 3.0 * math.cos(L - 1.5 * a))
-
-
-def _rl_circle_angle(a, L, wrap_positive):
-    x = 2.0 * math.sin(a) + math.sin(L - 2.0 * a)
-    y = 2.0 * math.cos(a) - 1.0 - math.cos(L - 2.0 * a)
-    phi = math.atan2(x, 1.0 - y)
-    return phi % TWO_PI if wrap_positive else phi
-
-
-def _structure(L):
-    """Regime and loops as lists of upper-half pieces (word, p0, p1, first_on_level_set).
-
-    Each loop is ``(upper pieces, mirrored)``: ``mirrored`` True means the loop continues with
-    the mirror images of its upper pieces in reverse order (a loop symmetric about the
-    heading line); False means the loop is made of its listed pieces alone; ``"lower"`` means
-    it is made of the mirror images of its listed pieces, in the listed order.
-    """
-    pi = math.pi
-    if L >= 7.0:  # well past L_HOLES_END; below it the holes are found, not assumed
-        a1 = brentq(_y_ls, pi, 1.5 * pi, args=(L,), xtol=_ROOT_XTOL)
-        return "simple", [([("LS", 0.0, a1, True)], True)]
-    if L >= TWO_PI:
-        a1 = brentq(_y_ls, pi, 1.5 * pi, args=(L,), xtol=_ROOT_XTOL)
-        # g is unimodal on [L - 2 pi, pi] with g' < 0 at the left end and g' > 0 at a = 2.
-        lo, hi = L - TWO_PI, pi
-        a_min = brentq(_dg_rl, lo, 2.0, args=(L,), xtol=_ROOT_XTOL)
-        loops = [([("LS", 0.0, a1, True)], True)]
-        if _g_rl(a_min, L) < 0.0:
-            g_lo = _g_rl(lo, L)
-            a_p = lo if g_lo <= 0.0 else brentq(_g_rl, lo, a_min, args=(L,), xtol=_ROOT_XTOL)
-            a_m = brentq(_g_rl, a_min, hi, args=(L,), xtol=_ROOT_XTOL)
-            phi_p = _rl_circle_angle(a_p, L, False)
-            phi_m = _rl_circle_angle(a_m, L, False)
-            loops.append(([("RL", a_p, a_m, False), ("L", phi_m, phi_p, False)], False))
-            loops.append(([("L", phi_p, phi_m, False), ("RL", a_m, a_p, False)], "lower"))
-            return "two-holes", loops
-        return "simple", loops
-    if L <= pi:
-        return "arc", [([("LS", 0.0, L, True), ("L", L, 0.0, True)], True)]
-    g0 = _g_rl(0.0, L)
-    a_m = 0.0 if g0 >= 0.0 else brentq(_g_rl, 0.0, L - pi, args=(L,), xtol=_ROOT_XTOL)
-    phi_m = _rl_circle_angle(a_m, L, True)
-    inner = [("RL", 0.0, a_m, True), ("L", phi_m, 0.0, False)]
-    if L <= L_FRONTS_MEET:
-        return "notch", [([("LS", 0.0, L, True), *inner], True)]
-    a1 = brentq(_y_ls, pi, 1.5 * pi, args=(L,), xtol=_ROOT_XTOL)
-    a2 = brentq(_y_ls, 1.5 * pi, L, args=(L,), xtol=_ROOT_XTOL)
-    return "hole", [([("LS", 0.0, a1, True)], True), ([("LS", a2, L, True), *inner], True)]
-
-
-def _expand(upper, mirrored):
-    """Full piece list: (word_upper, p0, p1, first_on_level_set, mirror) in loop order."""
-    if mirrored == "lower":  # a loop made of mirror images only (the lower hole)
-        return [(w, p0, p1, f, True) for (w, p0, p1, f) in upper]
-    pieces = [(w, p0, p1, f, False) for (w, p0, p1, f) in upper]
-    if mirrored:
-        for w, p0, p1, _ in reversed(upper):
-            # It starts at the upper piece's last point: for LS (J or X_1) t = T; for RL (M,
-            # on the circle) and for a circle arc (the start) t < T.
-            pieces.append((w, p1, p0, w == "LS", True))
-    return pieces
-
-
 def _allocate(lengths, total):
     """Integer vertex counts, each >= 1, summing to ``total``, proportional to ``lengths``."""
     lengths = np.asarray(lengths, float)
@@ -435,7 +272,7 @@ def _allocate(lengths, total):
 
 
 def _build_loop(pieces, L, n, spacing, hole, R, rot, origin):
-    lengths = [_piece_length(w, p0, p1, L) for (w, p0, p1, _, _) in pieces]
+    lengths = [piece_length(w, p0, p1, L) for (w, p0, p1, _, _) in pieces]
     keep = [i for i, ell in enumerate(lengths) if ell > 1e-14 * max(L, 1.0)]
     pieces = [pieces[i] for i in keep]
     lengths = [lengths[i] for i in keep]
@@ -447,9 +284,9 @@ def _build_loop(pieces, L, n, spacing, hole, R, rot, origin):
     green = 0.0
     idx = 0
     for (w, p0, p1, first_flag, mirror), ell, k in zip(pieces, lengths, counts, strict=True):
-        p = _piece_param(w, p0, p1, L, np.arange(k) * (ell / k))
+        p = piece_parameter(w, p0, p1, L, np.arange(k) * (ell / k))
         p[0] = p0
-        x, y, tx, ty = _EVAL[w](p, L)
+        x, y, tx, ty = piece_points(w, p, L)
         sgn = math.copysign(1.0, p1 - p0)  # traversal direction along the parameter
         ymir = -1.0 if mirror else 1.0
         xs.append(x)
@@ -460,8 +297,8 @@ def _build_loop(pieces, L, n, spacing, hole, R, rot, origin):
         flag[0] = first_flag
         flags.append(flag)
         # (p0, p1) is already in traversal order; the mirror y -> -y flips x dy - y dx.
-        green += ymir * _piece_green(w, p0, p1, L)
-        word = _MIRROR[w] if mirror else w
+        green += ymir * piece_green(w, p0, p1, L)
+        word = MIRROR_WORD[w] if mirror else w
         k = int(k)
         out_pieces.append(BoundaryPiece(word, (float(p0), float(p1)), idx, idx + k, ell * R))
         idx += k
@@ -538,150 +375,15 @@ def reachable_boundary(
     L = turn_rate * T
     rot = (math.cos(s[2]), math.sin(s[2]))
     origin = (float(s[0]), float(s[1]))
-    regime, loops = _structure(L)
-    outer = _expand(*loops[0])
-    outer_len = sum(_piece_length(w, p0, p1, L) for (w, p0, p1, _, _) in outer)
+    regime, loops = regime_loops(L)
+    outer = loop_pieces(*loops[0])
+    outer_len = sum(piece_length(w, p0, p1, L) for (w, p0, p1, _, _) in outer)
     spacing = outer_len / n_vertices
     built = [_build_loop(outer, L, n_vertices, spacing, False, R, rot, origin)]
     for upper, mirrored in loops[1:]:
-        built.append(_build_loop(_expand(upper, mirrored), L, None, spacing, True, R, rot, origin))
+        built.append(_build_loop(loop_pieces(upper, mirrored), L, None, spacing, True, R, rot,
+                                 origin))
     s = s.copy()
     s.flags.writeable = False
-    return ReachableBoundary(s, T, speed, turn_rate, regime, tuple(built))
-
-
-# --------------------------------------------------------------------------- holonomic
-
-
-@dataclass(frozen=True)
-class Disk:
-    """A closed disk (or a batch of disks), global frame.
-
-    Attributes
-    ----------
-    center : ndarray, shape (..., 2)
-        Centre(s) (length units).
-    radius : ndarray, shape (...)
-        Radius (length units), >= 0.
-    """
-
-    center: NDArray[np.float64]
-    radius: NDArray[np.float64]
-
-    @property
-    def area(self) -> NDArray[np.float64]:
-        return np.pi * np.asarray(self.radius) ** 2
-
-    def contains(self, points: ArrayLike) -> NDArray[np.bool_]:
-        """Whether ``points`` (..., 2) lie in the closed disk(s); broadcasts."""
-        p = np.asarray(points, dtype=float)
-        d = np.hypot(p[..., 0] - self.center[..., 0], p[..., 1] - self.center[..., 1])
-        return d <= self.radius
-
-    def boundary(self, n_vertices: int = 1000) -> NDArray[np.float64]:
-        """Counter-clockwise circle polyline, shape (..., n, 2), first vertex not repeated."""
-        th = np.linspace(0.0, TWO_PI, int(n_vertices), endpoint=False)
-        r = np.asarray(self.radius)[..., None]
-        return np.stack(
-            [self.center[..., :1] + r * np.cos(th), self.center[..., 1:] + r * np.sin(th)],
-            axis=-1,
-        )
-
-
-@dataclass(frozen=True)
-class ApolloniusCircle(Disk):
-    """The holonomic dominance region of an intruder: the Apollonius disk.
-
-    The circle is the set of points the intruder (speed ``nu``) and a unit-speed defender
-    reach at the same time, |x - x_A| / nu = |x - x_D|; the disk is where the intruder is
-    first or tied (it contains x_A). Global frame.
-
-    Attributes
-    ----------
-    center, radius
-        As for :class:`Disk`: centre alpha x_A - beta x_D, radius gamma |x_A - x_D|, with
-        alpha = 1 / (1 - nu^2), beta = nu^2 alpha, gamma = nu alpha.
-    x_A, x_D : ndarray, shape (..., 2)
-        Intruder and defender positions (length units).
-    nu : ndarray
-        Intruder speed as a fraction of the defender's, in (0, 1).
-    """
-
-    x_A: NDArray[np.float64]
-    x_D: NDArray[np.float64]
-    nu: NDArray[np.float64]
-
-
-def _points(name: str, a: ArrayLike) -> NDArray[np.float64]:
-    arr = np.asarray(a, dtype=float)
-    if arr.ndim == 0 or arr.shape[-1] != 2:
-        raise ValueError(f"{name} must have shape (..., 2), got shape {arr.shape}")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite")
-    return arr
-
-
-def holonomic_disk(center: ArrayLike, T: ArrayLike, speed: ArrayLike) -> Disk:
-    """Reachable set of a holonomic (heading-free) agent: the disk of radius v T.
-
-    Parameters
-    ----------
-    center : array_like, shape (..., 2)
-        Start position(s), global frame (length units).
-    T : array_like
-        Time horizon(s) (time units), >= 0.
-    speed : array_like
-        Speed(s) (length / time), > 0.
-
-    Returns
-    -------
-    Disk
-        Centre ``center`` and radius ``speed * T``, broadcast over the leading axes.
-    """
-    c = _points("center", center)
-    T = np.asarray(T, dtype=float)
-    v = np.asarray(speed, dtype=float)
-    if not np.all(np.isfinite(T)) or np.any(T < 0):
-        raise ValueError(f"T must be finite and >= 0, got {T!r}")
-    if not np.all(np.isfinite(v)) or np.any(v <= 0):
-        raise ValueError(f"speed must be finite and > 0, got {v!r}")
-    r = v * T
-    shape = np.broadcast_shapes(c.shape[:-1], r.shape)
-    return Disk(np.broadcast_to(c, shape + (2,)).copy(), np.broadcast_to(r, shape).copy())
-
-
-def apollonius_circle(x_A: ArrayLike, x_D: ArrayLike, nu: ArrayLike) -> ApolloniusCircle:
-    """The Apollonius circle of an intruder (speed nu) against a unit-speed defender.
-
-    Parameters
-    ----------
-    x_A, x_D : array_like, shape (..., 2)
-        Intruder and defender positions, global frame (length units); broadcast.
-    nu : array_like
-        Speed ratio in (0, 1).
-
-    Returns
-    -------
-    ApolloniusCircle
-        Centre alpha x_A - beta x_D and radius gamma |x_A - x_D|, alpha = 1 / (1 - nu^2),
-        beta = nu^2 alpha, gamma = nu alpha (the paper's statement).
-    """
-    a = _points("x_A", x_A)
-    d = _points("x_D", x_D)
-    nu = np.asarray(nu, dtype=float)
-    if not np.all(np.isfinite(nu)) or np.any((nu <= 0) | (nu >= 1)):
-        raise ValueError(f"nu must be in (0, 1), got {nu!r}")
-    alpha = 1.0 / (1.0 - nu**2)
-    beta = nu**2 * alpha
-    gamma = nu * alpha
-    center = alpha[..., None] * a - beta[..., None] * d
-    radius = gamma * np.hypot(a[..., 0] - d[..., 0], a[..., 1] - d[..., 1])
-    shape = np.broadcast_shapes(center.shape[:-1], radius.shape)
-    a, d = np.broadcast_to(a, shape + (2,)).copy(), np.broadcast_to(d, shape + (2,)).copy()
-    return ApolloniusCircle(
-        np.broadcast_to(center, shape + (2,)).copy(),
-        np.broadcast_to(radius, shape).copy(),
-        a,
-        d,
-        np.broadcast_to(nu, shape).copy(),
-    )
+    return ReachableBoundary(start=s, T=T, speed=speed, turn_rate=turn_rate, regime=regime,
+                             loops=tuple(built))

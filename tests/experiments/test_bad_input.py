@@ -380,7 +380,7 @@ def _no_nan(obj):
 
 @pytest.mark.parametrize("change", HARD, ids=lambda c: ",".join(f"{k}={v}" for k, v in c.items()))
 def test_analyze_hard_input_answers_or_refuses(change):
-    from experiments.report import analysis_to_json
+    from experiments.present import analysis_to_json
     from reach.game.analysis import analyze
     from reach.sets.dominance import ResolutionError
 
@@ -398,7 +398,7 @@ def test_analyze_hard_input_answers_or_refuses(change):
                                     {"rho_A": 1e-6}],
                          ids=lambda c: ",".join(f"{k}={v}" for k, v in c.items()))
 def test_check_hard_input_answers_or_says_undefined(change):
-    from experiments.check import check_to_json
+    from experiments.present import check_to_json
     from reach.game.assumptions import SearchOptions, check_assumptions
 
     p = GameParams.paper().replace(**change)

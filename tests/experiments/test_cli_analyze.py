@@ -10,6 +10,7 @@ import math
 import pytest
 
 from experiments.cli import build_parser, main, params_from_args
+from reach.game.readings import GUARANTEED, HEAD_ON, PAPER_READINGS, READING_GROUPS, READINGS
 from reach.params import GameParams
 
 READING_KEYS = {
@@ -121,3 +122,42 @@ def test_params_file_then_flags_win(tmp_path):
     args = build_parser().parse_args(["analyze", "--params", str(f), "--nu", "0.6"])
     p = params_from_args(args)
     assert p == GameParams.paper().replace(nu=0.6, omega_A=2.0)
+
+
+# ------------------------------------------------------------------------------ readings
+
+
+def test_reading_head_on_spelled_with_underscore_is_head_on(capsys):
+    assert main(["analyze", "--reading", "head_on", "--json"]) == 0
+    underscore = json.loads(capsys.readouterr().out)
+    assert main(["analyze", "--reading", HEAD_ON, "--json"]) == 0
+    assert underscore == json.loads(capsys.readouterr().out)
+    assert set(underscore["readings"]) == {HEAD_ON}
+
+
+@pytest.mark.parametrize("argv, valid", [
+    (["analyze"], (*READINGS, *READING_GROUPS)),
+    (["simulate"], PAPER_READINGS),
+    (["montecarlo"], PAPER_READINGS),
+    (["sweep", "nu=0.5"], (*PAPER_READINGS, "both")),
+])
+def test_wrong_reading_lists_the_valid_ones(capsys, argv, valid):
+    line = _error(capsys, [*argv, "--reading", "sideways"])
+    assert "--reading" in line and "sideways" in line
+    assert line.split("must be one of ", 1)[1].split(";")[0] == ", ".join(valid)
+
+
+def test_readings_outside_a_subcommand_are_refused(capsys):
+    assert GUARANTEED in _error(capsys, ["simulate", "--reading", GUARANTEED])
+    assert "all" in _error(capsys, ["sweep", "nu=0.5", "--reading", "all"])
+
+
+def test_study_subcommands_parse():
+    args = build_parser().parse_args(["guaranteed-study", "--quick", "--json", "s.json"])
+    assert args.quick and args.json == "s.json"
+    assert build_parser().parse_args(["figures", "--only", "3,5"]).only == {3, 5}
+    assert build_parser().parse_args(["bench", "--quick"]).quick
+
+
+def test_figures_only_must_be_numbers(capsys):
+    assert "--only" in _error(capsys, ["figures", "--only", "three"])

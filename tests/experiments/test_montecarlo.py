@@ -7,9 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from experiments.simulation.montecarlo import _uniforms, run_montecarlo
+from experiments.present import to_json
+from experiments.simulation.montecarlo import run_montecarlo, trial_uniforms
 from reach.game.analysis import analyze
-from reach.game.markov import outcomes_from_uniforms
+from reach.game.chain_sampling import outcomes_from_uniforms
 from reach.params import GameParams
 
 PAPER = GameParams.paper()
@@ -68,7 +69,7 @@ def test_trajectory_mode_first_game_and_conditional_capture_rate(trajectory_mc, 
 def test_chain_mode_is_the_chain_on_the_trial_uniforms(head_on):
     mc = run_montecarlo(PAPER, "head-on", trials=30, arrivals=40, seed=9, mode="chain",
                         result=head_on)
-    us = np.array(_uniforms(9, 30, 40))
+    us = np.array(trial_uniforms(9, 30, 40))
     np.testing.assert_array_equal(mc.captures, outcomes_from_uniforms(us, mc.p1, mc.p2))
     n = np.arange(1, 41)
     np.testing.assert_allclose(mc.percentage, 100 * np.cumsum(mc.captures, 1) / n)
@@ -81,7 +82,7 @@ def test_workers_do_not_change_the_result(head_on):
     np.testing.assert_array_equal(one.captures, two.captures)
     np.testing.assert_array_equal(one.percentage, two.percentage)
     assert one.violations == two.violations == 0
-    assert one.to_json() == two.to_json()
+    assert to_json(one) == to_json(two)
 
 
 def test_trial_i_does_not_depend_on_the_number_of_trials(head_on):
@@ -98,7 +99,7 @@ def test_same_seed_same_result_other_seed_differs(mode, trials, arrivals, head_o
     b = run_montecarlo(PAPER, "head-on", seed=11, **kw)
     c = run_montecarlo(PAPER, "head-on", seed=12, **kw)
     np.testing.assert_array_equal(a.captures, b.captures)
-    assert a.to_json() == b.to_json()
+    assert to_json(a) == to_json(b)
     assert not np.array_equal(a.captures, c.captures)
     assert c.seed == 12 and a.seed == 11
 
@@ -120,7 +121,7 @@ def test_invalid_mode_and_workers(head_on):
 
 
 def test_json_lists_indexed_by_n(chain_mc):
-    js = chain_mc.to_json()
+    js = to_json(chain_mc)
     for key in ("empirical_mean", "stderr", "theory", "percentage_inf"):
         assert len(js[key]) == 200
     assert js["trials"] == 2000 and js["arrivals"] == 200 and js["mode"] == "chain"

@@ -2,8 +2,8 @@
 
 The trajectories are checked independently of the simulator's own checks: every Piece is
 re-integrated here in closed form (:func:`_pose_at`, no call into :mod:`reach`) and sampled
-densely, so the simulator's root finding (:func:`_first_crossing`) is not what decides the
-sensing, meeting and breach checks. :func:`_first_crossing` itself is tested on synthetic
+densely, so the simulator's root finding (:func:`first_crossing`) is not what decides the
+sensing, meeting and breach checks. :func:`first_crossing` itself is tested on synthetic
 functions whose first root is known exactly (piecewise-linear) or found by brute force.
 """
 
@@ -14,7 +14,8 @@ import math
 import numpy as np
 import pytest
 
-from experiments.simulation.simulate import _first_crossing, simulate
+from experiments.present import to_json
+from experiments.simulation.simulate import first_crossing, simulate
 from reach.game.analysis import analyze
 from reach.params import GameParams
 
@@ -255,7 +256,7 @@ def test_random_run_has_both_outcomes_and_no_violations(random_run):
 
 
 def test_json_records(example):
-    js = example.to_json()
+    js = to_json(example)
     assert js["reading"] == "head-on" and js["capture_side"] == "ccw"
     assert len(js["games"]) == 3
     for rec, g in zip(js["games"], example.games, strict=True):
@@ -325,8 +326,8 @@ def test_capture_side_random_is_seeded(head_on):
     c = simulate(phis, PAPER, "head-on", capture_side="random", seed=8, result=head_on)
     g = simulate(phis, PAPER, "head-on", capture_side="random",
                  seed=np.random.default_rng(7), result=head_on)
-    assert [r.to_json() for r in a.games] == [r.to_json() for r in b.games]
-    assert [r.to_json() for r in a.games] == [r.to_json() for r in g.games]
+    assert [to_json(r) for r in a.games] == [to_json(r) for r in b.games]
+    assert [to_json(r) for r in a.games] == [to_json(r) for r in g.games]
     assert sides(a) == sides(b)
     assert sides(a) != sides(c)
     assert {"ccw", "cw"} <= set(sides(a))
@@ -368,7 +369,7 @@ def test_pointwise_defender_at_centre_at_each_breach(pointwise_run):
     assert far == []
 
 
-# ------------------------------------------------------------------- _first_crossing
+# ------------------------------------------------------------------- first_crossing
 def _pl(knots_t, knots_v):
     kt, kv = np.asarray(knots_t, float), np.asarray(knots_v, float)
     lip = float(np.max(np.abs(np.diff(kv) / np.diff(kt))))
@@ -390,7 +391,7 @@ def _pl_first_root(knots_t, knots_v):
     return None
 
 
-def test_first_crossing_random_piecewise_linear():
+def testfirst_crossing_random_piecewise_linear():
     rng = np.random.default_rng(11)
     n_root = 0
     for _ in range(200):
@@ -405,7 +406,7 @@ def test_first_crossing_random_piecewise_linear():
             kv[j] = -rng.uniform(1e-4, 1.0)
         f, lip = _pl(kt, kv)
         expect = _pl_first_root(kt, kv)
-        got = _first_crossing(f, 0.0, 10.0, lip)
+        got = first_crossing(f, 0.0, 10.0, lip)
         if expect is None:
             assert got is None
         else:
@@ -416,7 +417,7 @@ def test_first_crossing_random_piecewise_linear():
     assert n_root > 80
 
 
-def test_first_crossing_between_samples():
+def testfirst_crossing_between_samples():
     # a narrow dip (width 2e-4) centred between the samples of the 256-point first pass
     h = 1.0 / 256
     c = 100.5 * h
@@ -424,50 +425,50 @@ def test_first_crossing_between_samples():
     samples = f(np.linspace(0.0, 1.0, 257))
     assert np.all(samples > 0)  # invisible to the samples
     expect = _pl_first_root([0.0, c - 1e-3, c, c + 1e-3, 1.0], [1.0, 0.01, -1e-3, 0.01, 1.0])
-    got = _first_crossing(f, 0.0, 1.0, lip)
+    got = first_crossing(f, 0.0, 1.0, lip)
     assert got is not None and 0.0 <= got - expect <= 1e-10 + 1e-15
 
 
-def test_first_crossing_takes_the_first_of_several_roots():
+def testfirst_crossing_takes_the_first_of_several_roots():
     kt = [0.0, 1.0, 1.3, 2.0, 3.0, 5.0]
     kv = [2.0, 0.5, -0.01, 1.0, -5.0, 1.0]
     f, lip = _pl(kt, kv)
-    got = _first_crossing(f, 0.0, 5.0, lip)
+    got = first_crossing(f, 0.0, 5.0, lip)
     assert got == pytest.approx(_pl_first_root(kt, kv), abs=1e-10)
     assert got < 1.3
 
 
-def test_first_crossing_touch_without_crossing():
+def testfirst_crossing_touch_without_crossing():
     c = math.pi / 10  # not a sample point
     # a V whose minimum is just above 0: no crossing
-    assert _first_crossing(lambda t: 3.0 * np.abs(t - c) + 1e-9, 0.0, 1.0, 3.0) is None
+    assert first_crossing(lambda t: 3.0 * np.abs(t - c) + 1e-9, 0.0, 1.0, 3.0) is None
     # a smooth tangency from above
-    assert _first_crossing(lambda t: (t - c) ** 2 + 1e-6, 0.0, 1.0, 2.0) is None
+    assert first_crossing(lambda t: (t - c) ** 2 + 1e-6, 0.0, 1.0, 2.0) is None
     # touching exactly 0 at one point: documented as not reported (narrower than tol);
     # reporting c itself would also be honest
-    got = _first_crossing(lambda t: 3.0 * np.abs(t - c), 0.0, 1.0, 3.0)
+    got = first_crossing(lambda t: 3.0 * np.abs(t - c), 0.0, 1.0, 3.0)
     assert got is None or abs(got - c) <= 1e-10
 
 
-def test_first_crossing_jump():
+def testfirst_crossing_jump():
     c = math.e / 3.0
-    got = _first_crossing(lambda t: np.where(t < c, 1.0, -1.0), 0.0, 2.0, 1.0)
+    got = first_crossing(lambda t: np.where(t < c, 1.0, -1.0), 0.0, 2.0, 1.0)
     assert got is not None and 0.0 <= got - c <= 1e-10
     # a jump down that stays positive is no crossing
-    assert _first_crossing(lambda t: np.where(t < c, 1.0, 0.25), 0.0, 2.0, 1.0) is None
+    assert first_crossing(lambda t: np.where(t < c, 1.0, 0.25), 0.0, 2.0, 1.0) is None
 
 
-def test_first_crossing_edge_cases():
+def testfirst_crossing_edge_cases():
     f = lambda t: np.asarray(t) - 0.5  # noqa: E731
-    assert _first_crossing(f, 1.0, 1.0, 1.0) is None  # empty interval
-    assert _first_crossing(f, 2.0, 1.0, 1.0) is None
-    assert _first_crossing(f, 0.7, 2.0, 1.0) is None  # positive throughout
-    assert _first_crossing(lambda t: 0.5 - np.asarray(t), 0.7, 2.0, 1.0) == 0.7  # at t0
+    assert first_crossing(f, 1.0, 1.0, 1.0) is None  # empty interval
+    assert first_crossing(f, 2.0, 1.0, 1.0) is None
+    assert first_crossing(f, 0.7, 2.0, 1.0) is None  # positive throughout
+    assert first_crossing(lambda t: 0.5 - np.asarray(t), 0.7, 2.0, 1.0) == 0.7  # at t0
     g = lambda t: 0.5 - np.asarray(t)  # noqa: E731
-    assert _first_crossing(g, 0.0, 0.5, 1.0) == pytest.approx(0.5, abs=1e-10)  # at t1
+    assert first_crossing(g, 0.0, 0.5, 1.0) == pytest.approx(0.5, abs=1e-10)  # at t1
 
 
-def test_first_crossing_smooth_against_brute_force():
+def testfirst_crossing_smooth_against_brute_force():
     """Sums of sinusoids; oracle: a fine grid (curvature-certified) plus bisection."""
     rng = np.random.default_rng(5)
     checked = 0
@@ -492,7 +493,7 @@ def test_first_crossing_smooth_against_brute_force():
         if np.any(v[:first] <= curv * h * h / 8):
             continue
         checked += 1
-        got = _first_crossing(f, 0.0, 10.0, lip)
+        got = first_crossing(f, 0.0, 10.0, lip)
         if not neg.size:
             assert got is None
             continue
@@ -510,7 +511,7 @@ def test_first_crossing_smooth_against_brute_force():
     assert checked >= 20
 
 
-# ------------------------------------------------------------------- _Separation bounds
+# ------------------------------------------------------------------- Separation bounds
 def _random_piece(rng, t_lo, t_hi):
     from experiments.simulation.simulate import Piece
     from reach.dubins import DubinsPath
@@ -526,7 +527,7 @@ def _random_piece(rng, t_lo, t_hi):
 def test_separation_bounds_are_lower_bounds_of_the_exact_distance():
     """Each interval bound is below the distance sampled densely with the independent
     integrator, on random motions that start, turn, switch and stop inside the window."""
-    from experiments.simulation.simulate import _Separation
+    from experiments.simulation.simulate import Separation
 
     rng = np.random.default_rng(23)
     tight = 0
@@ -536,7 +537,7 @@ def test_separation_bounds_are_lower_bounds_of_the_exact_distance():
         offset = float(rng.uniform(0.0, 3.0))
         t0, t1 = sorted(rng.uniform(-1.0, 8.0, 2))
         ts = np.sort(np.r_[t0, t1, rng.uniform(t0, t1, int(rng.integers(0, 30)))])
-        f, bound = _Separation(a, b, offset).with_bounds(ts)
+        f, bound = Separation(a, b, offset).with_bounds(ts)
         for i in range(len(ts) - 1):
             dense = np.linspace(ts[i], ts[i + 1], 400)
             xa = _pose_at(a, dense)[:, :2]
@@ -553,17 +554,17 @@ def test_separation_bounds_are_lower_bounds_of_the_exact_distance():
 def test_separation_certifies_an_approach_to_contact_in_one_pass():
     """Head-on approach to distance exactly rho at the window end (the engagement): the
     expansion bound proves no earlier contact from the first 257 samples."""
-    from experiments.simulation.simulate import Piece, _Separation
+    from experiments.simulation.simulate import Piece, Separation
     from reach.dubins import DubinsPath
 
     d = Piece(0.0, 1.0, DubinsPath((0.0, 0.0, 0.0), 2.0, "S", (10.0,)))
     a = Piece(0.0, 0.8, DubinsPath((3.0 + 18.0, 0.0, math.pi), 0.5, "S", (8.0,)))
-    sep = _Separation(d, a, 3.0)
+    sep = Separation(d, a, 3.0)
     calls = []
     orig = sep.with_bounds
     sep.with_bounds = lambda ts: calls.append(len(ts)) or orig(ts)
-    assert _first_crossing(sep, 0.0, 10.0 - 1e-9, sep.lipschitz) is None
+    assert first_crossing(sep, 0.0, 10.0 - 1e-9, sep.lipschitz) is None
     assert calls == [257]
     # and the contact itself is found when the window reaches it
-    hit = _first_crossing(sep, 0.0, 10.0, sep.lipschitz)
+    hit = first_crossing(sep, 0.0, 10.0, sep.lipschitz)
     assert hit is not None and abs(hit - 10.0) <= 1e-9

@@ -4,13 +4,8 @@ from __future__ import annotations
 
 import json
 
-from experiments.studies.validate import (
-    KINDS,
-    format_report,
-    report_to_json,
-    run_validation,
-    write_csv,
-)
+from experiments.studies.validate import KINDS, run_validation
+from experiments.studies.validate_report import format_report, report_to_json, write_csv
 
 
 def test_small_validation_run(tmp_path):

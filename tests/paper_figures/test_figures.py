@@ -1,85 +1,124 @@
-"""Every figure script in quick mode: each file is written, non-empty and not blank."""
+"""Every paper figure drawn from precomputed results: a Figure, non-blank, in both formats.
+
+The inputs are computed once for the module (:class:`experiments.studies.figures.
+FigureInputs`, quick sizes, the paper's parameters); each ``figNN.draw`` is then given them,
+and a few edge cases (an undefined reading, a missing outcome, a failed simulator check)
+are drawn from results built here.
+"""
 
 from __future__ import annotations
 
-import importlib
+import dataclasses
 
 import matplotlib.image as mpimg
 import numpy as np
 import pytest
+from matplotlib.figure import Figure
 
-from paper_figures.make_all import FIGURES, make_all
+from experiments.studies.figures import FIGURES, FigureInputs, draw_figure
+from paper_figures import (
+    fig04_outcomes,
+    fig05_critical,
+    fig06_capture_and_arc,
+    fig08_trajectories,
+    fig09_montecarlo,
+)
+from paper_figures.plots import montecarlo_figure, simulation_figure
+from reach.game import BREACH_ONLY, HEAD_ON, OUTCOMES, POINTWISE, ReadingResult
+from reach.params import GameParams
 
 MIN_VARIANCE = 1e-3  # pixel variance of a PNG with anything drawn on it (values in [0, 1])
 
 
 @pytest.fixture(scope="module")
-def cache():
-    """One cache for the module, as the runner shares it between the scripts."""
-    return {}
+def inputs():
+    """The figures' inputs (quick), computed on first use and shared by the module."""
+    return FigureInputs(GameParams.paper(), quick=True)
 
 
-def _check_files(files, name):
-    suffixes = sorted(p.suffix for p in files)
-    assert suffixes == [".pdf", ".png"], files
-    for p in files:
-        assert p.exists() and p.stat().st_size > 1000, p
-        assert p.stem == name
-    png = next(p for p in files if p.suffix == ".png")
+def assert_drawn(fig: Figure, tmp_path, stem: str = "fig") -> None:
+    """``fig`` saves to a non-blank PNG and to a PDF."""
+    png, pdf = tmp_path / f"{stem}.png", tmp_path / f"{stem}.pdf"
+    fig.savefig(png)
+    fig.savefig(pdf)
     img = mpimg.imread(png)
     assert img.ndim == 3 and min(img.shape[:2]) > 100
     assert float(np.var(img[..., :3])) > MIN_VARIANCE, f"{png.name} looks blank"
-    pdf = next(p for p in files if p.suffix == ".pdf")
-    assert pdf.read_bytes()[:5] == b"%PDF-"
+    assert pdf.read_bytes()[:5] == b"%PDF-" and pdf.stat().st_size > 1000
+
+
+def texts(fig: Figure) -> str:
+    """Every text of the figure (titles, labels, annotations, legends), one per line."""
+    return "\n".join(t.get_text() for t in fig.findobj(lambda a: hasattr(a, "get_text")))
 
 
 @pytest.mark.parametrize("number", sorted(FIGURES))
-def test_figure_quick(number, tmp_path, cache):
-    mod = importlib.import_module(f"paper_figures.{FIGURES[number]}")
-    files = mod.make(tmp_path, quick=True, cache=cache)
-    _check_files(files, mod.NAME)
-    assert mod.NAME.startswith(f"fig{number:02d}_")
-    # no temporary files left behind by the atomic writes
-    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(p.name for p in files)
+def test_each_figure_is_drawn(number, inputs, tmp_path):
+    fig = draw_figure(number, inputs)
+    assert isinstance(fig, Figure)
+    assert FIGURES[number].startswith(f"fig{number:02d}_")
+    assert_drawn(fig, tmp_path, FIGURES[number])
 
 
-def test_make_all_only(tmp_path):
-    files = make_all(tmp_path, only=[7, 2], quick=True)
-    assert [p.name for p in files] == ["fig02_dubins_paths.pdf", "fig02_dubins_paths.png",
-                                       "fig07_markov.pdf", "fig07_markov.png"]
+def test_fig04_says_when_an_outcome_is_missing(inputs, tmp_path):
+    rows = [dataclasses.replace(r, examples={k: v for k, v in r.examples.items()
+                                             if k != BREACH_ONLY})
+            for r in inputs.outcomes]
+    fig = fig04_outcomes.draw(rows, inputs.analysis)
+    assert texts(fig).count(f"{BREACH_ONLY}:\nno configuration found") == len(rows)
+    assert_drawn(fig, tmp_path)
 
 
-def test_make_all_rejects_unknown_figure(tmp_path):
-    with pytest.raises(ValueError, match="unknown figure"):
-        make_all(tmp_path, only=[3, 12], quick=True)
-    assert not any(tmp_path.iterdir())
+def test_fig04_panels_print_their_examples(inputs):
+    fig = fig04_outcomes.draw(inputs.outcomes, inputs.analysis)
+    t = texts(fig)
+    for row in inputs.outcomes:
+        for outcome in OUTCOMES:
+            ex = row.examples[outcome]
+            assert f"$r={ex.r:.2f}\\in[{ex.interval[0]:.2f}, {ex.interval[1]:.2f}]$" in t
 
 
-def test_cli_plot_functions(tmp_path, cache):
-    """The two names the CLI imports draw a Simulation and a MonteCarloResult to any suffix."""
-    from experiments.simulation.montecarlo import run_montecarlo
-    from experiments.simulation.simulate import simulate
-    from paper_figures import _common
-    from paper_figures.plots import plot_montecarlo, plot_simulation
-
-    an = _common.analysis(cache)
-    res = an["head-on"]
-    sim = simulate([1.1, 0.2, -2.0], an.params, "head-on", result=res)
-    mc = run_montecarlo(an.params, "head-on", 3, 10, 0, "chain", result=res)
-    for suffix in (".png", ".pdf", ".svg"):
-        for fn, obj in ((plot_simulation, sim), (plot_montecarlo, mc)):
-            path = tmp_path / f"{fn.__name__}{suffix}"
-            assert fn(obj, path) == path
-            assert path.stat().st_size > 1000
-    img = mpimg.imread(tmp_path / "plot_simulation.png")
-    assert float(np.var(img[..., :3])) > MIN_VARIANCE
+def test_fig05_draws_an_undefined_reading(inputs, tmp_path):
+    res = inputs.analysis[HEAD_ON]
+    undefined = ReadingResult.undefined(HEAD_ON, dataclasses.replace(res.radius, r_D=None),
+                                        ["r_D* undefined: for the test"])
+    panels = [inputs.critical[0], fig05_critical.CriticalConfiguration(
+        result=undefined, phi=1.1, start=(0.0, 0.0, 0.0), path=None, closest=None)]
+    fig = fig05_critical.draw(panels, inputs.params)
+    assert "r_D* undefined:\nr_D* undefined: for the test" in texts(fig)
+    assert_drawn(fig, tmp_path)
 
 
-def test_main_quick(tmp_path, capsys):
-    from paper_figures.__main__ import main
+def test_fig06_needs_paths_only_for_a_unique_capture_point(inputs):
+    an = inputs.analysis
+    assert inputs.capture_paths[POINTWISE] is None  # the paper's pointwise reading
+    assert an[POINTWISE].capture.point is None
+    fig = fig06_capture_and_arc.draw(an, inputs.capture_paths)
+    assert "no unique capture point:" in texts(fig)
+    with pytest.raises(KeyError):
+        fig06_capture_and_arc.draw(an, {POINTWISE: None})
 
-    assert main(["--out", str(tmp_path), "--only", "1", "--quick"]) == 0
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig01_setting.pdf",
-                                                          "fig01_setting.png"]
-    with pytest.raises(SystemExit):
-        main(["--only", "0,3"])
+
+def test_fig08_prints_the_problems_it_is_given(inputs, tmp_path):
+    problems = {HEAD_ON: ["game 2: the defender ends at |x| = 3.00, not at the centre"]}
+    fig = fig08_trajectories.draw(inputs.simulations, problems)
+    assert "simulator check failed:" in texts(fig)
+    assert "simulator check failed:" not in texts(fig08_trajectories.draw(inputs.simulations))
+    assert_drawn(fig, tmp_path)
+
+
+def test_fig09_draws_an_undefined_chain(inputs, tmp_path):
+    results = dict(inputs.montecarlo)
+    results[POINTWISE] = None
+    fig = fig09_montecarlo.draw(results, inputs.analysis)
+    assert f"{POINTWISE}: chain undefined" in texts(fig)
+    assert_drawn(fig, tmp_path)
+
+
+def test_cli_plot_figures(inputs, tmp_path):
+    """The simulation and Monte Carlo figures of the CLI's --plot save to any suffix."""
+    for fig in (simulation_figure(inputs.simulations[HEAD_ON]),
+                montecarlo_figure(inputs.montecarlo[HEAD_ON])):
+        assert_drawn(fig, tmp_path)
+        fig.savefig(tmp_path / "fig.svg")
+        assert (tmp_path / "fig.svg").stat().st_size > 1000

@@ -1,4 +1,4 @@
-"""Tests for reach.game.analysis.analyze and its JSON form (experiments.report.analysis_to_json).
+"""Tests for reach.game.analysis.analyze and its JSON form (experiments.present.analysis_to_json).
 
 p1* and p2* are recomputed from guarding arcs and from dense sampling of tau; the chain's
 limit from the stationary distribution of the transition matrix (numpy eigenvectors) and a
@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pytest
 
-from experiments.report import analysis_to_json, format_analysis
+from experiments.present import analysis_to_json, format_analysis
 from reach.game import PAPER_READINGS as READINGS
 from reach.game.analysis import analyze
 from reach.game.guarding import engagement_time, guarding_arc

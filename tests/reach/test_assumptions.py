@@ -16,14 +16,15 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import reach.game.assumptions as A
-from experiments.check import check_to_json, format_check
 from experiments.cli import main
+from experiments.present import check_to_json, format_check
 from reach.dubins import time_to_point
 from reach.game.analysis import analyze
+from reach.game.as_worded import SearchOptions
 from reach.params import GameParams
 from reach.sets.dominance import dominance_region
 
-QUICK = A.SearchOptions(n_shapes=8, n_refine=1, max_evals=8, n_verify=2)
+QUICK = SearchOptions(n_shapes=8, n_refine=1, max_evals=8, n_verify=2)
 PAPER = GameParams.paper()
 HOLDS = PAPER.replace(nu=0.5, omega_D=2.0)  # every check holds (a faster-turning defender)
 
@@ -165,15 +166,15 @@ def test_consistent_form_is_the_return_time_from_rho_hat_heading_out(rho_hat, R)
 
 
 def test_assumption2_clearly_holds_and_clearly_fails():
-    ok = A._assumption2(PAPER.replace(nu=0.3))  # rho_T / nu = 66.7 against 33.36
+    ok = A.assumption2_check(PAPER.replace(nu=0.3))  # rho_T / nu = 66.7 against 33.36
     assert ok.holds and ok.margin == pytest.approx(20 / 0.3 - 33.35732714945421, rel=1e-12)
-    bad = A._assumption2(PAPER.replace(nu=0.95))  # 21.05 against 33.36
+    bad = A.assumption2_check(PAPER.replace(nu=0.95))  # 21.05 against 33.36
     assert not bad.holds and bad.margin < -10
 
 
 def test_assumption2_undefined_when_rho_hat_is_one():
     p = GameParams(r_T=0.5, rho_T=1.0, rho_A=0.5, nu=0.5, omega_A=1.0, omega_D=1.0)
-    c = A._assumption2(p)
+    c = A.assumption2_check(p)
     assert c.holds is None and c.lhs is None and "undefined" in c.note
 
 
@@ -236,7 +237,7 @@ def test_analysis_for_other_params_is_refused(paper_analysis):
 def test_search_options_validated():
     for bad in (0, -1, 1.5, True):
         with pytest.raises(ValueError, match="n_shapes"):
-            A.SearchOptions(n_shapes=bad)
+            SearchOptions(n_shapes=bad)
 
 
 def test_unresolvable_parameters_give_undefined_checks_not_errors():

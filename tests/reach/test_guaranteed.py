@@ -15,11 +15,17 @@ import math
 import numpy as np
 import pytest
 
-from reach.certify.breach import head_on_breach, truncate_at_disk
-from reach.certify.certificate import path_margin
+from reach.certify import lattice as KL
+from reach.certify.breach import head_on_breach
+from reach.certify.breach_candidates import truncate_at_disk
+from reach.certify.certificate import CurvaturePath, path_margin
+from reach.certify.defender import DefenderModel
 from reach.certify.guaranteed import LatticeResolution, head_on_guaranteed
-from reach.dubins import DubinsTimeField, length_to_point, path_to_point
+from reach.dubins import DubinsTimeField, length_to_point, path_to_point, time_to_point
+from reach.game import analyze_guaranteed
+from reach.game.engagement import engagement_radius
 from reach.params import GameParams
+from reach.sets import head_on
 
 P = GameParams.paper()
 RES = LatticeResolution(0.1, 16)
@@ -40,11 +46,11 @@ def region(which="paper"):
 def test_G_is_inside_C(which):
     g = region(which)
     params = P if which == "paper" else OTHER
-    pts = g.node_positions()
+    pts = g.states.node_positions()
     tA, _ = length_to_point(np.asarray(g.xi_A), pts, params.R_A)
     tA = tA / params.nu
     tD, _ = FD.__class__(1.0, params.omega_D)(g.xi_D, pts)
-    s = g.times
+    s = g.states.times
     assert np.all(tA <= s + 1e-9)  # the node is reached at s, never before the minimum time
     assert np.all(s < tD)  # ... and strictly before the defender can be there
     assert not g.truncated
@@ -57,13 +63,13 @@ def test_lattice_paths_are_certified_exactly(which):
     fD = DubinsTimeField(1.0, params.omega_D)
     rng = np.random.default_rng(11)
     for i in rng.choice(g.n_states, 40, replace=False):
-        path = g.path_to_state(int(i))
+        path = g.states.path_to_state(int(i))
         x, y, _ = path.end
-        assert math.hypot(x - g.x[i], y - g.y[i]) < 1e-9
-        assert path.length == pytest.approx(g.steps[i] * g.primitive_length, rel=1e-12)
+        assert math.hypot(x - g.states.x[i], y - g.states.y[i]) < 1e-9
+        assert path.length == pytest.approx(g.states.steps[i] * g.primitive_length, rel=1e-12)
         m = path_margin(path, params.nu, fD, g.xi_D)
         assert m.value > 0
-        assert m.value >= g.margin[i] - 1e-6  # the kernels' running margin is not optimistic
+        assert m.value >= g.states.margin[i] - 1e-6  # the kernels' running margin is not optimistic
 
 
 def test_shortest_path_certified_points_are_in_G():
@@ -79,9 +85,9 @@ def test_shortest_path_certified_points_are_in_G():
             assert g.contains(q[None])[0], (q, m)
             if m > 0.3:  # at the lattice's resolution (K = 16 headings: paths a few % longer
                 # than the shortest), the plain lattice reaches it too, within two cells
-                i, j = g.cell_index(q)
-                nx, ny = g.shape
-                near = g.reached[max(j - 2, 0):min(j + 3, ny), max(i - 2, 0):min(i + 3, nx)]
+                i, j = g.states.cell_index(q)
+                nx, ny = g.states.shape
+                near = g.states.reached[max(j - 2, 0):min(j + 3, ny), max(i - 2, 0):min(i + 3, nx)]
                 assert near.any(), q
     assert n > 50
 
@@ -118,8 +124,6 @@ def test_boundary_separates_field_signs():
 
 @functools.cache
 def head_on_area_C():
-    from reach.sets import head_on
-
     return head_on(P, R_PAPER).region("local").boundary().area
 
 
@@ -127,8 +131,16 @@ def test_breach_of_the_paper_engagement():
     b = head_on_breach(P, R_PAPER, n_angles=90, n_headings=32, n_aims=12)
     assert b.breached and b.margin > 0.2
     best = b.best
-    # the reported path is exactly re-certified and ends on the target circle
-    assert path_margin(best.path, P.nu, FD, b.xi_D).value == pytest.approx(best.value, abs=1e-9)
+    # the reported margin against an independent computation: the minimum over dense samples
+    # of t_D(x(s)) - s / nu with the closed-form time to a point. The certificate is the
+    # infimum, so the samples may not go below it; between samples m changes by at most
+    # (1 / v_D + 1 / nu) ds (both times are 1-Lipschitz in length over speed), so the sampled
+    # minimum exceeds it by at most that much.
+    s = np.linspace(0.0, best.path.length, 200_001)
+    tD, _ = time_to_point(b.xi_D, best.path.at(s)[:, :2], 1.0, P.omega_D)
+    sampled = float(np.min(tD - s / P.nu))
+    ds = s[1] - s[0]
+    assert best.value - 1e-9 <= sampled <= best.value + (1.0 + 1.0 / P.nu) * ds + 1e-9
     x, y, _ = best.path.end
     assert math.hypot(x, y) == pytest.approx(P.r_T, abs=1e-9)
 
@@ -136,9 +148,9 @@ def test_breach_of_the_paper_engagement():
 def test_translation_behind_the_guaranteed_radius():
     # G(r) = G(0) + (r, 0): the tip of G at r = 0 sets where G leaves the target
     g0 = head_on_guaranteed(P, 0.0, RES, boundary="cells")
-    tip = g0.x.min()
+    tip = g0.states.x.min()
     g1 = region()
-    assert g1.x.min() == pytest.approx(tip + R_PAPER, abs=2 * RES.spacing)
+    assert g1.states.x.min() == pytest.approx(tip + R_PAPER, abs=2 * RES.spacing)
     # just below the radius where the tip touches the target, a certified breach exists
     r_touch = P.r_T - tip
     assert head_on_breach(P, r_touch - 0.3, n_angles=60, n_headings=24, n_aims=8).breached
@@ -165,28 +177,30 @@ def test_invalid_resolution():
 
 def test_ocp_agrees_with_the_lattice_on_a_few_points():
     pytest.importorskip("casadi")
-    from ocp.certified import solve_certified, td_surrogate
+    from ocp.certified import solve_certified, td_surrogate  # casadi: optional
     from ocp.mesh import Mesh
-    from reach.sets import head_on
 
     g = region()
     e = head_on(P, R_PAPER)
     sur = td_surrogate(e.xi_D_local, FD, (-5.0, -5.5), (16.5, 5.5), spacing=0.05)
     fA = DubinsTimeField(P.nu, P.omega_A)
+
+    def exact_margin(path, step):
+        if not hasattr(path, "at"):  # the OCP's raw replay
+            path = CurvaturePath(path.start, path.curvatures, path.segments)
+        return path_margin(path, P.nu, FD, e.xi_D_local, step=step).value
+
     # inside and outside G, away from its boundary: behind the defender (through a gate),
     # inside a turning circle, and in C but not in G
     pts = np.array([[0.0, 2.0], [9.0, -2.0], [-3.5, 0.0], [12.0, 3.0]])
     f, _ = g.certified_margin(pts)
     for q, fq in zip(pts, f, strict=True):
-        res = solve_certified(e.xi_A_local, fA, sur, q, mesh=Mesh(10, 3), max_seeds=4,
-                              stop_at=0.0 if fq > 0 else None)
+        res = solve_certified(e.xi_A_local, fA, sur, q, exact_margin, mesh=Mesh(10, 3),
+                              max_seeds=4, stop_at=0.0 if fq > 0 else None)
         assert res.in_G == (fq > 0), (q, fq, res.margin)
 
 
 def test_guaranteed_reading_between_the_others():
-    from reach.game import analyze_guaranteed
-    from reach.game.engagement import engagement_radius
-
     g0 = head_on_guaranteed(P, 0.0, RES)
     res = analyze_guaranteed(P, RES, region=g0)
     assert res.reading == "guaranteed"
@@ -201,3 +215,31 @@ def test_guaranteed_reading_between_the_others():
     lo = head_on_breach(P, r - 0.02, lattice=head_on_guaranteed(P, r - 0.02, RES))
     hi = head_on_breach(P, r + 0.02, lattice=head_on_guaranteed(P, r + 0.02, RES))
     assert lo.breached and not hi.breached
+
+
+def test_defender_model_packs_what_the_kernels_read():
+    # the kernels read the packed array; their answers must match the named fields
+    rng = np.random.default_rng(2)
+    for _ in range(5):
+        xi = (*rng.uniform(-5, 5, 2), rng.uniform(-math.pi, math.pi))
+        fD = DubinsTimeField(rng.uniform(0.5, 2.0), rng.uniform(0.2, 2.0))
+        d = DefenderModel.from_field(xi, fD)
+        dfd = d.packed()
+        assert d.xi == tuple(xi)
+        pts = np.asarray(xi[:2]) + rng.uniform(-3, 3, (400, 2)) * d.radius
+        side = d.circle_of(pts[:, 0], pts[:, 1])
+        kern = np.array([KL.inside(dfd, px, py) for px, py in pts])  # 1 left, 2 right, 0
+        np.testing.assert_array_equal(kern, side + 1)
+        tD, _ = fD(xi, pts)
+        np.testing.assert_allclose([KL.t_D(dfd, px, py) for px, py in pts], tD, rtol=1e-12)
+        for c in (0, 1):
+            cx, cy = d.centre(c)
+            # the centre is R_D to the left (c = 0) or right of the heading
+            side_sign = 1.0 if c == 0 else -1.0
+            assert cx == pytest.approx(xi[0] - side_sign * d.radius * math.sin(xi[2]))
+            assert cy == pytest.approx(xi[1] + side_sign * d.radius * math.cos(xi[2]))
+            gx, gy = d.gate_point(c, 0.7)
+            assert math.hypot(gx - cx, gy - cy) == pytest.approx(d.radius * (1 + KL.GATE_OFFSET),
+                                                                 rel=1e-14)
+    with pytest.raises(ValueError, match="circle"):
+        d.centre(2)

@@ -7,7 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from reach.game.markov import TwoStateChain, _run_chain, sample_chain
+from reach.game.chain_sampling import run_chain, sample_chain
+from reach.game.markov import TwoStateChain
 
 NS = np.array([1, 2, 3, 5, 10, 50])
 PAIRS = [(0.3, 0.9), (0.7, 0.2), (0.5, 0.5), (0.05, 0.95), (0.9, 0.6), (0.2, 0.1)]
@@ -88,7 +89,7 @@ def test_vectorized_process_equals_loop():
     rng = np.random.default_rng(0)
     for p1, p2 in PAIRS + [(1.0, 0.0), (0.0, 1.0), (0.9, 0.05)]:
         u = rng.random((40, 120))
-        x = _run_chain(u, p1, p2)
+        x = run_chain(u, p1, p2)
         ref = np.zeros_like(x)
         for t in range(u.shape[0]):
             state = 0

@@ -1,4 +1,5 @@
-"""Tests for reach.sets.reachable: the exact Dubins reachable-set boundary and the baselines.
+"""Tests for reach.sets.reachable (the exact Dubins reachable-set boundary, its pieces) and
+reach.sets.holonomic (the baselines).
 
 Every check of the boundary goes through the closed-form time field (reach.dubins), which is
 tested against OMPL and brute force in its own tests: boundary vertices must have t = T,
@@ -18,15 +19,9 @@ from scipy.optimize import brentq
 from scipy.spatial import cKDTree
 
 from reach.dubins import DubinsTimeField
-from reach.sets.reachable import (
-    L_FRONTS_MEET,
-    L_HOLES_END,
-    ReachableBoundary,
-    apollonius_circle,
-    holonomic_disk,
-    in_reachable_set,
-    reachable_boundary,
-)
+from reach.sets.holonomic import apollonius_circle, holonomic_disk
+from reach.sets.reachable import ReachableBoundary, in_reachable_set, reachable_boundary
+from reach.sets.reachable_pieces import L_FRONTS_MEET, L_HOLES_END
 
 TWO_PI = 2.0 * math.pi
 
@@ -211,7 +206,8 @@ def test_polylines_closed_simple_oriented(speed, turn_rate, T):
     p, q = _all_edges(b)
     hits = _segments_intersect(p[:, None], q[:, None], p[None], q[None])
     assert not hits.any()
-    outer_only = ReachableBoundary(b.start, T, speed, turn_rate, b.regime, b.loops[:1])
+    outer_only = ReachableBoundary(start=b.start, T=T, speed=speed, turn_rate=turn_rate,
+                                   regime=b.regime, loops=b.loops[:1])
     for hole in b.holes:  # holes lie inside the outer loop (no edge crossings, so one
         assert _inside_polygons(outer_only, hole[:1, 0], hole[:1, 1])[0, 0]  # vertex shows it)
 

@@ -1,13 +1,12 @@
 """Engagement radii at which a set, moved along the head-on axis, misses the target disk.
 
-Frame: the head-on local frame at r = 0 (:mod:`reach.sets.head_on`). A set S(r) = S_0 +
-(r, 0) (the dominance region C, or the guaranteed region G) meets the target disk of radius
-r_T about the origin iff the disk about (-r, 0) meets S_0: iff it meets a boundary point of
-S_0, or its centre lies in S_0. A boundary vertex y blocks r in [-y1 - w, -y1 + w] with
-w = sqrt(r_T^2 - y2^2); the first radius left free is the set's engagement radius, refined
-on the boundary by maximizing :func:`disk_reach`. Used by the pointwise and the guaranteed
-readings of r_D*.
-"""
+Frame: the head-on local frame at r = 0 (:mod:`reach.sets.head_on_configuration`). A set S(r) =
+S_0 + (r, 0) (the dominance region C, or the guaranteed region G) meets the target disk of
+radius r_T about the origin iff the disk about (-r, 0) meets S_0: iff it meets a boundary point
+of S_0, or its centre lies in S_0. A boundary vertex y blocks r in [-y1 - w, -y1 + w] with w =
+sqrt(r_T^2 - y2^2); the first radius left free is the set's engagement radius, refined on the
+boundary by maximizing :func:`disk_reach`. Used by the pointwise and the guaranteed readings of
+r_D*."""
 
 from __future__ import annotations
 

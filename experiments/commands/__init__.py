@@ -1,0 +1,10 @@
+"""The subcommands of ``dubins-defense``, a module per group; :mod:`experiments.cli` builds
+the parser from them and dispatches.
+
+- :mod:`~experiments.commands.args`: shared argument types, the game-parameter flags,
+  ``--reading`` from the registry, printing a result (:mod:`experiments.present`);
+- :mod:`~experiments.commands.game`: ``path``, ``analyze``, ``check``;
+- :mod:`~experiments.commands.simulation`: ``simulate``, ``montecarlo``;
+- :mod:`~experiments.commands.studies`: ``validate``, ``sweep``, ``guaranteed``,
+  ``guaranteed-study``, ``bench``, ``figures``.
+"""

@@ -1,0 +1,160 @@
+"""What the subcommands share: argument types that name the faulty flag, the game-parameter
+flags and ``--params FILE.toml``, ``--reading`` from the readings registry, and printing a
+result as JSON or text.
+
+Invalid input raises :class:`UsageError` (or ``ValueError``, or argparse's
+``ArgumentTypeError``); :func:`experiments.cli.main` turns each into one line on stderr and
+exit status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import tomllib
+from collections.abc import Callable, Sequence
+
+from reach.game.readings import normalize_reading
+from reach.params import GameParams
+
+__all__ = [
+    "PARAM_FLAGS",
+    "UsageError",
+    "add_param_args",
+    "emit",
+    "finite_float",
+    "params_from_args",
+    "positive_int",
+    "print_json",
+    "reading_arg",
+]
+
+
+class UsageError(ValueError):
+    """Invalid command-line input (reported on one line, exit status 2)."""
+
+
+def finite_float(name: str) -> Callable[[str], float]:
+    """An argparse type: a finite real number, the error naming ``name``."""
+
+    def parse(text: str) -> float:
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
+        if not math.isfinite(v):
+            raise argparse.ArgumentTypeError(f"{name} must be finite, got {text!r}")
+        return v
+
+    return parse
+
+
+def positive_int(name: str) -> Callable[[str], int]:
+    """An argparse type: an integer >= 1, the error naming ``name``."""
+
+    def parse(text: str) -> int:
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
+        if v < 1:
+            raise argparse.ArgumentTypeError(f"{name} must be >= 1, got {v}")
+        return v
+
+    return parse
+
+
+def reading_arg(allowed: Sequence[str]) -> Callable[[str], str]:
+    """An argparse type for ``--reading``: one of ``allowed`` (names from
+    :mod:`reach.game.readings`; ``head_on`` is read as ``head-on``), else an error that lists
+    them."""
+
+    def parse(text: str) -> str:
+        name = text
+        if name not in allowed:
+            try:
+                name = normalize_reading(text)
+            except ValueError:
+                pass  # not a single reading's name (maybe a group): judged below
+        if name not in allowed:
+            raise argparse.ArgumentTypeError(
+                f"must be one of {', '.join(allowed)}; got {text!r}")
+        return name
+
+    return parse
+
+
+# ------------------------------------------------------------------------------ parameters
+
+PARAM_FLAGS = {
+    "r_T": "target radius",
+    "rho_T": "width of the target sensing region",
+    "rho_A": "intruder sensing radius",
+    "nu": "intruder speed (defender speed is 1)",
+    "omega_A": "intruder turn-rate bound",
+    "omega_D": "defender turn-rate bound",
+}
+"""The game parameters, each a flag ``--r-T`` ... ``--omega-D`` and a key of ``--params``."""
+
+
+def add_param_args(p: argparse.ArgumentParser) -> None:
+    """--r-T ... --omega-D and --params FILE.toml (defaults: the paper's values)."""
+    g = p.add_argument_group("game parameters (default: the paper's simulation values)")
+    for name, text in PARAM_FLAGS.items():
+        flag = "--" + name.replace("_", "-")
+        g.add_argument(flag, dest=name, type=finite_float(flag), default=None, help=text)
+    g.add_argument("--params", metavar="FILE.toml", default=None,
+                   help="TOML file with any of: " + ", ".join(PARAM_FLAGS))
+
+
+def _params_file(path: str) -> dict:
+    try:
+        with open(path, "rb") as fh:
+            data = tomllib.load(fh)
+    except OSError as exc:
+        raise UsageError(f"--params: cannot read {path}: {exc.strerror}") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise UsageError(f"--params: {path} is not valid TOML: {exc}") from None
+    except UnicodeDecodeError as exc:
+        raise UsageError(f"--params: {path} is not UTF-8 text (TOML): {exc}") from None
+    for k, v in data.items():
+        if isinstance(v, bool) or not isinstance(v, int | float):
+            raise UsageError(f"--params: {k} must be a number, got {v!r}")
+    unknown = sorted(set(data) - set(PARAM_FLAGS))
+    if unknown:
+        raise UsageError(
+            f"--params: unknown key(s) {', '.join(unknown)}; allowed: {', '.join(PARAM_FLAGS)}"
+        )
+    return data
+
+
+def params_from_args(args: argparse.Namespace) -> GameParams:
+    """GameParams from --params FILE then the flags (flags win); ValueError names the fault."""
+    values: dict = {} if args.params is None else _params_file(args.params)
+    for name in PARAM_FLAGS:
+        v = getattr(args, name, None)
+        if v is not None:
+            values[name] = v
+    return GameParams.from_mapping(values)
+
+
+# ------------------------------------------------------------------------------ output
+
+
+def print_json(obj: object) -> None:
+    """``obj`` as indented JSON on stdout; NaN and infinities are refused (ValueError)."""
+    json.dump(obj, sys.stdout, indent=2, allow_nan=False)
+    sys.stdout.write("\n")
+
+
+def emit(result: object, as_json: bool) -> None:
+    """Print ``result`` as JSON or as text (:mod:`experiments.present`)."""
+    # heavy (the result types: numba kernels, scipy): loaded when a subcommand prints
+    from experiments.present import to_json, to_text
+
+    if as_json:
+        print_json(to_json(result))
+    else:
+        print(to_text(result))

@@ -1,0 +1,102 @@
+"""Subcommands on the game itself: ``path`` (one Dubins path), ``analyze`` (r_D*, capture
+point, p1*, p2*, percentages under each reading) and ``check`` (the paper's assumptions).
+
+Each subcommand is a pair: ``add_<name>(sub)`` declares its arguments and sets
+``run=run_<name>``; ``run_<name>(args)`` computes, prints and returns the exit status. The
+computing modules load numba kernels, so ``run_*`` import them once the input is known to be
+valid: ``--help`` and an input error stay fast.
+"""
+
+from __future__ import annotations
+
+from experiments.commands.args import (
+    UsageError,
+    add_param_args,
+    emit,
+    finite_float,
+    params_from_args,
+    reading_arg,
+)
+from reach.game.readings import READING_GROUPS, READINGS
+
+__all__ = ["add_analyze", "add_check", "add_path", "run_analyze", "run_check", "run_path"]
+
+
+def add_path(sub) -> None:
+    p = sub.add_parser(
+        "path",
+        help="shortest Dubins path to a point (5 numbers) or a pose (6 numbers)",
+        description="Shortest Dubins path from (X0, Y0, PSI0) to (X1, Y1) with free final "
+        "heading, or to the pose (X1, Y1, PSI1). Angles in radians, global frame.",
+    )
+    p.add_argument("coords", nargs="+", type=finite_float("coordinate"),
+                   metavar="X0 Y0 PSI0 X1 Y1 [PSI1]")
+    p.add_argument("--radius", type=finite_float("--radius"), required=True,
+                   help="minimum turning radius (> 0)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(run=run_path)
+
+
+def run_path(args) -> int:
+    if len(args.coords) not in (5, 6):
+        raise UsageError(f"path takes 5 (point) or 6 (pose) numbers, got {len(args.coords)}")
+    if not args.radius > 0:
+        raise UsageError(f"--radius must be > 0, got {args.radius}")
+    start, target = args.coords[:3], args.coords[3:]
+    # heavy (numba kernels): imported once the input is known to be valid
+    from reach.dubins import path_to_point, path_to_pose
+
+    path = (path_to_pose if len(target) == 3 else path_to_point)(start, target, args.radius)
+    emit(path, args.json)
+    return 0
+
+
+def add_analyze(sub) -> None:
+    p = sub.add_parser(
+        "analyze",
+        help="the whole game analysis (r_D*, capture point, p1*, p2*, percentages)",
+        description="Run the analysis under each reading of r_D*: 'pointwise' (as the paper "
+        "defines it, over all of C) and 'head-on' (only the straight meeting point kept out "
+        "of the target, which the paper's printed numbers follow).",
+    )
+    add_param_args(p)
+    choices = (*READINGS, *READING_GROUPS)
+    p.add_argument("--reading", type=reading_arg(choices), choices=choices, default="both",
+                   help="both = pointwise and head-on (default); all adds 'guaranteed' "
+                   "(certified breaches only; lattice searches, tens of seconds)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(run=run_analyze)
+
+
+def run_analyze(args) -> int:
+    params = params_from_args(args)
+    # heavy (numba kernels, scipy): imported once the input is known to be valid
+    from reach.game import analyze
+
+    emit(analyze(params, args.reading), args.json)
+    return 0
+
+
+def add_check(sub) -> None:
+    p = sub.add_parser(
+        "check",
+        help="the paper's parametric assumptions and the conditions behind them",
+        description="Check Assumption 1 (at the head-on engagement of each reading of r_D*, "
+        "and as worded, by a seeded search), Assumption 2 as printed, and the exact "
+        "conditions behind them: the reset, the capture inside the TSR, no deadlock. "
+        "Exit status 0 when every check holds, 1 when one does not (the report says "
+        "which), 2 on invalid input.",
+    )
+    add_param_args(p)
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(run=run_check)
+
+
+def run_check(args) -> int:
+    params = params_from_args(args)
+    # heavy (numba kernels, scipy): imported once the input is known to be valid
+    from reach.game import check_assumptions
+
+    report = check_assumptions(params)
+    emit(report, args.json)
+    return 0 if report.holds else 1

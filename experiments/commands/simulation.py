@@ -1,0 +1,107 @@
+"""Subcommands that play the game: ``simulate`` (a sequence of games with exact trajectories,
+the paper's Algorithm 1) and ``montecarlo`` (capture percentage against the chain).
+
+``add_<name>(sub)`` declares the arguments and sets ``run=run_<name>``; ``run_<name>(args)``
+computes, prints, optionally draws (``--plot FILE``, written atomically) and returns the exit
+status. The computing and drawing modules are imported once the input is known to be valid.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+
+from experiments.commands.args import (
+    add_param_args,
+    emit,
+    finite_float,
+    params_from_args,
+    positive_int,
+    reading_arg,
+)
+from reach.game.readings import HEAD_ON, PAPER_READINGS
+
+__all__ = ["add_montecarlo", "add_simulate", "run_montecarlo", "run_simulate"]
+
+PAPER_ARRIVALS = (1.1, 0.2, -2.0)  # the paper's three-intruder example (rad)
+CAPTURE_SIDES = ("ccw", "cw", "random")  # as experiments.simulation.simulate.CAPTURE_SIDES
+MONTECARLO_MODES = ("trajectory", "chain")  # as experiments.simulation.montecarlo.MODES
+
+
+def add_simulate(sub) -> None:
+    p = sub.add_parser(
+        "simulate",
+        help="play a sequence of games with exact trajectories (paper's Algorithm 1)",
+        description="Play the sequential game with exact Dubins trajectories. Give the "
+        "arrival angles (rad) with --arrivals, or draw --n of them from --seed.",
+    )
+    add_param_args(p)
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--arrivals", nargs="+", type=finite_float("--arrivals"), metavar="PHI",
+                   help="arrival angles in radians (default: the paper's 1.1 0.2 -2)")
+    g.add_argument("--n", type=positive_int("--n"), help="number of random arrivals")
+    p.add_argument("--seed", type=int, default=0, help="seed for --n and random sides")
+    p.add_argument("--reading", type=reading_arg(PAPER_READINGS), choices=PAPER_READINGS,
+                   default=HEAD_ON)
+    p.add_argument("--side", choices=CAPTURE_SIDES, default="ccw",
+                   help="which mirror capture point the intruder takes (paper: ccw)")
+    p.add_argument("--plot", metavar="FILE", help="draw the trajectories to FILE (.png/.pdf)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(run=run_simulate)
+
+
+def run_simulate(args) -> int:
+    params = params_from_args(args)
+    # heavy (numba kernels, scipy): imported once the input is known to be valid
+    from experiments.simulation.simulate import simulate
+
+    if args.n is not None:
+        arrivals = np.random.default_rng(args.seed).uniform(-np.pi, np.pi, args.n)
+    else:
+        arrivals = args.arrivals if args.arrivals is not None else list(PAPER_ARRIVALS)
+    sim = simulate(arrivals, params, args.reading, capture_side=args.side, seed=args.seed)
+    if args.plot:
+        # heavy (matplotlib; tqdm in io), and needed only with --plot
+        from experiments.io import save_figure
+        from paper_figures.plots import simulation_figure  # matplotlib, as above
+
+        save_figure(simulation_figure(sim), args.plot)
+    emit(sim, args.json)
+    return 0
+
+
+def add_montecarlo(sub) -> None:
+    p = sub.add_parser(
+        "montecarlo",
+        help="the paper's Monte Carlo: capture percentage vs arrivals, against theory",
+    )
+    add_param_args(p)
+    p.add_argument("--trials", type=positive_int("--trials"), default=100)
+    p.add_argument("--arrivals", type=positive_int("--arrivals"), default=200)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--mode", choices=MONTECARLO_MODES, default="trajectory")
+    p.add_argument("--reading", type=reading_arg(PAPER_READINGS), choices=PAPER_READINGS,
+                   default=HEAD_ON)
+    p.add_argument("--workers", type=positive_int("--workers"), default=None,
+                   help="processes (default: all cores)")
+    p.add_argument("--plot", metavar="FILE", help="draw the curves to FILE (.png/.pdf)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(run=run_montecarlo)
+
+
+def run_montecarlo(args) -> int:
+    params = params_from_args(args)
+    # heavy (numba kernels, scipy): imported once the input is known to be valid
+    from experiments.simulation.montecarlo import run_montecarlo as montecarlo
+
+    mc = montecarlo(params, args.reading, args.trials, args.arrivals, args.seed, args.mode,
+                    args.workers, progress=sys.stderr.isatty())
+    if args.plot:
+        # heavy (matplotlib; tqdm in io), and needed only with --plot
+        from experiments.io import save_figure
+        from paper_figures.plots import montecarlo_figure  # matplotlib, as above
+
+        save_figure(montecarlo_figure(mc), args.plot)
+    emit(mc, args.json)
+    return 0

@@ -1,0 +1,111 @@
+"""Presentation: every result of the toolkit as JSON-ready data and as a short text table.
+
+``to_json(result) -> dict`` and ``to_text(result) -> str`` dispatch on the result's type; the
+per-type functions are public too. Presenters read results and recompute nothing; numbers go
+to JSON through :func:`json_number` (finite float or ``null``).
+
+- :mod:`~experiments.present.layout`: :func:`json_number`, aligned tables, the parameter line;
+- :mod:`~experiments.present.game`: :class:`~reach.game.Analysis` (one column per reading),
+  :class:`~reach.game.ReadingResult`, :class:`~reach.game.AssumptionReport`,
+  :class:`~reach.dubins.DubinsPath`;
+- :mod:`~experiments.present.simulation`: :class:`~experiments.simulation.simulate.Simulation`,
+  :class:`~experiments.simulation.simulate.GameRecord`,
+  :class:`~experiments.simulation.montecarlo.MonteCarloResult`;
+- :mod:`~experiments.present.studies`: :class:`~experiments.studies.sweep_grid.SweepSpec`,
+  :class:`~experiments.studies.sweep_grid.SweepResult`,
+  :class:`~experiments.studies.guaranteed.GuaranteedReport`.
+
+The validation, the guaranteed-region convergence study and the benchmark present their own
+reports (``report_to_json``/``format_report``, ``study_to_json``/``format_study``,
+``format_bench`` in their modules).
+"""
+
+from __future__ import annotations
+
+from functools import singledispatch
+
+from experiments.present.game import (
+    PAPER_VALUES,
+    analysis_to_json,
+    check_to_json,
+    format_analysis,
+    format_check,
+    format_path,
+    path_to_json,
+    reading_to_json,
+)
+from experiments.present.layout import json_number
+from experiments.present.simulation import (
+    format_montecarlo,
+    format_simulation,
+    game_to_json,
+    montecarlo_to_json,
+    simulation_to_json,
+)
+from experiments.present.studies import (
+    format_guaranteed,
+    format_sweep,
+    guaranteed_to_json,
+    sweep_spec_to_json,
+    sweep_to_json,
+)
+from experiments.simulation.montecarlo import MonteCarloResult
+from experiments.simulation.simulate import GameRecord, Simulation
+from experiments.studies.guaranteed import GuaranteedReport
+from experiments.studies.sweep_grid import SweepResult, SweepSpec
+from reach.dubins import DubinsPath
+from reach.game import Analysis, AssumptionReport, ReadingResult
+
+__all__ = [
+    "PAPER_VALUES",
+    "analysis_to_json",
+    "check_to_json",
+    "format_analysis",
+    "format_check",
+    "format_guaranteed",
+    "format_montecarlo",
+    "format_path",
+    "format_simulation",
+    "format_sweep",
+    "game_to_json",
+    "guaranteed_to_json",
+    "json_number",
+    "montecarlo_to_json",
+    "path_to_json",
+    "reading_to_json",
+    "simulation_to_json",
+    "sweep_spec_to_json",
+    "sweep_to_json",
+    "to_json",
+    "to_text",
+]
+
+
+@singledispatch
+def to_json(result) -> dict:
+    """``result`` as a JSON-ready dict (finite numbers or ``null``; lists, not tuples)."""
+    raise TypeError(f"no JSON presentation for {type(result).__name__}")
+
+
+@singledispatch
+def to_text(result) -> str:
+    """``result`` as a short human-readable text (a table where there are columns)."""
+    raise TypeError(f"no text presentation for {type(result).__name__}")
+
+
+def _register(kind: type, json_fn, text_fn=None) -> None:
+    to_json.register(kind, json_fn)
+    if text_fn is not None:
+        to_text.register(kind, text_fn)
+
+
+_register(Analysis, analysis_to_json, format_analysis)
+_register(ReadingResult, reading_to_json)
+_register(AssumptionReport, check_to_json, format_check)
+_register(DubinsPath, path_to_json, format_path)
+_register(Simulation, simulation_to_json, format_simulation)
+_register(GameRecord, game_to_json)
+_register(MonteCarloResult, montecarlo_to_json, format_montecarlo)
+_register(SweepSpec, sweep_spec_to_json)
+_register(SweepResult, sweep_to_json, format_sweep)
+_register(GuaranteedReport, guaranteed_to_json, format_guaranteed)

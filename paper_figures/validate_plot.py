@@ -1,0 +1,77 @@
+"""The figure of a validation of the closed forms against the OCP (``dubins-defense validate``).
+
+Reads a :class:`experiments.studies.validate.ValidationReport`, or the dict it serialises to
+(``report_to_json``); recomputes nothing. Left: OCP time against closed-form time for every
+converged solve, by kind of case, with the diagonal; right: the histogram of log10 of the
+relative error |t_ocp - t_closed| / t_closed, with the 1e-5 target. Times in the report's
+units. The figure keeps matplotlib's own style (this module does not import
+:mod:`paper_figures.style`); save it at :data:`VALIDATION_DPI`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from paper_figures.canvas import new_figure
+
+__all__ = ["VALIDATION_DPI", "validation_figure"]
+
+VALIDATION_DPI = 120
+"""Resolution the validation figure is saved at (dots per inch)."""
+ERROR_TARGET = 1e-5  # relative error the OCP is expected to reach (drawn as a red line)
+ERROR_FLOOR = 1e-16  # errors below are drawn at this (log scale)
+
+
+def _get(obj: Any, name: str) -> Any:
+    """A field of a report object or of its JSON dict (None in the dict stands for NaN)."""
+    if isinstance(obj, Mapping):
+        v = obj[name]
+        return math.nan if v is None else v
+    return getattr(obj, name)
+
+
+def _solves(report: Any) -> list[tuple[str, float, float, bool, float]]:
+    """(kind, t_closed, t_ocp, success, rel_err) of every solve, in case order."""
+    return [(_get(c, "kind"), _get(x, "t_closed"), _get(x, "t_ocp"), bool(_get(x, "success")),
+             _get(x, "rel_err"))
+            for c in _get(report, "cases") for x in _get(c, "solves")]
+
+
+def validation_figure(report: Any) -> Figure:
+    """Closed-form vs OCP time scatter (by kind) and the histogram of log10 relative error.
+
+    Parameters
+    ----------
+    report : ValidationReport or Mapping
+        :class:`experiments.studies.validate.ValidationReport`, or the dict of its
+        ``report_to_json``.
+    """
+    solves = _solves(report)
+    fig = new_figure(figsize=(11, 4.5), layout="none")
+    ax1, ax2 = fig.subplots(1, 2)
+    for k in _get(report, "per_kind"):
+        xs = [(tc, to) for kind, tc, to, ok, _ in solves if kind == k and ok]
+        if xs:
+            a = np.array(xs)
+            ax1.scatter(a[:, 0], a[:, 1], s=6, label=k)
+    lim = max([tc for _, tc, _, _, _ in solves] + [1.0])
+    ax1.plot([0, lim], [0, lim], "k-", lw=0.6)
+    ax1.set_xlabel("closed-form time")
+    ax1.set_ylabel("OCP time")
+    ax1.set_title("closed form vs OCP")
+    ax1.legend(fontsize=7, markerscale=2)
+    errs = np.array([e for _, _, _, ok, e in solves if ok], dtype=float)
+    errs = np.log10(np.maximum(errs[np.isfinite(errs)], ERROR_FLOOR))
+    ax2.hist(errs, bins=60)
+    ax2.axvline(math.log10(ERROR_TARGET), color="r", lw=0.8, label="1e-5 target")
+    ax2.set_xlabel("log10 relative error |t_ocp - t_closed| / t_closed")
+    ax2.set_ylabel("solves")
+    ax2.set_title(f"error distribution ({len(errs)} solves)")
+    ax2.legend(fontsize=8)
+    fig.tight_layout()  # once, now: the axes stay where they are when the figure is saved
+    return fig

@@ -1,0 +1,19 @@
+"""Angles of arrays wrapped to [-pi, pi): the numpy companion of the compiled scalar
+:func:`reach.dubins.kernels.wrap_pi`, for the game's arrival angles and headings (rad)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = ["wrap_angles"]
+
+TWO_PI = 2.0 * math.pi
+
+
+def wrap_angles(a: ArrayLike) -> NDArray[np.float64]:
+    """``a`` (rad, any shape) reduced to [-pi, pi) elementwise (a numpy scalar for a
+    scalar)."""
+    return np.mod(a + math.pi, TWO_PI) - math.pi
