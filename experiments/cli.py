@@ -52,6 +52,13 @@ order ``--help`` lists them."""
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The ``dubins-defense`` argument parser with every subcommand of :data:`SUBCOMMANDS`.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        Its errors raise :class:`UsageError` instead of exiting.
+    """
     parser = _Parser(
         prog="dubins-defense",
         description="Target defense against sequentially arriving Dubins intruders.",
@@ -69,7 +76,18 @@ def _one_line(exc: BaseException) -> str:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit status (0 ok, 1 a check failed, 2 invalid input,
-    3 valid input the grid method cannot resolve)."""
+    3 valid input the grid method cannot resolve).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments after the program name; default ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        The exit status.
+    """
     try:
         args = build_parser().parse_args(argv)
         return args.run(args)

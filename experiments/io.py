@@ -35,6 +35,19 @@ def atomic_write(path: str | Path, write: Callable[[Path], object]) -> Path:
     """Call ``write(tmp_path)`` and move the result to ``path`` (same suffix kept).
 
     The folder is created if needed; on any error the temporary file is removed.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file to write.
+    write : callable
+        ``write(tmp_path)`` writes the whole file at ``tmp_path`` (its return value is
+        ignored).
+
+    Returns
+    -------
+    Path
+        ``path``.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -55,12 +68,38 @@ def atomic_write(path: str | Path, write: Callable[[Path], object]) -> Path:
 
 
 def save_figure(fig, path: str | Path, **savefig_kw) -> Path:
-    """Write a matplotlib figure atomically (format from the suffix of ``path``)."""
+    """Write a matplotlib figure atomically (format from the suffix of ``path``).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    path : str or Path
+        The output file (.png, .pdf, ...).
+    **savefig_kw
+        Passed to ``fig.savefig`` (e.g. ``dpi``).
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     return atomic_write(path, lambda tmp: fig.savefig(tmp, **savefig_kw))
 
 
 def default_workers(workers: int | None) -> int:
-    """``workers``, or every core when None; ``ValueError`` below 1."""
+    """``workers``, or every core when None; ``ValueError`` below 1.
+
+    Parameters
+    ----------
+    workers : int or None
+        The requested number of worker processes.
+
+    Returns
+    -------
+    int
+        The number of workers, >= 1.
+    """
     n = (os.cpu_count() or 1) if workers is None else workers
     if n < 1:
         raise ValueError(f"workers must be >= 1, got {n}")
@@ -73,6 +112,16 @@ def process_pool(workers: int) -> ProcessPoolExecutor:
     The compiled kernels run on an OpenMP thread pool once a batch is large; GNU OpenMP
     does not survive fork(), so a forked worker that runs a large batch is killed
     ("fork() called from a process already using GNU OpenMP").
+
+    Parameters
+    ----------
+    workers : int
+        Number of worker processes.
+
+    Returns
+    -------
+    ProcessPoolExecutor
+        The pool, each worker with one numba thread.
     """
     return ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
                                initializer=_one_kernel_thread)
@@ -91,6 +140,22 @@ def run_jobs(fn: Callable[[J], R], jobs: Sequence[J], workers: int) -> Iterator[
 
     ``workers == 1`` runs them inline, in order; more run them on a :func:`process_pool`
     (``fn`` and the jobs must pickle). An exception in a job propagates.
+
+    Parameters
+    ----------
+    fn : callable
+        The function applied to each job.
+    jobs : sequence
+        The jobs.
+    workers : int
+        Worker processes, >= 1 (1: inline).
+
+    Yields
+    ------
+    i : int
+        The job's index in ``jobs``.
+    result : object
+        ``fn(jobs[i])``.
     """
     if workers < 1:
         raise ValueError(f"workers must be >= 1, got {workers}")
@@ -106,6 +171,23 @@ def run_jobs(fn: Callable[[J], R], jobs: Sequence[J], workers: int) -> Iterator[
 
 def progress_bar(total: int, desc: str, unit: str, enabled: bool = True) -> tqdm:
     """A progress bar of ``total`` steps on stderr (call ``update(1)``, then ``close()``);
-    with ``enabled`` False it prints nothing."""
+    with ``enabled`` False it prints nothing.
+
+    Parameters
+    ----------
+    total : int
+        Number of steps.
+    desc : str
+        Label printed before the bar.
+    unit : str
+        Name of one step (e.g. ``"case"``).
+    enabled : bool
+        False for a silent bar.
+
+    Returns
+    -------
+    tqdm
+        The bar.
+    """
     return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False,
                 disable=not enabled)

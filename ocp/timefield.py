@@ -114,3 +114,12 @@ class OCPTimeField:
     def to_pose(self, start: ArrayLike, goals: ArrayLike) -> NDArray[np.float64]:
         """Minimum times to poses ``goals`` (..., 3); NaN where a solve failed."""
         return self._solve_all(start, goals, 3, solve_to_pose)[0]
+
+    def at_point(self, start: tuple[float, float, float], x: float,
+                 y: float) -> tuple[float, float]:
+        """(minimum time, arrival heading in [-pi, pi)) to the one point (x, y), global
+        frame; (NaN, NaN) when the solve failed (``on_failure="nan"``). The
+        :class:`reach.dubins.TimeField` point form, e.g. for
+        :meth:`reach.sets.DominanceRegion.margin_at`."""
+        t, h = self._solve_all(start, (float(x), float(y)), 2, solve_to_point)
+        return float(t), float(h)

@@ -19,6 +19,23 @@ def check_positive_finite(name: str, value: float) -> float:
 
     The condition is ``0 < value < inf`` (NaN fails it). Strings, bytes and booleans are not
     numbers here; an integer too large for a float is not finite.
+
+    Parameters
+    ----------
+    name : str
+        The quantity's name, for the error message.
+    value : float
+        The value to check (any real number type).
+
+    Returns
+    -------
+    float
+        ``value`` as a float.
+
+    Raises
+    ------
+    ValueError
+        When ``value`` is not a real number with 0 < value < inf.
     """
     t = type(value)
     if isinstance(value, str | bytes | bool) or (
@@ -42,6 +59,23 @@ def check_probability(name: str, value: float) -> float:
     """Return ``value`` as a float in [0, 1], or raise ``ValueError`` naming ``name``.
 
     Booleans are not numbers here.
+
+    Parameters
+    ----------
+    name : str
+        The probability's name, for the error message.
+    value : float
+        The value to check (any real number type).
+
+    Returns
+    -------
+    float
+        ``value`` as a float in [0, 1].
+
+    Raises
+    ------
+    ValueError
+        When ``value`` is not a finite real number in [0, 1].
     """
     if isinstance(value, bool | np.bool_):
         raise ValueError(f"{name} must be a real number in [0, 1], got {value!r}")

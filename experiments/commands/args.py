@@ -37,7 +37,18 @@ class UsageError(ValueError):
 
 
 def finite_float(name: str) -> Callable[[str], float]:
-    """An argparse type: a finite real number, the error naming ``name``."""
+    """An argparse type: a finite real number, the error naming ``name``.
+
+    Parameters
+    ----------
+    name : str
+        The flag's name, for the error message.
+
+    Returns
+    -------
+    callable
+        ``str -> float``; raises ``argparse.ArgumentTypeError`` for invalid text.
+    """
 
     def parse(text: str) -> float:
         try:
@@ -52,7 +63,18 @@ def finite_float(name: str) -> Callable[[str], float]:
 
 
 def positive_int(name: str) -> Callable[[str], int]:
-    """An argparse type: an integer >= 1, the error naming ``name``."""
+    """An argparse type: an integer >= 1, the error naming ``name``.
+
+    Parameters
+    ----------
+    name : str
+        The flag's name, for the error message.
+
+    Returns
+    -------
+    callable
+        ``str -> int``; raises ``argparse.ArgumentTypeError`` for invalid text.
+    """
 
     def parse(text: str) -> int:
         try:
@@ -69,7 +91,18 @@ def positive_int(name: str) -> Callable[[str], int]:
 def reading_arg(allowed: Sequence[str]) -> Callable[[str], str]:
     """An argparse type for ``--reading``: one of ``allowed`` (names from
     :mod:`reach.game.readings`; ``head_on`` is read as ``head-on``), else an error that lists
-    them."""
+    them.
+
+    Parameters
+    ----------
+    allowed : sequence of str
+        The readings (or group names) the subcommand accepts.
+
+    Returns
+    -------
+    callable
+        ``str -> str``; raises ``argparse.ArgumentTypeError`` for invalid text.
+    """
 
     def parse(text: str) -> str:
         name = text
@@ -100,7 +133,13 @@ PARAM_FLAGS = {
 
 
 def add_param_args(p: argparse.ArgumentParser) -> None:
-    """--r-T ... --omega-D and --params FILE.toml (defaults: the paper's values)."""
+    """--r-T ... --omega-D and --params FILE.toml (defaults: the paper's values).
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The subcommand's parser; the flags are added to it in one group.
+    """
     g = p.add_argument_group("game parameters (default: the paper's simulation values)")
     for name, text in PARAM_FLAGS.items():
         flag = "--" + name.replace("_", "-")
@@ -131,7 +170,18 @@ def _params_file(path: str) -> dict:
 
 
 def params_from_args(args: argparse.Namespace) -> GameParams:
-    """GameParams from --params FILE then the flags (flags win); ValueError names the fault."""
+    """GameParams from --params FILE then the flags (flags win); ValueError names the fault.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments with the flags of :func:`add_param_args`.
+
+    Returns
+    -------
+    GameParams
+        The paper's values overridden by the file, then by the flags.
+    """
     values: dict = {} if args.params is None else _params_file(args.params)
     for name in PARAM_FLAGS:
         v = getattr(args, name, None)
@@ -144,13 +194,27 @@ def params_from_args(args: argparse.Namespace) -> GameParams:
 
 
 def print_json(obj: object) -> None:
-    """``obj`` as indented JSON on stdout; NaN and infinities are refused (ValueError)."""
+    """``obj`` as indented JSON on stdout; NaN and infinities are refused (ValueError).
+
+    Parameters
+    ----------
+    obj : object
+        A JSON-serializable value.
+    """
     json.dump(obj, sys.stdout, indent=2, allow_nan=False)
     sys.stdout.write("\n")
 
 
 def emit(result: object, as_json: bool) -> None:
-    """Print ``result`` as JSON or as text (:mod:`experiments.present`)."""
+    """Print ``result`` as JSON or as text (:mod:`experiments.present`).
+
+    Parameters
+    ----------
+    result : object
+        A result object :mod:`experiments.present` knows.
+    as_json : bool
+        JSON (:func:`print_json`) when True, else the text summary.
+    """
     # heavy (the result types: numba kernels, scipy): loaded when a subcommand prints
     from experiments.present import to_json, to_text
 

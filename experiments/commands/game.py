@@ -23,6 +23,14 @@ __all__ = ["add_analyze", "add_check", "add_path", "run_analyze", "run_check", "
 
 
 def add_path(sub) -> None:
+    """Declare the ``path`` subcommand: the shortest Dubins path to a point or a pose.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_path`.
+    """
     p = sub.add_parser(
         "path",
         help="shortest Dubins path to a point (5 numbers) or a pose (6 numbers)",
@@ -38,6 +46,18 @@ def add_path(sub) -> None:
 
 
 def run_path(args) -> int:
+    """Run ``path``: print the shortest Dubins path (lengths, radians, global frame).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``path``.
+
+    Returns
+    -------
+    int
+        Exit status: 0.
+    """
     if len(args.coords) not in (5, 6):
         raise UsageError(f"path takes 5 (point) or 6 (pose) numbers, got {len(args.coords)}")
     if not args.radius > 0:
@@ -52,6 +72,14 @@ def run_path(args) -> int:
 
 
 def add_analyze(sub) -> None:
+    """Declare the ``analyze`` subcommand: the whole game analysis under the chosen readings.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_analyze`.
+    """
     p = sub.add_parser(
         "analyze",
         help="the whole game analysis (r_D*, capture point, p1*, p2*, percentages)",
@@ -69,6 +97,18 @@ def add_analyze(sub) -> None:
 
 
 def run_analyze(args) -> int:
+    """Run ``analyze``: print r_D*, the capture point, p1*, p2* and the percentages per reading.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``analyze``.
+
+    Returns
+    -------
+    int
+        Exit status: 0.
+    """
     params = params_from_args(args)
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from reach.game import analyze
@@ -78,6 +118,14 @@ def run_analyze(args) -> int:
 
 
 def add_check(sub) -> None:
+    """Declare the ``check`` subcommand: the paper's assumptions and the conditions behind them.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_check`.
+    """
     p = sub.add_parser(
         "check",
         help="the paper's parametric assumptions and the conditions behind them",
@@ -93,6 +141,18 @@ def add_check(sub) -> None:
 
 
 def run_check(args) -> int:
+    """Run ``check``: print every assumption check.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``check``.
+
+    Returns
+    -------
+    int
+        Exit status: 0 when every check holds, 1 when one does not.
+    """
     params = params_from_args(args)
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from reach.game import check_assumptions

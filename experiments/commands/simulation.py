@@ -30,6 +30,14 @@ MONTECARLO_MODES = ("trajectory", "chain")  # as experiments.simulation.montecar
 
 
 def add_simulate(sub) -> None:
+    """Declare the ``simulate`` subcommand: games with exact trajectories (Algorithm 1).
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_simulate`.
+    """
     p = sub.add_parser(
         "simulate",
         help="play a sequence of games with exact trajectories (paper's Algorithm 1)",
@@ -52,6 +60,18 @@ def add_simulate(sub) -> None:
 
 
 def run_simulate(args) -> int:
+    """Run ``simulate``: play the games, print them and optionally draw them (``--plot``).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``simulate``.
+
+    Returns
+    -------
+    int
+        Exit status: 0.
+    """
     params = params_from_args(args)
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from experiments.simulation.simulate import simulate
@@ -72,6 +92,14 @@ def run_simulate(args) -> int:
 
 
 def add_montecarlo(sub) -> None:
+    """Declare the ``montecarlo`` subcommand: the paper's Monte Carlo of the capture percentage.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_montecarlo`.
+    """
     p = sub.add_parser(
         "montecarlo",
         help="the paper's Monte Carlo: capture percentage vs arrivals, against theory",
@@ -91,6 +119,18 @@ def add_montecarlo(sub) -> None:
 
 
 def run_montecarlo(args) -> int:
+    """Run ``montecarlo``: run the trials, print them against theory, optionally draw them.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``montecarlo``.
+
+    Returns
+    -------
+    int
+        Exit status: 0.
+    """
     params = params_from_args(args)
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from experiments.simulation.montecarlo import run_montecarlo as montecarlo

@@ -7,6 +7,10 @@ paper's figures; ``python -m paper_figures`` runs this one).
 computes, prints, writes its files atomically and returns the exit status. The studies load
 numba kernels, CasADi, OMPL or matplotlib, so ``run_*`` import them once the input is known
 to be valid.
+
+Why this module is long: six subcommands, each a declaration and a runner with its numpydoc
+docstring (about a third of the lines); the argument types they share sit beside them. Split
+it by subcommand if it grows further.
 """
 
 from __future__ import annotations
@@ -14,8 +18,8 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
-import os
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -85,6 +89,14 @@ def _subset_size(name: str):
 
 
 def add_validate(sub) -> None:
+    """Declare the ``validate`` subcommand: closed forms against CasADi minimum-time problems.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_validate`.
+    """
     p = sub.add_parser(
         "validate",
         help="closed forms against CasADi minimum-time problems on random cases",
@@ -92,9 +104,10 @@ def add_validate(sub) -> None:
     )
     p.add_argument("--n", type=positive_int("--n"), default=1000, help="number of cases")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--independent", type=_subset_size("--independent"), default=210,
+    # default: experiments.studies.validate.DEFAULT_INDEPENDENT (not imported here: heavy)
+    p.add_argument("--independent", type=_subset_size("--independent"), default=200,
                    metavar="N|all", help="run the independent (word-free) check on the first "
-                   "N cases, or all (default 210: every kind and both vehicle sets, 15 each)")
+                   "N cases, or all (default 200: every kind with both vehicle sets)")
     p.add_argument("--knockout", type=_subset_size("--knockout"), default=0, metavar="N|all",
                    help="the knock-out study on the first N cases (default 0: off)")
     p.add_argument("--sets", action="store_true",
@@ -109,17 +122,31 @@ def add_validate(sub) -> None:
 
 
 def _writable_dir(text: str) -> Path:
-    """``text`` as an output folder that exists or can be created, and is writable."""
+    """``text`` as an output folder: created if missing, and a file can be made in it
+    (tried, not guessed from permission bits: root passes those everywhere)."""
     out = Path(text)
-    probe = out
-    while not probe.exists():
-        probe = probe.parent
-    if not probe.is_dir() or not os.access(probe, os.W_OK | os.X_OK):
-        raise UsageError(f"--out {text}: {probe} is not a writable folder")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=out):
+            pass
+    except OSError as exc:
+        raise UsageError(f"--out {text}: not a writable folder ({exc.strerror})") from None
     return out
 
 
 def run_validate(args) -> int:
+    """Run ``validate``: run it, print it, optionally write its CSV and figure (``--out``).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``validate``.
+
+    Returns
+    -------
+    int
+        Exit status: 0, or 1 when a closed form is beaten or an OCP fails.
+    """
     out = None if args.out is None else _writable_dir(args.out)
     # heavy (CasADi, numba kernels): imported once the input is known to be valid
     from experiments.io import atomic_write, save_figure
@@ -177,6 +204,14 @@ def _axis(text: str) -> tuple[str, tuple[float, ...]]:
 
 
 def add_sweep(sub) -> None:
+    """Declare the ``sweep`` subcommand: the analysis and the checks over a parameter grid.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_sweep`.
+    """
     p = sub.add_parser(
         "sweep",
         help="the analysis and the checks over a parameter grid (local processes or Dask)",
@@ -201,6 +236,18 @@ def add_sweep(sub) -> None:
 
 
 def run_sweep(args) -> int:
+    """Run ``sweep``: evaluate the grid (local processes or Dask) and print or write it.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``sweep``.
+
+    Returns
+    -------
+    int
+        Exit status: 0.
+    """
     axes = [_axis(a) for a in args.axes]
     names = [n for n, _ in axes]
     if len(set(names)) != len(names):
@@ -232,6 +279,14 @@ def run_sweep(args) -> int:
 
 
 def add_guaranteed(sub) -> None:
+    """Declare the ``guaranteed`` subcommand: the region G and a breach-certificate search.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_guaranteed`.
+    """
     p = sub.add_parser(
         "guaranteed",
         help="the intruder's guaranteed region G and a breach-certificate search",
@@ -250,6 +305,18 @@ def add_guaranteed(sub) -> None:
 
 
 def run_guaranteed(args) -> int:
+    """Run ``guaranteed``: compute G and the breach search, print them, optionally draw them.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``guaranteed``.
+
+    Returns
+    -------
+    int
+        Exit status: 0.
+    """
     params = params_from_args(args)
     if args.r is not None and args.r < 0:
         raise UsageError(f"--r must be >= 0, got {args.r}")
@@ -268,6 +335,14 @@ def run_guaranteed(args) -> int:
 
 
 def add_guaranteed_study(sub) -> None:
+    """Declare the ``guaranteed-study`` subcommand: the lattice of G's convergence against OCPs.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_guaranteed_study`.
+    """
     p = sub.add_parser(
         "guaranteed-study",
         help="convergence of the guaranteed region's lattice against certified OCPs",
@@ -281,6 +356,18 @@ def add_guaranteed_study(sub) -> None:
 
 
 def run_guaranteed_study(args) -> int:
+    """Run ``guaranteed-study``: run the convergence study, print it, optionally write its JSON.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``guaranteed-study``.
+
+    Returns
+    -------
+    int
+        Exit status: 0.
+    """
     # heavy (CasADi, numba kernels): imported when the subcommand runs
     from experiments.io import atomic_write
     from experiments.studies.guaranteed_study import (  # heavy, as above
@@ -301,12 +388,32 @@ def run_guaranteed_study(args) -> int:
 
 
 def add_bench(sub) -> None:
+    """Declare the ``bench`` subcommand: throughput of the closed forms against OMPL.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_bench`.
+    """
     p = sub.add_parser("bench", help="throughput of the closed forms against OMPL")
     p.add_argument("--quick", action="store_true", help="10^5 sizes instead of 10^6")
     p.set_defaults(run=run_bench)
 
 
 def run_bench(args) -> int:
+    """Run ``bench``: run the benchmarks and print them.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``bench``.
+
+    Returns
+    -------
+    int
+        Exit status: 0.
+    """
     # heavy (numba kernels, OMPL): imported when the subcommand runs
     from experiments.studies.bench import QUICK_SIZES, format_bench, run_benchmarks
 
@@ -329,6 +436,14 @@ def _figure_numbers(text: str) -> set[int]:
 
 
 def add_figures(sub) -> None:
+    """Declare the ``figures`` subcommand: regenerate the paper's figures.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_figures`.
+    """
     p = sub.add_parser("figures", help="regenerate the paper's figures (PDF and PNG)")
     p.add_argument("--out", metavar="DIR", default=None,
                    help="output folder (default: paper_figures/out)")
@@ -339,6 +454,18 @@ def add_figures(sub) -> None:
 
 
 def run_figures(args) -> int:
+    """Run ``figures``: make the figures (PDF and PNG).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``figures``.
+
+    Returns
+    -------
+    int
+        Exit status: 0.
+    """
     # heavy (matplotlib, CasADi, numba kernels): imported when the subcommand runs
     from experiments.studies.figures import DEFAULT_OUT, make_figures
 

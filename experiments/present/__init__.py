@@ -83,13 +83,36 @@ __all__ = [
 
 @singledispatch
 def to_json(result) -> dict:
-    """``result`` as a JSON-ready dict (finite numbers or ``null``; lists, not tuples)."""
+    """``result`` as a JSON-ready dict (finite numbers or ``null``; lists, not tuples).
+
+    Parameters
+    ----------
+    result : object
+        A result type registered here (an analysis, a check report, a path, a
+        simulation, a Monte Carlo, a sweep, a guaranteed report).
+
+    Returns
+    -------
+    dict
+        The JSON-ready record.
+    """
     raise TypeError(f"no JSON presentation for {type(result).__name__}")
 
 
 @singledispatch
 def to_text(result) -> str:
-    """``result`` as a short human-readable text (a table where there are columns)."""
+    """``result`` as a short human-readable text (a table where there are columns).
+
+    Parameters
+    ----------
+    result : object
+        A result type registered with a text presenter.
+
+    Returns
+    -------
+    str
+        The text, several lines.
+    """
     raise TypeError(f"no text presentation for {type(result).__name__}")
 
 

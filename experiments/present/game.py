@@ -26,10 +26,10 @@ __all__ = [
     "reading_to_json",
 ]
 
-# Values printed in the paper (Section "Simulation Results"), for the paper's parameters only.
-# r_D* and t_A* are not printed directly: |x_D*| of the first engagement is 8.33 and the
-# figure labels t_A* = 23.33. The capture point is that of the first intruder (phi = 1.1),
-# turned into the local frame here: |x_cap| = 15.43, theta_cap = angle(x_cap) - psi_cap.
+#: Values printed in the paper (Section "Simulation Results"), for the paper's parameters only.
+#: r_D* and t_A* are not printed directly: |x_D*| of the first engagement is 8.33 and the
+#: figure labels t_A* = 23.33. The capture point is that of the first intruder (phi = 1.1),
+#: turned into the local frame here: |x_cap| = 15.43, theta_cap = angle(x_cap) - psi_cap.
 PAPER_VALUES = {
     "r_D_star": 8.33,
     "t_A_star": 23.33,
@@ -49,7 +49,19 @@ def _intervals(ivs) -> list[list[float]]:
 
 
 def reading_to_json(r: ReadingResult) -> dict:
-    """The per-reading JSON record (``null`` + ``note`` where a quantity is undefined)."""
+    """The per-reading JSON record (``null`` + ``note`` where a quantity is undefined).
+
+    Parameters
+    ----------
+    r : ReadingResult
+        One reading's result.
+
+    Returns
+    -------
+    dict
+        r_D*, t_A* (lengths, times), the capture point (local frame), p1*, p2*,
+        percentages; ``null`` where undefined.
+    """
     cap = r.capture
     out = {
         "r_D_star": json_number(r.r_D),
@@ -82,7 +94,18 @@ def reading_to_json(r: ReadingResult) -> dict:
 
 
 def analysis_to_json(a: Analysis) -> dict:
-    """``{"params", "readings": {name: record}, "percentage_indexing"}``."""
+    """``{"params", "readings": {name: record}, "percentage_indexing"}``.
+
+    Parameters
+    ----------
+    a : Analysis
+        The analysis under one or more readings.
+
+    Returns
+    -------
+    dict
+        The JSON-ready record.
+    """
     return {
         "params": a.params.as_dict(),
         "readings": {name: reading_to_json(r) for name, r in a.readings.items()},
@@ -112,7 +135,18 @@ _ANALYSIS_ROWS = (
 
 
 def format_analysis(a: Analysis) -> str:
-    """A short table: one column per reading, the paper's printed value beside them."""
+    """A short table: one column per reading, the paper's printed value beside them.
+
+    Parameters
+    ----------
+    a : Analysis
+        The analysis under one or more readings.
+
+    Returns
+    -------
+    str
+        The table, one line per quantity (the paper's column only for its parameters).
+    """
     is_paper = a.params == GameParams.paper()
     recs = {name: reading_to_json(r) for name, r in a.readings.items()}
     names = list(recs)
@@ -164,6 +198,16 @@ def check_to_json(report: AssumptionReport) -> dict:
 
     ``holds`` of a check is ``null`` when it cannot be evaluated (its note says why); the
     top-level ``holds`` is true only when every check holds.
+
+    Parameters
+    ----------
+    report : AssumptionReport
+        Every check for one parameter set.
+
+    Returns
+    -------
+    dict
+        The JSON-ready record.
     """
     return {
         "params": report.params.as_dict(),
@@ -174,7 +218,18 @@ def check_to_json(report: AssumptionReport) -> dict:
 
 
 def format_check(report: AssumptionReport) -> str:
-    """One row per check: name, holds, lhs, rhs, margin, then the notes."""
+    """One row per check: name, holds, lhs, rhs, margin, then the notes.
+
+    Parameters
+    ----------
+    report : AssumptionReport
+        Every check for one parameter set.
+
+    Returns
+    -------
+    str
+        The table and the notes.
+    """
 
     def cell(x: float | None) -> str:
         return "-" if x is None else f"{x:.6g}"
@@ -201,7 +256,18 @@ def format_check(report: AssumptionReport) -> str:
 
 def path_to_json(path: DubinsPath) -> dict:
     """Start and end configurations (global frame), radius, word, segment lengths, length;
-    ``final_heading`` is ``end[2]`` (in [-pi, pi))."""
+    ``final_heading`` is ``end[2]`` (in [-pi, pi)).
+
+    Parameters
+    ----------
+    path : DubinsPath
+        The path (lengths, radians, global frame).
+
+    Returns
+    -------
+    dict
+        The JSON-ready record.
+    """
     return {
         "start": list(path.start),
         "radius": path.radius,
@@ -214,7 +280,18 @@ def path_to_json(path: DubinsPath) -> dict:
 
 
 def format_path(path: DubinsPath) -> str:
-    """Word, segment lengths, length and final heading, one per line."""
+    """Word, segment lengths, length and final heading, one per line.
+
+    Parameters
+    ----------
+    path : DubinsPath
+        The path (lengths, radians, global frame).
+
+    Returns
+    -------
+    str
+        One ``name value`` line each.
+    """
     segs = ", ".join(f"{c}={s:.6g}" for c, s in zip(path.word, path.segments, strict=True))
     return "\n".join([
         f"word           {path.word}",

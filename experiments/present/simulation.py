@@ -25,7 +25,18 @@ MONTECARLO_ROWS = (1, 2, 3, 5, 10, 50, 100)  # the n printed (and the last one),
 
 
 def game_to_json(g: GameRecord) -> dict:
-    """One game: outcome, times, engagement and end points, heading, violations."""
+    """One game: outcome, times, engagement and end points, heading, violations.
+
+    Parameters
+    ----------
+    g : GameRecord
+        One game of a simulation.
+
+    Returns
+    -------
+    dict
+        The JSON-ready record (times with the defender's speed 1, global frame).
+    """
     return {
         "index": g.index,
         "phi": g.phi,
@@ -42,7 +53,18 @@ def game_to_json(g: GameRecord) -> dict:
 
 
 def simulation_to_json(sim: Simulation) -> dict:
-    """``{"params", "reading", "capture_side", "games": [game, ...]}``."""
+    """``{"params", "reading", "capture_side", "games": [game, ...]}``.
+
+    Parameters
+    ----------
+    sim : Simulation
+        A sequence of simulated games.
+
+    Returns
+    -------
+    dict
+        The JSON-ready record.
+    """
     return {
         "params": sim.params.as_dict(),
         "reading": sim.reading,
@@ -52,7 +74,18 @@ def simulation_to_json(sim: Simulation) -> dict:
 
 
 def format_simulation(sim: Simulation) -> str:
-    """The reading's r_D* and t_A*, then one row per game."""
+    """The reading's r_D* and t_A*, then one row per game.
+
+    Parameters
+    ----------
+    sim : Simulation
+        A sequence of simulated games.
+
+    Returns
+    -------
+    str
+        The header line and the table of games.
+    """
     out = [f"reading {sim.reading}: r_D* = {sim.analysis.r_D}, t_A* = {sim.analysis.t_A}",
            f"{'#':>3} {'phi':>8} {'outcome':8} {'appear':>10} {'engage':>10} {'end':>10} "
            f"{'end point':>22} {'heading':>8}  violations"]
@@ -67,7 +100,18 @@ def format_simulation(sim: Simulation) -> str:
 
 def montecarlo_to_json(mc: MonteCarloResult) -> dict:
     """The inputs, p1*, p2*, and per n = 1..arrivals: empirical mean, standard error, theory
-    (percentages); ``percentage_inf`` repeated per n so that every list is indexed alike."""
+    (percentages); ``percentage_inf`` repeated per n so that every list is indexed alike.
+
+    Parameters
+    ----------
+    mc : MonteCarloResult
+        The Monte Carlo of the capture percentage.
+
+    Returns
+    -------
+    dict
+        The JSON-ready record.
+    """
     return {
         "params": mc.params.as_dict(),
         "reading": mc.reading,
@@ -86,7 +130,18 @@ def montecarlo_to_json(mc: MonteCarloResult) -> dict:
 
 
 def format_montecarlo(mc: MonteCarloResult) -> str:
-    """The inputs, then mean, standard error, theory and z at a few n, then percentage(inf)."""
+    """The inputs, then mean, standard error, theory and z at a few n, then percentage(inf).
+
+    Parameters
+    ----------
+    mc : MonteCarloResult
+        The Monte Carlo of the capture percentage.
+
+    Returns
+    -------
+    str
+        The summary, several lines.
+    """
     z = mc.z_scores()
     finite = np.isfinite(z)
     max_z = json_number(np.max(np.abs(z[finite]))) if finite.any() else None

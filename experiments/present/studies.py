@@ -24,7 +24,18 @@ __all__ = [
 
 
 def sweep_spec_to_json(spec: SweepSpec) -> dict:
-    """The grid as the manifest records it (with the as-worded search options when checked)."""
+    """The grid as the manifest records it (with the as-worded search options when checked).
+
+    Parameters
+    ----------
+    spec : SweepSpec
+        The sweep's grid and options.
+
+    Returns
+    -------
+    dict
+        The JSON-ready record.
+    """
     return {
         "axes": {n: list(v) for n, v in spec.axes},
         "fixed": dict(spec.fixed),
@@ -36,7 +47,18 @@ def sweep_spec_to_json(spec: SweepSpec) -> dict:
 
 def sweep_to_json(res: SweepResult) -> dict:
     """Where the table and manifest are, and how many points were computed, reused, invalid
-    or failed."""
+    or failed.
+
+    Parameters
+    ----------
+    res : SweepResult
+        A finished sweep.
+
+    Returns
+    -------
+    dict
+        Paths of the table and manifest, and the point counts.
+    """
     return {
         "table": str(res.table), "manifest": str(res.manifest), "n_points": res.n_points,
         "computed": res.n_computed, "reused": res.n_reused,
@@ -45,7 +67,18 @@ def sweep_to_json(res: SweepResult) -> dict:
 
 
 def format_sweep(res: SweepResult) -> str:
-    """:func:`sweep_to_json`, one ``key value`` line each."""
+    """:func:`sweep_to_json`, one ``key value`` line each.
+
+    Parameters
+    ----------
+    res : SweepResult
+        A finished sweep.
+
+    Returns
+    -------
+    str
+        One ``key value`` line each.
+    """
     return "\n".join(f"{k:10} {v}" for k, v in sweep_to_json(res).items())
 
 
@@ -53,7 +86,18 @@ def format_sweep(res: SweepResult) -> str:
 
 
 def guaranteed_to_json(rep: GuaranteedReport) -> dict:
-    """The report as a JSON-ready dict (local frame; ``null`` where undefined)."""
+    """The report as a JSON-ready dict (local frame; ``null`` where undefined).
+
+    Parameters
+    ----------
+    rep : GuaranteedReport
+        The guaranteed region and breach search at one engagement.
+
+    Returns
+    -------
+    dict
+        The JSON-ready record (lengths, times; head-on local frame).
+    """
     g = rep.region
     b = rep.breach
     best = b.best
@@ -104,7 +148,18 @@ def guaranteed_to_json(rep: GuaranteedReport) -> dict:
 
 
 def format_guaranteed(rep: GuaranteedReport) -> str:
-    """A short human-readable summary: the lattice, G against C, the best breach path."""
+    """A short human-readable summary: the lattice, G against C, the best breach path.
+
+    Parameters
+    ----------
+    rep : GuaranteedReport
+        The guaranteed region and breach search at one engagement.
+
+    Returns
+    -------
+    str
+        The summary, several lines.
+    """
     p = rep.params
     g = rep.region
     b = rep.breach

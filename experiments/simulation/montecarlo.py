@@ -26,7 +26,7 @@ from reach.params import GameParams
 
 __all__ = ["MODES", "MonteCarloResult", "run_montecarlo", "trial_uniforms"]
 
-MODES = ("trajectory", "chain")
+MODES = ("trajectory", "chain")  #: How a game is played (module docstring).
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -90,7 +90,20 @@ class MonteCarloResult:
 
 
 def trial_uniforms(seed: int, trials: int, arrivals: int) -> list[NDArray[np.float64]]:
-    """The arrival uniforms of each trial, one ``SeedSequence(seed)`` child per trial."""
+    """The arrival uniforms of each trial, one ``SeedSequence(seed)`` child per trial.
+
+    Parameters
+    ----------
+    seed : int
+        Seed of the root ``SeedSequence``.
+    trials, arrivals : int
+        Number of trials, and of arrivals (games) per trial.
+
+    Returns
+    -------
+    list of ndarray, shape (arrivals,)
+        One array of uniforms in [0, 1) per trial.
+    """
     children = np.random.SeedSequence(seed).spawn(trials)
     return [np.random.default_rng(c).random(arrivals) for c in children]
 
@@ -122,6 +135,32 @@ def run_montecarlo(
 
     ``workers`` processes play the trajectory mode (default: every core); ``progress`` shows a
     progress bar on stderr.
+
+    Parameters
+    ----------
+    params : GameParams, optional
+        Default: the paper's simulation values.
+    reading : str
+        ``pointwise`` or ``head-on`` (:mod:`reach.game.readings`).
+    trials : int
+        Independent trials, >= 1.
+    arrivals : int
+        Games (arrivals) per trial, >= 1.
+    seed : int
+        Seed of the trials' ``SeedSequence``.
+    mode : str
+        One of :data:`MODES`.
+    workers : int, optional
+        Worker processes of the trajectory mode (default: every core).
+    progress : bool
+        Show a progress bar on stderr.
+    result : ReadingResult, optional
+        The reading's analysis, computed when not given.
+
+    Returns
+    -------
+    MonteCarloResult
+        The per-trial capture-percentage curves and theory's percentage(n).
     """
     params = GameParams.paper() if params is None else params
     for name, v in (("trials", trials), ("arrivals", arrivals)):

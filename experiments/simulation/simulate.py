@@ -15,6 +15,11 @@ One game, for an intruder appearing at angle phi at time t0:
   paths and meet there (checked: the meeting time, no earlier meeting, no breach);
 - otherwise the defender returns to the target centre, arriving exactly when the intruder
   breaches, and the next intruder appears then.
+
+Why this module is long: one game's play and the event search it relies on (the separation
+bounds and :func:`first_crossing`) are kept together, and its public records are documented
+field by field (about a fifth of the lines). The event search is the piece to split off
+first.
 """
 
 from __future__ import annotations
@@ -36,7 +41,7 @@ from reach.params import GameParams
 __all__ = ["CAPTURE_SIDES", "GameRecord", "Piece", "Separation", "Simulation", "first_crossing",
            "simulate"]
 
-CAPTURE_SIDES = ("ccw", "cw", "random")
+CAPTURE_SIDES = ("ccw", "cw", "random")  #: Which mirror capture point the intruder takes.
 
 SENSE_TOL = 1e-9  # distance slack in the sensing check (length)
 MEET_TOL = 1e-6  # the two agents coincide at capture to this (length)
@@ -44,7 +49,17 @@ MEET_TOL = 1e-6  # the two agents coincide at capture to this (length)
 
 @dataclass(frozen=True)
 class Piece:
-    """Motion on [t0, t0 + path.length / speed] along ``path`` at ``speed``."""
+    """Motion on [t0, t0 + path.length / speed] along ``path`` at ``speed``.
+
+    Attributes
+    ----------
+    t0 : float
+        Start time (time, absolute).
+    speed : float
+        Speed along the path (length / time).
+    path : DubinsPath
+        The path (global frame).
+    """
 
     t0: float
     speed: float
@@ -64,6 +79,32 @@ class GameRecord:
     """One game of the sequence.
 
     Times are absolute (the first intruder appears at 0); points are global.
+
+    Attributes
+    ----------
+    index : int
+        Position in the sequence, from 0.
+    phi : float
+        The intruder's arrival angle (rad, in [-pi, pi]).
+    outcome : str
+        ``"capture"`` or ``"breach"``.
+    t_appear, t_end : float
+        When the intruder appears on the TSR boundary and when the game ends (capture or
+        breach) (time).
+    t_engage : float or None
+        Time of the head-on engagement; None when the defender does not engage.
+    x_engage : tuple of float or None
+        The defender's engagement point (length); None without an engagement.
+    x_end : tuple of float
+        Capture point, or the breach point on the target circle (length).
+    defender_heading_end : float
+        The defender's heading when the game ends (rad).
+    predicted_capture_time : float or None
+        t_engage plus the analysis' capture time (time); None for a breach.
+    violations : tuple of str
+        What departed from the analysis (early sensing, arrival-time mismatch, ...).
+    defender, intruder : tuple of Piece
+        The agents' motions during the game.
     """
 
     index: int
@@ -83,7 +124,21 @@ class GameRecord:
 
 @dataclass(frozen=True)
 class Simulation:
-    """A played sequence of games under one reading of r_D*."""
+    """A played sequence of games under one reading of r_D*.
+
+    Attributes
+    ----------
+    params : GameParams
+        The game's parameters.
+    reading : str
+        ``pointwise`` or ``head-on`` (:mod:`reach.game.readings`).
+    analysis : ReadingResult
+        The reading's analysis the games follow.
+    games : tuple of GameRecord
+        The games, in order.
+    capture_side : str
+        One of :data:`CAPTURE_SIDES`.
+    """
 
     params: GameParams
     reading: str
@@ -128,6 +183,15 @@ class Separation:
     v^2 / R); see :func:`reach.dubins.separation.separation_bounds`. Near a contact at a window
     end, where the Lipschitz bound alone needs levels of resampling, the expansion certifies
     the approach in one pass.
+
+    Parameters
+    ----------
+    a : Piece
+        The first motion.
+    b : Piece or None
+        The second motion; None for the fixed origin (target centre).
+    offset : float
+        Subtracted from the distance (length): a sensing radius, or r_T for a breach.
     """
 
     def __init__(self, a: Piece, b: Piece | None, offset: float) -> None:
@@ -174,6 +238,26 @@ def first_crossing(f, t0, t1, lipschitz, n=256, tol=1e-10, depth=0):
     multiply the intervals) a run is settled by a bounded minimization. A sampled sign change
     is refined by bisection (the returned time has f <= 0). Touches of 0 narrower than
     ``tol`` are not reported.
+
+    Parameters
+    ----------
+    f : callable or Separation
+        Vectorized f(t) over an array of times.
+    t0, t1 : float
+        The time window (time).
+    lipschitz : float
+        Lipschitz constant of f (length / time for a distance).
+    n : int
+        Samples per level of the search.
+    tol : float
+        Accuracy of the returned time (time).
+    depth : int
+        Recursion level (0 for a caller).
+
+    Returns
+    -------
+    float or None
+        The first time with f <= 0, None when there is none.
     """
     if t1 <= t0:
         return None
@@ -345,8 +429,15 @@ def simulate(
         Reading of r_D* ('pointwise' or 'head-on').
     capture_side : str
         'ccw' (the paper's choice in its example), 'cw', or 'random' (seeded by ``seed``).
+    seed : int or numpy.random.Generator or None
+        Randomness of ``capture_side='random'``.
     result : ReadingResult, optional
         A precomputed analysis for ``reading`` (saves recomputing it per call).
+
+    Returns
+    -------
+    Simulation
+        The games (global frame; times with the defender's speed 1).
     """
     params = GameParams.paper() if params is None else params
     phis = np.asarray(arrivals, dtype=float).ravel()

@@ -1,53 +1,57 @@
 """Throughput of the closed-form Dubins core against OMPL, all figures from one run.
 
-Run as ``python -m experiments.studies.bench [--quick]`` (``--quick``: 10^5 pairs and points).
-Every figure is measured in the same process, one after the other, so the ratios compare
-runs under the same machine load; the load average (:func:`os.getloadavg`) is recorded
-before and after so a reader can judge the noise.
+Run as ``dubins-defense bench [--quick]`` (``--quick``: 10^5 pairs and points). Every figure
+is measured in the same process, one after the other, so the ratios compare runs under the
+same machine load; the load average (:func:`os.getloadavg`) is recorded before and after so
+a reader can judge the noise.
 
 What is measured (times per pair / point / call, in ns unless stated):
 
 - **Fixed heading** (:func:`reach.dubins.length_to_pose`): seeded random pose pairs in two
   distributions, *near* and *far* (see :func:`pose_pairs`), through the public batched API
   (argument checks and broadcasting included) after a warm-up call that compiles the
-  kernels. The peer is OMPL's ``DubinsStateSpace(R, False)`` (forward, non-symmetric)
-  called once per pair from Python on a subsample of the same pairs: (a) ``sp.distance(a, b)``
-  on states prepared beforehand (the peer's best case), and (b) ``setXY`` / ``setYaw`` on two
-  states followed by ``sp.distance`` (what a user with arrays of poses pays per pair). Both
-  include the Python loop, which is the only way OMPL's Python binding can be called.
-  Also ours on the near pairs with each goal heading set to its start's (structured
-  inputs with b = 0: the CCC gate's degenerate turn, which these must not pay for).
+  kernels, with all numba threads and with one. The peer is OMPL's
+  ``DubinsStateSpace(R, False)`` (forward, non-symmetric) called once per pair from Python
+  on a subsample of the same pairs: (a) ``sp.distance(a, b)`` on states prepared beforehand
+  (the peer's best case), and (b) ``setXY`` / ``setYaw`` on two states followed by
+  ``sp.distance`` (what a user with arrays of poses pays per pair). Both include the Python
+  loop, which is the only way OMPL's Python binding can be called. Also ours on the near
+  pairs with each goal heading set to its start's (structured inputs, b = 0).
 - **Free heading** (:func:`reach.dubins.length_to_point`): random points, near and far.
-- **Lane kernels vs the scalar kernels** (baseline): the kernels behind the two figures
-  above (:mod:`reach.dubins.lanes`, every word branch-free, vectorized) against the pruned
-  scalar kernels they replaced (:func:`reach.dubins.kernels.pose_length_batch`,
-  :func:`reach.dubins.kernels.point_batch`), called directly on the same flat arrays (no input
-  checks), interleaved; both give the same numbers bit for bit (tested).
+- **Kept optimizations**: each optimization of :mod:`reach.dubins.kernels` (its docstring
+  lists them) measured against the plain kernel on the same flat arrays (kernel calls, no
+  input checks), interleaved: the gain is plain time / optimized time.
 - **Reachable-set boundary** (``reach.sets.reachable.reachable_boundary``), if that module and
   function exist with the expected signature; otherwise reported as not available.
-- **Threads**: ``numba.get_num_threads()``, and the near pose and point figures again with
-  ``numba.set_num_threads(1)``.
 
 Timings are the minimum and median over ``repeats`` timed calls, after one untimed warm-up
 call each (garbage collection off, as in :mod:`timeit`). Ours and the peer's calls on the
 same pairs are interleaved round by round, so a change in load hits both sides of a ratio.
+
+Why this module is long: the distributions, the timing harness, the peer's calls and the
+table are one job (a run whose figures are comparable), and splitting them would scatter
+the definitions a reader of the table needs.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import gc
 import hashlib
 import inspect
 import math
 import os
-import sys
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
+
+from reach.dubins import kernels as K
+from reach.dubins import length_to_point, length_to_pose
 
 __all__ = [
     "FAR_SIDE",
@@ -55,8 +59,8 @@ __all__ = [
     "QUICK_SIZES",
     "BenchReport",
     "Timing",
+    "bench_to_json",
     "format_bench",
-    "main",
     "point_targets",
     "pose_pairs",
     "run_benchmarks",
@@ -76,6 +80,7 @@ QUICK_SIZES = {"n_pose": 10**5, "n_point": 10**5}
 """Keyword arguments of :func:`run_benchmarks` for ``--quick``."""
 BOUNDARY_CASE = {"start": (0.0, 0.0, 0.0), "T": 5.0, "speed": 1.0, "turn_rate": 1.0}
 """The reachable set that is timed: unit speed and turn rate, horizon T = 5."""
+CASES = ("near", "far")
 
 
 @dataclass(frozen=True)
@@ -97,18 +102,8 @@ class Timing:
     n: int
     repeats: int
 
-    @property
-    def min_s(self) -> float:
-        """Minimum time of one whole call, in seconds."""
-        return self.min_ns * self.n * 1e-9
 
-    @property
-    def median_s(self) -> float:
-        """Median time of one whole call, in seconds."""
-        return self.median_ns * self.n * 1e-9
-
-
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class BenchReport:
     """All figures of one benchmark run (see the module docstring for what each one is).
 
@@ -118,42 +113,27 @@ class BenchReport:
         Sizes and seed the run used; ``n_ompl`` is the OMPL subsample.
     radius : float
         Turning radius (length).
-    threads : int
-        ``numba.get_num_threads()`` for the multi-threaded figures.
-    cpu_count : int
-        ``os.cpu_count()``.
+    threads, cpu_count : int
+        ``numba.get_num_threads()`` for the multi-threaded figures; ``os.cpu_count()``.
     load_before, load_after : tuple of float
         ``os.getloadavg()`` (1, 5, 15 min) before and after the measurements.
-    pose_near, pose_far : Timing
-        ``length_to_pose`` per pair.
-    point_near, point_far : Timing
-        ``length_to_point`` per point.
-    pose_near_1thread, point_near_1thread : Timing
-        The same near figures with one numba thread.
-    pose_near_equal_heading : Timing
-        ``length_to_pose`` on the near pairs with each goal heading set to its start's
-        (b = 0: structured inputs, near the degenerate configurations of the CCC gate).
-    ompl_distance_near, ompl_distance_far : Timing or None
-        OMPL ``sp.distance`` on prepared states, per pair (None if OMPL is not installed).
-    ompl_set_distance_near, ompl_set_distance_far : Timing or None
-        OMPL: set the six coordinates, then ``sp.distance``, per pair.
+    ours : dict of str to Timing
+        Keys ``"{pose|point}_{near|far}_{threads}"`` (``threads`` = the run's thread count
+        or 1): ``length_to_pose`` per pair, ``length_to_point`` per point; and
+        ``"pose_near_equal_heading"``.
+    ompl : dict of str to Timing
+        Keys ``"{distance|set_distance}_{near|far}"``: OMPL (a) and (b) per pair (empty if
+        OMPL is not installed).
     ompl_max_abs_diff : float or None
         Largest |ours - OMPL| over both subsamples (length): shows both computed the same.
-    kernel_pose_scalar_near, kernel_pose_lanes_near, kernel_pose_scalar_far,
-    kernel_pose_lanes_far, kernel_point_scalar_near, kernel_point_lanes_near,
-    kernel_point_scalar_far, kernel_point_lanes_far : Timing
-        Kernel calls without input checks: the scalar (pruned) kernels and the lane
-        kernels, per pair / point, with ``threads`` numba threads.
+    optimizations : dict of str to tuple of Timing
+        ``"{name} {pose|point} {near|far}"`` -> (plain, optimized) kernel times.
     boundary : Timing or None
         ``reachable_boundary`` per call (``n`` = 1), None if not available.
     boundary_status : str
         "ok", or why the boundary was not timed.
-    boundary_vertices : int or None
-        Number of vertices the boundary call returned.
     kernels_sha1 : str
-        First 12 hex digits of the SHA-1 of ``reach/_kernels.py`` and
-        ``reach/_lanes.py`` together, as measured (the kernels change; this says which
-        version the figures belong to).
+        First 12 hex digits of the SHA-1 of ``reach/dubins/kernels.py`` as measured.
     """
 
     n_pose: int
@@ -167,59 +147,36 @@ class BenchReport:
     cpu_count: int
     load_before: tuple[float, float, float]
     load_after: tuple[float, float, float]
-    pose_near: Timing
-    pose_far: Timing
-    point_near: Timing
-    point_far: Timing
-    pose_near_1thread: Timing
-    point_near_1thread: Timing
-    pose_near_equal_heading: Timing
-    ompl_distance_near: Timing | None
-    ompl_distance_far: Timing | None
-    ompl_set_distance_near: Timing | None
-    ompl_set_distance_far: Timing | None
+    ours: dict[str, Timing]
+    ompl: dict[str, Timing]
     ompl_max_abs_diff: float | None
-    kernel_pose_scalar_near: Timing
-    kernel_pose_lanes_near: Timing
-    kernel_pose_scalar_far: Timing
-    kernel_pose_lanes_far: Timing
-    kernel_point_scalar_near: Timing
-    kernel_point_lanes_near: Timing
-    kernel_point_scalar_far: Timing
-    kernel_point_lanes_far: Timing
+    optimizations: dict[str, tuple[Timing, Timing]]
     boundary: Timing | None
     boundary_status: str
-    boundary_vertices: int | None
     kernels_sha1: str
 
-    def speedup(self, peer: str, case: str = "near", stat: str = "median") -> float | None:
-        """Peer time / our time per pair.
+    def __repr__(self) -> str:
+        return (f"BenchReport(n_pose={self.n_pose}, threads={self.threads}, "
+                f"pose_near={self.ours['pose_near_' + str(self.threads)].median_ns:.1f} ns)")
 
-        Parameters
-        ----------
-        peer : {"distance", "set_distance"}
-            OMPL variant (a) or (b).
-        case : {"near", "far"}
-            Pose distribution.
-        stat : {"median", "min"}
-            Which statistic of both timings to compare.
+    def speedup(self, peer: str, case: str = "near", threads: int | None = None,
+                stat: str = "median") -> float | None:
+        """OMPL time / our time per pair (None without OMPL).
 
-        Returns
-        -------
-        float or None
-            The ratio, None if OMPL was not measured.
+        ``peer`` "distance" or "set_distance" (OMPL's (a) or (b)); ``case`` "near" or
+        "far"; ``threads`` ours with that many threads (default: the run's); ``stat``
+        "median" or "min".
         """
-        theirs = getattr(self, f"ompl_{peer}_{case}")
+        theirs = self.ompl.get(f"{peer}_{case}")
         if theirs is None:
             return None
-        ours = getattr(self, f"pose_{case}")
+        ours = self.ours[f"pose_{case}_{threads or self.threads}"]
         return getattr(theirs, f"{stat}_ns") / getattr(ours, f"{stat}_ns")
 
-    def lanes_speedup(self, kind: str, case: str = "near", stat: str = "median") -> float:
-        """Scalar kernel time / lane kernel time per item, ``kind`` "pose" or "point"."""
-        scalar = getattr(self, f"kernel_{kind}_scalar_{case}")
-        lanes = getattr(self, f"kernel_{kind}_lanes_{case}")
-        return getattr(scalar, f"{stat}_ns") / getattr(lanes, f"{stat}_ns")
+    def gain(self, key: str, stat: str = "median") -> float:
+        """Plain time / optimized time of the optimization entry ``key``."""
+        plain, optimized = self.optimizations[key]
+        return getattr(plain, f"{stat}_ns") / getattr(optimized, f"{stat}_ns")
 
 
 # ------------------------------------------------------------------------------ data
@@ -319,7 +276,7 @@ def _ompl_jobs(
 
     Returns the two callables and a list that holds (a)'s lengths after it has run.
     """
-    from ompl import base as ob
+    from ompl import base as ob  # optional peer, imported only to be timed
 
     sp = ob.DubinsStateSpace(float(radius), False)
     dist = sp.distance
@@ -352,56 +309,46 @@ def _ompl_jobs(
     return prepared, set_and_distance, result
 
 
-def _boundary_timing(n_vertices: int, repeats: int) -> tuple[Timing | None, str, int | None]:
+def _boundary_timing(n_vertices: int, repeats: int) -> tuple[Timing | None, str]:
     """Time ``reach.sets.reachable.reachable_boundary`` if it exists with the expected signature."""
     try:
-        from reach.sets import reachable
+        from reach.sets import reachable  # the layer above the kernels, timed if present
     except ImportError as exc:
-        return None, f"not available (reach.sets.reachable: {exc})", None
+        return None, f"not available (reach.sets.reachable: {exc})"
     fn = getattr(reachable, "reachable_boundary", None)
     if fn is None:
-        return None, "not available (no reach.sets.reachable.reachable_boundary)", None
+        return None, "not available (no reach.sets.reachable.reachable_boundary)"
     case = BOUNDARY_CASE
     args = (np.asarray(case["start"]), case["T"], case["speed"], case["turn_rate"])
     try:
         inspect.signature(fn).bind(*args, n_vertices=n_vertices)
-    except (TypeError, ValueError) as exc:
-        return None, f"not available (signature {inspect.signature(fn)}: {exc})", None
-    try:
-        out = fn(*args, n_vertices=n_vertices)
         t = _time_interleaved({"b": (lambda: fn(*args, n_vertices=n_vertices), 1)}, repeats)["b"]
     except Exception as exc:  # noqa: BLE001 - a benchmark reports, it does not crash
-        return None, f"not available (call failed: {type(exc).__name__}: {exc})", None
-    vertices = getattr(out, "vertices", out)
-    try:
-        n_out = int(np.shape(vertices)[0])
-    except (IndexError, TypeError):
-        n_out = None
-    return t, "ok", n_out
+        return None, f"not available ({type(exc).__name__}: {exc})"
+    return t, "ok"
 
 
 # ------------------------------------------------------------------------------ run
 
 
-def _kernel_jobs(
-    case: str, poses, points, radius: float
-) -> dict[str, tuple[Callable[[], object], int]]:
-    """The scalar and lane kernels on one distribution's (``case``) flat arrays."""
-    from reach.dubins import kernels as _kernels
-    from reach.dubins import lanes as _lanes
-
-    s, g = poses
-    sp, p = points
-    n, m = len(s), len(sp)
-    r, rp = np.full(n, radius), np.full(m, radius)
-    out = np.empty(n)
-    outs = (np.empty(m), np.empty(m), np.empty(m, np.int64), np.empty((m, 2)))
-    return {
-        f"kernel_pose_scalar_{case}": (lambda: _kernels.pose_length_batch(s, g, r, out), n),
-        f"kernel_pose_lanes_{case}": (lambda: _lanes.pose_length_lanes(s, g, r, out), n),
-        f"kernel_point_scalar_{case}": (lambda: _kernels.point_batch(sp, p, rp, *outs), m),
-        f"kernel_point_lanes_{case}": (lambda: _lanes.point_lanes(sp, p, rp, *outs), m),
-    }
+def _optimization_jobs(poses, points, radius: float):
+    """(plain, optimized) kernel calls per kept optimization, kind and case: the batch
+    loops serial and parallel (``numba`` threads)."""
+    jobs = {}
+    for case in CASES:
+        s, g = poses[case]
+        sp, p = points[case]
+        r, rp, out = np.full(len(s), radius), np.full(len(sp), radius), np.empty(len(s))
+        outs = (np.empty(len(sp)), np.empty(len(sp)), np.empty(len(sp), np.int64),
+                np.empty((len(sp), 2)))
+        for parallel in (False, True):
+            pose = K.pose_length_batch.parallel if parallel else K.pose_length_batch.serial
+            point = K.point_batch.parallel if parallel else K.point_batch.serial
+            jobs[("parallel loop, pose " + case, parallel)] = (
+                lambda f=pose, s=s, g=g, r=r, out=out: f(s, g, r, out), len(s))
+            jobs[("parallel loop, point " + case, parallel)] = (
+                lambda f=point, sp=sp, p=p, rp=rp, outs=outs: f(sp, p, rp, *outs), len(sp))
+    return jobs
 
 
 def run_benchmarks(
@@ -432,113 +379,74 @@ def run_benchmarks(
     BenchReport
         The measured figures.
     """
-    import numba
-
-    from reach.dubins import kernels as _kernels
-    from reach.dubins import lanes as _lanes
-    from reach.dubins import length_to_point, length_to_pose
-
     for name, v in (("n_pose", n_pose), ("n_point", n_point), ("n_vertices", n_vertices),
                     ("repeats", repeats)):
         if int(v) != v or v < 1:
             raise ValueError(f"{name} must be an integer >= 1, got {v!r}")
     radius = RADIUS
     load_before = os.getloadavg()
-    _kernels.warmup()  # compile (or load from the cache) before anything is timed
+    K.warmup()  # compile (or load from the cache) before anything is timed
     ss = np.random.SeedSequence(seed).spawn(4)
-    poses = {
-        "near": pose_pairs(n_pose, NEAR_SIDE, radius, np.random.default_rng(ss[0])),
-        "far": pose_pairs(n_pose, FAR_SIDE, radius, np.random.default_rng(ss[1])),
-    }
-    points = {
-        "near": point_targets(n_point, NEAR_SIDE, radius, np.random.default_rng(ss[2])),
-        "far": point_targets(n_point, FAR_SIDE, radius, np.random.default_rng(ss[3])),
-    }
-
-    def pose_fn(case: str) -> Callable[[], object]:
-        s, g = poses[case]
-        return lambda: length_to_pose(s, g, radius)
-
-    s, g = poses["near"]
-    g_equal = np.column_stack([g[:, :2], s[:, 2]])
-
-    def point_fn(case: str) -> Callable[[], object]:
-        s, p = points[case]
-        return lambda: length_to_point(s, p, radius)
-
+    poses = {c: pose_pairs(n_pose, side, radius, np.random.default_rng(ss[i]))
+             for i, (c, side) in enumerate(zip(CASES, (NEAR_SIDE, FAR_SIDE), strict=True))}
+    points = {c: point_targets(n_point, side, radius, np.random.default_rng(ss[2 + i]))
+              for i, (c, side) in enumerate(zip(CASES, (NEAR_SIDE, FAR_SIDE), strict=True))}
+    s_near, g_near = poses["near"]
+    g_equal = np.column_stack([g_near[:, :2], s_near[:, 2]])
     try:
-        import ompl.base  # noqa: F401
+        import ompl.base  # noqa: F401  (optional peer)
     except ImportError:
         ompl_ok = False
     else:
         ompl_ok = True
     n_ompl = min(n_pose, OMPL_SUBSAMPLE)
-    t: dict[str, Timing | None] = {}
+    threads = numba.get_num_threads()
+    ours: dict[str, Timing] = {}
+    ompl: dict[str, Timing] = {}
     max_diff: float | None = None
-    for case in ("near", "far"):  # ours and the peer interleaved, round by round
-        jobs = {f"pose_{case}": (pose_fn(case), n_pose)}
+    for case in CASES:  # ours and the peer interleaved, round by round
+        s, g = poses[case]
+        jobs = {f"pose_{case}_{threads}": (lambda s=s, g=g: length_to_pose(s, g, radius), n_pose)}
         if case == "near":
             jobs["pose_near_equal_heading"] = (
-                lambda: length_to_pose(poses["near"][0], g_equal, radius), n_pose)
+                lambda: length_to_pose(s_near, g_equal, radius), n_pose)
         if ompl_ok:
-            s, g = (a[:n_ompl] for a in poses[case])
-            prepared, set_and_distance, theirs = _ompl_jobs(s, g, radius)
-            jobs[f"ompl_distance_{case}"] = (prepared, n_ompl)
-            jobs[f"ompl_set_distance_{case}"] = (set_and_distance, n_ompl)
-        else:
-            t[f"ompl_distance_{case}"] = t[f"ompl_set_distance_{case}"] = None
-        t.update(_time_interleaved(jobs, repeats))
+            so, go = s[:n_ompl], g[:n_ompl]
+            prepared, set_and_distance, theirs = _ompl_jobs(so, go, radius)
+            jobs[f"distance_{case}"] = (prepared, n_ompl)
+            jobs[f"set_distance_{case}"] = (set_and_distance, n_ompl)
+        t = _time_interleaved(jobs, repeats)
+        ompl.update({k: v for k, v in t.items() if "distance" in k})
+        ours.update({k: v for k, v in t.items() if "distance" not in k})
         if ompl_ok:
-            diff = float(np.max(np.abs(length_to_pose(s, g, radius) - np.asarray(theirs[0]))))
+            diff = float(np.max(np.abs(length_to_pose(so, go, radius) - np.asarray(theirs[0]))))
             max_diff = diff if max_diff is None else max(max_diff, diff)
             del jobs, prepared, set_and_distance, theirs
-    t.update(_time_interleaved(
-        {f"point_{case}": (point_fn(case), n_point) for case in ("near", "far")}, repeats
-    ))
-    for case in ("near", "far"):
-        t.update(_time_interleaved(_kernel_jobs(case, poses[case], points[case], radius), repeats))
-    threads = numba.get_num_threads()
+    ours.update(_time_interleaved(
+        {f"point_{c}_{threads}": (lambda c=c: length_to_point(*points[c], radius), n_point)
+         for c in CASES}, repeats))
+    timed = _time_interleaved(_optimization_jobs(poses, points, radius), repeats)
+    optimizations = {key: (timed[(key, False)], timed[(key, True)])
+                     for key, optimized in timed if optimized}
     try:
         numba.set_num_threads(1)
-        t.update(_time_interleaved(
-            {"pose_near_1thread": (pose_fn("near"), n_pose),
-             "point_near_1thread": (point_fn("near"), n_point)}, repeats
-        ))
+        ours.update(_time_interleaved(
+            {**{f"pose_{c}_1": (lambda c=c: length_to_pose(*poses[c], radius), n_pose)
+                for c in CASES},
+             **{f"point_{c}_1": (lambda c=c: length_to_point(*points[c], radius), n_point)
+                for c in CASES}}, repeats))
     finally:
         numba.set_num_threads(threads)
-
-    boundary, status, n_out = _boundary_timing(n_vertices, repeats)
-    load_after = os.getloadavg()
+    boundary, status = _boundary_timing(n_vertices, repeats)
     return BenchReport(
-        n_pose=int(n_pose),
-        n_point=int(n_point),
-        n_ompl=int(n_ompl),
-        n_vertices=int(n_vertices),
-        repeats=int(repeats),
-        seed=int(seed),
-        radius=radius,
-        threads=int(threads),
-        cpu_count=int(os.cpu_count() or 0),
+        n_pose=int(n_pose), n_point=int(n_point), n_ompl=int(n_ompl),
+        n_vertices=int(n_vertices), repeats=int(repeats), seed=int(seed), radius=radius,
+        threads=int(threads), cpu_count=int(os.cpu_count() or 0),
         load_before=tuple(float(v) for v in load_before),
-        load_after=tuple(float(v) for v in load_after),
-        pose_near=t["pose_near"],
-        pose_far=t["pose_far"],
-        point_near=t["point_near"],
-        point_far=t["point_far"],
-        pose_near_1thread=t["pose_near_1thread"],
-        point_near_1thread=t["point_near_1thread"],
-        pose_near_equal_heading=t["pose_near_equal_heading"],
-        ompl_distance_near=t["ompl_distance_near"],
-        ompl_distance_far=t["ompl_distance_far"],
-        ompl_set_distance_near=t["ompl_set_distance_near"],
-        ompl_set_distance_far=t["ompl_set_distance_far"],
-        ompl_max_abs_diff=max_diff,
-        **{k: v for k, v in t.items() if k.startswith("kernel_")},
-        boundary=boundary,
-        boundary_status=status,
-        boundary_vertices=n_out,
-        kernels_sha1=hashlib.sha1(b"".join(
-            Path(m.__file__).read_bytes() for m in (_kernels, _lanes))).hexdigest()[:12],
+        load_after=tuple(float(v) for v in os.getloadavg()),
+        ours=ours, ompl=ompl, ompl_max_abs_diff=max_diff, optimizations=optimizations,
+        boundary=boundary, boundary_status=status,
+        kernels_sha1=hashlib.sha1(Path(K.__file__).read_bytes()).hexdigest()[:12],
     )
 
 
@@ -546,21 +454,15 @@ def run_benchmarks(
 
 
 def _ns(t: Timing | None) -> str:
-    if t is None:
-        return f"{'not available':>24}"
-    return f"{t.min_ns:10.1f} {t.median_ns:10.1f} ns"
+    return f"{'n/a':>8}" if t is None else f"{t.median_ns:8.1f}"
 
 
-def _ratio(report: BenchReport, peer: str, case: str) -> str:
-    lo = report.speedup(peer, case, "min")
-    med = report.speedup(peer, case, "median")
-    if lo is None or med is None:
-        return "n/a"
-    return f"{med:6.1f}x (median)  {lo:6.1f}x (min)"
+def _x(v: float | None) -> str:
+    return f"{'n/a':>8}" if v is None else f"{v:7.1f}x"
 
 
 def format_bench(report: BenchReport) -> str:
-    """The report as a plain-text table (times per item: min, median over the repeats).
+    """The report as a plain-text table (median times per item over the repeats, ns).
 
     Parameters
     ----------
@@ -573,88 +475,62 @@ def format_bench(report: BenchReport) -> str:
         Several lines, no trailing newline.
     """
     r = report
+    n = r.threads
     load = ", ".join(f"{v:.2f}" for v in r.load_before)
     load2 = ", ".join(f"{v:.2f}" for v in r.load_after)
     lines = [
-        "dubins-defense benchmark (one run; per-item times, min and median over "
-        f"{r.repeats} repeats)",
-        f"machine: {r.cpu_count} CPUs, numba threads {r.threads}; load average (1/5/15 min) "
+        f"dubins-defense benchmark (one run; median ns per item over {r.repeats} repeats)",
+        f"machine: {r.cpu_count} CPUs, numba threads {n}; load average (1/5/15 min) "
         f"before {load}, after {load2}; kernels sha1 {r.kernels_sha1}",
         f"R = {r.radius:g}; starts uniform in a {START_SIDE:g}R square, headings uniform; "
         f"goals/points uniform in a square of side {NEAR_SIDE:g}R (near) or "
         f"{FAR_SIDE:g}R (far) around the start",
         "",
-        f"fixed heading: length_to_pose, {r.n_pose} pairs;  OMPL per pair on {r.n_ompl}",
-        f"{'':36}{'min':>10} {'median':>10}",
+        f"fixed heading: length_to_pose, {r.n_pose} pairs; OMPL per pair on {r.n_ompl}",
+        f"  {'':28}{f'{n} threads':>10}{'1 thread':>10}",
     ]
-    for case in ("near", "far"):
+    for case in CASES:
         lines += [
-            f"  {case + ' ours':34}{_ns(getattr(r, f'pose_{case}'))}",
-            f"  {case + ' OMPL (a) distance only':34}"
-            f"{_ns(getattr(r, f'ompl_distance_{case}'))}",
-            f"  {case + ' OMPL (b) set 6 coords + dist':34}"
-            f"{_ns(getattr(r, f'ompl_set_distance_{case}'))}",
-            f"  {case + ' ratio ours vs (a)':34}{_ratio(r, 'distance', case)}",
-            f"  {case + ' ratio ours vs (b)':34}{_ratio(r, 'set_distance', case)}",
+            f"  {case + ' ours':28}  {_ns(r.ours[f'pose_{case}_{n}'])}  "
+            f"{_ns(r.ours[f'pose_{case}_1'])}",
+            f"  {case + ' OMPL (a) distance':28}  {_ns(r.ompl.get(f'distance_{case}'))}",
+            f"  {case + ' OMPL (b) set + distance':28}  "
+            f"{_ns(r.ompl.get(f'set_distance_{case}'))}",
+            f"  {case + ' ours vs (a)':28}  {_x(r.speedup('distance', case))}  "
+            f"{_x(r.speedup('distance', case, 1))}",
+            f"  {case + ' ours vs (b)':28}  {_x(r.speedup('set_distance', case))}  "
+            f"{_x(r.speedup('set_distance', case, 1))}",
         ]
     if r.ompl_max_abs_diff is not None:
         lines.append(f"  max |ours - OMPL| on the subsamples: {r.ompl_max_abs_diff:.3g}")
     lines += [
-        f"  {'near ours, goal heading = start':34}{_ns(r.pose_near_equal_heading)}",
-        f"  {'near ours, 1 thread':34}{_ns(r.pose_near_1thread)}",
+        f"  {'near, goal heading = start':28}  {_ns(r.ours['pose_near_equal_heading'])}",
         "",
-        f"free heading: length_to_point, {r.n_point} points (target <= 100 ns)",
-        f"  {'near':34}{_ns(r.point_near)}",
-        f"  {'far':34}{_ns(r.point_far)}",
-        f"  {'near, 1 thread':34}{_ns(r.point_near_1thread)}",
-        "",
-        f"lane kernels vs the scalar kernels they replaced (kernel calls, no input checks, "
-        f"{r.threads} threads)",
+        f"free heading: length_to_point, {r.n_point} points",
+        f"  {'':28}{f'{n} threads':>10}{'1 thread':>10}",
     ]
-    for kind in ("pose", "point"):
-        for case in ("near", "far"):
-            lines += [
-                f"  {f'{kind} {case} scalar':34}{_ns(getattr(r, f'kernel_{kind}_scalar_{case}'))}",
-                f"  {f'{kind} {case} lanes':34}{_ns(getattr(r, f'kernel_{kind}_lanes_{case}'))}",
-                f"  {f'{kind} {case} ratio scalar / lanes':34}"
-                f"{r.lanes_speedup(kind, case):6.1f}x (median)  "
-                f"{r.lanes_speedup(kind, case, 'min'):6.1f}x (min)",
-            ]
+    for case in CASES:
+        lines.append(f"  {case:28}  {_ns(r.ours[f'point_{case}_{n}'])}  "
+                     f"{_ns(r.ours[f'point_{case}_1'])}")
+    lines += ["", f"kept optimizations (kernel calls, {n} threads): plain, optimized, gain"]
+    for key in r.optimizations:
+        plain, optimized = r.optimizations[key]
+        lines.append(f"  {key:28}  {_ns(plain)}  {_ns(optimized)}  {_x(r.gain(key))}")
     lines += [
         "",
-        f"reachable-set boundary, {r.n_vertices} vertices requested (target < 10 ms): "
+        f"reachable-set boundary, {r.n_vertices} vertices requested: "
         f"start {BOUNDARY_CASE['start']}, T {BOUNDARY_CASE['T']:g}, "
         f"speed {BOUNDARY_CASE['speed']:g}, turn rate {BOUNDARY_CASE['turn_rate']:g}",
+        f"  {r.boundary_status}" if r.boundary is None else
+        f"  per call: median {r.boundary.median_ns * 1e-6:.3f} ms",
     ]
-    if r.boundary is None:
-        lines.append(f"  {r.boundary_status}")
-    else:
-        got = "" if r.boundary_vertices is None else f" ({r.boundary_vertices} vertices)"
-        lines.append(
-            f"  per call{got}: min {r.boundary.min_ns * 1e-6:.3f} ms, "
-            f"median {r.boundary.median_ns * 1e-6:.3f} ms"
-        )
     return "\n".join(lines)
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """Run the benchmark and print it; ``argv`` is empty or ``["--quick"]`` (10^5 sizes).
-
-    Returns
-    -------
-    int
-        0, or 2 for an unknown argument (reported on one line on stderr).
-    """
-    argv = list(sys.argv[1:] if argv is None else argv)
-    unknown = [a for a in argv if a != "--quick"]
-    if unknown:
-        print(f"experiments.studies.bench: error: unknown argument {unknown[0]!r} "
-              "(usage: python -m experiments.studies.bench [--quick])", file=sys.stderr)
-        return 2
-    sizes = QUICK_SIZES if "--quick" in argv else {}
-    print(format_bench(run_benchmarks(**sizes)))
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+def bench_to_json(report: BenchReport) -> dict:
+    """The report as JSON-ready nested dicts (timings as {min_ns, median_ns, n, repeats})."""
+    out = dataclasses.asdict(report)
+    out["optimizations"] = {k: {"plain": dataclasses.asdict(p), "optimized": dataclasses.asdict(o),
+                                "gain": report.gain(k)}
+                            for k, (p, o) in report.optimizations.items()}
+    return out

@@ -108,6 +108,19 @@ def ocp_front_check(b: ReachableBoundary, n: int) -> OCPFrontCheck:
     (:class:`ocp.OCPTimeField`, multi-start), and the point where the OCP puts the level
     set t = T is the vertex moved along the outward normal by (T - t_OCP) nu (on a CS front
     the time grows at 1 / nu along the normal). Global frame.
+
+    Parameters
+    ----------
+    b : ReachableBoundary
+        A closed-form reachable-set boundary (global frame).
+    n : int
+        Number of front vertices checked.
+
+    Returns
+    -------
+    OCPFrontCheck
+        The OCP's level-set points (length), their time errors |t_OCP - T| (time) and
+        the number of failed solves.
     """
     loop = b.loops[0]
     idx = np.concatenate([np.arange(p.start, p.stop) for p in loop.pieces
@@ -129,6 +142,16 @@ def simulation_problems(sim: Simulation) -> list[str]:
     The violations each game recorded, and a breach game whose defender does not end at
     the target centre (to :data:`CENTRE_TOL`). Identical messages of several games are
     merged ("games 1, 2: ...").
+
+    Parameters
+    ----------
+    sim : Simulation
+        A played sequence of games.
+
+    Returns
+    -------
+    list of str
+        One message per distinct problem, naming its games (1-based).
     """
     found: dict[str, list[int]] = {}
     for g in sim.games:
@@ -278,7 +301,20 @@ def _select(only: Iterable[int] | None) -> list[int]:
 
 
 def draw_figure(number: int, inputs: FigureInputs) -> Figure:
-    """Figure ``number`` of :data:`FIGURES`, drawn from ``inputs`` (computed as needed)."""
+    """Figure ``number`` of :data:`FIGURES`, drawn from ``inputs`` (computed as needed).
+
+    Parameters
+    ----------
+    number : int
+        A figure number of :data:`FIGURES`.
+    inputs : FigureInputs
+        The results the figures draw.
+
+    Returns
+    -------
+    Figure
+        The matplotlib figure (not written).
+    """
     return _DRAW[_select([number])[0]](inputs)
 
 

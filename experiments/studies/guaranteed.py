@@ -100,11 +100,18 @@ def run_guaranteed(
     params : GameParams, optional
         Default: the paper's.
     r : float, optional
-        Engagement radius; default: the head-on reading of r_D* (the paper's 8.33 for its
-        parameters), i.e. the paper's engagement.
+        Engagement radius (length); default: the head-on reading of r_D* (the paper's 8.33
+        for its parameters), i.e. the paper's engagement.
     resolution : LatticeResolution
+        The lattice's resolution.
     with_radius : bool
         Also compute the guaranteed reading of r_D* (one more lattice, at r = 0).
+
+    Returns
+    -------
+    GuaranteedReport
+        G, C, the point of G closest to the target centre and the best breach path (head-on
+        local frame at radius ``r``), with the guaranteed r_D* when ``with_radius``.
     """
     t0 = time.perf_counter()
     params = GameParams.paper() if params is None else params

@@ -35,7 +35,7 @@ from reach.params import GameParams
 __all__ = ["READING_FIELDS", "SweepResult", "SweepSpec", "evaluate_point", "point_key",
            "run_sweep"]
 
-# the quantities of a reading's JSON record (experiments.present) kept per point
+#: The quantities of a reading's JSON record (experiments.present) kept per point.
 READING_FIELDS = (
     "r_D_star", "t_A_star", "p1", "p2", "percentage_inf",
     "capture_radius", "theta_cap", "capture_time",
@@ -48,6 +48,22 @@ def evaluate_point(
     """One grid point: the record of parameters, status, analysis and checks.
 
     Never raises for bad parameters or a failed analysis; the record says what happened.
+
+    Parameters
+    ----------
+    values : dict of str to float
+        The point's parameters (keys :data:`PARAM_NAMES`).
+    readings : sequence of str
+        Readings of r_D* to evaluate.
+    checks : bool
+        Also run the assumption checks.
+
+    Returns
+    -------
+    dict
+        The parameters, ``status`` (``ok``, ``invalid`` or ``error``) and ``reason``, the
+        ``<reading>.<field>`` values of :data:`READING_FIELDS` and the checks' ``holds`` and
+        ``margin``.
     """
     row: dict = {k: float(values[k]) for k in PARAM_NAMES}
     try:
@@ -120,6 +136,11 @@ def run_sweep(
         Address of a Dask distributed scheduler (e.g. ``tcp://127.0.0.1:8786``).
     progress : bool
         A progress bar on stderr.
+
+    Returns
+    -------
+    SweepResult
+        Where the table and manifest were written, the point counts and one row per point.
     """
     out = Path(out_dir)
     pts_dir = out / "points"

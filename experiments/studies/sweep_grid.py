@@ -21,9 +21,9 @@ from reach.params import GameParams
 
 __all__ = ["PARAM_NAMES", "SWEEP_SEARCH", "SweepResult", "SweepSpec", "point_key"]
 
-PARAM_NAMES = ("r_T", "rho_T", "rho_A", "nu", "omega_A", "omega_D")
-# A lighter search behind assumption1_as_worded than check's default (12 shapes, not 48):
-# it costs most of a point otherwise. A point where it finds no witness says so in its note.
+PARAM_NAMES = ("r_T", "rho_T", "rho_A", "nu", "omega_A", "omega_D")  #: The sweepable parameters.
+#: A lighter search behind assumption1_as_worded than check's default (12 shapes, not 48):
+#: it costs most of a point otherwise. A point where it finds no witness says so in its note.
 SWEEP_SEARCH = {"n_shapes": 12, "n_refine": 1, "max_evals": 15, "n_verify": 2, "seed": 0}
 
 
@@ -32,6 +32,18 @@ class SweepSpec:
     """The grid: swept axes (name -> values) over fixed values of the other parameters.
 
     Parameters not named in ``axes`` or ``fixed`` take the paper's values.
+
+    Attributes
+    ----------
+    axes : tuple of (str, tuple of float)
+        Swept parameters (names of :data:`PARAM_NAMES`) and their values (the parameter's
+        unit: length, speed ratio or rad / time).
+    fixed : tuple of (str, float)
+        Parameters held at a value other than the paper's.
+    readings : tuple of str
+        Readings of r_D* evaluated per point (``head_on`` is normalized to ``head-on``).
+    checks : bool
+        Whether the assumption checks run per point.
     """
 
     axes: tuple[tuple[str, tuple[float, ...]], ...]
@@ -69,7 +81,22 @@ class SweepSpec:
 
 
 def point_key(values: dict[str, float], readings: Sequence[str], checks: bool = True) -> str:
-    """A stable file key for one grid point (its parameters, readings and checks flag)."""
+    """A stable file key for one grid point (its parameters, readings and checks flag).
+
+    Parameters
+    ----------
+    values : dict of str to float
+        The point's parameters (keys :data:`PARAM_NAMES`).
+    readings : sequence of str
+        The readings evaluated.
+    checks : bool
+        Whether the checks run.
+
+    Returns
+    -------
+    str
+        16 hex digits of the SHA-1 of the canonical JSON of the three.
+    """
     text = json.dumps({"p": {k: float(values[k]) for k in PARAM_NAMES}, "r": list(readings),
                        "c": bool(checks)}, sort_keys=True)
     return hashlib.sha1(text.encode()).hexdigest()[:16]

@@ -72,9 +72,10 @@ __all__ = [
 
 BEATEN_TOL = 1e-6
 """The word-seeded OCP beats the closed form when shorter by more than this, relative."""
-DEFAULT_INDEPENDENT = 210
-"""Cases of the independent check by default: the first 210 (every kind, both vehicle sets,
-15 cases of each kind and set)."""
+DEFAULT_INDEPENDENT = 200
+"""Cases of the independent check by default (the CLI's ``--independent``): the first 200,
+which cover every kind with both vehicle sets (the kinds in turn, the sets alternating
+every 7 cases: 14 or 15 cases of each kind and set)."""
 
 ClosedForm = Callable[[tuple, tuple, float], tuple[float, str]]
 """``closed_form(start, target, radius) -> (length, word)``: the shortest path's length and
@@ -237,6 +238,8 @@ class CaseJob:
 
 def run_case(job: CaseJob) -> Case:
     """Build case ``job.index`` and run the checks the job asks for."""
+    get_transcription("point", job.mesh)  # built once per process, outside the solve timings
+    get_transcription("pose", job.mesh)
     kind, params = case_kind(job.index)
     spec: CaseSpec = make_case_spec(job.index, kind, params,
                                     np.random.default_rng(job.seed))
@@ -293,7 +296,7 @@ def _count(name: str, value: int | None, n: int) -> int:
 
 
 def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None = None, *,
-                   independent: int | None = 0, knockout: int = 0,
+                   independent: int | None = DEFAULT_INDEPENDENT, knockout: int | None = 0,
                    n_intervals: int = DEFAULT_N, workers: int | None = 1,
                    closed_form: ClosedForm = closed_form) -> ValidationReport:
     """Compare the closed forms with the OCPs on ``n`` random cases, the kinds in turn.
@@ -311,8 +314,8 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
         Word-seeded OCP collocation mesh (default :data:`ocp.solve.DEFAULT_MESH`).
     independent : int or None
         The independent check on the first ``independent`` cases (None: all; 0: none).
-    knockout : int
-        The knock-out study on the first ``knockout`` cases (0: none).
+    knockout : int or None
+        The knock-out study on the first ``knockout`` cases (None: all; 0: none).
     n_intervals : int
         Mesh intervals N of the word-free OCP.
     workers : int or None

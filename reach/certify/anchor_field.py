@@ -78,7 +78,18 @@ class Anchors:
 
 def global_anchors(states: LatticeStates) -> Anchors:
     """The start and every state that has just entered a defender turning circle, their
-    paths polished (:func:`reach.certify.lattice.polish`), by decreasing margin."""
+    paths polished (:func:`reach.certify.lattice.polish`), by decreasing margin.
+
+    Parameters
+    ----------
+    states : LatticeStates
+        The states a lattice sweep settled (frame of the lattice).
+
+    Returns
+    -------
+    Anchors
+        The anchors' poses (length, rad), times and certified margins (time), best first.
+    """
     defender = states.defender
     inside = defender.circle_of(states.x, states.y) >= 0
     entry = inside & ~inside[np.maximum(states.parent, 0)]

@@ -257,6 +257,12 @@ def breach_search(
         Adds the ``lattice`` and ``field`` families (its paths into the target).
     n_refine : int
         Grid candidates per family refined by Nelder-Mead.
+
+    Returns
+    -------
+    BreachSearch
+        The best certified candidate of each family and overall (margin in time; > 0 proves
+        a breach), with the search's counts and wall time.
     """
     t0 = time.perf_counter()
     xi_A = tuple(float(v) for v in np.asarray(xi_A, float))
@@ -351,7 +357,24 @@ def breach_search(
 def head_on_breach(params: GameParams, r: float, lattice: GuaranteedRegion | None = None,
                    **kw) -> BreachSearch:
     """:func:`breach_search` at the head-on engagement with the defender at radius ``r``
-    (local frame: target disk of radius r_T at the origin)."""
+    (local frame: target disk of radius r_T at the origin).
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters.
+    r : float
+        Defender's distance from the target centre (length).
+    lattice : GuaranteedRegion, optional
+        G at this engagement (local frame); adds the ``lattice`` and ``field`` families.
+    **kw
+        Further options of :func:`breach_search` (grid sizes, ``n_refine``).
+
+    Returns
+    -------
+    BreachSearch
+        As :func:`breach_search`, in the head-on local frame.
+    """
     e = head_on(params, r)
     return breach_search(e.xi_A_local, e.xi_D_local, DubinsTimeField(params.nu, params.omega_A),
                          DubinsTimeField(1.0, params.omega_D), (0.0, 0.0), params.r_T,

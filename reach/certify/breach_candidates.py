@@ -80,6 +80,22 @@ def truncate_at_disk(
 
     The entry is located on samples every ``step`` (default radius_path / 50) and refined
     by bisection to 1e-13.
+
+    Parameters
+    ----------
+    path : DubinsPath
+        The path (lengths; any frame).
+    centre : array_like, shape (2,)
+        Disk centre (same frame).
+    radius : float
+        Disk radius (length).
+    step : float, optional
+        Sampling step along the path (length).
+
+    Returns
+    -------
+    DubinsPath or None
+        The path up to its first entry, None when it never enters.
     """
     c = np.asarray(centre, float)
     step = path.radius / 50 if step is None else step
@@ -116,7 +132,18 @@ def truncate_at_disk(
 
 
 def concatenate_paths(a: DubinsPath, b: DubinsPath) -> DubinsPath:
-    """``a`` followed by ``b`` (which must start where ``a`` ends; not checked)."""
+    """``a`` followed by ``b`` (which must start where ``a`` ends; not checked).
+
+    Parameters
+    ----------
+    a, b : DubinsPath
+        Paths with the same turning radius.
+
+    Returns
+    -------
+    DubinsPath
+        From ``a``'s start, the words and segment lengths of ``a`` then ``b``.
+    """
     return DubinsPath(a.start, a.radius, a.word + b.word, a.segments + b.segments)
 
 
@@ -125,7 +152,31 @@ def certified_candidate(
     field_D: DubinsTimeField, xi_D: tuple[float, float, float]
 ) -> BreachCandidate | None:
     """``path`` cut at its entry into the target disk ``target`` = (cx, cy, r) and certified
-    exactly; None when it never enters."""
+    exactly; None when it never enters.
+
+    Parameters
+    ----------
+    family : str
+        The candidate family (``point``, ``pose``, ``gate``, ``lattice``, ``field``).
+    parameters : iterable of float
+        The family's parameters (angles in rad; :class:`BreachCandidate`).
+    path : DubinsPath
+        The intruder path from its start.
+    target : ndarray, shape (3,)
+        The target disk (cx, cy, r) (lengths, frame of the path).
+    speed_A : float
+        Intruder's speed (nu; lengths per unit time).
+    field_D : DubinsTimeField
+        Defender's time field.
+    xi_D : tuple of float
+        Defender configuration (x, y, heading) at time 0, same frame.
+
+    Returns
+    -------
+    BreachCandidate or None
+        The path cut at its entry into the target with its exact certificate (margin in
+        time); None when no candidate enters the target.
+    """
     tr = truncate_at_disk(path, target[:2], target[2])
     if tr is None:
         return None
@@ -136,7 +187,29 @@ def certified_candidate(
 def lattice_candidate(region: GuaranteedRegion, target, speed_A, field_D, xi_D,
                       n_best: int) -> BreachCandidate | None:
     """The best of the ``n_best`` lattice paths with the largest running margin that enter
-    the target (at their first state inside it)."""
+    the target (at their first state inside it).
+
+    Parameters
+    ----------
+    region : GuaranteedRegion
+        The lattice (G) whose settled states give the paths.
+    target : ndarray, shape (3,)
+        The target disk (cx, cy, r) (lengths, frame of the path).
+    speed_A : float
+        Intruder's speed (nu; lengths per unit time).
+    field_D : DubinsTimeField
+        Defender's time field.
+    xi_D : tuple of float
+        Defender configuration (x, y, heading) at time 0, same frame.
+    n_best : int
+        Lattice entries, by running margin, that are certified exactly.
+
+    Returns
+    -------
+    BreachCandidate or None
+        The path cut at its entry into the target with its exact certificate (margin in
+        time); None when no candidate enters the target.
+    """
     s = region.states
     r = np.hypot(s.x - target[0], s.y - target[1])
     ins = r < target[2]
@@ -156,7 +229,31 @@ def lattice_candidate(region: GuaranteedRegion, target, speed_A, field_D, xi_D,
 def field_candidate(region: GuaranteedRegion, target, speed_A, field_D, xi_D, phi,
                     n_best: int) -> BreachCandidate | None:
     """The best anchor-field path to a point of the target circle: the ``n_best`` best of
-    the angles ``phi`` (rad), each refined by bounded Brent on the field."""
+    the angles ``phi`` (rad), each refined by bounded Brent on the field.
+
+    Parameters
+    ----------
+    region : GuaranteedRegion
+        The lattice (G) whose anchor field gives the paths.
+    target : ndarray, shape (3,)
+        The target disk (cx, cy, r) (lengths, frame of the path).
+    speed_A : float
+        Intruder's speed (nu; lengths per unit time).
+    field_D : DubinsTimeField
+        Defender's time field.
+    xi_D : tuple of float
+        Defender configuration (x, y, heading) at time 0, same frame.
+    phi : ndarray
+        Evenly spaced angles on the target circle (rad, from +x counter-clockwise).
+    n_best : int
+        Best grid angles refined and certified exactly.
+
+    Returns
+    -------
+    BreachCandidate or None
+        The path cut at its entry into the target with its exact certificate (margin in
+        time); None when no candidate enters the target.
+    """
     tc = target
     pts = np.column_stack([tc[0] + tc[2] * np.cos(phi), tc[1] + tc[2] * np.sin(phi)])
     f, _ = region.certified_margin(pts)

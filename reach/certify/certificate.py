@@ -188,7 +188,28 @@ def margin_profile(
     u: ArrayLike,
     t_offset: float = 0.0,
 ) -> NDArray[np.float64]:
-    """m(u) = t_D(x_A(u)) - (t_offset + u / speed_A) at arc lengths ``u`` (batched)."""
+    """m(u) = t_D(x_A(u)) - (t_offset + u / speed_A) at arc lengths ``u`` (batched).
+
+    Parameters
+    ----------
+    path : DubinsPath, CurvaturePath or any :class:`PathLike`
+        The intruder's path, arc-length parametrized (length units).
+    speed_A : float
+        The intruder's speed (length / time), > 0.
+    t_D_field : DubinsTimeField or compatible
+        The defender's free-heading time field.
+    xi_D : tuple of float
+        The defender's configuration at time 0 (same frame as the path).
+    u : array_like
+        Arc lengths along the path (length), any shape.
+    t_offset : float
+        The intruder's time at u = 0 (time units).
+
+    Returns
+    -------
+    ndarray
+        The margin m(u) (time), shape of ``u``; > 0 where the intruder arrives first.
+    """
     u = np.asarray(u, dtype=float)
     pts = path.at(u)[..., :2]
     tD, _ = t_D_field(xi_D, pts)

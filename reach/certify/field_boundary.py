@@ -51,7 +51,19 @@ def _bilinear(xs, ys, V):
 
 
 def cell_loops(states: LatticeStates) -> list[Loop]:
-    """Boundary of the reached cells (no anchor field): the plain lattice's answer."""
+    """Boundary of the reached cells (no anchor field): the plain lattice's answer.
+
+    Parameters
+    ----------
+    states : LatticeStates
+        The states a lattice sweep settled.
+
+    Returns
+    -------
+    list of Loop
+        Loops half-way between reached and unreached cell centres (frame of the lattice;
+        lengths), reached cells on the left.
+    """
     xs, ys, ind = _padded_nodes(states)
     V = np.where(ind, 1.0, -1.0)
     return grid_loops(_bilinear(xs, ys, V), xs, ys, values=V)
@@ -79,7 +91,20 @@ def _sign_change(V: NDArray[np.float64]) -> NDArray[np.bool_]:
 
 
 def field_loops(field: AnchorField) -> tuple[list[Loop], int]:
-    """Loops of {f >= 0} (module docstring) and the number of field evaluations spent."""
+    """Loops of {f >= 0} (module docstring) and the number of field evaluations spent.
+
+    Parameters
+    ----------
+    field : AnchorField
+        The anchor field over a lattice's settled states.
+
+    Returns
+    -------
+    loops : list of Loop
+        The boundary of G (frame of the lattice; lengths), G on the left.
+    n_eval : int
+        Field evaluations spent.
+    """
     xs, ys, ind = _padded_nodes(field.states)
     ny, nx = ind.shape
     V = np.full((ny, nx), np.nan)

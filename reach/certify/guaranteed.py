@@ -300,6 +300,12 @@ def guaranteed_region(
     max_states : int
         State budget; the result says ``truncated`` when it is reached.
 
+    Returns
+    -------
+    GuaranteedRegion
+        The anchor field over the lattice's settled states and the boundary loops of G
+        (frame of ``xi_A``, ``xi_D``; lengths).
+
     Raises
     ------
     ResolutionError
@@ -336,7 +342,25 @@ def head_on_guaranteed(
     params: GameParams, r: float, resolution: LatticeResolution = DEFAULT_RESOLUTION, **kw
 ) -> GuaranteedRegion:
     """G at the head-on engagement with the defender at radius ``r`` (local frame: target at
-    the origin, defender (r, 0, 0), intruder (r + rho_A, 0, pi))."""
+    the origin, defender (r, 0, 0), intruder (r + rho_A, 0, pi)).
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters.
+    r : float
+        Defender's distance from the target centre (length).
+    resolution : LatticeResolution
+        The lattice's resolution.
+    **kw
+        Further options of :func:`guaranteed_region` (``boundary``, ``window``,
+        ``max_states``).
+
+    Returns
+    -------
+    GuaranteedRegion
+        G in the head-on local frame.
+    """
     e = head_on(params, r)
     reg = dominance_region(params, e.xi_A_local, e.xi_D_local)
     return guaranteed_region(e.xi_A_local, e.xi_D_local, reg.field_A, reg.field_D, resolution,

@@ -9,8 +9,8 @@ counter-clockwise positive; ``radius`` is the minimum turning radius (length).
   :class:`DubinsTimeField`;
 - :mod:`~reach.dubins.given_length`: a path of exactly a given length to a pose;
 - :mod:`~reach.dubins.separation`: bounds on the distance between two moving vehicles;
-- :mod:`~reach.dubins.kernels`, :mod:`~reach.dubins.lanes`: the compiled kernels;
-  :mod:`~reach.dubins.jit`: the compiler plumbing (numba's cache).
+- :mod:`~reach.dubins.kernels`: the compiled kernels (one function per word);
+  :mod:`~reach.dubins.jit`: the compiler plumbing (numba's cache, the first-run notice).
 """
 
 from reach.exports import lazy_exports

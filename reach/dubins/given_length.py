@@ -19,6 +19,7 @@ from numpy.typing import ArrayLike
 from reach.dubins import kernels as K
 from reach.dubins.jit import compiled
 from reach.dubins.shortest import DubinsPath, path_to_pose
+from reach.params import check_positive_finite
 
 __all__ = ["LengthPathResult", "path_of_length"]
 
@@ -30,14 +31,8 @@ N_SCAN = 256  # prefix lengths sampled to bracket the exact length (bisection re
 class LengthPathResult:
     """A path of prescribed length, or why none was found.
 
-    Attributes
-    ----------
-    path : DubinsPath or None
-    error : float
-        |path.length - length| (nan when no path).
-    family : str
-        "shortest", "loiter-L", "loiter-R" or "straight", the construction that worked.
-    message : str
+    ``error`` is |path.length - length| (nan when no path); ``family`` "shortest",
+    "loiter-L", "loiter-R" or "straight", the construction that worked.
     """
 
     path: DubinsPath | None
@@ -114,8 +109,6 @@ def path_of_length(
         With ``path`` None and a message when no family gives the length (some lengths
         just above the shortest are infeasible for a Dubins vehicle).
     """
-    from reach.params import check_positive_finite
-
     radius = check_positive_finite("radius", radius)
     if not math.isfinite(length):
         raise ValueError(f"length must be finite, got {length}")

@@ -1,112 +1,82 @@
-"""numba's on-disk cache, made to notice edits to the kernels a cached function calls.
+"""Compiler plumbing: numba's on-disk cache, kept fresh across files, and a first-run notice.
 
-numba keys the freshness of a cached function on its own source file only (modification
-time and size). A kernel in one file that calls or inlines helpers from another (the lane
-kernels use ``reach.dubins.kernels``'s atan2, sincos, mod2pi; the lattice and breach kernels use
-the Dubins kernels) is loaded stale from the cache after an edit to that other file: the
-edit shows up in one module and not in its callers, until the cache is deleted.
+numba checks a cached function against its own source file only, so a kernel that inlines
+a helper from another file (the lattice, breach and guarding kernels use
+:mod:`reach.dubins.kernels`) would be loaded stale after an edit to that file. The cache
+therefore lives in a directory named after a digest of every file that defines cached
+kernels (:data:`KERNEL_SOURCES`), given to numba as ``NUMBA_CACHE_DIR`` when this module
+is imported, before numba is (every module with cached kernels imports this one first; a
+``NUMBA_CACHE_DIR`` set by the user becomes its parent). An edit to any of those files
+starts a new directory, where each kernel compiles once, on its first call.
 
-Importing this module (``reach.dubins.kernels`` does, before its first decorator, and every
-other module with cached kernels imports that one or this one first) puts a locator in
-front of numba's: for functions defined in :data:`KERNEL_SOURCES`, the freshness stamp is
-numba's own together with a digest of the contents of all those files, so an edit to any
-of them recompiles every cached kernel of the package once. Cache paths and file names
-are numba's (the inner locator's). The hook uses numba's internal list
-``CacheImpl._locator_classes`` (``_CacheImpl`` in older numba releases); where that is
-missing nothing is installed and numba's behaviour is unchanged.
+The first compilation of a kernel of the package in a process prints :data:`NOTICE` on
+stderr (numba's ``numba:compile`` event fires on compilations only, not cache loads).
 """
 
 from __future__ import annotations
 
-import functools
 import hashlib
+import os
+import sys
 import types
 from pathlib import Path
 
-import numba as nb
-from numba.core import caching
-
-_ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[2]
 KERNEL_SOURCES = (
-    "reach/dubins/kernels.py",
-    "reach/dubins/lanes.py",
-    "reach/dubins/separation.py",
-    "reach/certify/lattice.py",
-    "reach/certify/breach.py",
-    "reach/game/guarding.py",
-    "reach/dubins/given_length.py",
+    "reach/dubins/kernels.py", "reach/dubins/separation.py", "reach/dubins/given_length.py",
+    "reach/certify/lattice.py", "reach/certify/breach.py", "reach/game/guarding.py",
 )
-"""Files (relative to the project root) that define cached kernels; a test checks that
-every cached dispatcher of the packages comes from one of them."""
+"""Files (relative to the project root) that define cached kernels (a test checks it)."""
 
 
-@functools.cache
-def sources_digest() -> str:
-    """SHA-1 of the contents of :data:`KERNEL_SOURCES`, read once per process."""
+def sources_digest(root: Path = ROOT) -> str:
+    """SHA-1 of the names and contents of :data:`KERNEL_SOURCES` under ``root``."""
     h = hashlib.sha1()
     for name in KERNEL_SOURCES:
-        h.update(name.encode())
-        h.update((_ROOT / name).read_bytes())
+        h.update(name.encode() + (root / name).read_bytes())
     return h.hexdigest()
 
 
-class KernelSourcesLocator(caching._CacheLocator):
-    """numba's locator for the function (the first of the others that accepts it), with
-    :func:`sources_digest` added to its freshness stamp."""
-
-    def __init__(self, inner: caching._CacheLocator) -> None:
-        self._inner = inner
-
-    def ensure_cache_path(self):
-        return self._inner.ensure_cache_path()
-
-    def get_cache_path(self):
-        return self._inner.get_cache_path()
-
-    def get_source_stamp(self):
-        return self._inner.get_source_stamp(), sources_digest()
-
-    def get_disambiguator(self):
-        return self._inner.get_disambiguator()
-
-    @classmethod
-    def from_function(cls, py_func, py_file):
-        try:
-            rel = Path(py_file).resolve().relative_to(_ROOT).as_posix()
-        except ValueError:
-            return None
-        if rel not in KERNEL_SOURCES:
-            return None
-        for other in _locator_classes() or ():
-            if other is cls:
-                continue
-            inner = other.from_function(py_func, py_file)
-            if inner is not None:
-                return cls(inner)
-        return None
+def cache_dir(digest: str) -> Path:
+    """``numba-<digest>`` under the user's ``NUMBA_CACHE_DIR``, else under
+    ``$XDG_CACHE_HOME`` (default ~/.cache) / dubins-defense; kept if it is already that."""
+    name, user = f"numba-{digest[:16]}", os.environ.get("NUMBA_CACHE_DIR")
+    if user and Path(user).name == name:
+        return Path(user)
+    base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "dubins-defense"
+    return (Path(user) if user else base) / name
 
 
-def _locator_classes() -> list | None:
-    impl = getattr(caching, "CacheImpl", None) or getattr(caching, "_CacheImpl", None)
-    classes = getattr(impl, "_locator_classes", None)
-    return classes if isinstance(classes, list) else None
+CACHE_DIR = cache_dir(sources_digest())
+os.environ["NUMBA_CACHE_DIR"] = str(CACHE_DIR)
+
+import numba as nb  # noqa: E402  (numba reads NUMBA_CACHE_DIR when imported)
+from numba.core import event  # noqa: E402
+
+if nb.config.CACHE_DIR != str(CACHE_DIR):  # numba was imported before this module
+    nb.config.CACHE_DIR = str(CACHE_DIR)
+
+NOTICE = "dubins-defense: compiling kernels, once: about 10 s"
+"""The first-run line (the estimate: the kernels of one command on the 2-core machine)."""
 
 
-def install() -> bool:
-    """Put :class:`KernelSourcesLocator` first among numba's locators (idempotent).
+class FirstCompileNotice(event.Listener):
+    """Prints :data:`NOTICE` on stderr when the first kernel of the package compiles."""
 
-    Returns whether it is installed.
-    """
-    classes = _locator_classes()
-    if classes is None:
-        return False
-    if KernelSourcesLocator not in classes:
-        classes.insert(0, KernelSourcesLocator)
-    return True
+    printed = False
+
+    def on_start(self, ev: event.Event) -> None:
+        func = getattr(ev.data["dispatcher"], "py_func", None)
+        if not self.printed and func is not None and Path(
+                func.__code__.co_filename).resolve().is_relative_to(ROOT):
+            FirstCompileNotice.printed = True
+            print(NOTICE, file=sys.stderr, flush=True)
+
+    def on_end(self, ev: event.Event) -> None:
+        pass
 
 
-INSTALLED = install()
-
+event.register("numba:compile", FirstCompileNotice())
 
 compiled = nb.njit(cache=True, fastmath=False, nogil=True)
 """The decorator of every cached kernel: nopython, on-disk cache, no GIL."""
@@ -114,20 +84,15 @@ compiled = nb.njit(cache=True, fastmath=False, nogil=True)
 compiled_inline = nb.njit(cache=True, fastmath=False, nogil=True, inline="always")
 """As :data:`compiled`, inlined into each caller at numba-IR level."""
 
-
-# Each batch loop is compiled twice: serial for small batches (a parallel launch costs
-# milliseconds when the other core is busy) and parallel for large ones.
 PARALLEL_MIN = 20000
+"""Rows from which a batch runs its parallel variant (a parallel launch costs milliseconds
+when the other core is busy)."""
 
 
 def variant(body, suffix: str):
-    """A copy of ``body`` under its own qualified name.
-
-    numba's on-disk cache keys entries by qualified name, source line and signature, not
-    by compile flags: a serial and a parallel compilation of the same function share one
-    cache entry, and whichever was cached first is loaded for both. Distinct names keep
-    the two variants apart.
-    """
+    """A copy of ``body`` under its own qualified name: numba's cache keys an entry by
+    qualified name, line and signature, not by compile flags, so a serial and a parallel
+    compilation of one function would otherwise share an entry."""
     f = types.FunctionType(body.__code__, body.__globals__, body.__name__ + suffix,
                            body.__defaults__, body.__closure__)
     f.__qualname__ = body.__qualname__ + suffix

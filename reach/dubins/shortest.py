@@ -5,9 +5,7 @@ counter-clockwise positive. ``radius`` is the minimum turning radius R = v / ome
 lengths are in the same unit, and time = length / speed.
 
 The batched functions broadcast their arguments (NumPy rules over the leading axes) and run
-compiled kernels (:mod:`reach.dubins.lanes` for lengths and free-heading paths, vectorized;
-:mod:`reach.dubins.kernels` for full paths to poses and the cases the lanes hand back; both
-give the same numbers bit for bit); the ``path_*`` functions return one
+the compiled kernels of :mod:`reach.dubins.kernels`; the ``path_*`` functions return one
 :class:`DubinsPath` that can be sampled exactly.
 
 Scale: the kernels work in turning radii, and their tolerances (``ANGLE_SNAP``,
@@ -29,23 +27,12 @@ from numpy.typing import ArrayLike, NDArray
 
 from reach.dubins import kernels as K
 from reach.dubins.kernels import ANGLE_SNAP, CLIP_TOL, POINT_WORDS, POSE_WORDS
-from reach.dubins.lanes import point_lanes, pose_length_lanes
 from reach.params import check_positive_finite
 
 __all__ = [
-    "ANGLE_SNAP",
-    "CLIP_TOL",
-    "POINT_WORDS",
-    "POSE_WORDS",
-    "DubinsPath",
-    "length_to_point",
-    "length_to_pose",
-    "path_to_point",
-    "path_to_pose",
-    "solve_to_point",
-    "solve_to_pose",
-    "time_to_point",
-    "time_to_pose",
+    "ANGLE_SNAP", "CLIP_TOL", "POINT_WORDS", "POSE_WORDS", "DubinsPath", "length_to_point",
+    "length_to_pose", "path_to_point", "path_to_pose", "solve_to_point", "solve_to_pose",
+    "time_to_point", "time_to_pose",
 ]
 
 
@@ -117,17 +104,12 @@ def length_to_pose(start: ArrayLike, goal: ArrayLike, radius: ArrayLike) -> NDAr
     Returns
     -------
     ndarray, shape (...)
-        Length of the shortest of the six words LSL, LSR, RSL, RSR, RLR, LRL.
-
-    Raises
-    ------
-    ValueError
-        For bad shapes or values, and for a goal so many turning radii away (~1e154) that
-        the closed forms overflow.
+        Length of the shortest of the six words LSL, LSR, RSL, RSR, RLR, LRL. ValueError
+        for bad shapes or values, and for a goal ~1e154 turning radii away or more.
     """
     s, g, r, shape = _broadcast(start, goal, radius, 3)
     out = np.empty(len(r))
-    pose_length_lanes(s, g, r, out)
+    K.pose_length_batch(s, g, r, out)
     _refuse_overflow(out, s, g, r, "goal")
     return out.reshape(shape)
 
@@ -174,7 +156,7 @@ def solve_to_point(start: ArrayLike, point: ArrayLike, radius: ArrayLike) -> Poi
     s, g, r, shape = _broadcast(start, point, radius, 2)
     n = len(r)
     L, h, w, seg = np.empty(n), np.empty(n), np.empty(n, np.int64), np.empty((n, 2))
-    point_lanes(s, g, r, L, h, w, seg)
+    K.point_batch(s, g, r, L, h, w, seg)
     _refuse_overflow(L, s, g, r, "point")
     return PointSolution(
         L.reshape(shape), h.reshape(shape), w.reshape(shape), seg.reshape(shape + (2,))
@@ -231,17 +213,7 @@ def time_to_point(
 # --------------------------------------------------------------------------- path objects
 
 
-def _integrate(x, y, psi, kind, s, radius):
-    """State after moving ``s`` (length, array) along one segment of ``kind`` in L/S/R."""
-    if kind == "S":
-        return x + s * np.cos(psi), y + s * np.sin(psi), psi + 0.0 * s
-    k = 1.0 if kind == "L" else -1.0
-    psi1 = psi + k * s / radius
-    return (
-        x + k * radius * (np.sin(psi1) - np.sin(psi)),
-        y - k * radius * (np.cos(psi1) - np.cos(psi)),
-        psi1,
-    )
+_KIND = {"L": 1, "R": -1, "S": 0}
 
 
 @dataclass(frozen=True)
@@ -273,20 +245,11 @@ class DubinsPath:
         return self.length / speed
 
     @cached_property
-    def _knots(self):
-        x, y, psi = self.start
-        knots = [(0.0, x, y, psi)]
-        acc = 0.0
-        for kind, seg in zip(self.word, self.segments, strict=True):
-            x, y, psi = (float(v) for v in _integrate(x, y, psi, kind, seg, self.radius))
-            acc += seg
-            knots.append((acc, x, y, psi))
-        return knots
-
-    @property
     def end(self) -> tuple[float, float, float]:
-        """End configuration (heading wrapped to [-pi, pi))."""
-        _, x, y, psi = self._knots[-1]
+        """End configuration (heading wrapped to [-pi, pi)), by exact segment integration."""
+        x, y, psi = self.start
+        for kind, seg in zip(self.word, self.segments, strict=True):
+            x, y, psi = K.advance(x, y, psi, _KIND[kind], seg, self.radius)
         return (x, y, float(K.wrap_pi(psi)))
 
     def at(self, s: ArrayLike) -> NDArray[np.float64]:
@@ -303,7 +266,7 @@ class DubinsPath:
 
     @cached_property
     def _kinds(self) -> NDArray[np.int64]:
-        return np.array([{"L": 1, "R": -1, "S": 0}[c] for c in self.word], dtype=np.int64)
+        return np.array([_KIND[c] for c in self.word], dtype=np.int64)
 
     @cached_property
     def _segs(self) -> NDArray[np.float64]:
@@ -354,21 +317,12 @@ def _one_radius(radius) -> float:
     return float(_radius_array(r))
 
 
-def _check_scale(start: ArrayLike, target: ArrayLike, radius: float) -> None:
-    """Refuse a goal too many turning radii away (squares of it overflow in the kernels)."""
-    if isinstance(start, tuple) and isinstance(target, tuple):  # validated floats
-        ratio = math.hypot(target[0] - start[0], target[1] - start[1]) / float(radius)
-        if ratio < MAX_RADII:
-            return
-    s = np.asarray(start, float).reshape(-1)
-    t = np.asarray(target, float).reshape(-1)
-    if s.size < 2 or t.size < 2 or not (np.all(np.isfinite(s)) and np.all(np.isfinite(t))):
-        return  # the shape / finiteness checks in the solver report it
-    with np.errstate(over="ignore", invalid="ignore"):
-        ratio = float(np.hypot(t[0] - s[0], t[1] - s[1])) / float(radius)
-    if not ratio < MAX_RADII:  # also inf and nan
+def _check_scale(start: tuple, target: tuple, radius: float) -> None:
+    """Refuse a target too many turning radii away (squares of it overflow in the kernels)."""
+    ratio = math.hypot(target[0] - start[0], target[1] - start[1]) / radius
+    if not ratio < MAX_RADII:  # also inf
         raise ValueError(
-            f"the goal is {ratio:.3g} turning radii from the start (radius {float(radius):.3g}); "
+            f"the goal is {ratio:.3g} turning radii from the start (radius {radius:.3g}); "
             f"the closed forms represent at most {MAX_RADII:.0e}: rescale the problem"
         )
 

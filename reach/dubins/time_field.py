@@ -24,17 +24,8 @@ __all__ = ["DubinsTimeField", "TimeField"]
 
 @runtime_checkable
 class TimeField(Protocol):
-    """What a time field provides (frame: global; lengths, times, radians).
-
-    Attributes
-    ----------
-    speed : float
-        Constant forward speed (length / time).
-    turn_rate : float
-        Turn-rate bound (rad / time).
-    radius : float
-        Minimum turning radius speed / turn_rate (length).
-    """
+    """What a time field provides (frame: global; lengths, times, radians): ``speed``
+    (length / time), ``turn_rate`` (rad / time) and ``radius`` = speed / turn_rate."""
 
     speed: float
     turn_rate: float
@@ -42,11 +33,9 @@ class TimeField(Protocol):
     @property
     def radius(self) -> float: ...
 
-    def __call__(
-        self, start: ArrayLike, points: ArrayLike
-    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """Minimum times to ``points`` (..., 2), free final heading, and the arrival
-        headings (rad)."""
+    def __call__(self, start: ArrayLike,
+                 points: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Minimum times to ``points`` (..., 2), heading free, and the arrival headings."""
         ...
 
     def to_pose(self, start: ArrayLike, goals: ArrayLike) -> NDArray[np.float64]:

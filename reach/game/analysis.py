@@ -53,7 +53,18 @@ class Analysis:
 
 def base_boundary(params: GameParams) -> DominanceBoundary:
     """C at the head-on configuration with r = 0 (local frame). C at radius r is this set
-    translated by (r, 0), so one boundary serves every reading."""
+    translated by (r, 0), so one boundary serves every reading.
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters.
+
+    Returns
+    -------
+    DominanceBoundary
+        The boundary loops of C(0) in the head-on local frame (lengths).
+    """
     return head_on(params, 0.0).region("local").boundary()
 
 
@@ -69,6 +80,12 @@ def analyze_reading(
         ``pointwise`` or ``head-on``.
     base : DominanceBoundary, optional
         :func:`base_boundary` of ``params``, computed when not given.
+
+    Returns
+    -------
+    ReadingResult
+        r_D*, t_A*, the capture point, guarding arcs, p1*, p2* and the chain for the
+        reading (:meth:`ReadingResult.undefined` when r_D* is undefined).
     """
     reading = normalize_reading(reading)
     notes = []

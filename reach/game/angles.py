@@ -15,5 +15,16 @@ TWO_PI = 2.0 * math.pi
 
 def wrap_angles(a: ArrayLike) -> NDArray[np.float64]:
     """``a`` (rad, any shape) reduced to [-pi, pi) elementwise (a numpy scalar for a
-    scalar)."""
+    scalar).
+
+    Parameters
+    ----------
+    a : array_like
+        Angles (rad), any shape.
+
+    Returns
+    -------
+    ndarray
+        The angles wrapped to [-pi, pi) (rad), same shape as ``a``.
+    """
     return np.mod(a + math.pi, TWO_PI) - math.pi

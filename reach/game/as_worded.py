@@ -222,7 +222,21 @@ def _verify(params: GameParams, a, d, o) -> Witness:
 
 
 def as_worded_check(params: GameParams, opts: SearchOptions) -> Check:
-    """The check ``assumption1_as_worded`` (module docstring)."""
+    """The check ``assumption1_as_worded`` (module docstring).
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters.
+    opts : SearchOptions
+        Effort and seed of the seeded search over relative configurations.
+
+    Returns
+    -------
+    Check
+        lhs = the best worst margin found (length), rhs = 0; ``holds`` when a verified
+        configuration meets both conditions (no witness is evidence, not proof, of none).
+    """
     name = "assumption1_as_worded"
     sob = qmc.Halton(2, scramble=True, seed=opts.seed)
     u = sob.random(opts.n_shapes)

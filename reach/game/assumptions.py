@@ -51,6 +51,10 @@ capture candidate (a superset of the minimizers, so conservative). When p1* = 0 
 ever happens and these checks are flagged moot in their notes. A check that cannot be
 evaluated (r_D* undefined, no capture point, a region the grid cannot resolve) has
 ``holds = None`` and says why.
+
+Why this module is long: the checks above are one report and share its helpers; the
+definition of every check (this docstring) and the numpydoc sections of the public helpers
+take about a quarter of the lines.
 """
 
 from __future__ import annotations
@@ -81,7 +85,7 @@ __all__ = [
     "return_time",
 ]
 
-TOUCH_TOL = 1e-7  # relative (to r_T + rho_T) tolerance for "C touches the target circle"
+TOUCH_TOL = 1e-7  #: relative (to r_T + rho_T) tolerance for "C touches the target circle"
 
 
 @dataclass(frozen=True)
@@ -132,7 +136,22 @@ class AssumptionReport:
 
 
 def assumption2_sides(params: GameParams) -> tuple[float | None, float, float | None]:
-    """(lhs, rhs, m) of Assumption 2 exactly as printed; lhs, m None when rho_hat^2 = 1."""
+    """(lhs, rhs, m) of Assumption 2 exactly as printed; lhs, m None when rho_hat^2 = 1.
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters.
+
+    Returns
+    -------
+    lhs : float or None
+        rho_hat + (pi + atan m) / omega_D (time, as printed); None when rho_hat^2 = 1.
+    rhs : float
+        rho_T / nu (time).
+    m : float or None
+        2 rho_hat omega_D / (rho_hat^2 - 1); None when rho_hat^2 = 1.
+    """
     rh = rho_hat(params)
     denom = rh * rh - 1.0
     rhs = params.rho_T / params.nu
@@ -143,7 +162,21 @@ def assumption2_sides(params: GameParams) -> tuple[float | None, float, float | 
 
 
 def return_time(params: GameParams, xi_D) -> NDArray[np.float64]:
-    """Free-heading Dubins time from ``xi_D`` (..., 3) to the target centre (time)."""
+    """Free-heading Dubins time from ``xi_D`` (..., 3) to the target centre (time).
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters (the defender's turn rate omega_D; speed 1).
+    xi_D : array_like, shape (..., 3)
+        Defender states (x, y, heading): lengths, heading in radians from +x
+        counter-clockwise; the target centre is the origin.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        Shortest Dubins time to reach the origin with a free final heading (time).
+    """
     t, _ = time_to_point(np.asarray(xi_D, float), (0.0, 0.0), 1.0, params.omega_D)
     return t
 
@@ -192,7 +225,19 @@ def _assumption1_head_on(params: GameParams, rr: ReadingResult | None, slug: str
 
 
 def assumption2_check(params: GameParams) -> Check:
-    """The check ``assumption2_as_stated`` (module docstring)."""
+    """The check ``assumption2_as_stated`` (module docstring).
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters.
+
+    Returns
+    -------
+    Check
+        lhs, rhs of Assumption 2 as printed (time), ``holds = lhs <= rhs``; ``holds`` is None
+        when rho_hat^2 = 1 makes m infinite. The note gives the dimensionally consistent form.
+    """
     lhs, rhs, m = assumption2_sides(params)
     rh = rho_hat(params)
     RD = params.R_D

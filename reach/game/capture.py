@@ -105,6 +105,11 @@ def capture_point(
         Boundary of C at the engagement (local frame); computed when not given.
     tol : float
         Tolerance of the boundary refinement (length along the boundary).
+
+    Returns
+    -------
+    CapturePoint
+        The capture point x_cap (local frame), its radius, angle and guarding measure.
     """
     if boundary is None:
         boundary = head_on(params, r_D).region("local").boundary()

@@ -76,6 +76,19 @@ def run_chain(u: NDArray[np.float64], p1: float, p2: float) -> NDArray[np.bool_]
     the identity or the negation. The outcome of game ``i`` is then the value of the last
     constant map at or before ``i`` (0, the start state, if none) flipped once per negation
     since it -- a forward fill and a cumulative sum, with no loop over games.
+
+    Parameters
+    ----------
+    u : ndarray of float, shape (n_trials, n_games)
+        Uniform draws in [0, 1), one per game.
+    p1, p2 : float
+        Capture probabilities with the defender in ``S1`` (target centre) and in ``S2``
+        (capture circle); not validated here.
+
+    Returns
+    -------
+    ndarray of bool, shape (n_trials, n_games)
+        ``True`` where the intruder of that game is captured.
     """
     a = u < p1  # outcome if the defender starts the game in S1
     b = u < p2  # outcome if it starts in S2
@@ -98,6 +111,18 @@ def outcomes_from_uniforms(u: NDArray[np.float64], p1: float, p2: float) -> NDAr
     """Capture outcomes (trials x games) of the game process driven by uniforms ``u`` in [0, 1).
 
     Game ``i`` captures iff ``u[:, i] < p_s``, ``s`` the state before it (``S1`` first).
+
+    Parameters
+    ----------
+    u : array_like of float, shape (n_trials, n_games) or (n_games,)
+        Uniform draws in [0, 1); a 1-D array is one trial.
+    p1, p2 : float
+        Capture probabilities in ``S1`` and ``S2``, each checked to lie in [0, 1].
+
+    Returns
+    -------
+    ndarray of bool, shape (n_trials, n_games)
+        ``True`` where the intruder of that game is captured.
     """
     u = np.atleast_2d(np.asarray(u, dtype=float))
     return run_chain(u, check_probability("p1", p1), check_probability("p2", p2))

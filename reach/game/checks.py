@@ -98,12 +98,38 @@ class Check:
 
 
 def undefined_check(name: str, kind: str, why: str) -> Check:
-    """A check of ``kind`` (a key of :data:`DEPENDS`) that cannot be evaluated, and why."""
+    """A check of ``kind`` (a key of :data:`DEPENDS`) that cannot be evaluated, and why.
+
+    Parameters
+    ----------
+    name : str
+        The check's name.
+    kind : str
+        A key of :data:`DEPENDS` (which later results rest on the check).
+    why : str
+        Why the check cannot be evaluated (put in the note after ``undefined:``).
+
+    Returns
+    -------
+    Check
+        ``holds``, ``lhs``, ``rhs`` and ``margin`` all None.
+    """
     return Check(name=name, holds=None, lhs=None, rhs=None, margin=None,
                  note=f"undefined: {why}", depends_on=DEPENDS[kind])
 
 
 def rho_hat(params: GameParams) -> float:
     """r_T + rho_T - rho_A (length): the largest radius from which a defender cannot be
-    sensed by an intruder on the TSR boundary circle."""
+    sensed by an intruder on the TSR boundary circle.
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters.
+
+    Returns
+    -------
+    float
+        rho_hat (length).
+    """
     return params.r_T + params.rho_T - params.rho_A

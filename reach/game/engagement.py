@@ -70,8 +70,25 @@ def engagement_radius(
 ) -> EngagementRadius:
     """r_D* under ``reading`` (see the module docstring).
 
-    ``boundary``, for the pointwise reading, is the boundary of C at the head-on
-    configuration with r = 0 (local frame); it is computed when not given.
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters.
+    reading : str
+        ``pointwise`` or ``head-on`` (:mod:`reach.game.readings`).
+    boundary : DominanceBoundary, optional
+        For the pointwise reading, the boundary of C at the head-on configuration with r = 0
+        (local frame); computed when not given. Unused by the head-on reading.
+
+    Returns
+    -------
+    EngagementRadius
+        r_D* (length) and t_A* (time), None when undefined, with the evidence for it.
+
+    Raises
+    ------
+    ValueError
+        For ``guaranteed`` or a name that is not a reading.
     """
     reading = normalize_reading(reading)
     if reading == HEAD_ON:

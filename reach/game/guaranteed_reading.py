@@ -126,6 +126,15 @@ def analyze_guaranteed(
     Note that at this r_D* C still meets the target (r_D* < pointwise r_D*): the capture
     point answers "where would the meeting be", not "can the intruder be kept out".
 
+    Parameters
+    ----------
+    params : GameParams, optional
+        Default: the paper's simulation values.
+    resolution : LatticeResolution
+        Resolution of the lattice breach search behind G.
+    region : GuaranteedRegion, optional
+        G at the head-on configuration with r = 0 (local frame); computed when not given.
+
     Returns
     -------
     reach.game.analysis.ReadingResult

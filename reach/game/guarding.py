@@ -31,7 +31,30 @@ TWO_PI = 2.0 * math.pi
 def engagement_time(
     xi_D: ArrayLike, phi: ArrayLike, r_D: float, omega_D: float, speed: float = 1.0
 ) -> NDArray[np.float64]:
-    """tau(xi_D, phi): minimum time to the engagement pose at angle(s) ``phi`` (time)."""
+    """tau(xi_D, phi): minimum time to the engagement pose at angle(s) ``phi`` (time).
+
+    The engagement pose at ``phi`` is the point r_D (cos phi, sin phi) with heading phi
+    (radially outward); global frame, target at the origin.
+
+    Parameters
+    ----------
+    xi_D : array_like, shape (..., 3)
+        Defender (x, y, heading): lengths, heading in radians from +x counter-clockwise.
+    phi : array_like
+        Arrival angle(s) of the engagement point (rad).
+    r_D : float
+        Engagement radius (length).
+    omega_D : float
+        Defender's turn-rate bound (rad / time).
+    speed : float
+        Defender's speed (1 in the paper).
+
+    Returns
+    -------
+    ndarray
+        Shortest Dubins time to each engagement pose (time), broadcast over ``xi_D`` and
+        ``phi``.
+    """
     phi = np.asarray(phi, dtype=float)
     goals = np.stack([r_D * np.cos(phi), r_D * np.sin(phi), phi], axis=-1)
     return length_to_pose(np.asarray(xi_D, float), goals, speed / omega_D) / speed
@@ -126,6 +149,12 @@ def guarding_arc(
         2 pi / n_grid can be missed.
     tol : float
         Bisection tolerance on the ends (rad).
+
+    Returns
+    -------
+    GuardingArc
+        The arrival angles whose engagement pose the defender reaches within t_A, as
+        disjoint intervals (rad), and their fraction of the circle.
     """
     xi = tuple(float(v) for v in np.asarray(xi_D, dtype=float))
     if len(xi) != 3 or not all(math.isfinite(v) for v in xi):

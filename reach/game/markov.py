@@ -63,8 +63,9 @@ from reach.params import check_probability
 
 __all__ = ["INDEXINGS", "Indexing", "TwoStateChain"]
 
+#: How the Lemma's sum is indexed: ``start-of-game`` (correct) or ``paper`` (as printed).
 Indexing = Literal["start-of-game", "paper"]
-INDEXINGS: tuple[str, ...] = ("start-of-game", "paper")
+INDEXINGS: tuple[str, ...] = ("start-of-game", "paper")  #: The values of :data:`Indexing`.
 
 # Below this value of n * d the closed form of H_n loses digits to cancellation; a short
 # alternating binomial series is used instead (its terms shrink by a factor < n d / 3).

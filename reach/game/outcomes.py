@@ -54,10 +54,10 @@ __all__ = [
     "outcome_examples",
 ]
 
-BREACH_ONLY = "breach only"
-ESCAPE_ONLY = "escape only"
-CAPTURE_ONLY = "capture only"
-BREACH_OR_ESCAPE = "breach or escape"
+BREACH_ONLY = "breach only"  #: A breach is possible, an escape is not.
+ESCAPE_ONLY = "escape only"  #: An escape is possible, a breach is not.
+CAPTURE_ONLY = "capture only"  #: Neither a breach nor an escape is possible.
+BREACH_OR_ESCAPE = "breach or escape"  #: Both a breach and an escape are possible.
 OUTCOMES: tuple[str, ...] = (BREACH_ONLY, ESCAPE_ONLY, CAPTURE_ONLY, BREACH_OR_ESCAPE)
 """The four outcomes, in the order the paper shows them."""
 
@@ -220,6 +220,11 @@ def classify_outcomes(params: GameParams, reading: str, base: DominanceBoundary,
         C(0) for ``params`` (local frame), e.g. :func:`reach.game.analysis.base_boundary`.
     radii : array_like of float
         Engagement radii r (length), increasing.
+
+    Returns
+    -------
+    OutcomeScan
+        Whether a breach and an escape are possible at each radius.
 
     Raises
     ------

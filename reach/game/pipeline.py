@@ -27,7 +27,26 @@ def reading_from_radius(
 ) -> ReadingResult:
     """The rest of the pipeline once a reading has fixed r_D* (``rad``, defined): the
     capture point on ``boundary`` (C at the engagement, local frame), the guarding arcs,
-    p1*, p2* and the chain."""
+    p1*, p2* and the chain.
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters.
+    reading : str
+        The reading's name (:mod:`reach.game.readings`).
+    rad : EngagementRadius
+        The reading's r_D* and t_A* (defined, not None).
+    boundary : DominanceBoundary
+        C at the engagement radius r_D*, head-on local frame (lengths).
+    notes : list of str, optional
+        Notes gathered so far; the pipeline's own are appended.
+
+    Returns
+    -------
+    ReadingResult
+        The reading's full result; p2* and the chain are None when no capture point exists.
+    """
     notes = list(notes or [])
     r_D, t_A = rad.r_D, rad.t_A
     cap = capture_point(params, r_D, t_A, boundary=boundary)

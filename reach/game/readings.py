@@ -26,9 +26,9 @@ __all__ = [
     "resolve_readings",
 ]
 
-POINTWISE = "pointwise"
-HEAD_ON = "head-on"
-GUARANTEED = "guaranteed"
+POINTWISE = "pointwise"  #: r_D* over the whole dominance region C, exact Dubins times.
+HEAD_ON = "head-on"  #: r_D* keeping only the straight head-on meeting point off the target.
+GUARANTEED = "guaranteed"  #: Smallest radius with no certified breach (beyond the paper).
 
 READINGS: tuple[str, ...] = (POINTWISE, HEAD_ON, GUARANTEED)
 """Every reading of r_D*, in the order results are reported."""
@@ -45,6 +45,16 @@ _ALIASES = {"head_on": HEAD_ON}
 def normalize_reading(name: str) -> str:
     """The registry's spelling of one reading (``head_on`` is accepted as ``head-on``).
 
+    Parameters
+    ----------
+    name : str
+        A reading's name or alias.
+
+    Returns
+    -------
+    str
+        One of :data:`READINGS`.
+
     Raises
     ------
     ValueError
@@ -58,6 +68,16 @@ def normalize_reading(name: str) -> str:
 
 def resolve_readings(name: str) -> tuple[str, ...]:
     """The readings a name stands for: one reading, or a group (``both``, ``all``).
+
+    Parameters
+    ----------
+    name : str
+        A reading (or alias) or a group name of :data:`READING_GROUPS`.
+
+    Returns
+    -------
+    tuple of str
+        The readings, in the order of :data:`READINGS`.
 
     Raises
     ------
@@ -76,5 +96,16 @@ def resolve_readings(name: str) -> tuple[str, ...]:
 
 def reading_slug(reading: str) -> str:
     """The reading's name as an identifier, as in the names of the assumption checks
-    (``head-on`` -> ``head_on``)."""
+    (``head-on`` -> ``head_on``).
+
+    Parameters
+    ----------
+    reading : str
+        A reading of :data:`READINGS`.
+
+    Returns
+    -------
+    str
+        ``reading`` with ``-`` replaced by ``_``.
+    """
     return reading.replace("-", "_")

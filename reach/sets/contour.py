@@ -60,6 +60,22 @@ def bisect_segments(
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Bisect each segment [inside_k, outside_k] (f >= 0 at the first end, < 0 at the second)
     down to length ``tol`` (absolute); returns the final points (on the inside) and |f| there.
+
+    Parameters
+    ----------
+    f : callable
+        The field, (..., 2) points -> (...) values; the set is {f >= 0}.
+    inside, outside : ndarray, shape (n, 2)
+        Segment ends with f >= 0 and f < 0, in the field's frame and units.
+    tol : float
+        Final segment length (length, absolute).
+
+    Returns
+    -------
+    points : ndarray, shape (n, 2)
+        The final inside ends, within ``tol`` of the sign change.
+    residual : ndarray, shape (n,)
+        min(|f|) over the two final ends: ~0 on a level curve, large across a jump of f.
     """
     a = np.array(inside, dtype=float)
     b = np.array(outside, dtype=float)
@@ -86,7 +102,27 @@ def grid_loops(
 
     The grid must enclose the set (its outer rows and columns outside, f < 0); a set
     thinner than the grid spacing can be missed, so choose the spacing accordingly.
-    ``values``, if given, is f on the grid, shape (len(ys), len(xs)).
+    Parameters
+    ----------
+    f : callable
+        The field, (..., 2) points -> (...) values; the set is {f >= 0}.
+    xs, ys : ndarray
+        Increasing grid coordinates, in the field's frame and units.
+    values : ndarray, shape (len(ys), len(xs)), optional
+        f on the grid, when already computed.
+    tol : float
+        Bisection tolerance on each vertex (length).
+
+    Returns
+    -------
+    list of Loop
+        The boundary loops, set on the left (outer loops counter-clockwise, holes
+        clockwise); empty for an empty set.
+
+    Raises
+    ------
+    ValueError
+        When the set touches the grid border.
     """
     X, Y = np.meshgrid(xs, ys)
     F = f(np.stack([X, Y], axis=-1)) if values is None else values

@@ -35,7 +35,7 @@ __all__ = [
     "dominance_region",
 ]
 
-MAX_GRID_POINTS = 4_000_000  # largest fine grid _boundary builds (about 0.5 GB peak)
+MAX_GRID_POINTS = 4_000_000  #: largest fine grid _boundary builds (about 0.5 GB peak)
 
 
 class ResolutionError(RuntimeError):
@@ -117,7 +117,22 @@ class DominanceRegion:
 def dominance_region(
     params: GameParams, xi_A: ArrayLike, xi_D: ArrayLike
 ) -> DominanceRegion:
-    """C for the game's intruder (speed nu, rate omega_A) and defender (speed 1, omega_D)."""
+    """C for the game's intruder (speed nu, rate omega_A) and defender (speed 1, omega_D).
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters.
+    xi_A, xi_D : array_like, shape (3,)
+        Intruder and defender configurations (x, y, heading): lengths, heading in radians
+        from +x counter-clockwise, in any one frame (global or head-on local).
+
+    Returns
+    -------
+    DominanceRegion
+        C = {x : t_A(x) <= t_D(x)} with closed-form Dubins time fields, in the frame of
+        ``xi_A`` and ``xi_D``.
+    """
     return DominanceRegion(
         tuple(float(v) for v in np.asarray(xi_A, float)),
         tuple(float(v) for v in np.asarray(xi_D, float)),

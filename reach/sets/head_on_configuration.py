@@ -22,13 +22,37 @@ __all__ = ["HeadOnEngagement", "head_on", "r_max", "time_to_engagement"]
 
 def r_max(params: GameParams) -> float:
     """Largest engagement radius r_T + rho_T - rho_A (length): the intruder senses the
-    defender as soon as it appears on the TSR boundary."""
+    defender as soon as it appears on the TSR boundary.
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters.
+
+    Returns
+    -------
+    float
+        r_max (length).
+    """
     return params.r_T + params.rho_T - params.rho_A
 
 
 def time_to_engagement(params: GameParams, r: float) -> float:
     """Intruder's time from its appearance to the head-on engagement at radius ``r``,
-    (r_T + rho_T - rho_A - r) / nu (time)."""
+    (r_T + rho_T - rho_A - r) / nu (time).
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters.
+    r : float
+        Engagement radius: the defender's distance from the target centre (length).
+
+    Returns
+    -------
+    float
+        t_A (time, with the defender's speed 1).
+    """
     return (params.r_T + params.rho_T - params.rho_A - r) / params.nu
 
 
@@ -88,5 +112,21 @@ class HeadOnEngagement:
 
 def head_on(params: GameParams, r: float, phi: float = 0.0) -> HeadOnEngagement:
     """The head-on engagement with the defender at radius ``r`` (length) on the ray at
-    ``phi`` (rad)."""
+    ``phi`` (rad).
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters.
+    r : float
+        Defender's distance from the target centre (length).
+    phi : float
+        Arrival angle of the intruder (rad, global frame, from +x counter-clockwise).
+
+    Returns
+    -------
+    HeadOnEngagement
+        The configuration: defender at (r, 0) heading 0 and intruder at (r + rho_A, 0)
+        heading pi in the local frame (target at the origin), rotated by ``phi`` globally.
+    """
     return HeadOnEngagement(params, float(r), float(phi))

@@ -116,6 +116,11 @@ def cut_horns(region, loops: list[Loop], spacing: float) -> list[Loop]:
         From :func:`reach.sets.contour.grid_loops` on ``region.margin``: C on the left.
     spacing : float
         Their grid spacing (length): the width from which the edges are bracketed.
+
+    Returns
+    -------
+    list of Loop
+        The boundary loops with the horns cut in (frame of ``region``), C on the left.
     """
     for xi in (region.xi_D, region.xi_A):
         tip = np.asarray(xi[:2], dtype=float)

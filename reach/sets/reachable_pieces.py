@@ -86,7 +86,22 @@ def _arc(phi, L):
 
 
 def piece_length(word, p0, p1, L):
-    """Exact arc length of an upper-half piece from p0 to p1 (unit radius)."""
+    """Exact arc length of an upper-half piece from p0 to p1 (unit radius).
+
+    Parameters
+    ----------
+    word : str
+        ``"LS"``, ``"RL"`` or ``"L"`` (an upper-half piece).
+    p0, p1 : float
+        The piece's parameter at its first and last point (rad; module docstring).
+    L : float
+        Normalised path length omega T (rad, unit turning radius).
+
+    Returns
+    -------
+    float
+        The arc length (in turning radii: multiply by R for a length).
+    """
     if word == "LS":  # speed L - a
         return abs(0.5 * ((L - p0) ** 2 - (L - p1) ** 2))
     if word == "RL":  # speed 4 sin((L - a) / 2), second arc L - a in (pi, 2 pi)
@@ -95,7 +110,24 @@ def piece_length(word, p0, p1, L):
 
 
 def piece_parameter(word, p0, p1, L, sigma):
-    """Parameter at arc length ``sigma`` from the piece's first point (towards p1)."""
+    """Parameter at arc length ``sigma`` from the piece's first point (towards p1).
+
+    Parameters
+    ----------
+    word : str
+        ``"LS"``, ``"RL"`` or ``"L"`` (an upper-half piece).
+    p0, p1 : float
+        The piece's parameter at its first and last point (rad; module docstring).
+    L : float
+        Normalised path length omega T (rad, unit turning radius).
+    sigma : float or ndarray
+        Arc length from the point at p0 (unit radius), in [0, :func:`piece_length`].
+
+    Returns
+    -------
+    float or ndarray
+        The parameter (rad) at ``sigma``, same shape as ``sigma``.
+    """
     sgn = math.copysign(1.0, p1 - p0)
     if word == "LS":
         return L - np.sqrt(np.maximum((L - p0) ** 2 - sgn * 2.0 * sigma, 0.0))
@@ -106,7 +138,23 @@ def piece_parameter(word, p0, p1, L, sigma):
 
 
 def piece_green(word, p0, p1, L):
-    """Closed-form integral of x dy - y dx along the upper piece from p0 to p1."""
+    """Closed-form integral of x dy - y dx along the upper piece from p0 to p1.
+
+    Parameters
+    ----------
+    word : str
+        ``"LS"``, ``"RL"`` or ``"L"`` (an upper-half piece).
+    p0, p1 : float
+        The piece's parameter at its first and last point (rad; module docstring).
+    L : float
+        Normalised path length omega T (rad, unit turning radius).
+
+    Returns
+    -------
+    float
+        The piece's share of the loop's x dy - y dx integral, which is twice the enclosed
+        area (unit radius; vehicle frame).
+    """
     if word == "LS":
 
         def F(a):
@@ -134,7 +182,23 @@ MIRROR_WORD = {"LS": "RS", "RL": "LR", "L": "R"}
 
 def piece_points(word, p, L):
     """Points of an upper-half piece at parameters ``p`` and its unit tangent in the direction
-    of increasing parameter, as (x, y, tx, ty) (unit radius, vehicle frame)."""
+    of increasing parameter, as (x, y, tx, ty) (unit radius, vehicle frame).
+
+    Parameters
+    ----------
+    word : str
+        ``"LS"``, ``"RL"`` or ``"L"`` (an upper-half piece).
+    p : float or ndarray
+        Parameters along the piece (rad).
+    L : float
+        Normalised path length omega T (rad, unit turning radius).
+
+    Returns
+    -------
+    x, y, tx, ty : float or ndarray
+        Points (unit radius; vehicle frame: start at the origin heading +x) and the unit
+        tangent, each of the shape of ``p``.
+    """
     return _EVAL[word](p, L)
 
 
@@ -167,6 +231,18 @@ def regime_loops(L):
     the mirror images of its upper pieces in reverse order (a loop symmetric about the
     heading line); False means the loop is made of its listed pieces alone; ``"lower"`` means
     it is made of the mirror images of its listed pieces, in the listed order.
+
+    Parameters
+    ----------
+    L : float
+        Normalised path length omega T (rad, unit turning radius).
+
+    Returns
+    -------
+    regime : str
+        ``"arc"``, ``"notch"``, ``"hole"``, ``"two-holes"`` or ``"simple"``.
+    loops : list of (list of tuple, bool or str)
+        Each loop's upper pieces (word, p0, p1, first_on_level_set) and its ``mirrored`` flag.
     """
     pi = math.pi
     if L >= 7.0:  # well past L_HOLES_END; below it the holes are found, not assumed
@@ -202,7 +278,21 @@ def regime_loops(L):
 
 
 def loop_pieces(upper, mirrored):
-    """Full piece list: (word_upper, p0, p1, first_on_level_set, mirror) in loop order."""
+    """Full piece list: (word_upper, p0, p1, first_on_level_set, mirror) in loop order.
+
+    Parameters
+    ----------
+    upper : list of tuple
+        A loop's upper pieces (word, p0, p1, first_on_level_set), from :func:`regime_loops`.
+    mirrored : bool or str
+        Its flag from :func:`regime_loops` (True, False or ``"lower"``).
+
+    Returns
+    -------
+    list of tuple
+        (word_upper, p0, p1, first_on_level_set, mirror) for every piece of the loop, in
+        traversal order; ``mirror`` True for a mirror image (x, -y).
+    """
     if mirrored == "lower":  # a loop made of mirror images only (the lower hole)
         return [(w, p0, p1, f, True) for (w, p0, p1, f) in upper]
     pieces = [(w, p0, p1, f, False) for (w, p0, p1, f) in upper]

@@ -19,7 +19,17 @@ __all__ = ["disk_reach", "free_radii", "interval_complement", "touching_candidat
 
 
 def true_runs(mask: NDArray[np.bool_]) -> list[NDArray[np.intp]]:
-    """Index arrays of the maximal runs of True in ``mask`` (not cyclic)."""
+    """Index arrays of the maximal runs of True in ``mask`` (not cyclic).
+
+    Parameters
+    ----------
+    mask : ndarray of bool, shape (n,)
+
+    Returns
+    -------
+    list of ndarray of int
+        One array of consecutive indices per run, in increasing order; empty when none.
+    """
     idx = np.flatnonzero(mask)
     if idx.size == 0:
         return []
@@ -28,7 +38,20 @@ def true_runs(mask: NDArray[np.bool_]) -> list[NDArray[np.intp]]:
 
 
 def interval_complement(intervals, lo: float, hi: float) -> list[tuple[float, float]]:
-    """[lo, hi] minus the union of closed ``intervals``, as sorted (a, b) pairs."""
+    """[lo, hi] minus the union of closed ``intervals``, as sorted (a, b) pairs.
+
+    Parameters
+    ----------
+    intervals : iterable of (float, float)
+        Closed intervals (a, b), a <= b, in any order; may overlap or leave [lo, hi].
+    lo, hi : float
+        The range to complement.
+
+    Returns
+    -------
+    list of (float, float)
+        The sorted, disjoint pieces of the complement with b > a.
+    """
     out = []
     cur = lo
     for a, b in sorted(intervals):
@@ -44,7 +67,20 @@ def interval_complement(intervals, lo: float, hi: float) -> list[tuple[float, fl
 
 def disk_reach(y: NDArray[np.float64], r_T: float) -> NDArray[np.float64]:
     """-y1 + sqrt(r_T^2 - y2^2): the largest r at which the target disk still touches the
-    point y of S_0 (length; meaningful where |y2| <= r_T)."""
+    point y of S_0 (length; meaningful where |y2| <= r_T).
+
+    Parameters
+    ----------
+    y : ndarray, shape (..., 2)
+        Points of S_0 (head-on local frame at r = 0; lengths).
+    r_T : float
+        Target radius (length).
+
+    Returns
+    -------
+    ndarray, shape (...)
+        The largest touching radius r per point (length).
+    """
     return -y[..., 0] + np.sqrt(np.maximum(r_T**2 - y[..., 1] ** 2, 0.0))
 
 
@@ -70,6 +106,11 @@ def free_radii(
         Membership of S_0 for (m, 2) points.
     r_max : float
         Largest engagement radius (length).
+
+    Returns
+    -------
+    list of (float, float)
+        Sorted, disjoint intervals of engagement radius (length) in [0, r_max].
     """
     blocked = []
     for y in vertex_loops:
@@ -95,7 +136,26 @@ def touching_candidates(
 ) -> NDArray[np.intp]:
     """Indices of the (at most ``count``) vertices of one loop whose :func:`disk_reach` is
     within two grid spacings of the first free radius ``r0``, best first: the starts of the
-    refinement of r_D* along the boundary."""
+    refinement of r_D* along the boundary.
+
+    Parameters
+    ----------
+    y : ndarray, shape (n, 2)
+        Boundary vertices of one loop of S_0 (head-on local frame at r = 0; lengths).
+    r_T : float
+        Target radius (length).
+    r0 : float
+        The first free radius (length), from :func:`free_radii`.
+    spacing : float
+        Grid spacing of the boundary (length).
+    count : int
+        The largest number of indices returned.
+
+    Returns
+    -------
+    ndarray of int
+        Vertex indices, largest :func:`disk_reach` first.
+    """
     ok = np.abs(y[:, 1]) <= r_T
     if not ok.any():
         return np.empty(0, np.intp)

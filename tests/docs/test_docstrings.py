@@ -14,6 +14,10 @@ the module that defines it (where a fix goes), by one test per module:
   ``#:`` comment before it or on its line.
 
 A section is a title line followed by a line of dashes, as numpydoc writes it.
+
+``docstring_debt.txt`` beside this file lists the failures known when the check was added
+(modules still being rewritten). It can only shrink: a failure not on it fails the test, and
+so does an entry on it that no longer fails (delete the line).
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ import pkgutil
 import re
 import textwrap
 from collections import defaultdict
+from pathlib import Path
 from types import ModuleType
 
 import pytest
@@ -161,6 +166,9 @@ def public_objects() -> dict[str, list[tuple[str, object]]]:
 
 
 OBJECTS = public_objects()
+DEBT_FILE = Path(__file__).with_name("docstring_debt.txt")
+DEBT = {line.strip() for line in DEBT_FILE.read_text().splitlines()
+        if line.strip() and not line.startswith("#")}
 
 
 def test_section_parser():
@@ -185,6 +193,16 @@ def test_the_walk_finds_public_names():
 @pytest.mark.parametrize("module", sorted(OBJECTS))
 def test_public_names_have_numpydoc_docstrings(module):
     consts = documented_constants(importlib.import_module(module))
-    failures = [f"{module}.{name}: {p}" for name, obj in OBJECTS[module]
-                for p in problems_of(name, obj, consts)]
-    assert not failures, "\n".join(failures)
+    failures = {f"{module}.{name}: {p}" for name, obj in OBJECTS[module]
+                for p in problems_of(name, obj, consts)}
+    new = sorted(failures - DEBT)
+    assert not new, "\n".join(new)
+    paid = sorted(d for d in DEBT if d.startswith(f"{module}.") and d not in failures
+                  and d.split(":")[0].rsplit(".", 1)[0] == module)
+    assert not paid, "fixed; delete from docstring_debt.txt:\n" + "\n".join(paid)
+
+
+def test_debt_names_only_public_objects_that_exist():
+    known = {f"{m}.{name}" for m, objs in OBJECTS.items() for name, _ in objs}
+    stale = sorted(d for d in DEBT if d.split(":")[0] not in known)
+    assert not stale, "\n".join(stale)

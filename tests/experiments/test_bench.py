@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import dataclasses
+import json
 import math
 
 import numpy as np
@@ -13,8 +13,8 @@ from experiments.studies.bench import (
     NEAR_SIDE,
     BenchReport,
     Timing,
+    bench_to_json,
     format_bench,
-    main,
     point_targets,
     pose_pairs,
     run_benchmarks,
@@ -32,17 +32,14 @@ def _positive_finite(name: str, v: float) -> None:
 
 
 def test_timings_positive_finite(report):
-    timings = [f.name for f in dataclasses.fields(report) if f.type in ("Timing", "Timing | None")]
-    kernels = {f"kernel_{k}_{v}_{c}" for k in ("pose", "point") for v in ("scalar", "lanes")
-               for c in ("near", "far")}
-    assert {"pose_near", "pose_far", "point_near", "point_far", "pose_near_1thread",
-            "point_near_1thread", "pose_near_equal_heading", "ompl_distance_near",
-            "boundary"} | kernels <= set(timings)
-    for name in timings:
-        t = getattr(report, name)
-        if t is None:  # optional peer / module not there
-            assert name.startswith("ompl_") or name == "boundary", name
-            continue
+    n = report.threads
+    keys = {f"{k}_{c}_{t}" for k in ("pose", "point") for c in ("near", "far") for t in (n, 1)}
+    assert keys | {"pose_near_equal_heading"} <= set(report.ours)
+    timings = list(report.ours.items()) + list(report.ompl.items()) + [
+        (f"{k} {i}", t) for k, pair in report.optimizations.items() for i, t in enumerate(pair)]
+    if report.boundary is not None:
+        timings.append(("boundary", report.boundary))
+    for name, t in timings:
         assert isinstance(t, Timing)
         _positive_finite(f"{name}.min_ns", t.min_ns)
         _positive_finite(f"{name}.median_ns", t.median_ns)
@@ -52,7 +49,8 @@ def test_timings_positive_finite(report):
 
 def test_sizes_threads_load(report):
     assert (report.n_pose, report.n_point, report.n_ompl, report.repeats) == (2000, 2000, 2000, 1)
-    assert report.pose_near.n == 2000 and report.point_far.n == 2000
+    assert report.ours[f"pose_near_{report.threads}"].n == 2000
+    assert report.ours["point_far_1"].n == 2000
     assert report.threads >= 1 and report.cpu_count >= 1
     for v in report.load_before + report.load_after:
         assert math.isfinite(v) and v >= 0
@@ -62,18 +60,20 @@ def test_ompl_figures_when_installed(report):
     pytest.importorskip("ompl")
     for case in ("near", "far"):
         for peer in ("distance", "set_distance"):
-            _positive_finite(f"{peer}_{case}", report.speedup(peer, case))
-            _positive_finite(f"{peer}_{case} min", report.speedup(peer, case, "min"))
+            for threads in (None, 1):
+                _positive_finite(f"{peer}_{case}", report.speedup(peer, case, threads))
+            _positive_finite(f"{peer}_{case} min", report.speedup(peer, case, stat="min"))
     # both sides computed the same lengths
     assert report.ompl_max_abs_diff is not None and report.ompl_max_abs_diff < 1e-6
 
 
-def test_lane_kernel_ratios_reported(report):
-    for kind in ("pose", "point"):
-        for case in ("near", "far"):
-            assert getattr(report, f"kernel_{kind}_lanes_{case}").n == 2000
-            _positive_finite(f"{kind} {case}", report.lanes_speedup(kind, case))
-            _positive_finite(f"{kind} {case} min", report.lanes_speedup(kind, case, "min"))
+def test_each_kept_optimization_has_a_gain(report):
+    assert {f"parallel loop, {k} {c}" for k in ("pose", "point") for c in ("near", "far")} <= set(
+        report.optimizations)
+    for key, (plain, optimized) in report.optimizations.items():
+        assert plain.n == optimized.n == 2000
+        _positive_finite(key, report.gain(key))
+        _positive_finite(key + " min", report.gain(key, "min"))
 
 
 def test_boundary_reported_either_way(report):
@@ -84,10 +84,18 @@ def test_boundary_reported_either_way(report):
         assert report.boundary.n == 1
 
 
+def test_json_round_trips(report):
+    data = json.loads(json.dumps(bench_to_json(report)))
+    assert data["n_pose"] == 2000
+    key = next(iter(report.optimizations))
+    assert data["optimizations"][key]["gain"] == pytest.approx(report.gain(key))
+    assert data["ours"]["pose_near_1"]["median_ns"] == report.ours["pose_near_1"].median_ns
+
+
 def test_format_mentions_every_section(report):
     text = format_bench(report)
     for needle in ("length_to_pose", "length_to_point", "boundary", "load average",
-                   "numba threads", "1 thread", "scalar / lanes"):
+                   "numba threads", "1 thread", "kept optimizations", "parallel loop, pose near"):
         assert needle in text
 
 
@@ -107,11 +115,6 @@ def test_distributions_seeded_and_bounded():
 def test_invalid_sizes_rejected():
     with pytest.raises(ValueError, match="n_pose"):
         run_benchmarks(n_pose=0)
-
-
-def test_main_rejects_unknown_argument(capsys):
-    assert main(["--slow"]) == 2
-    assert "--slow" in capsys.readouterr().err
 
 
 def test_kernel_version_recorded(report):

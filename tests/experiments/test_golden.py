@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -25,6 +26,7 @@ PARAMS = {
 }
 TIMINGS = {"wall_time", "median_solve_time", "median_seed_time", "build_time", "timings"}
 TOL = 1e-9
+NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 
 
 def run(*args: str, ok=(0,)) -> dict:
@@ -52,7 +54,15 @@ def assert_same(new, old, path="$"):
         assert isinstance(new, list) and len(new) == len(old), f"{path}: length"
         for i, (a, b) in enumerate(zip(new, old, strict=True)):
             assert_same(a, b, f"{path}[{i}]")
-    elif isinstance(old, bool) or old is None or isinstance(old, str):
+    elif isinstance(old, str):
+        # notes print numbers; a number at rounding noise (a zero printed as 1e-10) may
+        # differ in its digits, so numbers in text compare to TOL too
+        assert isinstance(new, str), path
+        assert NUMBER.split(new) == NUMBER.split(old), f"{path}: {new!r} != {old!r}"
+        for a, b in zip(NUMBER.findall(new), NUMBER.findall(old), strict=True):
+            assert math.isclose(float(a), float(b), rel_tol=TOL, abs_tol=TOL), (
+                f"{path}: {new!r} != {old!r}")
+    elif isinstance(old, bool) or old is None:
         assert new == old, f"{path}: {new!r} != {old!r}"
     elif isinstance(old, int | float):
         assert isinstance(new, int | float) and not isinstance(new, bool), path
@@ -66,6 +76,9 @@ def test_assert_same_can_fail():
         assert_same({"a": [1.0, 2.0]}, {"a": [1.0, 2.0 + 1e-6]})
     with pytest.raises(AssertionError):
         assert_same({"a": "x"}, {"a": "y", "b": 1})
+    with pytest.raises(AssertionError):
+        assert_same({"a": "at (10, 2.5)"}, {"a": "at (10, 2.6)"})
+    assert_same({"a": "at (10, 1.41531e-10)"}, {"a": "at (10, 1.41901e-10)"})
 
 
 @pytest.mark.parametrize("which", sorted(PARAMS))

@@ -300,3 +300,17 @@ def test_discretisation_bound_is_stated():
     assert wf.DISCRETISATION_BOUND == pytest.approx(8.0 / DEFAULT_N**2)
     assert wf.discretisation_bound(DEFAULT_N) == pytest.approx(wf.DISCRETISATION_BOUND)
     assert wf.discretisation_bound(2 * DEFAULT_N) < wf.DISCRETISATION_BOUND
+
+
+def test_importing_it_through_the_package_loads_no_word_code():
+    """``ocp/__init__`` re-exports lazily: ``import ocp.wordfree`` loads neither the
+    word-seeded modules nor the closed forms."""
+    code = ("import sys, ocp.wordfree\n"
+            "print(' '.join(k for k in sys.modules if k.split('.')[0] in ('reach', 'ocp')))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=120, cwd=str(SOURCE.parents[1]))
+    assert out.returncode == 0, out.stderr
+    loaded = set(out.stdout.split())
+    assert "ocp.wordfree" in loaded
+    assert not loaded & {"ocp.words", "ocp.solve", "ocp.certified", "ocp.timefield",
+                         "reach.dubins"}, loaded

@@ -11,13 +11,10 @@ import pytest
 from reach.certify import breach
 from reach.certify import lattice as _lattice
 from reach.dubins import kernels as _kernels
-from reach.dubins import lanes as _lanes
 
 DISPATCHERS = {
     "pose_batch": _kernels.pose_batch,
     "pose_length_batch": _kernels.pose_length_batch,
-    "pose_length_lanes": _lanes.pose_length_lanes,
-    "point_lanes": _lanes.point_lanes,
     "point_batch": _kernels.point_batch,
     "gate_field": _lattice.gate_field,
     "anchor_field": _lattice.anchor_field,

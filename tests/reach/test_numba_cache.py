@@ -1,125 +1,118 @@
-"""The cache locator that makes every cached kernel notice an edit to any kernel file.
+"""numba's on-disk cache: in a directory keyed on the kernel sources, never loaded stale.
 
-Without it, numba's cache checks only a function's own file: after an edit to a helper in
-``reach/_kernels.py``, the lane, lattice and breach kernels that call it were loaded stale
-from the cache (seen: the lane kernel kept the old ``mod2pi`` while the scalar kernel used
-the new one).
+numba checks a cached function against its own file only: after an edit to a helper in
+``reach/dubins/kernels.py``, a cached kernel of another file that inlines it (lattice,
+breach, guarding, given_length) was loaded stale. :mod:`reach.dubins.jit` puts the cache
+in a directory named after a digest of every kernel file; these tests check that through
+numba's public behaviour, the stale case in a subprocess on a copy of the package.
 """
 
 from __future__ import annotations
 
+import importlib
+import os
+import pkgutil
 import re
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
+import numba
 import pytest
+from numba.core.registry import CPUDispatcher
 
-from reach.certify import breach
-from reach.certify import lattice as _lattice
-from reach.dubins import jit as _numba_cache
-from reach.dubins import kernels as _kernels
-from reach.dubins import lanes as _lanes
-from reach.dubins import separation as _contact
+from reach.dubins import jit
 
-ROOT = Path(_numba_cache.__file__).resolve().parents[2]
+ROOT = Path(jit.__file__).resolve().parents[2]
 _CACHED = re.compile(r"^[^#]*\bcache=True", re.MULTILINE)
 
 
 def _cached_dispatchers():
-    """Every numba dispatcher with an on-disk cache in the modules of the packages (also
-    the serial / parallel variants behind reach.dubins.kernels._dispatch)."""
-    import importlib
-    import pkgutil
-
-    from numba.core.registry import CPUDispatcher
-
+    """Every numba dispatcher with an on-disk cache in the modules of the packages (and the
+    serial / parallel variants behind ``jit.by_size``)."""
     found = {}
     for package in ("reach", "experiments", "ocp", "paper_figures"):
         pkg = importlib.import_module(package)
         names = [package] + [m.name for m in pkgutil.walk_packages(pkg.__path__, f"{package}.")
                              if not m.name.endswith("__main__")]
         for name in names:
-            module = importlib.import_module(name)
-            for obj in vars(module).values():
+            for obj in vars(importlib.import_module(name)).values():
                 for d in (obj, getattr(obj, "serial", None), getattr(obj, "parallel", None)):
-                    if isinstance(d, CPUDispatcher) and d._cache.__class__.__name__ != "NullCache":
+                    if isinstance(d, CPUDispatcher) and d.stats.cache_path:
                         found[id(d)] = d
     return list(found.values())
 
 
-def test_every_cached_kernel_comes_from_a_listed_file_and_uses_the_locator():
+def test_every_cached_kernel_is_in_a_listed_file_and_the_digest_directory():
     dispatchers = _cached_dispatchers()
-    assert len(dispatchers) > 40
+    assert len(dispatchers) > 30
     files = set()
     for d in dispatchers:
         rel = Path(d.py_func.__code__.co_filename).resolve().relative_to(ROOT).as_posix()
         files.add(rel)
-        assert rel in _numba_cache.KERNEL_SOURCES, d.py_func.__qualname__
-        assert isinstance(d._cache._impl.locator, _numba_cache.KernelSourcesLocator), rel
-    assert files == set(_numba_cache.KERNEL_SOURCES)  # and no file is listed for nothing
+        assert rel in jit.KERNEL_SOURCES, d.py_func.__qualname__
+        assert Path(d.stats.cache_path).is_relative_to(jit.CACHE_DIR), rel
+    assert files == set(jit.KERNEL_SOURCES)  # and no file is listed for nothing
+    assert numba.config.CACHE_DIR == os.environ["NUMBA_CACHE_DIR"] == str(jit.CACHE_DIR)
 
 
 def test_every_file_that_mentions_cache_true_is_listed():
     found = set()
     for package in ("reach", "experiments", "ocp", "paper_figures"):
         for path in (ROOT / package).rglob("*.py"):
-            if path.name == "jit.py":
-                continue
-            if _CACHED.search(path.read_text()):
+            if path.name != "jit.py" and _CACHED.search(path.read_text()):
                 found.add(path.relative_to(ROOT).as_posix())
-    assert found <= set(_numba_cache.KERNEL_SOURCES)
+    assert found <= set(jit.KERNEL_SOURCES)
 
 
-@pytest.mark.parametrize("dispatcher", [
-    _kernels.pose_length_batch.serial, _kernels.point_batch.parallel, _kernels.mod2pi,
-    _lanes._lengths_in_lanes, _lanes.point_lanes.serial, _lattice.gate_field.serial,
-    breach._score_poses.parallel, _contact.separation_bounds,
-], ids=lambda d: d.__qualname__ if hasattr(d, "__qualname__") else str(d))
-def test_cached_kernels_use_the_sources_locator(dispatcher):
-    assert _numba_cache.INSTALLED
-    locator = dispatcher._cache._impl.locator
-    assert isinstance(locator, _numba_cache.KernelSourcesLocator)
-    inner_stamp, digest = locator.get_source_stamp()
-    assert digest == _numba_cache.sources_digest()
-    assert inner_stamp == locator._inner.get_source_stamp()
-
-
-def test_an_edit_to_any_kernel_file_changes_every_stamp(tmp_path, monkeypatch):
-    for name in _numba_cache.KERNEL_SOURCES:
+def test_an_edit_to_any_kernel_file_changes_the_directory(tmp_path):
+    for name in jit.KERNEL_SOURCES:
         (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy(ROOT / name, tmp_path / name)
-    monkeypatch.setattr(_numba_cache, "_ROOT", tmp_path)
-    _numba_cache.sources_digest.cache_clear()
-    try:
-        before = _numba_cache.sources_digest()
-        assert before == _digest_of(ROOT)  # the copy hashes as the original
-        seen = {before}
-        for name in _numba_cache.KERNEL_SOURCES:
-            path = tmp_path / name
-            path.write_text(path.read_text() + "\n# edited\n")
-            _numba_cache.sources_digest.cache_clear()
-            seen.add(_numba_cache.sources_digest())
-        assert len(seen) == len(_numba_cache.KERNEL_SOURCES) + 1
-    finally:
-        _numba_cache.sources_digest.cache_clear()
+    before = jit.sources_digest(tmp_path)
+    assert before == jit.sources_digest(ROOT)  # the copy hashes as the original
+    seen = {before}
+    for name in jit.KERNEL_SOURCES:
+        path = tmp_path / name
+        path.write_text(path.read_text() + "\n# edited\n")
+        seen.add(jit.sources_digest(tmp_path))
+    assert len(seen) == len(jit.KERNEL_SOURCES) + 1
+    assert len({jit.cache_dir(d) for d in seen}) == len(seen)
 
 
-def _digest_of(root: Path) -> str:
-    import hashlib
-
-    h = hashlib.sha1()
-    for name in _numba_cache.KERNEL_SOURCES:
-        h.update(name.encode())
-        h.update((root / name).read_bytes())
-    return h.hexdigest()
+_PROBE = """
+from reach.dubins import given_length
+# a cached kernel of given_length.py that inlines kernels.py's pose_length
+print(repr(given_length._prefix_gap(0.0, 0.0, 0.0, 1, 0.5, 1.0, 3.0, 2.0, 1.0, 0.0)))
+"""
 
 
-def test_files_outside_the_list_get_numba_s_own_locator(tmp_path):
-    def f():
-        return 1
+def _probe(pkg: Path, cache: Path) -> tuple[float, str]:
+    env = {**os.environ, "PYTHONPATH": str(pkg), "NUMBA_CACHE_DIR": str(cache)}
+    proc = subprocess.run([sys.executable, "-c", _PROBE], cwd=pkg, env=env,
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return float(proc.stdout.split()[-1]), proc.stderr
 
-    assert _numba_cache.KernelSourcesLocator.from_function(f, str(tmp_path / "x.py")) is None
-    assert _numba_cache.KernelSourcesLocator.from_function(f, __file__) is None
-    assert _numba_cache.install()  # idempotent
-    classes = _numba_cache._locator_classes()
-    assert classes.count(_numba_cache.KernelSourcesLocator) == 1
+
+@pytest.mark.slow
+def test_an_edit_to_an_inlined_helper_reaches_its_cached_callers(tmp_path):
+    """Three processes on a copy of the package: cold (compiles, says so once), warm (loads,
+    silent), and after an edit to kernels.py only (the caller in given_length.py must run
+    the edited helper, not its cached old copy)."""
+    pkg, cache = tmp_path / "pkg", tmp_path / "cache"
+    shutil.copytree(ROOT / "reach", pkg / "reach",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    cold, err = _probe(pkg, cache)
+    assert err.count(jit.NOTICE) == 1
+    warm, err = _probe(pkg, cache)
+    assert warm == cold and jit.NOTICE not in err
+    kernels = pkg / "reach" / "dubins" / "kernels.py"
+    text = kernels.read_text()
+    old = "return pose_word(lx, ly, psi - psi0)[0] * radius\n"
+    assert text.count(old) == 1
+    kernels.write_text(text.replace(old, "return 2.0 * " + old.removeprefix("return ")))
+    edited, err = _probe(pkg, cache)
+    assert jit.NOTICE in err
+    assert edited - 0.5 == pytest.approx(2.0 * (cold - 0.5), rel=1e-12)

@@ -1,0 +1,156 @@
+"""Ground-truth sets: reachable-set and dominance-region boundaries traced on the OCP field.
+
+The sets of :mod:`reach.sets` take any :class:`reach.dubins.TimeField`; here they are built
+on :class:`ocp.OCPTimeField` (the word-seeded multi-start OCP) and compared with the closed
+form's boundaries:
+
+- the reachable set R(xi0, T) of the paper's defender (speed 1, omega_D) for T = 5 and
+  T = 9 (boundary: :func:`reach.sets.reachable_boundary`, closed form);
+- the dominance region C at the paper's head-on engagement, r = 8.333
+  (``reach.sets.head_on(params, 8.333).region("local")``, its closed-form boundary), and
+  the same region with both time fields replaced by OCP fields.
+
+Tracing: at ``n_points`` closed-form boundary vertices p (evenly spread over the loops'
+vertices), the OCP boundary is the root s* of g(s) = t_OCP(p + s n) - T (reachable set) or
+of the OCP region's ``margin_at`` (dominance region) along the vertex normal n, bracketed
+in [-h, h]: one secant step from s = 0 where g is smooth (two OCP solves), else Brent's
+method on the bracket; where a time jumps across the boundary (the turning circles) the
+root is the jump. The distance of the OCP boundary from the closed
+form's is |s*|; points where g does not change sign on the bracket are counted as
+``unbracketed`` and their distance is NaN. Frames: global (reachable sets) and head-on local
+(dominance region); lengths in the paper's units.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from experiments.present import json_number
+from ocp.timefield import OCPTimeField
+from reach.params import GameParams
+from reach.sets import DominanceRegion, head_on, reachable_boundary
+
+__all__ = ["SetComparison", "SetsReport", "ground_truth_sets"]
+
+HEAD_ON_R = 8.333
+"""The paper's head-on engagement radius (rounded, as in the issue)."""
+REACH_TIMES = (5.0, 9.0)
+
+
+@dataclass(frozen=True, kw_only=True)
+class SetComparison:
+    """One set's boundary on the OCP field against the closed form's.
+
+    ``distances``: |s*| per traced point (length; NaN when unbracketed); ``max_distance``
+    over the bracketed points.
+    """
+
+    name: str
+    points: int
+    bracketed: int
+    max_distance: float
+    median_distance: float
+    distances: tuple[float, ...]
+
+
+@dataclass(frozen=True)
+class SetsReport:
+    """Every :class:`SetComparison` of :func:`ground_truth_sets`."""
+
+    sets: tuple[SetComparison, ...]
+
+    @property
+    def max_distance(self) -> float:
+        d = [s.max_distance for s in self.sets if math.isfinite(s.max_distance)]
+        return max(d) if d else math.nan
+
+    def to_json(self) -> dict:
+        return {"max_distance": json_number(self.max_distance),
+                "sets": [{"name": s.name, "points": s.points, "bracketed": s.bracketed,
+                          "max_distance": json_number(s.max_distance),
+                          "median_distance": json_number(s.median_distance)}
+                         for s in self.sets]}
+
+    def format_lines(self) -> list[str]:
+        out = [f"ground-truth sets (boundaries traced on the OCP time field): max distance "
+               f"from the closed form's {self.max_distance:.2e}"]
+        out += [f"  {s.name}: {s.bracketed}/{s.points} points traced, max distance "
+                f"{s.max_distance:.2e}, median {s.median_distance:.2e}" for s in self.sets]
+        return out
+
+
+def _normals(v: np.ndarray) -> np.ndarray:
+    """Unit normals of a closed polygon's vertices (central differences, rotated -90 deg:
+    outward for a counter-clockwise loop)."""
+    t = np.roll(v, -1, axis=0) - np.roll(v, 1, axis=0)
+    n = np.column_stack([t[:, 1], -t[:, 0]])
+    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
+
+
+def _picks(loops_vertices, n_points: int) -> list[tuple[np.ndarray, np.ndarray]]:
+    """(vertex, normal) at ``n_points`` vertices spread evenly over all loops."""
+    V = np.concatenate(loops_vertices)
+    N = np.concatenate([_normals(v) for v in loops_vertices])
+    idx = np.linspace(0, len(V), n_points, endpoint=False).astype(int)
+    return [(V[i], N[i]) for i in idx]
+
+
+def _root(g, h: float) -> float:
+    """The root of g on [-h, h] nearest 0: one secant step from 0 when g is smooth there
+    (the usual case: the closed-form point is within rounding of the OCP boundary), else
+    Brent's method on the bracket; NaN without a sign change."""
+    def along(s):
+        v = g(s)
+        return v if math.isfinite(v) else math.inf  # a failed solve: outside
+    delta = 1e-5 * h  # a jump inside [0, delta] would be reported at most delta off
+    g0, g1 = along(0.0), along(delta)
+    slope = (g1 - g0) / delta
+    if g0 == 0.0:
+        return 0.0
+    if math.isfinite(slope) and slope != 0.0 and abs(g0 / slope) < delta:
+        return -g0 / slope
+    a, b = along(-h), along(h)
+    if not (a <= 0 < b or b <= 0 < a):
+        return math.nan
+    return brentq(along, -h, h, xtol=1e-12, rtol=1e-12)
+
+
+def _trace(g, picks, h: float, name: str) -> SetComparison:
+    d = np.array([abs(_root(lambda s, p=p, n=n: g(p + s * n), h)) for p, n in picks])
+    ok = d[np.isfinite(d)]
+    return SetComparison(name=name, points=len(picks), bracketed=int(ok.size),
+                         max_distance=float(ok.max()) if ok.size else math.nan,
+                         median_distance=float(np.median(ok)) if ok.size else math.nan,
+                         distances=tuple(float(x) for x in d))
+
+
+def ground_truth_sets(params: GameParams | None = None, n_points: int = 32,
+                      bracket: float = 1e-3) -> SetsReport:
+    """Trace the reachable sets (T in :data:`REACH_TIMES`) and the head-on dominance region
+    on OCP fields at ``n_points`` boundary points each (module docstring); ``bracket``:
+    the half-width h of the search along each normal, in the smaller turning radius."""
+    params = GameParams.paper() if params is None else params
+    out = []
+    fD = OCPTimeField(1.0, params.omega_D)
+    start = (0.0, 0.0, 0.0)
+    for T in REACH_TIMES:
+        rb = reachable_boundary(start, T, 1.0, params.omega_D, n_vertices=400)
+        outer = rb.loops[0].vertices
+        picks = _picks([outer], n_points)
+        out.append(_trace(lambda q, T=T: fD.at_point(start, q[0], q[1])[0] - T, picks,
+                          bracket * fD.radius, f"reachable set T = {T:g} (defender)"))
+    e = head_on(params, HEAD_ON_R)
+    closed = e.region("local")
+    C = closed.boundary()
+    ocp_region = DominanceRegion(closed.xi_A, closed.xi_D, OCPTimeField(params.nu,
+                                                                         params.omega_A), fD)
+    picks = _picks([lp.vertices for lp in C.loops], n_points)
+    # t_D - t_A is >= 0 on C, so -margin crosses from <= 0 (inside) to > 0 (outside)
+    out.append(_trace(lambda q: -ocp_region.margin_at(q), picks,
+                      bracket * min(params.R_A, 1.0 / params.omega_D),
+                      f"dominance region, head-on r = {HEAD_ON_R:g}"))
+    return SetsReport(tuple(out))
