@@ -15,6 +15,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 GOLDEN = Path(__file__).resolve().parents[1] / "data" / "golden"
@@ -108,6 +109,20 @@ def test_validate_30_unchanged():
     assert_same(run("validate", "--n", "30", "--seed", "0"), golden("validate_30"))
 
 
+# The best breach's margin is set by its closest point to the defender (``min_at``), which
+# many entry points share: the maximizer lies on a plateau of equal margins (to 1e-13), and a
+# rounding-level change in a word's length moves the argmax along it. So its location is not
+# pinned; its margin, ``min_at`` and every family's best margin are.
+BREACH_ARGMAX = ("parameters", "entry_point", "path")
+
+
 @pytest.mark.slow
 def test_guaranteed_unchanged():
-    assert_same(run("guaranteed"), golden("guaranteed_paper"))
+    new, old = run("guaranteed"), golden("guaranteed_paper")
+    path = new["breach"]["path"]
+    assert path["start"] == old["breach"]["path"]["start"]
+    assert np.allclose(path["end"][:2], new["breach"]["entry_point"], atol=1e-9)
+    assert math.isclose(path["end"][2], new["breach"]["parameters"][1], abs_tol=1e-9)
+    for k in BREACH_ARGMAX:
+        del new["breach"][k], old["breach"][k]
+    assert_same(new, old)

@@ -83,7 +83,7 @@ def test_an_edit_to_any_kernel_file_changes_the_directory(tmp_path):
 
 _PROBE = """
 from reach.dubins import given_length
-# a cached kernel of given_length.py that inlines kernels.py's pose_length
+# a cached kernel of given_length.py that calls kernels.py's pose_length
 print(repr(given_length._prefix_gap(0.0, 0.0, 0.0, 1, 0.5, 1.0, 3.0, 2.0, 1.0, 0.0)))
 """
 
@@ -110,7 +110,7 @@ def test_an_edit_to_an_inlined_helper_reaches_its_cached_callers(tmp_path):
     assert warm == cold and jit.NOTICE not in err
     kernels = pkg / "reach" / "dubins" / "kernels.py"
     text = kernels.read_text()
-    old = "return pose_word(lx, ly, psi - psi0)[0] * radius\n"
+    old = "return pose_solve(x0, y0, psi0, radius, x, y, psi)[0]\n"
     assert text.count(old) == 1
     kernels.write_text(text.replace(old, "return 2.0 * " + old.removeprefix("return ")))
     edited, err = _probe(pkg, cache)
