@@ -112,8 +112,9 @@ def test_validate_30_unchanged():
 # The best breach's margin is set by its closest point to the defender (``min_at``), which
 # many entry points share: the maximizer lies on a plateau of equal margins (to 1e-13), and a
 # rounding-level change in a word's length moves the argmax along it. So its location is not
-# pinned; its margin, ``min_at`` and every family's best margin are.
-BREACH_ARGMAX = ("parameters", "entry_point", "path")
+# pinned, and ``min_at`` (a minimizer of a smooth margin: sensitive as the square root of
+# rounding) only to 1e-6; its margin and every family's best margin are pinned to 1e-9.
+BREACH_ARGMAX = ("parameters", "entry_point", "path", "min_at")
 
 
 @pytest.mark.slow
@@ -123,6 +124,7 @@ def test_guaranteed_unchanged():
     assert path["start"] == old["breach"]["path"]["start"]
     assert np.allclose(path["end"][:2], new["breach"]["entry_point"], atol=1e-9)
     assert math.isclose(path["end"][2], new["breach"]["parameters"][1], abs_tol=1e-9)
+    assert np.allclose(new["breach"]["min_at"], old["breach"]["min_at"], atol=1e-6)
     for k in BREACH_ARGMAX:
         del new["breach"][k], old["breach"][k]
     assert_same(new, old)
