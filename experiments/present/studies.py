@@ -178,8 +178,8 @@ def format_guaranteed(rep: GuaranteedReport) -> str:
         lines.append("breach search: no candidate path enters the target")
     else:
         best = b.best
-        verdict = ("certified breach (no defender strategy can stop it)" if b.breached
-                   else "no certified breach found")
+        verdict = ("certified breach (no defender strategy can stop it, for point capture)"
+                   if b.breached else "no certified breach found (not a proof of capture)")
         lines += [
             f"breach search: best margin {best.value:+.6g} ({best.family}), {verdict}",
             f"  path {best.path.word} segments "

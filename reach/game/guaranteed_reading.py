@@ -33,6 +33,12 @@ from reach.sets.target_clearance import free_radii, touching_candidates
 __all__ = ["analyze_guaranteed", "guaranteed_engagement_radius"]
 
 
+NOTE_LOWER_BOUND = (
+    "; the smallest head-on radius at which the breach search found no certified breach: "
+    "a lower bound on any radius where capture could be guaranteed, for point capture")
+"""What the guaranteed r_D* is and is not, in every note that reports it."""
+
+
 def guaranteed_engagement_radius(
     params: GameParams,
     resolution: LatticeResolution = DEFAULT_RESOLUTION,
@@ -72,7 +78,7 @@ def guaranteed_engagement_radius(
     free = free_radii((lp.vertices for lp in region.loops if not lp.is_hole), rT, h,
                       region.contains, rmax)
     note = ("G from the lattice search with the anchor field "
-            f"({resolution.label()}); certified breaches only")
+            f"({resolution.label()}){NOTE_LOWER_BOUND}")
     if not free:
         return EngagementRadius(reading=GUARANTEED, r_D=None, t_A=None, closest_point=None,
                                 note=note + "; no head-on radius in [0, r_max] keeps G off "
