@@ -136,6 +136,8 @@ def rlr(x, y, sb, cb, b):
     t + q = p - b (mod 2 pi)."""
     vx, vy = x + sb, y - cb + 1.0
     delta = middle_circle(vx, vy)
+    if delta != delta:
+        return NONE  # the end circles are over 4 apart: no middle circle touches both
     base, out = math.atan2(vy, vx), NONE
     for a, p in ((base - delta, math.pi + 2.0 * delta), (base + delta, math.pi - 2.0 * delta)):
         t = mod2pi(HALF_PI - a)  # a: the direction to the middle centre
@@ -150,6 +152,8 @@ def lrl(x, y, sb, cb, b):
     t + q = b + p (mod 2 pi)."""
     vx, vy = x - sb, y + cb - 1.0
     delta = middle_circle(vx, vy)
+    if delta != delta:
+        return NONE  # the end circles are over 4 apart: no middle circle touches both
     base, out = math.atan2(vy, vx), NONE
     for a, p in ((base + delta, math.pi + 2.0 * delta), (base - delta, math.pi - 2.0 * delta)):
         t = mod2pi(a + HALF_PI)
