@@ -76,6 +76,7 @@ __all__ = [
 ]
 
 DEFAULT_CERTIFIED_MESH = Mesh(intervals=20, degree=3)
+"""Collocation mesh of each phase of the certified NLP (20 intervals, degree 3)."""
 ENDPOINT_TOL = 1e-6
 """Largest accepted endpoint miss of the exactly replayed control, in intruder radii."""
 
@@ -315,6 +316,13 @@ def solve_certified(
     stop_at : float, optional
         Stop the multi-start once a seed reaches this exact margin (e.g. 0 for a pure
         classification); default: run every seed.
+
+    Returns
+    -------
+    CertifiedResult
+        The best seed's replayed path and its exact margin (time units), frame of the
+        inputs; ``in_G`` only when that margin is > 0; margin NaN and no path when no seed
+        converged to the target.
     """
     wall0 = time.perf_counter()
     xi_A = tuple(float(v) for v in np.asarray(xi_A, float))

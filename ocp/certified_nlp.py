@@ -41,6 +41,23 @@ _OPTS = {
 
 @dataclass(frozen=True, eq=False, kw_only=True)
 class CertifiedNLP:
+    """The certified NLP of one phase structure (module docstring), ready to solve.
+
+    Attributes
+    ----------
+    solver : casadi.Function
+        The IPOPT ``nlpsol`` instance; its parameters ``p`` as in the module docstring.
+    lbx, ubx : ndarray
+        Bounds of the decision vector ``[m, durations, (u, collocation states, end state)
+        per interval]`` (nondimensional; each control in [-1, 1], durations >= 0).
+    lbg, ubg : ndarray
+        Bounds of the constraints (dynamics, margin, circle sides, endpoint, time bound).
+    n_phase : int
+        Number of phases (3).
+    mesh : Mesh
+        Collocation mesh of each phase.
+    """
+
     solver: ca.Function
     lbx: NDArray[np.float64]
     ubx: NDArray[np.float64]
@@ -73,6 +90,8 @@ class CertifiedNLP:
 
 
 STRUCTURES = ("direct", "via0", "via1", "into0", "into1")
+"""The phase structures (:mod:`ocp.certified`): outside only, through circle c (0 left,
+1 right), or ending inside circle c."""
 
 
 def _kinds(structure: str) -> tuple[str, str, str]:
@@ -87,6 +106,27 @@ def _kinds(structure: str) -> tuple[str, str, str]:
 @lru_cache(maxsize=16)
 def build_certified_nlp(surrogate: TDSurrogate, structure: str, mesh: Mesh, radius_A: float,
            turn_rate_A: float) -> CertifiedNLP:
+    """Build (or take from the cache) the certified NLP of one phase structure.
+
+    Parameters
+    ----------
+    surrogate : TDSurrogate
+        The defender's smoothed time field (:func:`ocp.surrogate.td_surrogate`); its
+        splines enter the NLP as CasADi functions.
+    structure : str
+        One of :data:`STRUCTURES`.
+    mesh : Mesh
+        Collocation mesh of each phase.
+    radius_A : float
+        The intruder's turning radius R_A (length): the NLP's length scale.
+    turn_rate_A : float
+        The intruder's turn rate omega_A (rad / time): the NLP's time scale.
+
+    Returns
+    -------
+    CertifiedNLP
+        The solver and its bounds, nondimensional (lengths / R_A, time * omega_A).
+    """
     d, n = mesh.degree, mesh.intervals
     lo, hi = mesh.interval_bounds()
     tau = mesh.tau

@@ -39,6 +39,7 @@ __all__ = ["DEFAULT_MESH", "ENDPOINT_TOL", "default_time_bound", "solve_to_point
            "solve_to_pose"]
 
 DEFAULT_MESH = Mesh(intervals=4, degree=4)
+"""Collocation mesh of each phase of the minimum-time NLP (4 intervals, degree 4)."""
 ENDPOINT_TOL = 1e-7
 """Largest accepted endpoint miss of the exactly replayed control, in turning radii."""
 
@@ -55,6 +56,20 @@ def default_time_bound(distance: float, speed: float, turn_rate: float) -> float
     The LSL path always exists and is at most 2*pi*R + (distance + 2R) + 2*pi*R long, so
     ``(distance + (4*pi + 2) R) / speed``, plus 1 % and 1e-3 / omega of margin, bounds the
     minimum time to a pose and a fortiori to a point.
+
+    Parameters
+    ----------
+    distance : float
+        Distance from the start to the target (length), >= 0.
+    speed : float
+        Forward speed (length / time), > 0.
+    turn_rate : float
+        Turn-rate bound omega (rad / time), > 0.
+
+    Returns
+    -------
+    float
+        The bound (time units).
     """
     R = speed / turn_rate
     return 1.01 * (distance + (4.0 * math.pi + 2.0) * R) / speed + 1e-3 / turn_rate
@@ -307,8 +322,24 @@ def solve_to_pose(
 ) -> OCPResult:
     """Minimum time from ``start`` to the pose ``goal`` (x, y, heading), global frame.
 
-    The final heading is met modulo 2*pi. Parameters and result as :func:`solve_to_point`;
-    the word seeds are LSL, LSR, RSL, RSR and both roots of RLR and LRL.
+    The final heading is met modulo 2*pi. The word seeds are LSL, LSR, RSL, RSR and both
+    roots of RLR and LRL.
+
+    Parameters
+    ----------
+    start : array_like, shape (3,)
+        Start configuration (x, y, heading), global frame.
+    goal : array_like, shape (3,)
+        Target pose (x, y, heading), global frame.
+    speed, turn_rate : float
+        Forward speed (length / time) and turn-rate bound (rad / time), > 0.
+    mesh, seeds, t_max
+        As :func:`solve_to_point` (seed labels ``"LSL"``, ``"RLR+"``, ..., ``"generic"``).
+
+    Returns
+    -------
+    OCPResult
+        The best converged seed; ``success`` False (time NaN) if none converged.
     """
     return _multistart("pose", start, goal, speed, turn_rate, mesh, seeds, t_max)
 

@@ -24,7 +24,17 @@ __all__ = ["Spline2D", "TDSurrogate", "td_surrogate"]
 
 @dataclass(frozen=True, eq=False)
 class Spline2D:
-    """A bicubic interpolating spline on a grid (scipy) and its CasADi twin."""
+    """A bicubic interpolating spline on a grid (scipy) and its CasADi twin.
+
+    Built by :meth:`fit`; called on points (..., 2) in the grid's frame and units.
+
+    Attributes
+    ----------
+    knots : tuple of ndarray
+        The spline's knot vectors in x and y (length units).
+    coefficients : ndarray
+        Its B-spline coefficients, flattened column-major (CasADi's ``bspline`` order).
+    """
 
     knots: tuple[NDArray[np.float64], NDArray[np.float64]]
     coefficients: NDArray[np.float64]
@@ -104,7 +114,24 @@ def td_surrogate(
     upper: ArrayLike,
     spacing: float = 0.0125,
 ) -> TDSurrogate:
-    """Build the t_D surrogates; the outside one over the window [lower, upper]."""
+    """Build the t_D surrogates; the outside one over the window [lower, upper].
+
+    Parameters
+    ----------
+    xi_D : array_like, shape (3,)
+        Defender configuration (x, y, heading), frame of the problem.
+    field_D : DubinsTimeField
+        The defender's free-heading time field (speed and turn rate).
+    lower, upper : array_like, shape (2,)
+        Corners of the outside spline's window (length units); it must contain the paths.
+    spacing : float
+        Grid spacing of every spline (length units).
+
+    Returns
+    -------
+    TDSurrogate
+        The outside spline and one inside spline per turning circle (times in time units).
+    """
     xi_D = tuple(float(v) for v in np.asarray(xi_D, float))
     lo = np.asarray(lower, float)
     hi = np.asarray(upper, float)

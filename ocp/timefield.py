@@ -25,7 +25,18 @@ __all__ = ["OCPSolveError", "OCPTimeField"]
 
 
 class OCPSolveError(RuntimeError):
-    """A minimum-time solve failed; ``result`` is the failed :class:`OCPResult`."""
+    """A minimum-time solve failed; ``result`` is the failed :class:`OCPResult`.
+
+    Parameters
+    ----------
+    result : OCPResult
+        The failed solve (its kind, start, target, status and message make the text).
+
+    Attributes
+    ----------
+    result : OCPResult
+        The same result, for the handler.
+    """
 
     def __init__(self, result: OCPResult) -> None:
         super().__init__(f"OCP {result.kind} solve failed from {result.start} to "

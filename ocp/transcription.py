@@ -256,7 +256,21 @@ def _word_projection(kind, z, par, u, eq, n_phase) -> ca.Function:
 
 @lru_cache(maxsize=16)
 def get_transcription(kind: str, mesh: Mesh) -> Transcription:
-    """The cached NLP for ``kind`` ("point" or "pose") on ``mesh``; built on first use."""
+    """The cached NLP for ``kind`` ("point" or "pose") on ``mesh``; built on first use.
+
+    Parameters
+    ----------
+    kind : {"point", "pose"}
+        Target kind: a point (final heading free; 2 phases) or a pose (3 phases).
+    mesh : Mesh
+        Collocation mesh of each phase.
+
+    Returns
+    -------
+    Transcription
+        The NLP and its solvers, nondimensional (module docstring); shared by every caller
+        with the same ``kind`` and ``mesh``.
+    """
     if kind not in ("point", "pose"):
         raise ValueError(f"kind must be 'point' or 'pose', got {kind!r}")
     return _build(kind, mesh)

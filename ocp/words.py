@@ -25,7 +25,15 @@ _HALF_PI = 0.5 * math.pi
 
 @dataclass(frozen=True)
 class Seed:
-    """One word's path, labelled (e.g. ``"LR+"``: word LR, the ``+`` root)."""
+    """One word's path, labelled (e.g. ``"LR+"``: word LR, the ``+`` root).
+
+    Attributes
+    ----------
+    label : str
+        The word, with ``+`` or ``-`` naming the root of a CC or CCC word.
+    path : DubinsPath
+        That word's path (global frame, length units), optimal or not.
+    """
 
     label: str
     path: DubinsPath
@@ -146,11 +154,31 @@ def point_seeds(start: ArrayLike, point: ArrayLike, radius: float) -> list[Seed]
         Target point, global frame.
     radius : float
         Turning radius (length).
+
+    Returns
+    -------
+    list of Seed
+        One per feasible word and root (a word whose geometry degenerates is left out).
     """
     return _seeds(start, point, radius, _point_words(*_local(start, point, radius)))
 
 
 def pose_seeds(start: ArrayLike, goal: ArrayLike, radius: float) -> list[Seed]:
-    """Paths of every feasible pose word (CSC and both roots of CCC) to the pose ``goal``."""
+    """Paths of every feasible pose word (CSC and both roots of CCC) to the pose ``goal``.
+
+    Parameters
+    ----------
+    start : array_like, shape (3,)
+        Start configuration (x, y, heading), global frame.
+    goal : array_like, shape (3,)
+        Target pose (x, y, heading), global frame.
+    radius : float
+        Turning radius (length).
+
+    Returns
+    -------
+    list of Seed
+        One per feasible word and root (a word whose geometry degenerates is left out).
+    """
     x, y = _local(start, goal, radius)
     return _seeds(start, goal, radius, _pose_words(x, y, float(goal[2]) - float(start[2])))

@@ -225,10 +225,24 @@ def point_targets(
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Random starts (as in :func:`pose_pairs`) and points in a box of ``side`` radii around them.
 
+    Parameters
+    ----------
+    n : int
+        Number of start-point pairs.
+    side : float
+        Side of the point box (axis-aligned, centred on the start), in turning radii
+        (``NEAR_SIDE`` or ``FAR_SIDE``).
+    radius : float
+        Turning radius (length).
+    seed : int or numpy.random.Generator
+        Seed or generator.
+
     Returns
     -------
     start : ndarray, shape (n, 3)
+        (x, y, heading), global frame.
     point : ndarray, shape (n, 2)
+        (x, y), global frame.
     """
     rng = np.random.default_rng(seed)
     start = _starts(rng, n, radius)
@@ -528,7 +542,19 @@ def format_bench(report: BenchReport) -> str:
 
 
 def bench_to_json(report: BenchReport) -> dict:
-    """The report as JSON-ready nested dicts (timings as {min_ns, median_ns, n, repeats})."""
+    """The report as JSON-ready nested dicts (timings as {min_ns, median_ns, n, repeats}).
+
+    Parameters
+    ----------
+    report : BenchReport
+        A finished run (:func:`run_benchmarks`).
+
+    Returns
+    -------
+    dict
+        Every field of the report, and per kept optimization its plain and optimized
+        timings and the gain (plain time / optimized time).
+    """
     out = dataclasses.asdict(report)
     out["optimizations"] = {k: {"plain": dataclasses.asdict(p), "optimized": dataclasses.asdict(o),
                                 "gain": report.gain(k)}

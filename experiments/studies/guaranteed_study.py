@@ -22,6 +22,9 @@ field and its traced boundary, :mod:`reach.certify.guaranteed`).
 ``run_study`` returns a :class:`GuaranteedStudy` (``quick``: :data:`QUICK_RESOLUTIONS` and
 :data:`QUICK_BOUNDARY` probes); ``format_study`` prints the tables, ``study_to_json`` is the
 JSON. ``dubins-defense guaranteed-study [--quick]`` runs the paper's engagement.
+
+Why this module is long: one job (a run and its tables), and its three records carry the
+numpydoc Attributes a reader of the JSON needs.
 """
 
 from __future__ import annotations
@@ -60,6 +63,7 @@ DEFAULT_RESOLUTIONS = (
     LatticeResolution(0.05, 32),
     LatticeResolution(0.025, 64),
 )
+"""The study's lattice resolutions (spacing in length units, headings), coarse to fine."""
 QUICK_RESOLUTIONS = (LatticeResolution(0.07, 24), LatticeResolution(0.05, 32))
 """Two coarse resolutions: the study's ``quick`` run."""
 QUICK_BOUNDARY = 6
@@ -105,7 +109,27 @@ class BoundaryProbe:
 
 @dataclass(frozen=True, kw_only=True)
 class ResolutionRow:
-    """Per-resolution figures: timing, size, agreement with the OCP, boundary distance."""
+    """Per-resolution figures: timing, size, agreement with the OCP, boundary distance.
+
+    Attributes
+    ----------
+    label : str
+        The resolution's label and the method, ``"cells"`` or ``"field"`` (module docstring).
+    spacing, headings : float, int
+        The lattice's cell side (length) and number of headings.
+    n_states : int
+        Lattice states reached.
+    search_seconds, boundary_seconds, total_seconds : float
+        Wall time (s) of the search, the boundary step (0 for ``cells``) and all with the
+        window.
+    area, tip_x : float
+        Area of G (length^2) and the x of its point farthest along -x (local frame).
+    n_points, n_agree : int
+        Probe offsets with a finite OCP margin, and those where lattice and OCP agree.
+    distance_median, distance_p90, distance_max : float
+        Distance (length) from the OCP boundary points to this lattice's boundary polygon:
+        median, 90th percentile, largest (NaN without OCP boundary points).
+    """
 
     label: str
     spacing: float
@@ -129,7 +153,23 @@ class ResolutionRow:
 
 @dataclass(frozen=True, kw_only=True)
 class GuaranteedStudy:
-    """Result of :func:`run_study`: one row per (resolution, method), the probes, OCP cost."""
+    """Result of :func:`run_study`: one row per (resolution, method), the probes, OCP cost.
+
+    Attributes
+    ----------
+    params : GameParams
+    r : float
+        Head-on engagement radius studied (length).
+    rows : tuple of ResolutionRow
+        The ``cells`` rows, then the ``field`` rows, each coarse to fine.
+    probes : tuple of BoundaryProbe
+    ocp_solves : int
+        Certified OCP solves made.
+    ocp_seconds : float
+        Wall time (s) of the OCP part.
+    seed : int
+        Seed of the probe draw.
+    """
 
     params: GameParams
     r: float
@@ -190,6 +230,31 @@ def run_study(
     The last resolution is the reference whose boundary supplies the probe points.
     ``quick`` picks :data:`QUICK_RESOLUTIONS` and :data:`QUICK_BOUNDARY` probes (else
     :data:`DEFAULT_RESOLUTIONS` and 16) where ``resolutions`` / ``n_boundary`` are not given.
+
+    Parameters
+    ----------
+    quick : bool
+        The quick defaults (above).
+    params : GameParams, optional
+        Game parameters; default the paper's.
+    r : float, optional
+        Head-on engagement radius (length); default the ``head-on`` reading's r_D*.
+    resolutions : tuple of LatticeResolution, optional
+        The lattices compared, the last the reference.
+    n_boundary : int, optional
+        Boundary probes drawn on the reference (plus the tip).
+    offsets : tuple of float
+        Signed offsets along each probe's outward normal (length), increasing.
+    seed : int
+        Seed of the probe draw.
+    max_seeds : int
+        Seeds per certified OCP solve (:func:`ocp.certified.solve_certified`).
+    progress : bool
+        Print a line per lattice and per probe.
+
+    Returns
+    -------
+    GuaranteedStudy
     """
     from ocp.certified import solve_certified, td_surrogate  # heavy (CasADi), optional
 
@@ -298,7 +363,17 @@ def run_study(
 
 
 def study_to_json(st: GuaranteedStudy) -> dict:
-    """JSON-safe dict (non-finite numbers -> None): params, r, seed, OCP cost, rows, probes."""
+    """JSON-safe dict (non-finite numbers -> None): params, r, seed, OCP cost, rows, probes.
+
+    Parameters
+    ----------
+    st : GuaranteedStudy
+
+    Returns
+    -------
+    dict
+        Each row with its ``agreement``; each probe with its fields as lists.
+    """
     f = json_number
     return {
         "params": st.params.as_dict(),
@@ -317,6 +392,17 @@ def study_to_json(st: GuaranteedStudy) -> dict:
 
 
 def format_study(st: GuaranteedStudy) -> str:
+    """The study as a text table, one line per row, and a note on the probes and OCP cost.
+
+    Parameters
+    ----------
+    st : GuaranteedStudy
+
+    Returns
+    -------
+    str
+        Seconds (s), area (length^2), tip x and distances (length), local frame.
+    """
     head = ("resolution", "states", "search s", "boundary s", "total s", "area G", "tip x",
             "agree", "dist med", "dist p90", "dist max")
     lines = [head]

@@ -24,6 +24,9 @@ so a deliberately broken one can show that the checks fail. Cases run in worker 
 the numbers do not depend on the number of workers. Frames: global; time units as in
 :mod:`reach.params`. Entry point :func:`run_validation`; writers in
 :mod:`experiments.studies.validate_report`.
+
+Why this module is long: one case and the runner over them share the records (Solve, Case,
+KindStats, ValidationReport), whose numpydoc Attributes a reader of the report needs.
 """
 
 from __future__ import annotations
@@ -83,7 +86,24 @@ word to a point (x, y) or a pose (x, y, heading); the closed form under test."""
 
 
 def closed_form(start: tuple, target: tuple, radius: float) -> tuple[float, str]:
-    """The closed forms of :mod:`reach.dubins` (:data:`ClosedForm`)."""
+    """The closed forms of :mod:`reach.dubins` (:data:`ClosedForm`).
+
+    Parameters
+    ----------
+    start : tuple of float
+        Start configuration (x, y, heading), global frame.
+    target : tuple of float
+        A point (x, y) or a pose (x, y, heading), global frame.
+    radius : float
+        Turning radius (length), > 0.
+
+    Returns
+    -------
+    length : float
+        Shortest length (length units).
+    word : str
+        Its word (e.g. "LSR" or "RL").
+    """
     cf = (cf_pose if len(target) == 3 else cf_point)(start, target, radius)
     return float(cf.length), str(cf.words)
 
@@ -92,8 +112,26 @@ def closed_form(start: tuple, target: tuple, radius: float) -> tuple[float, str]
 class Solve:
     """One target solved both ways (closed form, word-seeded OCP).
 
-    ``rel_err`` = |t_ocp - t_closed| / t_closed (NaN if the OCP failed); ``wall_time`` is
-    the whole multi-start (s), ``seed_wall_times`` one entry per seed.
+    Attributes
+    ----------
+    role : str
+        "vehicle", or "intruder" / "defender" on a dominance boundary.
+    speed, turn_rate : float
+        The vehicle (length / time, rad / time).
+    start, target : tuple of float
+        Start configuration and target point or pose, global frame.
+    t_closed, word_closed : float, str
+        Closed-form time (time units) and word.
+    t_ocp, seed : float, str
+        The OCP's time (NaN if it failed) and its winning seed.
+    success, status : bool, str
+        Whether the OCP converged, and its status.
+    rel_err : float
+        |t_ocp - t_closed| / t_closed (NaN if the OCP failed).
+    wall_time : float
+        The whole multi-start (s).
+    seed_wall_times : tuple of float
+        One entry per seed (s).
     """
 
     role: str
@@ -161,7 +199,17 @@ class Case:
 
 @dataclass(frozen=True, kw_only=True)
 class KindStats:
-    """Summary of the cases of one kind (errors over converged cases only)."""
+    """Summary of the cases of one kind (errors over converged cases only).
+
+    Attributes
+    ----------
+    n, n_failures, n_beaten : int
+        Cases, those with a failed OCP solve, those where the OCP beat the closed form.
+    max_rel_err, median_rel_err : float
+        Relative time error (:attr:`Case.rel_err`) over the converged cases (NaN if none).
+    median_solve_time, median_seed_time : float
+        Seconds per target (whole multi-start) and per seed (one IPOPT solve).
+    """
 
     n: int
     n_failures: int
@@ -176,11 +224,34 @@ class KindStats:
 class ValidationReport:
     """Result of :func:`run_validation`.
 
-    ``median_solve_time``: seconds per target (the whole multi-start) after the build;
-    ``median_seed_time``: seconds per seed (one IPOPT solve); ``build_time``: the one-time
-    NLP build in this process (s); ``wall_time``/``cpu_time``: the whole run (s; CPU of
-    this process and its finished workers). ``independent``/``knockout``: the other checks'
-    summaries (None when not run); ``sets``: the ground-truth sets (None when not run).
+    Attributes
+    ----------
+    n, seed : int
+        Cases run and the generator's seed.
+    mesh : Mesh
+        The word-seeded OCP's collocation mesh.
+    cases : tuple of Case
+        In index order.
+    max_rel_err, median_rel_err : float
+        Relative time error over the converged cases (NaN if none).
+    closed_form_beaten, ocp_failures : tuple of Case
+        Cases where the OCP beat the closed form; cases with a failed OCP solve.
+    per_kind : dict of str to KindStats
+        Per case kind present.
+    median_solve_time : float
+        Seconds per target (the whole multi-start) after the build.
+    median_seed_time : float
+        Seconds per seed (one IPOPT solve).
+    build_time : float
+        The one-time NLP build in this process (s).
+    wall_time, cpu_time : float
+        The whole run (s; CPU of this process and its finished workers).
+    workers : int
+        Worker processes used.
+    independent, knockout : IndependentSummary, KnockoutSummary or None
+        The other checks' summaries (None when not run).
+    sets : object or None
+        The ground-truth sets (None when not run).
     """
 
     n: int
@@ -322,6 +393,12 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
         Worker processes (None: every core; 1: inline).
     closed_form : ClosedForm
         The closed form under test (default: :mod:`reach.dubins`).
+
+    Returns
+    -------
+    ValidationReport
+        Every case and the summaries; the independent and knock-out summaries None when
+        their subsets are empty.
     """
     if not (isinstance(n, int | np.integer) and n >= 1):
         raise ValueError(f"n must be an integer >= 1, got {n!r}")

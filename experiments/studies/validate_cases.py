@@ -32,13 +32,28 @@ __all__ = ["KINDS", "CaseSpec", "Target", "case_kind", "make_case_spec"]
 
 KINDS = ("pose", "point_far", "point_near", "point_inside", "point_behind",
          "reach_boundary", "dominance_boundary")
+"""The seven case kinds (module docstring), in the order cases take them."""
 _CONTINUITY_TOL = 1e-9  # bisection end accepted as a boundary point (relative time gap)
 
 
 @dataclass(frozen=True)
 class Target:
     """One target to solve: the vehicle (speed, turn rate), its start and the target point
-    (x, y) or pose (x, y, heading), global frame."""
+    (x, y) or pose (x, y, heading), global frame.
+
+    Attributes
+    ----------
+    role : str
+        "vehicle", or "intruder" / "defender" on a dominance boundary.
+    speed : float
+        Forward speed (length / time).
+    turn_rate : float
+        Turn-rate bound (rad / time).
+    start : tuple of float
+        Start configuration (x, y, heading).
+    target : tuple of float
+        Target point (x, y) or pose (x, y, heading).
+    """
 
     role: str
     speed: float
@@ -49,9 +64,22 @@ class Target:
 
 @dataclass(frozen=True)
 class CaseSpec:
-    """One case before any solve: its targets (two for ``dominance_boundary``: intruder,
-    defender) and ``expected``, the time the construction asks for (T on a reach boundary,
-    the common closed-form time on a dominance boundary, NaN otherwise)."""
+    """One case before any solve.
+
+    Attributes
+    ----------
+    index : int
+        The case's index in its run.
+    kind : str
+        One of :data:`KINDS`.
+    params : {"paper", "random"}
+        The vehicles' parameter set.
+    targets : tuple of Target
+        One target; two for ``dominance_boundary`` (intruder, defender).
+    expected : float
+        The time the construction asks for (time units): T on a reach boundary, the common
+        closed-form time on a dominance boundary, NaN otherwise.
+    """
 
     index: int
     kind: str
@@ -62,7 +90,20 @@ class CaseSpec:
 
 def case_kind(index: int) -> tuple[str, str]:
     """(kind, parameter set) of case ``index``: the kinds in turn, paper / random vehicles
-    alternating every ``len(KINDS)`` cases."""
+    alternating every ``len(KINDS)`` cases.
+
+    Parameters
+    ----------
+    index : int
+        Case index, >= 0.
+
+    Returns
+    -------
+    kind : str
+        ``KINDS[index % 7]``.
+    params : {"paper", "random"}
+        The parameter set.
+    """
     return KINDS[index % len(KINDS)], ("paper" if (index // len(KINDS)) % 2 == 0 else "random")
 
 
@@ -160,7 +201,24 @@ def _dominance_boundary(params: str, rng) -> CaseSpec:
 
 def make_case_spec(index: int, kind: str, params: str, rng: np.random.Generator) -> CaseSpec:
     """The targets of one case of ``kind`` with the ``params`` vehicles ("paper" or
-    "random"), drawn from ``rng`` (module docstring)."""
+    "random"), drawn from ``rng`` (module docstring).
+
+    Parameters
+    ----------
+    index : int
+        The case's index (recorded, not used to draw).
+    kind : str
+        One of :data:`KINDS`.
+    params : {"paper", "random"}
+        The vehicles' parameter set.
+    rng : numpy.random.Generator
+        The case's own generator.
+
+    Returns
+    -------
+    CaseSpec
+        Its targets, global frame, and the expected time.
+    """
     if kind == "dominance_boundary":
         spec = _dominance_boundary(params, rng)
         return CaseSpec(index, kind, params, spec.targets, spec.expected)

@@ -51,7 +51,21 @@ RECOVERY_RTOL = 1e-3
 
 @dataclass(frozen=True, kw_only=True)
 class IndependentSolve:
-    """One target solved by the word-free OCP: its time, gap to the closed form, status."""
+    """One target solved by the word-free OCP: its time, gap to the closed form, status.
+
+    Attributes
+    ----------
+    t_independent : float
+        The word-free OCP's time (time units; NaN if it failed).
+    gap : float
+        (t_independent - t_closed) / t_closed (NaN if it failed).
+    success, status : bool, str
+        Whether the word-free OCP converged, and its status.
+    best_start : str
+        The start whose refinement won ("" on failure).
+    wall_time : float
+        Seconds of the solve.
+    """
 
     t_independent: float
     gap: float
@@ -65,9 +79,20 @@ class IndependentSolve:
 class KnockoutSolve:
     """One target re-solved without the optimal word's seed.
 
-    ``withheld``: the seed labels left out; ``t_word_seeded``: the remaining seeds' best
-    (NaN if none converged); ``t_best``: min of that and the word-free time; ``gap``:
-    (t_best - t_closed) / t_closed.
+    Attributes
+    ----------
+    withheld : tuple of str
+        The seed labels left out.
+    t_word_seeded : float
+        The remaining seeds' best time (time units; NaN if none converged).
+    t_best : float
+        Min of that and the word-free time (NaN if neither converged).
+    gap : float
+        (t_best - t_closed) / t_closed.
+    alone : bool
+        The word-seeded OCP alone came within :data:`RECOVERY_RTOL` of the closed form.
+    wall_time : float
+        Seconds of the word-seeded re-solve.
     """
 
     withheld: tuple[str, ...]
@@ -85,7 +110,24 @@ def _closed_gap(t: float, t_closed: float) -> float:
 def independent_solves(targets, t_closed: Sequence[float], n_intervals: int = DEFAULT_N,
                        seed: int = 0) -> tuple[IndependentSolve, ...]:
     """The word-free OCP on each target (:class:`~experiments.studies.validate_cases.Target`)
-    against its closed-form time ``t_closed``; ``seed`` seeds the random starts."""
+    against its closed-form time ``t_closed``; ``seed`` seeds the random starts.
+
+    Parameters
+    ----------
+    targets : sequence of Target
+        The case's targets, global frame.
+    t_closed : sequence of float
+        Closed-form time of each target (time units).
+    n_intervals : int
+        Mesh intervals N of the word-free OCP.
+    seed : int
+        Seed of its random starts.
+
+    Returns
+    -------
+    tuple of IndependentSolve
+        One per target, in order.
+    """
     out = []
     for tg, tc in zip(targets, t_closed, strict=True):
         solve = solve_pose_wordfree if len(tg.target) == 3 else solve_point_wordfree
@@ -101,7 +143,24 @@ def independent_solves(targets, t_closed: Sequence[float], n_intervals: int = DE
 def knockout_solves(targets, solves, independent: Sequence[IndependentSolve],
                     mesh: Mesh) -> tuple[KnockoutSolve, ...]:
     """The word-seeded OCP on each target without the seeds of the closed form's word
-    (``solves[i].word_closed``) and without the winning seed (``solves[i].seed``)."""
+    (``solves[i].word_closed``) and without the winning seed (``solves[i].seed``).
+
+    Parameters
+    ----------
+    targets : sequence of Target
+        The case's targets, global frame.
+    solves : sequence of Solve
+        Their word-seeded solves (:class:`~experiments.studies.validate.Solve`).
+    independent : sequence of IndependentSolve
+        Their word-free solves (:func:`independent_solves`).
+    mesh : Mesh
+        The word-seeded OCP's collocation mesh.
+
+    Returns
+    -------
+    tuple of KnockoutSolve
+        One per target, in order.
+    """
     out = []
     for tg, x, ind in zip(targets, solves, independent, strict=True):
         pose = len(tg.target) == 3
@@ -129,10 +188,21 @@ def knockout_solves(targets, solves, independent: Sequence[IndependentSolve],
 class IndependentSummary:
     """The independent check over its cases (a case's gap: the min over its targets).
 
-    ``beaten``/``failures``: indices of the cases with gap < :data:`BEATEN_GAP` / with a
-    word-free solve that did not converge; ``within_1e3``: the fraction of cases whose every
-    target's gap is within [-1e-3, 1e-3]; ``n_intervals`` and ``bound``: the mesh N and
-    ``discretisation_bound(N)``.
+    Attributes
+    ----------
+    cases : int
+        Cases checked.
+    max_gap, median_gap, min_gap : float
+        Over the cases whose every target converged (NaN if none).
+    beaten, failures : tuple of int
+        Indices of the cases with gap < :data:`BEATEN_GAP` / with a word-free solve that
+        did not converge.
+    within_1e3 : float
+        Fraction of cases whose every target's gap is within [-1e-3, 1e-3].
+    n_intervals, bound : int, float
+        The mesh N and ``discretisation_bound(N)`` (relative).
+    median_solve_time : float
+        Seconds per word-free solve.
     """
 
     cases: int
@@ -150,7 +220,22 @@ class IndependentSummary:
 @dataclass(frozen=True, kw_only=True)
 class KnockoutSummary:
     """The knock-out study: cases, how many the validation recovered (word-seeded without the
-    optimal word plus word-free), and how many the word-seeded OCP alone recovered."""
+    optimal word plus word-free), and how many the word-seeded OCP alone recovered.
+
+    Attributes
+    ----------
+    cases, recovered : int
+        Cases in the study, and those whose every target came within
+        :data:`RECOVERY_RTOL` of the closed form.
+    recovered_fraction : float
+        recovered / cases (NaN without cases).
+    word_seeded_alone : int
+        Cases the word-seeded OCP recovered without the word-free search.
+    not_recovered : tuple of int
+        Indices of the others.
+    max_gap : float
+        Largest relative gap over the targets (NaN if none finite).
+    """
 
     cases: int
     recovered: int
@@ -161,7 +246,19 @@ class KnockoutSummary:
 
 
 def summarize_independent(cases, n_intervals: int) -> IndependentSummary:
-    """Summary of the :class:`~experiments.studies.validate.Case` that have ``independent``."""
+    """Summary of the :class:`~experiments.studies.validate.Case` that have ``independent``.
+
+    Parameters
+    ----------
+    cases : sequence of Case
+        The validation's cases (those without the check are skipped).
+    n_intervals : int
+        Mesh intervals N the check used.
+
+    Returns
+    -------
+    IndependentSummary
+    """
     done = [c for c in cases if c.independent is not None]
     gaps = []
     for c in done:
@@ -184,7 +281,17 @@ def summarize_independent(cases, n_intervals: int) -> IndependentSummary:
 
 
 def summarize_knockout(cases) -> KnockoutSummary:
-    """Summary of the cases that have ``knockout``."""
+    """Summary of the cases that have ``knockout``.
+
+    Parameters
+    ----------
+    cases : sequence of Case
+        The validation's cases (those without the study are skipped).
+
+    Returns
+    -------
+    KnockoutSummary
+    """
     done = [c for c in cases if c.knockout is not None]
     ok = [c.index for c in done
           if all(math.isfinite(k.gap) and abs(k.gap) <= RECOVERY_RTOL for k in c.knockout)]

@@ -28,6 +28,8 @@ CHECKS_PROVE = (
     "word-free search, still finds the optimum within 1e-3: evidence that a missing word "
     "would be caught.",
 )
+"""What each check proves and what it does not, in plain words: the word-seeded check, the
+independent check, the knock-out study (three strings, printed as they are)."""
 
 _num = json_number
 
@@ -79,7 +81,19 @@ def _knockout_json(s) -> dict:
 def report_to_json(report) -> dict:
     """JSON-safe dict with keys cases, max_rel_err, median_rel_err, closed_form_beaten,
     ocp_failures, per_kind, n, seed, timings and the mesh (the word-seeded check), plus
-    ``independent``, ``knockout`` and ``sets`` when they ran."""
+    ``independent``, ``knockout`` and ``sets`` when they ran.
+
+    Parameters
+    ----------
+    report : ValidationReport
+        A finished run (:func:`~experiments.studies.validate.run_validation`).
+
+    Returns
+    -------
+    dict
+        Times in time units, wall and CPU times in seconds, non-finite numbers as None;
+        ``proves`` holds :data:`CHECKS_PROVE`.
+    """
     d = {
         "cases": [_case_json(c) for c in report.cases],
         "max_rel_err": _num(report.max_rel_err),
@@ -136,7 +150,18 @@ def _word_seeded_table(report) -> list[str]:
 
 def format_report(report) -> str:
     """The word-seeded table per kind, the independent check, the knock-out study, the sets,
-    the timings, and what each check proves."""
+    the timings, and what each check proves.
+
+    Parameters
+    ----------
+    report : ValidationReport
+        A finished run.
+
+    Returns
+    -------
+    str
+        The text report (per-target and per-seed times in ms, totals in s).
+    """
     rows = _word_seeded_table(report)
     s = report.independent
     if s is not None:
@@ -171,8 +196,20 @@ _CSV_SOLVE = ("role", "speed", "turn_rate", "x0", "y0", "psi0", "tx", "ty", "tps
 
 def write_csv(report, path: str | Path) -> Path:
     """One row per case; solve columns suffixed _1 and _2 (the second empty but for the
-    dominance boundary); ``gap_1``/``gap_2`` the independent gaps when checked. Returns
-    the path."""
+    dominance boundary); ``gap_1``/``gap_2`` the independent gaps when checked.
+
+    Parameters
+    ----------
+    report : ValidationReport
+        A finished run.
+    path : str or Path
+        The CSV file to write (overwritten).
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     path = Path(path)
     cols = ["index", "kind", "params", "expected", "boundary_err", "rel_err", "beaten",
             "failed"] + [f"{c}_{j}" for j in (1, 2) for c in (*_CSV_SOLVE, "gap")]

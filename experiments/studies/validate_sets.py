@@ -45,8 +45,16 @@ REACH_TIMES = (5.0, 9.0)
 class SetComparison:
     """One set's boundary on the OCP field against the closed form's.
 
-    ``distances``: |s*| per traced point (length; NaN when unbracketed); ``max_distance``
-    over the bracketed points.
+    Attributes
+    ----------
+    name : str
+        The set, e.g. "reachable set T = 5 (defender)".
+    points, bracketed : int
+        Boundary points traced, and those whose root was bracketed.
+    max_distance, median_distance : float
+        Over the bracketed points (length; NaN if none).
+    distances : tuple of float
+        |s*| per traced point (length; NaN when unbracketed).
     """
 
     name: str
@@ -59,7 +67,13 @@ class SetComparison:
 
 @dataclass(frozen=True)
 class SetsReport:
-    """Every :class:`SetComparison` of :func:`ground_truth_sets`."""
+    """Every :class:`SetComparison` of :func:`ground_truth_sets`.
+
+    Attributes
+    ----------
+    sets : tuple of SetComparison
+        The reachable sets (one per time of ``REACH_TIMES``), then the dominance region.
+    """
 
     sets: tuple[SetComparison, ...]
 
@@ -131,8 +145,23 @@ def _trace(g, picks, h: float, name: str) -> SetComparison:
 def ground_truth_sets(params: GameParams | None = None, n_points: int = 32,
                       bracket: float = 1e-3) -> SetsReport:
     """Trace the reachable sets (T in :data:`REACH_TIMES`) and the head-on dominance region
-    on OCP fields at ``n_points`` boundary points each (module docstring); ``bracket``:
-    the half-width h of the search along each normal, in the smaller turning radius."""
+    on OCP fields at ``n_points`` boundary points each (module docstring).
+
+    Parameters
+    ----------
+    params : GameParams, optional
+        Game parameters; default the paper's.
+    n_points : int
+        Boundary points traced per set.
+    bracket : float
+        Half-width h of the search along each normal, in turning radii (the defender's for
+        the reachable sets, the smaller of the two for the dominance region).
+
+    Returns
+    -------
+    SetsReport
+        Distances in length units; global frame (reachable sets), head-on local (region).
+    """
     params = GameParams.paper() if params is None else params
     out = []
     fD = OCPTimeField(1.0, params.omega_D)

@@ -31,8 +31,17 @@ N_SCAN = 256  # prefix lengths sampled to bracket the exact length (bisection re
 class LengthPathResult:
     """A path of prescribed length, or why none was found.
 
-    ``error`` is |path.length - length| (nan when no path); ``family`` "shortest",
-    "loiter-L", "loiter-R" or "straight", the construction that worked.
+    Attributes
+    ----------
+    path : DubinsPath or None
+        The path (global frame, length units); None when no family gives the length.
+    error : float
+        |path.length - length| (length units); NaN when no path.
+    family : str
+        The construction that worked: "shortest", "loiter-L", "loiter-R" or "straight"
+        ("" when none did).
+    message : str
+        Why no path was found ("" on success).
     """
 
     path: DubinsPath | None

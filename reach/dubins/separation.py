@@ -62,6 +62,27 @@ def separation_bounds(ts, a_path, a_time, b_path, b_time, has_b, offset, f, boun
     below by the distance from the origin to the segment d + d' [0, h] less A h^2 / 2, or
     by |d| + k s - A s^2 / 2 with k = d.d' / |d| (|d + w s| >= |d| + k s by Cauchy-Schwarz)
     at its ends, which certifies the approach to a contact at an interval end.
+
+    Parameters
+    ----------
+    ts : ndarray, shape (n,)
+        Increasing times (time units), contiguous float64.
+    a_path : tuple
+        Motion a's path: (x, y, heading, radius, kinds, segs), global frame, lengths in
+        length units; ``kinds`` int64 (+1 L, -1 R, 0 S), ``segs`` the segment lengths.
+    a_time : tuple of float
+        (t0, speed): the time motion a leaves its start and its speed (length / time).
+    b_path, b_time : tuple
+        Motion b, as ``a_path`` and ``a_time``; ignored when ``has_b`` is False (pass any
+        motion of the same types, e.g. a's).
+    has_b : bool
+        False measures from the fixed origin instead of motion b.
+    offset : float
+        Subtracted from the distance (length): a sensing or target radius.
+    f : ndarray, shape (n,)
+        Output: f at ``ts`` (length), written in place.
+    bound : ndarray, shape (n - 1,)
+        Output: a lower bound of f on each interval [ts[i], ts[i + 1]] (length), in place.
     """
     ax, ay, apsi, arad, akinds, asegs = a_path
     at0, aspeed = a_time

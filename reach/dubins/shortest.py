@@ -14,6 +14,9 @@ circle is treated as on it, so for a target ~1e-10 R from the start (R ~ 1e10 ti
 distance) the answer is decided by that tolerance, not by the geometry. At the other end,
 squares overflow for targets ~1e154 R away: the batched forms raise there, the single-path
 forms beyond :data:`MAX_RADII`.
+
+Why this module is long: the batched and the single-path entry points share their input
+checks here, and each public function carries its numpydoc Parameters and Returns.
 """
 
 from __future__ import annotations
@@ -142,7 +145,19 @@ class PointSolution:
 
 
 def solve_to_pose(start: ArrayLike, goal: ArrayLike, radius: ArrayLike) -> PoseSolution:
-    """Like :func:`length_to_pose`, also returning the word and segment lengths (length)."""
+    """Like :func:`length_to_pose`, also returning the word and segment lengths (length).
+
+    Parameters
+    ----------
+    start, goal, radius
+        As :func:`length_to_pose`.
+
+    Returns
+    -------
+    PoseSolution
+        ``length`` (...), ``word`` (...) indexing :data:`POSE_WORDS` and ``segments``
+        (..., 3), lengths in the unit of ``radius``.
+    """
     s, g, r, shape = _broadcast(start, goal, radius, 3)
     n = len(r)
     L, w, seg = np.empty(n), np.empty(n, np.int64), np.empty((n, 3))
@@ -152,7 +167,20 @@ def solve_to_pose(start: ArrayLike, goal: ArrayLike, radius: ArrayLike) -> PoseS
 
 
 def solve_to_point(start: ArrayLike, point: ArrayLike, radius: ArrayLike) -> PointSolution:
-    """Shortest paths to points with free final heading, with word and segments."""
+    """Shortest paths to points with free final heading, with word and segments.
+
+    Parameters
+    ----------
+    start, point, radius
+        As :func:`length_to_point`.
+
+    Returns
+    -------
+    PointSolution
+        ``length`` (...), arrival ``heading`` in [-pi, pi) (global frame), ``word`` (...)
+        indexing :data:`POINT_WORDS` and ``segments`` (..., 2), lengths in the unit of
+        ``radius``.
+    """
     s, g, r, shape = _broadcast(start, point, radius, 2)
     n = len(r)
     L, h, w, seg = np.empty(n), np.empty(n), np.empty(n, np.int64), np.empty((n, 2))
@@ -196,7 +224,22 @@ def _speed_rate(speed: float, turn_rate: float) -> tuple[float, float]:
 def time_to_pose(
     start: ArrayLike, goal: ArrayLike, speed: float, turn_rate: float
 ) -> NDArray[np.float64]:
-    """Minimum time to a pose for speed ``speed`` and turn-rate bound ``turn_rate``."""
+    """Minimum time to a pose for speed ``speed`` and turn-rate bound ``turn_rate``.
+
+    Parameters
+    ----------
+    start, goal : array_like, shape (..., 3)
+        Configurations (x, y, heading), global frame; broadcast against each other.
+    speed : float
+        Forward speed (length / time), > 0.
+    turn_rate : float
+        Turn-rate bound omega (rad / time), > 0; the turning radius is speed / turn_rate.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        Minimum time (time units): :func:`length_to_pose` / speed.
+    """
     v, w = _speed_rate(speed, turn_rate)
     return length_to_pose(start, goal, v / w) / v
 
@@ -204,7 +247,24 @@ def time_to_pose(
 def time_to_point(
     start: ArrayLike, point: ArrayLike, speed: float, turn_rate: float
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Minimum time to a point (free heading) and the arrival heading."""
+    """Minimum time to a point (free heading) and the arrival heading.
+
+    Parameters
+    ----------
+    start : array_like, shape (..., 3)
+        Start configurations (x, y, heading), global frame.
+    point : array_like, shape (..., 2)
+        Target points, global frame.
+    speed, turn_rate : float
+        As :func:`time_to_pose`.
+
+    Returns
+    -------
+    time : ndarray, shape (...)
+        Minimum time (time units): :func:`length_to_point` / speed.
+    final_heading : ndarray, shape (...)
+        Heading on arrival, in [-pi, pi), global frame.
+    """
     v, w = _speed_rate(speed, turn_rate)
     L, h = length_to_point(start, point, v / w)
     return L / v, h
@@ -330,7 +390,18 @@ def _check_scale(start: tuple, target: tuple, radius: float) -> None:
 def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath:
     """The shortest path from ``start`` to the pose ``goal`` (one case, global frame).
 
-    Raises ``ValueError`` when the goal is more than :data:`MAX_RADII` turning radii away.
+    Parameters
+    ----------
+    start, goal : array_like, shape (3,)
+        One configuration each (x, y, heading), global frame.
+    radius : float
+        Minimum turning radius (length), > 0.
+
+    Returns
+    -------
+    DubinsPath
+        The shortest of the six words, sampleable exactly. ``ValueError`` when the goal is
+        more than :data:`MAX_RADII` turning radii away.
     """
     start, goal = _one("start", start, 3), _one("goal", goal, 3)
     radius = _one_radius(radius)
@@ -342,7 +413,20 @@ def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath
 def path_to_point(start: ArrayLike, point: ArrayLike, radius: float) -> DubinsPath:
     """The shortest path from ``start`` to ``point`` with the final heading free.
 
-    Raises ``ValueError`` when the point is more than :data:`MAX_RADII` turning radii away.
+    Parameters
+    ----------
+    start : array_like, shape (3,)
+        Start configuration (x, y, heading), global frame.
+    point : array_like, shape (2,)
+        Target point, global frame.
+    radius : float
+        Minimum turning radius (length), > 0.
+
+    Returns
+    -------
+    DubinsPath
+        The shortest CS or CC path (word "LS", "RS", "LR" or "RL"). ``ValueError`` when
+        the point is more than :data:`MAX_RADII` turning radii away.
     """
     start, point = _one("start", start, 3), _one("point", point, 2)
     radius = _one_radius(radius)
