@@ -124,25 +124,9 @@ nitpick_ignore_regex = [
                r"collections\.abc|typing|paper_figures)(\..*)?"),
 ]
 # References in docstrings (not in these pages) to names that are private, not exported or
-# gone: one entry per target, so a new broken reference still fails the build. Each is a
-# fix in the docstring (see the issue 19 report); remove the entry with the fix.
-KNOWN_BROKEN_REFERENCES = [
-    ("py:func", "_sinc"),  # ocp/wordfree.py: private
-    ("py:func", "_coarse_count"),  # ocp/wordfree.py: private
-    ("py:func", "_polish"),  # ocp/wordfree.py: private
-    ("py:data", "_GAP_MAX_AT"),  # ocp/wordfree.py: private
-    ("py:func", "_cut_necks"),  # reach/sets/horns.py: private
-    ("py:func", "experiments.simulation.simulate._first_crossing"),  # separation.py: renamed
-    ("py:func", "reach.certify.lattice.anchor_field"),  # anchor_field.py: no such function
-    ("py:data", "MAX_RADII"),  # reach/dubins/shortest.py: not in __all__
-    ("py:data", "point_lanes"),  # reach/dubins/lanes.py: built by a factory, not public
-    ("py:data", "pose_length_lanes"),  # as above
-    ("py:func", "reach.dubins.kernels.point_batch"),  # bench.py: no such kernel
-    ("py:func", "reach.dubins.kernels.pose_length_batch"),  # bench.py: no such kernel
-    ("py:data", "CENTRE_TOL"),  # experiments/studies/figures.py: not in __all__
-    ("py:meth", "with_bounds"),  # simulate.py: Separation is not exported
-    ("py:meth", "Transcription.project_word"),  # ocp/solve.py: Transcription not exported
-]
+# gone: one entry per target, each with the reason it cannot be fixed in the docstring, so a
+# new broken reference still fails the build. Issue 19 fixed every one it found.
+KNOWN_BROKEN_REFERENCES: list[tuple[str, str]] = []
 nitpick_ignore = KNOWN_BROKEN_REFERENCES
 
 

@@ -10,9 +10,10 @@ generic straight-line guess. A word seed is solved in two stages on the same NLP
 1. ``word``: the control of each phase fixed to the word's letter (L: +omega, R: -omega,
    S: 0); the durations and states then solve a square system (one duration per phase, as
    many terminal equations), which Newton solves from the sampled path
-   (:meth:`Transcription.project_word`, ~0.6 ms), giving the word's discrete geometry with
-   the switches exactly on phase boundaries, and the multipliers there. Where Newton fails,
-   IPOPT solves this fixed-control problem instead (~2.4 ms, mostly solver setup).
+   (:meth:`ocp.transcription.Transcription.project_word`, ~0.6 ms), giving the word's
+   discrete geometry with the switches exactly on phase boundaries, and the multipliers
+   there. Where Newton fails, IPOPT solves this fixed-control problem instead (~2.4 ms,
+   mostly solver setup).
 2. ``free``: warm-started from stage 1, every interval's control is released to
    [-omega, omega]. The NLP is then the full minimum-time problem (any piecewise-constant
    control) and IPOPT either certifies the word's path as a local minimum or descends to a

@@ -43,6 +43,19 @@ class Spline2D:
 
     @classmethod
     def fit(cls, xs, ys, values) -> Spline2D:
+        """The interpolating bicubic spline (no smoothing) of ``values`` on the grid.
+
+        Parameters
+        ----------
+        xs, ys : ndarray
+            Increasing grid coordinates (length units), at least 4 each.
+        values : ndarray, shape (len(xs), len(ys))
+            The values at the grid nodes (``indexing="ij"``).
+
+        Returns
+        -------
+        Spline2D
+        """
         sp = RectBivariateSpline(xs, ys, values, kx=3, ky=3, s=0)
         tx, ty = sp.get_knots()
         coef = sp.get_coeffs().reshape(len(tx) - 4, len(ty) - 4).ravel(order="F")

@@ -202,6 +202,20 @@ class Separation:
         self.lipschitz = a.speed + (b.speed if b is not None else 0.0)
 
     def with_bounds(self, ts):
+        """f at the times and a lower bound of f on each interval between them.
+
+        Parameters
+        ----------
+        ts : array_like, shape (n,)
+            Increasing times (time units).
+
+        Returns
+        -------
+        f : ndarray, shape (n,)
+            f at ``ts`` (length).
+        bound : ndarray, shape (n - 1,)
+            A lower bound of f on each [ts[i], ts[i + 1]] (length).
+        """
         ts = np.ascontiguousarray(ts, dtype=float)
         f = np.empty(ts.shape[0])
         bound = np.empty(max(ts.shape[0] - 1, 0))

@@ -140,7 +140,7 @@ def simulation_problems(sim: Simulation) -> list[str]:
     """What a simulation gets wrong by its own rules (empty when nothing).
 
     The violations each game recorded, and a breach game whose defender does not end at
-    the target centre (to :data:`CENTRE_TOL`). Identical messages of several games are
+    the target centre (to ``CENTRE_TOL`` = 1e-6, length). Identical messages of several games are
     merged ("games 1, 2: ...").
 
     Parameters

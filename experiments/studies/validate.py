@@ -206,7 +206,7 @@ class KindStats:
     n, n_failures, n_beaten : int
         Cases, those with a failed OCP solve, those where the OCP beat the closed form.
     max_rel_err, median_rel_err : float
-        Relative time error (:attr:`Case.rel_err`) over the converged cases (NaN if none).
+        Relative time error (``Case.rel_err``) over the converged cases (NaN if none).
     median_solve_time, median_seed_time : float
         Seconds per target (whole multi-start) and per seed (one IPOPT solve).
     """

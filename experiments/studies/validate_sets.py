@@ -144,7 +144,7 @@ def _trace(g, picks, h: float, name: str) -> SetComparison:
 
 def ground_truth_sets(params: GameParams | None = None, n_points: int = 32,
                       bracket: float = 1e-3) -> SetsReport:
-    """Trace the reachable sets (T in :data:`REACH_TIMES`) and the head-on dominance region
+    """Trace the reachable sets (T in ``REACH_TIMES``) and the head-on dominance region
     on OCP fields at ``n_points`` boundary points each (module docstring).
 
     Parameters

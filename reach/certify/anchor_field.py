@@ -2,15 +2,16 @@
 
 f(p) is the certified margin of the best path made of a path to an anchor followed by the
 intruder's exact shortest leg to p, f(p) = max_a min(margin of the path to a, certified
-margin of the leg a -> p) (:func:`reach.certify.lattice.anchor_field`). The anchors are
-the start and every state that has just entered a defender turning circle (the "gates" of
-the paths behind the defender; each gate's lattice path is replaced by the intruder's exact
-shortest path to the same pose when that one is certified too, :func:`global_anchors`),
-and the states in the cells around p. Where the best anchor of a turning circle is a gate,
-:meth:`AnchorField.refine` optimizes the gate pose continuously (Nelder-Mead over the angle
-on the circle and the heading, :func:`reach.certify.lattice.refine_gate`): the two-leg path
-start -> gate pose -> p, both legs exact shortest paths. f > 0 certifies p in G (up to the
-sampled checks inside the circles). Frame: that of the lattice; lengths, times, radians.
+margin of the leg a -> p) (``reach.certify.lattice.anchor_field``: the compiled kernel,
+dispatched by batch size). The anchors are the start and every state that has just entered
+a defender turning circle (the "gates" of the paths behind the defender; each gate's
+lattice path is replaced by the intruder's exact shortest path to the same pose when that
+one is certified too, :func:`global_anchors`), and the states in the cells around p. Where
+the best anchor of a turning circle is a gate, :meth:`AnchorField.refine` optimizes the
+gate pose continuously (Nelder-Mead over the angle on the circle and the heading,
+:func:`reach.certify.lattice.refine_gate`): the two-leg path start -> gate pose -> p, both
+legs exact shortest paths. f > 0 certifies p in G (up to the sampled checks inside the
+circles). Frame: that of the lattice; lengths, times, radians.
 """
 
 from __future__ import annotations

@@ -13,7 +13,7 @@ Scale: the kernels work in turning radii, and their tolerances (``ANGLE_SNAP``,
 circle is treated as on it, so for a target ~1e-10 R from the start (R ~ 1e10 times the
 distance) the answer is decided by that tolerance, not by the geometry. At the other end,
 squares overflow for targets ~1e154 R away: the batched forms raise there, the single-path
-forms beyond :data:`MAX_RADII`.
+forms beyond ``MAX_RADII`` (1e150).
 
 Why this module is long: the batched and the single-path entry points share their input
 checks here, and each public function carries its numpydoc Parameters and Returns.
@@ -78,7 +78,7 @@ def _broadcast(start, target, radius, width):
 def _refuse_overflow(length, start, target, radius, name: str) -> None:
     """Raise where a batched length is not finite: with finite inputs and radii that means
     a square overflowed in the kernels, the target being ~1e154 turning radii away or more
-    (the single-path functions refuse beyond :data:`MAX_RADII`). One pass over ``length``
+    (the single-path functions refuse beyond ``MAX_RADII`` (1e150)). One pass over ``length``
     when all is well."""
     if np.isfinite(np.sum(length)):
         return
@@ -401,7 +401,7 @@ def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath
     -------
     DubinsPath
         The shortest of the six words, sampleable exactly. ``ValueError`` when the goal is
-        more than :data:`MAX_RADII` turning radii away.
+        more than ``MAX_RADII`` (1e150) turning radii away.
     """
     start, goal = _one("start", start, 3), _one("goal", goal, 3)
     radius = _one_radius(radius)
@@ -426,7 +426,7 @@ def path_to_point(start: ArrayLike, point: ArrayLike, radius: float) -> DubinsPa
     -------
     DubinsPath
         The shortest CS or CC path (word "LS", "RS", "LR" or "RL"). ``ValueError`` when
-        the point is more than :data:`MAX_RADII` turning radii away.
+        the point is more than ``MAX_RADII`` (1e150) turning radii away.
     """
     start, point = _one("start", start, 3), _one("point", point, 2)
     radius = _one_radius(radius)

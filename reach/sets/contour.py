@@ -102,6 +102,7 @@ def grid_loops(
 
     The grid must enclose the set (its outer rows and columns outside, f < 0); a set
     thinner than the grid spacing can be missed, so choose the spacing accordingly.
+
     Parameters
     ----------
     f : callable

@@ -22,7 +22,7 @@ or the level curve t_A = t_D). Loops smaller than the grid that the ray crosses 
 edge (grid points that happened to fall inside the horn) are part of the horn and are
 dropped. Where the grid resolved the position but not a thinner neck of the horn further
 along the ray, the ray crosses onto the wrong side of the polygons at one edge and back at
-the next: :func:`_cut_necks` joins the two edges by a channel (or, for C's horn, a bridge)
+the next: ``_cut_necks`` joins the two edges by a channel (or, for C's horn, a bridge)
 along the horn's edges, which joins their two loops or splits their loop in two.
 Frame and units: those of the region.
 """
