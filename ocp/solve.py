@@ -10,9 +10,10 @@ generic straight-line guess. A word seed is solved in two stages on the same NLP
 1. ``word``: the control of each phase fixed to the word's letter (L: +omega, R: -omega,
    S: 0); the durations and states then solve a square system (one duration per phase, as
    many terminal equations), which Newton solves from the sampled path
-   (:meth:`Transcription.project_word`, ~0.6 ms), giving the word's discrete geometry with
-   the switches exactly on phase boundaries, and the multipliers there. Where Newton fails,
-   IPOPT solves this fixed-control problem instead (~2.4 ms, mostly solver setup).
+   (:meth:`ocp.transcription.Transcription.project_word`, ~0.6 ms), giving the word's
+   discrete geometry with the switches exactly on phase boundaries, and the multipliers
+   there. Where Newton fails, IPOPT solves this fixed-control problem instead (~2.4 ms,
+   mostly solver setup).
 2. ``free``: warm-started from stage 1, every interval's control is released to
    [-omega, omega]. The NLP is then the full minimum-time problem (any piecewise-constant
    control) and IPOPT either certifies the word's path as a local minimum or descends to a
@@ -39,6 +40,7 @@ __all__ = ["DEFAULT_MESH", "ENDPOINT_TOL", "default_time_bound", "solve_to_point
            "solve_to_pose"]
 
 DEFAULT_MESH = Mesh(intervals=4, degree=4)
+"""Collocation mesh of each phase of the minimum-time NLP (4 intervals, degree 4)."""
 ENDPOINT_TOL = 1e-7
 """Largest accepted endpoint miss of the exactly replayed control, in turning radii."""
 
@@ -55,6 +57,20 @@ def default_time_bound(distance: float, speed: float, turn_rate: float) -> float
     The LSL path always exists and is at most 2*pi*R + (distance + 2R) + 2*pi*R long, so
     ``(distance + (4*pi + 2) R) / speed``, plus 1 % and 1e-3 / omega of margin, bounds the
     minimum time to a pose and a fortiori to a point.
+
+    Parameters
+    ----------
+    distance : float
+        Distance from the start to the target (length), >= 0.
+    speed : float
+        Forward speed (length / time), > 0.
+    turn_rate : float
+        Turn-rate bound omega (rad / time), > 0.
+
+    Returns
+    -------
+    float
+        The bound (time units).
     """
     R = speed / turn_rate
     return 1.01 * (distance + (4.0 * math.pi + 2.0) * R) / speed + 1e-3 / turn_rate
@@ -307,8 +323,24 @@ def solve_to_pose(
 ) -> OCPResult:
     """Minimum time from ``start`` to the pose ``goal`` (x, y, heading), global frame.
 
-    The final heading is met modulo 2*pi. Parameters and result as :func:`solve_to_point`;
-    the word seeds are LSL, LSR, RSL, RSR and both roots of RLR and LRL.
+    The final heading is met modulo 2*pi. The word seeds are LSL, LSR, RSL, RSR and both
+    roots of RLR and LRL.
+
+    Parameters
+    ----------
+    start : array_like, shape (3,)
+        Start configuration (x, y, heading), global frame.
+    goal : array_like, shape (3,)
+        Target pose (x, y, heading), global frame.
+    speed, turn_rate : float
+        Forward speed (length / time) and turn-rate bound (rad / time), > 0.
+    mesh, seeds, t_max
+        As :func:`solve_to_point` (seed labels ``"LSL"``, ``"RLR+"``, ..., ``"generic"``).
+
+    Returns
+    -------
+    OCPResult
+        The best converged seed; ``success`` False (time NaN) if none converged.
     """
     return _multistart("pose", start, goal, speed, turn_rate, mesh, seeds, t_max)
 

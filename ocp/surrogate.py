@@ -24,7 +24,17 @@ __all__ = ["Spline2D", "TDSurrogate", "td_surrogate"]
 
 @dataclass(frozen=True, eq=False)
 class Spline2D:
-    """A bicubic interpolating spline on a grid (scipy) and its CasADi twin."""
+    """A bicubic interpolating spline on a grid (scipy) and its CasADi twin.
+
+    Built by :meth:`fit`; called on points (..., 2) in the grid's frame and units.
+
+    Attributes
+    ----------
+    knots : tuple of ndarray
+        The spline's knot vectors in x and y (length units).
+    coefficients : ndarray
+        Its B-spline coefficients, flattened column-major (CasADi's ``bspline`` order).
+    """
 
     knots: tuple[NDArray[np.float64], NDArray[np.float64]]
     coefficients: NDArray[np.float64]
@@ -33,6 +43,19 @@ class Spline2D:
 
     @classmethod
     def fit(cls, xs, ys, values) -> Spline2D:
+        """The interpolating bicubic spline (no smoothing) of ``values`` on the grid.
+
+        Parameters
+        ----------
+        xs, ys : ndarray
+            Increasing grid coordinates (length units), at least 4 each.
+        values : ndarray, shape (len(xs), len(ys))
+            The values at the grid nodes (``indexing="ij"``).
+
+        Returns
+        -------
+        Spline2D
+        """
         sp = RectBivariateSpline(xs, ys, values, kx=3, ky=3, s=0)
         tx, ty = sp.get_knots()
         coef = sp.get_coeffs().reshape(len(tx) - 4, len(ty) - 4).ravel(order="F")
@@ -104,7 +127,24 @@ def td_surrogate(
     upper: ArrayLike,
     spacing: float = 0.0125,
 ) -> TDSurrogate:
-    """Build the t_D surrogates; the outside one over the window [lower, upper]."""
+    """Build the t_D surrogates; the outside one over the window [lower, upper].
+
+    Parameters
+    ----------
+    xi_D : array_like, shape (3,)
+        Defender configuration (x, y, heading), frame of the problem.
+    field_D : DubinsTimeField
+        The defender's free-heading time field (speed and turn rate).
+    lower, upper : array_like, shape (2,)
+        Corners of the outside spline's window (length units); it must contain the paths.
+    spacing : float
+        Grid spacing of every spline (length units).
+
+    Returns
+    -------
+    TDSurrogate
+        The outside spline and one inside spline per turning circle (times in time units).
+    """
     xi_D = tuple(float(v) for v in np.asarray(xi_D, float))
     lo = np.asarray(lower, float)
     hi = np.asarray(upper, float)
