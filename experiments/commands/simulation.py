@@ -20,6 +20,7 @@ from experiments.commands.args import (
     positive_int,
     reading_arg,
 )
+from experiments.commands.outputs import check_plot_file
 from reach.game.readings import HEAD_ON, PAPER_READINGS
 
 __all__ = ["add_montecarlo", "add_simulate", "run_montecarlo", "run_simulate"]
@@ -73,6 +74,8 @@ def run_simulate(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
+    if args.plot:
+        check_plot_file("--plot", args.plot)
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from experiments.simulation.simulate import simulate
 
@@ -132,6 +135,8 @@ def run_montecarlo(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
+    if args.plot:
+        check_plot_file("--plot", args.plot)
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from experiments.simulation.montecarlo import run_montecarlo as montecarlo
 

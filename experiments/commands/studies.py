@@ -19,7 +19,6 @@ import argparse
 import dataclasses
 import json
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -34,6 +33,7 @@ from experiments.commands.args import (
     print_json,
     reading_arg,
 )
+from experiments.commands.outputs import check_out_dir, check_out_file, check_plot_file
 from reach.game.readings import PAPER_READINGS, READING_GROUPS, resolve_readings
 
 __all__ = [
@@ -121,19 +121,6 @@ def add_validate(sub) -> None:
     p.set_defaults(run=run_validate)
 
 
-def _writable_dir(text: str) -> Path:
-    """``text`` as an output folder: created if missing, and a file can be made in it
-    (tried, not guessed from permission bits: root passes those everywhere)."""
-    out = Path(text)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        with tempfile.TemporaryFile(dir=out):
-            pass
-    except OSError as exc:
-        raise UsageError(f"--out {text}: not a writable folder ({exc.strerror})") from None
-    return out
-
-
 def run_validate(args) -> int:
     """Run ``validate``: run it, print it, optionally write its CSV and figure (``--out``).
 
@@ -147,7 +134,7 @@ def run_validate(args) -> int:
     int
         Exit status: 0, or 1 when a closed form is beaten or an OCP fails.
     """
-    out = None if args.out is None else _writable_dir(args.out)
+    out = None if args.out is None else check_out_dir("--out", args.out)
     # heavy (CasADi, numba kernels): imported once the input is known to be valid
     from experiments.io import atomic_write, save_figure
     from experiments.studies.validate import run_validation  # heavy, as above
@@ -258,6 +245,7 @@ def run_sweep(args) -> int:
     if not swept:  # only single values: a one-point sweep
         swept = tuple((n, v) for n, v in axes)
     fixed = tuple((k, base[k]) for k in PARAM_FLAGS if k not in dict(swept))
+    check_out_dir("--out", args.out)
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from experiments.io import save_figure
     from experiments.studies.sweep import SweepSpec, run_sweep  # heavy, as above
@@ -320,6 +308,8 @@ def run_guaranteed(args) -> int:
     params = params_from_args(args)
     if args.r is not None and args.r < 0:
         raise UsageError(f"--r must be >= 0, got {args.r}")
+    if args.plot:
+        check_plot_file("--plot", args.plot)
     # heavy (numba kernels): imported once the input is known to be valid
     from experiments.io import save_figure
     from experiments.studies.guaranteed import run_guaranteed  # heavy, as above
@@ -368,6 +358,8 @@ def run_guaranteed_study(args) -> int:
     int
         Exit status: 0.
     """
+    if args.json:
+        check_out_file("--json", args.json)
     # heavy (CasADi, numba kernels): imported when the subcommand runs
     from experiments.io import atomic_write
     from experiments.studies.guaranteed_study import (  # heavy, as above
@@ -423,6 +415,8 @@ def run_bench(args) -> int:
 
 # ------------------------------------------------------------------------------ figures
 
+FIGURES_OUT = "paper_figures/out"  # as experiments.studies.figures.DEFAULT_OUT (heavy import)
+
 
 def _figure_numbers(text: str) -> set[int]:
     try:
@@ -466,10 +460,9 @@ def run_figures(args) -> int:
     int
         Exit status: 0.
     """
+    out = check_out_dir("--out", str(FIGURES_OUT if args.out is None else args.out))
     # heavy (matplotlib, CasADi, numba kernels): imported when the subcommand runs
-    from experiments.studies.figures import DEFAULT_OUT, make_figures
-
-    out = DEFAULT_OUT if args.out is None else Path(args.out)
+    from experiments.studies.figures import make_figures
     t0 = time.perf_counter()
     files = make_figures(out, args.only, args.quick,
                          log=lambda line: print(line, file=sys.stderr))
