@@ -18,17 +18,46 @@ from collections.abc import Callable, Sequence
 from experiments.commands import game, simulation, studies
 from experiments.commands.args import UsageError, params_from_args
 
-__all__ = ["SUBCOMMANDS", "UsageError", "build_parser", "main", "params_from_args"]
+__all__ = ["EXIT_STATUSES", "SUBCOMMANDS", "UsageError", "build_parser", "main",
+           "params_from_args"]
+
+
+EXIT_STATUSES = (
+    "exit status: 0 done; 1 a check failed (check, validate); 2 invalid input (one line "
+    "naming the option); 3 valid input the method cannot resolve; 130 interrupted (Ctrl-C: "
+    "one line saying what was kept)"
+)
+"""The exit statuses, as every ``--help`` ends (and the README says)."""
+
+# a negative number, also in scientific notation, or a negative infinity / nan (refused by
+# the option's type with its name); argparse itself knows only "-2" and "-2.5"
+_NEGATIVE = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$|^-(inf|infinity|nan)$", re.I)
+
+
+def _negatives_as_values(argv: Sequence[str]) -> list[str]:
+    """``argv`` with every negative number given a leading space, so that argparse reads it
+    as a value, not as an unknown option (no flag here looks like a number); ``float`` and
+    ``int`` ignore the space. Words after ``--`` are left alone."""
+    out: list[str] = []
+    rest = False
+    for a in argv:
+        rest = rest or a == "--"
+        out.append(" " + a if not rest and _NEGATIVE.match(a) else a)
+    return out
 
 
 class _Parser(argparse.ArgumentParser):
-    # argparse takes "-1e3" and "-inf" for options (its negative-number pattern has no
-    # exponent); no flag here looks like a number, so read them as values
-    _NEGATIVE = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$|^-(inf|infinity|nan)$", re.I)
+    """The parser of the command and of each subcommand: errors raise :class:`UsageError`,
+    and every ``--help`` ends with the exit statuses."""
 
     def __init__(self, *args, **kwargs) -> None:
+        kwargs.setdefault("epilog", EXIT_STATUSES)
         super().__init__(*args, **kwargs)
-        self._negative_number_matcher = self._NEGATIVE
+
+    def parse_known_args(self, args=None, namespace=None):
+        # the main parser rewrites the whole command line; a subparser gets it rewritten
+        argv = sys.argv[1:] if args is None else list(args)
+        return super().parse_known_args(_negatives_as_values(argv), namespace)
 
     def error(self, message: str) -> None:  # one line, exit 2, no usage dump
         raise UsageError(message)

@@ -29,6 +29,7 @@ __all__ = [
     "positive_int",
     "print_json",
     "reading_arg",
+    "seed_arg",
 ]
 
 
@@ -51,6 +52,7 @@ def finite_float(name: str) -> Callable[[str], float]:
     """
 
     def parse(text: str) -> float:
+        text = text.strip()  # the command line gives a negative number a leading space
         try:
             v = float(text)
         except ValueError:
@@ -77,12 +79,41 @@ def positive_int(name: str) -> Callable[[str], int]:
     """
 
     def parse(text: str) -> int:
+        text = text.strip()  # the command line gives a negative number a leading space
         try:
             v = int(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
         if v < 1:
             raise argparse.ArgumentTypeError(f"{name} must be >= 1, got {v}")
+        return v
+
+    return parse
+
+
+def seed_arg(name: str) -> Callable[[str], int]:
+    """An argparse type: a random seed, an integer >= 0 (numpy's ``SeedSequence``), the error
+    naming ``name``.
+
+    Parameters
+    ----------
+    name : str
+        The flag's name, for the error message.
+
+    Returns
+    -------
+    callable
+        ``str -> int``; raises ``argparse.ArgumentTypeError`` for invalid text.
+    """
+
+    def parse(text: str) -> int:
+        text = text.strip()  # the command line gives a negative number a leading space
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
+        if v < 0:
+            raise argparse.ArgumentTypeError(f"{name} must be >= 0 (a seed), got {v}")
         return v
 
     return parse
@@ -141,11 +172,15 @@ def add_param_args(p: argparse.ArgumentParser) -> None:
         The subcommand's parser; the flags are added to it in one group.
     """
     g = p.add_argument_group("game parameters (default: the paper's simulation values)")
+    paper = GameParams.paper().as_dict()
     for name, text in PARAM_FLAGS.items():
         flag = "--" + name.replace("_", "-")
-        g.add_argument(flag, dest=name, type=finite_float(flag), default=None, help=text)
+        shown = f"{paper[name]:g}" if name in paper else "the paper's"
+        g.add_argument(flag, dest=name, type=finite_float(flag), default=None,
+                       help=f"{text} (default: {shown})")
     g.add_argument("--params", metavar="FILE.toml", default=None,
-                   help="TOML file with any of: " + ", ".join(PARAM_FLAGS))
+                   help="TOML file with any of: " + ", ".join(PARAM_FLAGS)
+                   + ", at the top level (default: none; flags win over the file)")
 
 
 def _params_file(path: str) -> dict:
@@ -159,6 +194,9 @@ def _params_file(path: str) -> dict:
     except UnicodeDecodeError as exc:
         raise UsageError(f"--params: {path} is not UTF-8 text (TOML): {exc}") from None
     for k, v in data.items():
+        if isinstance(v, dict):
+            raise UsageError(f"--params: [{k}] is a table; put the parameters at the top "
+                             f"level of {path} (e.g. nu = 0.8), without a table header")
         if isinstance(v, bool) or not isinstance(v, int | float):
             raise UsageError(f"--params: {k} must be a number, got {v!r}")
     unknown = sorted(set(data) - set(PARAM_FLAGS))

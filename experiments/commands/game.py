@@ -36,12 +36,15 @@ def add_path(sub) -> None:
         help="shortest Dubins path to a point (5 numbers) or a pose (6 numbers)",
         description="Shortest Dubins path from (X0, Y0, PSI0) to (X1, Y1) with free final "
         "heading, or to the pose (X1, Y1, PSI1). Angles in radians, global frame.",
+        usage="dubins-defense path [-h] --radius R [--json] X0 Y0 PSI0 X1 Y1 [PSI1]",
     )
     p.add_argument("coords", nargs="+", type=finite_float("coordinate"),
-                   metavar="X0 Y0 PSI0 X1 Y1 [PSI1]")
-    p.add_argument("--radius", type=finite_float("--radius"), required=True,
-                   help="minimum turning radius (> 0)")
-    p.add_argument("--json", action="store_true", help="print JSON")
+                   metavar="X0 Y0 PSI0 X1 Y1 [PSI1]",
+                   help="start pose (x, y, heading) then the goal point (x, y) or pose "
+                   "(x, y, heading): 5 or 6 numbers, lengths and radians")
+    p.add_argument("--radius", type=finite_float("--radius"), required=True, metavar="R",
+                   help="minimum turning radius (> 0; required)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
     p.set_defaults(run=run_path)
 
 
@@ -90,9 +93,10 @@ def add_analyze(sub) -> None:
     add_param_args(p)
     choices = (*READINGS, *READING_GROUPS)
     p.add_argument("--reading", type=reading_arg(choices), choices=choices, default="both",
-                   help="both = pointwise and head-on (default); all adds 'guaranteed' "
-                   "(certified breaches only; lattice searches, tens of seconds)")
-    p.add_argument("--json", action="store_true", help="print JSON")
+                   help="which readings of r_D*: both = pointwise and head-on; all adds "
+                   "'guaranteed' (certified breaches only; lattice searches, tens of seconds) "
+                   "(default: both)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
     p.set_defaults(run=run_analyze)
 
 
@@ -136,7 +140,7 @@ def add_check(sub) -> None:
         "which), 2 on invalid input.",
     )
     add_param_args(p)
-    p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
     p.set_defaults(run=run_check)
 
 

@@ -19,6 +19,7 @@ from experiments.commands.args import (
     params_from_args,
     positive_int,
     reading_arg,
+    seed_arg,
 )
 from experiments.commands.outputs import check_plot_file
 from reach.game.readings import HEAD_ON, PAPER_READINGS
@@ -49,14 +50,21 @@ def add_simulate(sub) -> None:
     g = p.add_mutually_exclusive_group()
     g.add_argument("--arrivals", nargs="+", type=finite_float("--arrivals"), metavar="PHI",
                    help="arrival angles in radians (default: the paper's 1.1 0.2 -2)")
-    g.add_argument("--n", type=positive_int("--n"), help="number of random arrivals")
-    p.add_argument("--seed", type=int, default=0, help="seed for --n and random sides")
+    g.add_argument("--n", type=positive_int("--n"),
+                   help="number of arrivals drawn uniformly from --seed (default: off, "
+                   "the paper's arrivals)")
+    p.add_argument("--seed", type=seed_arg("--seed"), default=0,
+                   help="seed (>= 0) for --n and for --side random (default: 0)")
     p.add_argument("--reading", type=reading_arg(PAPER_READINGS), choices=PAPER_READINGS,
-                   default=HEAD_ON)
+                   default=HEAD_ON, help="the reading of r_D* the defender plays "
+                   f"(default: {HEAD_ON}, the paper's numbers)")
     p.add_argument("--side", choices=CAPTURE_SIDES, default="ccw",
-                   help="which mirror capture point the intruder takes (paper: ccw)")
-    p.add_argument("--plot", metavar="FILE", help="draw the trajectories to FILE (.png/.pdf)")
-    p.add_argument("--json", action="store_true", help="print JSON")
+                   help="which mirror capture point the intruder takes (default: ccw, "
+                   "the paper's)")
+    p.add_argument("--plot", metavar="FILE",
+                   help="also draw the trajectories to FILE, format from its extension "
+                   "(.png, .pdf, ...; its folder must exist) (default: no figure)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
     p.set_defaults(run=run_simulate)
 
 
@@ -106,18 +114,31 @@ def add_montecarlo(sub) -> None:
     p = sub.add_parser(
         "montecarlo",
         help="the paper's Monte Carlo: capture percentage vs arrivals, against theory",
+        description="Play --trials independent sequences of --arrivals games each (uniform "
+        "arrival angles, one seed stream per trial) and compare the mean capture "
+        "percentage after n games with the Markov chain's percentage(n). 'trajectory' "
+        "plays every game with exact Dubins trajectories on --workers processes; 'chain' "
+        "samples the two-state chain directly (fast).",
     )
     add_param_args(p)
-    p.add_argument("--trials", type=positive_int("--trials"), default=100)
-    p.add_argument("--arrivals", type=positive_int("--arrivals"), default=200)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--mode", choices=MONTECARLO_MODES, default="trajectory")
+    p.add_argument("--trials", type=positive_int("--trials"), default=100,
+                   help="independent trials (default: 100)")
+    p.add_argument("--arrivals", type=positive_int("--arrivals"), default=200,
+                   help="games (arriving intruders) per trial (default: 200)")
+    p.add_argument("--seed", type=seed_arg("--seed"), default=0,
+                   help="seed (>= 0) of the trials' streams (default: 0)")
+    p.add_argument("--mode", choices=MONTECARLO_MODES, default="trajectory",
+                   help="trajectory: play every game; chain: sample the Markov chain "
+                   "(default: trajectory)")
     p.add_argument("--reading", type=reading_arg(PAPER_READINGS), choices=PAPER_READINGS,
-                   default=HEAD_ON)
+                   default=HEAD_ON, help="the reading of r_D* the defender plays "
+                   f"(default: {HEAD_ON})")
     p.add_argument("--workers", type=positive_int("--workers"), default=None,
-                   help="processes (default: all cores)")
-    p.add_argument("--plot", metavar="FILE", help="draw the curves to FILE (.png/.pdf)")
-    p.add_argument("--json", action="store_true", help="print JSON")
+                   help="processes of the trajectory mode (default: every core)")
+    p.add_argument("--plot", metavar="FILE",
+                   help="also draw the curves to FILE, format from its extension (.png, "
+                   ".pdf, ...; its folder must exist) (default: no figure)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
     p.set_defaults(run=run_montecarlo)
 
 

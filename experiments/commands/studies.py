@@ -32,6 +32,7 @@ from experiments.commands.args import (
     positive_int,
     print_json,
     reading_arg,
+    seed_arg,
 )
 from experiments.commands.outputs import check_out_dir, check_out_file, check_plot_file
 from reach.game.readings import PAPER_READINGS, READING_GROUPS, resolve_readings
@@ -102,8 +103,10 @@ def add_validate(sub) -> None:
         help="closed forms against CasADi minimum-time problems on random cases",
         description=_VALIDATE_DESCRIPTION,
     )
-    p.add_argument("--n", type=positive_int("--n"), default=1000, help="number of cases")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--n", type=positive_int("--n"), default=1000,
+                   help="number of random cases (default: 1000)")
+    p.add_argument("--seed", type=seed_arg("--seed"), default=0,
+                   help="seed (>= 0) of the cases (default: 0)")
     # default: experiments.studies.validate.DEFAULT_INDEPENDENT (not imported here: heavy)
     p.add_argument("--independent", type=_subset_size("--independent"), default=200,
                    metavar="N|all", help="run the independent (word-free) check on the first "
@@ -112,12 +115,13 @@ def add_validate(sub) -> None:
                    help="the knock-out study on the first N cases (default 0: off)")
     p.add_argument("--sets", action="store_true",
                    help="ground-truth sets: reachable-set and dominance-region boundaries "
-                   "traced on the OCP time field against the closed form")
+                   "traced on the OCP time field against the closed form (default: off)")
     p.add_argument("--workers", type=positive_int("--workers"), default=None,
                    help="worker processes (default: every core)")
     p.add_argument("--out", metavar="DIR", default=None,
-                   help="write validation_cases.csv and validation.png here")
-    p.add_argument("--json", action="store_true", help="print JSON")
+                   help="also write validation_cases.csv and validation.png into DIR "
+                   "(created if missing) (default: write nothing)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the report")
     p.set_defaults(run=run_validate)
 
 
@@ -206,19 +210,28 @@ def add_sweep(sub) -> None:
         "NAME=START:STOP:COUNT or NAME=V1,V2,... (one value: fixed). The rest: flags or the "
         "paper's values. Re-running with the same inputs reuses finished points.",
     )
-    p.add_argument("axes", nargs="+", metavar="NAME=SPEC")
+    p.add_argument("axes", nargs="+", metavar="NAME=SPEC",
+                   help="an axis: NAME=START:STOP:COUNT (COUNT values, ends included), "
+                   "NAME=V1,V2,... or NAME=V (fixed); NAME one of " + ", ".join(PARAM_FLAGS))
     add_param_args(p)
     # not the guaranteed reading: its lattice searches take tens of seconds a point
     choices = (*PAPER_READINGS, "both")
     p.add_argument("--reading", type=reading_arg(choices), choices=choices, default="both",
-                   help="both = " + " and ".join(READING_GROUPS["both"]) + " (default)")
-    p.add_argument("--out", metavar="DIR", default="out/sweep")
+                   help="which readings of r_D*: both = " + " and ".join(READING_GROUPS["both"])
+                   + " (default: both)")
+    p.add_argument("--out", metavar="DIR", default="out/sweep",
+                   help="folder of the points, the table, the manifest and the heatmaps "
+                   "(created if missing; a finished point there is reused) "
+                   "(default: out/sweep)")
     p.add_argument("--scheduler", metavar="ADDRESS", default=None,
                    help="Dask distributed scheduler address (default: local processes)")
-    p.add_argument("--workers", type=positive_int("--workers"), default=None)
+    p.add_argument("--workers", type=positive_int("--workers"), default=None,
+                   help="local worker processes (default: every core)")
     p.add_argument("--no-checks", action="store_true",
-                   help="skip the assumption checks per point (they cost most of a point)")
-    p.add_argument("--json", action="store_true", help="print a JSON summary")
+                   help="skip the assumption checks per point (they cost most of a point) "
+                   "(default: run them)")
+    p.add_argument("--json", action="store_true", help="print a JSON summary instead of the "
+                   "table")
     p.set_defaults(run=run_sweep)
 
 
@@ -286,9 +299,12 @@ def add_guaranteed(sub) -> None:
     p.add_argument("--r", type=finite_float("--r"), default=None,
                    help="engagement radius (default: the head-on r_D*)")
     p.add_argument("--no-radius", action="store_true",
-                   help="skip the guaranteed reading of r_D* (one more lattice)")
-    p.add_argument("--plot", metavar="FILE", help="draw G, C and the best breach path")
-    p.add_argument("--json", action="store_true", help="print JSON")
+                   help="skip the guaranteed reading of r_D* (one more lattice) "
+                   "(default: compute it)")
+    p.add_argument("--plot", metavar="FILE",
+                   help="also draw G, C and the best breach path to FILE, format from its "
+                   "extension (its folder must exist) (default: no figure)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
     p.set_defaults(run=run_guaranteed)
 
 
@@ -339,9 +355,11 @@ def add_guaranteed_study(sub) -> None:
         description="The lattice of G at several resolutions against CasADi problems at "
         "boundary probes of the finest (the paper's parameters, head-on engagement).",
     )
-    p.add_argument("--quick", action="store_true", help="two coarse resolutions, 6 probes")
+    p.add_argument("--quick", action="store_true",
+                   help="two coarse resolutions, 6 probes (default: the full study)")
     p.add_argument("--json", metavar="FILE", default=None,
-                   help="also write the study as JSON to FILE")
+                   help="also write the study as JSON to FILE (its folder must exist) "
+                   "(default: print only)")
     p.set_defaults(run=run_guaranteed_study)
 
 
@@ -388,8 +406,13 @@ def add_bench(sub) -> None:
         What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
         :func:`run_bench`.
     """
-    p = sub.add_parser("bench", help="throughput of the closed forms against OMPL")
-    p.add_argument("--quick", action="store_true", help="10^5 sizes instead of 10^6")
+    p = sub.add_parser(
+        "bench", help="throughput of the closed forms against OMPL",
+        description="Time the closed-form Dubins kernels (serial and parallel) on random "
+        "batches and compare them with OMPL's Dubins state space (the bench extra), and "
+        "print the throughput per size.")
+    p.add_argument("--quick", action="store_true",
+                   help="10^5 sizes instead of 10^6 (default: 10^6)")
     p.set_defaults(run=run_bench)
 
 
@@ -438,12 +461,18 @@ def add_figures(sub) -> None:
         What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
         :func:`run_figures`.
     """
-    p = sub.add_parser("figures", help="regenerate the paper's figures (PDF and PNG)")
+    p = sub.add_parser(
+        "figures", help="regenerate the paper's figures (PDF and PNG)",
+        description="Compute and draw the paper's Figs. 1-9 on its simulation parameters "
+        "and write figNN_name.pdf and .png for each; each file's path is printed as it is "
+        "written. 'python -m paper_figures' runs this command.")
     p.add_argument("--out", metavar="DIR", default=None,
-                   help="output folder (default: paper_figures/out)")
+                   help="output folder, relative to the working folder, created if missing "
+                   f"(default: {FIGURES_OUT})")
     p.add_argument("--only", type=_figure_numbers, default=None, metavar="3,5",
-                   help="figure numbers to make (default: all); unknown ones are refused")
-    p.add_argument("--quick", action="store_true", help="reduced Monte Carlo and OCP sizes")
+                   help="figure numbers to make, unknown ones refused (default: all)")
+    p.add_argument("--quick", action="store_true",
+                   help="reduced Monte Carlo and OCP sizes, for a preview (default: full)")
     p.set_defaults(run=run_figures)
 
 
