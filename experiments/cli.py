@@ -12,11 +12,14 @@ from __future__ import annotations
 
 import argparse
 import re
+import signal
 import sys
+import threading
 from collections.abc import Callable, Sequence
 
-from experiments.commands import game, simulation, studies
+from experiments.commands import game, simulation, studies, sweep
 from experiments.commands.args import UsageError, params_from_args
+from experiments.commands.runtime import INTERRUPTED, Interrupted
 
 __all__ = ["EXIT_STATUSES", "SUBCOMMANDS", "UsageError", "build_parser", "main",
            "params_from_args"]
@@ -70,7 +73,7 @@ SUBCOMMANDS: tuple[Callable[..., None], ...] = (
     simulation.add_montecarlo,
     studies.add_validate,
     studies.add_bench,
-    studies.add_sweep,
+    sweep.add_sweep,
     studies.add_figures,
     studies.add_guaranteed,
     studies.add_guaranteed_study,
@@ -105,7 +108,7 @@ def _one_line(exc: BaseException) -> str:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit status (0 ok, 1 a check failed, 2 invalid input,
-    3 valid input the grid method cannot resolve).
+    3 valid input the grid method cannot resolve, 130 interrupted: :data:`EXIT_STATUSES`).
 
     Parameters
     ----------
@@ -134,6 +137,26 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:  # output piped into e.g. head
         sys.stderr.close()
         return 0
+    except KeyboardInterrupt as exc:
+        return _interrupted(exc)
+
+
+def _interrupted(exc: KeyboardInterrupt) -> int:
+    """Ctrl-C: end the workers, print one line (what was kept), exit status 130."""
+    main_thread = threading.current_thread() is threading.main_thread()
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN) if main_thread else None
+    try:
+        # light (tqdm), and needed only here: a command may not have loaded it
+        from experiments.io import stop_workers
+
+        stop_workers()
+        what = str(exc) if isinstance(exc, Interrupted) and str(exc) else (
+            "nothing was written")
+        print(f"dubins-defense: interrupted: {what}", file=sys.stderr, flush=True)
+    finally:
+        if old is not None:
+            signal.signal(signal.SIGINT, old)
+    return INTERRUPTED
 
 
 if __name__ == "__main__":

@@ -4,6 +4,8 @@
   run that fails part-way leaves no partial file behind; :func:`save_figure` for a figure;
 - :func:`process_pool`: worker processes started fresh ("spawn"), one kernel thread each;
 - :func:`run_jobs`: one function over many jobs, inline or on the pool, results as they finish;
+  on Ctrl-C (or any error) the pool is shut down without waiting and its workers ended;
+- :func:`stop_workers`: end every worker process still running (the CLI's Ctrl-C path);
 - :func:`progress_bar`: a progress bar on stderr, or a silent one.
 
 Seeding is the caller's: a study that needs independent random streams per job spawns them
@@ -15,8 +17,10 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import signal
 import sys
 import tempfile
+import threading
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
@@ -25,7 +29,7 @@ from typing import TypeVar
 from tqdm import tqdm
 
 __all__ = ["atomic_write", "default_workers", "process_pool", "progress_bar", "run_jobs",
-           "save_figure"]
+           "save_figure", "stop_workers"]
 
 J = TypeVar("J")
 R = TypeVar("R")
@@ -132,6 +136,8 @@ def _one_kernel_thread() -> None:
     several OpenMP pools on the same cores spin against each other)."""
     import numba  # heavy (~0.4 s): only a worker process needs it, not every importer
 
+    # Ctrl-C is the driver's: it ends the workers (no traceback from each of them)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     numba.set_num_threads(1)
 
 
@@ -139,7 +145,11 @@ def run_jobs(fn: Callable[[J], R], jobs: Sequence[J], workers: int) -> Iterator[
     """``(i, fn(jobs[i]))`` for every job, in the order they finish.
 
     ``workers == 1`` runs them inline, in order; more run them on a :func:`process_pool`
-    (``fn`` and the jobs must pickle). An exception in a job propagates.
+    (``fn`` and the jobs must pickle). An exception in a job propagates. The workers ignore
+    SIGINT (they are started with it ignored, so not even their start-up prints a
+    ``KeyboardInterrupt``); on Ctrl-C in the driver, or any exception, the pending jobs are
+    cancelled, the pool is shut down without waiting and the workers are ended
+    (:func:`stop_workers`), so nothing is left running.
 
     Parameters
     ----------
@@ -163,10 +173,63 @@ def run_jobs(fn: Callable[[J], R], jobs: Sequence[J], workers: int) -> Iterator[
         for i, job in enumerate(jobs):
             yield i, fn(job)
         return
-    with process_pool(workers) as pool:
-        futures = {pool.submit(fn, job): i for i, job in enumerate(jobs)}
+    pool = process_pool(workers)
+    futures = {}
+    try:
+        with _sigint_ignored():  # the workers start during the submits and inherit it
+            futures = {pool.submit(fn, job): i for i, job in enumerate(jobs)}
         for fut in as_completed(futures):
             yield futures[fut], fut.result()
+    except BaseException:
+        for fut in futures:
+            fut.cancel()
+        pool.shutdown(wait=False, cancel_futures=True)
+        stop_workers()
+        raise
+    pool.shutdown(wait=True)
+
+
+class _sigint_ignored:
+    """SIGINT blocked inside the block: a process started in it inherits the blocked signal
+    (it never sees Ctrl-C, not even while it starts), and a Ctrl-C that comes meanwhile is
+    delivered here when the block ends (main thread only; elsewhere a no-op)."""
+
+    def __enter__(self):
+        self._main = threading.current_thread() is threading.main_thread()
+        if self._main:
+            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._main:
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
+def stop_workers(timeout: float = 2.0) -> int:
+    """End every worker process this process started and that still runs.
+
+    The processes are :func:`multiprocessing.active_children`: each is sent SIGTERM, given
+    ``timeout`` seconds in all, then killed.
+
+    Parameters
+    ----------
+    timeout : float
+        Seconds to wait for them to end after SIGTERM (s).
+
+    Returns
+    -------
+    int
+        How many were running.
+    """
+    children = multiprocessing.active_children()
+    for c in children:
+        c.terminate()
+    for c in children:
+        c.join(timeout / max(len(children), 1))
+        if c.is_alive():
+            c.kill()
+            c.join(1.0)
+    return len(children)
 
 
 def progress_bar(total: int, desc: str, unit: str, enabled: bool = True) -> tqdm:

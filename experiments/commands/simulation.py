@@ -8,8 +8,6 @@ status. The computing and drawing modules are imported once the input is known t
 
 from __future__ import annotations
 
-import sys
-
 import numpy as np
 
 from experiments.commands.args import (
@@ -22,6 +20,7 @@ from experiments.commands.args import (
     seed_arg,
 )
 from experiments.commands.outputs import check_plot_file
+from experiments.commands.runtime import add_quiet, note, show_bar
 from reach.game.readings import HEAD_ON, PAPER_READINGS
 
 __all__ = ["add_montecarlo", "add_simulate", "run_montecarlo", "run_simulate"]
@@ -139,6 +138,7 @@ def add_montecarlo(sub) -> None:
                    help="also draw the curves to FILE, format from its extension (.png, "
                    ".pdf, ...; its folder must exist) (default: no figure)")
     p.add_argument("--json", action="store_true", help="print JSON instead of the table")
+    add_quiet(p)
     p.set_defaults(run=run_montecarlo)
 
 
@@ -161,8 +161,10 @@ def run_montecarlo(args) -> int:
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from experiments.simulation.montecarlo import run_montecarlo as montecarlo
 
+    note(args, f"started: {args.trials} trials x {args.arrivals} arrivals, {args.mode} mode")
     mc = montecarlo(params, args.reading, args.trials, args.arrivals, args.seed, args.mode,
-                    args.workers, progress=sys.stderr.isatty())
+                    args.workers, progress=show_bar(args))
+    note(args, f"done: {mc.trials} trials x {mc.arrivals} arrivals")
     if args.plot:
         # heavy (matplotlib; tqdm in io), and needed only with --plot
         from experiments.io import save_figure

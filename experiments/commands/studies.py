@@ -1,14 +1,15 @@
-"""Subcommands that run the studies: ``validate`` (closed forms against CasADi), ``sweep``
-(a parameter grid), ``guaranteed`` (the region G and the breach search), ``guaranteed-study``
-(G's convergence against the OCP), ``bench`` (throughput against OMPL) and ``figures`` (the
-paper's figures; ``python -m paper_figures`` runs this one).
+"""Subcommands that run the studies: ``validate`` (closed forms against CasADi),
+``guaranteed`` (the region G and the breach search), ``guaranteed-study`` (G's convergence
+against the OCP), ``bench`` (throughput against OMPL) and ``figures`` (the
+paper's figures; ``python -m paper_figures`` runs this one). ``sweep`` (a parameter grid)
+is in :mod:`experiments.commands.sweep`.
 
 ``add_<name>(sub)`` declares the arguments and sets ``run=run_<name>``; ``run_<name>(args)``
 computes, prints, writes its files atomically and returns the exit status. The studies load
 numba kernels, CasADi, OMPL or matplotlib, so ``run_*`` import them once the input is known
 to be valid.
 
-Why this module is long: six subcommands, each a declaration and a runner with its numpydoc
+Why this module is long: five subcommands, each a declaration and a runner with its numpydoc
 docstring (about a third of the lines); the argument types they share sit beside them. Split
 it by subcommand if it grows further.
 """
@@ -23,7 +24,6 @@ import time
 from pathlib import Path
 
 from experiments.commands.args import (
-    PARAM_FLAGS,
     UsageError,
     add_param_args,
     emit,
@@ -31,25 +31,22 @@ from experiments.commands.args import (
     params_from_args,
     positive_int,
     print_json,
-    reading_arg,
     seed_arg,
 )
 from experiments.commands.outputs import check_out_dir, check_out_file, check_plot_file
-from reach.game.readings import PAPER_READINGS, READING_GROUPS, resolve_readings
+from experiments.commands.runtime import Interrupted, add_quiet, note, show_bar
 
 __all__ = [
     "add_bench",
     "add_figures",
     "add_guaranteed",
     "add_guaranteed_study",
-    "add_sweep",
-    "add_validate",
+        "add_validate",
     "run_bench",
     "run_figures",
     "run_guaranteed",
     "run_guaranteed_study",
-    "run_sweep",
-    "run_validate",
+        "run_validate",
 ]
 
 # ------------------------------------------------------------------------------ validate
@@ -122,6 +119,7 @@ def add_validate(sub) -> None:
                    help="also write validation_cases.csv and validation.png into DIR "
                    "(created if missing) (default: write nothing)")
     p.add_argument("--json", action="store_true", help="print JSON instead of the report")
+    add_quiet(p)
     p.set_defaults(run=run_validate)
 
 
@@ -141,15 +139,33 @@ def run_validate(args) -> int:
     out = None if args.out is None else check_out_dir("--out", args.out)
     # heavy (CasADi, numba kernels): imported once the input is known to be valid
     from experiments.io import atomic_write, save_figure
-    from experiments.studies.validate import run_validation  # heavy, as above
+    from experiments.studies.validate import (  # heavy, as above
+        ValidationInterrupted,
+        run_validation,
+    )
     from experiments.studies.validate_report import (  # heavy, as above
         format_report,
         report_to_json,
         write_csv,
     )
 
-    report = run_validation(args.n, args.seed, progress=True, independent=args.independent,
-                            knockout=args.knockout, workers=args.workers)
+    note(args, f"started: {args.n} cases")
+    try:
+        report = run_validation(args.n, args.seed, progress=show_bar(args),
+                                independent=args.independent, knockout=args.knockout,
+                                workers=args.workers)
+    except ValidationInterrupted as stop:
+        part = stop.report
+        bad = len(part.closed_form_beaten) + len(part.ocp_failures)
+        done = (f"{part.n} of {stop.total} cases finished (max rel. error "
+                f"{part.max_rel_err:.2g}, {bad} beaten or failed)")
+        if out is None:
+            raise Interrupted(f"{done}; nothing written (--out DIR keeps finished cases)"
+                              ) from None
+        kept = atomic_write(out / "validation_cases.partial.csv",
+                            lambda tmp: write_csv(part, tmp))
+        raise Interrupted(f"{done}, kept in {kept}; run again to validate all") from None
+    note(args, f"done: {report.n} cases in {report.wall_time:.1f} s")
     if args.sets:
         from experiments.studies.validate_sets import ground_truth_sets  # heavy, as above
 
@@ -168,112 +184,6 @@ def run_validate(args) -> int:
     if report.independent is not None:
         bad = bad or report.independent.beaten or report.independent.failures
     return 1 if bad else 0
-
-
-# ------------------------------------------------------------------------------ sweep
-
-
-def _axis(text: str) -> tuple[str, tuple[float, ...]]:
-    """NAME=START:STOP:COUNT, NAME=V1,V2,... or NAME=V."""
-    name, sep, spec = text.partition("=")
-    if not sep or not name:
-        raise UsageError(f"sweep axis {text!r}: expected NAME=START:STOP:COUNT or NAME=V1,V2")
-    label = f"sweep axis {name}"
-    try:
-        if ":" in spec:
-            parts = spec.split(":")
-            if len(parts) != 3:
-                raise UsageError(f"{label}: expected START:STOP:COUNT, got {spec!r}")
-            a, b = finite_float(label)(parts[0]), finite_float(label)(parts[1])
-            n = positive_int(f"{label} COUNT")(parts[2])
-            vals = (a,) if n == 1 else tuple(a + (b - a) * k / (n - 1) for k in range(n))
-        else:
-            vals = tuple(finite_float(label)(v) for v in spec.split(","))
-    except argparse.ArgumentTypeError as exc:
-        raise UsageError(str(exc)) from None
-    return name, vals
-
-
-def add_sweep(sub) -> None:
-    """Declare the ``sweep`` subcommand: the analysis and the checks over a parameter grid.
-
-    Parameters
-    ----------
-    sub : argparse subparsers action
-        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
-        :func:`run_sweep`.
-    """
-    p = sub.add_parser(
-        "sweep",
-        help="the analysis and the checks over a parameter grid (local processes or Dask)",
-        description="Sweep any subset of r_T rho_T rho_A nu omega_A omega_D: "
-        "NAME=START:STOP:COUNT or NAME=V1,V2,... (one value: fixed). The rest: flags or the "
-        "paper's values. Re-running with the same inputs reuses finished points.",
-    )
-    p.add_argument("axes", nargs="+", metavar="NAME=SPEC",
-                   help="an axis: NAME=START:STOP:COUNT (COUNT values, ends included), "
-                   "NAME=V1,V2,... or NAME=V (fixed); NAME one of " + ", ".join(PARAM_FLAGS))
-    add_param_args(p)
-    # not the guaranteed reading: its lattice searches take tens of seconds a point
-    choices = (*PAPER_READINGS, "both")
-    p.add_argument("--reading", type=reading_arg(choices), choices=choices, default="both",
-                   help="which readings of r_D*: both = " + " and ".join(READING_GROUPS["both"])
-                   + " (default: both)")
-    p.add_argument("--out", metavar="DIR", default="out/sweep",
-                   help="folder of the points, the table, the manifest and the heatmaps "
-                   "(created if missing; a finished point there is reused) "
-                   "(default: out/sweep)")
-    p.add_argument("--scheduler", metavar="ADDRESS", default=None,
-                   help="Dask distributed scheduler address (default: local processes)")
-    p.add_argument("--workers", type=positive_int("--workers"), default=None,
-                   help="local worker processes (default: every core)")
-    p.add_argument("--no-checks", action="store_true",
-                   help="skip the assumption checks per point (they cost most of a point) "
-                   "(default: run them)")
-    p.add_argument("--json", action="store_true", help="print a JSON summary instead of the "
-                   "table")
-    p.set_defaults(run=run_sweep)
-
-
-def run_sweep(args) -> int:
-    """Run ``sweep``: evaluate the grid (local processes or Dask) and print or write it.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        The parsed arguments of ``sweep``.
-
-    Returns
-    -------
-    int
-        Exit status: 0.
-    """
-    axes = [_axis(a) for a in args.axes]
-    names = [n for n, _ in axes]
-    if len(set(names)) != len(names):
-        raise UsageError("sweep: an axis is given twice")
-    base = params_from_args(args).as_dict()  # flags / file, validated; paper values else
-    swept = tuple((n, v) for n, v in axes if len(v) > 1)
-    base.update({n: v[0] for n, v in axes if len(v) == 1})
-    if not swept:  # only single values: a one-point sweep
-        swept = tuple((n, v) for n, v in axes)
-    fixed = tuple((k, base[k]) for k in PARAM_FLAGS if k not in dict(swept))
-    check_out_dir("--out", args.out)
-    # heavy (numba kernels, scipy): imported once the input is known to be valid
-    from experiments.io import save_figure
-    from experiments.studies.sweep import SweepSpec, run_sweep  # heavy, as above
-
-    spec = SweepSpec(swept, fixed, resolve_readings(args.reading), checks=not args.no_checks)
-    res = run_sweep(spec, args.out, workers=args.workers, scheduler=args.scheduler,
-                    progress=True)
-    if len(spec.axes) == 2:
-        # heavy (matplotlib), and needed only for a two-axis sweep
-        from paper_figures.sweep_plot import HEATMAP_DPI, heatmap_figures
-
-        for name, fig in heatmap_figures(res).items():
-            save_figure(fig, Path(args.out) / "heatmaps" / name, dpi=HEATMAP_DPI)
-    emit(res, args.json)
-    return 0
 
 
 # ------------------------------------------------------------------------------ guaranteed
@@ -473,6 +383,7 @@ def add_figures(sub) -> None:
                    help="figure numbers to make, unknown ones refused (default: all)")
     p.add_argument("--quick", action="store_true",
                    help="reduced Monte Carlo and OCP sizes, for a preview (default: full)")
+    add_quiet(p)
     p.set_defaults(run=run_figures)
 
 
@@ -491,11 +402,33 @@ def run_figures(args) -> int:
     """
     out = check_out_dir("--out", str(FIGURES_OUT if args.out is None else args.out))
     # heavy (matplotlib, CasADi, numba kernels): imported when the subcommand runs
-    from experiments.studies.figures import make_figures
+    from experiments.studies.figures import FIGURES, FORMATS, make_figures
+
+    wanted = sorted(FIGURES if args.only is None else args.only)
+    unknown = sorted(set(wanted) - set(FIGURES))
+    if unknown:
+        raise UsageError(f"--only: unknown figure(s) {', '.join(map(str, unknown))}; the "
+                         f"figures are {', '.join(map(str, sorted(FIGURES)))}")
+    say = (lambda line: None) if args.quiet else (
+        lambda line: print(line, file=sys.stderr, flush=True))
+    say(f"dubins-defense figures: making {len(wanted)} figure(s) into {out}"
+        + (" (--quick: reduced sizes)" if args.quick else ""))
     t0 = time.perf_counter()
-    files = make_figures(out, args.only, args.quick,
-                         log=lambda line: print(line, file=sys.stderr))
-    for path in files:
-        print(path)
-    print(f"{len(files)} files in {out} ({time.perf_counter() - t0:.1f} s)", file=sys.stderr)
+    files: list[Path] = []
+
+    def written(path: Path) -> None:
+        files.append(path)
+        print(path, flush=True)
+
+    try:
+        make_figures(out, wanted, args.quick, log=say, on_file=written)
+    except KeyboardInterrupt:
+        done = [n for n in wanted if sum(f.stem == FIGURES[n] for f in files) == len(FORMATS)]
+        rest = [n for n in wanted if n not in done]
+        kept = (f"figure(s) {', '.join(map(str, done))} written to {out}" if done
+                else "no figure written")
+        raise Interrupted(f"{kept}; run again with --only {','.join(map(str, rest))} "
+                          "to make the rest") from None
+    say(f"dubins-defense figures: {len(files)} files in {out} "
+        f"({time.perf_counter() - t0:.1f} s)")
     return 0

@@ -66,8 +66,22 @@ def sweep_to_json(res: SweepResult) -> dict:
     }
 
 
+SWEEP_TABLE_ROWS = 12
+"""Grid points the text summary of a sweep shows (the first ones; the table has them all)."""
+
+
+def _cell(v) -> str:
+    if v is None or v == "":
+        return "-"
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    return str(v)
+
+
 def format_sweep(res: SweepResult) -> str:
-    """:func:`sweep_to_json`, one ``key value`` line each.
+    """:func:`sweep_to_json`, one ``key value`` line each, then a short table of the swept
+    values: per point the swept parameters, its status, and r_D* and percentage(inf) per
+    reading (``-`` where undefined; the table file gives the reason in ``<reading>.note``).
 
     Parameters
     ----------
@@ -77,9 +91,26 @@ def format_sweep(res: SweepResult) -> str:
     Returns
     -------
     str
-        One ``key value`` line each.
+        The counts, then the table (at most :data:`SWEEP_TABLE_ROWS` points).
     """
-    return "\n".join(f"{k:10} {v}" for k, v in sweep_to_json(res).items())
+    lines = [f"{k:10} {v}" for k, v in sweep_to_json(res).items()]
+    names = [n for n, _ in res.spec.axes]
+    cols = [*names, "status"]
+    for r in res.spec.readings:
+        cols += [f"{r} r_D*", f"{r} pct(inf)"]
+    body = []
+    for row in res.rows[:SWEEP_TABLE_ROWS]:
+        cells = [_cell(row.get(n)) for n in names] + [str(row.get("status", ""))]
+        for r in res.spec.readings:
+            cells += [_cell(row.get(f"{r}.r_D_star")), _cell(row.get(f"{r}.percentage_inf"))]
+        body.append(cells)
+    widths = [max(len(c), *(len(b[i]) for b in body)) for i, c in enumerate(cols)]
+    lines.append("")
+    lines.append("  ".join(c.rjust(w) for c, w in zip(cols, widths, strict=True)))
+    lines += ["  ".join(c.rjust(w) for c, w in zip(b, widths, strict=True)) for b in body]
+    if len(res.rows) > SWEEP_TABLE_ROWS:
+        lines.append(f"... {len(res.rows) - SWEEP_TABLE_ROWS} more points in {res.table}")
+    return "\n".join(lines)
 
 
 # ------------------------------------------------------------------------------ guaranteed

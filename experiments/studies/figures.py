@@ -319,8 +319,8 @@ def draw_figure(number: int, inputs: FigureInputs) -> Figure:
 
 
 def make_figures(out: str | Path = DEFAULT_OUT, only: Iterable[int] | None = None,
-                 quick: bool = False, *, log: Callable[[str], object] | None = None
-                 ) -> list[Path]:
+                 quick: bool = False, *, log: Callable[[str], object] | None = None,
+                 on_file: Callable[[Path], object] | None = None) -> list[Path]:
     """Compute, draw and write the paper's figures (``figNN_name.pdf`` and ``.png``).
 
     Parameters
@@ -334,6 +334,8 @@ def make_figures(out: str | Path = DEFAULT_OUT, only: Iterable[int] | None = Non
         Reduced sizes (module docstring), for tests and previews.
     log : callable, optional
         Called with one line per figure (number, seconds, files).
+    on_file : callable, optional
+        Called with each file's path as soon as it is written.
 
     Returns
     -------
@@ -347,7 +349,11 @@ def make_figures(out: str | Path = DEFAULT_OUT, only: Iterable[int] | None = Non
     for n in nums:
         t0 = time.perf_counter()
         fig = _DRAW[n](inputs)
-        written = [save_figure(fig, out / f"{FIGURES[n]}.{fmt}") for fmt in FORMATS]
+        written = []
+        for fmt in FORMATS:
+            written.append(save_figure(fig, out / f"{FIGURES[n]}.{fmt}"))
+            if on_file is not None:
+                on_file(written[-1])
         files.extend(written)
         if log is not None:
             log(f"fig {n}: {time.perf_counter() - t0:6.1f} s  "

@@ -32,14 +32,23 @@ from experiments.studies.sweep_grid import (
 from reach.game import Analysis, SearchOptions, analyze_reading, check_assumptions
 from reach.params import GameParams
 
-__all__ = ["READING_FIELDS", "SweepResult", "SweepSpec", "evaluate_point", "point_key",
-           "run_sweep"]
+__all__ = ["READING_FIELDS", "GridMismatch", "SchedulerUnreachable", "SweepResult", "SweepSpec",
+           "evaluate_point", "finished_points", "point_key", "run_sweep"]
 
-#: The quantities of a reading's JSON record (experiments.present) kept per point.
+#: The quantities of a reading's JSON record (experiments.present) kept per point; beside
+#: them ``<reading>.note`` says why a reading's values are blank (r_D* undefined, ...).
 READING_FIELDS = (
     "r_D_star", "t_A_star", "p1", "p2", "percentage_inf",
     "capture_radius", "theta_cap", "capture_time",
 )
+
+
+class GridMismatch(ValueError):
+    """The output folder holds the manifest of another grid (or other readings, checks)."""
+
+
+class SchedulerUnreachable(ValueError):
+    """The Dask scheduler did not answer (its address is wrong or nothing listens there)."""
 
 
 def evaluate_point(
@@ -79,6 +88,8 @@ def evaluate_point(
             rec = reading_to_json(res)
             for f in READING_FIELDS:
                 row[f"{reading}.{f}"] = rec[f]
+            blank = [f for f in READING_FIELDS if rec[f] is None]
+            row[f"{reading}.note"] = (_blank_reason(rec, blank) if blank else "")
         if checks:
             report = check_assumptions(params, Analysis(params, results),
                                        SearchOptions(**SWEEP_SEARCH))
@@ -90,6 +101,63 @@ def evaluate_point(
         return row
     row.update(status="ok", reason="")
     return row
+
+
+def _blank_reason(rec: dict, blank: list[str]) -> str:
+    """Why a reading's fields are blank: its note (e.g. r_D* undefined), else their names."""
+    text = " ".join(str(rec.get("note") or "").split())
+    return text or f"undefined: {', '.join(blank)}"
+
+
+def finished_points(spec: SweepSpec, out_dir: str | Path) -> int:
+    """How many of the grid's points have a finished record under ``out_dir/points``.
+
+    Parameters
+    ----------
+    spec : SweepSpec
+        The grid.
+    out_dir : path
+        The sweep's output folder.
+
+    Returns
+    -------
+    int
+        The number of points a resumed run would reuse.
+    """
+    pts_dir = Path(out_dir) / "points"
+    readings = tuple(spec.readings)
+    return sum(_load_point(pts_dir / f"{point_key(p, readings, spec.checks)}.json", p)
+               is not None for p in spec.points())
+
+
+def _check_manifest(out: Path, spec: SweepSpec) -> None:
+    """Refuse (:class:`GridMismatch`) when ``out`` holds the manifest of another grid."""
+    try:
+        old = json.loads((out / "manifest.json").read_text())["spec"]
+    except (OSError, ValueError, KeyError, TypeError):
+        return  # no (readable) manifest: nothing to replace by mistake
+    new = json.loads(json.dumps(sweep_spec_to_json(spec)))
+    if old != new:
+        def axes(s):
+            return " ".join(f"{k}={','.join(f'{v:g}' for v in vals)}"
+                            for k, vals in s.get("axes", {}).items())
+        raise GridMismatch(f"it holds another sweep ({axes(old)}; readings "
+                           f"{','.join(old.get('readings', []))}; checks {old.get('checks')})")
+
+
+def _connect(scheduler: str, timeout: float):
+    """A Dask client of ``scheduler``, or :class:`SchedulerUnreachable` within ``timeout``."""
+    # optional dependency (the dask extra), needed only with --scheduler
+    from distributed import Client
+
+    try:
+        return Client(scheduler, timeout=timeout)
+    except ImportError:
+        raise
+    except (OSError, ValueError, TypeError) as exc:
+        raise SchedulerUnreachable(
+            f"no Dask scheduler answered within {timeout:g} s "
+            f"({' '.join(str(exc).split()) or type(exc).__name__})") from None
 
 
 def _version() -> str:
@@ -122,6 +190,8 @@ def run_sweep(
     workers: int | None = None,
     scheduler: str | None = None,
     progress: bool = False,
+    overwrite: bool = False,
+    scheduler_timeout: float = 10.0,
 ) -> SweepResult:
     """Run (or resume) a sweep and write its table and manifest into ``out_dir``.
 
@@ -136,6 +206,12 @@ def run_sweep(
         Address of a Dask distributed scheduler (e.g. ``tcp://127.0.0.1:8786``).
     progress : bool
         A progress bar on stderr.
+    overwrite : bool
+        Replace the table and manifest of another grid in ``out_dir``; without it such a
+        folder raises :class:`GridMismatch` before any work.
+    scheduler_timeout : float
+        Seconds to wait for ``scheduler`` to answer; then :class:`SchedulerUnreachable`,
+        with nothing written (s).
 
     Returns
     -------
@@ -143,8 +219,19 @@ def run_sweep(
         Where the table and manifest were written, the point counts and one row per point.
     """
     out = Path(out_dir)
-    pts_dir = out / "points"
-    pts_dir.mkdir(parents=True, exist_ok=True)
+    pts_dir = out / "points"  # made when the first point is written (atomic_write)
+    if not overwrite:
+        _check_manifest(out, spec)
+    client = None if scheduler is None else _connect(scheduler, scheduler_timeout)
+    try:
+        return _run(spec, out, pts_dir, workers, client, progress)
+    finally:
+        if client is not None:
+            client.close()
+
+
+def _run(spec, out, pts_dir, workers, client, progress) -> SweepResult:
+    """:func:`run_sweep` once the folder is checked and the client (or None) connected."""
     readings = tuple(spec.readings)
     points = spec.points()
     keys = [point_key(p, readings, spec.checks) for p in points]
@@ -158,11 +245,13 @@ def run_sweep(
             rows[key] = rec
     n_reused = len(rows)
     bar = progress_bar(len(todo), "sweep", "point", progress)
-    for key, rec in _execute(todo, readings, spec.checks, workers, scheduler):
-        _write_json(pts_dir / f"{key}.json", rec)
-        rows[key] = rec
-        bar.update(1)
-    bar.close()
+    try:
+        for key, rec in _execute(todo, readings, spec.checks, workers, client):
+            _write_json(pts_dir / f"{key}.json", rec)
+            rows[key] = rec
+            bar.update(1)
+    finally:
+        bar.close()
     ordered = tuple(rows[k] for k in keys)
     table = _write_table(out, ordered)
     manifest = out / "manifest.json"
@@ -182,19 +271,23 @@ def _evaluate_job(job: tuple[dict, Sequence[str], bool]) -> dict:
     return evaluate_point(*job)
 
 
-def _execute(todo, readings, checks, workers, scheduler) -> Iterable[tuple[str, dict]]:
-    """Yield (key, record) as points finish, on Dask, local processes, or inline."""
+def _execute(todo, readings, checks, workers, client) -> Iterable[tuple[str, dict]]:
+    """Yield (key, record) as points finish, on Dask (``client``), local processes, or
+    inline."""
     if not todo:
         return
-    if scheduler is not None:
+    if client is not None:
         # optional dependency (the dask extra), needed only with --scheduler
-        from distributed import Client, as_completed
+        from distributed import as_completed
 
-        with Client(scheduler) as client:
-            futs = {client.submit(evaluate_point, p, readings, checks, pure=False): key
-                    for key, p in todo}
+        futs = {client.submit(evaluate_point, p, readings, checks, pure=False): key
+                for key, p in todo}
+        try:
             for fut in as_completed(futs):
                 yield futs[fut], fut.result()
+        except BaseException:
+            client.cancel(list(futs))
+            raise
         return
     jobs = [(p, readings, checks) for _, p in todo]
     for i, rec in run_jobs(_evaluate_job, jobs, default_workers(workers)):

@@ -65,6 +65,7 @@ __all__ = [
     "ClosedForm",
     "KindStats",
     "Solve",
+    "ValidationInterrupted",
     "ValidationReport",
     "closed_form",
     "run_validation",
@@ -342,11 +343,36 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
             for i in order]
     found: dict[int, Case] = {}
     bar = progress_bar(n, "validate", "case", enabled=progress)
-    for _, case in run_jobs(run_case, jobs, workers):
-        found[case.index] = case
-        bar.update(1)
+    try:
+        for _, case in run_jobs(run_case, jobs, workers):
+            found[case.index] = case
+            bar.update(1)
+    except KeyboardInterrupt:
+        bar.close()
+        if not found:
+            raise
+        part = _report(seed, mesh, [found[i] for i in sorted(found)], build, wall0, cpu0,
+                       workers, n_intervals, bool(n_ind), bool(n_ko))
+        raise ValidationInterrupted(part, n) from None
     bar.close()
-    cases = [found[i] for i in range(n)]
+    return _report(seed, mesh, [found[i] for i in range(n)], build, wall0, cpu0, workers,
+                   n_intervals, bool(n_ind), bool(n_ko))
+
+
+class ValidationInterrupted(KeyboardInterrupt):
+    """Ctrl-C during :func:`run_validation`: ``report`` holds the finished cases (its ``n``,
+    fewer than ``total``), a report like any other."""
+
+    def __init__(self, report: ValidationReport, total: int) -> None:
+        super().__init__(f"{report.n} of {total} cases finished")
+        self.report = report
+        self.total = total
+
+
+def _report(seed, mesh, cases, build, wall0, cpu0, workers, n_intervals, with_independent,
+            with_knockout) -> ValidationReport:
+    """The report of the finished ``cases`` (all of them, or those before an interrupt)."""
+    n = len(cases)
     ok = np.array([c.rel_err for c in cases if not c.failed])
     seeds = [t for c in cases for x in c.solves for t in x.seed_wall_times]
     return ValidationReport(
@@ -361,8 +387,8 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
         median_seed_time=float(np.median(seeds)) if seeds else math.nan,
         build_time=build, wall_time=_time.perf_counter() - wall0,
         cpu_time=_cpu_now() - cpu0, workers=workers,
-        independent=summarize_independent(cases, n_intervals) if n_ind else None,
-        knockout=summarize_knockout(cases) if n_ko else None,
+        independent=summarize_independent(cases, n_intervals) if with_independent else None,
+        knockout=summarize_knockout(cases) if with_knockout else None,
     )
 
 

@@ -1,0 +1,68 @@
+"""How a long command behaves while it runs: progress on stderr, ``--quiet``, Ctrl-C.
+
+- :func:`add_quiet`: the ``--quiet`` flag of every command that can run past a few seconds;
+- :func:`show_bar`: a progress bar is wanted (stderr is a terminal, no ``--quiet``);
+- :func:`note`: a one-line start or end note on stderr when no bar is shown (stderr is not a
+  terminal), unless ``--quiet``;
+- :class:`Interrupted`: raised by a command that caught Ctrl-C, with the one line that says
+  what was done and where the partial results are; :func:`experiments.cli.main` prints it
+  and returns :data:`INTERRUPTED` (130).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+__all__ = ["INTERRUPTED", "Interrupted", "add_quiet", "note", "show_bar"]
+
+INTERRUPTED = 130
+"""Exit status after Ctrl-C (128 + SIGINT, as the shells use)."""
+
+
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C, caught by a command: ``str(exc)`` says what was done and what was kept."""
+
+
+def add_quiet(p: argparse.ArgumentParser) -> None:
+    """Add ``--quiet``: no progress bar and no start/end note on stderr.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The subcommand's parser.
+    """
+    p.add_argument("--quiet", action="store_true",
+                   help="no progress bar (on a terminal) and no start/end note (otherwise) "
+                   "on stderr (default: show them)")
+
+
+def show_bar(args: argparse.Namespace) -> bool:
+    """Whether to show a progress bar: stderr is a terminal and ``--quiet`` is not given.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments (``quiet`` may be absent: not quiet).
+
+    Returns
+    -------
+    bool
+    """
+    return not getattr(args, "quiet", False) and sys.stderr.isatty()
+
+
+def note(args: argparse.Namespace, text: str) -> None:
+    """Print ``dubins-defense COMMAND: text`` on stderr when no bar is shown and not quiet.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments (``command`` names the subcommand).
+    text : str
+        One line, e.g. ``"started: 100 trials x 200 arrivals"``.
+    """
+    if getattr(args, "quiet", False) or sys.stderr.isatty():
+        return
+    print(f"dubins-defense {getattr(args, 'command', '')}: {text}", file=sys.stderr,
+          flush=True)

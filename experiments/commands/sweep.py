@@ -1,0 +1,164 @@
+"""The ``sweep`` subcommand: the analysis and the checks over a parameter grid, on local
+processes or a Dask cluster, resumable.
+
+``add_sweep(sub)`` declares the arguments and sets ``run=run_sweep``; ``run_sweep(args)``
+checks the axes, the parameters and ``--out`` first, then runs (or resumes) the grid with
+:func:`experiments.studies.sweep.run_sweep`, draws the heatmaps of a two-axis grid and
+prints the counts and a short table of the swept values. An ``--out`` that holds another
+grid is refused unless ``--overwrite``; Ctrl-C keeps every finished point (one line says how
+many and how to resume).
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from experiments.commands.args import (
+    PARAM_FLAGS,
+    UsageError,
+    add_param_args,
+    emit,
+    finite_float,
+    params_from_args,
+    positive_int,
+    reading_arg,
+)
+from experiments.commands.outputs import check_out_dir
+from experiments.commands.runtime import Interrupted, add_quiet, note, show_bar
+from reach.game.readings import PAPER_READINGS, READING_GROUPS, resolve_readings
+
+__all__ = ["add_sweep", "run_sweep"]
+
+SCHEDULER_TIMEOUT = 3.0
+"""Seconds to wait for ``--scheduler`` to answer before giving up (s)."""
+
+
+def _axis(text: str) -> tuple[str, tuple[float, ...]]:
+    """NAME=START:STOP:COUNT, NAME=V1,V2,... or NAME=V."""
+    name, sep, spec = text.partition("=")
+    if not sep or not name:
+        raise UsageError(f"sweep axis {text!r}: expected NAME=START:STOP:COUNT or NAME=V1,V2")
+    label = f"sweep axis {name}"
+    try:
+        if ":" in spec:
+            parts = spec.split(":")
+            if len(parts) != 3:
+                raise UsageError(f"{label}: expected START:STOP:COUNT, got {spec!r}")
+            a, b = finite_float(label)(parts[0]), finite_float(label)(parts[1])
+            n = positive_int(f"{label} COUNT")(parts[2])
+            vals = (a,) if n == 1 else tuple(a + (b - a) * k / (n - 1) for k in range(n))
+        else:
+            vals = tuple(finite_float(label)(v) for v in spec.split(","))
+    except argparse.ArgumentTypeError as exc:
+        raise UsageError(str(exc)) from None
+    return name, vals
+
+
+def add_sweep(sub) -> None:
+    """Declare the ``sweep`` subcommand: the analysis and the checks over a parameter grid.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_sweep`.
+    """
+    p = sub.add_parser(
+        "sweep",
+        help="the analysis and the checks over a parameter grid (local processes or Dask)",
+        description="Sweep any subset of r_T rho_T rho_A nu omega_A omega_D: "
+        "NAME=START:STOP:COUNT or NAME=V1,V2,... (one value: fixed). The rest: flags or the "
+        "paper's values. Re-running with the same inputs reuses finished points.",
+    )
+    p.add_argument("axes", nargs="+", metavar="NAME=SPEC",
+                   help="an axis: NAME=START:STOP:COUNT (COUNT values, ends included), "
+                   "NAME=V1,V2,... or NAME=V (fixed); NAME one of " + ", ".join(PARAM_FLAGS))
+    add_param_args(p)
+    # not the guaranteed reading: its lattice searches take tens of seconds a point
+    choices = (*PAPER_READINGS, "both")
+    p.add_argument("--reading", type=reading_arg(choices), choices=choices, default="both",
+                   help="which readings of r_D*: both = " + " and ".join(READING_GROUPS["both"])
+                   + " (default: both)")
+    p.add_argument("--out", metavar="DIR", default="out/sweep",
+                   help="folder of the points, the table, the manifest and the heatmaps "
+                   "(created if missing; a finished point there is reused) "
+                   "(default: out/sweep)")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace the table and manifest of another grid in --out (default: "
+                   "refuse)")
+    p.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                   help="Dask distributed scheduler address, which must answer within "
+                   f"{SCHEDULER_TIMEOUT:g} s (default: local processes)")
+    p.add_argument("--workers", type=positive_int("--workers"), default=None,
+                   help="local worker processes (default: every core)")
+    p.add_argument("--no-checks", action="store_true",
+                   help="skip the assumption checks per point (they cost most of a point) "
+                   "(default: run them)")
+    p.add_argument("--json", action="store_true", help="print a JSON summary instead of the "
+                   "table")
+    add_quiet(p)
+    p.set_defaults(run=run_sweep)
+
+
+def run_sweep(args) -> int:
+    """Run ``sweep``: evaluate the grid (local processes or Dask) and print or write it.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``sweep``.
+
+    Returns
+    -------
+    int
+        Exit status: 0.
+    """
+    axes = [_axis(a) for a in args.axes]
+    names = [n for n, _ in axes]
+    if len(set(names)) != len(names):
+        raise UsageError("sweep: an axis is given twice")
+    base = params_from_args(args).as_dict()  # flags / file, validated; paper values else
+    swept = tuple((n, v) for n, v in axes if len(v) > 1)
+    base.update({n: v[0] for n, v in axes if len(v) == 1})
+    if not swept:  # only single values: a one-point sweep
+        swept = tuple((n, v) for n, v in axes)
+    fixed = tuple((k, base[k]) for k in PARAM_FLAGS if k not in dict(swept))
+    out = check_out_dir("--out", args.out)
+    # heavy (numba kernels, scipy): imported once the input is known to be valid
+    from experiments.io import save_figure
+    from experiments.studies.sweep import (  # heavy, as above
+        GridMismatch,
+        SchedulerUnreachable,
+        SweepSpec,
+        finished_points,
+        run_sweep,
+    )
+
+    spec = SweepSpec(swept, fixed, resolve_readings(args.reading), checks=not args.no_checks)
+    n = len(spec.points())
+    note(args, f"started: {n} points into {out}"
+         + (f" on {args.scheduler}" if args.scheduler else ""))
+    try:
+        res = run_sweep(spec, out, workers=args.workers, scheduler=args.scheduler,
+                        progress=show_bar(args), overwrite=args.overwrite,
+                        scheduler_timeout=SCHEDULER_TIMEOUT)
+    except GridMismatch as exc:
+        raise UsageError(f"--out {args.out}: {exc}; give --overwrite to replace it, or "
+                         "another --out") from None
+    except SchedulerUnreachable as exc:
+        raise UsageError(f"--scheduler {args.scheduler}: {exc}") from None
+    except KeyboardInterrupt:
+        done = finished_points(spec, out)
+        where = f"kept in {out / 'points'}" if done else "nothing written"
+        raise Interrupted(f"{done} of {n} points finished, {where}; run the same command "
+                          "again to resume") from None
+    if len(spec.axes) == 2:
+        # heavy (matplotlib), and needed only for a two-axis sweep
+        from paper_figures.sweep_plot import HEATMAP_DPI, heatmap_figures
+
+        for name, fig in heatmap_figures(res).items():
+            save_figure(fig, Path(out) / "heatmaps" / name, dpi=HEATMAP_DPI)
+    note(args, f"done: {res.n_computed} computed, {res.n_reused} reused")
+    emit(res, args.json)
+    return 0

@@ -1,0 +1,144 @@
+"""Ctrl-C (issue 18, item 1): SIGINT to the process group of a real command (as a terminal
+sends it) stops it within 3 s with exit status 130 and one line on stderr that says what was
+kept; no worker process is left, no traceback is printed and no half-written file remains.
+
+Each test starts the command in its own session (its process group is the session), waits
+until it is at work (its start note on stderr, then a few seconds), sends SIGINT to the
+group, and then looks for the group's processes in /proc.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def group_members(pgid: int) -> list[int]:
+    """Live processes (not zombies) whose process group is ``pgid`` (from /proc)."""
+    out = []
+    for d in os.listdir("/proc"):
+        if not d.isdigit():
+            continue
+        try:
+            stat = Path(f"/proc/{d}/stat").read_text()
+        except OSError:
+            continue
+        fields = stat[stat.rindex(")") + 2:].split()
+        if fields[0] != "Z" and int(fields[2]) == pgid:
+            out.append(int(d))
+    return out
+
+
+class Running:
+    """A command in its own session; stderr is collected line by line."""
+
+    def __init__(self, *argv, cwd):
+        env = {**os.environ, "PYTHONPATH": str(ROOT), "PYTHONWARNINGS": "ignore"}
+        self.proc = subprocess.Popen([sys.executable, "-m", "experiments.cli", *argv],
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                     text=True, env=env, cwd=cwd, start_new_session=True)
+        self.lines: list[str] = []
+        self.reader = threading.Thread(target=self._read, daemon=True)
+        self.reader.start()
+
+    def _read(self):
+        for line in self.proc.stderr:
+            self.lines.append(line.rstrip("\n"))
+
+    def wait_for(self, pattern: str, timeout: float) -> None:
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if any(re.search(pattern, x) for x in self.lines):
+                return
+            if self.proc.poll() is not None:
+                pytest.fail(f"ended before {pattern!r}: {self.lines}")
+            time.sleep(0.1)
+        pytest.fail(f"no {pattern!r} within {timeout} s: {self.lines}")
+
+    def interrupt(self) -> tuple[int, float, list[str]]:
+        """SIGINT to the group; (exit status, seconds to exit, stderr lines after it)."""
+        assert self.proc.poll() is None, "the command ended before the interrupt"
+        assert len(group_members(self.proc.pid)) >= 1
+        seen = len(self.lines)
+        t0 = time.monotonic()
+        os.killpg(self.proc.pid, signal.SIGINT)
+        try:
+            self.proc.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            os.killpg(self.proc.pid, signal.SIGKILL)
+            self.proc.wait()
+            pytest.fail("hung after SIGINT")
+        seconds = time.monotonic() - t0
+        self.reader.join(5)
+        return self.proc.returncode, seconds, self.lines[seen:]
+
+    def no_processes_left(self, within: float = 3.0) -> None:
+        end = time.monotonic() + within
+        while group_members(self.proc.pid):
+            if time.monotonic() > end:
+                pytest.fail(f"left running: {group_members(self.proc.pid)}")
+            time.sleep(0.1)
+
+
+def assert_one_line(rc, seconds, after, *words):
+    assert rc == 130, after
+    assert seconds < 3.0, seconds
+    assert len(after) == 1, after
+    assert after[0].startswith("dubins-defense: interrupted: "), after
+    for w in words:
+        assert w in after[0], (w, after[0])
+
+
+def no_partial_files(folder: Path) -> None:
+    hidden = [p for p in folder.rglob(".*")]  # atomic_write's temporary names
+    assert hidden == [], hidden
+
+
+def test_montecarlo_worker_pool_stops(tmp_path):
+    run = Running("montecarlo", "--trials", "2000", "--arrivals", "200", "--workers", "2",
+                  cwd=tmp_path)
+    run.wait_for("montecarlo: started", 120)
+    time.sleep(4)  # the pool is up and playing
+    assert len(group_members(run.proc.pid)) >= 3  # the driver and two workers at least
+    assert_one_line(*run.interrupt(), "nothing was written")
+    run.no_processes_left()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_validate_keeps_the_finished_cases(tmp_path):
+    run = Running("validate", "--n", "400", "--workers", "2", "--out", "v", cwd=tmp_path)
+    run.wait_for("validate: started", 120)
+    time.sleep(15)  # some cases finish (each is a few OCP solves)
+    rc, seconds, after = run.interrupt()
+    assert_one_line(rc, seconds, after, "of 400 cases finished")
+    run.no_processes_left()
+    n_done = int(re.search(r"(\d+) of 400 cases finished", after[0]).group(1))
+    partial = tmp_path / "v" / "validation_cases.partial.csv"
+    assert str(Path("v") / "validation_cases.partial.csv") in after[0]
+    assert len(partial.read_text().splitlines()) == 1 + n_done  # header + a row per case
+    no_partial_files(tmp_path)
+
+
+def test_sweep_keeps_points_and_resumes(tmp_path):
+    run = Running("sweep", "nu=0.5:0.95:40", "--no-checks", "--workers", "2", "--out", "s",
+                  cwd=tmp_path)
+    run.wait_for("sweep: started", 120)
+    time.sleep(10)
+    rc, seconds, after = run.interrupt()
+    assert_one_line(rc, seconds, after, "of 40 points finished", "resume")
+    run.no_processes_left()
+    n_done = int(re.search(r"(\d+) of 40 points finished", after[0]).group(1))
+    pts = tmp_path / "s" / "points"
+    assert len(list(pts.glob("*.json")) if pts.exists() else []) == n_done
+    no_partial_files(tmp_path)
+    assert not (tmp_path / "s" / "manifest.json").exists()  # the table is written only whole
