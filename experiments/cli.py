@@ -131,6 +131,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         print(f"dubins-defense: cannot compute: {_one_line(exc)}", file=sys.stderr)
         return 3
+    except (OverflowError, MemoryError) as exc:  # valid, but beyond floats or memory
+        print(f"dubins-defense: cannot compute: {type(exc).__name__}: {_one_line(exc)} "
+              "(the parameters are outside the range the methods handle)", file=sys.stderr)
+        return 3
     except (UsageError, ValueError, argparse.ArgumentTypeError) as exc:
         print(f"dubins-defense: error: {_one_line(exc)}", file=sys.stderr)
         return 2

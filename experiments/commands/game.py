@@ -17,7 +17,8 @@ from experiments.commands.args import (
     params_from_args,
     reading_arg,
 )
-from reach.game.readings import READING_GROUPS, READINGS
+from experiments.commands.runtime import Stages, add_quiet, note
+from reach.game.readings import GUARANTEED, READING_GROUPS, READINGS, resolve_readings
 
 __all__ = ["add_analyze", "add_check", "add_path", "run_analyze", "run_check", "run_path"]
 
@@ -97,6 +98,7 @@ def add_analyze(sub) -> None:
                    "'guaranteed' (certified breaches only; lattice searches, tens of seconds) "
                    "(default: both)")
     p.add_argument("--json", action="store_true", help="print JSON instead of the table")
+    add_quiet(p)
     p.set_defaults(run=run_analyze)
 
 
@@ -117,7 +119,18 @@ def run_analyze(args) -> int:
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from reach.game import analyze
 
-    emit(analyze(params, args.reading), args.json)
+    names = resolve_readings(args.reading)
+    long = GUARANTEED in names  # lattice searches, tens of seconds; the others take ~2 s
+    if long:
+        note(args, f"started: readings {', '.join(names)}")
+    bar = Stages(args, len(names), "analyze")
+    try:
+        result = analyze(params, args.reading, on_reading=bar.start)
+    finally:
+        bar.close()
+    if long:
+        note(args, "done")
+    emit(result, args.json)
     return 0
 
 
@@ -141,6 +154,7 @@ def add_check(sub) -> None:
     )
     add_param_args(p)
     p.add_argument("--json", action="store_true", help="print JSON instead of the table")
+    add_quiet(p)
     p.set_defaults(run=run_check)
 
 
@@ -161,6 +175,8 @@ def run_check(args) -> int:
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from reach.game import check_assumptions
 
+    note(args, "started")
     report = check_assumptions(params)
+    note(args, "done")
     emit(report, args.json)
     return 0 if report.holds else 1

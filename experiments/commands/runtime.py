@@ -14,7 +14,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-__all__ = ["INTERRUPTED", "Interrupted", "add_quiet", "note", "show_bar"]
+__all__ = ["INTERRUPTED", "Interrupted", "Stages", "add_quiet", "note", "show_bar"]
 
 INTERRUPTED = 130
 """Exit status after Ctrl-C (128 + SIGINT, as the shells use)."""
@@ -66,3 +66,53 @@ def note(args: argparse.Namespace, text: str) -> None:
         return
     print(f"dubins-defense {getattr(args, 'command', '')}: {text}", file=sys.stderr,
           flush=True)
+
+
+class Stages:
+    """A progress bar over named stages on stderr (only when :func:`show_bar`).
+
+    Call :meth:`start` with each stage's name as it begins and :meth:`close` at the end;
+    without a terminal (or with ``--quiet``) both do nothing.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments.
+    total : int
+        Number of stages.
+    desc : str
+        The bar's label (the subcommand).
+    """
+
+    def __init__(self, args: argparse.Namespace, total: int, desc: str) -> None:
+        self._bar = None
+        self._started = 0
+        self._desc = desc
+        if show_bar(args):
+            # tqdm (~0.2 s to import): only when a bar is shown, not at every start-up
+            from experiments.io import progress_bar
+
+            self._bar = progress_bar(total, desc, "stage")
+
+    def start(self, name: str) -> None:
+        """Stage ``name`` begins (the one before it is done).
+
+        Parameters
+        ----------
+        name : str
+            The stage's name, shown beside the bar.
+        """
+        if self._bar is None:
+            return
+        if self._started:
+            self._bar.update(1)
+        self._started += 1
+        self._bar.set_description(f"{self._desc}: {name}")
+
+    def close(self) -> None:
+        """The last stage is done; the bar disappears."""
+        if self._bar is None:
+            return
+        if self._started:
+            self._bar.update(1)
+        self._bar.close()

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from experiments.commands.args import (
+    UsageError,
     add_param_args,
     emit,
     finite_float,
@@ -28,6 +29,12 @@ __all__ = ["add_montecarlo", "add_simulate", "run_montecarlo", "run_simulate"]
 PAPER_ARRIVALS = (1.1, 0.2, -2.0)  # the paper's three-intruder example (rad)
 CAPTURE_SIDES = ("ccw", "cw", "random")  # as experiments.simulation.simulate.CAPTURE_SIDES
 MONTECARLO_MODES = ("trajectory", "chain")  # as experiments.simulation.montecarlo.MODES
+MAX_GAMES = 50_000_000
+"""Largest --trials x --arrivals a Monte Carlo takes: the result keeps every game (a capture
+flag and a running percentage) besides the arrival draws."""
+BYTES_PER_GAME = 25
+"""Memory per game of a Monte Carlo: uniform draw (8 B, twice in chain mode), capture flag
+(1 B), running percentage (8 B)."""
 
 
 def add_simulate(sub) -> None:
@@ -156,6 +163,12 @@ def run_montecarlo(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
+    games = args.trials * args.arrivals
+    if games > MAX_GAMES:
+        raise UsageError(
+            f"--trials x --arrivals: {args.trials} x {args.arrivals} = {games:.3g} games "
+            f"would need about {games * BYTES_PER_GAME / 2**30:.3g} GiB of memory; the limit "
+            f"is {MAX_GAMES:.3g} games (about {MAX_GAMES * BYTES_PER_GAME / 2**30:.2g} GiB)")
     if args.plot:
         check_plot_file("--plot", args.plot)
     # heavy (numba kernels, scipy): imported once the input is known to be valid

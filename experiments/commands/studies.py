@@ -34,7 +34,7 @@ from experiments.commands.args import (
     seed_arg,
 )
 from experiments.commands.outputs import check_out_dir, check_out_file, check_plot_file
-from experiments.commands.runtime import Interrupted, add_quiet, note, show_bar
+from experiments.commands.runtime import Interrupted, Stages, add_quiet, note, show_bar
 
 __all__ = [
     "add_bench",
@@ -207,7 +207,8 @@ def add_guaranteed(sub) -> None:
     )
     add_param_args(p)
     p.add_argument("--r", type=finite_float("--r"), default=None,
-                   help="engagement radius (default: the head-on r_D*)")
+                   help="engagement radius, in (r_T - rho_A, r_T + rho_T - rho_A] "
+                   "(default: the head-on r_D*)")
     p.add_argument("--no-radius", action="store_true",
                    help="skip the guaranteed reading of r_D* (one more lattice) "
                    "(default: compute it)")
@@ -215,6 +216,7 @@ def add_guaranteed(sub) -> None:
                    help="also draw G, C and the best breach path to FILE, format from its "
                    "extension (its folder must exist) (default: no figure)")
     p.add_argument("--json", action="store_true", help="print JSON instead of the table")
+    add_quiet(p)
     p.set_defaults(run=run_guaranteed)
 
 
@@ -232,15 +234,27 @@ def run_guaranteed(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
-    if args.r is not None and args.r < 0:
-        raise UsageError(f"--r must be >= 0, got {args.r}")
+    if args.r is not None:
+        lo, hi = max(params.r_T - params.rho_A, 0.0), params.r_T + params.rho_T - params.rho_A
+        if not lo < args.r <= hi:
+            raise UsageError(
+                f"--r must be in (r_T - rho_A, r_T + rho_T - rho_A] = ({lo:g}, {hi:g}] (the "
+                f"intruder, at r + rho_A, between the target and the TSR's edge), got {args.r:g}")
     if args.plot:
         check_plot_file("--plot", args.plot)
     # heavy (numba kernels): imported once the input is known to be valid
     from experiments.io import save_figure
-    from experiments.studies.guaranteed import run_guaranteed  # heavy, as above
+    from experiments.studies.guaranteed import STAGES, run_guaranteed  # heavy, as above
 
-    rep = run_guaranteed(params, args.r, with_radius=not args.no_radius)
+    note(args, "started: lattice of G, C, breach search"
+         + ("" if args.no_radius else ", guaranteed r_D*"))
+    bar = Stages(args, len(STAGES) - (1 if args.no_radius else 0), "guaranteed")
+    try:
+        rep = run_guaranteed(params, args.r, with_radius=not args.no_radius,
+                             on_stage=bar.start)
+    finally:
+        bar.close()
+    note(args, f"done in {rep.wall_time:.1f} s")
     if args.plot:
         # heavy (matplotlib), and needed only with --plot
         from paper_figures.guaranteed_plot import guaranteed_figure
@@ -270,6 +284,7 @@ def add_guaranteed_study(sub) -> None:
     p.add_argument("--json", metavar="FILE", default=None,
                    help="also write the study as JSON to FILE (its folder must exist) "
                    "(default: print only)")
+    add_quiet(p)
     p.set_defaults(run=run_guaranteed_study)
 
 
@@ -296,7 +311,9 @@ def run_guaranteed_study(args) -> int:
         study_to_json,
     )
 
-    study = run_study(args.quick, progress=True)
+    note(args, "started" + (" (--quick)" if args.quick else ""))
+    study = run_study(args.quick, progress=not args.quiet)
+    note(args, "done")
     print(format_study(study))
     if args.json:
         text = json.dumps(study_to_json(study), indent=1)
@@ -323,6 +340,7 @@ def add_bench(sub) -> None:
         "print the throughput per size.")
     p.add_argument("--quick", action="store_true",
                    help="10^5 sizes instead of 10^6 (default: 10^6)")
+    add_quiet(p)
     p.set_defaults(run=run_bench)
 
 
@@ -342,7 +360,10 @@ def run_bench(args) -> int:
     # heavy (numba kernels, OMPL): imported when the subcommand runs
     from experiments.studies.bench import QUICK_SIZES, format_bench, run_benchmarks
 
-    print(format_bench(run_benchmarks(**(QUICK_SIZES if args.quick else {}))))
+    note(args, "started" + (" (--quick: 10^5 sizes)" if args.quick else " (10^6 sizes)"))
+    text = format_bench(run_benchmarks(**(QUICK_SIZES if args.quick else {})))
+    note(args, "done")
+    print(text)
     return 0
 
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from reach.certify.breach import BreachSearch, head_on_breach
@@ -28,7 +29,10 @@ from reach.params import GameParams
 from reach.sets import head_on
 from reach.sets.dominance import DominanceBoundary
 
-__all__ = ["GuaranteedReport", "run_guaranteed"]
+__all__ = ["STAGES", "GuaranteedReport", "run_guaranteed"]
+
+STAGES = ("lattice of G", "dominance region C", "breach search", "guaranteed r_D*")
+"""The stages of :func:`run_guaranteed`, in order (the last only ``with_radius``)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -92,6 +96,7 @@ def run_guaranteed(
     resolution: LatticeResolution = DEFAULT_RESOLUTION,
     *,
     with_radius: bool = True,
+    on_stage: Callable[[str], object] | None = None,
 ) -> GuaranteedReport:
     """G, C and the breach search at the head-on engagement with radius ``r``.
 
@@ -106,6 +111,9 @@ def run_guaranteed(
         The lattice's resolution.
     with_radius : bool
         Also compute the guaranteed reading of r_D* (one more lattice, at r = 0).
+    on_stage : callable, optional
+        Called with the name of each stage as it starts (:data:`STAGES`, the last only with
+        ``with_radius``), e.g. for a progress bar.
 
     Returns
     -------
@@ -125,10 +133,19 @@ def run_guaranteed(
         if not math.isfinite(r) or r < 0:
             raise ValueError(f"r must be finite and >= 0, got {r}")
         source = "--r"
+    def stage(name: str) -> None:
+        if on_stage is not None:
+            on_stage(name)
+
+    stage(STAGES[0])
     region = head_on_guaranteed(params, r, resolution)
+    stage(STAGES[1])
     dominance = head_on(params, r).region("local").boundary()
     point, dist = region.closest_to((0.0, 0.0))
+    stage(STAGES[2])
     breach = head_on_breach(params, r, lattice=region)
+    if with_radius:
+        stage(STAGES[3])
     radius = guaranteed_engagement_radius(params, resolution) if with_radius else None
     return GuaranteedReport(params=params, r=r, r_source=source, region=region,
                             dominance=dominance, closest_point=point, closest_distance=dist,

@@ -27,6 +27,7 @@ JSON. ``dubins-defense guaranteed-study [--quick]`` runs the paper's engagement.
 from __future__ import annotations
 
 import math
+import sys
 import time
 from dataclasses import dataclass
 
@@ -204,7 +205,8 @@ def run_study(
     for res in resolutions:
         regions.append(head_on_guaranteed(params, r, res))
         if progress:
-            print(f"lattice {res.label()}: {regions[-1].timings.total:.1f} s", flush=True)
+            print(f"lattice {res.label()}: {regions[-1].timings.total:.1f} s", flush=True,
+                  file=sys.stderr)
     ref = regions[-1]
     e = head_on(params, r)
     C = e.region("local").boundary()
@@ -266,7 +268,7 @@ def run_study(
                                     lattice_in=lat, distance=dist))
         if progress:
             print(f"probe {i + 1}/{len(picks)} {kind} at ({base[0]:.3f}, {base[1]:.3f}): "
-                  f"OCP boundary offset {root}", flush=True)
+                  f"OCP boundary offset {root}", flush=True, file=sys.stderr)
     rows = []
     for (res, g), meth in ((rg, m) for m in ("cells", "field")
                            for rg in zip(resolutions, regions, strict=True)):

@@ -265,6 +265,8 @@ def path_margin(
     S = float(path.length)
     if step is None:
         step = max(min(t_D_field.radius, S) / 200.0, S / 200_000.0)
+        if step == 0.0:  # a path of length 0 (it starts on the target): one sample, u = 0
+            step = 1.0
     if not (math.isfinite(step) and step > 0):
         raise ValueError(f"step must be > 0 and finite, got {step}")
     xi_D = tuple(float(v) for v in xi_D)

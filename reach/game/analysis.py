@@ -7,6 +7,7 @@ end. Frame of every boundary: the head-on local frame at the engagement.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from reach.game.engagement import engagement_radius
@@ -107,7 +108,8 @@ def _translated(b0: DominanceBoundary, eng: HeadOnEngagement) -> DominanceBounda
     return DominanceBoundary(eng.region("local"), loops, b0.spacing)
 
 
-def analyze(params: GameParams | None = None, reading: str = "both") -> Analysis:
+def analyze(params: GameParams | None = None, reading: str = "both", *,
+            on_reading: Callable[[str], object] | None = None) -> Analysis:
     """Run the analysis under ``reading``.
 
     Parameters
@@ -118,6 +120,8 @@ def analyze(params: GameParams | None = None, reading: str = "both") -> Analysis
         'pointwise', 'head-on', 'guaranteed', 'both' (pointwise and head-on, the default:
         the two readings of the paper's definition) or 'all' (the three; the guaranteed
         reading runs lattice searches and takes tens of seconds).
+    on_reading : callable, optional
+        Called with each reading's name as its analysis starts (e.g. a progress bar).
 
     Returns
     -------
@@ -128,6 +132,8 @@ def analyze(params: GameParams | None = None, reading: str = "both") -> Analysis
     b0 = base_boundary(params)
     out = {}
     for name in names:
+        if on_reading is not None:
+            on_reading(name)
         if name == GUARANTEED:
             out[name] = analyze_guaranteed(params)
         else:

@@ -10,10 +10,13 @@ r_D*."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterable
 
 import numpy as np
 from numpy.typing import NDArray
+
+from reach.sets.dominance import MAX_GRID_POINTS, ResolutionError
 
 __all__ = ["disk_reach", "free_radii", "interval_complement", "touching_candidates", "true_runs"]
 
@@ -111,7 +114,22 @@ def free_radii(
     -------
     list of (float, float)
         Sorted, disjoint intervals of engagement radius (length) in [0, r_max].
+
+    Raises
+    ------
+    ResolutionError
+        When sampling [0, r_max] at ``spacing`` would take more than
+        :data:`~reach.sets.dominance.MAX_GRID_POINTS` samples (a region tiny against the
+        arena, e.g. nu -> 0, or an arena huge against the turning radii), before any
+        allocation.
     """
+    samples = r_max / spacing if spacing > 0 else math.inf
+    if not samples <= MAX_GRID_POINTS:
+        raise ResolutionError(
+            f"engagement radii: sampling [0, {r_max:.3g}] at the boundary spacing "
+            f"{spacing:.3g} of C needs {samples:.3g} samples, more than {MAX_GRID_POINTS}; "
+            "these parameters are outside what the grid method resolves (C is tiny "
+            "against the arena, or the arena huge against the turning radii)")
     blocked = []
     for y in vertex_loops:
         near = np.abs(y[:, 1]) <= r_T

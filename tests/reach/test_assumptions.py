@@ -285,14 +285,15 @@ def _main(argv, monkeypatch):
 
 
 def test_cli_exit_0_when_every_check_holds(monkeypatch):
-    rc, out, err = _main(["check", "--nu", "0.5", "--omega-D", "2", "--json"], monkeypatch)
+    rc, out, err = _main(["check", "--nu", "0.5", "--omega-D", "2", "--json", "--quiet"],
+                         monkeypatch)
     assert rc == 0 and err == ""
     d = json.loads(out)
     assert d["holds"] is True and all(c["holds"] for c in d["checks"].values())
 
 
 def test_cli_exit_1_names_the_failing_checks(monkeypatch):
-    rc, out, err = _main(["check"], monkeypatch)
+    rc, out, err = _main(["check", "--quiet"], monkeypatch)
     assert rc == 1 and err == ""
     assert "do not hold: " in out
     tail = out.rsplit("do not hold: ", 1)[1]
