@@ -12,23 +12,55 @@ from __future__ import annotations
 
 import argparse
 import re
+import signal
 import sys
+import threading
 from collections.abc import Callable, Sequence
 
-from experiments.commands import game, simulation, studies
+from experiments.commands import game, simulation, studies, sweep
 from experiments.commands.args import UsageError, params_from_args
+from experiments.commands.runtime import INTERRUPTED, Interrupted
 
-__all__ = ["SUBCOMMANDS", "UsageError", "build_parser", "main", "params_from_args"]
+__all__ = ["EXIT_STATUSES", "SUBCOMMANDS", "UsageError", "build_parser", "main",
+           "params_from_args"]
+
+
+EXIT_STATUSES = (
+    "exit status: 0 done; 1 a check failed (check, validate); 2 invalid input (one line "
+    "naming the option); 3 valid input the method cannot resolve; 130 interrupted (Ctrl-C: "
+    "one line saying what was kept)"
+)
+"""The exit statuses, as every ``--help`` ends (and the README says)."""
+
+# a negative number, also in scientific notation, or a negative infinity / nan (refused by
+# the option's type with its name); argparse itself knows only "-2" and "-2.5"
+_NEGATIVE = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$|^-(inf|infinity|nan)$", re.I)
+
+
+def _negatives_as_values(argv: Sequence[str]) -> list[str]:
+    """``argv`` with every negative number given a leading space, so that argparse reads it
+    as a value, not as an unknown option (no flag here looks like a number); ``float`` and
+    ``int`` ignore the space. Words after ``--`` are left alone."""
+    out: list[str] = []
+    rest = False
+    for a in argv:
+        rest = rest or a == "--"
+        out.append(" " + a if not rest and _NEGATIVE.match(a) else a)
+    return out
 
 
 class _Parser(argparse.ArgumentParser):
-    # argparse takes "-1e3" and "-inf" for options (its negative-number pattern has no
-    # exponent); no flag here looks like a number, so read them as values
-    _NEGATIVE = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$|^-(inf|infinity|nan)$", re.I)
+    """The parser of the command and of each subcommand: errors raise :class:`UsageError`,
+    and every ``--help`` ends with the exit statuses."""
 
     def __init__(self, *args, **kwargs) -> None:
+        kwargs.setdefault("epilog", EXIT_STATUSES)
         super().__init__(*args, **kwargs)
-        self._negative_number_matcher = self._NEGATIVE
+
+    def parse_known_args(self, args=None, namespace=None):
+        # the main parser rewrites the whole command line; a subparser gets it rewritten
+        argv = sys.argv[1:] if args is None else list(args)
+        return super().parse_known_args(_negatives_as_values(argv), namespace)
 
     def error(self, message: str) -> None:  # one line, exit 2, no usage dump
         raise UsageError(message)
@@ -41,7 +73,7 @@ SUBCOMMANDS: tuple[Callable[..., None], ...] = (
     simulation.add_montecarlo,
     studies.add_validate,
     studies.add_bench,
-    studies.add_sweep,
+    sweep.add_sweep,
     studies.add_figures,
     studies.add_guaranteed,
     studies.add_guaranteed_study,
@@ -76,7 +108,7 @@ def _one_line(exc: BaseException) -> str:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit status (0 ok, 1 a check failed, 2 invalid input,
-    3 valid input the grid method cannot resolve).
+    3 valid input the grid method cannot resolve, 130 interrupted: :data:`EXIT_STATUSES`).
 
     Parameters
     ----------
@@ -99,12 +131,36 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         print(f"dubins-defense: cannot compute: {_one_line(exc)}", file=sys.stderr)
         return 3
+    except (OverflowError, MemoryError) as exc:  # valid, but beyond floats or memory
+        print(f"dubins-defense: cannot compute: {type(exc).__name__}: {_one_line(exc)} "
+              "(the parameters are outside the range the methods handle)", file=sys.stderr)
+        return 3
     except (UsageError, ValueError, argparse.ArgumentTypeError) as exc:
         print(f"dubins-defense: error: {_one_line(exc)}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # output piped into e.g. head
         sys.stderr.close()
         return 0
+    except KeyboardInterrupt as exc:
+        return _interrupted(exc)
+
+
+def _interrupted(exc: KeyboardInterrupt) -> int:
+    """Ctrl-C: end the workers, print one line (what was kept), exit status 130."""
+    main_thread = threading.current_thread() is threading.main_thread()
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN) if main_thread else None
+    try:
+        # light (tqdm), and needed only here: a command may not have loaded it
+        from experiments.io import stop_workers
+
+        stop_workers()
+        what = str(exc) if isinstance(exc, Interrupted) and str(exc) else (
+            "nothing was written")
+        print(f"dubins-defense: interrupted: {what}", file=sys.stderr, flush=True)
+    finally:
+        if old is not None:
+            signal.signal(signal.SIGINT, old)
+    return INTERRUPTED
 
 
 if __name__ == "__main__":

@@ -17,7 +17,8 @@ from experiments.commands.args import (
     params_from_args,
     reading_arg,
 )
-from reach.game.readings import READING_GROUPS, READINGS
+from experiments.commands.runtime import Stages, add_quiet, note
+from reach.game.readings import GUARANTEED, READING_GROUPS, READINGS, resolve_readings
 
 __all__ = ["add_analyze", "add_check", "add_path", "run_analyze", "run_check", "run_path"]
 
@@ -36,12 +37,15 @@ def add_path(sub) -> None:
         help="shortest Dubins path to a point (5 numbers) or a pose (6 numbers)",
         description="Shortest Dubins path from (X0, Y0, PSI0) to (X1, Y1) with free final "
         "heading, or to the pose (X1, Y1, PSI1). Angles in radians, global frame.",
+        usage="dubins-defense path [-h] --radius R [--json] X0 Y0 PSI0 X1 Y1 [PSI1]",
     )
     p.add_argument("coords", nargs="+", type=finite_float("coordinate"),
-                   metavar="X0 Y0 PSI0 X1 Y1 [PSI1]")
-    p.add_argument("--radius", type=finite_float("--radius"), required=True,
-                   help="minimum turning radius (> 0)")
-    p.add_argument("--json", action="store_true", help="print JSON")
+                   metavar="X0 Y0 PSI0 X1 Y1 [PSI1]",
+                   help="start pose (x, y, heading) then the goal point (x, y) or pose "
+                   "(x, y, heading): 5 or 6 numbers, lengths and radians")
+    p.add_argument("--radius", type=finite_float("--radius"), required=True, metavar="R",
+                   help="minimum turning radius (> 0; required)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
     p.set_defaults(run=run_path)
 
 
@@ -90,9 +94,11 @@ def add_analyze(sub) -> None:
     add_param_args(p)
     choices = (*READINGS, *READING_GROUPS)
     p.add_argument("--reading", type=reading_arg(choices), choices=choices, default="both",
-                   help="both = pointwise and head-on (default); all adds 'guaranteed' "
-                   "(certified breaches only; lattice searches, tens of seconds)")
-    p.add_argument("--json", action="store_true", help="print JSON")
+                   help="which readings of r_D*: both = pointwise and head-on; all adds "
+                   "'guaranteed' (certified breaches only; lattice searches, tens of seconds) "
+                   "(default: both)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
+    add_quiet(p)
     p.set_defaults(run=run_analyze)
 
 
@@ -113,7 +119,18 @@ def run_analyze(args) -> int:
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from reach.game import analyze
 
-    emit(analyze(params, args.reading), args.json)
+    names = resolve_readings(args.reading)
+    long = GUARANTEED in names  # lattice searches, tens of seconds; the others take ~2 s
+    if long:
+        note(args, f"started: readings {', '.join(names)}")
+    bar = Stages(args, len(names), "analyze")
+    try:
+        result = analyze(params, args.reading, on_reading=bar.start)
+    finally:
+        bar.close()
+    if long:
+        note(args, "done")
+    emit(result, args.json)
     return 0
 
 
@@ -136,7 +153,8 @@ def add_check(sub) -> None:
         "which), 2 on invalid input.",
     )
     add_param_args(p)
-    p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
+    add_quiet(p)
     p.set_defaults(run=run_check)
 
 
@@ -157,6 +175,8 @@ def run_check(args) -> int:
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from reach.game import check_assumptions
 
+    note(args, "started")
     report = check_assumptions(params)
+    note(args, "done")
     emit(report, args.json)
     return 0 if report.holds else 1

@@ -8,18 +8,20 @@ status. The computing and drawing modules are imported once the input is known t
 
 from __future__ import annotations
 
-import sys
-
 import numpy as np
 
 from experiments.commands.args import (
+    UsageError,
     add_param_args,
     emit,
     finite_float,
     params_from_args,
     positive_int,
     reading_arg,
+    seed_arg,
 )
+from experiments.commands.outputs import check_plot_file
+from experiments.commands.runtime import add_quiet, note, show_bar
 from reach.game.readings import HEAD_ON, PAPER_READINGS
 
 __all__ = ["add_montecarlo", "add_simulate", "run_montecarlo", "run_simulate"]
@@ -27,6 +29,12 @@ __all__ = ["add_montecarlo", "add_simulate", "run_montecarlo", "run_simulate"]
 PAPER_ARRIVALS = (1.1, 0.2, -2.0)  # the paper's three-intruder example (rad)
 CAPTURE_SIDES = ("ccw", "cw", "random")  # as experiments.simulation.simulate.CAPTURE_SIDES
 MONTECARLO_MODES = ("trajectory", "chain")  # as experiments.simulation.montecarlo.MODES
+MAX_GAMES = 50_000_000
+"""Largest --trials x --arrivals a Monte Carlo takes: the result keeps every game (a capture
+flag and a running percentage) besides the arrival draws."""
+BYTES_PER_GAME = 25
+"""Memory per game of a Monte Carlo: uniform draw (8 B, twice in chain mode), capture flag
+(1 B), running percentage (8 B)."""
 
 
 def add_simulate(sub) -> None:
@@ -48,14 +56,21 @@ def add_simulate(sub) -> None:
     g = p.add_mutually_exclusive_group()
     g.add_argument("--arrivals", nargs="+", type=finite_float("--arrivals"), metavar="PHI",
                    help="arrival angles in radians (default: the paper's 1.1 0.2 -2)")
-    g.add_argument("--n", type=positive_int("--n"), help="number of random arrivals")
-    p.add_argument("--seed", type=int, default=0, help="seed for --n and random sides")
+    g.add_argument("--n", type=positive_int("--n"),
+                   help="number of arrivals drawn uniformly from --seed (default: off, "
+                   "the paper's arrivals)")
+    p.add_argument("--seed", type=seed_arg("--seed"), default=0,
+                   help="seed (>= 0) for --n and for --side random (default: 0)")
     p.add_argument("--reading", type=reading_arg(PAPER_READINGS), choices=PAPER_READINGS,
-                   default=HEAD_ON)
+                   default=HEAD_ON, help="the reading of r_D* the defender plays "
+                   f"(default: {HEAD_ON}, the paper's numbers)")
     p.add_argument("--side", choices=CAPTURE_SIDES, default="ccw",
-                   help="which mirror capture point the intruder takes (paper: ccw)")
-    p.add_argument("--plot", metavar="FILE", help="draw the trajectories to FILE (.png/.pdf)")
-    p.add_argument("--json", action="store_true", help="print JSON")
+                   help="which mirror capture point the intruder takes (default: ccw, "
+                   "the paper's)")
+    p.add_argument("--plot", metavar="FILE",
+                   help="also draw the trajectories to FILE, format from its extension "
+                   "(.png, .pdf, ...; its folder must exist) (default: no figure)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
     p.set_defaults(run=run_simulate)
 
 
@@ -73,6 +88,8 @@ def run_simulate(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
+    if args.plot:
+        check_plot_file("--plot", args.plot)
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from experiments.simulation.simulate import simulate
 
@@ -103,18 +120,32 @@ def add_montecarlo(sub) -> None:
     p = sub.add_parser(
         "montecarlo",
         help="the paper's Monte Carlo: capture percentage vs arrivals, against theory",
+        description="Play --trials independent sequences of --arrivals games each (uniform "
+        "arrival angles, one seed stream per trial) and compare the mean capture "
+        "percentage after n games with the Markov chain's percentage(n). 'trajectory' "
+        "plays every game with exact Dubins trajectories on --workers processes; 'chain' "
+        "samples the two-state chain directly (fast).",
     )
     add_param_args(p)
-    p.add_argument("--trials", type=positive_int("--trials"), default=100)
-    p.add_argument("--arrivals", type=positive_int("--arrivals"), default=200)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--mode", choices=MONTECARLO_MODES, default="trajectory")
+    p.add_argument("--trials", type=positive_int("--trials"), default=100,
+                   help="independent trials (default: 100)")
+    p.add_argument("--arrivals", type=positive_int("--arrivals"), default=200,
+                   help="games (arriving intruders) per trial (default: 200)")
+    p.add_argument("--seed", type=seed_arg("--seed"), default=0,
+                   help="seed (>= 0) of the trials' streams (default: 0)")
+    p.add_argument("--mode", choices=MONTECARLO_MODES, default="trajectory",
+                   help="trajectory: play every game; chain: sample the Markov chain "
+                   "(default: trajectory)")
     p.add_argument("--reading", type=reading_arg(PAPER_READINGS), choices=PAPER_READINGS,
-                   default=HEAD_ON)
+                   default=HEAD_ON, help="the reading of r_D* the defender plays "
+                   f"(default: {HEAD_ON})")
     p.add_argument("--workers", type=positive_int("--workers"), default=None,
-                   help="processes (default: all cores)")
-    p.add_argument("--plot", metavar="FILE", help="draw the curves to FILE (.png/.pdf)")
-    p.add_argument("--json", action="store_true", help="print JSON")
+                   help="processes of the trajectory mode (default: every core)")
+    p.add_argument("--plot", metavar="FILE",
+                   help="also draw the curves to FILE, format from its extension (.png, "
+                   ".pdf, ...; its folder must exist) (default: no figure)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
+    add_quiet(p)
     p.set_defaults(run=run_montecarlo)
 
 
@@ -132,11 +163,21 @@ def run_montecarlo(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
+    games = args.trials * args.arrivals
+    if games > MAX_GAMES:
+        raise UsageError(
+            f"--trials x --arrivals: {args.trials} x {args.arrivals} = {games:.3g} games "
+            f"would need about {games * BYTES_PER_GAME / 2**30:.3g} GiB of memory; the limit "
+            f"is {MAX_GAMES:.3g} games (about {MAX_GAMES * BYTES_PER_GAME / 2**30:.2g} GiB)")
+    if args.plot:
+        check_plot_file("--plot", args.plot)
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from experiments.simulation.montecarlo import run_montecarlo as montecarlo
 
+    note(args, f"started: {args.trials} trials x {args.arrivals} arrivals, {args.mode} mode")
     mc = montecarlo(params, args.reading, args.trials, args.arrivals, args.seed, args.mode,
-                    args.workers, progress=sys.stderr.isatty())
+                    args.workers, progress=show_bar(args))
+    note(args, f"done: {mc.trials} trials x {mc.arrivals} arrivals")
     if args.plot:
         # heavy (matplotlib; tqdm in io), and needed only with --plot
         from experiments.io import save_figure

@@ -1,14 +1,15 @@
-"""Subcommands that run the studies: ``validate`` (closed forms against CasADi), ``sweep``
-(a parameter grid), ``guaranteed`` (the region G and the breach search), ``guaranteed-study``
-(G's convergence against the OCP), ``bench`` (throughput against OMPL) and ``figures`` (the
-paper's figures; ``python -m paper_figures`` runs this one).
+"""Subcommands that run the studies: ``validate`` (closed forms against CasADi),
+``guaranteed`` (the region G and the breach search), ``guaranteed-study`` (G's convergence
+against the OCP), ``bench`` (throughput against OMPL) and ``figures`` (the
+paper's figures; ``python -m paper_figures`` runs this one). ``sweep`` (a parameter grid)
+is in :mod:`experiments.commands.sweep`.
 
 ``add_<name>(sub)`` declares the arguments and sets ``run=run_<name>``; ``run_<name>(args)``
 computes, prints, writes its files atomically and returns the exit status. The studies load
 numba kernels, CasADi, OMPL or matplotlib, so ``run_*`` import them once the input is known
 to be valid.
 
-Why this module is long: six subcommands, each a declaration and a runner with its numpydoc
+Why this module is long: five subcommands, each a declaration and a runner with its numpydoc
 docstring (about a third of the lines); the argument types they share sit beside them. Split
 it by subcommand if it grows further.
 """
@@ -19,12 +20,10 @@ import argparse
 import dataclasses
 import json
 import sys
-import tempfile
 import time
 from pathlib import Path
 
 from experiments.commands.args import (
-    PARAM_FLAGS,
     UsageError,
     add_param_args,
     emit,
@@ -32,23 +31,22 @@ from experiments.commands.args import (
     params_from_args,
     positive_int,
     print_json,
-    reading_arg,
+    seed_arg,
 )
-from reach.game.readings import PAPER_READINGS, READING_GROUPS, resolve_readings
+from experiments.commands.outputs import check_out_dir, check_out_file, check_plot_file
+from experiments.commands.runtime import Interrupted, Stages, add_quiet, note, show_bar
 
 __all__ = [
     "add_bench",
     "add_figures",
     "add_guaranteed",
     "add_guaranteed_study",
-    "add_sweep",
-    "add_validate",
+        "add_validate",
     "run_bench",
     "run_figures",
     "run_guaranteed",
     "run_guaranteed_study",
-    "run_sweep",
-    "run_validate",
+        "run_validate",
 ]
 
 # ------------------------------------------------------------------------------ validate
@@ -102,8 +100,10 @@ def add_validate(sub) -> None:
         help="closed forms against CasADi minimum-time problems on random cases",
         description=_VALIDATE_DESCRIPTION,
     )
-    p.add_argument("--n", type=positive_int("--n"), default=1000, help="number of cases")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--n", type=positive_int("--n"), default=1000,
+                   help="number of random cases (default: 1000)")
+    p.add_argument("--seed", type=seed_arg("--seed"), default=0,
+                   help="seed (>= 0) of the cases (default: 0)")
     # default: experiments.studies.validate.DEFAULT_INDEPENDENT (not imported here: heavy)
     p.add_argument("--independent", type=_subset_size("--independent"), default=200,
                    metavar="N|all", help="run the independent (word-free) check on the first "
@@ -112,26 +112,15 @@ def add_validate(sub) -> None:
                    help="the knock-out study on the first N cases (default 0: off)")
     p.add_argument("--sets", action="store_true",
                    help="ground-truth sets: reachable-set and dominance-region boundaries "
-                   "traced on the OCP time field against the closed form")
+                   "traced on the OCP time field against the closed form (default: off)")
     p.add_argument("--workers", type=positive_int("--workers"), default=None,
                    help="worker processes (default: every core)")
     p.add_argument("--out", metavar="DIR", default=None,
-                   help="write validation_cases.csv and validation.png here")
-    p.add_argument("--json", action="store_true", help="print JSON")
+                   help="also write validation_cases.csv and validation.png into DIR "
+                   "(created if missing) (default: write nothing)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the report")
+    add_quiet(p)
     p.set_defaults(run=run_validate)
-
-
-def _writable_dir(text: str) -> Path:
-    """``text`` as an output folder: created if missing, and a file can be made in it
-    (tried, not guessed from permission bits: root passes those everywhere)."""
-    out = Path(text)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        with tempfile.TemporaryFile(dir=out):
-            pass
-    except OSError as exc:
-        raise UsageError(f"--out {text}: not a writable folder ({exc.strerror})") from None
-    return out
 
 
 def run_validate(args) -> int:
@@ -147,18 +136,36 @@ def run_validate(args) -> int:
     int
         Exit status: 0, or 1 when a closed form is beaten or an OCP fails.
     """
-    out = None if args.out is None else _writable_dir(args.out)
+    out = None if args.out is None else check_out_dir("--out", args.out)
     # heavy (CasADi, numba kernels): imported once the input is known to be valid
     from experiments.io import atomic_write, save_figure
-    from experiments.studies.validate import run_validation  # heavy, as above
+    from experiments.studies.validate import (  # heavy, as above
+        ValidationInterrupted,
+        run_validation,
+    )
     from experiments.studies.validate_report import (  # heavy, as above
         format_report,
         report_to_json,
         write_csv,
     )
 
-    report = run_validation(args.n, args.seed, progress=True, independent=args.independent,
-                            knockout=args.knockout, workers=args.workers)
+    note(args, f"started: {args.n} cases")
+    try:
+        report = run_validation(args.n, args.seed, progress=show_bar(args),
+                                independent=args.independent, knockout=args.knockout,
+                                workers=args.workers)
+    except ValidationInterrupted as stop:
+        part = stop.report
+        bad = len(part.closed_form_beaten) + len(part.ocp_failures)
+        done = (f"{part.n} of {stop.total} cases finished (max rel. error "
+                f"{part.max_rel_err:.2g}, {bad} beaten or failed)")
+        if out is None:
+            raise Interrupted(f"{done}; nothing written (--out DIR keeps finished cases)"
+                              ) from None
+        kept = atomic_write(out / "validation_cases.partial.csv",
+                            lambda tmp: write_csv(part, tmp))
+        raise Interrupted(f"{done}, kept in {kept}; run again to validate all") from None
+    note(args, f"done: {report.n} cases in {report.wall_time:.1f} s")
     if args.sets:
         from experiments.studies.validate_sets import ground_truth_sets  # heavy, as above
 
@@ -177,102 +184,6 @@ def run_validate(args) -> int:
     if report.independent is not None:
         bad = bad or report.independent.beaten or report.independent.failures
     return 1 if bad else 0
-
-
-# ------------------------------------------------------------------------------ sweep
-
-
-def _axis(text: str) -> tuple[str, tuple[float, ...]]:
-    """NAME=START:STOP:COUNT, NAME=V1,V2,... or NAME=V."""
-    name, sep, spec = text.partition("=")
-    if not sep or not name:
-        raise UsageError(f"sweep axis {text!r}: expected NAME=START:STOP:COUNT or NAME=V1,V2")
-    label = f"sweep axis {name}"
-    try:
-        if ":" in spec:
-            parts = spec.split(":")
-            if len(parts) != 3:
-                raise UsageError(f"{label}: expected START:STOP:COUNT, got {spec!r}")
-            a, b = finite_float(label)(parts[0]), finite_float(label)(parts[1])
-            n = positive_int(f"{label} COUNT")(parts[2])
-            vals = (a,) if n == 1 else tuple(a + (b - a) * k / (n - 1) for k in range(n))
-        else:
-            vals = tuple(finite_float(label)(v) for v in spec.split(","))
-    except argparse.ArgumentTypeError as exc:
-        raise UsageError(str(exc)) from None
-    return name, vals
-
-
-def add_sweep(sub) -> None:
-    """Declare the ``sweep`` subcommand: the analysis and the checks over a parameter grid.
-
-    Parameters
-    ----------
-    sub : argparse subparsers action
-        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
-        :func:`run_sweep`.
-    """
-    p = sub.add_parser(
-        "sweep",
-        help="the analysis and the checks over a parameter grid (local processes or Dask)",
-        description="Sweep any subset of r_T rho_T rho_A nu omega_A omega_D: "
-        "NAME=START:STOP:COUNT or NAME=V1,V2,... (one value: fixed). The rest: flags or the "
-        "paper's values. Re-running with the same inputs reuses finished points.",
-    )
-    p.add_argument("axes", nargs="+", metavar="NAME=SPEC")
-    add_param_args(p)
-    # not the guaranteed reading: its lattice searches take tens of seconds a point
-    choices = (*PAPER_READINGS, "both")
-    p.add_argument("--reading", type=reading_arg(choices), choices=choices, default="both",
-                   help="both = " + " and ".join(READING_GROUPS["both"]) + " (default)")
-    p.add_argument("--out", metavar="DIR", default="out/sweep")
-    p.add_argument("--scheduler", metavar="ADDRESS", default=None,
-                   help="Dask distributed scheduler address (default: local processes)")
-    p.add_argument("--workers", type=positive_int("--workers"), default=None)
-    p.add_argument("--no-checks", action="store_true",
-                   help="skip the assumption checks per point (they cost most of a point)")
-    p.add_argument("--json", action="store_true", help="print a JSON summary")
-    p.set_defaults(run=run_sweep)
-
-
-def run_sweep(args) -> int:
-    """Run ``sweep``: evaluate the grid (local processes or Dask) and print or write it.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        The parsed arguments of ``sweep``.
-
-    Returns
-    -------
-    int
-        Exit status: 0.
-    """
-    axes = [_axis(a) for a in args.axes]
-    names = [n for n, _ in axes]
-    if len(set(names)) != len(names):
-        raise UsageError("sweep: an axis is given twice")
-    base = params_from_args(args).as_dict()  # flags / file, validated; paper values else
-    swept = tuple((n, v) for n, v in axes if len(v) > 1)
-    base.update({n: v[0] for n, v in axes if len(v) == 1})
-    if not swept:  # only single values: a one-point sweep
-        swept = tuple((n, v) for n, v in axes)
-    fixed = tuple((k, base[k]) for k in PARAM_FLAGS if k not in dict(swept))
-    # heavy (numba kernels, scipy): imported once the input is known to be valid
-    from experiments.io import save_figure
-    from experiments.studies.sweep import SweepSpec, run_sweep  # heavy, as above
-
-    spec = SweepSpec(swept, fixed, resolve_readings(args.reading), checks=not args.no_checks)
-    res = run_sweep(spec, args.out, workers=args.workers, scheduler=args.scheduler,
-                    progress=True)
-    if len(spec.axes) == 2:
-        # heavy (matplotlib), and needed only for a two-axis sweep
-        from paper_figures.sweep_plot import HEATMAP_DPI, heatmap_figures
-
-        for name, fig in heatmap_figures(res).items():
-            save_figure(fig, Path(args.out) / "heatmaps" / name, dpi=HEATMAP_DPI)
-    emit(res, args.json)
-    return 0
 
 
 # ------------------------------------------------------------------------------ guaranteed
@@ -296,11 +207,16 @@ def add_guaranteed(sub) -> None:
     )
     add_param_args(p)
     p.add_argument("--r", type=finite_float("--r"), default=None,
-                   help="engagement radius (default: the head-on r_D*)")
+                   help="engagement radius, in (r_T - rho_A, r_T + rho_T - rho_A] "
+                   "(default: the head-on r_D*)")
     p.add_argument("--no-radius", action="store_true",
-                   help="skip the guaranteed reading of r_D* (one more lattice)")
-    p.add_argument("--plot", metavar="FILE", help="draw G, C and the best breach path")
-    p.add_argument("--json", action="store_true", help="print JSON")
+                   help="skip the guaranteed reading of r_D* (one more lattice) "
+                   "(default: compute it)")
+    p.add_argument("--plot", metavar="FILE",
+                   help="also draw G, C and the best breach path to FILE, format from its "
+                   "extension (its folder must exist) (default: no figure)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
+    add_quiet(p)
     p.set_defaults(run=run_guaranteed)
 
 
@@ -318,13 +234,27 @@ def run_guaranteed(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
-    if args.r is not None and args.r < 0:
-        raise UsageError(f"--r must be >= 0, got {args.r}")
+    if args.r is not None:
+        lo, hi = max(params.r_T - params.rho_A, 0.0), params.r_T + params.rho_T - params.rho_A
+        if not lo < args.r <= hi:
+            raise UsageError(
+                f"--r must be in (r_T - rho_A, r_T + rho_T - rho_A] = ({lo:g}, {hi:g}] (the "
+                f"intruder, at r + rho_A, between the target and the TSR's edge), got {args.r:g}")
+    if args.plot:
+        check_plot_file("--plot", args.plot)
     # heavy (numba kernels): imported once the input is known to be valid
     from experiments.io import save_figure
-    from experiments.studies.guaranteed import run_guaranteed  # heavy, as above
+    from experiments.studies.guaranteed import STAGES, run_guaranteed  # heavy, as above
 
-    rep = run_guaranteed(params, args.r, with_radius=not args.no_radius)
+    note(args, "started: lattice of G, C, breach search"
+         + ("" if args.no_radius else ", guaranteed r_D*"))
+    bar = Stages(args, len(STAGES) - (1 if args.no_radius else 0), "guaranteed")
+    try:
+        rep = run_guaranteed(params, args.r, with_radius=not args.no_radius,
+                             on_stage=bar.start)
+    finally:
+        bar.close()
+    note(args, f"done in {rep.wall_time:.1f} s")
     if args.plot:
         # heavy (matplotlib), and needed only with --plot
         from paper_figures.guaranteed_plot import guaranteed_figure
@@ -349,9 +279,12 @@ def add_guaranteed_study(sub) -> None:
         description="The lattice of G at several resolutions against CasADi problems at "
         "boundary probes of the finest (the paper's parameters, head-on engagement).",
     )
-    p.add_argument("--quick", action="store_true", help="two coarse resolutions, 6 probes")
+    p.add_argument("--quick", action="store_true",
+                   help="two coarse resolutions, 6 probes (default: the full study)")
     p.add_argument("--json", metavar="FILE", default=None,
-                   help="also write the study as JSON to FILE")
+                   help="also write the study as JSON to FILE (its folder must exist) "
+                   "(default: print only)")
+    add_quiet(p)
     p.set_defaults(run=run_guaranteed_study)
 
 
@@ -368,6 +301,8 @@ def run_guaranteed_study(args) -> int:
     int
         Exit status: 0.
     """
+    if args.json:
+        check_out_file("--json", args.json)
     # heavy (CasADi, numba kernels): imported when the subcommand runs
     from experiments.io import atomic_write
     from experiments.studies.guaranteed_study import (  # heavy, as above
@@ -376,7 +311,9 @@ def run_guaranteed_study(args) -> int:
         study_to_json,
     )
 
-    study = run_study(args.quick, progress=True)
+    note(args, "started" + (" (--quick)" if args.quick else ""))
+    study = run_study(args.quick, progress=not args.quiet)
+    note(args, "done")
     print(format_study(study))
     if args.json:
         text = json.dumps(study_to_json(study), indent=1)
@@ -396,8 +333,14 @@ def add_bench(sub) -> None:
         What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
         :func:`run_bench`.
     """
-    p = sub.add_parser("bench", help="throughput of the closed forms against OMPL")
-    p.add_argument("--quick", action="store_true", help="10^5 sizes instead of 10^6")
+    p = sub.add_parser(
+        "bench", help="throughput of the closed forms against OMPL",
+        description="Time the closed-form Dubins kernels (serial and parallel) on random "
+        "batches and compare them with OMPL's Dubins state space (the bench extra), and "
+        "print the throughput per size.")
+    p.add_argument("--quick", action="store_true",
+                   help="10^5 sizes instead of 10^6 (default: 10^6)")
+    add_quiet(p)
     p.set_defaults(run=run_bench)
 
 
@@ -417,11 +360,16 @@ def run_bench(args) -> int:
     # heavy (numba kernels, OMPL): imported when the subcommand runs
     from experiments.studies.bench import QUICK_SIZES, format_bench, run_benchmarks
 
-    print(format_bench(run_benchmarks(**(QUICK_SIZES if args.quick else {}))))
+    note(args, "started" + (" (--quick: 10^5 sizes)" if args.quick else " (10^6 sizes)"))
+    text = format_bench(run_benchmarks(**(QUICK_SIZES if args.quick else {})))
+    note(args, "done")
+    print(text)
     return 0
 
 
 # ------------------------------------------------------------------------------ figures
+
+FIGURES_OUT = "paper_figures/out"  # as experiments.studies.figures.DEFAULT_OUT (heavy import)
 
 
 def _figure_numbers(text: str) -> set[int]:
@@ -444,12 +392,19 @@ def add_figures(sub) -> None:
         What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
         :func:`run_figures`.
     """
-    p = sub.add_parser("figures", help="regenerate the paper's figures (PDF and PNG)")
+    p = sub.add_parser(
+        "figures", help="regenerate the paper's figures (PDF and PNG)",
+        description="Compute and draw the paper's Figs. 1-9 on its simulation parameters "
+        "and write figNN_name.pdf and .png for each; each file's path is printed as it is "
+        "written. 'python -m paper_figures' runs this command.")
     p.add_argument("--out", metavar="DIR", default=None,
-                   help="output folder (default: paper_figures/out)")
+                   help="output folder, relative to the working folder, created if missing "
+                   f"(default: {FIGURES_OUT})")
     p.add_argument("--only", type=_figure_numbers, default=None, metavar="3,5",
-                   help="figure numbers to make (default: all); unknown ones are refused")
-    p.add_argument("--quick", action="store_true", help="reduced Monte Carlo and OCP sizes")
+                   help="figure numbers to make, unknown ones refused (default: all)")
+    p.add_argument("--quick", action="store_true",
+                   help="reduced Monte Carlo and OCP sizes, for a preview (default: full)")
+    add_quiet(p)
     p.set_defaults(run=run_figures)
 
 
@@ -466,14 +421,35 @@ def run_figures(args) -> int:
     int
         Exit status: 0.
     """
+    out = check_out_dir("--out", str(FIGURES_OUT if args.out is None else args.out))
     # heavy (matplotlib, CasADi, numba kernels): imported when the subcommand runs
-    from experiments.studies.figures import DEFAULT_OUT, make_figures
+    from experiments.studies.figures import FIGURES, FORMATS, make_figures
 
-    out = DEFAULT_OUT if args.out is None else Path(args.out)
+    wanted = sorted(FIGURES if args.only is None else args.only)
+    unknown = sorted(set(wanted) - set(FIGURES))
+    if unknown:
+        raise UsageError(f"--only: unknown figure(s) {', '.join(map(str, unknown))}; the "
+                         f"figures are {', '.join(map(str, sorted(FIGURES)))}")
+    say = (lambda line: None) if args.quiet else (
+        lambda line: print(line, file=sys.stderr, flush=True))
+    say(f"dubins-defense figures: making {len(wanted)} figure(s) into {out}"
+        + (" (--quick: reduced sizes)" if args.quick else ""))
     t0 = time.perf_counter()
-    files = make_figures(out, args.only, args.quick,
-                         log=lambda line: print(line, file=sys.stderr))
-    for path in files:
-        print(path)
-    print(f"{len(files)} files in {out} ({time.perf_counter() - t0:.1f} s)", file=sys.stderr)
+    files: list[Path] = []
+
+    def written(path: Path) -> None:
+        files.append(path)
+        print(path, flush=True)
+
+    try:
+        make_figures(out, wanted, args.quick, log=say, on_file=written)
+    except KeyboardInterrupt:
+        done = [n for n in wanted if sum(f.stem == FIGURES[n] for f in files) == len(FORMATS)]
+        rest = [n for n in wanted if n not in done]
+        kept = (f"figure(s) {', '.join(map(str, done))} written to {out}" if done
+                else "no figure written")
+        raise Interrupted(f"{kept}; run again with --only {','.join(map(str, rest))} "
+                          "to make the rest") from None
+    say(f"dubins-defense figures: {len(files)} files in {out} "
+        f"({time.perf_counter() - t0:.1f} s)")
     return 0
