@@ -11,7 +11,7 @@ from dataclasses import asdict, dataclass, fields
 
 import numpy as np
 
-__all__ = ["GameParams", "check_positive_finite", "check_probability"]
+__all__ = ["GameParams", "check_nonnegative_finite", "check_positive_finite", "check_probability"]
 
 
 def check_positive_finite(name: str, value: float) -> float:
@@ -53,6 +53,47 @@ def check_positive_finite(name: str, value: float) -> float:
     if v <= 0.0:
         raise ValueError(f"{name} must be > 0, got {v}")
     return v
+
+
+def check_nonnegative_finite(name: str, value: float) -> float:
+    """Return ``value`` as a float, or raise ``ValueError`` naming ``name``.
+
+    The condition is ``0 <= value < inf`` (NaN fails it); otherwise as
+    :func:`check_positive_finite`.
+
+    Parameters
+    ----------
+    name : str
+        The quantity's name, for the error message.
+    value : float
+        The value to check (any real number type).
+
+    Returns
+    -------
+    float
+        ``value`` as a float (``-0.0`` becomes ``0.0``).
+
+    Raises
+    ------
+    ValueError
+        When ``value`` is not a real number with 0 <= value < inf.
+    """
+    t = type(value)
+    if isinstance(value, str | bytes | bool) or (
+        t.__module__ == "numpy" and t.__name__ in ("bool", "bool_")
+    ):
+        raise ValueError(f"{name} must be a real number, got {value!r}")
+    try:
+        v = float(value)
+    except OverflowError:
+        raise ValueError(f"{name} must be finite, got an integer too large for a float") from None
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number, got {value!r}") from None
+    if not math.isfinite(v):
+        raise ValueError(f"{name} must be finite, got {v}")
+    if v < 0.0:
+        raise ValueError(f"{name} must be >= 0, got {v}")
+    return v + 0.0  # -0.0 -> 0.0
 
 
 def check_probability(name: str, value: float) -> float:
@@ -109,6 +150,9 @@ class GameParams:
         Intruder's maximum turn rate (rad / time).
     omega_D : float
         Defender's maximum turn rate (rad / time).
+    capture_radius : float, optional
+        The defender's capture radius eps (length): it captures when its distance to the
+        intruder reaches eps. ``0 <= eps < rho_A``; the default 0 is the paper's point capture.
     """
 
     r_T: float
@@ -117,15 +161,25 @@ class GameParams:
     nu: float
     omega_A: float
     omega_D: float
+    capture_radius: float = 0.0
 
     def __post_init__(self) -> None:
         for f in fields(self):
-            object.__setattr__(self, f.name, check_positive_finite(f.name, getattr(self, f.name)))
+            if f.name != "capture_radius":
+                v = check_positive_finite(f.name, getattr(self, f.name))
+                object.__setattr__(self, f.name, v)
+        eps = check_nonnegative_finite("capture_radius", self.capture_radius)
+        object.__setattr__(self, "capture_radius", eps)
         if not self.nu < 1.0:
             raise ValueError(f"nu must be < 1 (the defender is faster), got {self.nu}")
         if not self.rho_A < self.rho_T:
             raise ValueError(
                 f"rho_A must be < rho_T, got rho_A={self.rho_A} >= rho_T={self.rho_T}"
+            )
+        if not self.capture_radius < self.rho_A:
+            raise ValueError(
+                f"capture_radius must be < rho_A, got capture_radius={self.capture_radius} "
+                f">= rho_A={self.rho_A}"
             )
 
     @classmethod

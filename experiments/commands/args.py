@@ -128,12 +128,14 @@ PARAM_FLAGS = {
     "nu": "intruder speed (defender speed is 1)",
     "omega_A": "intruder turn-rate bound",
     "omega_D": "defender turn-rate bound",
+    "capture_radius": "defender capture radius eps, 0 <= eps < rho_A (default 0: point capture)",
 }
-"""The game parameters, each a flag ``--r-T`` ... ``--omega-D`` and a key of ``--params``."""
+"""The game parameters, each a flag ``--r-T`` ... ``--capture-radius`` and a key of
+``--params``."""
 
 
 def add_param_args(p: argparse.ArgumentParser) -> None:
-    """--r-T ... --omega-D and --params FILE.toml (defaults: the paper's values).
+    """--r-T ... --omega-D, --capture-radius and --params FILE.toml (defaults: the paper's values).
 
     Parameters
     ----------
@@ -143,7 +145,8 @@ def add_param_args(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("game parameters (default: the paper's simulation values)")
     for name, text in PARAM_FLAGS.items():
         flag = "--" + name.replace("_", "-")
-        g.add_argument(flag, dest=name, type=finite_float(flag), default=None, help=text)
+        label = name if name == "capture_radius" else flag  # the issue's name for eps
+        g.add_argument(flag, dest=name, type=finite_float(label), default=None, help=text)
     g.add_argument("--params", metavar="FILE.toml", default=None,
                    help="TOML file with any of: " + ", ".join(PARAM_FLAGS))
 

@@ -21,7 +21,8 @@ from reach.params import GameParams
 
 __all__ = ["PARAM_NAMES", "SWEEP_SEARCH", "SweepResult", "SweepSpec", "point_key"]
 
-PARAM_NAMES = ("r_T", "rho_T", "rho_A", "nu", "omega_A", "omega_D")  #: The sweepable parameters.
+#: The sweepable parameters.
+PARAM_NAMES = ("r_T", "rho_T", "rho_A", "nu", "omega_A", "omega_D", "capture_radius")
 #: A lighter search behind assumption1_as_worded than check's default (12 shapes, not 48):
 #: it costs most of a point otherwise. A point where it finds no witness says so in its note.
 SWEEP_SEARCH = {"n_shapes": 12, "n_refine": 1, "max_evals": 15, "n_verify": 2, "seed": 0}
@@ -97,8 +98,10 @@ def point_key(values: dict[str, float], readings: Sequence[str], checks: bool = 
     str
         16 hex digits of the SHA-1 of the canonical JSON of the three.
     """
-    text = json.dumps({"p": {k: float(values[k]) for k in PARAM_NAMES}, "r": list(readings),
-                       "c": bool(checks)}, sort_keys=True)
+    p = {k: float(values.get(k, 0.0)) for k in PARAM_NAMES}
+    if p["capture_radius"] == 0.0:  # point capture: the key of the sweeps before eps existed
+        del p["capture_radius"]
+    text = json.dumps({"p": p, "r": list(readings), "c": bool(checks)}, sort_keys=True)
     return hashlib.sha1(text.encode()).hexdigest()[:16]
 
 

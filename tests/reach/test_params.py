@@ -60,7 +60,7 @@ any_number = st.one_of(any_float, st.integers(min_value=-(10**400), max_value=10
 def test_paper_values():
     p = GameParams.paper()
     assert p.as_dict() == {"r_T": 10.0, "rho_T": 20.0, "rho_A": 3.0, "nu": 0.8,
-                           "omega_A": 1.5, "omega_D": 0.5}
+                           "omega_A": 1.5, "omega_D": 0.5, "capture_radius": 0.0}
     assert p.R_A == pytest.approx(0.8 / 1.5) and p.R_D == 2.0 and p.r_spawn == 30.0
 
 
