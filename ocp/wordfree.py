@@ -48,6 +48,12 @@ pi) and only then release L. Measured, this rescues many starts that would other
 "locally infeasible" on short poses (CCC with a middle arc > pi). Last, an isolated kink of
 the best path's control is removed and the result re-solved (``_polish``).
 
+Capture disks (``solve_disk_wordfree``). The same NLP with the terminal equality on the
+position replaced by the inequality ``|(x_N, y_N) - P|^2 <= e^2`` (e = eps / R, an NLP
+parameter): the minimum length until the vehicle is within eps of P, heading free. The
+starts aim at the centre P (they meet the inequality); the length's lower bound is
+max(dist - e, 0); the miss of the replay is max(|end - P| - e, 0).
+
 Acceptance. The returned path is the optimiser's control **replayed** in numpy, with the
 controls clipped to [-1, 1] (IPOPT may relax bounds by ~1e-8). Its end must meet the target
 within :data:`TERMINAL_TOL` turning radii, or the start counts as not converged. When no
@@ -79,6 +85,7 @@ __all__ = [
     "WordFreeResult",
     "discretisation_bound",
     "replay",
+    "solve_disk_wordfree",
     "solve_point_wordfree",
     "solve_pose_wordfree",
 ]
@@ -164,7 +171,8 @@ def _transcription(kind: str, n: int, max_iter: int = 200, heading_form: str = "
                    tol: float = _FINE_TOL) -> _Transcription:
     """The NLP for (kind, N) and its IPOPT solver (options: max_iter, tol), built once.
 
-    Parameters ``p``: start (x, y, psi), target (x, y[, psi]), radius, in the caller's units."""
+    Parameters ``p``: start (x, y, psi), target (x, y[, psi | eps]), radius, in the caller's
+    units (``kind`` "point", "pose" or "disk")."""
     t0 = _time.perf_counter()
     par = ca.SX.sym("p", 3 + (2 if kind == "point" else 3) + 1)
     c0, s0 = ca.cos(par[2]), ca.sin(par[2])
@@ -183,8 +191,13 @@ def _transcription(kind: str, n: int, max_iter: int = 200, heading_form: str = "
                                   y + chord * ca.sin(psi + half), psi + 2.0 * half))
         w += [k, nxt]
         x, y, psi = nxt[0], nxt[1], nxt[2]
-    g.append(ca.vertcat(x - tx, y - ty))
-    lbg, ubg = [0.0] * (3 * n + 2), [0.0] * (3 * n + 2)
+    if kind == "disk":  # within e = eps / R of the target, heading free
+        e = par[5] / par[-1]
+        g.append((x - tx) ** 2 + (y - ty) ** 2 - e * e)
+        lbg, ubg = [0.0] * (3 * n) + [-np.inf], [0.0] * (3 * n + 1)
+    else:
+        g.append(ca.vertcat(x - tx, y - ty))
+        lbg, ubg = [0.0] * (3 * n + 2), [0.0] * (3 * n + 2)
     if kind == "pose":
         dpsi = psi - (par[5] - par[2])
         if heading_form == "half":
@@ -303,11 +316,11 @@ class WordFreeResult:
 
     Attributes
     ----------
-    kind : {"point", "pose"}
+    kind : {"point", "pose", "disk"}
     start : tuple of float
         Start configuration (x, y, heading).
     target : tuple of float
-        Target point (x, y) or pose (x, y, heading).
+        Target point (x, y), pose (x, y, heading) or disk (x, y, eps).
     radius, speed : float
         Turning radius R (length) and speed v (length / time).
     time : float
@@ -514,7 +527,8 @@ class _Case:
         d = (g[:2] - s0[:2]) / radius
         tgt = np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])
         self.tgt = np.r_[tgt, g[2] - s0[2]] if kind == "pose" else tgt
-        self.dist = math.hypot(tgt[0], tgt[1])
+        self.e = g[2] / radius if kind == "disk" else 0.0
+        self.dist = max(math.hypot(tgt[0], tgt[1]) - self.e, 0.0)
         self.L_hi = _length_bound(self.dist) if L_hi is None else L_hi
         self.par = np.r_[s0, g, radius]
 
@@ -555,6 +569,8 @@ class _Case:
         miss = math.nan
         if math.isfinite(L) and L >= 0.0 and np.all(np.isfinite(k)):
             miss = _miss(replay(L, k)[-1], self.tgt)
+            if self.kind == "disk":
+                miss = max(miss - self.e, 0.0)
         if status == "Solve_Succeeded" and not miss <= TERMINAL_TOL:
             status = "terminal_miss"
         return status, iters, L, k, miss
@@ -565,7 +581,7 @@ def _solve(kind, start, target, radius, speed, *, n_intervals, seed, n_random, n
            heading_form="half") -> WordFreeResult:
     wall0 = _time.perf_counter()
     s0, g = np.asarray(start, float), np.asarray(target, float)
-    width = 2 if kind == "point" else 3
+    width = 2 if kind == "point" else 3  # a disk's target is (x, y, eps)
     if s0.shape != (3,):
         raise ValueError(f"start must have shape (3,), got {s0.shape}")
     if g.shape != (width,):
@@ -890,3 +906,54 @@ def solve_pose_wordfree(
                   coarse_intervals=coarse_intervals, n_refine=n_refine,
                   agree_rtol=agree_rtol, t_max=t_max, max_iter=max_iter,
                   heading_form=heading_form)
+
+
+def solve_disk_wordfree(
+    start: ArrayLike,
+    point: ArrayLike,
+    eps: float,
+    radius: float,
+    speed: float = 1.0,
+    *,
+    n_intervals: int = DEFAULT_N,
+    seed: int = 0,
+    n_random: int = 4,
+    n_curves: int = 2,
+    n_extra: int = 4,
+    max_iter: int = 200,
+) -> WordFreeResult:
+    """Minimum time from ``start`` until the vehicle is within ``eps`` of ``point`` (final
+    heading free), without Dubins words: the terminal constraint |x(T) - P|^2 <= eps^2.
+
+    Parameters
+    ----------
+    start : array_like, shape (3,)
+        Start configuration (x, y, heading), global frame.
+    point : array_like, shape (2,)
+        Disk centre P (x, y), global frame.
+    eps : float
+        Capture radius (length), > 0 (use :func:`solve_point_wordfree` for 0).
+    radius, speed, n_intervals, seed, n_random, n_curves, n_extra, max_iter
+        As :func:`solve_point_wordfree`.
+
+    Returns
+    -------
+    WordFreeResult
+        ``kind`` "disk", ``target`` (x, y, eps); the time is at least the true minimum (to
+        IPOPT's tolerance) and, measured, within the discretisation bound above it.
+
+    Raises
+    ------
+    ValueError
+        As :func:`solve_point_wordfree`, and for eps not > 0 and finite.
+    """
+    eps = float(eps)
+    if not (math.isfinite(eps) and eps > 0):
+        raise ValueError(f"eps must be > 0 and finite, got {eps}")
+    p = np.asarray(point, float)
+    if p.shape != (2,):
+        raise ValueError(f"point must have shape (2,), got {p.shape}")
+    return _solve("disk", start, np.r_[p, eps], radius, speed, n_intervals=n_intervals,
+                  seed=seed, n_random=n_random, n_curves=n_curves, n_extra=n_extra,
+                  coarse_intervals=None, n_refine=2, agree_rtol=_AGREE_RTOL, t_max=None,
+                  max_iter=max_iter)
