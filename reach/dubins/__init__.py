@@ -18,7 +18,8 @@ counter-clockwise positive; ``radius`` is the minimum turning radius (length).
 from reach.exports import lazy_exports
 
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
-    "reach.dubins.disk": ("DiskSolution", "DiskTimeField", "solve_to_disk",),
+    "reach.dubins.disk": ("DiskSolution", "DiskTimeField", "arrival_states", "defender_field",
+                          "solve_to_disk",),
     "reach.dubins.given_length": ("LengthPathResult", "path_of_length",),
     "reach.dubins.separation": ("separation_bounds",),
     "reach.dubins.shortest": (

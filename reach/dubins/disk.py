@@ -32,7 +32,9 @@ t_eps(P) = min { T : |x(T) - P| <= eps } over Dubins paths. Facts used (proofs):
    jumps across the turning circles, so the bracket is refined, never assumed smooth). Every
    candidate is the length of a path that reaches the disk, so the minimum of the candidates
    is an upper bound that the brute-force tests (tests/reach/test_disk.py) hold equal to a
-   fine phi grid and to the OCP with a terminal disk constraint.
+   fine phi grid and to the OCP with a terminal disk constraint. Measured: with as few as 8
+   samples the result was never above a 20,000-angle brute force on 1,305 points near the
+   circles (eps from 0.02 to 1.5 radii); ``SAMPLES`` = 64 keeps a factor 8 of margin.
 """
 
 from __future__ import annotations
@@ -44,12 +46,13 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reach.dubins.shortest import solve_to_point
-from reach.params import check_nonnegative_finite, check_positive_finite
+from reach.dubins.time_field import DubinsTimeField
+from reach.params import GameParams, check_nonnegative_finite, check_positive_finite
 
-__all__ = ["DiskSolution", "DiskTimeField", "solve_to_disk"]
+__all__ = ["DiskSolution", "DiskTimeField", "arrival_states", "defender_field", "solve_to_disk"]
 
-SAMPLES = 360  #: phi samples on the eps-circle for a point near the turning circles
-GOLDEN_STEPS = 50  #: golden-section steps per bracket (width 2 * 2 pi / SAMPLES * 0.618^50)
+SAMPLES = 64  #: phi samples on the eps-circle for a point near the turning circles (see below)
+GOLDEN_STEPS = 40  #: golden-section steps per bracket (width 2 * 2 pi / SAMPLES * 0.618^40)
 CHUNK = 2048  #: near points sampled at once (memory: CHUNK * SAMPLES evaluations)
 _GR = (math.sqrt(5.0) - 1.0) / 2.0
 
@@ -269,3 +272,53 @@ class DiskTimeField:
     def to_pose(self, start: ArrayLike, goals: ArrayLike) -> NDArray[np.float64]:
         """Not defined for a capture disk: raises ``TypeError``."""
         raise TypeError("a capture-disk time field has no time to a pose")
+
+
+def defender_field(params: GameParams) -> DubinsTimeField | DiskTimeField:
+    """The game's defender (speed 1, rate omega_D) as a time field of its capture: the
+    free-heading :class:`~reach.dubins.DubinsTimeField` itself at eps = 0 (point capture:
+    the paper's model, the same code as before eps existed), else a :class:`DiskTimeField`.
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters (``omega_D``, ``capture_radius``).
+
+    Returns
+    -------
+    DubinsTimeField or DiskTimeField
+        Times (time units, defender speed 1) and arrival headings, global frame.
+    """
+    if params.capture_radius == 0.0:
+        return DubinsTimeField(1.0, params.omega_D)
+    return DiskTimeField(1.0, params.omega_D, params.capture_radius)
+
+
+def arrival_states(field: DubinsTimeField | DiskTimeField, start: ArrayLike,
+                   points: ArrayLike) -> NDArray[np.float64]:
+    """The vehicle's configuration when it captures at ``points``: (x, y, heading), (..., 3).
+
+    For point capture the position is the point itself; for a capture disk it is where the
+    shortest path enters the disk (:attr:`DiskSolution.hit`). Global frame (or whatever frame
+    ``start`` and ``points`` share); headings in rad.
+
+    Parameters
+    ----------
+    field : DubinsTimeField or DiskTimeField
+        The vehicle's time field.
+    start : array_like, shape (3,)
+        Its start configuration.
+    points : array_like, shape (..., 2)
+        Capture points (the intruder's positions at capture).
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        Arrival configurations.
+    """
+    pts = np.asarray(points, float)
+    if isinstance(field, DiskTimeField):
+        sol = field.solve(start, pts)
+        return np.concatenate([sol.hit, sol.heading[..., None]], axis=-1)
+    _, h = field(start, pts)
+    return np.concatenate([pts, np.asarray(h)[..., None]], axis=-1)

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from reach.dubins import length_to_pose
+from reach.dubins import arrival_states, length_to_pose
 from reach.game.angles import wrap_angles
 from reach.game.guarding import guarding_arc
 from reach.params import GameParams
@@ -62,6 +62,11 @@ class CapturePoint:
     ranges : dict of str to (float, float)
         For a non-unique minimizer: (min, max) of ``radius``, ``theta_cap`` and
         ``capture_time`` over the minimizing candidates; empty otherwise.
+    defender : tuple of float or None
+        With a capture radius eps > 0: the defender's configuration (x, y, heading) at the
+        capture of ``point``, in the frame turned so that ``point`` lies on +x (it is on the
+        circle of radius eps about the capture point); None for point capture (the defender
+        is at the capture point) and when ``point`` is None.
     n_candidates : int
     note : str
     """
@@ -75,6 +80,7 @@ class CapturePoint:
     guarding_measure: float | None = None
     unique: bool = False
     ranges: dict[str, tuple[float, float]] = field(default_factory=dict)
+    defender: tuple[float, float, float] | None = None
     n_candidates: int = 0
     note: str = ""
 
@@ -124,8 +130,13 @@ def capture_point(
         return CapturePoint(note="no simultaneous-arrival boundary point of C lies outside "
                             "the target and inside the TSR boundary")
     pts = np.array([boundary.loops[li].vertices[k] for li, k in cands])
-    _, _, _, psi = reg.times(pts)
-    xi = np.column_stack([pts, psi])
+    eps = params.capture_radius
+    if eps == 0.0:
+        _, _, _, psi = reg.times(pts)
+        xi = np.column_stack([pts, psi])
+    else:  # the defender is where it enters the eps-disk about the capture point
+        xi = arrival_states(reg.field_D, reg.xi_D, pts)
+        psi = xi[:, 2]
     J = _coarse_measures(xi, r_D, t_A, wD)
     # The coarse pass resolves |theta_G| to one grid step: every candidate within that of
     # the coarse minimum is evaluated exactly (a subsample when there are very many).
@@ -167,6 +178,9 @@ def capture_point(
         lp = boundary.loops[li]
 
         def objective(p):
+            if eps > 0.0:
+                return guarding_arc(tuple(arrival_states(reg.field_D, reg.xi_D, p)), r_D, t_A,
+                                    wD).measure
             h = reg.field_D.at_point(reg.xi_D, float(p[0]), float(p[1]))[1]
             return guarding_arc((p[0], p[1], h), r_D, t_A, wD).measure
 
@@ -181,6 +195,12 @@ def capture_point(
     psi_cap = float(h[0])
     ang = math.atan2(p[1], p[0])
     theta_cap = float(wrap_angles(ang - psi_cap))
+    defender = None
+    if eps > 0.0:  # the defender at capture, turned by -angle(x_cap) as the arc at capture
+        qx, qy, qh = arrival_states(reg.field_D, reg.xi_D, p)
+        c, s = math.cos(ang), math.sin(ang)
+        defender = (float(c * qx + s * qy), float(-s * qx + c * qy),
+                    float(wrap_angles(qh - ang)))
     return CapturePoint(
         point=(float(p[0]), float(p[1])),
         mirror=(float(p[0]), float(-p[1])),
@@ -190,6 +210,7 @@ def capture_point(
         capture_time=float(tD_[0]),
         guarding_measure=float(v),
         unique=True,
+        defender=defender,
         n_candidates=len(cands),
         note=f"|t_A - t_D| = {abs(float(tA_[0] - tD_[0])):.2e} at x_cap",
     )

@@ -55,7 +55,10 @@ def reading_from_radius(
     arc_cap = None
     p2 = None
     if cap.unique:
-        arc_cap = guarding_arc((cap.radius, 0.0, -cap.theta_cap), r_D, t_A, params.omega_D)
+        # the defender at capture: at x_cap (turned onto +x) for point capture, else on the
+        # eps-circle about it (CapturePoint.defender)
+        xi_cap = (cap.radius, 0.0, -cap.theta_cap) if cap.defender is None else cap.defender
+        arc_cap = guarding_arc(xi_cap, r_D, t_A, params.omega_D)
         p2 = arc_cap.fraction
     elif cap.guarding_measure is not None:
         p2 = cap.guarding_measure / (2 * math.pi)

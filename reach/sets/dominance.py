@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq, minimize_scalar
 
-from reach.dubins import DubinsTimeField
+from reach.dubins import DubinsTimeField, defender_field
 from reach.params import GameParams
 from reach.sets.contour import Loop, grid_loops
 from reach.sets.horns import cut_horns
@@ -131,13 +131,14 @@ def dominance_region(
     -------
     DominanceRegion
         C = {x : t_A(x) <= t_D(x)} with closed-form Dubins time fields, in the frame of
-        ``xi_A`` and ``xi_D``.
+        ``xi_A`` and ``xi_D``. With a capture radius eps > 0, t_D is the defender's time to
+        come within eps of x (:func:`reach.dubins.defender_field`): C_eps.
     """
     return DominanceRegion(
         tuple(float(v) for v in np.asarray(xi_A, float)),
         tuple(float(v) for v in np.asarray(xi_D, float)),
         DubinsTimeField(params.nu, params.omega_A),
-        DubinsTimeField(1.0, params.omega_D),
+        defender_field(params),
     )
 
 

@@ -111,3 +111,28 @@ def test_validate_30_unchanged():
 @pytest.mark.slow
 def test_guaranteed_unchanged():
     assert_same(run("guaranteed"), golden("guaranteed_paper"))
+
+
+# ------------------------------------------------------------- an explicit eps = 0 (issue 21)
+# Point capture given explicitly (--capture-radius 0) is the paper's model: every number is
+# the golden one, by the same code path (reach.dubins.defender_field returns the
+# free-heading field at eps = 0).
+
+
+def test_analyze_explicit_point_capture_unchanged():
+    new = run("analyze", "--capture-radius", "0")
+    old = golden("analyze_paper")
+    old["readings"] = {k: v for k, v in old["readings"].items() if k != "guaranteed"}
+    assert_same(new, old)
+    assert new["params"]["capture_radius"] == 0.0
+
+
+def test_three_arrival_simulation_explicit_point_capture_unchanged():
+    assert_same(run("simulate", "--capture-radius", "0"), golden("simulate_paper"))
+
+
+@pytest.mark.slow
+def test_analyze_all_and_guaranteed_explicit_point_capture_unchanged():
+    assert_same(run("analyze", "--reading", "all", "--capture-radius", "0"),
+                golden("analyze_paper"))
+    assert_same(run("guaranteed", "--capture-radius", "0"), golden("guaranteed_paper"))
