@@ -12,7 +12,10 @@ One game, for an intruder appearing at angle phi at time t0:
   exactly t_A* (a Dubins vehicle cannot wait: loiter prefix, :func:`reach.dubins.path_of_length`)
   to the engagement pose (r_D* e_phi, phi), and must stay out of the intruder's sensing disk
   until then (checked); then both go to the capture point on their free-heading shortest
-  paths and meet there (checked: the meeting time, no earlier meeting, no breach);
+  paths and meet there (checked: the meeting time, no earlier meeting, no breach); with a
+  capture radius eps > 0 the intruder goes to the capture point and the defender on its
+  shortest path into the eps-disk about it (:func:`reach.dubins.solve_to_disk`), and the
+  capture is when their distance reaches eps (checked the same way);
 - otherwise the defender returns to the target centre, arriving exactly when the intruder
   breaches, and the next intruder appears then.
 
@@ -31,7 +34,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import minimize_scalar
 
-from reach.dubins import DubinsPath, path_to_point, path_to_pose
+from reach.dubins import DubinsPath, path_to_point, path_to_pose, solve_to_disk
 from reach.dubins.given_length import path_of_length
 from reach.dubins.separation import separation_bounds
 from reach.game import ReadingResult, analyze
@@ -96,7 +99,8 @@ class GameRecord:
     x_engage : tuple of float or None
         The defender's engagement point (length); None without an engagement.
     x_end : tuple of float
-        Capture point, or the breach point on the target circle (length).
+        Capture point (the intruder's position at capture), or the breach point on the
+        target circle (length).
     defender_heading_end : float
         The defender's heading when the game ends (rad).
     predicted_capture_time : float or None
@@ -339,8 +343,13 @@ def _play_game(params, res: ReadingResult, index, phi, t0, xi_D, side, rng):
         x_cap = _rot(x_loc, phi)
         xi_A_e = tuple(float(v) for v in a_piece.at(te))
         xi_D_e = tuple(float(v) for v in d_piece.at(te))
+        eps = params.capture_radius
         pa = path_to_point(xi_A_e, x_cap, params.R_A)
-        pd = path_to_point(xi_D_e, x_cap, params.R_D)
+        if eps == 0.0:
+            pd = path_to_point(xi_D_e, x_cap, params.R_D)
+        else:  # to where its shortest path enters the eps-disk about x_cap
+            q = solve_to_disk(xi_D_e, x_cap, params.R_D, eps).hit
+            pd = path_to_point(xi_D_e, (float(q[0]), float(q[1])), params.R_D)
         ta_piece = Piece(te, params.nu, pa)
         td_piece = Piece(te, 1.0, pd)
         t_cap = td_piece.t1
@@ -352,11 +361,12 @@ def _play_game(params, res: ReadingResult, index, phi, t0, xi_D, side, rng):
             violations.append(f"capture at t={t_cap:.9f}, predicted {pred:.9f}")
         end_a = ta_piece.at(ta_piece.t1)[:2]
         end_d = td_piece.at(td_piece.t1)[:2]
-        if np.linalg.norm(end_a - end_d) > MEET_TOL:
-            violations.append(f"agents do not meet: distance {np.linalg.norm(end_a - end_d):.3e}")
+        if abs(np.linalg.norm(end_a - end_d) - eps) > MEET_TOL:
+            violations.append(f"agents do not meet: distance {np.linalg.norm(end_a - end_d):.3e}"
+                              + (f" (capture radius {eps:g})" if eps else ""))
         t_stop = min(ta_piece.t1, td_piece.t1)
 
-        sep = Separation(td_piece, ta_piece, 1e-7)
+        sep = Separation(td_piece, ta_piece, eps + 1e-7)
         t_meet = first_crossing(sep, te + 1e-6, t_stop - 1e-3, sep.lipschitz)
         if t_meet is not None:
             violations.append(f"agents meet early at t={t_meet:.6f}")
@@ -366,9 +376,10 @@ def _play_game(params, res: ReadingResult, index, phi, t0, xi_D, side, rng):
         if t_br is not None:
             violations.append(f"intruder breaches at t={t_br:.6f} before the capture")
         heading = _wrap(float(td_piece.at(t_cap)[2]))
+        x_end = end_d if eps == 0.0 else end_a  # the capture point: the intruder's position
         rec = GameRecord(
             index=index, phi=phi, outcome="capture", t_appear=t0, t_engage=te, t_end=t_cap,
-            x_engage=(goal[0], goal[1]), x_end=(float(end_d[0]), float(end_d[1])),
+            x_engage=(goal[0], goal[1]), x_end=(float(x_end[0]), float(x_end[1])),
             defender_heading_end=heading, predicted_capture_time=pred,
             violations=tuple(violations), defender=(d_piece, td_piece),
             intruder=(a_piece, ta_piece),
