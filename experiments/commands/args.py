@@ -159,12 +159,14 @@ PARAM_FLAGS = {
     "nu": "intruder speed (defender speed is 1)",
     "omega_A": "intruder turn-rate bound",
     "omega_D": "defender turn-rate bound",
+    "capture_radius": "defender capture radius eps, 0 <= eps < rho_A (default 0: point capture)",
 }
-"""The game parameters, each a flag ``--r-T`` ... ``--omega-D`` and a key of ``--params``."""
+"""The game parameters, each a flag ``--r-T`` ... ``--capture-radius`` and a key of
+``--params``."""
 
 
 def add_param_args(p: argparse.ArgumentParser) -> None:
-    """--r-T ... --omega-D and --params FILE.toml (defaults: the paper's values).
+    """--r-T ... --omega-D, --capture-radius and --params FILE.toml (defaults: the paper's values).
 
     Parameters
     ----------
@@ -175,8 +177,9 @@ def add_param_args(p: argparse.ArgumentParser) -> None:
     paper = GameParams.paper().as_dict()
     for name, text in PARAM_FLAGS.items():
         flag = "--" + name.replace("_", "-")
+        label = name if name == "capture_radius" else flag  # the issue's name for eps
         shown = f"{paper[name]:g}" if name in paper else "the paper's"
-        g.add_argument(flag, dest=name, type=finite_float(flag), default=None,
+        g.add_argument(flag, dest=name, type=finite_float(label), default=None,
                        help=f"{text} (default: {shown})")
     g.add_argument("--params", metavar="FILE.toml", default=None,
                    help="TOML file with any of: " + ", ".join(PARAM_FLAGS)
