@@ -15,7 +15,7 @@ import re
 import sys
 from collections.abc import Callable, Sequence
 
-from experiments.commands import game, simulation, studies
+from experiments.commands import explore, game, simulation, studies
 from experiments.commands.args import UsageError, params_from_args
 
 __all__ = ["SUBCOMMANDS", "UsageError", "build_parser", "main", "params_from_args"]
@@ -46,6 +46,7 @@ SUBCOMMANDS: tuple[Callable[..., None], ...] = (
     studies.add_guaranteed,
     studies.add_guaranteed_study,
     game.add_path,
+    explore.add_explore,
 )
 """Each declares one subcommand (its arguments, and ``run``: the function that runs it), in the
 order ``--help`` lists them."""

@@ -24,7 +24,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-PACKAGES = ("reach", "ocp", "experiments", "paper_figures")
+PACKAGES = ("reach", "ocp", "experiments", "paper_figures", "explorer")
 MAX_LINES = 400
 LONG_MARK = "Why this module is long:"
 READING_NAMES = {"pointwise", "head-on", "head_on", "guaranteed"}

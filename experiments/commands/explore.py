@@ -1,0 +1,67 @@
+"""The ``explore`` subcommand: the live explorer in the browser (the package :mod:`explorer`).
+
+The web framework (Panel) is the ``explore`` extra: the explorer is imported only when the
+subcommand runs, so ``dubins-defense --help`` stays fast and no other command needs it.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+
+from experiments.commands.args import UsageError
+
+__all__ = ["EXTRA_HINT", "add_explore", "run_explore"]
+
+EXTRA_HINT = "the explorer needs the explore extra: pip install 'dubins-defense[explore]'"
+"""The line printed (exit 2) when Panel is not installed."""
+
+
+def add_explore(sub) -> None:
+    """Declare the ``explore`` subcommand: serve the live explorer on a local port.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_explore`.
+    """
+    p = sub.add_parser(
+        "explore",
+        help="the live explorer in the browser (needs the explore extra)",
+        description="Serve a local web page to slide the game's parameters and see C, the "
+        "readings, paths, the chain and the game. Binds 127.0.0.1 unless --host says "
+        "otherwise.",
+    )
+    p.add_argument("--port", type=int, default=5006, help="TCP port (default 5006; 0: any)")
+    p.add_argument("--host", default="127.0.0.1",
+                   help="address to bind (default 127.0.0.1: this machine only)")
+    p.add_argument("--no-browser", action="store_true", help="do not open a browser")
+    p.set_defaults(run=run_explore)
+
+
+def run_explore(args) -> int:
+    """Run ``explore``: serve until interrupted.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``explore``.
+
+    Returns
+    -------
+    int
+        Exit status: 0 when stopped, 2 when the extra is missing or the port is invalid.
+    """
+    if not 0 <= args.port <= 65535:
+        raise UsageError(f"--port must be in [0, 65535], got {args.port}")
+    if importlib.util.find_spec("panel") is None:
+        raise UsageError(EXTRA_HINT)
+    # lazy on purpose: the explorer loads Panel (the explore extra), which no other
+    # subcommand needs, and --help must stay fast
+    from explorer.server import serve
+
+    try:
+        serve(args.host, args.port, show=not args.no_browser)
+    except KeyboardInterrupt:
+        pass
+    return 0

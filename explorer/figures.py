@@ -1,0 +1,220 @@
+"""The explorer's Bokeh figures: built once per page, then redrawn by replacing their data.
+
+Drawing only: every number comes from :mod:`explorer.scene` (the toolkit). Frame of the
+engagement figure: the head-on local frame (target at the origin, the intruder arriving
+along +x); of the game figure: global. Lengths in the paper's units.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from bokeh.models import ColumnDataSource, HoverTool, Range1d
+from bokeh.plotting import figure
+
+from reach.game.reading_result import ReadingResult
+from reach.game.readings import PAPER_READINGS
+
+__all__ = [
+    "READING_COLOURS",
+    "arc_xy",
+    "chain_figure",
+    "circle_xy",
+    "engagement_figure",
+    "game_figure",
+]
+
+READING_COLOURS = dict(zip(PAPER_READINGS, ("#d62728", "#1f77b4"), strict=True))
+"""One colour per reading, in the engagement view and the chain plot."""
+
+AGENT_COLOURS = {"defender": "#1f4fbf", "intruder": "#c0392b"}
+ARC_COLOURS = ("#6a3d9a", "#17becf")  #: guarding arcs from the centre, from x_cap
+
+
+def circle_xy(r: float, centre=(0.0, 0.0), n: int = 361) -> tuple[np.ndarray, np.ndarray]:
+    """Points of the circle of radius ``r`` about ``centre`` (length)."""
+    a = np.linspace(0.0, 2.0 * math.pi, n)
+    return centre[0] + r * np.cos(a), centre[1] + r * np.sin(a)
+
+
+def arc_xy(r: float, lo: float, hi: float, n: int = 181) -> tuple[np.ndarray, np.ndarray]:
+    """Points of the arc of radius ``r`` about the origin from angle ``lo`` to ``hi`` (rad)."""
+    a = np.linspace(lo, hi, max(2, int(n * (hi - lo) / (2 * math.pi)) + 2))
+    return r * np.cos(a), r * np.sin(a)
+
+
+def _sources(names: tuple[str, ...], **columns) -> dict[str, ColumnDataSource]:
+    return {k: ColumnDataSource({c: [] for c in columns.get(k, ("x", "y"))}) for k in names}
+
+
+def engagement_figure() -> tuple[figure, dict[str, ColumnDataSource], dict[str, object]]:
+    """The engagement view: empty glyphs whose sources the app fills.
+
+    Returns
+    -------
+    figure
+        A Bokeh figure with equal axes (local frame) that sends tap events.
+    dict of str to ColumnDataSource
+        The data of each layer: ``heat`` (image), ``arena`` (target and TSR circles),
+        ``C`` (multi-polygons with holes), ``rings`` (r_D* circles), ``capture``,
+        ``capture_circle``, ``arcs`` and ``arcs2`` (guarding arcs), ``agents``,
+        ``sensing``, ``paths``, ``candidates``, ``goal``, ``breach``, ``G``.
+    dict of str to object
+        Glyph renderers and annotations the app toggles or edits (``heat``, ``ring_labels``).
+    """
+    fig = figure(frame_width=640, frame_height=640, tools="pan,wheel_zoom,reset,save,tap",
+                 active_scroll="wheel_zoom", title="Engagement (head-on local frame)",
+                 x_axis_label="x", y_axis_label="y", output_backend="canvas")
+    fig.x_range = Range1d(-34.0, 34.0)
+    fig.y_range = Range1d(-32.0, 32.0)
+    src = _sources(
+        ("heat", "arena", "C", "rings", "capture", "capture_circle", "arcs", "agents",
+         "sensing", "paths", "candidates", "goal", "breach", "G", "ring_text", "arcs2"),
+        heat=("image", "x", "y", "dw", "dh"),
+        arena=("x", "y", "fill", "line", "alpha", "label"),
+        C=("xs", "ys"),
+        rings=("x", "y", "colour", "label"),
+        capture=("x", "y", "label"),
+        capture_circle=("x", "y"),
+        arcs=("x", "y"),
+        arcs2=("x", "y"),
+        agents=("x", "y", "angle", "colour", "label"),
+        sensing=("x", "y"),
+        paths=("x", "y", "colour", "label"),
+        candidates=("x", "y", "colour", "label"),
+        goal=("x", "y"),
+        breach=("x", "y", "label"),
+        G=("xs", "ys"),
+        ring_text=("x", "y", "text", "colour"),
+    )
+    heat = fig.image(image="image", x="x", y="y", dw="dw", dh="dh", source=src["heat"],
+                     palette="Viridis256", alpha=0.75, level="underlay")
+    fig.patches("x", "y", fill_color="fill", line_color="line", fill_alpha="alpha",
+                source=src["arena"], legend_label="target and TSR")
+    fig.multi_polygons("xs", "ys", source=src["G"], fill_color="#2ca02c", fill_alpha=0.25,
+                       line_color="#2ca02c", line_width=1.5, legend_label="G (guaranteed)")
+    c = fig.multi_polygons("xs", "ys", source=src["C"], fill_color="#ff7f0e", fill_alpha=0.35,
+                           line_color="#b35900", line_width=1.5, legend_label="C (t_A <= t_D)")
+    fig.multi_line("x", "y", source=src["rings"], line_color="colour", line_dash="dashed",
+                   line_width=2)
+    fig.text("x", "y", "text", source=src["ring_text"], text_color="colour",
+             text_font_size="11pt", text_font_style="bold")
+    fig.line("x", "y", source=src["capture_circle"], line_color="#444", line_dash="dotted",
+             line_width=1.5, legend_label="capture circle")
+    for key, colour, label in (("arcs", ARC_COLOURS[0], "guarding arc, defender at the centre"),
+                               ("arcs2", ARC_COLOURS[1], "guarding arc, defender at x_cap")):
+        fig.multi_line("x", "y", source=src[key], line_color=colour, line_width=5, alpha=0.8,
+                       legend_label=label)
+    fig.line("x", "y", source=src["sensing"], line_color=AGENT_COLOURS["intruder"],
+             line_dash="dashdot", legend_label="intruder sensing disk")
+    fig.multi_line("x", "y", source=src["candidates"], line_color="colour", line_dash="dotted",
+                   line_width=1.2, alpha=0.7)
+    fig.line("x", "y", source=src["breach"], line_color="black", line_width=3,
+             line_dash="dashed", legend_label="best breach path")
+    fig.scatter("x", "y", source=src["capture"], marker="star", size=16, color="black",
+                legend_label="capture point")
+    fig.scatter("x", "y", source=src["goal"], marker="x", size=14, color="black", line_width=3)
+    agents = fig.scatter("x", "y", source=src["agents"], marker="triangle", size=16,
+                         angle="angle", color="colour", line_color="black",
+                         legend_label="defender (blue), intruder (red)")
+    fig.multi_line("x", "y", source=src["paths"], line_color="colour", line_width=3,
+                   legend_label="shortest paths to the clicked point")
+    fig.add_tools(HoverTool(renderers=[agents], tooltips=[("", "@label")]))
+    legend = fig.legend[0]
+    fig.legend.click_policy = "hide"
+    fig.legend.label_text_font_size = "9pt"
+    fig.legend.spacing = 0
+    fig.center.remove(legend)
+    fig.add_layout(legend, "below")
+    legend.orientation = "horizontal"
+    legend.ncols = 3
+    return fig, src, {"heat": heat, "C": c}
+
+
+def chain_figure() -> tuple[figure, dict[str, ColumnDataSource]]:
+    """percentage(n) of each reading with its infinite limit (dashed).
+
+    Returns
+    -------
+    figure
+        Percentage (%) against the number of games n.
+    dict of str to ColumnDataSource
+        ``curve-<reading>`` (n, pct) and ``limit-<reading>`` (n, pct) per reading.
+    """
+    fig = figure(width=760, height=420, title="Capture percentage after n games",
+                 x_axis_label="games n", y_axis_label="percentage (%)",
+                 tools="pan,wheel_zoom,reset,save")
+    fig.y_range = Range1d(-2.0, 102.0)
+    src = {}
+    for name in PAPER_READINGS:
+        colour = READING_COLOURS[name]
+        src[f"curve-{name}"] = ColumnDataSource({"n": [], "pct": []})
+        src[f"limit-{name}"] = ColumnDataSource({"n": [], "pct": []})
+        fig.line("n", "pct", source=src[f"curve-{name}"], line_color=colour, line_width=2.5,
+                 legend_label=f"{name}: percentage(n)")
+        fig.scatter("n", "pct", source=src[f"curve-{name}"], color=colour, size=4)
+        fig.line("n", "pct", source=src[f"limit-{name}"], line_color=colour, line_width=1.5,
+                 line_dash="dashed", legend_label=f"{name}: n -> inf")
+    fig.legend.location = "bottom_right"
+    return fig, src
+
+
+def chain_columns(result: ReadingResult, n_max: int) -> tuple[dict, dict]:
+    """(curve, limit) columns of percentage(n), n = 1 .. n_max, of one reading's chain.
+
+    Parameters
+    ----------
+    result : ReadingResult
+        The reading's analysis; empty columns when its chain is undefined.
+    n_max : int
+        The largest number of games.
+
+    Returns
+    -------
+    tuple of dict
+        Columns ``n`` and ``pct`` (%) for the curve and for the limit line.
+    """
+    if result.chain is None:
+        return {"n": [], "pct": []}, {"n": [], "pct": []}
+    n = np.arange(1, n_max + 1)
+    pct = np.asarray(result.percentage(n), dtype=float)
+    lim = float(result.percentage_inf)
+    return {"n": n, "pct": pct}, {"n": [1, n_max], "pct": [lim, lim]}
+
+
+def game_figure() -> tuple[figure, dict[str, ColumnDataSource]]:
+    """The sequential game, global frame: target, TSR, both agents' tracks and poses.
+
+    Returns
+    -------
+    figure
+        Equal axes, global frame.
+    dict of str to ColumnDataSource
+        ``arena``, ``tracks`` (multi-line), ``agents`` (markers), ``events`` (text).
+    """
+    fig = figure(width=700, height=640, match_aspect=True, title="The game (global frame)",
+                 tools="pan,wheel_zoom,reset,save", x_axis_label="x", y_axis_label="y")
+    fig.x_range = Range1d(-34.0, 34.0)
+    fig.y_range = Range1d(-34.0, 34.0)
+    src = _sources(("arena", "tracks", "agents", "capture"),
+                   arena=("x", "y", "fill", "line", "alpha", "label"),
+                   tracks=("x", "y", "colour"),
+                   agents=("x", "y", "angle", "colour", "label"),
+                   capture=("x", "y"))
+    fig.patches("x", "y", fill_color="fill", line_color="line", fill_alpha="alpha",
+                source=src["arena"])
+    fig.multi_line("x", "y", source=src["tracks"], line_color="colour", line_width=2)
+    fig.scatter("x", "y", source=src["capture"], marker="star", size=14, color="black")
+    fig.scatter("x", "y", source=src["agents"], marker="triangle", size=16, angle="angle",
+                color="colour", line_color="black")
+    return fig, src
+
+
+def arena_columns(r_T: float, r_spawn: float) -> dict[str, list]:
+    """The target disk and the TSR annulus as patches (the annulus drawn under the disk)."""
+    tx, ty = circle_xy(r_T)
+    sx, sy = circle_xy(r_spawn)
+    return {"x": [sx, tx], "y": [sy, ty], "fill": ["#fff3c4", "#f4b6b6"],
+            "line": ["#c9a400", "#b03030"], "alpha": [0.5, 0.8],
+            "label": ["TSR (sensing region)", "target"]}

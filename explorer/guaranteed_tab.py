@@ -1,0 +1,164 @@
+"""On demand, off the interaction path: the best breach path and the guaranteed region G.
+
+The breach search (:func:`explorer.scene.breach`, about a second once compiled) runs on the
+session's worker thread. G (:func:`reach.certify.head_on_guaranteed`, tens of seconds) runs
+in a child process started fresh ("spawn"), so that it can be cancelled (the process is
+terminated) and the page stays responsive; a progress indicator shows the elapsed time. A
+parameter change cancels a running G and clears both, which belong to the old parameters.
+Frame: the head-on local frame at the drawn engagement; margins in time units.
+"""
+
+from __future__ import annotations
+
+import logging
+import multiprocessing
+import time
+from functools import partial
+
+import numpy as np
+import panel as pn
+
+from explorer import text
+from explorer.scene import breach, c_polygons, guaranteed_job
+
+__all__ = ["OnDemand"]
+
+LOG = logging.getLogger("explorer")
+
+
+class OnDemand:
+    """The breach and G buttons of one session, their jobs and their drawing."""
+
+    def __init__(self, explorer) -> None:
+        self.explorer = explorer
+        self.breach_button = pn.widgets.Button(name="Best breach path", width=135,
+                                               css_classes=["breach-button"])
+        self.g_button = pn.widgets.Button(name="Compute G", button_type="success", width=135,
+                                          css_classes=["g-button"])
+        self.cancel_button = pn.widgets.Button(name="Cancel G", button_type="danger",
+                                               width=135, disabled=True)
+        self.progress = pn.indicators.Progress(active=False, value=0, max=100, width=280,
+                                               visible=False, bar_color="success")
+        self.status = pn.pane.HTML("", width=280, css_classes=["on-demand-status"])
+        self.process = None
+        self.conn = None
+        self.started = 0.0
+        self.poller = None
+        self.generation = -1
+        self.breach_button.on_click(self.start_breach)
+        self.g_button.on_click(self.start_g)
+        self.cancel_button.on_click(lambda _e: self.cancel("G cancelled."))
+
+    def controls(self) -> pn.viewable.Viewable:
+        return pn.Column(pn.pane.HTML("<b>beyond the paper</b> (point capture)"),
+                         pn.Row(self.breach_button, self.g_button), self.cancel_button,
+                         self.progress, self.status)
+
+    def clear(self) -> None:
+        """Parameters changed: cancel G, clear the breach path and G."""
+        if self.process is not None:
+            self.cancel("G cancelled: the parameters changed.")
+        src = self.explorer.src
+        src["breach"].data = {"x": [], "y": [], "label": []}
+        src["G"].data = {"xs": [], "ys": []}
+
+    # ----------------------------------------------------------------- breach
+
+    def start_breach(self, _event=None) -> None:
+        ex = self.explorer
+        if ex.scene is None:
+            return
+        self.status.object = "searching breach paths&hellip; (first time: compiling)"
+        ex.worker.submit(self.compute_breach, ex.scene, ex.r(), ex.generation)
+
+    def compute_breach(self, scene, r: float, gen: int) -> None:
+        try:
+            found = breach(scene.params, r)
+        except Exception as exc:  # one line on the page, the traceback in the log
+            LOG.exception("breach search failed")
+            line = f"dubins-defense: internal error: {text.one_line(exc)}"
+            self.explorer.doc.add_next_tick_callback(partial(self.say, line))
+            return
+        self.explorer.doc.add_next_tick_callback(partial(self.show_breach, found, gen))
+
+    def show_breach(self, found, gen: int) -> None:
+        if gen != self.explorer.generation:
+            return
+        if found.best is None:
+            self.say("no candidate path enters the target")
+            return
+        path = found.best.path
+        xy = path.at(np.linspace(0.0, path.length, 300))
+        self.explorer.src["breach"].data = {"x": xy[:, 0], "y": xy[:, 1],
+                                            "label": [""] * len(xy)}
+        verdict = "certified breach" if found.breached else "no certified breach"
+        self.say(f"{verdict}: best margin {found.margin:+.4f} ({found.best.family} family, "
+                 f"{path.word}, {found.n_candidates} candidates, {found.wall_time:.2f} s)")
+
+    # ----------------------------------------------------------------- G
+
+    def start_g(self, _event=None) -> None:
+        ex = self.explorer
+        if ex.scene is None or self.process is not None:
+            return
+        ctx = multiprocessing.get_context("spawn")
+        self.conn, child = ctx.Pipe(duplex=False)
+        self.process = ctx.Process(target=guaranteed_job,
+                                   args=(ex.scene.params.as_dict(), ex.r(), child),
+                                   daemon=True, name="explorer-G")
+        self.process.start()
+        child.close()
+        self.generation = ex.generation
+        self.started = time.perf_counter()
+        self.progress.param.update(visible=True, active=True, value=-1)
+        self.cancel_button.disabled = False
+        self.g_button.disabled = True
+        self.say("computing G (tens of seconds)&hellip;")
+        self.poller = pn.state.add_periodic_callback(self.poll, period=500)
+
+    def poll(self) -> None:
+        if self.process is None:
+            return
+        elapsed = time.perf_counter() - self.started
+        if self.conn.poll():
+            try:
+                reply = self.conn.recv()
+            except EOFError:
+                reply = ("error", "the G process ended without an answer")
+            self.finish()
+            if reply[0] == "ok" and self.generation == self.explorer.generation:
+                _, loops, area, seconds = reply
+                polys = c_polygons(loops)
+                self.explorer.src["G"].data = {
+                    "xs": [[[g[:, 0] for g in poly]] for poly in polys],
+                    "ys": [[[g[:, 1] for g in poly]] for poly in polys]}
+                self.say(f"G: {len(loops)} loop(s), area {area:.3f}, {seconds:.1f} s")
+            elif reply[0] == "error":
+                self.say(f"dubins-defense: cannot compute G: {reply[1]}")
+        elif not self.process.is_alive():
+            self.finish()
+            self.say("the G process ended without an answer")
+        else:
+            self.say(f"computing G&hellip; {elapsed:.0f} s")
+
+    def cancel(self, why: str) -> None:
+        if self.process is not None and self.process.is_alive():
+            self.process.terminate()
+        self.finish()
+        self.say(why)
+
+    def finish(self) -> None:
+        if self.poller is not None:
+            self.poller.stop()
+            self.poller = None
+        if self.process is not None:
+            self.process.join(timeout=2)
+        if self.conn is not None:
+            self.conn.close()
+        self.process = self.conn = None
+        self.progress.param.update(visible=False, active=False, value=0)
+        self.cancel_button.disabled = True
+        self.g_button.disabled = False
+
+    def say(self, line: str) -> None:
+        self.status.object = f"<span style='font-size:12px'>{line}</span>"

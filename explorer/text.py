@@ -1,0 +1,202 @@
+"""The explorer's text: the readings table, the paths table, the exported params file and
+command line, and the one-line messages (the CLI's wording).
+
+Units as in the toolkit: lengths in the paper's units, times with the defender's speed 1,
+percentages in %.
+"""
+
+from __future__ import annotations
+
+import html
+import math
+import tomllib
+
+from reach.game.engagement import EngagementRadius
+from reach.game.reading_result import ReadingResult
+from reach.params import GameParams
+
+__all__ = [
+    "PARAM_ORDER",
+    "command_line",
+    "error_line",
+    "one_line",
+    "params_from_upload",
+    "params_toml",
+    "paths_table",
+    "readings_table",
+]
+
+PARAM_ORDER = ("r_T", "rho_T", "rho_A", "nu", "omega_A", "omega_D")
+"""The six game parameters in the CLI's order (flags ``--r-T`` ... ``--omega-D``)."""
+
+
+def one_line(exc: BaseException) -> str:
+    """The exception's message on one line (whitespace runs collapsed), as the CLI prints."""
+    return " ".join(str(exc).split())
+
+
+def error_line(exc: BaseException, cannot_compute: bool = False) -> str:
+    """The CLI's line for an invalid input (exit 2) or an unresolvable one (exit 3).
+
+    Parameters
+    ----------
+    exc : BaseException
+        The error (a ``ValueError`` naming the parameter, or a ``ResolutionError``).
+    cannot_compute : bool
+        True for valid parameters the grid method cannot resolve.
+
+    Returns
+    -------
+    str
+        ``dubins-defense: error: ...`` or ``dubins-defense: cannot compute: ...``.
+    """
+    kind = "cannot compute" if cannot_compute else "error"
+    return f"dubins-defense: {kind}: {one_line(exc)}"
+
+
+def _num(v: float | None, digits: int = 4) -> str:
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "&ndash;"
+    return f"{v:.{digits}f}"
+
+
+def readings_table(radii: dict[str, EngagementRadius],
+                   details: dict[str, ReadingResult], colours: dict[str, str]) -> str:
+    """HTML table of r_D*, t_A*, the capture radius, p1*, p2* and percentage(inf) per reading.
+
+    Parameters
+    ----------
+    radii : dict of str to EngagementRadius
+        r_D* (length) and t_A* (time) per reading (the quick part of a redraw).
+    details : dict of str to ReadingResult
+        The rest per reading, where computed already (else the cells show "...").
+    colours : dict of str to str
+        A CSS colour per reading (that of its circle in the figure).
+
+    Returns
+    -------
+    str
+        An HTML fragment; each r_D* cell has the class ``rd`` and ``data-reading``.
+    """
+    rows = []
+    for name, rad in radii.items():
+        d = details.get(name)
+        cap = None if d is None or d.capture is None else d.capture.radius
+        pending = "&hellip;" if d is None else None
+
+        def cell(v, digits=4, pending=pending):
+            return pending or _num(v, digits)
+
+        pct = None if d is None else d.percentage_inf
+        note = "" if rad.r_D is not None else html.escape(rad.note)
+        rows.append(
+            f"<tr><td style='color:{colours.get(name, '#000')};font-weight:bold'>{name}</td>"
+            f"<td class='rd' data-reading='{name}'>{_num(rad.r_D)}</td>"
+            f"<td>{_num(rad.t_A)}</td><td>{cell(cap)}</td>"
+            f"<td>{cell(None if d is None else d.p1)}</td>"
+            f"<td>{cell(None if d is None else d.p2)}</td><td>{cell(pct, 2)}</td>"
+            f"<td style='font-size:85%'>{note}</td></tr>")
+    head = ("<tr><th>reading</th><th>r_D*</th><th>t_A*</th><th>|x_cap|</th><th>p1*</th>"
+            "<th>p2*</th><th>% (n&rarr;&infin;)</th><th></th></tr>")
+    return ("<style>table.readings td, table.readings th {padding: 2px 9px; text-align: right}"
+            "</style><table class='readings' style='border-collapse:collapse;font-size:13px'>"
+            f"{head}{''.join(rows)}</table>")
+
+
+def paths_table(point: tuple[float, float], agents: list) -> str:
+    """HTML table of both agents' candidate words, lengths and minimum times to ``point``.
+
+    Parameters
+    ----------
+    point : tuple of float
+        The clicked point (x, y), local frame.
+    agents : list of explorer.scene.AgentPaths
+        The defender's and the intruder's paths.
+
+    Returns
+    -------
+    str
+        An HTML fragment (the shortest word of each agent in bold).
+    """
+    parts = [f"<div class='paths'><b>Point ({point[0]:.3f}, {point[1]:.3f})</b>"]
+    times = {}
+    for a in agents:
+        times[a.agent] = a.time
+        cells = []
+        for c in a.candidates:
+            text = "infeasible" if c.path is None else f"{c.length:.4f}"
+            bold = c.path is not None and c.word == a.shortest.word
+            cells.append(f"<td>{'<b>' if bold else ''}{c.word}: {text}"
+                         f"{'</b>' if bold else ''}</td>")
+        parts.append(f"<table style='font-size:13px'><tr><td><b>{a.agent}</b> "
+                     f"(shortest {a.shortest.word}, length {a.shortest.length:.4f}, "
+                     f"time {a.time:.4f})</td></tr><tr>{''.join(cells)}</tr></table>")
+    if {"defender", "intruder"} <= times.keys():
+        gap = times["defender"] - times["intruder"]
+        side = "in C (the intruder is first)" if gap >= 0 else "outside C (the defender is first)"
+        parts.append(f"t_D - t_A = {gap:.4f}: {side}")
+    return "".join(parts) + "</div>"
+
+
+def params_toml(params: GameParams) -> str:
+    """The parameters as a ``--params`` file (TOML, the keys of the CLI's flags)."""
+    values = params.as_dict()
+    return "".join(f"{k} = {values[k]!r}\n" for k in PARAM_ORDER)
+
+
+def command_line(params: GameParams, reading: str = "both") -> str:
+    """The equivalent ``dubins-defense analyze`` command line.
+
+    Parameters
+    ----------
+    params : GameParams
+        The parameters.
+    reading : str
+        The ``--reading`` value.
+
+    Returns
+    -------
+    str
+        E.g. ``dubins-defense analyze --r-T 10.0 ... --reading both``.
+    """
+    values = params.as_dict()
+    flags = " ".join(f"--{k.replace('_', '-')} {values[k]!r}" for k in PARAM_ORDER)
+    return f"dubins-defense analyze {flags} --reading {reading}"
+
+
+def params_from_upload(data: bytes, filename: str, current: GameParams) -> GameParams:
+    """GameParams from an uploaded ``--params`` file over ``current`` (as the CLI reads it).
+
+    Parameters
+    ----------
+    data : bytes
+        The file's content (TOML with any of the six parameters).
+    filename : str
+        Its name, for the messages.
+    current : GameParams
+        The values the file's keys override.
+
+    Returns
+    -------
+    GameParams
+        Validated.
+
+    Raises
+    ------
+    ValueError
+        One line naming the fault, worded as ``--params`` in the CLI.
+    """
+    try:
+        values = tomllib.loads(data.decode("utf-8"))
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"--params: {filename} is not UTF-8 text (TOML): {exc}") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"--params: {filename} is not valid TOML: {exc}") from None
+    for k, v in values.items():
+        if isinstance(v, bool) or not isinstance(v, int | float):
+            raise ValueError(f"--params: {k} must be a number, got {v!r}")
+    unknown = sorted(set(values) - set(PARAM_ORDER))
+    if unknown:
+        raise ValueError(f"--params: unknown key(s) {', '.join(unknown)}; allowed: "
+                         f"{', '.join(PARAM_ORDER)}")
+    return current.replace(**values)

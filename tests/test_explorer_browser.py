@@ -1,0 +1,162 @@
+"""The explorer in a real browser: ``dubins-defense explore --no-browser`` on a free port,
+driven by headless Chromium (the system package, through Playwright's Python API).
+
+The oracles are independent of the page: r_D* from :func:`reach.game.engagement_radius`
+called here, the error line from the CLI run as a subprocess on the same invalid value, and
+the pixels of the screenshot. Skipped, saying why, only where no browser executable exists.
+"""
+
+from __future__ import annotations
+
+import io
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from reach.game import engagement_radius
+from reach.game.readings import PAPER_READINGS
+from reach.params import GameParams
+
+pytest.importorskip("panel", reason="the explore extra (panel) is not installed")
+sync_api = pytest.importorskip("playwright.sync_api",
+                               reason="playwright is not installed (the test extra has it)")
+
+ROOT = Path(__file__).resolve().parents[1]
+CHROMIUM = next((p for p in ("/usr/bin/chromium", shutil.which("chromium") or "",
+                             shutil.which("chromium-browser") or "") if p and Path(p).exists()),
+                None)
+if CHROMIUM is None:
+    pytest.skip("no browser executable: install the system package chromium "
+                "(apt-get install chromium)", allow_module_level=True)
+
+ARGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+        "--disable-component-update", "--disable-sync", "--no-first-run"]
+TIMEOUT_MS = 30_000
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def env() -> dict[str, str]:
+    e = dict(os.environ)
+    e["PYTHONPATH"] = str(ROOT) + os.pathsep + e.get("PYTHONPATH", "")
+    return e
+
+
+@pytest.fixture(scope="module")
+def server():
+    port = free_port()
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "experiments.cli", "explore", "--no-browser", "--port",
+         str(port)], cwd=ROOT, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    url = f"http://127.0.0.1:{port}/"
+    deadline = time.monotonic() + 90  # a fresh clone compiles the kernels first
+    while True:  # wait for the port, then one request with a long timeout
+        try:
+            with socket.create_connection(("127.0.0.1", port), timeout=1):
+                break
+        except OSError:
+            pass
+        if proc.poll() is not None or time.monotonic() > deadline:
+            proc.kill()
+            out = proc.stdout.read().decode(errors="replace")
+            pytest.fail(f"the explorer did not listen on {url}: {out[-2000:]}")
+        time.sleep(0.3)
+    with urllib.request.urlopen(url, timeout=60) as r:
+        assert r.status == 200
+    yield url
+    proc.terminate()
+    try:
+        proc.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+
+
+@pytest.fixture(scope="module")
+def page(server):
+    with sync_api.sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+        pg = browser.new_page(viewport={"width": 1300, "height": 1100})
+        pg.goto(server)
+        pg.wait_for_selector("td.rd", timeout=60_000)
+        yield pg
+        browser.close()
+
+
+def rd_text(page, reading: str) -> str:
+    return page.locator(f"td.rd[data-reading='{reading}']").inner_text().strip()
+
+
+def wait_for_rd(page, reading: str, expected: str) -> None:
+    deadline = time.monotonic() + TIMEOUT_MS / 1000
+    while rd_text(page, reading) != expected:
+        if time.monotonic() > deadline:
+            pytest.fail(f"{reading} r_D* shows {rd_text(page, reading)!r}, expected {expected!r}")
+        time.sleep(0.1)
+
+
+def set_param(page, name: str, value: str) -> None:
+    box = page.locator(f".param-{name} input").first
+    box.fill(value)
+    box.press("Enter")
+
+
+def expected_rd(**changes) -> dict[str, str]:
+    params = GameParams.paper().replace(**changes)
+    return {r: f"{engagement_radius(params, r).r_D:.4f}" for r in PAPER_READINGS}
+
+
+def test_page_loads_with_the_papers_readings(page):
+    for reading, text in expected_rd().items():
+        wait_for_rd(page, reading, text)
+    assert "redrawn in" in page.locator(".explorer-message .ok").inner_text()
+
+
+def test_changing_nu_updates_r_D(page):
+    before = expected_rd()
+    after = expected_rd(nu=0.7)
+    assert after != before  # the check below can fail
+    set_param(page, "nu", "0.7")
+    for reading, text in after.items():
+        wait_for_rd(page, reading, text)
+
+
+def test_invalid_value_shows_the_cli_line_and_keeps_the_picture(page):
+    set_param(page, "nu", "0.7")
+    kept = expected_rd(nu=0.7)
+    for reading, text in kept.items():
+        wait_for_rd(page, reading, text)
+    cli = subprocess.run([sys.executable, "-m", "experiments.cli", "analyze", "--nu", "1.2"],
+                         cwd=ROOT, env=env(), capture_output=True, text=True, timeout=120)
+    assert cli.returncode == 2
+    line = cli.stderr.strip()
+    assert line.startswith("dubins-defense: error: nu")
+    set_param(page, "nu", "1.2")
+    page.locator(".explorer-message .error").wait_for(timeout=TIMEOUT_MS)
+    assert page.locator(".explorer-message .error").inner_text().strip() == line
+    for reading, text in kept.items():
+        assert rd_text(page, reading) == text
+    assert "Traceback" not in page.content()
+
+
+def test_screenshot_is_not_blank(page):
+    set_param(page, "nu", "0.8")
+    wait_for_rd(page, "head-on", expected_rd()["head-on"])
+    shot = page.locator(".bk-Figure, .bk-Canvas").first.screenshot()
+    pixels = np.asarray(Image.open(io.BytesIO(shot)).convert("RGB"), dtype=float)
+    assert pixels.shape[0] > 300 and pixels.shape[1] > 300
+    assert pixels.std() > 20.0, "the figure is (nearly) one colour"
+    colours = np.unique(pixels.reshape(-1, 3).astype(np.uint8), axis=0)
+    assert len(colours) > 50
