@@ -224,7 +224,6 @@ class Explorer:
         ext = self.extent()
         self.fig.x_range.update(start=-ext, end=ext)
         self.fig.y_range.update(start=-ext, end=ext)
-        self.src["arena"].data = figures.arena_columns(p.r_T, p.r_spawn)
         polys = c_polygons(self.scene.base.loops, r)
         self.src["C"].data = {"xs": [[[g[:, 0] for g in poly]] for poly in polys],
                               "ys": [[[g[:, 1] for g in poly]] for poly in polys]}
@@ -248,7 +247,7 @@ class Explorer:
         self.src["ring_text"].data = labels
         self.src["agents"].data = {
             "x": [r, r + p.rho_A], "y": [0.0, 0.0],
-            "angle": [-math.pi / 2, math.pi / 2],  # the triangle marker points up at angle 0
+            "heading": [0.0, math.pi],
             "colour": [figures.AGENT_COLOURS["defender"], figures.AGENT_COLOURS["intruder"]],
             "label": [f"defender ({r:.3f}, 0) heading 0",
                       f"intruder ({r + p.rho_A:.3f}, 0) heading pi"]}
@@ -285,14 +284,23 @@ class Explorer:
         if self.scene is None:
             return
         agent = self.heat.value
+        p = self.scene.params
+        self.src["arena"].data = figures.arena_columns(p.r_T, p.r_spawn, faint=agent != "none")
+        bar = self.renderers["colour_bar"]
         if agent == "none":
             self.src["heat"].data = {"image": [], "x": [], "y": [], "dw": [], "dh": []}
+            bar.visible = False
             return
         ext = self.extent()
         t0 = time.perf_counter()
         grid = time_field_grid(self.scene.params, self.r(), agent, ext, HEAT_N)
         if agent == "margin":  # symmetric colours about C's edge
             grid = np.clip(grid, -20.0, 20.0)
+        finite = grid[np.isfinite(grid)]
+        lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 1.0)
+        self.renderers["mapper"].update(low=lo, high=hi)
+        bar.update(visible=True, title={"defender": "t_D (time)", "intruder": "t_A (time)",
+                                        "margin": "t_D - t_A (time)"}[agent])
         self.timings[f"heatmap {HEAT_N}x{HEAT_N}"] = time.perf_counter() - t0
         self.src["heat"].data = {"image": [grid], "x": [-ext], "y": [-ext],
                                  "dw": [2 * ext], "dh": [2 * ext]}

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from bokeh.models import ColumnDataSource, HoverTool, Range1d
+from bokeh.models import ColorBar, ColumnDataSource, HoverTool, LinearColorMapper, Range1d
 from bokeh.plotting import figure
 
 from reach.game.reading_result import ReadingResult
@@ -70,7 +70,8 @@ def engagement_figure() -> tuple[figure, dict[str, ColumnDataSource], dict[str, 
     fig.y_range = Range1d(-32.0, 32.0)
     src = _sources(
         ("heat", "arena", "C", "rings", "capture", "capture_circle", "arcs", "agents",
-         "sensing", "paths", "candidates", "goal", "breach", "G", "ring_text", "arcs2"),
+         "sensing", "paths", "candidates", "goal", "breach", "G", "ring_text", "arcs2",
+         "breach_end"),
         heat=("image", "x", "y", "dw", "dh"),
         arena=("x", "y", "fill", "line", "alpha", "label"),
         C=("xs", "ys"),
@@ -79,7 +80,7 @@ def engagement_figure() -> tuple[figure, dict[str, ColumnDataSource], dict[str, 
         capture_circle=("x", "y"),
         arcs=("x", "y"),
         arcs2=("x", "y"),
-        agents=("x", "y", "angle", "colour", "label"),
+        agents=("x", "y", "heading", "colour", "label"),
         sensing=("x", "y"),
         paths=("x", "y", "colour", "label"),
         candidates=("x", "y", "colour", "label"),
@@ -88,8 +89,11 @@ def engagement_figure() -> tuple[figure, dict[str, ColumnDataSource], dict[str, 
         G=("xs", "ys"),
         ring_text=("x", "y", "text", "colour"),
     )
+    mapper = LinearColorMapper(palette="Viridis256")
     heat = fig.image(image="image", x="x", y="y", dw="dw", dh="dh", source=src["heat"],
-                     palette="Viridis256", alpha=0.75, level="underlay")
+                     color_mapper=mapper, alpha=0.85, level="underlay")
+    bar = ColorBar(color_mapper=mapper, title="time", width=12, visible=False)
+    fig.add_layout(bar, "right")
     fig.patches("x", "y", fill_color="fill", line_color="line", fill_alpha="alpha",
                 source=src["arena"], legend_label="target and TSR")
     fig.multi_polygons("xs", "ys", source=src["G"], fill_color="#2ca02c", fill_alpha=0.25,
@@ -111,13 +115,17 @@ def engagement_figure() -> tuple[figure, dict[str, ColumnDataSource], dict[str, 
     fig.multi_line("x", "y", source=src["candidates"], line_color="colour", line_dash="dotted",
                    line_width=1.2, alpha=0.7)
     fig.line("x", "y", source=src["breach"], line_color="black", line_width=3,
-             line_dash="dashed", legend_label="best breach path")
+             legend_label="best breach path (o: its entry)")
+    fig.scatter("x", "y", source=src["breach_end"], marker="circle", size=9,
+                fill_color="white", line_color="black", line_width=2)
     fig.scatter("x", "y", source=src["capture"], marker="star", size=16, color="black",
                 legend_label="capture point")
     fig.scatter("x", "y", source=src["goal"], marker="x", size=14, color="black", line_width=3)
-    agents = fig.scatter("x", "y", source=src["agents"], marker="triangle", size=16,
-                         angle="angle", color="colour", line_color="black",
-                         legend_label="defender (blue), intruder (red)")
+    fig.ray("x", "y", length=26, length_units="screen", angle="heading", source=src["agents"],
+            line_color="colour", line_width=3)
+    agents = fig.scatter("x", "y", source=src["agents"], marker="circle", size=11,
+                         color="colour", line_color="black",
+                         legend_label="defender (blue), intruder (red), with headings")
     fig.multi_line("x", "y", source=src["paths"], line_color="colour", line_width=3,
                    legend_label="shortest paths to the clicked point")
     fig.add_tools(HoverTool(renderers=[agents], tooltips=[("", "@label")]))
@@ -129,7 +137,7 @@ def engagement_figure() -> tuple[figure, dict[str, ColumnDataSource], dict[str, 
     fig.add_layout(legend, "below")
     legend.orientation = "horizontal"
     legend.ncols = 3
-    return fig, src, {"heat": heat, "C": c}
+    return fig, src, {"heat": heat, "C": c, "colour_bar": bar, "mapper": mapper}
 
 
 def chain_figure() -> tuple[figure, dict[str, ColumnDataSource]]:
@@ -191,30 +199,36 @@ def game_figure() -> tuple[figure, dict[str, ColumnDataSource]]:
     figure
         Equal axes, global frame.
     dict of str to ColumnDataSource
-        ``arena``, ``tracks`` (multi-line), ``agents`` (markers), ``events`` (text).
+        ``arena``, ``tracks`` (multi-line), ``agents`` (markers and headings), ``capture``
+        (capture points), ``rings`` (the r_D* and capture circles).
     """
     fig = figure(width=700, height=640, match_aspect=True, title="The game (global frame)",
                  tools="pan,wheel_zoom,reset,save", x_axis_label="x", y_axis_label="y")
     fig.x_range = Range1d(-34.0, 34.0)
     fig.y_range = Range1d(-34.0, 34.0)
-    src = _sources(("arena", "tracks", "agents", "capture"),
+    src = _sources(("arena", "tracks", "agents", "capture", "rings"),
                    arena=("x", "y", "fill", "line", "alpha", "label"),
+                   rings=("x", "y", "dash", "label"),
                    tracks=("x", "y", "colour"),
-                   agents=("x", "y", "angle", "colour", "label"),
+                   agents=("x", "y", "heading", "colour", "label"),
                    capture=("x", "y"))
     fig.patches("x", "y", fill_color="fill", line_color="line", fill_alpha="alpha",
                 source=src["arena"])
+    fig.multi_line("x", "y", source=src["rings"], line_color="#555", line_dash="dash")
     fig.multi_line("x", "y", source=src["tracks"], line_color="colour", line_width=2)
     fig.scatter("x", "y", source=src["capture"], marker="star", size=14, color="black")
-    fig.scatter("x", "y", source=src["agents"], marker="triangle", size=16, angle="angle",
-                color="colour", line_color="black")
+    fig.ray("x", "y", length=24, length_units="screen", angle="heading", source=src["agents"],
+            line_color="colour", line_width=3)
+    fig.scatter("x", "y", source=src["agents"], marker="circle", size=10, color="colour",
+                line_color="black")
     return fig, src
 
 
-def arena_columns(r_T: float, r_spawn: float) -> dict[str, list]:
-    """The target disk and the TSR annulus as patches (the annulus drawn under the disk)."""
+def arena_columns(r_T: float, r_spawn: float, faint: bool = False) -> dict[str, list]:
+    """The target disk and the TSR annulus as patches (the annulus drawn under the disk);
+    ``faint``: nearly transparent fills (over a heatmap)."""
     tx, ty = circle_xy(r_T)
     sx, sy = circle_xy(r_spawn)
     return {"x": [sx, tx], "y": [sy, ty], "fill": ["#fff3c4", "#f4b6b6"],
-            "line": ["#c9a400", "#b03030"], "alpha": [0.5, 0.8],
+            "line": ["#c9a400", "#b03030"], "alpha": [0.05, 0.25] if faint else [0.5, 0.8],
             "label": ["TSR (sensing region)", "target"]}

@@ -126,10 +126,23 @@ class GameTab:
         self.fig.x_range.update(start=-ext, end=ext)
         self.fig.y_range.update(start=-ext, end=ext)
         self.src["arena"].data = figures.arena_columns(p.r_T, p.r_spawn)
+        rings = {"x": [], "y": [], "dash": [], "label": []}
+        res = sim.analysis
+        for radius, label in ((res.r_D, "r_D*"),
+                              (None if res.capture is None else res.capture.radius,
+                               "capture circle")):
+            if radius is not None:
+                x, y = figures.circle_xy(radius)
+                rings["x"].append(x)
+                rings["y"].append(y)
+                rings["dash"].append("dashed")
+                rings["label"].append(label)
+        self.src["rings"].data = rings
         n_cap = sim.outcomes.count("capture")
         self.status.object = (f"{len(sim.games)} game(s) under the {sim.reading} reading: "
                               f"{n_cap} capture(s), {len(sim.games) - n_cap} breach(es). "
-                              "Play, pause or step with the player.")
+                              "Pause, step or replay with the player; dashed: the r_D* and "
+                              "capture circles.")
         rows = "".join(
             f"<tr><td>{g.index + 1}</td><td>{g.phi:.4f}</td><td><b>{g.outcome}</b></td>"
             f"<td>{g.t_appear:.3f}</td><td>{'' if g.t_engage is None else f'{g.t_engage:.3f}'}"
@@ -141,6 +154,7 @@ class GameTab:
             f"</tr>{rows}</table>")
         self.player.value = 0
         self.on_frame()
+        self.player.direction = 1  # start playing
 
     def on_frame(self, _event=None) -> None:
         if self.sim is None:
@@ -150,7 +164,7 @@ class GameTab:
         tracks = {"x": [self.d_track[:k + 1, 0]], "y": [self.d_track[:k + 1, 1]],
                   "colour": [figures.AGENT_COLOURS["defender"]]}
         agents = {"x": [self.d_track[k, 0]], "y": [self.d_track[k, 1]],
-                  "angle": [self.d_track[k, 2] - np.pi / 2],
+                  "heading": [self.d_track[k, 2]],
                   "colour": [figures.AGENT_COLOURS["defender"]], "label": ["defender"]}
         caps = {"x": [], "y": []}
         for g, xy in self.a_tracks:
@@ -163,7 +177,7 @@ class GameTab:
             if t <= g.t_end:
                 agents["x"].append(xy[k, 0])
                 agents["y"].append(xy[k, 1])
-                agents["angle"].append(xy[k, 2] - np.pi / 2)
+                agents["heading"].append(xy[k, 2])
                 agents["colour"].append(figures.AGENT_COLOURS["intruder"])
                 agents["label"].append(f"intruder {g.index + 1}")
             elif g.outcome == "capture":

@@ -60,6 +60,7 @@ class OnDemand:
             self.cancel("G cancelled: the parameters changed.")
         src = self.explorer.src
         src["breach"].data = {"x": [], "y": [], "label": []}
+        src["breach_end"].data = {"x": [], "y": []}
         src["G"].data = {"xs": [], "ys": []}
 
     # ----------------------------------------------------------------- breach
@@ -91,6 +92,7 @@ class OnDemand:
         xy = path.at(np.linspace(0.0, path.length, 300))
         self.explorer.src["breach"].data = {"x": xy[:, 0], "y": xy[:, 1],
                                             "label": [""] * len(xy)}
+        self.explorer.src["breach_end"].data = {"x": [xy[-1, 0]], "y": [xy[-1, 1]]}
         verdict = "certified breach" if found.breached else "no certified breach"
         self.say(f"{verdict}: best margin {found.margin:+.4f} ({found.best.family} family, "
                  f"{path.word}, {found.n_candidates} candidates, {found.wall_time:.2f} s)")

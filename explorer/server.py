@@ -12,7 +12,7 @@ import sys
 import panel as pn
 
 from explorer.app import build_page
-from explorer.scene import quick_scene, reading_details
+from explorer.scene import agent_paths, engagement_r, quick_scene, reading_details
 from reach.game.readings import PAPER_READINGS
 from reach.params import GameParams
 
@@ -27,6 +27,7 @@ def warm_up() -> None:
     scene = quick_scene(GameParams.paper())
     for name in PAPER_READINGS:
         reading_details(scene, name)
+    agent_paths(scene.params, engagement_r(scene, PAPER_READINGS[0]), (1.0, 1.0))
 
 
 def serve(host: str = LOCAL_HOST, port: int = 5006, show: bool = True) -> None:

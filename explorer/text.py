@@ -118,24 +118,28 @@ def paths_table(point: tuple[float, float], agents: list) -> str:
     str
         An HTML fragment (the shortest word of each agent in bold).
     """
-    parts = [f"<div class='paths'><b>Point ({point[0]:.3f}, {point[1]:.3f})</b>"]
-    times = {}
+    words = [c.word for c in agents[0].candidates] if agents else []
+    head = "".join(f"<th>{w}</th>" for w in words)
+    rows, times = [], {}
     for a in agents:
         times[a.agent] = a.time
         cells = []
         for c in a.candidates:
-            text = "infeasible" if c.path is None else f"{c.length:.4f}"
-            bold = c.path is not None and c.word == a.shortest.word
-            cells.append(f"<td>{'<b>' if bold else ''}{c.word}: {text}"
-                         f"{'</b>' if bold else ''}</td>")
-        parts.append(f"<table style='font-size:13px'><tr><td><b>{a.agent}</b> "
-                     f"(shortest {a.shortest.word}, length {a.shortest.length:.4f}, "
-                     f"time {a.time:.4f})</td></tr><tr>{''.join(cells)}</tr></table>")
+            v = "infeasible" if c.path is None else f"{c.length:.4f}"
+            cells.append(f"<td><b>{v}</b></td>" if c.word == a.shortest.word else f"<td>{v}</td>")
+        rows.append(f"<tr><td><b>{a.agent}</b></td>{''.join(cells)}<td>{a.shortest.word}</td>"
+                    f"<td>{a.time:.4f}</td></tr>")
+    gap = ""
     if {"defender", "intruder"} <= times.keys():
-        gap = times["defender"] - times["intruder"]
-        side = "in C (the intruder is first)" if gap >= 0 else "outside C (the defender is first)"
-        parts.append(f"t_D - t_A = {gap:.4f}: {side}")
-    return "".join(parts) + "</div>"
+        d = times["defender"] - times["intruder"]
+        side = "in C: the intruder gets there first" if d >= 0 else (
+            "outside C: the defender gets there first")
+        gap = f"<div>t_D - t_A = {d:.4f} ({side})</div>"
+    return ("<style>table.paths td, table.paths th {padding: 2px 9px; text-align: right}"
+            f"</style><div><b>Shortest Dubins paths to ({point[0]:.3f}, {point[1]:.3f})</b> "
+            "(free final heading; lengths of every candidate word, the shortest in bold)</div>"
+            f"<table class='paths' style='font-size:13px'><tr><th>agent</th>{head}"
+            f"<th>shortest</th><th>min time</th></tr>{''.join(rows)}</table>{gap}")
 
 
 def params_toml(params: GameParams) -> str:

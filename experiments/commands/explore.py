@@ -64,4 +64,7 @@ def run_explore(args) -> int:
         serve(args.host, args.port, show=not args.no_browser)
     except KeyboardInterrupt:
         pass
+    except OSError as exc:  # the address is taken or cannot be bound
+        raise UsageError(f"--host/--port: cannot listen on {args.host}:{args.port}: "
+                         f"{exc.strerror or exc}") from None
     return 0
