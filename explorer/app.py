@@ -4,9 +4,10 @@ One :class:`Explorer` per browser session. A parameter change validates the six 
 (:class:`reach.params.GameParams`: an invalid one shows the CLI's line and keeps the last
 picture), redraws C and the readings' r_D* on the interaction path
 (:func:`explorer.scene.quick_scene`, timed and shown on the page), then computes the rest of
-each reading (capture point, guarding arcs, the chain) on the session's worker thread and
-draws it when it arrives, unless a newer change has superseded it. numba's threading layer
-here is OpenMP, which allows kernels to be launched from two threads at once.
+each reading (capture point, guarding arcs, the chain) on the session's worker thread once
+the changes pause (:data:`DETAILS_DELAY`, so that a slider's drag does not share the cores
+with them) and draws it when it arrives, unless a newer change has superseded it. Two threads run
+kernels at once only where numba's threading layer allows it (:func:`explorer.scene.kernel_guard`).
 
 Frame of the engagement view: the head-on local frame; lengths in the paper's units.
 """
@@ -14,7 +15,6 @@ Frame of the engagement view: the head-on local frame; lengths in the paper's un
 from __future__ import annotations
 
 import logging
-import math
 import time
 from concurrent.futures import ThreadPoolExecutor
 from functools import partial
@@ -29,8 +29,8 @@ from explorer.game_tab import GameTab
 from explorer.guaranteed_tab import OnDemand
 from explorer.scene import (
     agent_paths,
-    c_polygons,
     engagement_r,
+    kernel_guard,
     quick_scene,
     reading_details,
     time_field_grid,
@@ -55,6 +55,7 @@ SLIDERS = {  # name: (label, start, end, step): soft ranges, typed entry goes be
 
 HEAT_N = 500  #: points per side of the time-field heatmap
 CHAIN_N = 60  #: games on the chain plot
+DETAILS_DELAY = 150  #: ms without a change before the details are computed
 
 
 class Explorer:
@@ -159,7 +160,8 @@ class Explorer:
             return
         t0 = time.perf_counter()
         try:
-            scene = quick_scene(params)
+            with kernel_guard():
+                scene = quick_scene(params)
         except ResolutionError as exc:
             self.show_error(text.error_line(exc, cannot_compute=True))
             return
@@ -182,7 +184,12 @@ class Explorer:
             f"arcs and chain follow.</div>")
         self.command.object = ("<code style='font-size:11px;word-break:break-all'>"
                                f"{text.command_line(params)}</code>")
-        self.worker.submit(self.compute_details, scene, gen)
+        if self.doc is not None:  # after a pause in the changes: a drag is not slowed by it
+            self.doc.add_timeout_callback(partial(self.start_details, scene, gen), DETAILS_DELAY)
+
+    def start_details(self, scene, gen: int) -> None:
+        if gen == self.generation:
+            self.worker.submit(self.compute_details, scene, gen)
 
     def compute_details(self, scene, gen: int) -> None:
         """On the worker: each reading's pipeline, the selected reading first."""
@@ -191,7 +198,8 @@ class Explorer:
             if gen != self.generation:
                 return  # superseded by a newer change
             try:
-                res = reading_details(scene, name)
+                with kernel_guard():
+                    res = reading_details(scene, name)
             except Exception as exc:  # reported on the page as one line, logged in full
                 LOG.exception("details failed")
                 self.doc.add_next_tick_callback(partial(
@@ -220,39 +228,12 @@ class Explorer:
         return p.r_T + p.rho_T + 4.0
 
     def draw_quick(self) -> None:
-        p, r = self.scene.params, self.r()
+        r = self.r()
         ext = self.extent()
         self.fig.x_range.update(start=-ext, end=ext)
         self.fig.y_range.update(start=-ext, end=ext)
-        polys = c_polygons(self.scene.base.loops, r)
-        self.src["C"].data = {"xs": [[[g[:, 0] for g in poly]] for poly in polys],
-                              "ys": [[[g[:, 1] for g in poly]] for poly in polys]}
-        rings = {"x": [], "y": [], "colour": [], "label": []}
-        labels = {"x": [], "y": [], "text": [], "colour": []}
-        for k, (name, rad) in enumerate(self.scene.radii.items()):
-            colour = figures.READING_COLOURS[name]
-            if rad.r_D is None:
-                continue
-            x, y = figures.circle_xy(rad.r_D)
-            rings["x"].append(x)
-            rings["y"].append(y)
-            rings["colour"].append(colour)
-            rings["label"].append(name)
-            a = math.radians(125 + 20 * k)
-            labels["x"].append(rad.r_D * math.cos(a) - 1.0)
-            labels["y"].append(rad.r_D * math.sin(a) + 0.6)
-            labels["text"].append(f"{name} r_D* = {rad.r_D:.3f}")
-            labels["colour"].append(colour)
-        self.src["rings"].data = rings
-        self.src["ring_text"].data = labels
-        self.src["agents"].data = {
-            "x": [r, r + p.rho_A], "y": [0.0, 0.0],
-            "heading": [0.0, math.pi],
-            "colour": [figures.AGENT_COLOURS["defender"], figures.AGENT_COLOURS["intruder"]],
-            "label": [f"defender ({r:.3f}, 0) heading 0",
-                      f"intruder ({r + p.rho_A:.3f}, 0) heading pi"]}
-        sx, sy = figures.circle_xy(p.rho_A, (r + p.rho_A, 0.0))
-        self.src["sensing"].data = {"x": sx, "y": sy}
+        for key, data in figures.engagement_columns(self.scene, r).items():
+            self.src[key].data = data
         for key in ("capture", "capture_circle", "arcs", "arcs2"):
             self.src[key].data = {c: [] for c in self.src[key].data}
         self.draw_readings()
@@ -293,7 +274,8 @@ class Explorer:
             return
         ext = self.extent()
         t0 = time.perf_counter()
-        grid = time_field_grid(self.scene.params, self.r(), agent, ext, HEAT_N)
+        with kernel_guard():
+            grid = time_field_grid(self.scene.params, self.r(), agent, ext, HEAT_N)
         if agent == "margin":  # symmetric colours about C's edge
             grid = np.clip(grid, -20.0, 20.0)
         finite = grid[np.isfinite(grid)]
@@ -313,7 +295,8 @@ class Explorer:
         if self.point is None or self.scene is None:
             return
         try:
-            agents = agent_paths(self.scene.params, self.r(), self.point)
+            with kernel_guard():
+                agents = agent_paths(self.scene.params, self.r(), self.point)
         except ValueError as exc:
             self.show_error(text.error_line(exc))
             return

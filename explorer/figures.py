@@ -13,6 +13,7 @@ import numpy as np
 from bokeh.models import ColorBar, ColumnDataSource, HoverTool, LinearColorMapper, Range1d
 from bokeh.plotting import figure
 
+from explorer.scene import QuickScene, c_polygons
 from reach.game.reading_result import ReadingResult
 from reach.game.readings import PAPER_READINGS
 
@@ -21,6 +22,7 @@ __all__ = [
     "arc_xy",
     "chain_figure",
     "circle_xy",
+    "engagement_columns",
     "engagement_figure",
     "game_figure",
 ]
@@ -232,3 +234,51 @@ def arena_columns(r_T: float, r_spawn: float, faint: bool = False) -> dict[str, 
     return {"x": [sx, tx], "y": [sy, ty], "fill": ["#fff3c4", "#f4b6b6"],
             "line": ["#c9a400", "#b03030"], "alpha": [0.05, 0.25] if faint else [0.5, 0.8],
             "label": ["TSR (sensing region)", "target"]}
+
+
+def engagement_columns(scene: QuickScene, r: float) -> dict[str, dict]:
+    """The engagement view's data for C, the r_D* circles and labels, the agents and the
+    intruder's sensing disk, at the engagement radius ``r`` (local frame, lengths).
+
+    Parameters
+    ----------
+    scene : QuickScene
+        C at r = 0 and each reading's r_D*.
+    r : float
+        The drawn engagement radius (length).
+
+    Returns
+    -------
+    dict of str to dict
+        Columns per source of :func:`engagement_figure`: ``C``, ``rings``, ``ring_text``,
+        ``agents``, ``sensing``.
+    """
+    p = scene.params
+    polys = c_polygons(scene.base.loops, r)
+    out = {"C": {"xs": [[[g[:, 0] for g in poly]] for poly in polys],
+                 "ys": [[[g[:, 1] for g in poly]] for poly in polys]}}
+    rings = {"x": [], "y": [], "colour": [], "label": []}
+    labels = {"x": [], "y": [], "text": [], "colour": []}
+    for k, (name, rad) in enumerate(scene.radii.items()):
+        if rad.r_D is None:
+            continue
+        colour = READING_COLOURS[name]
+        x, y = circle_xy(rad.r_D)
+        rings["x"].append(x)
+        rings["y"].append(y)
+        rings["colour"].append(colour)
+        rings["label"].append(name)
+        a = math.radians(125 + 20 * k)
+        labels["x"].append(rad.r_D * math.cos(a) - 1.0)
+        labels["y"].append(rad.r_D * math.sin(a) + 0.6)
+        labels["text"].append(f"{name} r_D* = {rad.r_D:.3f}")
+        labels["colour"].append(colour)
+    out["rings"], out["ring_text"] = rings, labels
+    out["agents"] = {
+        "x": [r, r + p.rho_A], "y": [0.0, 0.0], "heading": [0.0, math.pi],
+        "colour": [AGENT_COLOURS["defender"], AGENT_COLOURS["intruder"]],
+        "label": [f"defender ({r:.3f}, 0) heading 0",
+                  f"intruder ({r + p.rho_A:.3f}, 0) heading pi"]}
+    sx, sy = circle_xy(p.rho_A, (r + p.rho_A, 0.0))
+    out["sensing"] = {"x": sx, "y": sy}
+    return out

@@ -17,6 +17,7 @@ import panel as pn
 
 from experiments.simulation.simulate import simulate
 from explorer import figures, text
+from explorer.scene import kernel_guard
 from reach.params import GameParams
 
 __all__ = ["FRAMES", "PAPER_ARRIVALS", "GameTab", "arrival_angles", "motion"]
@@ -105,7 +106,8 @@ class GameTab:
 
     def compute(self, params, phis, reading, seed) -> None:
         try:
-            sim = simulate(phis, params, reading, seed=seed)
+            with kernel_guard():
+                sim = simulate(phis, params, reading, seed=seed)
         except Exception as exc:  # one line on the page, the traceback in the log
             LOG.exception("simulate failed")
             line = text.error_line(exc) if isinstance(exc, ValueError) else (

@@ -19,7 +19,7 @@ import numpy as np
 import panel as pn
 
 from explorer import text
-from explorer.scene import breach, c_polygons, guaranteed_job
+from explorer.scene import breach, c_polygons, guaranteed_job, kernel_guard
 
 __all__ = ["OnDemand"]
 
@@ -74,7 +74,8 @@ class OnDemand:
 
     def compute_breach(self, scene, r: float, gen: int) -> None:
         try:
-            found = breach(scene.params, r)
+            with kernel_guard():
+                found = breach(scene.params, r)
         except Exception as exc:  # one line on the page, the traceback in the log
             LOG.exception("breach search failed")
             line = f"dubins-defense: internal error: {text.one_line(exc)}"

@@ -15,10 +15,13 @@ The redraw on a parameter change is split in two so that the picture follows a s
 
 from __future__ import annotations
 
+import contextlib
 import math
+import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
 
@@ -39,6 +42,7 @@ __all__ = [
     "QuickScene",
     "WordCandidate",
     "agent_paths",
+    "kernel_guard",
     "breach",
     "c_polygons",
     "engagement_r",
@@ -47,6 +51,21 @@ __all__ = [
     "reading_details",
     "time_field_grid",
 ]
+
+
+_SERIAL = threading.Lock()
+
+
+def kernel_guard() -> contextlib.AbstractContextManager:
+    """What a thread holds while it runs the toolkit's kernels: nothing where numba's
+    threading layer is thread-safe (OpenMP, TBB), a process-wide lock where it is the
+    workqueue layer (which aborts on parallel kernels launched from two threads at once) or
+    where no parallel kernel has run yet to tell."""
+    try:
+        layer = numba.threading_layer()
+    except ValueError:  # no parallel kernel has run in this process yet
+        return _SERIAL
+    return _SERIAL if layer == "workqueue" else contextlib.nullcontext()
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,175 @@
+"""The explorer without a browser: what it computes and prints, against independent oracles
+(the CLI's own parser and messages, exact path integration, per-point solves)."""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+import shlex
+
+import numpy as np
+import pytest
+
+from experiments.cli import build_parser, main
+from experiments.commands import explore as explore_command
+from experiments.commands.args import params_from_args
+from reach.dubins import DubinsTimeField, length_to_point, path_to_point
+from reach.game.readings import HEAD_ON
+from reach.params import GameParams
+from reach.sets.contour import Loop
+
+pytest.importorskip("panel", reason="the explore extra (panel) is not installed")
+
+from explorer import scene, text  # noqa: E402  (after the skip: explorer needs panel)
+from explorer.game_tab import arrival_angles, motion  # noqa: E402
+
+
+def square(x0, y0, s, ccw=True) -> Loop:
+    v = np.array([[x0, y0], [x0 + s, y0], [x0 + s, y0 + s], [x0, y0 + s]], dtype=float)
+    v = v if ccw else v[::-1]
+    return Loop(v, np.zeros(len(v)))
+
+
+# ------------------------------------------------------------------------------ text
+
+
+def test_command_line_parses_back_to_the_same_parameters():
+    params = GameParams(r_T=7.25, rho_T=13.0, rho_A=2.5, nu=0.65, omega_A=1.1, omega_D=0.35)
+    argv = shlex.split(text.command_line(params, "both"))
+    assert argv[0] == "dubins-defense"
+    args = build_parser().parse_args(argv[1:])
+    assert params_from_args(args) == params
+    assert args.reading == "both"
+
+
+def test_params_file_round_trips_and_reads_like_the_cli(tmp_path, capsys):
+    params = GameParams.paper().replace(nu=0.71, omega_D=0.45)
+    body = text.params_toml(params)
+    assert text.params_from_upload(body.encode(), "p.toml", GameParams.paper()) == params
+    path = tmp_path / "p.toml"
+    path.write_text(body)
+    assert params_from_args(build_parser().parse_args(["analyze", "--params", str(path)])) \
+        == params
+    bad = "nu = 0.7\nspeed = 3\n"
+    (tmp_path / "bad.toml").write_text(bad)
+    assert main(["analyze", "--params", str(tmp_path / "bad.toml")]) == 2
+    cli_line = capsys.readouterr().err.strip()
+    with pytest.raises(ValueError) as exc:
+        text.params_from_upload(bad.encode(), "bad.toml", GameParams.paper())
+    assert text.error_line(exc.value) == cli_line
+
+
+def test_invalid_value_line_is_the_clis(capsys):
+    assert main(["analyze", "--nu", "1.2"]) == 2
+    cli_line = capsys.readouterr().err.strip()
+    with pytest.raises(ValueError) as exc:
+        GameParams.paper().replace(nu=1.2)
+    assert text.error_line(exc.value) == cli_line
+
+
+# ------------------------------------------------------------------------------ scene
+
+
+def test_c_polygons_put_each_hole_in_its_component():
+    loops = [square(0, 0, 10), square(3, 3, 2, ccw=False), square(20, 0, 4)]
+    assert [lp.is_hole for lp in loops] == [False, True, False]
+    polys = scene.c_polygons(loops, shift=1.5)
+    assert [len(p) for p in polys] == [2, 1]
+    assert polys[0][1][:, 0].min() == pytest.approx(4.5)  # the hole, moved by 1.5
+    assert polys[1][0][:, 0].min() == pytest.approx(21.5)
+
+
+def test_quick_scene_components_match_the_boundary():
+    s = scene.quick_scene(GameParams.paper())
+    polys = scene.c_polygons(s.base.loops, 0.0)
+    assert len(polys) == s.base.n_components
+    assert sum(len(p) for p in polys) == len(s.base.loops)
+
+
+def test_every_candidate_word_reaches_the_point_and_the_shortest_is_the_minimum():
+    params = GameParams.paper()
+    rng = np.random.default_rng(20)
+    for _ in range(25):
+        point = tuple(rng.uniform(-15.0, 25.0, 2))
+        for a in scene.agent_paths(params, 8.0, point):
+            feasible = [c for c in a.candidates if c.path is not None]
+            assert feasible
+            for c in feasible:  # exact segment integration, independent of the solver
+                assert np.hypot(*(np.array(c.path.end[:2]) - point)) < 1e-7, c.word
+            assert a.shortest.length == pytest.approx(min(c.length for c in feasible),
+                                                      abs=1e-9)
+            start = a.shortest.start
+            radius = params.R_D if a.agent == "defender" else params.R_A
+            assert a.shortest.length == pytest.approx(
+                float(length_to_point(start, point, radius)[0]), abs=1e-9)
+
+
+def test_time_field_grid_agrees_with_single_point_solves():
+    params = GameParams.paper()
+    r, ext, n = 8.0, 30.0, 41
+    grid = scene.time_field_grid(params, r, "defender", ext, n)
+    margin = scene.time_field_grid(params, r, "margin", ext, n)
+    g = np.linspace(-ext, ext, n)
+    rng = np.random.default_rng(7)
+    for i, j in rng.integers(0, n, size=(20, 2)):
+        point = (g[j], g[i])  # row i is y
+        t_D = path_to_point((r, 0.0, 0.0), point, params.R_D).length
+        t_A = path_to_point((r + params.rho_A, 0.0, math.pi), point, params.R_A).length / params.nu
+        assert grid[i, j] == pytest.approx(t_D, abs=1e-9)
+        assert margin[i, j] == pytest.approx(t_D - t_A, abs=1e-9)
+    with pytest.raises(ValueError, match="agent"):
+        scene.time_field_grid(params, r, "both", ext, n)
+    assert DubinsTimeField(1.0, params.omega_D).radius == pytest.approx(params.R_D)
+
+
+def test_engagement_radius_falls_back_to_first_sensing_when_undefined():
+    s = scene.quick_scene(GameParams.paper())
+    assert scene.engagement_r(s, HEAD_ON) == pytest.approx(s.radii[HEAD_ON].r_D)
+
+
+# ------------------------------------------------------------------------------ game
+
+
+def test_arrival_angles_typed_and_seeded():
+    assert list(arrival_angles("1.1, 0.2 -2", 0, 0)) == [1.1, 0.2, -2.0]
+    a = arrival_angles("", 5, 3)
+    assert len(a) == 5 and np.all((-np.pi <= a) & (a < np.pi))
+    assert np.array_equal(a, arrival_angles("ignored", 5, 3))
+    for typed, match in (("1 x", "--arrivals must be numbers"), ("", "--arrivals"),
+                         ("1 inf", "finite")):
+        with pytest.raises(ValueError, match=match):
+            arrival_angles(typed, 0, 0)
+
+
+def test_motion_is_continuous_across_the_pieces():
+    from experiments.simulation.simulate import simulate  # heavy; only this test plays games
+
+    sim = simulate([1.1, 0.2, -2.0], GameParams.paper())
+    pieces = [q for g in sim.games for q in g.defender]
+    times = np.linspace(0.0, sim.games[-1].t_end, 4000)
+    xy = motion(pieces, times)[:, :2]
+    steps = np.hypot(*np.diff(xy, axis=0).T)
+    assert steps.max() <= (times[1] - times[0]) * 1.0 + 1e-6  # speed 1: no jump anywhere
+
+
+# ------------------------------------------------------------------------------ CLI
+
+
+def test_explore_is_a_subcommand_with_its_flags():
+    args = build_parser().parse_args(["explore", "--no-browser", "--port", "0"])
+    assert (args.port, args.host, args.no_browser) == (0, "127.0.0.1", True)
+
+
+def test_explore_without_the_extra_says_which_and_exits_2(monkeypatch, capsys):
+    real = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec",
+                        lambda name, *a: None if name == "panel" else real(name, *a))
+    assert main(["explore", "--no-browser"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "explore extra" in err[0] and "dubins-defense[explore]" in err[0]
+    assert explore_command.EXTRA_HINT in err[0]
+
+
+def test_explore_refuses_a_bad_port(capsys):
+    assert main(["explore", "--no-browser", "--port", "70000"]) == 2
+    assert "--port" in capsys.readouterr().err
