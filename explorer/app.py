@@ -354,5 +354,11 @@ class Explorer:
 
 
 def build_page() -> pn.viewable.Viewable:
-    """A new session's page (the function :func:`explorer.server.serve` serves)."""
+    """A new session's page (the function :func:`explorer.server.serve` serves).
+
+    Returns
+    -------
+    panel.viewable.Viewable
+        The page of a new :class:`Explorer`.
+    """
     return Explorer().layout()

@@ -35,13 +35,43 @@ ARC_COLOURS = ("#6a3d9a", "#17becf")  #: guarding arcs from the centre, from x_c
 
 
 def circle_xy(r: float, centre=(0.0, 0.0), n: int = 361) -> tuple[np.ndarray, np.ndarray]:
-    """Points of the circle of radius ``r`` about ``centre`` (length)."""
+    """Points of the circle of radius ``r`` about ``centre``.
+
+    Parameters
+    ----------
+    r : float
+        Radius (length).
+    centre : tuple of float
+        Centre (x, y).
+    n : int
+        Points (the first repeated at the end).
+
+    Returns
+    -------
+    tuple of ndarray
+        x and y, shape (n,).
+    """
     a = np.linspace(0.0, 2.0 * math.pi, n)
     return centre[0] + r * np.cos(a), centre[1] + r * np.sin(a)
 
 
 def arc_xy(r: float, lo: float, hi: float, n: int = 181) -> tuple[np.ndarray, np.ndarray]:
-    """Points of the arc of radius ``r`` about the origin from angle ``lo`` to ``hi`` (rad)."""
+    """Points of the arc of radius ``r`` about the origin from angle ``lo`` to ``hi``.
+
+    Parameters
+    ----------
+    r : float
+        Radius (length).
+    lo, hi : float
+        First and last angle (rad, counter-clockwise from +x), lo <= hi.
+    n : int
+        Points of a full circle (an arc gets its share, at least 2).
+
+    Returns
+    -------
+    tuple of ndarray
+        x and y.
+    """
     a = np.linspace(lo, hi, max(2, int(n * (hi - lo) / (2 * math.pi)) + 2))
     return r * np.cos(a), r * np.sin(a)
 

@@ -32,6 +32,20 @@ def arrival_angles(typed: str, n: int, seed: int) -> np.ndarray:
     """The arrival angles (rad): ``n`` uniform on [-pi, pi) from ``seed`` when n >= 1 (as
     ``simulate --n N --seed S``), else the typed numbers.
 
+    Parameters
+    ----------
+    typed : str
+        Angles (rad) separated by spaces or commas.
+    n : int
+        Number of random angles; 0 to use ``typed``.
+    seed : int
+        Seed of the random angles.
+
+    Returns
+    -------
+    ndarray
+        The angles (rad, global frame).
+
     Raises
     ------
     ValueError
@@ -54,8 +68,21 @@ def arrival_angles(typed: str, n: int, seed: int) -> np.ndarray:
 
 
 def motion(pieces, times: np.ndarray) -> np.ndarray:
-    """Configurations (x, y, heading) at ``times`` along consecutive pieces (global frame);
-    before the first piece the first pose, after the last the last."""
+    """Configurations along consecutive pieces of motion.
+
+    Parameters
+    ----------
+    pieces : sequence of experiments.simulation.simulate.Piece
+        In time order; each piece holds from its start time until the next one's.
+    times : ndarray
+        Absolute times (time units).
+
+    Returns
+    -------
+    ndarray, shape (len(times), 3)
+        (x, y, heading), global frame; before the first piece its first pose, after the last
+        its last.
+    """
     out = np.empty((len(times), 3))
     starts = np.array([p.t0 for p in pieces])
     k = np.clip(np.searchsorted(starts, times, side="right") - 1, 0, len(pieces) - 1)
@@ -66,7 +93,13 @@ def motion(pieces, times: np.ndarray) -> np.ndarray:
 
 
 class GameTab:
-    """Controls, figure and outcome table of the game, in one session's page."""
+    """Controls, figure and outcome table of the game, in one session's page.
+
+    Parameters
+    ----------
+    explorer : explorer.app.Explorer
+        The session's page (its parameters, reading, worker thread and document).
+    """
 
     def __init__(self, explorer) -> None:
         self.explorer = explorer

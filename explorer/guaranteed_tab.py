@@ -27,7 +27,13 @@ LOG = logging.getLogger("explorer")
 
 
 class OnDemand:
-    """The breach and G buttons of one session, their jobs and their drawing."""
+    """The breach and G buttons of one session, their jobs and their drawing.
+
+    Parameters
+    ----------
+    explorer : explorer.app.Explorer
+        The session's page (its scene, figure sources, worker thread and document).
+    """
 
     def __init__(self, explorer) -> None:
         self.explorer = explorer

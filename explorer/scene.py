@@ -60,7 +60,13 @@ def kernel_guard() -> contextlib.AbstractContextManager:
     """What a thread holds while it runs the toolkit's kernels: nothing where numba's
     threading layer is thread-safe (OpenMP, TBB), a process-wide lock where it is the
     workqueue layer (which aborts on parallel kernels launched from two threads at once) or
-    where no parallel kernel has run yet to tell."""
+    where no parallel kernel has run yet to tell.
+
+    Returns
+    -------
+    contextlib.AbstractContextManager
+        The lock, or a context that does nothing.
+    """
     try:
         layer = numba.threading_layer()
     except ValueError:  # no parallel kernel has run in this process yet
@@ -133,8 +139,21 @@ def reading_details(scene: QuickScene, reading: str) -> ReadingResult:
 
 
 def engagement_r(scene: QuickScene, reading: str) -> float:
-    """The radius (length) at which the engagement is drawn: r_D* of ``reading``, or, when
-    that is undefined, r_max = r_T + rho_T - rho_A (the intruder's first sensing)."""
+    """The radius at which the engagement is drawn.
+
+    Parameters
+    ----------
+    scene : QuickScene
+        The readings' r_D*.
+    reading : str
+        One of :data:`PAPER_READINGS`.
+
+    Returns
+    -------
+    float
+        r_D* of ``reading`` (length), or, when that is undefined, r_max = r_T + rho_T -
+        rho_A (the intruder's first sensing).
+    """
     r = scene.radii[reading].r_D
     if r is not None:
         return float(r)
@@ -306,16 +325,38 @@ def agent_paths(params: GameParams, r: float, point: tuple[float, float]) -> lis
 
 
 def breach(params: GameParams, r: float) -> BreachSearch:
-    """The best certified breach path at the head-on engagement at radius ``r`` (local
-    frame; :func:`reach.certify.head_on_breach`, about a second once compiled)."""
+    """The best certified breach path at the head-on engagement at radius ``r``.
+
+    Parameters
+    ----------
+    params : GameParams
+        The game's parameters.
+    r : float
+        The engagement radius (length).
+
+    Returns
+    -------
+    BreachSearch
+        As :func:`reach.certify.head_on_breach` (local frame; about a second once compiled).
+    """
     return head_on_breach(params, r)
 
 
 def guaranteed_job(values: dict[str, float], r: float, conn) -> None:
     """Child-process entry: G at radius ``r`` (:func:`reach.certify.head_on_guaranteed`,
-    tens of seconds), sent on ``conn`` as ``("ok", loops, area, seconds)`` (G's boundary
-    loops, local frame), or ``("error", line)``. A process so that the page
-    can cancel it (terminate) and the session stays responsive."""
+    tens of seconds). A process so that the page can cancel it (terminate) and the session
+    stays responsive.
+
+    Parameters
+    ----------
+    values : dict of str to float
+        The six game parameters.
+    r : float
+        The engagement radius (length).
+    conn : multiprocessing.connection.Connection
+        Receives ``("ok", loops, area, seconds)`` (G's boundary loops, local frame) or
+        ``("error", line)``; closed afterwards.
+    """
     try:
         g = head_on_guaranteed(GameParams(**values), r)
         conn.send(("ok", list(g.loops), float(g.area),

@@ -18,7 +18,7 @@ from reach.params import GameParams
 
 __all__ = ["LOCAL_HOST", "serve", "warm_up"]
 
-LOCAL_HOST = "127.0.0.1"
+LOCAL_HOST = "127.0.0.1"  #: the default address: this machine only
 
 
 def warm_up() -> None:

@@ -31,7 +31,18 @@ PARAM_ORDER = ("r_T", "rho_T", "rho_A", "nu", "omega_A", "omega_D")
 
 
 def one_line(exc: BaseException) -> str:
-    """The exception's message on one line (whitespace runs collapsed), as the CLI prints."""
+    """The exception's message on one line, as the CLI prints it.
+
+    Parameters
+    ----------
+    exc : BaseException
+        The error.
+
+    Returns
+    -------
+    str
+        Its message with every run of whitespace made one space.
+    """
     return " ".join(str(exc).split())
 
 
@@ -143,7 +154,18 @@ def paths_table(point: tuple[float, float], agents: list) -> str:
 
 
 def params_toml(params: GameParams) -> str:
-    """The parameters as a ``--params`` file (TOML, the keys of the CLI's flags)."""
+    """The parameters as a ``--params`` file.
+
+    Parameters
+    ----------
+    params : GameParams
+        The parameters.
+
+    Returns
+    -------
+    str
+        TOML, one ``key = value`` line per parameter (the keys of the CLI's flags).
+    """
     values = params.as_dict()
     return "".join(f"{k} = {values[k]!r}\n" for k in PARAM_ORDER)
 

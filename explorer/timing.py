@@ -80,7 +80,18 @@ def measure(repeat: int = 10) -> dict[str, list[float]]:
 
 
 def main(argv=None) -> int:
-    """Print the table of :func:`measure`; exit status 0."""
+    """Print the table of :func:`measure`.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        Exit status 0.
+    """
     ap = argparse.ArgumentParser(prog="python -m explorer.timing", description=__doc__.split(
         "\n")[0])
     ap.add_argument("--repeat", type=int, default=10, help="redraws timed (default 10)")

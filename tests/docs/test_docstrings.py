@@ -1,8 +1,9 @@
 """Every public name has a numpydoc docstring with the sections it needs (issue 19).
 
 The public names are those in the ``__all__`` of every module and package of ``reach``,
-``ocp`` and ``experiments`` (found by walking the packages). Each object is checked once, in
-the module that defines it (where a fix goes), by one test per module:
+``ocp``, ``experiments`` and (where its extra, Panel, is installed) ``explorer`` (found by
+walking the packages). Each object is checked once, in the module that defines it (where a
+fix goes), by one test per module:
 
 - a function or method-like callable needs a docstring; with parameters (other than
   ``*args`` / ``**kwargs``) a ``Parameters`` section; returning a value (a return annotation
@@ -25,6 +26,7 @@ from __future__ import annotations
 import ast
 import dataclasses
 import importlib
+import importlib.util
 import inspect
 import pkgutil
 import re
@@ -35,7 +37,8 @@ from types import ModuleType
 
 import pytest
 
-ROOTS = ("reach", "ocp", "experiments")
+ROOTS = ("reach", "ocp", "experiments") + (
+    ("explorer",) if importlib.util.find_spec("panel") else ())  # explorer needs its extra
 
 
 def walk(root: str) -> list[str]:

@@ -30,7 +30,7 @@ pytest.importorskip("panel", reason="the explore extra (panel) is not installed"
 sync_api = pytest.importorskip("playwright.sync_api",
                                reason="playwright is not installed (the test extra has it)")
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 CHROMIUM = next((p for p in ("/usr/bin/chromium", shutil.which("chromium") or "",
                              shutil.which("chromium-browser") or "") if p and Path(p).exists()),
                 None)
