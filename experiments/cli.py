@@ -17,7 +17,7 @@ import sys
 import threading
 from collections.abc import Callable, Sequence
 
-from experiments.commands import game, simulation, studies, sweep
+from experiments.commands import explore, game, simulation, studies, sweep
 from experiments.commands.args import UsageError, params_from_args
 from experiments.commands.runtime import INTERRUPTED, Interrupted
 
@@ -78,6 +78,7 @@ SUBCOMMANDS: tuple[Callable[..., None], ...] = (
     studies.add_guaranteed,
     studies.add_guaranteed_study,
     game.add_path,
+    explore.add_explore,
 )
 """Each declares one subcommand (its arguments, and ``run``: the function that runs it), in the
 order ``--help`` lists them."""
