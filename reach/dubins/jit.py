@@ -1,6 +1,6 @@
 """Compiler plumbing: numba's on-disk cache, kept fresh across files, and a first-run notice.
 
-numba checks a cached function against its own source file only, so a kernel that inlines
+numba checks a cached function against its own source file only, so a kernel that calls
 a helper from another file (the lattice, breach and guarding kernels use
 :mod:`reach.dubins.kernels`) would be loaded stale after an edit to that file. The cache
 therefore lives in a directory named after a digest of every file that defines cached
@@ -80,9 +80,6 @@ event.register("numba:compile", FirstCompileNotice())
 
 compiled = nb.njit(cache=True, fastmath=False, nogil=True)
 """The decorator of every cached kernel: nopython, on-disk cache, no GIL."""
-
-compiled_inline = nb.njit(cache=True, fastmath=False, nogil=True, inline="always")
-"""As :data:`compiled`, inlined into each caller at numba-IR level."""
 
 PARALLEL_MIN = 20000
 """Rows from which a batch runs its parallel variant (a parallel launch costs milliseconds

@@ -25,15 +25,22 @@ only when no CSC (CS) path is that short. Both roots are tried: where the tolera
 (circles that nearly coincide or touch), a short root can be the shortest to rounding.
 
 Kept optimization (``dubins-defense bench`` prints its gain, measured in the same run): the
-batch loops run in parallel (numba ``prange``) from ``jit.PARALLEL_MIN`` rows. The words
-are inlined (numba IR) into :func:`pose_word` and :func:`point_word` (1.24x on one
-thread), which the kernels that use them call rather than inline (inlining them as well
-bought 1.07x and tripled the compile time).
+batch loops run in parallel (numba ``prange``) from ``jit.PARALLEL_MIN`` rows.
 
-Tried and not kept (below 1.3x on the batched bench, same-run measurements): skipping words
-by lower bounds of their length (1.1x), numba ``fastmath`` without nnan / ninf (1.05x;
-with them the inf / nan markers below break), a rational atan2 (1.05x), Intel SVML (not
-usable: PyPI's llvmlite is built without SVML support).
+Tried and not kept (same-run measurements, one thread, CPU time; below 1.3x, or see why):
+inlining the words into :func:`pose_word` and :func:`point_word` at numba-IR level
+(``inline="always"``: 1.1-1.2x on poses, 1.0x on points); skipping words by lower bounds of
+their length (1.1x); numba ``fastmath`` without nnan / ninf (1.05x; with them the inf / nan
+markers below break); a rational atan2 alone (1.05-1.2x); Intel SVML (not usable: numba
+reports "llvmlite Using SVML Patched LLVM: False" for PyPI's llvmlite, so
+``intel-cmplr-lib-rt`` cannot help on this machine). One more that does buy speed and is
+still not kept: polynomial atan2, sincos and acos (Cephes / fdlibm coefficients) with
+``error_model="numpy"`` and every word always evaluated, so that LLVM vectorizes the batch
+loop (4 doubles per AVX2 instruction): 1.7x on the pose batch (252 -> 150 ns per pair).
+It would bring back the hand-written transcendental functions and branch-free word code
+this kernel was written to replace, for the microbenchmark only (the user-facing commands
+spend their time elsewhere: ``guaranteed`` took 18.3 s of CPU with this kernel, 17.3 s with
+the old SIMD one).
 """
 
 from __future__ import annotations
@@ -43,7 +50,7 @@ import math
 import numba as nb
 import numpy as np
 
-from reach.dubins.jit import by_size, compiled, compiled_inline
+from reach.dubins.jit import by_size, compiled
 
 TWO_PI = 2.0 * math.pi
 HALF_PI = 0.5 * math.pi
@@ -55,14 +62,14 @@ POINT_WORDS = ("LS", "RS", "LR", "RL")
 NONE = (math.inf, 0.0, 0.0, 0.0)  # (length, segments): an infeasible or skipped word
 
 
-@compiled_inline
+@compiled
 def mod2pi(a: float) -> float:
     """``a`` reduced to [0, 2 pi), an arc within ``ANGLE_SNAP`` below 2 pi set to 0."""
     r = a - TWO_PI * math.floor(a / TWO_PI)
     return 0.0 if r >= TWO_PI - ANGLE_SNAP else r
 
 
-@compiled_inline
+@compiled
 def wrap_pi(a: float) -> float:
     """``a`` reduced to [-pi, pi)."""
     return a - TWO_PI * math.floor((a + math.pi) / TWO_PI)
@@ -72,7 +79,7 @@ def wrap_pi(a: float) -> float:
 # Each returns (length, t, p, q), or NONE.
 
 
-@compiled_inline
+@compiled
 def lsl(x, y, sb, cb, b):
     """LSL: the outer tangent of the left circles; t + q = b (mod 2 pi)."""
     vx, vy = x - sb, y + cb - 1.0  # the goal's left centre less the start's
@@ -82,7 +89,7 @@ def lsl(x, y, sb, cb, b):
     return t + p + q, t, p, q
 
 
-@compiled_inline
+@compiled
 def rsr(x, y, sb, cb, b):
     """RSR: the outer tangent of the right circles; t + q = -b (mod 2 pi)."""
     vx, vy = x + sb, y - cb + 1.0
@@ -92,7 +99,7 @@ def rsr(x, y, sb, cb, b):
     return t + p + q, t, p, q
 
 
-@compiled_inline
+@compiled
 def lsr(x, y, sb, cb, b):
     """LSR: the inner tangent from the start's left circle to the goal's right one."""
     vx, vy = x + sb, y - cb - 1.0
@@ -105,7 +112,7 @@ def lsr(x, y, sb, cb, b):
     return t + p + q, t, p, q
 
 
-@compiled_inline
+@compiled
 def rsl(x, y, sb, cb, b):
     """RSL: the inner tangent from the start's right circle to the goal's left one."""
     vx, vy = x - sb, y + cb + 1.0
@@ -118,7 +125,7 @@ def rsl(x, y, sb, cb, b):
     return t + p + q, t, p, q
 
 
-@compiled_inline
+@compiled
 def middle_circle(vx, vy):
     """delta of the CCC roots on end circles offset by (vx, vy); nan if over 4 apart.
 
@@ -130,7 +137,7 @@ def middle_circle(vx, vy):
     return math.acos(min(D / 4.0, 1.0)) if D <= 4.0 * (1.0 + CLIP_TOL) else math.nan
 
 
-@compiled_inline
+@compiled
 def rlr(x, y, sb, cb, b):
     """RLR: a left middle circle touching both right circles (the shorter root);
     t + q = p - b (mod 2 pi)."""
@@ -146,7 +153,7 @@ def rlr(x, y, sb, cb, b):
     return out
 
 
-@compiled_inline
+@compiled
 def lrl(x, y, sb, cb, b):
     """LRL: a right middle circle touching both left circles (the shorter root);
     t + q = b + p (mod 2 pi)."""
@@ -162,7 +169,7 @@ def lrl(x, y, sb, cb, b):
     return out
 
 
-@compiled_inline
+@compiled
 def shorter(best, word, path):
     """``best`` (length, word, 3 numbers) or the ``word``'s ``path`` if it is shorter."""
     return (path[0], word, path[1], path[2], path[3]) if path[0] < best[0] else best
@@ -187,7 +194,7 @@ def pose_word(x: float, y: float, b: float, segments: bool = True):
 # Each returns (length, t, u, arrival heading), or NONE.
 
 
-@compiled_inline
+@compiled
 def ls(x, y):
     """LS: left arc, then the tangent from the left circle (0, 1) to the point."""
     r2 = x * x + y * (y - 2.0)  # |point - centre|^2 - 1, without cancelling the 1s
@@ -198,7 +205,7 @@ def ls(x, y):
     return mod2pi(h) + s, mod2pi(h), s, h
 
 
-@compiled_inline
+@compiled
 def rs(x, y):
     """RS: right arc, then the tangent from the right circle (0, -1) to the point."""
     r2 = x * x + y * (y + 2.0)
@@ -209,7 +216,7 @@ def rs(x, y):
     return mod2pi(-h) + s, mod2pi(-h), s, h
 
 
-@compiled_inline
+@compiled
 def second_circles(x, y, cy):
     """The two CC roots (a, centre x, centre y) of circles touching the first circle
     (centre (0, cy)) and through the point (x, y); nan where there are none.
@@ -227,7 +234,7 @@ def second_circles(x, y, cy):
             (a2, 2.0 * math.cos(a2), cy + 2.0 * math.sin(a2)))
 
 
-@compiled_inline
+@compiled
 def lr(x, y):
     """LR: left arc on (0, 1), then a right arc to the point (the shorter root)."""
     out = NONE
@@ -238,7 +245,7 @@ def lr(x, y):
     return out
 
 
-@compiled_inline
+@compiled
 def rl(x, y):
     """RL: right arc on (0, -1), then a left arc to the point (the shorter root)."""
     out = NONE
@@ -262,7 +269,7 @@ def point_word(x: float, y: float):
 # -------------------------------------------------------------- global frame, any radius
 
 
-@compiled_inline
+@compiled
 def to_local(x0, y0, psi0, x1, y1, radius):
     """(x1, y1) in the frame of the start (x0, y0, psi0), in radii."""
     s, c = math.sin(psi0), math.cos(psi0)

@@ -1,7 +1,7 @@
 """numba's on-disk cache: in a directory keyed on the kernel sources, never loaded stale.
 
 numba checks a cached function against its own file only: after an edit to a helper in
-``reach/dubins/kernels.py``, a cached kernel of another file that inlines it (lattice,
+``reach/dubins/kernels.py``, a cached kernel of another file that calls it (lattice,
 breach, guarding, given_length) was loaded stale. :mod:`reach.dubins.jit` puts the cache
 in a directory named after a digest of every kernel file; these tests check that through
 numba's public behaviour, the stale case in a subprocess on a copy of the package.
@@ -97,7 +97,7 @@ def _probe(pkg: Path, cache: Path) -> tuple[float, str]:
 
 
 @pytest.mark.slow
-def test_an_edit_to_an_inlined_helper_reaches_its_cached_callers(tmp_path):
+def test_an_edit_to_a_helper_reaches_its_cached_callers_in_other_files(tmp_path):
     """Three processes on a copy of the package: cold (compiles, says so once), warm (loads,
     silent), and after an edit to kernels.py only (the caller in given_length.py must run
     the edited helper, not its cached old copy)."""
