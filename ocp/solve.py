@@ -31,6 +31,8 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
+from reach.dubins.angles import wrap_angles
+
 from .mesh import Mesh
 from .result import OCPResult, SeedAttempt
 from .transcription import Transcription, get_transcription
@@ -248,16 +250,11 @@ def _multistart(kind, start, target, speed, turn_rate, mesh, seeds, t_max) -> OC
     return OCPResult(
         **base, success=True, status="ok",
         message=f"best of {n_ok} converged seed(s) out of {len(attempts)}",
-        time=T, final_heading=_wrap_pi(float(sts[-1, -1, 2])),
+        time=T, final_heading=float(wrap_angles(sts[-1, -1, 2])),
         t=t, states=states, control_t=ct, controls=ctl.ravel() * turn_rate,
         phase_durations=dur / turn_rate, iterations=iters,
         wall_time=_time.perf_counter() - wall0, seed=label, endpoint_error=miss * R,
     )
-
-
-def _wrap_pi(a: float) -> float:
-    """Reduce an angle to [-pi, pi) (the convention of :mod:`reach.dubins`)."""
-    return a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
 
 
 def _to_global(tr, dur, sts, s0, R, turn_rate):

@@ -438,7 +438,15 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
 
 class ValidationInterrupted(KeyboardInterrupt):
     """Ctrl-C during :func:`run_validation`: ``report`` holds the finished cases (its ``n``,
-    fewer than ``total``), a report like any other."""
+    fewer than ``total``), a report like any other.
+
+    Parameters
+    ----------
+    report : ValidationReport
+        The report of the cases finished before the interrupt.
+    total : int
+        The number of cases asked for.
+    """
 
     def __init__(self, report: ValidationReport, total: int) -> None:
         super().__init__(f"{report.n} of {total} cases finished")

@@ -11,6 +11,7 @@ counter-clockwise positive; ``radius`` is the minimum turning radius (length).
   (:class:`DiskTimeField`, :func:`solve_to_disk`);
 - :mod:`~reach.dubins.given_length`: a path of exactly a given length to a pose;
 - :mod:`~reach.dubins.separation`: bounds on the distance between two moving vehicles;
+- :mod:`~reach.dubins.angles`: :func:`wrap_angles`, angles of arrays to [-pi, pi);
 - :mod:`~reach.dubins.kernels`: the compiled kernels (one function per word);
   :mod:`~reach.dubins.jit`: the compiler plumbing (numba's cache, the first-run notice).
 """
@@ -18,6 +19,7 @@ counter-clockwise positive; ``radius`` is the minimum turning radius (length).
 from reach.exports import lazy_exports
 
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
+    "reach.dubins.angles": ("wrap_angles",),
     "reach.dubins.disk": ("DiskSolution", "DiskTimeField", "arrival_states", "defender_field",
                           "solve_to_disk",),
     "reach.dubins.given_length": ("LengthPathResult", "path_of_length",),

@@ -45,6 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from reach.dubins.angles import wrap_angles
 from reach.dubins.shortest import solve_to_point
 from reach.dubins.time_field import DubinsTimeField
 from reach.params import GameParams, check_nonnegative_finite, check_positive_finite
@@ -75,10 +76,6 @@ class DiskSolution:
     length: NDArray[np.float64]
     heading: NDArray[np.float64]
     hit: NDArray[np.float64]
-
-
-def _wrap(a):
-    return a - 2 * np.pi * np.floor((a + np.pi) / (2 * np.pi))
 
 
 def _point_len(q):
@@ -212,7 +209,7 @@ def solve_to_disk(start: ArrayLike, point: ArrayLike, radius: float, eps: float)
         qy[idx] = np.stack([ay, by, cy])[k, pick]
     L[inside], H[inside], qx[inside], qy[inside] = 0.0, 0.0, 0.0, 0.0
     hit = np.stack([s[:, 0] + R * (cs * qx - sn * qy), s[:, 1] + R * (sn * qx + cs * qy)], -1)
-    return DiskSolution((L * R).reshape(shape), _wrap(H + s[:, 2]).reshape(shape),
+    return DiskSolution((L * R).reshape(shape), wrap_angles(H + s[:, 2]).reshape(shape),
                         hit.reshape(shape + (2,)))
 
 

@@ -15,7 +15,7 @@ global; lengths in the paper's units, times with the defender's speed 1, angles 
   and :func:`analyze` for all;
 - :mod:`~reach.game.assumptions`: the paper's assumptions and the exact conditions
   (:mod:`~reach.game.checks` one check; :mod:`~reach.game.as_worded` the search behind
-  Assumption 1 as worded); :mod:`~reach.game.angles`: angle wrapping for arrays.
+  Assumption 1 as worded); angle wrapping for arrays is :func:`reach.dubins.wrap_angles`.
 """
 
 from reach.exports import lazy_exports

@@ -65,9 +65,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from reach.dubins import time_to_point
+from reach.dubins import time_to_point, wrap_angles
 from reach.game.analysis import Analysis, analyze_reading
-from reach.game.angles import wrap_angles
 from reach.game.as_worded import SearchOptions, as_worded_check
 from reach.game.capture import LEVEL_TOL
 from reach.game.checks import DEPENDS, Check, rho_hat, undefined_check

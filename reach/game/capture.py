@@ -20,8 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from reach.dubins import arrival_states, length_to_pose
-from reach.game.angles import wrap_angles
+from reach.dubins import arrival_states, length_to_pose, wrap_angles
 from reach.game.guarding import guarding_arc
 from reach.params import GameParams
 from reach.sets.dominance import DominanceBoundary, refine_along_boundary

@@ -18,9 +18,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reach.dubins import kernels as K
-from reach.dubins import length_to_pose
+from reach.dubins import length_to_pose, wrap_angles
 from reach.dubins.jit import compiled
-from reach.game.angles import wrap_angles
 from reach.params import check_positive_finite
 
 __all__ = ["GuardingArc", "guarding_arc", "engagement_time"]

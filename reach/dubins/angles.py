@@ -1,5 +1,6 @@
 """Angles of arrays wrapped to [-pi, pi): the numpy companion of the compiled scalar
-:func:`reach.dubins.kernels.wrap_pi`, for the game's arrival angles and headings (rad)."""
+:func:`reach.dubins.kernels.wrap_pi`, for the eps-disk times, the game's arrival angles and
+headings, the OCP's reported headings (rad)."""
 
 from __future__ import annotations
 
