@@ -8,15 +8,19 @@ is undefined, and the record's ``note`` says why.
 from __future__ import annotations
 
 import math
+import textwrap
 from dataclasses import asdict
 
-from experiments.present.layout import json_number, params_line, table
+from experiments.present.layout import json_number, note_lines, params_line, table, text_width
 from reach.dubins import DubinsPath
 from reach.game import Analysis, AssumptionReport, Check, ReadingResult
+from reach.game.readings import PAPER_READINGS, reading_slug
 from reach.params import GameParams
 
 __all__ = [
+    "CHECK_TESTS",
     "PAPER_VALUES",
+    "check_test",
     "analysis_to_json",
     "check_to_json",
     "format_analysis",
@@ -162,16 +166,33 @@ def format_analysis(a: Analysis) -> str:
         ]
         rows.append(row + (["-"] if is_paper else []))
     out = [params_line(a.params, radii=True), "", *table(rows), ""]
-    out += [f"[{n}] {recs[n]['note']}" for n in names]
+    why = [(n, w) for n in names if (w := _why_no_capture(recs[n]))]
+    out += note_lines(why)
+    notes = [(n, recs[n]["note"]) for n in names]
     if is_paper:
-        out.append(
-            "[paper] capture point printed for the first intruder (phi = 1.1): [5.06, 14.58], "
-            "heading 1.41, 7.12 after engagement; a unit-speed defender cannot cover "
-            "|x_cap - x_D*| = 7.275 in 7.12."
-        )
-    out.append("percentage(n): expected captures in the first n games (defender at the "
-               "centre before game 1); the paper's Lemma sums one game ahead.")
+        notes.append((
+            "paper", "capture point printed for the first intruder (phi = 1.1): [5.06, "
+            "14.58], heading 1.41, 7.12 after engagement; a unit-speed defender cannot cover "
+            "|x_cap - x_D*| = 7.275 in 7.12."))
+    notes.append(("percentage(n)", "expected captures in the first n games (defender at "
+                  "the centre before game 1); the paper's Lemma sums one game ahead."))
+    out += note_lines(notes)
     return "\n".join(out)
+
+
+def _why_no_capture(rec: dict) -> str:
+    """One short line saying why a reading's p1* is 0 (its probabilities and percentages are
+    then 0), or "" when it is not."""
+    p1, r, t = rec.get("p1"), rec.get("r_D_star"), rec.get("t_A_star")
+    if p1 != 0.0 or r is None or t is None:
+        return ""
+    if r > t:  # unit speed: the centre is at least r from the circle of radius r
+        return (f"p1* = 0, so every capture probability and percentage is 0: from the "
+                f"centre the defender (speed 1) needs at least r_D* = {r:.4g} to reach the "
+                f"engagement circle, but the intruder engages after t_A* = {t:.4g}")
+    return (f"p1* = 0, so every capture probability and percentage is 0: no point of the "
+            f"engagement circle (r_D* = {r:.4g}) is reachable from the centre within "
+            f"t_A* = {t:.4g}")
 
 
 # ------------------------------------------------------------------------------ checks
@@ -217,8 +238,61 @@ def check_to_json(report: AssumptionReport) -> dict:
     }
 
 
+CHECK_TESTS = {
+    "assumption1_head_on_<reading>_disjoint":
+        "Assumption 1 at the head-on engagement r = r_D* ({reading}): C misses the target "
+        "(lhs = min |x| over C >= rhs = r_T)",
+    "assumption1_head_on_<reading>_max_radius":
+        "Assumption 1 at the head-on engagement r = r_D* ({reading}): C stays inside "
+        "rho_hat = r_T + rho_T - rho_A (lhs = max |x| over C < rhs = rho_hat)",
+    "assumption1_as_worded":
+        "Assumption 1 as worded: some engagement meets both (lhs = best margin a seeded "
+        "search found > rhs = 0)",
+    "assumption2_as_stated":
+        "Assumption 2 as printed: the defender's return bound (lhs) <= the intruder's time "
+        "rho_T / nu (rhs)",
+    "reset_<reading>":
+        "the defender gets back to the centre from the capture point ({reading}) before the "
+        "next intruder can reach the target (lhs = return time <= rhs = rho_T / nu)",
+    "capture_inside_tsr_<reading>":
+        "the capture ({reading}) happens inside the TSR (r_T < lhs = r_cap < rhs = "
+        "r_T + rho_T)",
+    "deadlock_<reading>":
+        "no deadlock ({reading}): the defender is never sensed by an intruder outside the "
+        "TSR (lhs = max(r_D*, r_cap) < rhs = rho_hat)",
+}
+"""What each check tests, in one line (``<reading>`` stands for the reading's slug in the
+name; ``{reading}`` is filled with the reading). :mod:`reach.game.assumptions` defines them."""
+
+
+def check_test(name: str) -> str:
+    """One line saying what the check ``name`` tests (:data:`CHECK_TESTS`), or "".
+
+    Parameters
+    ----------
+    name : str
+        A check's name, e.g. ``reset_head_on``.
+
+    Returns
+    -------
+    str
+        The description, or "" for a name it does not know.
+    """
+    if name in CHECK_TESTS:
+        return CHECK_TESTS[name]
+    for reading in PAPER_READINGS:
+        slug = reading_slug(reading)
+        head, found, tail = name.rpartition(slug)  # the last: "..._head_on_head_on_..."
+        key = head + "<reading>" + tail
+        if found and key in CHECK_TESTS:
+            return CHECK_TESTS[key].format(reading=reading)
+    return ""
+
+
 def format_check(report: AssumptionReport) -> str:
-    """One row per check: name, holds, lhs, rhs, margin, then the notes.
+    """One row per check: name, holds, lhs, rhs, margin; then per check one line saying what
+    it tests, its note and what depends on it; then the verdict and what exit status 1
+    means.
 
     Parameters
     ----------
@@ -239,15 +313,26 @@ def format_check(report: AssumptionReport) -> str:
         holds = {True: "yes", False: "NO", None: "undef"}[c.holds]
         rows.append((c.name, holds, cell(c.lhs), cell(c.rhs), cell(c.margin)))
     out = [params_line(report.params), "", *table(rows), ""]
+    width = text_width()
     for c in report.checks:
-        out.append(f"[{c.name}] {c.note}")
-        out.append(f"    depends on: {', '.join(c.depends_on)}")
+        test = check_test(c.name)
+        if test:
+            out += textwrap.wrap(f"{c.name}: tests that {test}", width=width,
+                                 subsequent_indent="    ", break_on_hyphens=False)
+        out += note_lines([("note", c.note)], width, label="{}: ", indent="  ")
+        out += textwrap.wrap(f"depends on: {', '.join(c.depends_on)}", width=width,
+                             initial_indent="  ", subsequent_indent="    ")
     out.append("")
     if report.holds:
-        out.append("every check holds")
+        out.append("every check holds (exit status 0)")
     else:
-        out.append(f"{len(report.failed)} of {len(report.checks)} checks do not hold: "
-                   + ", ".join(report.failed))
+        out += textwrap.wrap(f"{len(report.failed)} of {len(report.checks)} checks do not "
+                             "hold: " + ", ".join(report.failed), width=width,
+                             subsequent_indent="    ")
+        out += textwrap.wrap(
+            "exit status 1: a paper assumption (or a condition behind one) fails for these "
+            "parameters, so the results that depend on it may not hold; this is a finding "
+            "about the parameters, not an error of the program", width=width)
     return "\n".join(out)
 
 

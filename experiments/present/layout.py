@@ -1,15 +1,17 @@
 """The pieces every presenter shares: the JSON-number rule, aligned text tables, the
-parameter line."""
+parameter line, notes wrapped to the terminal's width without repeats."""
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+import shutil
+import textwrap
+from collections.abc import Iterable, Sequence
 from numbers import Real
 
 from reach.params import GameParams
 
-__all__ = ["json_number", "json_numbers", "params_line", "table"]
+__all__ = ["json_number", "json_numbers", "note_lines", "params_line", "table", "text_width"]
 
 
 def json_number(x: Real | None) -> float | None:
@@ -87,3 +89,53 @@ def params_line(p: GameParams, *, radii: bool = False) -> str:
     line = (f"parameters: r_T={p.r_T:g} rho_T={p.rho_T:g} rho_A={p.rho_A:g} nu={p.nu:g} "
             f"omega_A={p.omega_A:g} omega_D={p.omega_D:g}")
     return line + (f"  (R_A={p.R_A:.4g}, R_D={p.R_D:.4g})" if radii else "")
+
+
+def text_width() -> int:
+    """Columns for wrapped text: the terminal's width (``COLUMNS`` or the terminal itself),
+    100 when there is none, at least 60.
+
+    Returns
+    -------
+    int
+        The width in characters.
+    """
+    return max(shutil.get_terminal_size((100, 24)).columns, 60)
+
+
+def note_lines(notes: Iterable[tuple[str, str]], width: int | None = None, *,
+               label: str = "[{}] ", indent: str = "") -> list[str]:
+    """``[label] note`` lines, each note split at ``"; "`` into its parts, every part printed
+    once (the first time it comes; a later label that would repeat it prints only its new
+    parts, or nothing), wrapped to ``width`` with an indented continuation.
+
+    Parameters
+    ----------
+    notes : iterable of (str, str)
+        (label, note) pairs in the order to print; empty notes are skipped.
+    width : int, optional
+        Line width (default :func:`text_width`).
+    label : str
+        How a label is printed (``{}`` stands for it).
+    indent : str
+        Put before every line (continuations get four more spaces).
+
+    Returns
+    -------
+    list of str
+        The wrapped lines.
+    """
+    width = text_width() if width is None else width
+    seen: set[str] = set()
+    out: list[str] = []
+    for name, text in notes:
+        parts = []
+        for part in " ".join(str(text).split()).split("; "):
+            if part and part not in seen:
+                seen.add(part)
+                parts.append(part)
+        if parts:
+            out += textwrap.wrap(label.format(name) + "; ".join(parts), width=width,
+                                 initial_indent=indent, subsequent_indent=indent + "    ",
+                                 break_on_hyphens=False)
+    return out

@@ -148,9 +148,22 @@ def format_montecarlo(mc: MonteCarloResult) -> str:
     out = [f"{mc.mode} mode, reading {mc.reading}: {mc.trials} trials x {mc.arrivals} "
            f"arrivals, seed {mc.seed}; p1* = {mc.p1:.6f}, p2* = {mc.p2:.6f}",
            f"{'n':>5} {'mean %':>9} {'stderr':>8} {'theory %':>9} {'z':>6}"]
+    marks = set()
     for n in sorted({*MONTECARLO_ROWS, mc.arrivals} & set(range(1, mc.arrivals + 1))):
+        if np.isfinite(z[n - 1]):
+            zc = f"{z[n - 1]:6.2f}"
+        else:  # zero spread: every trial gave the same percentage
+            exact = mc.trials > 1 and abs(mc.empirical_mean[n - 1] - mc.theory[n - 1]) <= 1e-7
+            zc = "exact" if exact else "-"
+            marks.add(zc)
         out.append(f"{n:>5} {mc.empirical_mean[n - 1]:9.3f} {mc.stderr[n - 1]:8.3f} "
-                   f"{mc.theory[n - 1]:9.3f} {z[n - 1]:6.2f}")
+                   f"{mc.theory[n - 1]:9.3f} {zc:>6}")
+    if "exact" in marks:
+        out.append("z exact: every trial gave the same percentage, equal to theory (zero "
+                   "variance, no z-score needed)")
+    if "-" in marks:
+        out.append("z -: every trial gave the same percentage (zero spread"
+                   + (", one trial" if mc.trials == 1 else "") + "), so no z-score")
     out.append(f"percentage(inf) = {mc.percentage_inf:.4f} %; max |z| over n: "
                + ("-" if max_z is None else f"{max_z:.2f}")
                + f"; games with violations: {mc.violations}")

@@ -271,7 +271,8 @@ def test_table_lists_every_check_and_the_failures(paper_report):
     for c in paper_report.checks:
         assert c.name in text
     n = len(paper_report.failed)
-    assert f"{n} of 12 checks do not hold: " + ", ".join(paper_report.failed) in text
+    flat = " ".join(text.split())  # the verdict is wrapped to the terminal width
+    assert f"{n} of 12 checks do not hold: " + ", ".join(paper_report.failed) in flat
 
 
 def _main(argv, monkeypatch):

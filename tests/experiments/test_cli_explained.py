@@ -1,0 +1,62 @@
+"""Results that explain themselves (issue 18, item 7), from the real commands' text output:
+analyze says in one short line why a reading's probabilities are all zero and prints every
+note once, wrapped to the terminal width; check says per check what it tests and what exit
+status 1 means; montecarlo shows a zero-variance z as exact instead of nan.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+WIDTH = 88
+
+
+def cli(*args):
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "PYTHONWARNINGS": "ignore",
+           "COLUMNS": str(WIDTH)}
+    return subprocess.run([sys.executable, "-m", "experiments.cli", *args, "--quiet"],
+                          capture_output=True, text=True, timeout=300, env=env, cwd=ROOT)
+
+
+def test_analyze_says_why_pointwise_is_zero_and_wraps_notes():
+    r = cli("analyze")
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    notes = lines[next(i for i, x in enumerate(lines) if x.startswith("[")):]
+    assert all(len(x) <= WIDTH for x in notes), [x for x in notes if len(x) > WIDTH]
+    why = [x for x in notes if x.startswith("[pointwise] p1* = 0")]
+    assert len(why) == 1, notes
+    block = " ".join(x.strip() for x in notes[notes.index(why[0]):][:3])
+    assert "r_D* = 22.64" in block and "t_A* = 5.446" in block, block
+    # every note part is printed once
+    text = " ".join(x.strip() for x in notes)
+    parts = [p.strip() for p in re.split(r"; |\[[^\]]+\] ", text) if p.strip()]
+    assert len(parts) == len(set(parts)), parts
+    assert text.count("the capture point is not unique)") == 1
+
+
+def test_check_says_what_each_check_tests_and_what_exit_1_means():
+    r = cli("check")
+    assert r.returncode == 1, r.stderr
+    out = r.stdout
+    names = re.findall(r"^(\w+)\s+(?:yes|NO|undef)\s", out, flags=re.M)
+    assert len(names) == 12
+    for name in names:
+        assert re.search(rf"^{name}: tests that \S", out, flags=re.M), name
+    last = " ".join(out.strip().splitlines()[-3:])
+    assert "exit status 1" in last and "assumption" in last and "fails" in last, last
+    assert all(len(x) <= WIDTH for x in out.splitlines()[16:])  # the notes are wrapped
+
+
+def test_montecarlo_zero_variance_z_is_exact_not_nan():
+    r = cli("montecarlo", "--mode", "chain", "--trials", "5", "--arrivals", "3")
+    assert r.returncode == 0, r.stderr
+    assert "nan" not in r.stdout
+    row1 = next(x for x in r.stdout.splitlines() if x.split()[:1] == ["1"])
+    assert row1.split()[-1] == "exact", row1
+    assert "z exact: " in r.stdout
