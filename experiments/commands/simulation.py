@@ -21,7 +21,7 @@ from experiments.commands.args import (
     seed_arg,
 )
 from experiments.commands.outputs import check_plot_file
-from experiments.commands.runtime import add_quiet, note, show_bar
+from experiments.commands.runtime import Interrupted, add_quiet, note, show_bar
 from reach.game.readings import HEAD_ON, PAPER_READINGS
 
 __all__ = ["add_montecarlo", "add_simulate", "run_montecarlo", "run_simulate"]
@@ -172,11 +172,17 @@ def run_montecarlo(args) -> int:
     if args.plot:
         check_plot_file("--plot", args.plot)
     # heavy (numba kernels, scipy): imported once the input is known to be valid
+    from experiments.simulation.montecarlo import MonteCarloInterrupted  # heavy, as above
     from experiments.simulation.montecarlo import run_montecarlo as montecarlo
 
     note(args, f"started: {args.trials} trials x {args.arrivals} arrivals, {args.mode} mode")
-    mc = montecarlo(params, args.reading, args.trials, args.arrivals, args.seed, args.mode,
-                    args.workers, progress=show_bar(args))
+    try:
+        mc = montecarlo(params, args.reading, args.trials, args.arrivals, args.seed,
+                        args.mode, args.workers, progress=show_bar(args))
+    except MonteCarloInterrupted as stop:
+        emit(stop.result, args.json)  # the finished trials are a Monte Carlo of their own
+        raise Interrupted(f"{stop.result.trials} of {stop.total} trials played; the "
+                          "output above is of those (nothing written)") from None
     note(args, f"done: {mc.trials} trials x {mc.arrivals} arrivals")
     if args.plot:
         # heavy (matplotlib; tqdm in io), and needed only with --plot

@@ -24,7 +24,8 @@ from reach.game.chain_sampling import outcomes_from_uniforms
 from reach.game.readings import HEAD_ON
 from reach.params import GameParams
 
-__all__ = ["MODES", "MonteCarloResult", "run_montecarlo", "trial_uniforms"]
+__all__ = ["MODES", "MonteCarloInterrupted", "MonteCarloResult", "run_montecarlo",
+           "trial_uniforms"]
 
 MODES = ("trajectory", "chain")  #: How a game is played (module docstring).
 
@@ -175,20 +176,47 @@ def run_montecarlo(
     violations = 0
     if mode == "chain":
         caps = outcomes_from_uniforms(np.array(us), res.chain.p1, res.chain.p2)
+        return _result(params, reading, mode, seed, caps, res, violations)
     else:
         workers = default_workers(workers)
-        # trials dealt round-robin into 4 chunks per worker (balance; the result does not
-        # depend on the chunking: each trial has its own stream)
-        n_chunks = min(trials, workers * 4)
+        # trials dealt round-robin into 4 chunks per worker, or more so that a chunk has at
+        # most ~10 trials (an interrupt keeps whole chunks); the result does not depend on
+        # the chunking: each trial has its own stream
+        n_chunks = min(trials, max(workers * 4, -(-trials // 10)))
         order = [list(range(i, trials, n_chunks)) for i in range(n_chunks)]
         jobs = [(params, reading, res, [us[k] for k in idx]) for idx in order]
         caps = np.zeros((trials, arrivals), dtype=bool)
+        done: list[int] = []
         bar = progress_bar(len(jobs), "trials", "chunk", progress)
-        for i, (c, v) in run_jobs(_trajectory_trials, jobs, workers):
-            caps[order[i]] = c
-            violations += v
-            bar.update(1)
+        try:
+            for i, (c, v) in run_jobs(_trajectory_trials, jobs, workers):
+                caps[order[i]] = c
+                violations += v
+                done += order[i]
+                bar.update(1)
+        except KeyboardInterrupt:
+            bar.close()
+            if not done:
+                raise
+            part = _result(params, reading, mode, seed, caps[sorted(done)], res, violations)
+            raise MonteCarloInterrupted(part, trials) from None
         bar.close()
+    return _result(params, reading, mode, seed, caps, res, violations)
+
+
+class MonteCarloInterrupted(KeyboardInterrupt):
+    """Ctrl-C during :func:`run_montecarlo`: ``result`` is the Monte Carlo of the trials
+    finished by then (``result.trials`` of ``total``; whole chunks, dealt round-robin)."""
+
+    def __init__(self, result: MonteCarloResult, total: int) -> None:
+        super().__init__(f"{result.trials} of {total} trials played")
+        self.result = result
+        self.total = total
+
+
+def _result(params, reading, mode, seed, caps, res, violations) -> MonteCarloResult:
+    """The result of the trials whose captures are the rows of ``caps``."""
+    arrivals = caps.shape[1]
     n = np.arange(1, arrivals + 1)
     pct = 100.0 * np.cumsum(caps, axis=1) / n
     caps.flags.writeable = False

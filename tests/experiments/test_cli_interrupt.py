@@ -108,11 +108,16 @@ def test_montecarlo_worker_pool_stops(tmp_path):
     run = Running("montecarlo", "--trials", "2000", "--arrivals", "200", "--workers", "2",
                   cwd=tmp_path)
     run.wait_for("montecarlo: started", 120)
-    time.sleep(4)  # the pool is up and playing
+    time.sleep(20)  # the pool is up and has played some chunks (10 trials each)
     assert len(group_members(run.proc.pid)) >= 3  # the driver and two workers at least
-    assert_one_line(*run.interrupt(), "nothing was written")
+    rc, seconds, after = run.interrupt()
+    assert_one_line(rc, seconds, after, "of 2000 trials played", "nothing written")
     run.no_processes_left()
     assert list(tmp_path.iterdir()) == []
+    played = int(re.search(r"(\d+) of 2000 trials played", after[0]).group(1))
+    assert 0 < played < 2000
+    # the finished trials are reported as a Monte Carlo of their own
+    assert f": {played} trials x 200 arrivals" in run.proc.stdout.read()
 
 
 def test_validate_keeps_the_finished_cases(tmp_path):
