@@ -1,5 +1,9 @@
 """Heatmaps of a two-axis parameter sweep, hatched where an assumption check fails.
 
+Titles and colour bars name the quantity and the reading in words, the ticks sit at the
+sampled values (up to :data:`MAX_TICKS`), a field constant over the grid has no colour bar
+(its value is in the title), and the hatching is explained only when the checks ran.
+
 Reads a :class:`experiments.studies.sweep.SweepResult`; recomputes nothing; the caller saves
 the figures (at :data:`HEATMAP_DPI`). They keep matplotlib's own style (this module does not
 import :mod:`paper_figures.style`).
@@ -18,6 +22,21 @@ __all__ = ["HEATMAP_DPI", "heatmap_figures"]
 HEATMAP_DPI = 150
 """Resolution the heatmaps are saved at (dots per inch)."""
 
+_PARAM_LABELS = {"r_T": "$r_T$", "rho_T": r"$\rho_T$", "rho_A": r"$\rho_A$", "nu": r"$\nu$",
+                 "omega_A": r"$\omega_A$", "omega_D": r"$\omega_D$"}
+_FIELD_LABELS = {"r_D_star": "$r_D^*$", "t_A_star": "$t_A^*$", "p1": "$p_1^*$",
+                 "p2": "$p_2^*$", "percentage_inf": r"percentage($\infty$) %",
+                 "capture_radius": "capture radius", "theta_cap": r"$\theta_{cap}$ (rad)",
+                 "capture_time": "capture time"}
+MAX_TICKS = 10
+"""Up to this many sampled values, every one is a tick."""
+
+
+def _label(key: str) -> str:
+    """``head-on.percentage_inf`` -> ``percentage(inf) % (head-on reading)``."""
+    reading, _, field = key.partition(".")
+    return f"{_FIELD_LABELS.get(field, field)} ({reading} reading)"
+
 
 def _heatmap(result, key: str) -> Figure:
     (xa, xv), (ya, yv) = result.spec.axes
@@ -34,13 +53,16 @@ def _heatmap(result, key: str) -> Figure:
             v = r.get(key)
             Z[i, j] = np.nan if v is None else float(v)
             fail[i, j] = any(r[k] is False for k in r if k.endswith(".holds"))
-    fig = new_figure(figsize=(3.5, 2.8), layout="constrained")
+    fig = new_figure(figsize=(5.0, 4.0), layout="constrained")
     ax = fig.subplots()
     dx = (xv[1] - xv[0]) / 2 if len(xv) > 1 else 0.5
     dy = (yv[1] - yv[0]) / 2 if len(yv) > 1 else 0.5
     ext = (xv[0] - dx, xv[-1] + dx, yv[0] - dy, yv[-1] + dy)
     im = ax.imshow(Z, origin="lower", extent=ext, aspect="auto", cmap="viridis")
-    fig.colorbar(im, ax=ax, label=key)
+    finite = Z[np.isfinite(Z)]
+    constant = finite.size > 0 and np.ptp(finite) <= 1e-12 * max(1.0, np.abs(finite).max())
+    if not constant:
+        fig.colorbar(im, ax=ax, label=_label(key))
     for i, y in enumerate(yv):
         for j, x in enumerate(xv):
             if bad[i, j]:
@@ -48,9 +70,19 @@ def _heatmap(result, key: str) -> Figure:
             elif fail[i, j]:
                 ax.add_patch(Rectangle((x - dx, y - dy), 2 * dx, 2 * dy, fill=False,
                                        hatch="///", lw=0, ec="w"))
-    ax.set_xlabel(xa)
-    ax.set_ylabel(ya)
-    ax.set_title(f"{key}\nhatched: a check fails; grey: invalid; blank: undefined", fontsize=6)
+    ax.set_xlabel(_PARAM_LABELS.get(xa, xa))
+    ax.set_ylabel(_PARAM_LABELS.get(ya, ya))
+    if len(xv) <= MAX_TICKS:
+        ax.set_xticks(list(xv), [f"{v:.3g}" for v in xv])
+    if len(yv) <= MAX_TICKS:
+        ax.set_yticks(list(yv), [f"{v:.3g}" for v in yv])
+    legend = ["grey: invalid", "blank: undefined"]
+    if any(k.startswith("check.") for r in result.rows for k in r):  # the checks ran
+        legend.insert(0, "hatched: a check fails")
+    title = _label(key)
+    if constant:
+        title += f": {finite[0]:.4g} at every defined point"
+    ax.set_title(f"{title}\n{'; '.join(legend)}", fontsize=8)
     return fig
 
 
@@ -60,6 +92,7 @@ def heatmap_figures(result) -> dict[str, Figure]:
     The file name is the quantity with dots made underscores, ``.png``. Cells where the
     point is invalid or failed are grey; cells where any ``check.*`` fails are hatched.
     """
-    keys = sorted({k for r in result.rows for k in r if "." in k and not k.startswith("check.")})
+    keys = sorted({k for r in result.rows for k in r if "." in k and not k.startswith("check.")
+                   and not k.endswith(".note")})  # the notes say why a value is blank
     return {f"{key.replace('.', '_')}.png": _heatmap(result, key) for key in keys}
 

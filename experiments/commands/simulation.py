@@ -172,8 +172,12 @@ def run_montecarlo(args) -> int:
     if args.plot:
         check_plot_file("--plot", args.plot)
     # heavy (numba kernels, scipy): imported once the input is known to be valid
-    from experiments.simulation.montecarlo import MonteCarloInterrupted  # heavy, as above
-    from experiments.simulation.montecarlo import run_montecarlo as montecarlo
+    from experiments.simulation.montecarlo import (  # heavy, as above
+        MonteCarloInterrupted,
+    )
+    from experiments.simulation.montecarlo import (  # heavy, as above
+        run_montecarlo as montecarlo,
+    )
 
     note(args, f"started: {args.trials} trials x {args.arrivals} arrivals, {args.mode} mode")
     try:

@@ -205,8 +205,20 @@ def run_montecarlo(
 
 
 class MonteCarloInterrupted(KeyboardInterrupt):
-    """Ctrl-C during :func:`run_montecarlo`: ``result`` is the Monte Carlo of the trials
-    finished by then (``result.trials`` of ``total``; whole chunks, dealt round-robin)."""
+    """Ctrl-C during :func:`run_montecarlo`, with the trials finished by then.
+
+    Parameters
+    ----------
+    result : MonteCarloResult
+        The Monte Carlo of the finished trials (whole chunks, dealt round-robin).
+    total : int
+        The trials asked for.
+
+    Attributes
+    ----------
+    result : MonteCarloResult
+    total : int
+    """
 
     def __init__(self, result: MonteCarloResult, total: int) -> None:
         super().__init__(f"{result.trials} of {total} trials played")

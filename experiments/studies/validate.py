@@ -57,19 +57,9 @@ from ocp.wordfree import DEFAULT_N
 from reach.dubins import solve_to_point as cf_point
 from reach.dubins import solve_to_pose as cf_pose
 
-__all__ = [
-    "BEATEN_TOL",
-    "DEFAULT_INDEPENDENT",
-    "KINDS",
-    "Case",
-    "ClosedForm",
-    "KindStats",
-    "Solve",
-    "ValidationInterrupted",
-    "ValidationReport",
-    "closed_form",
-    "run_validation",
-]
+__all__ = ["BEATEN_TOL", "DEFAULT_INDEPENDENT", "KINDS", "Case", "ClosedForm", "KindStats",
+           "Solve", "ValidationInterrupted", "ValidationReport", "closed_form",
+           "run_validation"]
 
 BEATEN_TOL = 1e-6
 """The word-seeded OCP beats the closed form when shorter by more than this, relative."""
@@ -348,30 +338,35 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
             found[case.index] = case
             bar.update(1)
     except KeyboardInterrupt:
-        bar.close()
         if not found:
             raise
-        part = _report(seed, mesh, [found[i] for i in sorted(found)], build, wall0, cpu0,
-                       workers, n_intervals, bool(n_ind), bool(n_ko))
-        raise ValidationInterrupted(part, n) from None
-    bar.close()
-    return _report(seed, mesh, [found[i] for i in range(n)], build, wall0, cpu0, workers,
-                   n_intervals, bool(n_ind), bool(n_ko))
+        raise ValidationInterrupted(_report(seed, mesh, found, build, wall0, cpu0, workers,
+                                            n_intervals, n_ind, n_ko), n) from None
+    finally:
+        bar.close()
+    return _report(seed, mesh, found, build, wall0, cpu0, workers, n_intervals, n_ind, n_ko)
 
 
 class ValidationInterrupted(KeyboardInterrupt):
-    """Ctrl-C during :func:`run_validation`: ``report`` holds the finished cases (its ``n``,
-    fewer than ``total``), a report like any other."""
+    """Ctrl-C during :func:`run_validation`, with the cases finished by then.
+
+    Attributes
+    ----------
+    report : ValidationReport
+        The report of the finished cases (its ``n``, fewer than ``total``).
+    total : int
+        The cases asked for.
+    """
 
     def __init__(self, report: ValidationReport, total: int) -> None:
         super().__init__(f"{report.n} of {total} cases finished")
-        self.report = report
-        self.total = total
+        self.report, self.total = report, total
 
 
-def _report(seed, mesh, cases, build, wall0, cpu0, workers, n_intervals, with_independent,
+def _report(seed, mesh, found, build, wall0, cpu0, workers, n_intervals, with_independent,
             with_knockout) -> ValidationReport:
-    """The report of the finished ``cases`` (all of them, or those before an interrupt)."""
+    """The report of the ``found`` cases by index (all, or those before an interrupt)."""
+    cases = [found[i] for i in sorted(found)]
     n = len(cases)
     ok = np.array([c.rel_err for c in cases if not c.failed])
     seeds = [t for c in cases for x in c.solves for t in x.seed_wall_times]

@@ -92,3 +92,43 @@ def test_unreachable_scheduler_one_line_nothing_left(tmp_path):
         f"dubins-defense: error: --scheduler tcp://127.0.0.1:{port}: "), r.stderr
     assert seconds < 10, seconds
     assert list(tmp_path.iterdir()) == []
+
+
+def test_two_axis_heatmaps_readable(tmp_path):
+    """Issue 18 item 8 (sweep heatmaps): words, not column names; ticks at the sampled
+    values; no colour bar for a constant field; no hatching legend under --no-checks; a
+    readable size. The command runs for real; the figures are then rebuilt from its output
+    (every point reused) to read their texts."""
+    r, _ = cli("nu=0.5,0.9", "omega_D=0.5,1", "--reading", "head-on", *BASE, "--out", "s",
+               cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    pngs = sorted(p.name for p in (tmp_path / "s" / "heatmaps").iterdir())
+    assert "head-on_r_D_star.png" in pngs and not any("note" in p for p in pngs)
+    with open(tmp_path / "s" / "heatmaps" / "head-on_percentage_inf.png", "rb") as fh:
+        head = fh.read(24)
+    width, height = int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
+    assert width >= 700 and height >= 550, (width, height)
+
+    from experiments.studies.sweep import SweepSpec, run_sweep
+    from paper_figures.sweep_plot import heatmap_figures
+    from reach.params import GameParams
+
+    fixed = tuple((k, v) for k, v in GameParams.paper().as_dict().items()
+                  if k not in ("nu", "omega_D"))  # as the command builds it
+    spec = SweepSpec((("nu", (0.5, 0.9)), ("omega_D", (0.5, 1.0))), fixed,
+                     readings=("head-on",), checks=False)
+    res = run_sweep(spec, tmp_path / "s", workers=1)
+    assert res.n_reused == 4 and res.n_computed == 0
+    figs = heatmap_figures(res)
+    for name, fig in figs.items():
+        ax = fig.axes[0]
+        title = ax.get_title()
+        assert "head-on reading" in title and "." not in title.split("\n")[0].split(" (")[0]
+        assert "hatched" not in title
+        assert [t.get_text() for t in ax.get_xticklabels()] == ["0.5", "0.9"]
+        assert [t.get_text() for t in ax.get_yticklabels()] == ["0.5", "1"]
+        if "at every defined point" in title:
+            assert len(fig.axes) == 1, name  # constant: no colour bar
+        else:
+            assert len(fig.axes) == 2, name
+    assert "at every defined point" in figs["head-on_p1.png"].axes[0].get_title()
