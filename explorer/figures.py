@@ -10,7 +10,14 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from bokeh.models import ColorBar, ColumnDataSource, HoverTool, LinearColorMapper, Range1d
+from bokeh.models import (
+    ColorBar,
+    ColumnDataSource,
+    HoverTool,
+    LinearColorMapper,
+    Range1d,
+    TapTool,
+)
 from bokeh.plotting import figure
 
 from explorer.scene import QuickScene, c_polygons
@@ -95,7 +102,7 @@ def engagement_figure() -> tuple[figure, dict[str, ColumnDataSource], dict[str, 
     dict of str to object
         Glyph renderers and annotations the app toggles or edits (``heat``, ``ring_labels``).
     """
-    fig = figure(frame_width=640, frame_height=640, tools="pan,wheel_zoom,reset,save,tap",
+    fig = figure(frame_width=640, frame_height=640, tools="pan,wheel_zoom,reset,save",
                  active_scroll="wheel_zoom", title="Engagement (head-on local frame)",
                  x_axis_label="x", y_axis_label="y", output_backend="canvas")
     fig.x_range = Range1d(-34.0, 34.0)
@@ -161,6 +168,9 @@ def engagement_figure() -> tuple[figure, dict[str, ColumnDataSource], dict[str, 
     fig.multi_line("x", "y", source=src["paths"], line_color="colour", line_width=3,
                    legend_label="shortest paths to the clicked point")
     fig.add_tools(HoverTool(renderers=[agents], tooltips=[("", "@label")]))
+    tap = TapTool(behavior="inspect")  # a click picks a point: it selects no glyph (which
+    fig.add_tools(tap)  # would fade the others)
+    fig.toolbar.active_tap = tap
     legend = fig.legend[0]
     fig.legend.click_policy = "hide"
     fig.legend.label_text_font_size = "9pt"
