@@ -22,6 +22,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from experiments.simulation.simulate import simulate
+from reach.dubins import path_to_point
 from reach.game import engagement_radius
 from reach.game.readings import PAPER_READINGS
 from reach.params import GameParams
@@ -160,3 +162,56 @@ def test_screenshot_is_not_blank(page):
     assert pixels.std() > 20.0, "the figure is (nearly) one colour"
     colours = np.unique(pixels.reshape(-1, 3).astype(np.uint8), axis=0)
     assert len(colours) > 50
+
+
+def test_a_click_shows_both_agents_paths_with_the_solvers_times(page):
+    set_param(page, "nu", "0.8")
+    wait_for_rd(page, "head-on", expected_rd()["head-on"])
+    canvas = page.locator(".bk-Canvas").first
+    box = canvas.bounding_box()
+    page.mouse.click(box["x"] + box["width"] * 0.7, box["y"] + box["height"] * 0.3)
+    page.locator("table.paths").wait_for(timeout=TIMEOUT_MS)
+    title = page.locator("text=Shortest Dubins paths to").first.inner_text()
+    x, y = (float(v) for v in title.split("(")[1].split(")")[0].split(","))
+    params = GameParams.paper()
+    r = engagement_radius(params, "head-on").r_D
+    rows = page.locator("table.paths tr").all_inner_texts()[1:]
+    for row, start, radius, speed in ((rows[0], (r, 0.0, 0.0), params.R_D, 1.0),
+                                      (rows[1], (r + params.rho_A, 0.0, np.pi), params.R_A,
+                                       params.nu)):
+        cells = row.split("\t")
+        best = path_to_point(start, (x, y), radius)
+        assert cells[-2].strip() == best.word
+        # the page rounds the point to 3 decimals: the time moves by at most that
+        assert float(cells[-1]) == pytest.approx(best.length / speed, abs=2e-3 / speed)
+
+
+def test_a_params_file_upload_redraws_and_a_bad_one_says_why(page, tmp_path):
+    good = tmp_path / "p.toml"
+    good.write_text("nu = 0.75\nomega_D = 0.45\n")
+    page.locator(".upload input[type=file]").set_input_files(str(good))
+    for reading, text in expected_rd(nu=0.75, omega_D=0.45).items():
+        wait_for_rd(page, reading, text)
+    bad = tmp_path / "bad.toml"
+    bad.write_text("nu = 0.75\nspeed = 2\n")
+    cli = subprocess.run([sys.executable, "-m", "experiments.cli", "analyze", "--params",
+                          str(bad)], cwd=ROOT, env=env(), capture_output=True, text=True,
+                         timeout=120)
+    page.locator(".upload input[type=file]").set_input_files(
+        {"name": "bad.toml", "mimeType": "application/toml", "buffer": bad.read_bytes()})
+    page.locator(".explorer-message .error").wait_for(timeout=TIMEOUT_MS)
+    shown = page.locator(".explorer-message .error").inner_text().strip()
+    assert shown == cli.stderr.strip().replace(str(bad), "bad.toml")
+
+
+def test_the_game_replays_the_simulators_outcomes(page):
+    for name, value in (("nu", "0.8"), ("omega_D", "0.5")):
+        set_param(page, name, value)
+    wait_for_rd(page, "head-on", expected_rd()["head-on"])
+    page.get_by_text("Game", exact=True).click()
+    page.get_by_role("button", name="Play").first.click()
+    page.locator("table.games").wait_for(timeout=60_000)
+    rows = page.locator("table.games tr").all_inner_texts()[1:]
+    sim = simulate([1.1, 0.2, -2.0], GameParams.paper(), "head-on")
+    assert [r.split("\t")[2].strip() for r in rows] == list(sim.outcomes)
+    page.get_by_text("Engagement", exact=True).click()
