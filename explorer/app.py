@@ -17,7 +17,7 @@ from __future__ import annotations
 import logging
 import time
 from concurrent.futures import ThreadPoolExecutor
-from functools import partial
+from functools import lru_cache, partial
 from io import StringIO
 
 import numpy as np
@@ -54,6 +54,10 @@ SLIDERS = {  # name: (label, start, end, step): soft ranges, typed entry goes be
 """The six parameters' sliders, in the CLI's order."""
 
 HEAT_N = 500  #: points per side of the time-field heatmap
+
+recent_scene = lru_cache(maxsize=64)(quick_scene)
+""":func:`explorer.scene.quick_scene` remembered for the last 64 parameter sets (of every
+session): sliding back to a value is redrawn at once (the results are never modified)."""
 CHAIN_N = 60  #: games on the chain plot
 DETAILS_DELAY = 150  #: ms without a change before the details are computed
 
@@ -161,7 +165,7 @@ class Explorer:
         t0 = time.perf_counter()
         try:
             with kernel_guard():
-                scene = quick_scene(params)
+                scene = recent_scene(params)
         except ResolutionError as exc:
             self.show_error(text.error_line(exc, cannot_compute=True))
             return
