@@ -22,7 +22,6 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import minimize
 from scipy.spatial import ConvexHull, QhullError, cKDTree
-from scipy.stats import qmc
 
 from reach.dubins.kernels import wrap_pi
 from reach.game.checks import DEPENDS, Check, Witness, rho_hat
@@ -238,6 +237,10 @@ def as_worded_check(params: GameParams, opts: SearchOptions) -> Check:
         configuration meets both conditions (no witness is evidence, not proof, of none).
     """
     name = "assumption1_as_worded"
+    # here, not at the top: importing scipy.stats costs about 0.6 s (it builds its
+    # distributions' docstrings), paid by every command that imports the game otherwise
+    from scipy.stats import qmc
+
     sob = qmc.Halton(2, scramble=True, seed=opts.seed)
     u = sob.random(opts.n_shapes)
     # mirror symmetry (y -> -y) halves the bearings; the head-on shape is always tried
