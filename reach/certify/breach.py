@@ -26,6 +26,7 @@ path with :func:`reach.certify.certificate.path_margin` (exact along the path):
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
@@ -42,10 +43,11 @@ from reach.certify.breach_candidates import (
     concatenate_paths,
     field_candidate,
     lattice_candidate,
+    polished_candidate,
 )
 from reach.certify.defender import DefenderModel
 from reach.certify.guaranteed import GuaranteedRegion
-from reach.dubins import DubinsTimeField, path_to_point, path_to_pose
+from reach.dubins import DubinsTimeField, defender_field, path_to_point, path_to_pose
 from reach.dubins import kernels as K
 from reach.dubins.jit import by_size, compiled
 from reach.params import GameParams
@@ -55,6 +57,8 @@ __all__ = ["BreachSearch", "breach_search", "head_on_breach"]
 
 INSIDE_SAMPLES = 8
 """Samples of a path per defender radius of length inside its turning circles."""
+
+POLISH_EVALS = 120  #: Exact certificates in the final polish under a capture radius.
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -271,31 +275,11 @@ def breach_search(
     defender = DefenderModel.from_field(xi_D, field_D)
     dfd = defender.packed()
     RA, nu = field_A.radius, field_A.speed
-    args = (xi_A[0], xi_A[1], xi_A[2], RA, nu, dfd, tc)
     phi = -math.pi + 2 * math.pi * np.arange(n_angles) / n_angles
     psi = -math.pi + 2 * math.pi * np.arange(n_headings) / n_headings
 
     def centre_pt(f):
         return (tc[0] + tc[2] * math.cos(f), tc[1] + tc[2] * math.sin(f))
-
-    families = {}
-    # point
-    s_pt = _score_points(*args, phi)
-    families["point"] = (s_pt, [(f,) for f in phi])
-    # pose
-    PH, PS = np.meshgrid(phi, psi, indexing="ij")
-    s_po = _score_poses(*args, PH.ravel().copy(), PS.ravel().copy())
-    families["pose"] = (s_po, list(zip(PH.ravel(), PS.ravel(), strict=True)))
-    # gate: every gate pose, aimed at n_aims points of the target circle
-    aims = -math.pi + 2 * math.pi * np.arange(n_aims) / n_aims
-    th_g = -math.pi + 2 * math.pi * np.arange(n_angles // 2) / (n_angles // 2)
-    C, TH, GS, AI = np.meshgrid(np.array([0, 1]), th_g, psi[::2], aims, indexing="ij")
-    s_ga = _score_gates(*args, C.ravel().astype(np.int64), TH.ravel().copy(), GS.ravel().copy(),
-                        AI.ravel().copy())
-    families["gate"] = (s_ga, list(zip(C.ravel(), TH.ravel(), GS.ravel(), AI.ravel(),
-                                       strict=True)))
-    n_cand = len(s_pt) + len(s_po) + len(s_ga)
-    n_pos = int((s_pt > 0).sum() + (s_po > 0).sum() + (s_ga > 0).sum())
 
     def build(family, prm):
         if family == "point":
@@ -307,37 +291,72 @@ def breach_search(
         a = path_to_pose(xi_A, (gx, gy, ps), RA)
         return concatenate_paths(a, path_to_point((gx, gy, ps), centre_pt(ai), RA))
 
-    def score(family, prm):  # one candidate: the compiled scalar scores, no parallel launch
-        if family == "point":
-            q = centre_pt(prm[0])
-            return float(_point_leg_score(*args[:3], 0.0, RA, nu, dfd, tc, q[0], q[1]))
-        if family == "pose":
-            q = centre_pt(prm[0])
-            v, entered, _ = _pose_score(*args, q[0], q[1], prm[1])
-            return float(v) if entered else -1e300
-        return float(_gate_score(*args, int(prm[0]), prm[1], prm[2], prm[3]))
-
     by_family = {}
-    for name, (sc, prms) in families.items():
-        best = None
-        for i in np.argsort(-sc, kind="stable")[:n_refine]:
-            if sc[i] <= -1e299:
-                continue
-            prm = tuple(float(v) for v in prms[i])
-            if name == "gate":
-                c = prm[0]
-                res = minimize(lambda z, c=c: -score("gate", (c, *z)), prm[1:],
-                               method="Nelder-Mead", options={"xatol": 1e-10, "fatol": 1e-13})
-                prm = (c, *res.x)
-            else:
-                res = minimize(lambda z, name=name: -score(name, tuple(z)), prm,
-                               method="Nelder-Mead", options={"xatol": 1e-10, "fatol": 1e-13})
-                prm = tuple(res.x)
-            cand = certified_candidate(name, prm, build(name, prm), tc, nu, field_D, xi_D)
-            if cand is not None and (best is None or cand.value > best.value):
-                best = cand
-        if best is not None:
-            by_family[name] = best
+    n_cand = n_pos = 0
+    # With a capture radius the scores are also taken for point capture and its refined
+    # paths certified under eps: they are good seeds (a breach path that keeps off the
+    # defender's turning circles loses about eps / v_D of margin), while the eps-aware
+    # scores are sampled inside the circles (module lattice), where they overestimate.
+    packings = [dfd]
+    if defender.capture_radius > 0.0:
+        packings.append(dataclasses.replace(defender, capture_radius=0.0).packed())
+    for dfd in packings:
+        args = (xi_A[0], xi_A[1], xi_A[2], RA, nu, dfd, tc)
+        families = {}
+        # point
+        s_pt = _score_points(*args, phi)
+        families["point"] = (s_pt, [(f,) for f in phi])
+        # pose
+        PH, PS = np.meshgrid(phi, psi, indexing="ij")
+        s_po = _score_poses(*args, PH.ravel().copy(), PS.ravel().copy())
+        families["pose"] = (s_po, list(zip(PH.ravel(), PS.ravel(), strict=True)))
+        # gate: every gate pose, aimed at n_aims points of the target circle
+        aims = -math.pi + 2 * math.pi * np.arange(n_aims) / n_aims
+        th_g = -math.pi + 2 * math.pi * np.arange(n_angles // 2) / (n_angles // 2)
+        C, TH, GS, AI = np.meshgrid(np.array([0, 1]), th_g, psi[::2], aims, indexing="ij")
+        s_ga = _score_gates(*args, C.ravel().astype(np.int64), TH.ravel().copy(), GS.ravel().copy(),
+                            AI.ravel().copy())
+        families["gate"] = (s_ga, list(zip(C.ravel(), TH.ravel(), GS.ravel(), AI.ravel(),
+                                           strict=True)))
+        if dfd is packings[0]:
+            n_cand = len(s_pt) + len(s_po) + len(s_ga)
+            n_pos = int((s_pt > 0).sum() + (s_po > 0).sum() + (s_ga > 0).sum())
+
+        def score(family, prm, args=args, dfd=dfd):  # one candidate: the compiled scalar
+            # scores, no parallel launch
+            if family == "point":
+                q = centre_pt(prm[0])
+                return float(_point_leg_score(*args[:3], 0.0, RA, nu, dfd, tc, q[0], q[1]))
+            if family == "pose":
+                q = centre_pt(prm[0])
+                v, entered, _ = _pose_score(*args, q[0], q[1], prm[1])
+                return float(v) if entered else -1e300
+            return float(_gate_score(*args, int(prm[0]), prm[1], prm[2], prm[3]))
+
+        for name, (sc, prms) in families.items():
+            best = None
+            for i in np.argsort(-sc, kind="stable")[:n_refine]:
+                if sc[i] <= -1e299:
+                    continue
+                prm = tuple(float(v) for v in prms[i])
+                if name == "gate":
+                    c = prm[0]
+                    res = minimize(lambda z, c=c: -score("gate", (c, *z)), prm[1:],
+                                   method="Nelder-Mead", options={"xatol": 1e-10, "fatol": 1e-13})
+                    prm = (c, *res.x)
+                else:
+                    res = minimize(lambda z, name=name: -score(name, tuple(z)), prm,
+                                   method="Nelder-Mead", options={"xatol": 1e-10, "fatol": 1e-13})
+                    prm = tuple(res.x)
+                cand = certified_candidate(name, prm, build(name, prm), tc, nu, field_D, xi_D)
+                if cand is not None and (best is None or cand.value > best.value):
+                    best = cand
+            if best is not None and (name not in by_family or best.value > by_family[name].value):
+                by_family[name] = best
+    if defender.capture_radius > 0.0 and by_family:
+        # polish the best family's candidate on its exact certificate under eps
+        name, cand = max(by_family.items(), key=lambda kv: kv[1].value)
+        by_family[name] = polished_candidate(cand, build, tc, nu, field_D, xi_D, POLISH_EVALS)
     if lattice is not None:
         best = lattice_candidate(lattice, tc, nu, field_D, xi_D, n_refine)
         if best is not None:
@@ -377,5 +396,4 @@ def head_on_breach(params: GameParams, r: float, lattice: GuaranteedRegion | Non
     """
     e = head_on(params, r)
     return breach_search(e.xi_A_local, e.xi_D_local, DubinsTimeField(params.nu, params.omega_A),
-                         DubinsTimeField(1.0, params.omega_D), (0.0, 0.0), params.r_T,
-                         lattice=lattice, **kw)
+                         defender_field(params), (0.0, 0.0), params.r_T, lattice=lattice, **kw)

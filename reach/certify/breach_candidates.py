@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import minimize_scalar
+from scipy.optimize import minimize, minimize_scalar
 
 from reach.certify.certificate import Margin, path_margin
 from reach.certify.guaranteed import GuaranteedRegion
@@ -29,6 +29,7 @@ __all__ = [
     "concatenate_paths",
     "field_candidate",
     "lattice_candidate",
+    "polished_candidate",
     "truncate_at_disk",
 ]
 
@@ -276,3 +277,39 @@ def field_candidate(region: GuaranteedRegion, target, speed_A, field_D, xi_D, ph
         if cand is not None and (best is None or cand.value > best.value):
             best = cand
     return best
+
+
+def polished_candidate(cand: BreachCandidate, build, target, speed_A, field_D, xi_D,
+                       max_evals: int) -> BreachCandidate:
+    """``cand`` refined by Nelder-Mead on its exact certificate (a gate keeps its circle).
+
+    Parameters
+    ----------
+    cand : BreachCandidate
+        A certified candidate of the ``point``, ``pose`` or ``gate`` family.
+    build : callable
+        ``build(family, parameters) -> DubinsPath``, the family's path.
+    target, speed_A, field_D, xi_D
+        As :func:`certified_candidate`.
+    max_evals : int
+        Certificates evaluated at most.
+
+    Returns
+    -------
+    BreachCandidate
+        The better of ``cand`` and the polished candidate (margin in time).
+    """
+    name = cand.family
+    fixed = cand.parameters[:1] if name == "gate" else ()
+
+    def neg(z):
+        prm = (*fixed, *z)
+        c = certified_candidate(name, prm, build(name, prm), target, speed_A, field_D, xi_D)
+        return math.inf if c is None else -c.value
+
+    res = minimize(neg, cand.parameters[len(fixed):], method="Nelder-Mead",
+                   options={"xatol": 1e-9, "fatol": 1e-12, "maxfev": int(max_evals)})
+    if not -res.fun > cand.value:
+        return cand
+    prm = (*fixed, *res.x)
+    return certified_candidate(name, prm, build(name, prm), target, speed_A, field_D, xi_D)

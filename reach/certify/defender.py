@@ -34,6 +34,8 @@ class DefenderModel:
         Minimum turning radius R_D (length).
     speed : float
         Speed v_D (length / time).
+    capture_radius : float
+        Capture radius eps (length); 0 for point capture.
     """
 
     x: float
@@ -41,12 +43,15 @@ class DefenderModel:
     heading: float
     radius: float
     speed: float
+    capture_radius: float = 0.0
 
     @classmethod
     def from_field(cls, xi_D: ArrayLike, field_D: DubinsTimeField) -> DefenderModel:
-        """The defender at ``xi_D`` (x, y, heading) with the radius and speed of ``field_D``."""
+        """The defender at ``xi_D`` (x, y, heading) with the radius, speed and capture radius
+        (0 when it has none: point capture) of ``field_D``."""
         x, y, p = (float(v) for v in xi_D)
-        return cls(x=x, y=y, heading=p, radius=float(field_D.radius), speed=float(field_D.speed))
+        return cls(x=x, y=y, heading=p, radius=float(field_D.radius), speed=float(field_D.speed),
+                   capture_radius=float(getattr(field_D, "capture_radius", 0.0)))
 
     @property
     def xi(self) -> tuple[float, float, float]:
@@ -92,7 +97,7 @@ class DefenderModel:
 
     def packed(self) -> NDArray[np.float64]:
         """The kernels' array ``dfd`` = [x, y, heading, R_D, v_D, c_Lx, c_Ly, c_Rx, c_Ry,
-        cos heading, sin heading]."""
+        cos heading, sin heading, eps]."""
         s, c = math.sin(self.heading), math.cos(self.heading)
         return np.array([self.x, self.y, self.heading, self.radius, self.speed,
-                         *self.left_centre, *self.right_centre, c, s])
+                         *self.left_centre, *self.right_centre, c, s, self.capture_radius])

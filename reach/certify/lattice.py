@@ -24,8 +24,16 @@ at one of
   bound between samples (reported paths are re-certified by
   :func:`reach.certify.certificate.path_margin`).
 
+With a capture radius eps > 0 (``dfd[11]``), t_D is the time to come within eps
+(:func:`reach.dubins.disk_length`) and the same events hold with the circles of radius
+R_D + eps about the turning centres: outside them t_D,eps = t_D - eps / v_D (fact 3 of
+:mod:`reach.dubins.disk`), so the margin decreases there as before; t_D,eps is continuous
+across them; inside them it has no bound like pi R_D / v_D (it is 0 near x_D): an inside sample is
+skipped only where the straight-line bound (|x - x_D| - eps) / v_D already exceeds the
+running minimum. At eps = 0 every kernel runs the point-capture code as before.
+
 The defender is the packed array ``dfd`` = [x_D, y_D, psi_D, R_D, v_D, c_Lx, c_Ly, c_Rx,
-c_Ry, cos psi_D, sin psi_D] of :meth:`reach.certify.defender.DefenderModel.packed`; a gate
+c_Ry, cos psi_D, sin psi_D, eps] of :meth:`reach.certify.defender.DefenderModel.packed`; a gate
 pose on turning circle c (0 left, 1 right) sits at angle theta on it, pushed out by
 :data:`GATE_OFFSET` R_D. Segments are (kind, length) with kind +1 L, -1 R, 0 S, integrated
 by :func:`reach.dubins.kernels.advance`.
@@ -45,6 +53,7 @@ import numba as nb
 import numpy as np
 
 from reach.dubins import kernels as K
+from reach.dubins.disk import disk_length
 from reach.dubins.jit import by_size, compiled
 
 GATE_OFFSET = 1e-9
@@ -54,19 +63,35 @@ the lower limit of its jump)."""
 
 @compiled
 def t_D(dfd, px, py):
-    """The defender's free-heading minimum time to (px, py)."""
+    """The defender's free-heading minimum time to (px, py) (to within eps of it when the
+    capture radius dfd[11] is > 0)."""
+    if dfd[11] > 0.0:
+        return disk_length(dfd[0], dfd[1], dfd[2], dfd[3], dfd[11], px, py)[0] / dfd[4]
     return K.point_length(dfd[0], dfd[1], dfd[2], dfd[3], px, py)[0] / dfd[4]
 
 
 @compiled
 def inside(dfd, px, py):
-    """1 / 2 when (px, py) is strictly inside the defender's left / right turning circle."""
-    R2 = dfd[3] * dfd[3]
+    """1 / 2 when (px, py) is strictly inside the defender's left / right turning circle
+    (of radius R_D + eps with a capture radius eps)."""
+    R2 = (dfd[3] + dfd[11]) ** 2 if dfd[11] > 0.0 else dfd[3] * dfd[3]
     if (px - dfd[5]) ** 2 + (py - dfd[6]) ** 2 < R2:
         return 1
     if (px - dfd[7]) ** 2 + (py - dfd[8]) ** 2 < R2:
         return 2
     return 0
+
+
+@compiled
+def deep_inside_bound(dfd, px, py):
+    """pi R_D / v_D where the closed eps-disk about (px, py) lies inside one open turning
+    circle (every point of it has t_D > pi R_D / v_D there), else 0: a lower bound of
+    t_D,eps."""
+    R = dfd[3] - dfd[11]
+    if R > 0.0 and min((px - dfd[5]) ** 2 + (py - dfd[6]) ** 2,
+                       (px - dfd[7]) ** 2 + (py - dfd[8]) ** 2) < R * R:
+        return math.pi * dfd[3] / dfd[4]
+    return 0.0
 
 
 @compiled
@@ -148,6 +173,9 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
     RD = dfd[3]
     vD = dfd[4]
     t_in = math.pi * RD / vD
+    eps_D = dfd[11]
+    if eps_D > 0.0:  # capture radius: the circles where t_D,eps = t_D - eps / v_D ends
+        RD = RD + eps_D
     L = l1 + l2 + l3
     hits = np.empty(12)
     nh = 0
@@ -185,9 +213,14 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
                 return lower, v
     for q in range(1, n):
         sv = L * q / n
-        if t_in - (t0 + sv / nu) >= lower:
+        if eps_D == 0.0 and t_in - (t0 + sv / nu) >= lower:
             continue
         px, py, _ = point3(x, y, psi, R, k1, l1, k2, l2, k3, l3, sv)
+        # with a capture radius: the straight-line bound (|x - x_D| - eps) / v_D, or pi R_D /
+        # v_D where the whole eps-disk lies inside one turning circle
+        if eps_D > 0.0 and max(deep_inside_bound(dfd, px, py), (math.hypot(
+                px - dfd[0], py - dfd[1]) - eps_D) / vD) - (t0 + sv / nu) >= lower:
+            continue
         if inside(dfd, px, py) != 0:
             v = t_D(dfd, px, py) - (t0 + sv / nu)
             if v < lower:

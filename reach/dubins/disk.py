@@ -34,7 +34,7 @@ t_eps(P) = min { T : |x(T) - P| <= eps } over Dubins paths. Facts used (proofs):
    is an upper bound that the brute-force tests (tests/reach/test_disk.py) hold equal to a
    fine phi grid and to the OCP with a terminal disk constraint. Measured: with as few as 8
    samples the result was never above a 20,000-angle brute force on 1,305 points near the
-   circles (eps from 0.02 to 1.5 radii); ``SAMPLES`` = 64 keeps a factor 8 of margin.
+   circles (eps from 0.02 to 1.5 radii); ``SAMPLES`` = 32 keeps a factor 4 of margin.
 """
 
 from __future__ import annotations
@@ -45,16 +45,81 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from reach.dubins import kernels as K
+from reach.dubins.jit import compiled
 from reach.dubins.shortest import solve_to_point
 from reach.dubins.time_field import DubinsTimeField
 from reach.params import GameParams, check_nonnegative_finite, check_positive_finite
 
-__all__ = ["DiskSolution", "DiskTimeField", "arrival_states", "defender_field", "solve_to_disk"]
+__all__ = ["DiskSolution", "DiskTimeField", "arrival_states", "defender_field", "disk_length",
+           "solve_to_disk"]
 
-SAMPLES = 64  #: phi samples on the eps-circle for a point near the turning circles (see below)
+SAMPLES = 32  #: phi samples on the eps-circle for a point near the turning circles (see below)
 GOLDEN_STEPS = 40  #: golden-section steps per bracket (width 2 * 2 pi / SAMPLES * 0.618^40)
 CHUNK = 2048  #: near points sampled at once (memory: CHUNK * SAMPLES evaluations)
 _GR = (math.sqrt(5.0) - 1.0) / 2.0
+
+
+@compiled
+def disk_length(x0: float, y0: float, psi0: float, radius: float, eps: float, px: float,
+                py: float) -> tuple[float, float]:
+    """Compiled scalar twin of :func:`solve_to_disk`: (length, arrival heading), global
+    frame, for :meth:`DiskTimeField.at_point` and the kernels of :mod:`reach.certify.lattice`
+    (the same facts and candidates)."""
+    lx, ly = K.to_local(x0, y0, psi0, px, py, radius)
+    e = eps / radius
+    if lx * lx + ly * ly <= e * e:
+        return 0.0, K.wrap_pi(psi0)
+    L0, _, _, _, h0 = K.point_word(lx, ly)
+    if min(lx * lx + (ly - 1.0) ** 2, lx * lx + (ly + 1.0) ** 2) > (1.0 + e) ** 2:
+        return (L0 - e) * radius, K.wrap_pi(h0 + psi0)
+    best, bh = math.inf, 0.0
+    for sg in (1.0, -1.0):  # the left circle, and the right one by the mirror y -> -y
+        y = sg * ly
+        La, _, sa, ha = K.ls(lx, y)  # (a) LS truncated by e
+        if sa >= e and La - e < best:
+            best, bh = La - e, sg * ha
+        qy = y - 1.0  # (b) the first entry of the arc into the disk
+        rho = math.sqrt(lx * lx + qy * qy)
+        if rho > 0.0:
+            k = (1.0 + rho * rho - e * e) / (2.0 * rho)
+            if k <= 1.0:
+                th = K.mod2pi(0.5 * math.pi + math.atan2(qy, lx) - math.acos(max(k, -1.0)))
+                if th < best:
+                    best, bh = th, sg * th
+    f = np.empty(SAMPLES)  # (c) sampled, each discrete local minimum refined
+    dphi = 2.0 * math.pi / SAMPLES
+    for i in range(SAMPLES):
+        f[i] = K.point_word(lx + e * math.cos(i * dphi), ly + e * math.sin(i * dphi))[0]
+    ib = -1
+    for i in range(SAMPLES):
+        if f[i] < best:
+            best, ib = f[i], i
+    tb = ib * dphi
+    for i in range(SAMPLES):
+        lo, hi = f[(i - 1) % SAMPLES], f[(i + 1) % SAMPLES]
+        if not (f[i] <= lo and f[i] < hi and f[i] < math.inf):
+            continue
+        a, b = (i - 1) * dphi, (i + 1) * dphi
+        c, d = b - _GR * (b - a), a + _GR * (b - a)
+        fc = K.point_word(lx + e * math.cos(c), ly + e * math.sin(c))[0]
+        fd = K.point_word(lx + e * math.cos(d), ly + e * math.sin(d))[0]
+        for _ in range(GOLDEN_STEPS):
+            if fc < fd:
+                b, d, fd = d, c, fc
+                c = b - _GR * (b - a)
+                fc = K.point_word(lx + e * math.cos(c), ly + e * math.sin(c))[0]
+            else:
+                a, c, fc = c, d, fd
+                d = a + _GR * (b - a)
+                fd = K.point_word(lx + e * math.cos(d), ly + e * math.sin(d))[0]
+        if fc < best:
+            best, ib, tb = fc, i, c
+        if fd < best:
+            best, ib, tb = fd, i, d
+    if ib >= 0:  # a sampled point won: its heading
+        bh = K.point_word(lx + e * math.cos(tb), ly + e * math.sin(tb))[4]
+    return best * radius, K.wrap_pi(bh + psi0)
 
 
 @dataclass(frozen=True)
@@ -265,9 +330,10 @@ class DiskTimeField:
     def at_point(
         self, start: tuple[float, float, float], x: float, y: float
     ) -> tuple[float, float]:
-        """(time, arrival heading) to within eps of the one point (x, y)."""
-        t, h = self(np.asarray(start, float), np.array([x, y], float))
-        return float(t), float(h)
+        """(time, arrival heading) to within eps of the one point (x, y) (compiled)."""
+        L, h = disk_length(float(start[0]), float(start[1]), float(start[2]), self.radius,
+                           self.capture_radius, float(x), float(y))
+        return L / self.speed, h
 
     def to_pose(self, start: ArrayLike, goals: ArrayLike) -> NDArray[np.float64]:
         """Not defined for a capture disk: raises ``TypeError``."""
