@@ -155,13 +155,13 @@ class Explorer:
 
     def redraw(self) -> None:
         """Validate, redraw C and the readings (timed), then queue the details."""
-        self.generation += 1
-        gen = self.generation
         try:
             params = GameParams(**self.values())
-        except ValueError as exc:
+        except ValueError as exc:  # the picture, and details on their way to it, stay
             self.show_error(text.error_line(exc))
             return
+        self.generation += 1
+        gen = self.generation
         t0 = time.perf_counter()
         try:
             with kernel_guard():

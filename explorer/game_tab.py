@@ -25,7 +25,7 @@ __all__ = ["FRAMES", "PAPER_ARRIVALS", "GameTab", "arrival_angles", "motion"]
 LOG = logging.getLogger("explorer")
 
 PAPER_ARRIVALS = "1.1 0.2 -2"  #: the paper's three-intruder example (rad), as ``simulate``
-FRAMES = 400  #: animation frames over the whole sequence
+FRAMES = 300  #: animation frames over the whole sequence (shown every 100 ms)
 
 
 def arrival_angles(typed: str, n: int, seed: int) -> np.ndarray:
@@ -109,7 +109,7 @@ class GameTab:
                                      width=150)
         self.seed = pn.widgets.IntInput(name="seed", value=0, width=100)
         self.run = pn.widgets.Button(name="Play", button_type="primary", width=100)
-        self.player = pn.widgets.Player(start=0, end=FRAMES - 1, value=0, interval=60,
+        self.player = pn.widgets.Player(start=0, end=FRAMES - 1, value=0, interval=100,
                                         loop_policy="once", width=560, show_value=False,
                                         css_classes=["player"])
         self.status = pn.pane.HTML("", width=700)

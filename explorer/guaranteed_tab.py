@@ -44,7 +44,8 @@ class OnDemand:
         self.cancel_button = pn.widgets.Button(name="Cancel G", button_type="danger",
                                                width=135, disabled=True)
         self.progress = pn.indicators.Progress(active=False, value=0, max=100, width=280,
-                                               visible=False, bar_color="success")
+                                               bar_color="success")  # always shown: a
+        # layout that does not move under a click
         self.status = pn.pane.HTML("", width=280, css_classes=["on-demand-status"])
         self.process = None
         self.conn = None
@@ -119,7 +120,7 @@ class OnDemand:
         child.close()
         self.generation = ex.generation
         self.started = time.perf_counter()
-        self.progress.param.update(visible=True, active=True, value=-1)
+        self.progress.param.update(active=True, value=-1)
         self.cancel_button.disabled = False
         self.g_button.disabled = True
         self.say("computing G (tens of seconds)&hellip;")
@@ -165,7 +166,7 @@ class OnDemand:
         if self.conn is not None:
             self.conn.close()
         self.process = self.conn = None
-        self.progress.param.update(visible=False, active=False, value=0)
+        self.progress.param.update(active=False, value=0)
         self.cancel_button.disabled = True
         self.g_button.disabled = False
 

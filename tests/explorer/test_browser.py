@@ -214,4 +214,29 @@ def test_the_game_replays_the_simulators_outcomes(page):
     rows = page.locator("table.games tr").all_inner_texts()[1:]
     sim = simulate([1.1, 0.2, -2.0], GameParams.paper(), "head-on")
     assert [r.split("\t")[2].strip() for r in rows] == list(sim.outcomes)
+    page.locator(".player button.pause").first.click()  # the page stays quiet for the rest
     page.get_by_text("Engagement", exact=True).click()
+
+
+def test_g_runs_off_the_page_and_can_be_cancelled(page):
+    def status() -> str:
+        return " ".join(page.locator(".on-demand-status span").all_inner_texts())
+
+    def wait_status(check, what: str) -> None:
+        deadline = time.monotonic() + 20
+        while not check(status()):
+            assert time.monotonic() < deadline, f"waiting for {what}; status {status()!r}"
+            time.sleep(0.1)
+
+    page.get_by_role("button", name="Compute G").click()
+    wait_status(lambda s: "computing G" in s, "G to start")
+    set_param(page, "nu", "0.79")  # the page answers while G runs
+    wait_for_rd(page, "head-on", expected_rd(nu=0.79)["head-on"])
+    wait_status(lambda s: "cancelled" in s, "the change to cancel G (it was for the old nu)")
+    page.get_by_role("button", name="Compute G").click()
+    wait_status(lambda s: "computing G" in s, "G to start again")
+    cancel = page.get_by_role("button", name="Cancel G")
+    cancel.wait_for(state="visible")
+    cancel.click()
+    wait_status(lambda s: s == "G cancelled.", "the cancel button")
+    set_param(page, "nu", "0.8")
