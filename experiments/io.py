@@ -173,6 +173,7 @@ def run_jobs(fn: Callable[[J], R], jobs: Sequence[J], workers: int) -> Iterator[
         for i, job in enumerate(jobs):
             yield i, fn(job)
         return
+    before = {c.pid for c in multiprocessing.active_children()}
     pool = process_pool(workers)
     futures = {}
     try:
@@ -184,7 +185,8 @@ def run_jobs(fn: Callable[[J], R], jobs: Sequence[J], workers: int) -> Iterator[
         for fut in futures:
             fut.cancel()
         pool.shutdown(wait=False, cancel_futures=True)
-        stop_workers()
+        # this pool's workers only (started during the submits), not other children
+        stop_workers([c for c in multiprocessing.active_children() if c.pid not in before])
         raise
     pool.shutdown(wait=True)
 
@@ -205,14 +207,15 @@ class _sigint_ignored:
             signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
 
 
-def stop_workers(timeout: float = 2.0) -> int:
-    """End every worker process this process started and that still runs.
-
-    The processes are :func:`multiprocessing.active_children`: each is sent SIGTERM, given
-    ``timeout`` seconds in all, then killed.
+def stop_workers(processes: Sequence | None = None, timeout: float = 2.0) -> int:
+    """End worker processes: each is sent SIGTERM, given ``timeout`` seconds in all, then
+    killed.
 
     Parameters
     ----------
+    processes : sequence of multiprocessing.Process, optional
+        The processes to end (default: every one this process started that still runs,
+        :func:`multiprocessing.active_children`).
     timeout : float
         Seconds to wait for them to end after SIGTERM (s).
 
@@ -221,7 +224,8 @@ def stop_workers(timeout: float = 2.0) -> int:
     int
         How many were running.
     """
-    children = multiprocessing.active_children()
+    children = (multiprocessing.active_children() if processes is None
+                else [c for c in processes if c.is_alive()])
     for c in children:
         c.terminate()
     for c in children:

@@ -71,3 +71,19 @@ def test_disabled_progress_bar_prints_nothing(capsys):
         bar.update(1)
     bar.close()
     assert capsys.readouterr() == ("", "")
+
+
+def test_run_jobs_closed_early_ends_its_workers():
+    """Stopping the iteration (as Ctrl-C does) cancels the rest and ends the pool's workers
+    at once instead of waiting for the running jobs (sleeps of 30 s here)."""
+    import multiprocessing
+    import time
+
+    t0 = time.monotonic()
+    gen = run_jobs(time.sleep, [0.0, 30.0, 30.0, 30.0], 2)
+    next(gen)
+    gen.close()
+    while multiprocessing.active_children():
+        assert time.monotonic() - t0 < 20, multiprocessing.active_children()
+        time.sleep(0.05)
+    assert time.monotonic() - t0 < 20
