@@ -21,6 +21,7 @@ from matplotlib.figure import Figure
 from matplotlib.legend_handler import HandlerTuple
 from matplotlib.patches import Circle, PathPatch, Wedge
 from matplotlib.path import Path as MplPath
+from matplotlib.ticker import StrMethodFormatter
 
 from paper_figures import style as S
 from paper_figures.canvas import new_figure
@@ -329,11 +330,13 @@ def simulation_figure(sim) -> Figure:
 # ------------------------------------------------------------------------------ Monte Carlo
 
 
-def draw_montecarlo(ax, mc, *, legend: bool = True, title: bool = True, max_trials: int = 500):
+def draw_montecarlo(ax, mc, *, legend: bool = True, title: bool = True, max_trials: int = 500,
+                    log_n: bool = False, band: bool = False):
     """Capture percentage vs number of arrivals of a :class:`MonteCarloResult`.
 
     Grey: each trial (up to ``max_trials``); magenta: empirical mean; cyan: theory
-    percentage(n); dashed: percentage(inf).
+    percentage(n); dashed: percentage(inf). ``log_n``: a logarithmic n axis (the first
+    games, where the curves move, get room); ``band``: the mean +- 2 standard errors.
     """
     pct = np.asarray(mc.percentage)
     trials, n_arr = pct.shape
@@ -341,12 +344,20 @@ def draw_montecarlo(ax, mc, *, legend: bool = True, title: bool = True, max_tria
     segs = [np.column_stack([n, row]) for row in pct[:max_trials]]
     ax.add_collection(LineCollection(segs, colors=S.MC_TRIAL, lw=0.35, alpha=0.6, zorder=1,
                                      label=f"trials ({trials})"))
+    if band:
+        se = np.asarray(mc.stderr)
+        ax.fill_between(n, mc.empirical_mean - 2 * se, mc.empirical_mean + 2 * se,
+                        color=S.MC_MEAN, alpha=0.25, lw=0, zorder=2,
+                        label="mean $\\pm$ 2 standard errors")
     ax.plot(n, mc.empirical_mean, color=S.MC_MEAN, lw=1.3, zorder=3, label="empirical mean")
     ax.plot(n, mc.theory, color=S.MC_THEORY, lw=1.1, ls=(0, (4, 1.5)), zorder=4,
             label="theory percentage($n$)")
     ax.axhline(mc.percentage_inf, color="k", lw=0.8, ls="--", zorder=2,
                label=f"percentage($\\infty$) = {mc.percentage_inf:.2f} %")
-    ax.set_xlim(1, n_arr)
+    if log_n and n_arr > 1:
+        ax.set_xscale("log")
+        ax.xaxis.set_major_formatter(StrMethodFormatter("{x:g}"))  # 1, 10, 100, not 10^k
+    ax.set_xlim(1, max(n_arr, 2))
     ax.set_ylim(-3, 103)
     ax.set_xlabel("number of arrivals $n$")
     ax.set_ylabel("capture percentage (%)")
@@ -362,8 +373,13 @@ def draw_montecarlo(ax, mc, *, legend: bool = True, title: bool = True, max_tria
 
 
 def montecarlo_figure(mc) -> Figure:
-    """One column figure of a :class:`MonteCarloResult` (:func:`draw_montecarlo`)."""
-    fig = new_figure(figsize=(S.SINGLE, 2.5))
-    draw_montecarlo(fig.subplots(), mc)
+    """One column figure of a :class:`MonteCarloResult` (:func:`draw_montecarlo`): a
+    logarithmic n axis, the mean's 2-standard-error band, and the run's inputs below."""
+    fig = new_figure(figsize=(S.SINGLE, 3.0), layout="constrained")
+    draw_montecarlo(fig.subplots(), mc, log_n=True, band=True)
+    p = mc.params
+    fig.supxlabel(f"{mc.trials} trials x {mc.arrivals} arrivals, seed {mc.seed}; $r_T$={p.r_T:g}, "
+                  f"$\\rho_T$={p.rho_T:g}, $\\rho_A$={p.rho_A:g}, $\\nu$={p.nu:g}, "
+                  f"$\\omega_A$={p.omega_A:g}, $\\omega_D$={p.omega_D:g}", fontsize=6)
     return fig
 

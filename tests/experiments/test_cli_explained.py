@@ -60,3 +60,29 @@ def test_montecarlo_zero_variance_z_is_exact_not_nan():
     row1 = next(x for x in r.stdout.splitlines() if x.split()[:1] == ["1"])
     assert row1.split()[-1] == "exact", row1
     assert "z exact: " in r.stdout
+
+
+def test_montecarlo_plot_shows_the_early_games_band_and_inputs(tmp_path):
+    """Issue 18 item 8 (montecarlo --plot): the command writes the figure; drawn again from
+    the same run (chain mode, seeded), it has a logarithmic n axis (the informative n < 25
+    gets room), the mean's 2-standard-error band, and the run's inputs."""
+    r = subprocess.run([sys.executable, "-m", "experiments.cli", "montecarlo", "--mode",
+                        "chain", "--trials", "30", "--arrivals", "100", "--plot",
+                        str(tmp_path / "mc.png"), "--quiet"], capture_output=True, text=True,
+                       timeout=300, cwd=ROOT,
+                       env={**os.environ, "PYTHONPATH": str(ROOT), "PYTHONWARNINGS": "ignore"})
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "mc.png").stat().st_size > 10_000
+
+    from matplotlib.collections import PolyCollection
+
+    from experiments.simulation.montecarlo import run_montecarlo
+    from paper_figures.plots import montecarlo_figure
+
+    fig = montecarlo_figure(run_montecarlo(trials=30, arrivals=100, mode="chain"))
+    ax = fig.axes[0]
+    assert ax.get_xscale() == "log"
+    bands = [c for c in ax.collections if isinstance(c, PolyCollection)]
+    assert len(bands) == 1 and "standard error" in bands[0].get_label()
+    assert "30 trials x 100 arrivals, seed 0" in fig.get_supxlabel()
+    assert r"\nu$=0.8" in fig.get_supxlabel()
