@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator
 
 from paper_figures.canvas import new_figure
 
@@ -71,7 +72,12 @@ def validation_figure(report: Any) -> Figure:
     ax2.axvline(math.log10(ERROR_TARGET), color="r", lw=0.8, label="1e-5 target")
     ax2.set_xlabel("log10 relative error |t_ocp - t_closed| / t_closed")
     ax2.set_ylabel("solves")
-    ax2.set_title(f"error distribution ({len(errs)} solves)")
+    ax2.yaxis.set_major_locator(MaxNLocator(integer=True))  # counts: whole numbers
+    cases = _get(report, "cases")
+    twice = sum(len(_get(c, "solves")) == 2 for c in cases)
+    why = (f"; {twice} of them solved twice, once per agent" if twice else "")
+    ax2.set_title(f"error distribution: {len(errs)} converged solves of {len(solves)}\n"
+                  f"({len(cases)} cases{why})", fontsize=10)
     ax2.legend(fontsize=8)
     fig.tight_layout()  # once, now: the axes stay where they are when the figure is saved
     return fig

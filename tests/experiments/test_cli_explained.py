@@ -86,3 +86,30 @@ def test_montecarlo_plot_shows_the_early_games_band_and_inputs(tmp_path):
     assert len(bands) == 1 and "standard error" in bands[0].get_label()
     assert "30 trials x 100 arrivals, seed 0" in fig.get_supxlabel()
     assert r"\nu$=0.8" in fig.get_supxlabel()
+
+
+def test_validate_figure_explains_its_counts(tmp_path):
+    """Issue 18 item 8 (validate figure): the title says why there are more solves than
+    cases, and the count axis has whole-number ticks. The command runs for real (its JSON is
+    drawn again to read the figure's texts)."""
+    import json
+
+    r = subprocess.run([sys.executable, "-m", "experiments.cli", "validate", "--n", "14",
+                        "--independent", "0", "--workers", "1", "--json", "--out",
+                        str(tmp_path), "--quiet"], capture_output=True, text=True,
+                       timeout=600, cwd=ROOT,
+                       env={**os.environ, "PYTHONPATH": str(ROOT), "PYTHONWARNINGS": "ignore"})
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "validation.png").is_file()
+    report = json.loads(r.stdout)
+
+    from paper_figures.validate_plot import validation_figure
+
+    ax = validation_figure(report).axes[1]
+    n_solves = sum(len(c["solves"]) for c in report["cases"])
+    twice = n_solves - 14
+    assert twice > 0  # the dominance-boundary cases: one solve per agent
+    assert f"of {n_solves}" in ax.get_title()
+    assert f"14 cases; {twice} of them solved twice, once per agent" in ax.get_title()
+    ticks = [t for t in ax.get_yticks() if ax.get_ylim()[0] <= t <= ax.get_ylim()[1]]
+    assert all(float(t).is_integer() for t in ticks), ticks
