@@ -87,7 +87,9 @@ def test_validation_figure(make, tmp_path):
     ax1, ax2 = fig.axes
     # one scatter per kind, of its converged solves
     assert [len(c.get_offsets()) for c in ax1.collections] == [2, 1, 2]
-    assert ax2.get_title() == "error distribution (5 solves)"
+    # the title counts the converged solves and says why there are more solves than cases
+    assert ax2.get_title() == ("error distribution: 5 converged solves of 6\n"
+                               "(5 cases; 1 of them solved twice, once per agent)")
     assert sum(p.get_height() for p in ax2.patches) == 5
     path = tmp_path / "validation.png"
     fig.savefig(path, dpi=VALIDATION_DPI)
