@@ -3,8 +3,8 @@
 Reads an :class:`experiments.studies.guaranteed.GuaranteedReport`; recomputes nothing; the
 caller saves the Figure. Head-on local frame: the target disk at the origin, the defender at
 (r, 0) heading +x, the intruder at (r + rho_A, 0) heading -x. Drawn: C's boundary (black)
-and its fill, G (green fill, dark green boundary), the target disk, the defender's turning
-circles, both agents, and the best breach path with the point where its certificate margin
+and its fill, G (light blue fill, dark blue boundary), the target disk (green), the
+defender's turning circles (dotted, in the legend), both agents, and the best breach path with the point where its certificate margin
 is tightest.
 """
 
@@ -28,8 +28,8 @@ from paper_figures.style import (
 
 __all__ = ["guaranteed_figure"]
 
-G_FILL = "#8fd18c"
-G_EDGE = "#1b5e20"
+G_FILL = "#9ecae1"  # light blue: apart from the target's green (style.TARGET_FILL)
+G_EDGE = "#08519c"
 BREACH = "#e7298a"
 
 
@@ -47,7 +47,9 @@ def guaranteed_figure(report) -> Figure:
                 lw=0.9, alpha=0.85, zorder=2, label=r"$G$ (guaranteed, lattice)")
     RD = p.R_D
     for cy in (RD, -RD):
-        ax.add_patch(Circle((r, cy), RD, fill=False, ls=":", lw=0.7, color=DEFENDER, zorder=3))
+        ax.add_patch(Circle((r, cy), RD, fill=False, ls=":", lw=0.7, color=DEFENDER, zorder=3,
+                            label=(f"defender's turning circles ($R_D$ = {RD:.3g})"
+                                   if cy > 0 else None)))
     ax.plot([r], [0], "o", color=DEFENDER, zorder=5, label="defender")
     ax.plot([r + p.rho_A], [0], "o", color=INTRUDER, zorder=5, label="intruder")
     ax.annotate("", xy=(r + 0.8, 0), xytext=(r, 0),

@@ -6,6 +6,7 @@ status 1 means; montecarlo shows a zero-variance z as exact instead of nan.
 
 from __future__ import annotations
 
+import colorsys
 import os
 import re
 import subprocess
@@ -113,3 +114,28 @@ def test_validate_figure_explains_its_counts(tmp_path):
     assert f"14 cases; {twice} of them solved twice, once per agent" in ax.get_title()
     ticks = [t for t in ax.get_yticks() if ax.get_ylim()[0] <= t <= ax.get_ylim()[1]]
     assert all(float(t).is_integer() for t in ticks), ticks
+
+
+def test_guaranteed_plot_tells_g_from_the_target(tmp_path):
+    """Issue 18 item 8 (guaranteed --plot): G's fill is not the target's green, and the
+    turning circles are in the legend. The command writes the figure; it is drawn again
+    from the same computation to read its colours and legend."""
+    r = subprocess.run([sys.executable, "-m", "experiments.cli", "guaranteed", "--no-radius",
+                        "--plot", str(tmp_path / "g.png"), "--quiet"], capture_output=True,
+                       text=True, timeout=600, cwd=ROOT,
+                       env={**os.environ, "PYTHONPATH": str(ROOT), "PYTHONWARNINGS": "ignore"})
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "g.png").stat().st_size > 10_000
+
+    from matplotlib.colors import to_rgb
+
+    from experiments.studies.guaranteed import run_guaranteed
+    from paper_figures.guaranteed_plot import G_FILL, guaranteed_figure
+    from paper_figures.style import TARGET_FILL
+
+    hue_g, hue_t = (colorsys.rgb_to_hsv(*to_rgb(c))[0] for c in (G_FILL, TARGET_FILL))
+    gap = min(abs(hue_g - hue_t), 1 - abs(hue_g - hue_t))
+    assert gap > 0.15, gap  # another hue (the old fill was a green like the target's)
+    ax = guaranteed_figure(run_guaranteed(with_radius=False)).axes[0]
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert any("turning circles" in x for x in labels), labels
