@@ -4,8 +4,8 @@ Reads an :class:`experiments.studies.guaranteed.GuaranteedReport`; recomputes no
 caller saves the Figure. Head-on local frame: the target disk at the origin, the defender at
 (r, 0) heading +x, the intruder at (r + rho_A, 0) heading -x. Drawn: C's boundary (black)
 and its fill, G (light blue fill, dark blue boundary), the target disk (green), the
-defender's turning circles (dotted, in the legend), both agents, and the best breach path with the point where its certificate margin
-is tightest.
+defender's turning circles (dotted, in the legend), both agents, and the best breach path
+with the point where its certificate margin is tightest.
 """
 
 from __future__ import annotations
