@@ -113,6 +113,7 @@ class GameTab:
                                         loop_policy="once", width=560, show_value=False,
                                         css_classes=["player"])
         self.status = pn.pane.HTML("", width=700)
+        self.command = pn.pane.HTML("", width=700, css_classes=["game-command"])
         self.table = pn.pane.HTML("", width=700)
         self.fig, self.src = figures.game_figure()
         self.sim = None
@@ -122,7 +123,7 @@ class GameTab:
 
     def layout(self) -> pn.viewable.Viewable:
         return pn.Column(pn.Row(self.arrivals, self.n, self.seed, self.run), self.player,
-                         self.status, self.fig, self.table)
+                         self.status, self.command, self.fig, self.table)
 
     def play(self, _event=None) -> None:
         """Validate the inputs, then play the games on the session's worker."""
@@ -135,6 +136,9 @@ class GameTab:
             return
         reading = ex.reading.value
         self.status.object = f"playing {len(phis)} game(s) under the {reading} reading&hellip;"
+        self.command.object = ("<code style='font-size:11px'>" + text.simulate_command(
+            params, reading, self.arrivals.value, int(self.n.value), int(self.seed.value))
+            + "</code>")
         ex.worker.submit(self.compute, params, phis, reading, int(self.seed.value))
 
     def compute(self, params, phis, reading, seed) -> None:

@@ -24,6 +24,7 @@ __all__ = [
     "params_toml",
     "paths_table",
     "readings_table",
+    "simulate_command",
 ]
 
 PARAM_ORDER = ("r_T", "rho_T", "rho_A", "nu", "omega_A", "omega_D")
@@ -185,9 +186,39 @@ def command_line(params: GameParams, reading: str = "both") -> str:
     str
         E.g. ``dubins-defense analyze --r-T 10.0 ... --reading both``.
     """
+    return f"dubins-defense analyze {_flags(params)} --reading {reading}"
+
+
+def _flags(params: GameParams) -> str:
     values = params.as_dict()
-    flags = " ".join(f"--{k.replace('_', '-')} {values[k]!r}" for k in PARAM_ORDER)
-    return f"dubins-defense analyze {flags} --reading {reading}"
+    return " ".join(f"--{k.replace('_', '-')} {values[k]!r}" for k in PARAM_ORDER)
+
+
+def simulate_command(params: GameParams, reading: str, arrivals: str, n: int,
+                     seed: int) -> str:
+    """The ``dubins-defense simulate`` command line that plays the same games.
+
+    Parameters
+    ----------
+    params : GameParams
+        The parameters.
+    reading : str
+        The ``--reading`` value.
+    arrivals : str
+        The typed arrival angles (rad), used when ``n`` is 0.
+    n : int
+        The number of seeded random arrivals (``--n``), or 0.
+    seed : int
+        ``--seed``.
+
+    Returns
+    -------
+    str
+        E.g. ``dubins-defense simulate ... --arrivals 1.1 0.2 -2 --reading head-on``.
+    """
+    which = f"--n {n}" if n >= 1 else "--arrivals " + " ".join(arrivals.replace(",", " ").split())
+    return (f"dubins-defense simulate {_flags(params)} {which} --seed {seed} "
+            f"--reading {reading}")
 
 
 def params_from_upload(data: bytes, filename: str, current: GameParams) -> GameParams:

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import importlib.util
+import json
 import math
 import shlex
 
@@ -40,6 +41,19 @@ def test_command_line_parses_back_to_the_same_parameters():
     args = build_parser().parse_args(argv[1:])
     assert params_from_args(args) == params
     assert args.reading == "both"
+
+
+@pytest.mark.parametrize("typed, n", [("1.1, 0.2 -2", 0), ("", 4)])
+def test_simulate_command_plays_the_same_games(typed, n, capsys):
+    params = GameParams.paper().replace(nu=0.75)
+    argv = shlex.split(text.simulate_command(params, HEAD_ON, typed, n, 3))
+    args = build_parser().parse_args(argv[1:])
+    assert params_from_args(args) == params
+    assert (args.reading, args.seed) == (HEAD_ON, 3)
+    assert main([*argv[1:], "--json"]) == 0  # the CLI plays them: its arrival angles
+    played = [g["phi"] for g in json.loads(capsys.readouterr().out)["games"]]
+    assert np.allclose(played, np.remainder(arrival_angles(typed, n, 3) + np.pi,
+                                            2 * np.pi) - np.pi, atol=1e-12)
 
 
 def test_params_file_round_trips_and_reads_like_the_cli(tmp_path, capsys):
