@@ -11,6 +11,7 @@ is written.
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import signal
 import sys
@@ -24,6 +25,8 @@ from experiments.commands.runtime import INTERRUPTED, Interrupted
 __all__ = ["EXIT_STATUSES", "SUBCOMMANDS", "UsageError", "build_parser", "main",
            "params_from_args"]
 
+
+QUIET_ENV = "DUBINS_DEFENSE_QUIET"  # as reach.dubins.jit.QUIET_ENV (numba: not imported here)
 
 EXIT_STATUSES = (
     "exit status: 0 done; 1 a check failed (check, validate); 2 invalid input (one line "
@@ -122,7 +125,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     try:
         args = build_parser().parse_args(argv)
-        return args.run(args)
+        return _run_quietly(args) if getattr(args, "quiet", False) else args.run(args)
     except RuntimeError as exc:  # valid parameters, out of the method's reach?
         # heavy (numba kernels) at first import; here the subcommand has loaded it already
         from reach.sets import ResolutionError
@@ -143,6 +146,20 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
     except KeyboardInterrupt as exc:
         return _interrupted(exc)
+
+
+def _run_quietly(args: argparse.Namespace) -> int:
+    """``args.run(args)`` with the first-use compile notice silenced (in this process and
+    its workers, through the environment, restored afterwards)."""
+    old = os.environ.get(QUIET_ENV)
+    os.environ[QUIET_ENV] = "1"
+    try:
+        return args.run(args)
+    finally:
+        if old is None:
+            del os.environ[QUIET_ENV]
+        else:
+            os.environ[QUIET_ENV] = old
 
 
 def _interrupted(exc: KeyboardInterrupt) -> int:

@@ -178,11 +178,13 @@ def run_montecarlo(args) -> int:
     from experiments.simulation.montecarlo import (  # heavy, as above
         run_montecarlo as montecarlo,
     )
+    from reach.game import analyze  # heavy, as above
 
+    reading = analyze(params, args.reading)[args.reading]  # may refuse (exit 3): no note yet
     note(args, f"started: {args.trials} trials x {args.arrivals} arrivals, {args.mode} mode")
     try:
         mc = montecarlo(params, args.reading, args.trials, args.arrivals, args.seed,
-                        args.mode, args.workers, progress=show_bar(args))
+                        args.mode, args.workers, progress=show_bar(args), result=reading)
     except MonteCarloInterrupted as stop:
         emit(stop.result, args.json)  # the finished trials are a Monte Carlo of their own
         raise Interrupted(f"{stop.result.trials} of {stop.total} trials played; the "

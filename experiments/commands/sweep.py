@@ -137,12 +137,12 @@ def run_sweep(args) -> int:
 
     spec = SweepSpec(swept, fixed, resolve_readings(args.reading), checks=not args.no_checks)
     n = len(spec.points())
-    note(args, f"started: {n} points into {out}"
-         + (f" on {args.scheduler}" if args.scheduler else ""))
     try:
         res = run_sweep(spec, out, workers=args.workers, scheduler=args.scheduler,
                         progress=show_bar(args), overwrite=args.overwrite,
-                        scheduler_timeout=SCHEDULER_TIMEOUT)
+                        scheduler_timeout=SCHEDULER_TIMEOUT,
+                        on_start=lambda: note(args, f"started: {n} points into {out}" + (
+                            f" on {args.scheduler}" if args.scheduler else "")))
     except GridMismatch as exc:
         raise UsageError(f"--out {args.out}: {exc}; give --overwrite to replace it, or "
                          "another --out") from None

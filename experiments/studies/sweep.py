@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import csv
 import json
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from importlib import metadata
 from pathlib import Path
 
@@ -192,6 +192,7 @@ def run_sweep(
     progress: bool = False,
     overwrite: bool = False,
     scheduler_timeout: float = 10.0,
+    on_start: Callable[[], object] | None = None,
 ) -> SweepResult:
     """Run (or resume) a sweep and write its table and manifest into ``out_dir``.
 
@@ -212,6 +213,9 @@ def run_sweep(
     scheduler_timeout : float
         Seconds to wait for ``scheduler`` to answer; then :class:`SchedulerUnreachable`,
         with nothing written (s).
+    on_start : callable, optional
+        Called once the folder is checked and the scheduler connected, before the points
+        run (e.g. to print a start note only when the run really starts).
 
     Returns
     -------
@@ -223,6 +227,8 @@ def run_sweep(
     if not overwrite:
         _check_manifest(out, spec)
     client = None if scheduler is None else _connect(scheduler, scheduler_timeout)
+    if on_start is not None:
+        on_start()
     try:
         return _run(spec, out, pts_dir, workers, client, progress)
     finally:

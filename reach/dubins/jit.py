@@ -58,6 +58,9 @@ if nb.config.CACHE_DIR != str(CACHE_DIR):  # numba was imported before this modu
 
 NOTICE = "dubins-defense: compiling kernels, once: about 10 s"
 """The first-run line (the estimate: the kernels of one command on the 2-core machine)."""
+QUIET_ENV = "DUBINS_DEFENSE_QUIET"
+"""Environment variable that, when set to a non-empty value, silences :data:`NOTICE` (the
+command line sets it for ``--quiet``; worker processes inherit it)."""
 
 
 class FirstCompileNotice(event.Listener):
@@ -67,7 +70,7 @@ class FirstCompileNotice(event.Listener):
 
     def on_start(self, ev: event.Event) -> None:
         func = getattr(ev.data["dispatcher"], "py_func", None)
-        if not self.printed and func is not None and Path(
+        if not self.printed and not os.environ.get(QUIET_ENV) and func is not None and Path(
                 func.__code__.co_filename).resolve().is_relative_to(ROOT):
             FirstCompileNotice.printed = True
             print(NOTICE, file=sys.stderr, flush=True)

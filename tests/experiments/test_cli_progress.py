@@ -82,3 +82,20 @@ def test_figures_prints_files_as_written_and_notes(tmp_path):
     assert lines[-1].startswith("dubins-defense figures: 2 files in f")
     q = cli("figures", "--only", "1", "--quick", "--out", "f", "--quiet", cwd=tmp_path)
     assert q.returncode == 0 and q.stderr == "", q.stderr
+
+
+def test_quiet_silences_the_first_use_compile_notice(tmp_path):
+    """With an empty kernel cache the first command compiles and says so; with --quiet it
+    says nothing at all."""
+    argv = ["analyze", "--reading", "head-on", "--json"]
+    loud = subprocess.run([sys.executable, "-m", "experiments.cli", *argv], capture_output=True,
+                          text=True, timeout=600, cwd=ROOT,
+                          env={**ENV, "NUMBA_CACHE_DIR": str(tmp_path / "a")})
+    assert loud.returncode == 0, loud.stderr
+    assert "compiling kernels" in loud.stderr
+    quiet = subprocess.run([sys.executable, "-m", "experiments.cli", *argv, "--quiet"],
+                           capture_output=True, text=True, timeout=600, cwd=ROOT,
+                           env={**ENV, "NUMBA_CACHE_DIR": str(tmp_path / "b")})
+    assert quiet.returncode == 0, quiet.stderr
+    assert quiet.stderr == ""
+    assert quiet.stdout == loud.stdout

@@ -132,3 +132,14 @@ def test_two_axis_heatmaps_readable(tmp_path):
         else:
             assert len(fig.axes) == 2, name
     assert "at every defined point" in figs["head-on_p1.png"].axes[0].get_title()
+
+
+def test_refusal_is_one_line_without_quiet_too(swept):
+    """The start note is printed only once the run starts: a refused --out leaves one line."""
+    cwd, _ = swept
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "PYTHONWARNINGS": "ignore"}
+    r = subprocess.run([sys.executable, "-m", "experiments.cli", "sweep", "nu=0.6,0.7", *BASE,
+                        "--out", "s"], capture_output=True, text=True, timeout=300, env=env,
+                       cwd=cwd)
+    assert r.returncode == 2
+    assert len(r.stderr.splitlines()) == 1, r.stderr
