@@ -15,7 +15,7 @@ import re
 import sys
 from collections.abc import Callable, Sequence
 
-from experiments.commands import game, simulation, studies
+from experiments.commands import capture, game, simulation, studies
 from experiments.commands.args import UsageError, params_from_args
 
 __all__ = ["SUBCOMMANDS", "UsageError", "build_parser", "main", "params_from_args"]
@@ -45,6 +45,7 @@ SUBCOMMANDS: tuple[Callable[..., None], ...] = (
     studies.add_figures,
     studies.add_guaranteed,
     studies.add_guaranteed_study,
+    capture.add_capture_study,
     game.add_path,
 )
 """Each declares one subcommand (its arguments, and ``run``: the function that runs it), in the

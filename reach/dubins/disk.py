@@ -63,9 +63,25 @@ _GR = (math.sqrt(5.0) - 1.0) / 2.0
 @compiled
 def disk_length(x0: float, y0: float, psi0: float, radius: float, eps: float, px: float,
                 py: float) -> tuple[float, float]:
-    """Compiled scalar twin of :func:`solve_to_disk`: (length, arrival heading), global
-    frame, for :meth:`DiskTimeField.at_point` and the kernels of :mod:`reach.certify.lattice`
-    (the same facts and candidates)."""
+    """Compiled scalar twin of :func:`solve_to_disk` (the same facts and candidates), for
+    :meth:`DiskTimeField.at_point` and the kernels of :mod:`reach.certify.lattice`.
+
+    Parameters
+    ----------
+    x0, y0, psi0 : float
+        Start configuration (lengths, rad), global frame.
+    radius : float
+        Turning radius R (length), > 0 (not checked: a kernel).
+    eps : float
+        Capture radius (length), >= 0.
+    px, py : float
+        Disk centre, global frame.
+
+    Returns
+    -------
+    tuple of float
+        (length until within eps, arrival heading in [-pi, pi)).
+    """
     lx, ly = K.to_local(x0, y0, psi0, px, py, radius)
     e = eps / radius
     if lx * lx + ly * ly <= e * e:
@@ -133,8 +149,7 @@ class DiskSolution:
     heading : ndarray, shape (...)
         Heading on arrival at the disk, global frame, [-pi, pi).
     hit : ndarray, shape (..., 2)
-        Where the vehicle is on arrival (on the circle |q - P| = eps, or the start when the
-        start is in the disk), global frame.
+        Position on arrival, global frame: on the circle |q - P| = eps (or the start).
     """
 
     length: NDArray[np.float64]
@@ -142,12 +157,7 @@ class DiskSolution:
     hit: NDArray[np.float64]
 
 
-def _wrap(a):
-    return a - 2 * np.pi * np.floor((a + np.pi) / (2 * np.pi))
-
-
-def _point_len(q):
-    """Shortest free-heading lengths from the origin heading +x, unit radius, to q (n, 2)."""
+def _point_len(q):  # free-heading lengths from the origin heading +x, unit radius
     return solve_to_point(np.zeros(3), q, 1.0).length
 
 
@@ -242,10 +252,9 @@ def solve_to_disk(start: ArrayLike, point: ArrayLike, radius: float, eps: float)
     e = check_nonnegative_finite("eps", eps) / R
     s = np.asarray(start, float)
     p = np.asarray(point, float)
-    if s.ndim == 0 or s.shape[-1] != 3 or p.ndim == 0 or p.shape[-1] != 2:
-        raise ValueError(f"start must be (..., 3) and point (..., 2), got {s.shape}, {p.shape}")
-    if not (np.all(np.isfinite(s)) and np.all(np.isfinite(p))):
-        raise ValueError("start and point must be finite")
+    if s.ndim == 0 or s.shape[-1] != 3 or p.ndim == 0 or p.shape[-1] != 2 or not (
+            np.all(np.isfinite(s)) and np.all(np.isfinite(p))):
+        raise ValueError(f"start must be finite (..., 3), point (..., 2): {s.shape}, {p.shape}")
     shape = np.broadcast_shapes(s.shape[:-1], p.shape[:-1])
     s = np.broadcast_to(s, shape + (3,)).reshape(-1, 3)
     p = np.broadcast_to(p, shape + (2,)).reshape(-1, 2)
@@ -260,7 +269,7 @@ def solve_to_disk(start: ArrayLike, point: ArrayLike, radius: float, eps: float)
                       | (x * x + (y + 1.0) ** 2 <= (1.0 + e) ** 2))
     for idx in np.array_split(np.flatnonzero(near), max(1, -(-int(near.sum()) // CHUNK))):
         if len(idx) == 0:
-            continue
+            continue  # no near point at all
         X, Y = x[idx], y[idx]
         La, Ha, ax, ay = _left_candidates(X, Y, e)
         Lb, Hb, bx, by = _left_candidates(X, -Y, e)  # the right circle, by the mirror y -> -y
@@ -268,16 +277,17 @@ def solve_to_disk(start: ArrayLike, point: ArrayLike, radius: float, eps: float)
         Lc, phi = _sampled(X, Y, e)
         cx, cy = X + e * np.cos(phi), Y + e * np.sin(phi)
         Hc = solve_to_point(np.zeros(3), np.stack([cx, cy], axis=-1), 1.0).heading
-        stack = np.stack([La, Lb, Lc])
+        stack, pick = np.stack([La, Lb, Lc]), np.arange(len(idx))
         k = np.argmin(stack, axis=0)
-        pick = np.arange(len(idx))
         L[idx] = stack[k, pick]
         H[idx] = np.stack([Ha, Hb, Hc])[k, pick]
         qx[idx] = np.stack([ax, bx, cx])[k, pick]
         qy[idx] = np.stack([ay, by, cy])[k, pick]
     L[inside], H[inside], qx[inside], qy[inside] = 0.0, 0.0, 0.0, 0.0
     hit = np.stack([s[:, 0] + R * (cs * qx - sn * qy), s[:, 1] + R * (sn * qx + cs * qy)], -1)
-    return DiskSolution((L * R).reshape(shape), _wrap(H + s[:, 2]).reshape(shape),
+    H = H + s[:, 2]
+    H = H - 2 * np.pi * np.floor((H + np.pi) / (2 * np.pi))  # to [-pi, pi)
+    return DiskSolution((L * R).reshape(shape), H.reshape(shape),
                         hit.reshape(shape + (2,)))
 
 
@@ -317,7 +327,7 @@ class DiskTimeField:
         return self.speed / self.turn_rate
 
     def solve(self, start: ArrayLike, points: ArrayLike) -> DiskSolution:
-        """The shortest paths into the disks (lengths, arrival headings, arrival points)."""
+        """The shortest paths into the disks (lengths, headings, arrival points)."""
         return solve_to_disk(start, points, self.radius, self.capture_radius)
 
     def __call__(
@@ -353,7 +363,7 @@ def defender_field(params: GameParams) -> DubinsTimeField | DiskTimeField:
     Returns
     -------
     DubinsTimeField or DiskTimeField
-        Times (time units, defender speed 1) and arrival headings, global frame.
+        Times (defender speed 1) and arrival headings.
     """
     if params.capture_radius == 0.0:
         return DubinsTimeField(1.0, params.omega_D)

@@ -1,0 +1,190 @@
+"""How the paper's conclusions change with a capture radius eps (issue 21).
+
+For each eps of a grid: r_D* and t_A* of the paper's readings (``pointwise``, ``head-on``),
+p1*, p2* and percentage(inf) of each, and the best certified breach margin (time units; > 0
+proves a breach, :func:`reach.certify.head_on_breach`) at the paper's engagement radius
+r = r_T - rho_A / (1 + nu) (8.333 for the paper's values; point capture's head-on r_D*) and,
+optionally, at another radius (e.g. point capture's guaranteed r_D*). Then the threshold:
+the eps at which the paper's engagement stops being certifiably breachable, by bisection of
+the best margin between the last grid eps with a certified breach and the first without.
+
+The best margin is the breach search's, a lower bound on the best over all paths (the
+search may miss a better path); the threshold is therefore a lower bound too. Lengths in
+the paper's units, times with the defender's speed 1.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from reach.certify.breach import head_on_breach
+from reach.game.analysis import analyze
+from reach.game.readings import PAPER_READINGS
+from reach.params import GameParams
+
+__all__ = ["CaptureStudy", "capture_study_to_json", "format_capture_study", "run_capture_study"]
+
+READING_FIELDS = ("r_D", "t_A", "p1", "p2", "percentage_inf")
+
+
+@dataclass(frozen=True, kw_only=True)
+class CaptureStudy:
+    """The curves of :func:`run_capture_study`.
+
+    Attributes
+    ----------
+    params : GameParams
+        The parameters (their capture_radius is replaced by each eps).
+    r_engage : float
+        The engagement radius of the breach margins (length).
+    r_other : float or None
+        The second radius of breach margins, if any (length).
+    rows : tuple of dict
+        Per eps: ``eps``; ``<reading>.<field>`` for the fields r_D, t_A, p1, p2,
+        percentage_inf (None where undefined); ``margin`` (and ``margin_other``), the best
+        certified margin and ``family`` of its path.
+    threshold : float or None
+        The eps where the best margin at ``r_engage`` crosses 0 (None when no sign change on
+        the grid), to ``threshold_tol``.
+    threshold_bracket : tuple of float or None
+        The final (positive, non-positive) bracket of the bisection (eps values).
+    """
+
+    params: GameParams
+    r_engage: float
+    r_other: float | None
+    rows: tuple[dict, ...]
+    threshold: float | None
+    threshold_bracket: tuple[float, float] | None
+
+
+def _margin(params: GameParams, eps: float, r: float) -> tuple[float, str]:
+    s = head_on_breach(params.replace(capture_radius=eps), r)
+    return (s.margin, s.best.family) if s.best is not None else (-math.inf, "")
+
+
+def run_capture_study(
+    eps: Sequence[float],
+    params: GameParams | None = None,
+    r_engage: float | None = None,
+    r_other: float | None = None,
+    threshold_tol: float = 1e-3,
+    progress=None,
+) -> CaptureStudy:
+    """The readings, p1*, p2*, percentage(inf) and the best breach margin for each eps.
+
+    Parameters
+    ----------
+    eps : sequence of float
+        Capture radii (length), each valid for ``params`` (0 <= eps < rho_A).
+    params : GameParams, optional
+        Default: the paper's.
+    r_engage : float, optional
+        Radius of the breach margins (length); default r_T - rho_A / (1 + nu).
+    r_other : float, optional
+        A second radius of breach margins (length), e.g. the guaranteed r_D*.
+    threshold_tol : float
+        Width of the final bisection bracket of the threshold (length).
+    progress : callable, optional
+        Called with a one-line message after each step.
+
+    Returns
+    -------
+    CaptureStudy
+        The curves and the threshold.
+    """
+    params = GameParams.paper() if params is None else params
+    r_engage = params.r_T - params.rho_A / (1 + params.nu) if r_engage is None else r_engage
+    say = progress or (lambda msg: None)
+    rows = []
+    for e in eps:
+        p = params.replace(capture_radius=float(e))  # validates eps
+        a = analyze(p, "both")  # the paper's readings (PAPER_READINGS)
+        row: dict = {"eps": float(e)}
+        for name in PAPER_READINGS:
+            res = a[name]
+            vals = (res.r_D, res.t_A, res.p1, res.p2, res.percentage_inf)
+            for f, v in zip(READING_FIELDS, vals, strict=True):
+                row[f"{name}.{f}"] = None if v is None else float(v)
+        row["margin"], row["family"] = _margin(params, float(e), r_engage)
+        if r_other is not None:
+            row["margin_other"], row["family_other"] = _margin(params, float(e), r_other)
+        rows.append(row)
+        say(f"eps = {e:g}: margin {row['margin']:+.5f} at r = {r_engage:.4g}")
+    threshold = bracket = None
+    for lo, hi in zip(rows, rows[1:], strict=False):
+        if lo["margin"] > 0.0 >= hi["margin"]:
+            a, b = lo["eps"], hi["eps"]
+            while b - a > threshold_tol:
+                m = 0.5 * (a + b)
+                v, _ = _margin(params, m, r_engage)
+                say(f"threshold bisection: eps = {m:.5f}, margin {v:+.5f}")
+                a, b = (m, b) if v > 0.0 else (a, m)
+            threshold, bracket = 0.5 * (a + b), (a, b)
+            break
+    return CaptureStudy(params=params, r_engage=float(r_engage), r_other=r_other,
+                        rows=tuple(rows), threshold=threshold, threshold_bracket=bracket)
+
+
+def capture_study_to_json(study: CaptureStudy) -> dict:
+    """The study as JSON-ready data (infinite margins, no path at all, as None).
+
+    Parameters
+    ----------
+    study : CaptureStudy
+        The study.
+
+    Returns
+    -------
+    dict
+        ``params``, ``r_engage``, ``r_other``, ``rows``, ``threshold``,
+        ``threshold_bracket``.
+    """
+    def num(v):
+        return v if not isinstance(v, float) or math.isfinite(v) else None
+
+    return {
+        "params": study.params.as_dict(), "r_engage": study.r_engage, "r_other": study.r_other,
+        "rows": [{k: num(v) for k, v in r.items()} for r in study.rows],
+        "threshold": study.threshold,
+        "threshold_bracket": None if study.threshold_bracket is None else list(
+            study.threshold_bracket),
+    }
+
+
+def format_capture_study(study: CaptureStudy) -> str:
+    """A text table of the study, one line per eps, then the threshold.
+
+    Parameters
+    ----------
+    study : CaptureStudy
+        The study.
+
+    Returns
+    -------
+    str
+        The table.
+    """
+    def f(v, w=8, d=4):
+        return f"{'-':>{w}}" if v is None else f"{v:{w}.{d}f}"
+
+    head = (f"{'eps':>6} " + " ".join(f"{n[:8]:>8} {'p2*':>6} {'%inf':>6}" for n in PAPER_READINGS)
+            + f" {'margin':>9} {'family':>6}" + (" margin@r2" if study.r_other else ""))
+    lines = [f"capture radius study: breach margins at r = {study.r_engage:.4f}", head]
+    for r in study.rows:
+        s = f"{r['eps']:6.3f} "
+        s += " ".join(f"{f(r[f'{n}.r_D'])} {f(r[f'{n}.p2'], 6, 3)} "
+                      f"{f(r[f'{n}.percentage_inf'], 6, 2)}" for n in PAPER_READINGS)
+        s += f" {r['margin']:+9.5f} {r['family']:>6}"
+        if study.r_other:
+            s += f" {r['margin_other']:+9.5f}"
+        lines.append(s)
+    if study.threshold is None:
+        lines.append("threshold: the best margin does not change sign on the grid")
+    else:
+        a, b = study.threshold_bracket
+        lines.append(f"threshold: certified breaches at the engagement up to eps = {a:.4f}, "
+                     f"none found from {b:.4f} (threshold ~ {study.threshold:.4f})")
+    return "\n".join(lines)
