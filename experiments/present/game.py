@@ -75,6 +75,8 @@ def reading_to_json(r: ReadingResult) -> dict:
         "capture_point_local": list(cap.point) if cap and cap.point else None,
         "capture_point_mirror_local": list(cap.mirror) if cap and cap.mirror else None,
         "capture_heading_local": json_number(cap.heading) if cap else None,
+        # with a capture radius: the defender's (x, y, heading) at capture, x_cap turned onto +x
+        "defender_at_capture": list(cap.defender) if cap and cap.defender else None,
         "guarding_arc_centre": _intervals(r.arc_centre.intervals) if r.arc_centre else None,
         "guarding_arc_capture": _intervals(r.arc_capture.intervals) if r.arc_capture else None,
         "closest_point_local": list(r.radius.closest_point) if r.radius.closest_point else None,
