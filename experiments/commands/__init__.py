@@ -6,5 +6,6 @@ the parser from them and dispatches.
 - :mod:`~experiments.commands.game`: ``path``, ``analyze``, ``check``;
 - :mod:`~experiments.commands.simulation`: ``simulate``, ``montecarlo``;
 - :mod:`~experiments.commands.studies`: ``validate``, ``sweep``, ``guaranteed``,
-  ``guaranteed-study``, ``bench``, ``figures``.
+  ``guaranteed-study``, ``bench``, ``figures``;
+- :mod:`~experiments.commands.capture`: ``capture-study`` (issue 21, the capture radius).
 """
