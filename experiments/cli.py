@@ -18,7 +18,7 @@ import sys
 import threading
 from collections.abc import Callable, Sequence
 
-from experiments.commands import explore, game, simulation, studies, sweep
+from experiments.commands import capture, explore, game, simulation, studies, sweep
 from experiments.commands.args import UsageError, params_from_args
 from experiments.commands.runtime import INTERRUPTED, Interrupted
 
@@ -80,6 +80,7 @@ SUBCOMMANDS: tuple[Callable[..., None], ...] = (
     studies.add_figures,
     studies.add_guaranteed,
     studies.add_guaranteed_study,
+    capture.add_capture_study,
     game.add_path,
     explore.add_explore,
 )
