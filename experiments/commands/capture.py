@@ -7,7 +7,9 @@ import json
 import sys
 from pathlib import Path
 
-from experiments.commands.args import UsageError, add_param_args, params_from_args
+from experiments.commands.args import UsageError, add_param_args, finite_float, params_from_args
+from experiments.commands.outputs import check_out_file, check_plot_file
+from experiments.commands.runtime import add_quiet
 
 __all__ = ["add_capture_study", "run_capture_study"]
 
@@ -47,12 +49,17 @@ def add_capture_study(sub) -> None:
     add_param_args(p)
     p.add_argument("--eps", default="0:0.5:11", help="capture radii: lo:hi:n or a,b,c "
                    "(default 0:0.5:11)")
-    p.add_argument("--r", type=float, default=None, dest="r_engage",
-                   help="engagement radius of the margins (default r_T - rho_A / (1 + nu))")
-    p.add_argument("--r-other", type=float, default=None,
-                   help="a second radius of margins (e.g. the guaranteed r_D*)")
-    p.add_argument("--json", metavar="FILE", default=None, help="write the study as JSON")
-    p.add_argument("--plot", metavar="FILE", default=None, help="write the figure")
+    p.add_argument("--r", type=finite_float("--r"), default=None, dest="r_engage",
+                   help="engagement radius of the margins (default: r_T - rho_A / (1 + nu), "
+                   "the head-on r_D*)")
+    p.add_argument("--r-other", type=finite_float("--r-other"), default=None,
+                   help="a second radius of margins, e.g. the guaranteed r_D* (default: none)")
+    p.add_argument("--json", metavar="FILE", default=None,
+                   help="also write the study as JSON to FILE (default: none)")
+    p.add_argument("--plot", metavar="FILE", default=None,
+                   help="also draw the curves to FILE, format from its extension (its folder "
+                   "must exist) (default: no figure)")
+    add_quiet(p)
     p.set_defaults(run=run_capture_study)
 
 
@@ -73,12 +80,19 @@ def run_capture_study(args) -> int:
     eps = _grid(args.eps)
     for e in eps:
         params.replace(capture_radius=e)  # validate every eps before any heavy work
+    if args.json:
+        check_out_file("--json", args.json)
+    if args.plot:
+        check_plot_file("--plot", args.plot)
     # heavy (numba kernels, scipy, matplotlib): imported once the input is known to be valid
     from experiments.io import atomic_write, save_figure
     from experiments.studies import capture_study as cs  # heavy, as above
 
+    def say(msg: str) -> None:  # a line per stage, on a terminal too (the study has no bar)
+        print(f"dubins-defense capture-study: {msg}", file=sys.stderr, flush=True)
+
     study = cs.run_capture_study(eps, params, args.r_engage, args.r_other,
-                                 progress=lambda m: print(m, file=sys.stderr, flush=True))
+                                 progress=None if args.quiet else say)
     data = cs.capture_study_to_json(study)
     print(cs.format_capture_study(study))
     if args.json:
