@@ -27,8 +27,10 @@ __all__ = [
     "simulate_command",
 ]
 
-PARAM_ORDER = ("r_T", "rho_T", "rho_A", "nu", "omega_A", "omega_D")
-"""The six game parameters in the CLI's order (flags ``--r-T`` ... ``--omega-D``)."""
+PARAM_ORDER = tuple(GameParams.paper().as_dict())
+"""The game parameters in the CLI's order (flags ``--r-T`` ... ``--capture-radius``): the
+fields of :class:`GameParams`, so that a parameter added there is in the page's files and
+command lines too (the CLI's flags are those fields; a test holds the two equal)."""
 
 
 def one_line(exc: BaseException) -> str:

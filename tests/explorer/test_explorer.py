@@ -13,7 +13,7 @@ import pytest
 
 from experiments.cli import build_parser, main
 from experiments.commands import explore as explore_command
-from experiments.commands.args import params_from_args
+from experiments.commands.args import PARAM_FLAGS, params_from_args
 from reach.dubins import DubinsTimeField, length_to_point, path_to_point
 from reach.game.readings import HEAD_ON
 from reach.params import GameParams
@@ -187,3 +187,8 @@ def test_explore_without_the_extra_says_which_and_exits_2(monkeypatch, capsys):
 def test_explore_refuses_a_bad_port(capsys):
     assert main(["explore", "--no-browser", "--port", "70000"]) == 2
     assert "--port" in capsys.readouterr().err
+
+
+def test_the_pages_parameters_are_the_clis():
+    """The page's params files and command lines carry every parameter the CLI takes."""
+    assert text.PARAM_ORDER == tuple(PARAM_FLAGS)
