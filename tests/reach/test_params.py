@@ -26,6 +26,9 @@ ADVERSARIAL = [
     "0.5", b"1", "", None, True, False, np.True_, [1.0], (1.0,), {"v": 1.0}, 1 + 2j, object(),
     np.nan, np.float64("inf"), np.float32("nan"),
 ]
+# ids by position and type: a repr names object()'s address, which differs between
+# pytest-xdist's workers (they must collect the same ids)
+ADVERSARIAL_IDS = [f"{i}:{type(v).__name__}" for i, v in enumerate(ADVERSARIAL)]
 
 
 def _names(msg: str, name: str) -> bool:
@@ -65,7 +68,7 @@ def test_paper_values():
 
 
 @pytest.mark.parametrize("name", FIELDS)
-@pytest.mark.parametrize("bad", ADVERSARIAL, ids=repr)
+@pytest.mark.parametrize("bad", ADVERSARIAL, ids=ADVERSARIAL_IDS)
 def test_each_adversarial_value_is_rejected_naming_the_parameter(name, bad):
     with pytest.raises(ValueError) as exc:
         GameParams(**{**PAPER, name: bad})
@@ -141,7 +144,7 @@ def test_frozen():
         p.nu = 0.5  # type: ignore[misc]
 
 
-@pytest.mark.parametrize("bad", ADVERSARIAL, ids=repr)
+@pytest.mark.parametrize("bad", ADVERSARIAL, ids=ADVERSARIAL_IDS)
 def test_check_positive_finite_names_the_parameter(bad):
     with pytest.raises(ValueError, match="^widget "):
         check_positive_finite("widget", bad)
