@@ -215,7 +215,7 @@ def stop_workers(processes: Sequence | None = None, timeout: float = 2.0) -> int
     ----------
     processes : sequence of multiprocessing.Process, optional
         The processes to end (default: every one this process started that still runs,
-        :func:`multiprocessing.active_children`).
+        ``multiprocessing.active_children()``).
     timeout : float
         Seconds to wait for them to end after SIGTERM (s).
 

@@ -7,6 +7,6 @@ the parser from them and dispatches.
 - :mod:`~experiments.commands.simulation`: ``simulate``, ``montecarlo``;
 - :mod:`~experiments.commands.studies`: ``validate``, ``sweep``, ``guaranteed``,
   ``guaranteed-study``, ``bench``, ``figures``;
-- :mod:`~experiments.commands.explore`: ``explore`` (the live explorer, :mod:`explorer`).
+- :mod:`~experiments.commands.explore`: ``explore`` (the live explorer, the package ``explorer``).
 - :mod:`~experiments.commands.capture`: ``capture-study`` (issue 21, the capture radius).
 """

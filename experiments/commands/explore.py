@@ -1,4 +1,4 @@
-"""The ``explore`` subcommand: the live explorer in the browser (the package :mod:`explorer`).
+"""The ``explore`` subcommand: the live explorer in the browser (the package ``explorer``).
 
 The web framework (Panel) is the ``explore`` extra: the explorer is imported only when the
 subcommand runs, so ``dubins-defense --help`` stays fast and no other command needs it.

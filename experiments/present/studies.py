@@ -91,7 +91,7 @@ def format_sweep(res: SweepResult) -> str:
     Returns
     -------
     str
-        The counts, then the table (at most :data:`SWEEP_TABLE_ROWS` points).
+        The counts, then the table (at most ``SWEEP_TABLE_ROWS`` points).
     """
     lines = [f"{k:10} {v}" for k, v in sweep_to_json(res).items()]
     names = [n for n, _ in res.spec.axes]

@@ -25,7 +25,7 @@ at one of
   :func:`reach.certify.certificate.path_margin`).
 
 With a capture radius eps > 0 (``dfd[11]``), t_D is the time to come within eps
-(:func:`reach.dubins.disk_length`) and the same events hold with the circles of radius
+(``reach.dubins.disk.disk_length``) and the same events hold with the circles of radius
 R_D + eps about the turning centres: outside them t_D,eps = t_D - eps / v_D (fact 3 of
 :mod:`reach.dubins.disk`), so the margin decreases there as before; t_D,eps is continuous
 across them; inside them it has no bound like pi R_D / v_D (it is 0 near x_D): an inside sample is

@@ -375,7 +375,7 @@ def arrival_states(field: DubinsTimeField | DiskTimeField, start: ArrayLike,
     """The vehicle's configuration when it captures at ``points``: (x, y, heading), (..., 3).
 
     For point capture the position is the point itself; for a capture disk it is where the
-    shortest path enters the disk (:attr:`DiskSolution.hit`). Global frame (or whatever frame
+    shortest path enters the disk (``DiskSolution.hit``). Global frame (or whatever frame
     ``start`` and ``points`` share); headings in rad.
 
     Parameters
