@@ -38,9 +38,9 @@ still not kept: polynomial atan2, sincos and acos (Cephes / fdlibm coefficients)
 ``error_model="numpy"`` and every word always evaluated, so that LLVM vectorizes the batch
 loop (4 doubles per AVX2 instruction): 1.7x on the pose batch (252 -> 150 ns per pair).
 It would bring back the hand-written transcendental functions and branch-free word code
-this kernel was written to replace, for the microbenchmark only (the user-facing commands
-spend their time elsewhere: ``guaranteed`` took 18.3 s of CPU with this kernel, 17.3 s with
-the old SIMD one).
+this kernel was written to replace; whether to is an open decision (issue 17). The cost of
+not having it, or the old SIMD kernel: ``guaranteed`` took 19.2 s of CPU with this kernel
+against 16.5-17.5 s with the old one, ``analyze --reading all`` 11.6 s against 10.0 s.
 """
 
 from __future__ import annotations
