@@ -14,6 +14,25 @@ import numpy as np
 __all__ = ["GameParams", "check_nonnegative_finite", "check_positive_finite", "check_probability"]
 
 
+def _finite_real(name: str, value) -> float:
+    """``value`` as a finite float, or ``ValueError`` naming ``name`` (strings, bytes and
+    booleans are not numbers here)."""
+    t = type(value)
+    if isinstance(value, str | bytes | bool) or (
+        t.__module__ == "numpy" and t.__name__ in ("bool", "bool_")
+    ):
+        raise ValueError(f"{name} must be a real number, got {value!r}")
+    try:
+        v = float(value)
+    except OverflowError:
+        raise ValueError(f"{name} must be finite, got an integer too large for a float") from None
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number, got {value!r}") from None
+    if not math.isfinite(v):
+        raise ValueError(f"{name} must be finite, got {v}")
+    return v
+
+
 def check_positive_finite(name: str, value: float) -> float:
     """Return ``value`` as a float, or raise ``ValueError`` naming ``name``.
 
@@ -37,19 +56,7 @@ def check_positive_finite(name: str, value: float) -> float:
     ValueError
         When ``value`` is not a real number with 0 < value < inf.
     """
-    t = type(value)
-    if isinstance(value, str | bytes | bool) or (
-        t.__module__ == "numpy" and t.__name__ in ("bool", "bool_")
-    ):
-        raise ValueError(f"{name} must be a real number, got {value!r}")
-    try:
-        v = float(value)
-    except OverflowError:
-        raise ValueError(f"{name} must be finite, got an integer too large for a float") from None
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise ValueError(f"{name} must be finite, got {v}")
+    v = _finite_real(name, value)
     if v <= 0.0:
         raise ValueError(f"{name} must be > 0, got {v}")
     return v
@@ -78,19 +85,7 @@ def check_nonnegative_finite(name: str, value: float) -> float:
     ValueError
         When ``value`` is not a real number with 0 <= value < inf.
     """
-    t = type(value)
-    if isinstance(value, str | bytes | bool) or (
-        t.__module__ == "numpy" and t.__name__ in ("bool", "bool_")
-    ):
-        raise ValueError(f"{name} must be a real number, got {value!r}")
-    try:
-        v = float(value)
-    except OverflowError:
-        raise ValueError(f"{name} must be finite, got an integer too large for a float") from None
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise ValueError(f"{name} must be finite, got {v}")
+    v = _finite_real(name, value)
     if v < 0.0:
         raise ValueError(f"{name} must be >= 0, got {v}")
     return v + 0.0  # -0.0 -> 0.0

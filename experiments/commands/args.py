@@ -64,6 +64,23 @@ def finite_float(name: str) -> Callable[[str], float]:
     return parse
 
 
+def _int_at_least(name: str, low: int, what: str) -> Callable[[str], int]:
+    """An argparse type: an integer >= ``low``, the errors naming ``name`` (``what`` follows
+    the bound in the message)."""
+
+    def parse(text: str) -> int:
+        text = text.strip()  # the command line gives a negative number a leading space
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
+        if v < low:
+            raise argparse.ArgumentTypeError(f"{name} must be >= {low}{what}, got {v}")
+        return v
+
+    return parse
+
+
 def positive_int(name: str) -> Callable[[str], int]:
     """An argparse type: an integer >= 1, the error naming ``name``.
 
@@ -78,17 +95,7 @@ def positive_int(name: str) -> Callable[[str], int]:
         ``str -> int``; raises ``argparse.ArgumentTypeError`` for invalid text.
     """
 
-    def parse(text: str) -> int:
-        text = text.strip()  # the command line gives a negative number a leading space
-        try:
-            v = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
-        if v < 1:
-            raise argparse.ArgumentTypeError(f"{name} must be >= 1, got {v}")
-        return v
-
-    return parse
+    return _int_at_least(name, 1, "")
 
 
 def seed_arg(name: str) -> Callable[[str], int]:
@@ -106,17 +113,7 @@ def seed_arg(name: str) -> Callable[[str], int]:
         ``str -> int``; raises ``argparse.ArgumentTypeError`` for invalid text.
     """
 
-    def parse(text: str) -> int:
-        text = text.strip()  # the command line gives a negative number a leading space
-        try:
-            v = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
-        if v < 0:
-            raise argparse.ArgumentTypeError(f"{name} must be >= 0 (a seed), got {v}")
-        return v
-
-    return parse
+    return _int_at_least(name, 0, " (a seed)")
 
 
 def reading_arg(allowed: Sequence[str]) -> Callable[[str], str]:
