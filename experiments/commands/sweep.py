@@ -67,8 +67,8 @@ def add_sweep(sub) -> None:
     p = sub.add_parser(
         "sweep",
         help="the analysis and the checks over a parameter grid (local processes or Dask)",
-        description="Sweep any subset of r_T rho_T rho_A nu omega_A omega_D: "
-        "NAME=START:STOP:COUNT or NAME=V1,V2,... (one value: fixed). The rest: flags or the "
+        description="Sweep any subset of " + " ".join(PARAM_FLAGS)
+        + ": NAME=START:STOP:COUNT or NAME=V1,V2,... (one value: fixed). The rest: flags or the "
         "paper's values. Re-running with the same inputs reuses finished points.",
     )
     p.add_argument("axes", nargs="+", metavar="NAME=SPEC",
