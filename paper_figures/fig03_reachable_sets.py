@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.ticker import MultipleLocator
 from numpy.typing import NDArray
 
 from paper_figures import style as S
@@ -33,6 +34,9 @@ __all__ = ["NAME", "OCPFrontCheck", "draw"]
 NAME = "fig03_reachable_sets"
 # by position in a panel: the set both of the paper's panels share comes first in each
 COLORS = ("#3b0f70", "#de4968", "#fca636")
+# ... and line widths, widest first and drawn first: where boundaries coincide (the arc of
+# radius nu_A T that every turn rate reaches), each stays visible as a band of its own
+WIDTHS = (2.2, 1.3, 0.6)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -64,12 +68,12 @@ def _panel(ax, sets: Sequence[tuple[ReachableBoundary, OCPFrontCheck]]) -> str:
     by_rate = len({b.speed for b, _ in sets}) == 1  # the turn rate varies
     worst = 0.0
     failed = 0
-    for (b, check), color in zip(sets, COLORS, strict=False):
+    for k, ((b, check), color) in enumerate(zip(sets, COLORS, strict=False)):
         lab = f"$\\omega_A={b.turn_rate:g}$" if by_rate else f"$\\nu_A={b.speed:g}$"
         for j, v in enumerate(b.polylines):
             c = np.vstack([v, v[:1]])
-            ax.plot(c[:, 0], c[:, 1], color=color, lw=1.0, label=lab if j == 0 else None,
-                    zorder=3)
+            ax.plot(c[:, 0], c[:, 1], color=color, lw=WIDTHS[k], label=lab if j == 0 else None,
+                    zorder=3 + 0.1 * k, solid_capstyle="butt")
         failed += check.n_failed
         if len(check.abs_error):
             worst = max(worst, float(check.abs_error.max()))
@@ -78,12 +82,11 @@ def _panel(ax, sets: Sequence[tuple[ReachableBoundary, OCPFrontCheck]]) -> str:
     lab = f"OCP $|\\Delta t|\\leq${worst:.0e}" + (f", {failed} failed" if failed else "")
     ax.plot([], [], "o", ms=2.6, mfc="white", mec="k", mew=0.7, label=lab)
     b = sets[0][0]
-    ax.plot(*b.start[:2], "k^", ms=3.5, zorder=6)
+    ax.plot(*b.start[:2], "k^", ms=3.5, zorder=6, ls="none", label="start (heading up)")
     ax.set_aspect("equal")
-    ax.tick_params(labelsize=6)
-    ax.set_xlabel("$x$", fontsize=7)
-    ax.legend(loc="lower center", ncol=2, fontsize=5.3, handlelength=1.1, borderpad=0.25,
-              labelspacing=0.2, columnspacing=0.6, handletextpad=0.4)
+    ax.set_xlabel("$x$")
+    ax.xaxis.set_major_locator(MultipleLocator(2))
+    ax.yaxis.set_major_locator(MultipleLocator(2))
     fixed = f"$\\nu_A={b.speed:g}$" if by_rate else f"$\\omega_A={b.turn_rate:g}$"
     return f"{fixed}, $T={b.T:g}$"
 
@@ -91,12 +94,16 @@ def _panel(ax, sets: Sequence[tuple[ReachableBoundary, OCPFrontCheck]]) -> str:
 def draw(left: Sequence[tuple[ReachableBoundary, OCPFrontCheck]],
          right: Sequence[tuple[ReachableBoundary, OCPFrontCheck]]) -> Figure:
     """Fig. 3 from two panels of (boundary, OCP check) pairs, at most three sets each."""
-    fig = new_figure(figsize=(S.SINGLE, 2.35))
-    axes = fig.subplots(1, 2)
-    for ax, sets in zip(axes, (left, right), strict=True):
-        ax.set_title(_panel(ax, sets), fontsize=7.5)
-    axes[0].set_ylabel("$y$", fontsize=7)
-    for ax in axes:
+    fig = new_figure(figsize=(S.SINGLE, 2.45))
+    subs = fig.subfigures(1, 2, wspace=0.0)
+    for sub, sets in zip(subs, (left, right), strict=True):
+        ax = sub.subplots()
+        ax.set_title(_panel(ax, sets))
         ax.set_xlim(-4.9, 4.9)
-        ax.set_ylim(-5.9, 5.0)
+        ax.set_ylim(-3.6, 5.0)
+        ax.set_ylabel("$y$")  # on both panels, so that the two get the same size
+        # under the panel: inside, it would cover the lower fronts
+        sub.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncol=2,
+                   handlelength=1.6, borderpad=0.25, labelspacing=0.2, columnspacing=0.6,
+                   handletextpad=0.4)
     return fig

@@ -24,6 +24,7 @@ from matplotlib.figure import Figure
 from matplotlib.legend_handler import HandlerTuple
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
+from matplotlib.ticker import MultipleLocator
 
 from paper_figures import style as S
 from paper_figures.canvas import new_figure
@@ -33,7 +34,21 @@ from reach.game import OUTCOMES, Analysis, OutcomeExample, OutcomeExamples
 __all__ = ["NAME", "draw"]
 
 NAME = "fig04_outcomes"
-VIEW = (27.0, 13.0)  # panel window (width, height), length units
+VIEW = (27.0, 12.0)  # panel window (width, height), length units
+
+
+def _numbers(ex: OutcomeExample) -> str:
+    """The panel's numbers in words: the engagement radius, its run, C's reach (length)."""
+    lo, hi = ex.interval
+    return (f"defender at $r$ = {r_fmt(ex.r)}; {ex.outcome} for $r$ in "
+            f"[{r_fmt(lo)}, {r_fmt(hi)}]\n"
+            f"$\\mathcal{{C}}$ spans $|\\mathbf{{x}}|$ = {r_fmt(ex.clearance)} "
+            f"to {r_fmt(ex.farthest.distance)}")
+
+
+def r_fmt(v: float) -> str:
+    """A length as the panels print it (two decimals)."""
+    return f"{v:.2f}"
 
 
 def _panel(ax, row: OutcomeExamples, ex: OutcomeExample) -> None:
@@ -50,52 +65,61 @@ def _panel(ax, row: OutcomeExamples, ex: OutcomeExample) -> None:
     draw_agent(ax, (r + p.rho_A, 0), math.pi, S.INTRUDER, arrow=0.0, size=3.2, zorder=7)
     if row.meeting_offset is not None:
         ax.plot(r + row.meeting_offset, 0, "x", color="k", ms=4, mew=0.9, zorder=8)
-    ax.plot(*ex.closest.point, "o", ms=2.2, color=S.TARGET_EDGE, zorder=8)
-    ax.plot(*ex.farthest.point, "o", ms=2.2, color=S.TSR_EDGE, zorder=8)
-    lo, hi = ex.interval
-    txt = (f"$r={r:.2f}\\in[{lo:.2f}, {hi:.2f}]$\n"
-           f"min$|\\mathbf{{x}}|$={ex.clearance:.2f}, "
-           f"max$|\\mathbf{{x}}|$={ex.farthest.distance:.2f}")
-    ax.text(0.015, 0.025, txt, transform=ax.transAxes, fontsize=5.0, va="bottom", ha="left",
-            bbox=dict(boxstyle="square,pad=0.15", fc="white", ec="none", alpha=0.85), zorder=10)
+    ax.plot(*ex.closest.point, "o", ms=2.6, color=S.TARGET_EDGE, mec="k", mew=0.3, zorder=8)
+    ax.plot(*ex.farthest.point, "o", ms=2.6, color=S.TSR_EDGE, mec="k", mew=0.3, zorder=8)
+    # the numbers go under the axes (never over C or the target), in words
+    ax.set_xlabel(_numbers(ex), fontsize=S.NOTE_SIZE, linespacing=1.25)
     title = ex.outcome
     if p.rho_T != row.params.rho_T:
         title += f" ($\\rho_T={p.rho_T:g}$)"
-    ax.set_title(title, fontsize=7, pad=2)
-    ax.set_xticks([])
-    ax.set_yticks([])
+    ax.set_title(title)
+    ax.xaxis.set_major_locator(MultipleLocator(5))
+    ax.yaxis.set_major_locator(MultipleLocator(5))
+    ax.set_ylabel("$y$")
+
+
+NOTE = ("Every panel: the head-on local frame (target centre at the origin, the engagement "
+        "on the $+x$ axis); $x$, $y$ in the paper's length units.\n"
+        "$r$: the defender's distance from the target centre when the intruder detects it "
+        "head-on (the intruder is then at $r+\\rho_A$).\n"
+        "The interval: the longest run of radii with the panel's outcome on a grid over "
+        "$[0,\\, r_T+\\rho_T-\\rho_A]$; $r$ is its midpoint.")
 
 
 def draw(rows: Sequence[OutcomeExamples], analysis: Analysis) -> Figure:
-    """Fig. 4: one row per reading (``rows``), labelled with ``analysis``'s r_D*."""
-    fig = new_figure(figsize=(S.DOUBLE, 1.02 * len(rows) + 0.45))
-    axes = fig.subplots(len(rows), len(OUTCOMES), squeeze=False)
-    for axrow, row in zip(axes, rows, strict=True):
-        for ax, outcome in zip(axrow, OUTCOMES, strict=True):
+    """Fig. 4: one column per reading (``rows``), headed with ``analysis``'s r_D*."""
+    fig = new_figure(figsize=(S.DOUBLE, 1.72 * len(OUTCOMES) + 1.0))
+    subs = fig.subfigures(1, len(rows), squeeze=False)[0]
+    for sub, row in zip(subs, rows, strict=True):
+        rd = analysis[row.reading].r_D
+        sub.suptitle(f"{S.READING_LABEL[row.reading]}: $r_D^*$ = "
+                     + ("undefined" if rd is None else r_fmt(rd)),
+                     fontsize=S.rc_size("axes.titlesize"))
+        axes = sub.subplots(len(OUTCOMES), 1)
+        for ax, outcome in zip(axes, OUTCOMES, strict=True):
             if outcome not in row.examples:
                 ax.text(0.5, 0.5, f"{outcome}:\nno configuration found", ha="center",
-                        va="center", transform=ax.transAxes, fontsize=6)
+                        va="center", transform=ax.transAxes)
                 ax.set_xticks([])
                 ax.set_yticks([])
                 continue
             _panel(ax, row, row.examples[outcome])
-        rd = analysis[row.reading].r_D
-        axrow[0].set_ylabel(f"{row.reading}\n$r_D^*$ = "
-                            + ("undefined" if rd is None else f"{rd:.2f}"), fontsize=7)
     handles = [
-        Line2D([], [], marker="o", color=S.DEFENDER, ls="none", ms=3.5, label="defender"),
-        Line2D([], [], marker="o", color=S.INTRUDER, ls="none", ms=3.5, label="intruder"),
+        Line2D([], [], marker="o", color=S.DEFENDER, ls="none", ms=3.5,
+               label="defender (heading out)"),
+        Line2D([], [], marker="o", color=S.INTRUDER, ls="none", ms=3.5,
+               label="intruder (heading in)"),
         Patch(facecolor=S.C_FILL, edgecolor=S.C_EDGE, label="$\\mathcal{C}(\\xi_A,\\xi_D)$"),
         Patch(facecolor=S.TARGET_FILL, edgecolor=S.TARGET_EDGE, label="target"),
         Line2D([], [], color=S.TSR_EDGE, label="TSR boundary"),
         Line2D([], [], marker="x", color="k", ls="none", ms=4,
                label="straight meeting point"),
-        (Line2D([], [], marker="o", color=S.TARGET_EDGE, ls="none", ms=2.5),
-         Line2D([], [], marker="o", color=S.TSR_EDGE, ls="none", ms=2.5)),
+        (Line2D([], [], marker="o", color=S.TARGET_EDGE, ls="none", ms=2.6, mec="k", mew=0.3),
+         Line2D([], [], marker="o", color=S.TSR_EDGE, ls="none", ms=2.6, mec="k", mew=0.3)),
     ]
     labels = [h.get_label() for h in handles[:-1]] + [
         "closest / farthest point of $\\mathcal{C}$ from the target centre"]
-    fig.legend(handles, labels, loc="outside lower center", ncol=7, fontsize=5.8,
-               handlelength=1.3, columnspacing=1.0,
+    fig.legend(handles, labels, loc="outside upper center", ncol=4,
                handler_map={tuple: HandlerTuple(ndivide=None, pad=0.4)})
+    fig.supxlabel(NOTE, fontsize=S.NOTE_SIZE, linespacing=1.3)
     return fig

@@ -79,17 +79,22 @@ class CriticalConfiguration:
                 f"tau={tau})")
 
 
-def draw_critical(ax, panel: CriticalConfiguration, params: GameParams) -> None:
-    """Draw the critical configuration of one reading into ``ax``."""
+def draw_critical(ax, panel: CriticalConfiguration, params: GameParams, note_ax=None) -> None:
+    """Draw the critical configuration of one reading into ``ax``.
+
+    Its numbers (r_D*, t_A*, the path length tau, C's distance from the target, p1*) go
+    into ``note_ax`` (an axes of their own, under ``ax``: they cover nothing of the
+    drawing), or, without one, under the x label of ``ax``.
+    """
     res, phi, start, path = panel.result, panel.phi, panel.start, panel.path
     draw_arena(ax, params, labels=False)
     ax.set_xlim(*XLIM)
     ax.set_ylim(*YLIM)
     ax.set_aspect("equal")
-    ax.set_title(S.READING_LABEL[res.reading], fontsize=7.5)
+    ax.set_title(S.READING_LABEL[res.reading])
     if res.r_D is None:
         ax.text(0.5, 0.5, "r_D* undefined:\n" + "\n".join(res.notes), transform=ax.transAxes,
-                ha="center", va="center", fontsize=6)
+                ha="center", va="center", fontsize=S.NOTE_SIZE)
         return
     r, tA = res.r_D, res.t_A
     ax.add_patch(Circle((0, 0), r, fill=False, ls=(0, (1, 1.5)), lw=0.6, color="0.35"))
@@ -121,37 +126,52 @@ def draw_critical(ax, panel: CriticalConfiguration, params: GameParams) -> None:
     verdict = "reachable in time" if ok else "not reachable in time"
     rel = "$\\leq$" if ok else "$>$"
     txt = (f"$r_D^*={r:.2f}$, $t_A^*={tA:.2f}$\n"
-           f"$\\tau$ = {path.length:.2f} ({path.word}) {rel} $t_A^*$: {verdict}\n"
+           f"shortest path $\\tau$ = {path.length:.2f} ({path.word}) {rel} $t_A^*$: {verdict}\n"
            f"min$|\\mathbf{{x}}|$ over $\\mathcal{{C}}$ = {dmin:.2f}: "
            f"$\\mathcal{{C}}$ {meets} the target\n"
            f"$p_1^*={res.p1:.3f}$")
-    ax.text(0.98, 0.02, txt, transform=ax.transAxes, fontsize=6, va="bottom", ha="right",
-            bbox=dict(boxstyle="square,pad=0.2", fc="white", ec="0.6", lw=0.4, alpha=0.9))
+    ax.set_xlabel("$x$ (length units)")
+    if note_ax is None:
+        ax.annotate(txt, xy=(0.5, 0.0), xycoords=ax.xaxis.label, xytext=(0, -4),
+                    textcoords="offset points", ha="center", va="top",
+                    fontsize=S.NOTE_SIZE, linespacing=1.3)
+    else:
+        note_ax.text(0.5, 1.0, txt, transform=note_ax.transAxes, ha="center", va="top",
+                     fontsize=S.NOTE_SIZE, linespacing=1.3,
+                     bbox=dict(boxstyle="square,pad=0.3", fc="white", ec="0.6", lw=0.4))
     ax.set_xticks([-10, 0, 10, 20])
     ax.set_yticks([-10, 0, 10, 20, 30])
 
 
 def draw(panels: Sequence[CriticalConfiguration], params: GameParams) -> Figure:
     """Fig. 5: one panel per reading."""
-    fig = new_figure(figsize=(S.DOUBLE, 4.3))
-    axes = fig.subplots(1, len(panels), squeeze=False)
-    for ax, panel in zip(axes[0], panels, strict=True):
-        draw_critical(ax, panel, params)
-        ax.set_xlabel("$x$")
-    axes[0][0].set_ylabel("$y$")
+    fig = new_figure(figsize=(S.DOUBLE, 5.3))
+    axes = fig.subplots(2, len(panels), squeeze=False, height_ratios=[1.0, 0.16])
+    for ax, note, panel in zip(axes[0], axes[1], panels, strict=True):
+        note.axis("off")
+        draw_critical(ax, panel, params, note_ax=note)
+    axes[0][0].set_ylabel("$y$ (length units)")
     handles = [
         Line2D([], [], marker="o", color=S.DEFENDER, ls="none", ms=4,
-               label="defender at $\\xi_D^*$"),
-        Line2D([], [], marker="o", color=S.INTRUDER, ls="none", ms=4,
-               label="intruder at $t_A^*$"),
+               label="defender at $\\xi_D^*$ (heading out)"),
+        Line2D([], [], marker="o", color=S.DEFENDER, mfc="white", mew=0.9, ls="none", ms=3,
+               label="defender's start (centre, heading 0)"),
         Line2D([], [], color=S.DEFENDER, ls=(0, (1, 1.2)), lw=1.3,
-               label="defender's shortest path from the centre"),
-        Line2D([], [], color=S.INTRUDER, ls=(0, (4, 2)), label="intruder's radial path"),
-        Patch(facecolor=S.C_FILL, edgecolor=S.C_EDGE, label="$\\mathcal{C}(\\xi_A,\\xi_D)$"),
+               label="defender's shortest path to $\\xi_D^*$"),
         Line2D([], [], color="0.35", ls=(0, (1, 1.5)), lw=0.6,
                label="circle of radius $r_D^*$"),
+        Line2D([], [], marker="o", color=S.INTRUDER, ls="none", ms=4,
+               label="intruder at $t_A^*$ (heading in)"),
+        Line2D([], [], marker="v", color=S.INTRUDER, ls="none", ms=3.5,
+               label="intruder's arrival point"),
+        Line2D([], [], color=S.INTRUDER, ls=(0, (4, 2)), label="intruder's radial path"),
+        Line2D([], [], color=S.INTRUDER, ls=(0, (3, 2)), lw=0.6, marker="o", ms=7,
+               mfc="none", mew=0.6, label="intruder's sensing disk, radius $\\rho_A$"),
+        Patch(facecolor=S.C_FILL, edgecolor=S.C_EDGE, label="$\\mathcal{C}(\\xi_A,\\xi_D)$"),
+        Patch(facecolor=S.TARGET_FILL, edgecolor=S.TARGET_EDGE, label="target, radius $r_T$"),
+        Line2D([], [], color=S.TSR_EDGE, label="TSR boundary, radius $r_T+\\rho_T$"),
         Line2D([], [], marker="P", color=S.TARGET_EDGE, ls="none", ms=5, mec="k", mew=0.4,
                label="point that fixes $r_D^*$ (on the target circle)"),
     ]
-    fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=6.2)
+    fig.legend(handles=handles, loc="outside lower center", ncol=3)
     return fig

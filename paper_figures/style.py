@@ -26,6 +26,7 @@ __all__ = [
     "MC_MEAN",
     "MC_THEORY",
     "MC_TRIAL",
+    "NOTE_SIZE",
     "READING_LABEL",
     "SENSING_FILL",
     "SINGLE",
@@ -34,6 +35,7 @@ __all__ = [
     "TSR_EDGE",
     "TSR_FILL",
     "apply",
+    "rc_size",
 ]
 
 #: Width of one IEEE column and of the full text (inches).
@@ -103,3 +105,19 @@ def apply() -> None:
 
 
 apply()
+
+
+# ------------------------------------------------------------------------------ added for
+# issue 18 (figure readability): sizes of the small texts, so that every figure uses the same
+
+#: Font size (points) of explanatory notes and of the numbers printed under panels.
+NOTE_SIZE = 6.5
+
+
+def rc_size(key: str) -> float:
+    """The shared font size (points) of the rcParams entry ``key`` (e.g. ``"axes.titlesize"``).
+
+    For artists that take a size but not an rcParams name (a sub-figure's title). The sizes
+    of :func:`apply` are numbers, so no name such as ``"large"`` has to be resolved.
+    """
+    return float(matplotlib.rcParams[key])

@@ -75,7 +75,8 @@ def test_fig04_panels_print_their_examples(inputs):
     for row in inputs.outcomes:
         for outcome in OUTCOMES:
             ex = row.examples[outcome]
-            assert f"$r={ex.r:.2f}\\in[{ex.interval[0]:.2f}, {ex.interval[1]:.2f}]$" in t
+            assert (f"defender at $r$ = {ex.r:.2f}; {outcome} for $r$ in "
+                    f"[{ex.interval[0]:.2f}, {ex.interval[1]:.2f}]") in t
 
 
 def test_fig05_draws_an_undefined_reading(inputs, tmp_path):
