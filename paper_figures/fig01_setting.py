@@ -13,7 +13,7 @@ import math
 
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from matplotlib.patches import Circle, Patch
+from matplotlib.patches import Arc, Circle, Patch
 
 from paper_figures import style as S
 from paper_figures.canvas import new_figure
@@ -25,9 +25,9 @@ __all__ = ["NAME", "draw"]
 NAME = "fig01_setting"
 
 
-def _dimension(ax, p0, p1, text, color, offset=(0.0, 0.0), **kw):
+def _dimension(ax, p0, p1, text, color, offset=(0.0, 0.0), style="<->", **kw):
     ax.annotate("", xy=p1, xytext=p0,
-                arrowprops=dict(arrowstyle="<->", lw=0.7, color=color, shrinkA=0, shrinkB=0))
+                arrowprops=dict(arrowstyle=style, lw=0.7, color=color, shrinkA=0, shrinkB=0))
     mid = ((p0[0] + p1[0]) / 2 + offset[0], (p0[1] + p1[1]) / 2 + offset[1])
     ax.text(*mid, text, color=color, ha="center", va="center", fontsize=8,
             bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.8), **kw)
@@ -52,8 +52,8 @@ def draw(p: GameParams) -> Figure:
     psi_d = math.radians(95)
     xd = (13.0 * math.cos(math.radians(20)), 13.0 * math.sin(math.radians(20)))
     draw_agent(ax, xd, psi_d, S.DEFENDER, arrow=3.5, size=4.5)
-    ax.text(xa[0] + 4.0, xa[1] - 0.5, "$\\xi_A=(\\mathbf{x}_A,\\psi_A)$", color=S.INTRUDER,
-            fontsize=7, ha="left", va="center")
+    ax.text(xa[0] - 3.8, xa[1] - 0.6, "$\\xi_A=(\\mathbf{x}_A,\\psi_A)$", color=S.INTRUDER,
+            fontsize=7, ha="right", va="center")
     ax.text(xd[0] + 1.2, xd[1] - 1.5, "$\\xi_D=(\\mathbf{x}_D,\\psi_D)$", color=S.DEFENDER,
             fontsize=7, ha="left", va="top")
     ax.text(spawn[0] + 1.0, spawn[1] + 0.8, "arrival at angle $\\varphi$", color=S.INTRUDER,
@@ -61,16 +61,28 @@ def draw(p: GameParams) -> Figure:
     # dimensions
     a = math.radians(200)
     _dimension(ax, (0, 0), (p.r_T * math.cos(a), p.r_T * math.sin(a)), "$r_T$",
-               S.TARGET_EDGE, offset=(-0.6, 1.8))
+               S.TARGET_EDGE, offset=(-0.6, 1.8), style="->")
     b = math.radians(-40)
     _dimension(ax, (p.r_T * math.cos(b), p.r_T * math.sin(b)),
                (p.r_spawn * math.cos(b), p.r_spawn * math.sin(b)), "$\\rho_T$", S.TSR_EDGE,
                offset=(1.6, 1.6))
+    # rho_A: one-headed, from the disk's centre at right angles to both the heading (in) and
+    # the radial path (out), starting outside the intruder's dot: no arrow crosses another
     c = phi + math.pi / 2
     end = (xa[0] + p.rho_A * math.cos(c), xa[1] + p.rho_A * math.sin(c))
-    _dimension(ax, xa, end, "", S.INTRUDER)
-    ax.text(end[0] - 0.6, end[1] + 0.4, "$\\rho_A$", color=S.INTRUDER, ha="right",
+    ax.annotate("", xy=end, xytext=xa,
+                arrowprops=dict(arrowstyle="->", lw=0.5, color=S.INTRUDER, mutation_scale=5,
+                                shrinkA=3.0, shrinkB=0))
+    ax.text(end[0] - 0.3, end[1] + 0.3, "$\\rho_A$", color=S.INTRUDER, ha="right",
             va="bottom", fontsize=8)
+    # the arrival angle phi, measured from the x axis at the target centre
+    ref = 0.75 * p.r_T
+    ax.plot([0, ref], [0, 0], color="0.35", lw=0.5, zorder=2)
+    ax.plot([0, ref * u[0]], [0, ref * u[1]], color="0.35", lw=0.5, zorder=2)
+    ax.add_patch(Arc((0, 0), 0.9 * p.r_T, 0.9 * p.r_T, theta1=0.0, theta2=math.degrees(phi),
+                     color="0.35", lw=0.6, zorder=2))
+    ax.text(0.58 * p.r_T * math.cos(phi / 2), 0.58 * p.r_T * math.sin(phi / 2), "$\\varphi$",
+            ha="center", va="center", fontsize=8, color="0.2")
     ax.plot(0, 0, "+", color="k", ms=4, mew=0.6)
     handles = [
         Patch(facecolor=S.TARGET_FILL, edgecolor=S.TARGET_EDGE, label="target, radius $r_T$"),
@@ -80,6 +92,8 @@ def draw(p: GameParams) -> Figure:
               label="intruder's sensing disk, radius $\\rho_A$"),
         Line2D([], [], marker="o", color=S.DEFENDER, ls="none", ms=4, label="defender"),
         Line2D([], [], marker="o", color=S.INTRUDER, ls="none", ms=4, label="intruder"),
+        Line2D([], [], color=S.INTRUDER, lw=0.8, ls=(0, (2, 1.5)), marker="v", ms=4,
+               markevery=[0], label="intruder's radial path"),
     ]
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.02), ncol=2,
               fontsize=6, columnspacing=0.8, handlelength=1.4)

@@ -10,9 +10,12 @@ The configurations are chosen by computation, not by hand: :func:`reach.game.out
 outcome_examples` classifies every radius of a fine grid over [0, r_max] (breach possible,
 escape possible, under each reading) and takes the midpoint of the longest run of each
 outcome, reducing the TSR width rho_T when no radius produces one; the panel then says which
-rho_T it uses (such parameters need not satisfy the paper's assumptions). Each panel prints
-the run, and the closest and farthest distance of C from the target centre (refined on the
-boundary), marked in green and brown.
+rho_T it uses (such parameters need not satisfy the paper's assumptions). Under each panel,
+in words: the engagement radius r, the run of radii with the same outcome it is the midpoint
+of, and the closest and farthest distance of C from the target centre (refined on the
+boundary, marked in green and brown); a note at the bottom defines them. Nothing is written
+over the drawing. Layout: one column per reading (headed with its r_D*), one row per outcome;
+axes in the paper's length units.
 """
 
 from __future__ import annotations

@@ -8,7 +8,8 @@ breach resets it (S2 -> S1: 1 - p2*).
 
 Caption note: the paper's own figure swaps the two labels on S1 (self-loop p1*, S1 -> S2
 1 - p1*), which contradicts its text and matrix; this figure uses the text's labels. Below
-the diagram, the values of p1*, p2* and percentage(inf) under each reading of r_D*
+the diagram, the values of p1*, p2* and percentage(inf) (the share of intruders captured
+as the number of arrivals n grows) under each reading of r_D*
 (:func:`reach.game.analysis.analyze`).
 """
 
@@ -31,28 +32,32 @@ def _arrow(ax, a, b, rad, label, label_xy, **kw):
     ax.add_patch(FancyArrowPatch(a, b, connectionstyle=f"arc3,rad={rad}", arrowstyle="-|>",
                                  mutation_scale=9, lw=0.9, color="k", shrinkA=0, shrinkB=0,
                                  **kw))
-    ax.text(*label_xy, label, ha="center", va="center", fontsize=8,
-            bbox=dict(boxstyle="round,pad=0.12", fc="white", ec="none"))
+    ax.text(*label_xy, label, ha="center", va="center", fontsize=8)
 
 
 def draw_chain(ax) -> None:
-    """The chain's diagram, labelled as in the paper's text and matrix."""
-    x1, x2, y = 0.0, 3.0, 0.0
+    """The chain's diagram, labelled as in the paper's text and matrix.
+
+    Each transition's probability stands beside its arrow (outside the arc, clear of it);
+    each state's meaning is under its node, clear of the arcs between the nodes.
+    """
+    x1, x2, y = 0.0, 3.4, 0.0
     for x, name in ((x1, "$S_1$"), (x2, "$S_2$")):
         ax.add_patch(Circle((x, y), R_NODE, fc="white", ec="k", lw=1.1, zorder=3))
         ax.text(x, y, name, ha="center", va="center", fontsize=10, zorder=4)
-    ax.text(x1, y - R_NODE - 0.16, "target centre", ha="center", va="top", fontsize=6.5,
-            color="0.3")
-    ax.text(x2, y - R_NODE - 0.16, "capture circle", ha="center", va="top", fontsize=6.5,
-            color="0.3")
+    ax.text(x1 - 0.55, y - R_NODE - 0.12, "defender at the\ntarget centre", ha="center",
+            va="top", fontsize=S.NOTE_SIZE, color="0.3")
+    ax.text(x2 + 0.55, y - R_NODE - 0.12, "defender on the\ncapture circle", ha="center",
+            va="top", fontsize=S.NOTE_SIZE, color="0.3")
     d = 0.30  # vertical offset of the two arcs' ends on the nodes
-    _arrow(ax, (x1 + 0.3, y + d), (x2 - 0.3, y + d), -0.35, "$p_1^*$", (1.5, 0.78))
-    _arrow(ax, (x2 - 0.3, y - d), (x1 + 0.3, y - d), -0.35, "$1-p_2^*$", (1.5, -0.78))
-    # self-loops on the outer sides
-    _arrow(ax, (x1 - 0.3, y + d), (x1 - 0.3, y - d), 1.9, "$1-p_1^*$", (x1 - 1.18, y))
-    _arrow(ax, (x2 + 0.3, y - d), (x2 + 0.3, y + d), 1.9, "$p_2^*$", (x2 + 1.08, y))
-    ax.set_xlim(-1.75, 4.75)
-    ax.set_ylim(-1.25, 1.2)
+    xm = (x1 + x2) / 2
+    _arrow(ax, (x1 + 0.3, y + d), (x2 - 0.3, y + d), -0.3, "$p_1^*$", (xm, 0.98))
+    _arrow(ax, (x2 - 0.3, y - d), (x1 + 0.3, y - d), -0.3, "$1-p_2^*$", (xm, -0.98))
+    # self-loops on the outer sides, their labels beyond them
+    _arrow(ax, (x1 - 0.3, y + d), (x1 - 0.3, y - d), 1.9, "$1-p_1^*$", (x1 - 1.45, y))
+    _arrow(ax, (x2 + 0.3, y - d), (x2 + 0.3, y + d), 1.9, "$p_2^*$", (x2 + 1.25, y))
+    ax.set_xlim(-2.1, 5.3)
+    ax.set_ylim(-1.35, 1.25)
     ax.set_aspect("equal")
     ax.axis("off")
 
@@ -63,7 +68,7 @@ def _value(v: float | None) -> str:
 
 def draw(analysis: Analysis) -> Figure:
     """Fig. 7: the chain's diagram and the values of each reading of ``analysis``."""
-    fig = new_figure(figsize=(S.SINGLE, 1.85))
+    fig = new_figure(figsize=(S.SINGLE, 2.1))
     gs = fig.add_gridspec(2, 1, height_ratios=[3.2, 1.0])
     draw_chain(fig.add_subplot(gs[0]))
     ax = fig.add_subplot(gs[1])
@@ -74,9 +79,11 @@ def draw(analysis: Analysis) -> Figure:
         rows.append([name, _value(res.p1), _value(res.p2),
                      "undefined" if pinf is None else f"{pinf:.2f} %"])
     tab = ax.table(cellText=rows, colLabels=["reading", "$p_1^*$", "$p_2^*$",
-                                              "percentage($\\infty$)"],
-                   loc="center", cellLoc="center", edges="horizontal")
+                                              "captured, $n\\to\\infty$"],
+                   loc="center", cellLoc="center", edges="horizontal",
+                   colWidths=[0.22, 0.17, 0.17, 0.44])
     tab.auto_set_font_size(False)
-    tab.set_fontsize(6.5)
-    tab.scale(1.0, 1.0)
+    tab.set_fontsize(S.NOTE_SIZE)
+    for cell in tab.get_celld().values():
+        cell.set_linewidth(0.5)
     return fig
