@@ -53,11 +53,11 @@ def draw(p: GameParams) -> Figure:
     xd = (13.0 * math.cos(math.radians(20)), 13.0 * math.sin(math.radians(20)))
     draw_agent(ax, xd, psi_d, S.DEFENDER, arrow=3.5, size=4.5)
     ax.text(xa[0] - 3.8, xa[1] - 0.6, "$\\xi_A=(\\mathbf{x}_A,\\psi_A)$", color=S.INTRUDER,
-            fontsize=7, ha="right", va="center")
+            fontsize=S.NOTE_SIZE + 0.5, ha="right", va="center")
     ax.text(xd[0] + 1.2, xd[1] - 1.5, "$\\xi_D=(\\mathbf{x}_D,\\psi_D)$", color=S.DEFENDER,
-            fontsize=7, ha="left", va="top")
+            fontsize=S.NOTE_SIZE + 0.5, ha="left", va="top")
     ax.text(spawn[0] + 1.0, spawn[1] + 0.8, "arrival at angle $\\varphi$", color=S.INTRUDER,
-            fontsize=6.5, ha="left", va="bottom")
+            fontsize=S.NOTE_SIZE + 0.5, ha="left", va="bottom")
     # dimensions
     a = math.radians(200)
     _dimension(ax, (0, 0), (p.r_T * math.cos(a), p.r_T * math.sin(a)), "$r_T$",
@@ -96,7 +96,7 @@ def draw(p: GameParams) -> Figure:
                markevery=[0], label="intruder's radial path"),
     ]
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.02), ncol=2,
-              fontsize=6, columnspacing=0.8, handlelength=1.4)
+              columnspacing=0.8, handlelength=1.4)
     lim = p.r_spawn + 2
     ax.set_xlim(-lim, lim)
     ax.set_ylim(-lim, lim)

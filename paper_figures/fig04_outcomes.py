@@ -43,13 +43,13 @@ VIEW = (27.0, 12.0)  # panel window (width, height), length units
 def _numbers(ex: OutcomeExample) -> str:
     """The panel's numbers in words: the engagement radius, its run, C's reach (length)."""
     lo, hi = ex.interval
-    return (f"defender at $r$ = {r_fmt(ex.r)}; {ex.outcome} for $r$ in "
-            f"[{r_fmt(lo)}, {r_fmt(hi)}]\n"
-            f"$\\mathcal{{C}}$ spans $|\\mathbf{{x}}|$ = {r_fmt(ex.clearance)} "
-            f"to {r_fmt(ex.farthest.distance)}")
+    return (f"defender at $r$ = {_fmt(ex.r)}; {ex.outcome} for $r$ in "
+            f"[{_fmt(lo)}, {_fmt(hi)}]\n"
+            f"$\\mathcal{{C}}$ spans $|\\mathbf{{x}}|$ = {_fmt(ex.clearance)} "
+            f"to {_fmt(ex.farthest.distance)}")
 
 
-def r_fmt(v: float) -> str:
+def _fmt(v: float) -> str:
     """A length as the panels print it (two decimals)."""
     return f"{v:.2f}"
 
@@ -96,7 +96,7 @@ def draw(rows: Sequence[OutcomeExamples], analysis: Analysis) -> Figure:
     for sub, row in zip(subs, rows, strict=True):
         rd = analysis[row.reading].r_D
         sub.suptitle(f"{S.READING_LABEL[row.reading]}: $r_D^*$ = "
-                     + ("undefined" if rd is None else r_fmt(rd)),
+                     + ("undefined" if rd is None else _fmt(rd)),
                      fontsize=S.rc_size("axes.titlesize"))
         axes = sub.subplots(len(OUTCOMES), 1)
         for ax, outcome in zip(axes, OUTCOMES, strict=True):
