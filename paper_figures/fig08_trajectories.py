@@ -3,13 +3,16 @@
 Arrivals phi = 1.1, 0.2, -2 rad (Section "Simulation Results"), the defender starting at the
 target centre heading 0, the counter-clockwise capture point (the paper's choice), played by
 the trajectory simulator on the analysis of each reading (computed in
-:mod:`experiments.studies.figures`). Defender per game in blue, teal, cyan; intruders in red,
-purple, orange; time labels t_0 (intruder appears), t_A* (engagement), t_cap (capture) and
-t_b (breach).
+:mod:`experiments.studies.figures`). One colour per game (colour-blind safe), the defender's
+path solid and the intruder's dashed; time labels t_0 (intruder appears), t_A*
+(engagement), t_cap (capture) and t_b (breach), placed clear of each other and of the
+markers (:mod:`paper_figures.label_placement`); the games under each panel, the marker
+kinds, target and TSR boundary in one key below both. Each panel's title gives r_D*, t_A*
+and p1* of its reading.
 
 Under the pointwise reading the paper's parameters give p1* = 0 (the defender cannot reach
 any engagement pose from the centre in t_A*), so every intruder breaches and the defender
-returns to (or stays at) the centre: the panel shows that, and says so. The problems the
+returns to (or stays at) the centre: the panel shows that, and its title says so. The problems the
 checks of the drawn simulation found (its own violations, a breach game whose defender does
 not end at the target centre) are printed in the panel.
 """
@@ -21,10 +24,12 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from matplotlib.figure import Figure
+from matplotlib.legend_handler import HandlerTuple
 
 from paper_figures import style as S
 from paper_figures.canvas import new_figure
-from paper_figures.plots import draw_simulation, finalize
+from paper_figures.label_placement import settle
+from paper_figures.plots import draw_simulation, simulation_key
 
 __all__ = ["NAME", "draw"]
 
@@ -43,27 +48,28 @@ def draw(simulations: Mapping[str, Any],
         By reading: what the checks of each simulation found (printed in red in its panel).
     """
     problems = {} if problems is None else problems
-    fig = new_figure(figsize=(S.DOUBLE, 3.75))
+    fig = new_figure(figsize=(S.DOUBLE, 4.3))
     axes = fig.subplots(1, len(simulations), squeeze=False)
     for ax, (name, sim) in zip(axes[0], simulations.items(), strict=True):
-        draw_simulation(ax, sim)
+        draw_simulation(ax, sim, title=False, key=False)
         res = sim.analysis
-        head = f"$r_D^*={res.r_D:.2f}$, $t_A^*={res.t_A:.2f}$, $p_1^*={res.p1:.2f}$"
-        notes = []
+        lines = [S.READING_LABEL.get(sim.reading, sim.reading),
+                 f"$r_D^*={res.r_D:.2f}$, $t_A^*={res.t_A:.2f}$, $p_1^*={res.p1:.2f}$"]
         if res.p1 == 0:
-            notes.append("$p_1^*=0$: no engagement pose is reachable\nin time from the "
-                         "centre: every intruder breaches")
-        ax.text(0.02, 0.98, "\n".join([head] + notes), transform=ax.transAxes, fontsize=5.6,
-                va="top", ha="left", zorder=10,
-                bbox=dict(boxstyle="square,pad=0.2", fc="white", ec="0.6", lw=0.4, alpha=0.9))
+            lines[-1] += ": every intruder breaches"
+            lines.append("(no engagement pose is reachable in time from the centre)")
+        ax.set_title("\n".join(lines), fontsize=7)
         bad = problems.get(name, ())
         if bad:
-            lines = ["simulator check failed:"]
+            out = ["simulator check failed:"]
             for b in bad:
-                lines += textwrap.wrap(b, 48)
-            ax.text(0.98, 0.02, "\n".join(lines), transform=ax.transAxes, fontsize=5.4,
+                out += textwrap.wrap(b, 48)
+            ax.text(0.98, 0.02, "\n".join(out), transform=ax.transAxes, fontsize=5.4,
                     va="bottom", ha="right", color="#b2182b", zorder=10,
                     bbox=dict(boxstyle="square,pad=0.2", fc="white", ec="#b2182b", lw=0.4,
                               alpha=0.9))
-    finalize(fig)
+    handles, labels = simulation_key()
+    fig.legend(handles, labels, handler_map={tuple: HandlerTuple(ndivide=None, pad=0.3)},
+               loc="outside lower center", ncol=4, fontsize=6, columnspacing=1.2)
+    settle(fig)
     return fig

@@ -8,6 +8,11 @@ computation).
 
 :func:`simulation_figure` and :func:`montecarlo_figure` make the figures of the CLI's
 ``simulate --plot`` and ``montecarlo --plot``; the CLI saves them.
+
+Why this module is long: it is the one shared toolbox of the figures (geometry helpers, the
+arena, regions, paths, the simulation's and the Monte Carlo's panels), kept together so that
+every figure draws the same objects the same way; the simulation panel is the piece to split
+off first.
 """
 
 from __future__ import annotations
@@ -19,12 +24,14 @@ import numpy as np
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 from matplotlib.legend_handler import HandlerTuple
-from matplotlib.patches import Circle, PathPatch, Wedge
+from matplotlib.lines import Line2D
+from matplotlib.patches import Circle, Patch, PathPatch, Wedge
 from matplotlib.path import Path as MplPath
 from matplotlib.ticker import StrMethodFormatter
 
 from paper_figures import style as S
 from paper_figures.canvas import new_figure
+from paper_figures.label_placement import queue_labels, settle
 
 __all__ = [
     "draw_agent",
@@ -40,6 +47,7 @@ __all__ = [
     "region_polylines",
     "rotate",
     "simulation_figure",
+    "simulation_key",
 ]
 
 
@@ -248,13 +256,20 @@ def _pieces_xy(pieces, step):
 
 
 def draw_simulation(ax, sim, *, label_games: int = 3, legend_games: int = 6,
-                    step: float = 0.05, legend: bool = True, title: bool = True):
+                    step: float = 0.05, legend: bool = True, title: bool = True,
+                    key: bool = True):
     """Trajectories of a :class:`experiments.simulation.simulate.Simulation` (global frame).
 
-    Defender per game in blue, teal, cyan; intruders in red, purple, orange (cycled); the
-    target and the TSR boundary; time labels t_0 (intruder appears), t_A* (engagement),
-    t_cap (capture) or t_b (breach) for the first ``label_games`` games. The labels are
-    placed by :func:`finalize`, which the caller runs once the figure is complete.
+    One colour per game (:data:`paper_figures.style.GAME_COLOURS`, colour-blind safe,
+    cycled): the defender's path solid, the intruder's dashed; the target and the TSR
+    boundary; markers for the defender's start, each intruder's appearance, the engagement
+    (defender filled, intruder hollow), the capture and the breach, and time labels t_0
+    (intruder appears), t_A* (engagement), t_cap (capture) or t_b (breach) for the first
+    ``label_games`` games. ``legend``: the games below the axes; ``key``: the marker kinds,
+    target and TSR in that legend too (:func:`simulation_key`; a caller drawing several
+    panels may give one key for all). The labels are placed by
+    :func:`paper_figures.label_placement.settle`, which the caller runs once the figure is
+    complete, clear of each other, of the markers and of any other text in the axes.
     """
     p = sim.params
     draw_arena(ax, p, labels=False)
@@ -262,69 +277,97 @@ def draw_simulation(ax, sim, *, label_games: int = 3, legend_games: int = 6,
     ax.set_xlim(-lim, lim)
     ax.set_ylim(-lim, lim)
     ax.set_aspect("equal")
-    labels, marks = [], []
+    labels, marks, curves = [], [], []
     handles = []
+    for rad in (p.r_T, p.r_spawn):  # sampled as densely as the paths
+        ring = np.linspace(0, 2 * math.pi, int(2 * math.pi * rad / step) + 1)
+        curves.append(np.column_stack([rad * np.cos(ring), rad * np.sin(ring)]))
     for g in sim.games:
         i = g.index
-        dc = S.DEFENDER_GAMES[i % len(S.DEFENDER_GAMES)]
-        ic = S.INTRUDER_GAMES[i % len(S.INTRUDER_GAMES)]
+        c = S.GAME_COLOURS[i % len(S.GAME_COLOURS)]
         d_xy = _pieces_xy(g.defender, step)
         a_xy = _pieces_xy(g.intruder, step)
-        hd = ax.plot(d_xy[:, 0], d_xy[:, 1], color=dc, lw=1.1, zorder=4)[0]
-        ha = ax.plot(a_xy[:, 0], a_xy[:, 1], color=ic, lw=1.0, zorder=4)[0]
+        curves += [d_xy, a_xy]
+        hd = ax.plot(d_xy[:, 0], d_xy[:, 1], color=c, lw=1.2, zorder=4)[0]
+        ha = ax.plot(a_xy[:, 0], a_xy[:, 1], color=c, lw=1.0, ls=S.INTRUDER_DASH, zorder=4)[0]
         if i < legend_games:
             handles.append((hd, ha, f"game {i + 1}: {g.outcome}"))
         spawn = g.intruder[0].path.start[:2]
-        ax.plot(*spawn, "v", color=ic, ms=3.5, zorder=5)
+        ax.plot(*spawn, "v", color=c, ms=3.5, zorder=5)
         marks.append(spawn)
         out = math.atan2(spawn[1], spawn[0])
         if i == 0:
             d0 = g.defender[0].path.start
-            draw_agent(ax, d0[:2], d0[2], dc, arrow=2.5, size=3.5)
+            draw_agent(ax, d0[:2], d0[2], c, arrow=2.5, size=3.5)
             marks.append(d0[:2])
+        if g.outcome == "capture":
+            xe = g.defender[0].at(g.t_engage)
+            ax.plot(*xe[:2], "o", color=c, ms=3, zorder=5)
+            xa = g.intruder[0].at(g.t_engage)
+            ax.plot(*xa[:2], "o", color=c, ms=3, mfc="white", zorder=5)
+            xc = g.x_end
+            ax.plot(*xc, "*", color=c, ms=6, zorder=6, mec="k", mew=0.3)
+            marks += [xe[:2], xa[:2], xc]
+        else:
+            xb = g.intruder[-1].at(g.intruder[-1].t1)[:2]
+            ax.plot(*xb, "X", color=c, ms=4.5, zorder=6, mec="k", mew=0.3)
+            marks.append(xb)
         if i >= label_games:
             continue
         if i == 0:
-            labels.append((d0[:2], f"$t_0={g.t_appear:.2f}$", dc, -math.pi / 2))
-        labels.append((spawn, f"$t_0={g.t_appear:.2f}$", ic, out))
+            labels.append((d0[:2], f"$t_0={g.t_appear:.2f}$", c, -math.pi / 2))
+        labels.append((spawn, f"$t_0={g.t_appear:.2f}$", c, out))
         if g.outcome == "capture":
-            xe = g.defender[0].at(g.t_engage)
-            ax.plot(*xe[:2], "o", color=dc, ms=3, zorder=5)
-            xa = g.intruder[0].at(g.t_engage)
-            ax.plot(*xa[:2], "o", color=ic, ms=3, mfc="white", zorder=5)
-            xc = g.x_end
-            ax.plot(*xc, "*", color=dc, ms=6, zorder=6, mec="k", mew=0.3)
-            marks += [xe[:2], xa[:2], xc]
-            labels.append((xe[:2], f"$t_A^*={g.t_engage:.2f}$", dc, out + math.pi / 2))
-            labels.append((xc, f"$t_{{\\rm cap}}={g.t_end:.2f}$", dc, out - math.pi / 2))
+            labels.append((xe[:2], f"$t_A^*={g.t_engage:.2f}$", c, out + math.pi / 2))
+            labels.append((xc, f"$t_{{\\rm cap}}={g.t_end:.2f}$", c, out - math.pi / 2))
         else:
-            xb = g.intruder[-1].at(g.intruder[-1].t1)[:2]
-            ax.plot(*xb, "X", color=ic, ms=4.5, zorder=6, mec="k", mew=0.3)
-            marks.append(xb)
-            labels.append((xb, f"$t_b={g.t_end:.2f}$", ic, out + math.pi))
-    defer_labels(ax, labels, avoid=marks)
+            labels.append((xb, f"$t_b={g.t_end:.2f}$", c, out + math.pi))
+    queue_labels(ax, labels, avoid=marks, curves=curves)
     if legend and handles:
-        hs = [(hd, ha) for hd, ha, _ in handles]
+        hs: list = [(hd, ha) for hd, ha, _ in handles]
         ls = [t for _, _, t in handles]
         if len(sim.games) > legend_games:
             ls[-1] += f" (+{len(sim.games) - legend_games} more)"
+        if key:
+            kh, kl = simulation_key()
+            hs, ls = hs + kh, ls + kl
         ax.legend(hs, ls, handler_map={tuple: HandlerTuple(ndivide=None, pad=0.3)},
-                  loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=3 if len(hs) <= 3 else 2,
-                  fontsize=6, handlelength=2.6, borderaxespad=0.0, columnspacing=1.0,
-                  title="defender / intruder", title_fontsize=6)
+                  loc="upper center", bbox_to_anchor=(0.5, -0.15),
+                  ncol=2 if key or len(hs) > 3 else 3, fontsize=6, handlelength=2.6,
+                  borderaxespad=0.0, columnspacing=1.0,
+                  title="per game: defender solid, intruder dashed", title_fontsize=6)
     ax.set_xlabel("$x$")
     ax.set_ylabel("$y$")
     if title:
         ax.set_title(f"{S.READING_LABEL.get(sim.reading, sim.reading)}")
 
 
+def simulation_key() -> tuple[list, list[str]]:
+    """Legend handles and labels of the marks :func:`draw_simulation` draws (neutral grey):
+    the target, the TSR boundary and each marker kind with the time it labels."""
+    k = S.KEY_GREY
+    handles = [
+        Patch(fc=S.TARGET_FILL, ec=S.TARGET_EDGE, lw=0.6),
+        Line2D([], [], color=S.TSR_EDGE),
+        Line2D([], [], marker="o", color=k, ms=3.5, ls="none"),
+        Line2D([], [], marker="v", color=k, ms=3.5, ls="none"),
+        (Line2D([], [], marker="o", color=k, ms=3, ls="none"),
+         Line2D([], [], marker="o", color=k, mfc="white", ms=3, ls="none")),
+        Line2D([], [], marker="*", color=k, mec="k", mew=0.3, ms=6, ls="none"),
+        Line2D([], [], marker="X", color=k, mec="k", mew=0.3, ms=4.5, ls="none"),
+    ]
+    labels = ["target $r_T$", "TSR boundary $r_T+\\rho_T$", "defender start",
+              "intruder appears ($t_0$)", "engagement ($t_A^*$): defender, intruder",
+              "capture ($t_{\\rm cap}$)", "breach ($t_b$)"]
+    return handles, labels
+
+
 def simulation_figure(sim) -> Figure:
     """One column figure of the trajectories of ``sim`` (a Simulation)."""
-    fig = new_figure(figsize=(S.SINGLE, S.SINGLE + 0.2))
+    fig = new_figure(figsize=(S.SINGLE, S.SINGLE + 0.85))
     draw_simulation(fig.subplots(), sim)
-    finalize(fig)
+    settle(fig)
     return fig
-
 
 
 # ------------------------------------------------------------------------------ Monte Carlo

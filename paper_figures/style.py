@@ -103,3 +103,15 @@ def apply() -> None:
 
 
 apply()
+
+
+# Trajectory figures (Fig. 8, ``simulate --plot``): one colour per game, from the Okabe-Ito
+# palette (distinct under the common colour-vision deficiencies), cycled; the agent is told
+# by the line style (defender solid, intruder dashed); legend keys in neutral grey.
+GAME_COLOURS = ("#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00", "#56b4e9")
+INTRUDER_DASH = (0, (4, 1.6))
+KEY_GREY = "0.35"
+#: Colour of the note that marks a reduced (quick) preview of a figure.
+PREVIEW = "#b2182b"
+
+__all__ += ["GAME_COLOURS", "INTRUDER_DASH", "KEY_GREY", "PREVIEW"]

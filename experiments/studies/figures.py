@@ -284,7 +284,8 @@ _DRAW: dict[int, Callable[[FigureInputs], Figure]] = {
     7: lambda x: fig07_markov.draw(x.analysis),
     8: lambda x: fig08_trajectories.draw(
         x.simulations, {k: simulation_problems(s) for k, s in x.simulations.items()}),
-    9: lambda x: fig09_montecarlo.draw(x.montecarlo, x.analysis),
+    9: lambda x: fig09_montecarlo.draw(x.montecarlo, x.analysis,
+                                       planned=MONTE_CARLO[x.quick], paper=MONTE_CARLO[False]),
 }
 
 

@@ -66,6 +66,9 @@ class CapturePoint:
         capture of ``point``, in the frame turned so that ``point`` lies on +x (it is on the
         circle of radius eps about the capture point); None for point capture (the defender
         is at the capture point) and when ``point`` is None.
+    minimizers : tuple of (float, float)
+        For a non-unique minimizer: the exactly evaluated candidates (local frame) on which
+        |theta_G| takes its minimum (what Fig. 6 marks); empty otherwise. Not in the repr.
     n_candidates : int
     note : str
     """
@@ -80,6 +83,7 @@ class CapturePoint:
     unique: bool = False
     ranges: dict[str, tuple[float, float]] = field(default_factory=dict)
     defender: tuple[float, float, float] | None = None
+    minimizers: tuple[tuple[float, float], ...] = field(default=(), repr=False)
     n_candidates: int = 0
     note: str = ""
 
@@ -166,6 +170,7 @@ def capture_point(
         }
         return CapturePoint(
             guarding_measure=emin, unique=False, ranges=ranges, n_candidates=len(cands),
+            minimizers=tuple((float(x), float(y)) for x, y in pts[flat]),
             note=f"|theta_G| takes its minimum {emin:.6g} rad on {len(flat)} of "
             f"{len(tied)} exactly evaluated candidates spread over {spread:.3g} along the "
             "boundary: the capture point is not unique",

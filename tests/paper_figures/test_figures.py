@@ -94,7 +94,7 @@ def test_fig06_needs_paths_only_for_a_unique_capture_point(inputs):
     assert inputs.capture_paths[POINTWISE] is None  # the paper's pointwise reading
     assert an[POINTWISE].capture.point is None
     fig = fig06_capture_and_arc.draw(an, inputs.capture_paths)
-    assert "no unique capture point:" in texts(fig)
+    assert "no unique $\\mathbf{x}_{\\rm cap}$" in texts(fig)
     with pytest.raises(KeyError):
         fig06_capture_and_arc.draw(an, {POINTWISE: None})
 

@@ -1,0 +1,165 @@
+"""Point labels that cover no other text, no marker and as little of the drawing as possible.
+
+:func:`queue_labels` records labels for an axes; :func:`settle` fixes the figure's layout
+once (the layout engine is run and switched off, so saving does not move the axes again) and
+then places every queued label with :func:`place_clear_labels`. Each label is tried on
+twelve sides of its point at six distances (the farther ones with a leader line), and the
+position with the least cost is kept:
+
+- forbidden (cost 1000 each): overlapping a label placed before, any other text of the axes
+  that is already drawn (a note, a box, an in-axes legend), a marker to avoid, or leaving
+  the axes;
+- soft (cost 1 per covered sample): covering the sampled curves given (trajectories,
+  circles), so a label sits in empty space when there is some;
+- a small cost for distance and for turning away from the preferred side.
+
+Sizes are in display pixels of the figure's canvas; nothing of the drawn results is
+recomputed (the curves passed in are the drawn ones).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+
+import numpy as np
+from matplotlib.text import Text
+from matplotlib.transforms import Bbox
+
+__all__ = ["place_clear_labels", "queue_labels", "settle", "text_extents"]
+
+SIDES = 12  # directions tried around a point
+RINGS = (1.0, 1.7, 2.5, 3.4, 4.5, 6.0)  # multiples of the offset; beyond the first, a leader
+HARD = 1000.0  # cost of one forbidden overlap
+PAD_PT = 1.5  # clearance (points) kept between a label and other texts or labels
+MARK_PT = 3.0  # radius (points) of a marker's keep-out disk
+
+_PENDING = "_paper_figures_clear_labels"
+
+
+def text_extents(ax, renderer, *, exclude: Iterable = ()) -> list[Bbox]:
+    """Window extents (pixels) of the visible, non-empty texts drawn in ``ax``.
+
+    Texts with a box (``bbox=``) count with their box, annotations without their leader
+    line; the axes' own title and tick labels are outside the axes and not included. An
+    in-axes legend counts as one box.
+    """
+    skip = {id(t) for t in exclude}
+    out = []
+    for t in ax.texts:
+        if id(t) in skip or not t.get_visible() or not t.get_text():
+            continue
+        patch = t.get_bbox_patch()  # positioned by the last draw
+        box = Text.get_window_extent(t, renderer)  # the text, not an annotation's leader
+        if patch is not None:
+            box = Bbox.union([box, patch.get_window_extent(renderer)])
+        out.append(box)
+    leg = ax.get_legend()
+    if leg is not None and leg.get_visible():
+        out.append(leg.get_window_extent(renderer))
+    return out
+
+
+def _box(anchor, size, dx, dy):
+    """Bbox of a text of ``size`` (w, h) offset by (dx, dy) pixels from ``anchor``, aligned
+    away from the point (left of it when dx < 0, ...)."""
+    w, h = size
+    x = anchor[0] + dx - (w if dx < -1 else (w / 2 if abs(dx) <= 1 else 0.0))
+    y = anchor[1] + dy - (h if dy < -1 else (h / 2 if abs(dy) <= 1 else 0.0))
+    return Bbox.from_bounds(x, y, w, h)
+
+
+def _align(dx, dy):
+    ha = "left" if dx > 1 else ("right" if dx < -1 else "center")
+    va = "bottom" if dy > 1 else ("top" if dy < -1 else "center")
+    return ha, va
+
+
+def place_clear_labels(ax, items, *, avoid: Sequence = (), curves: Sequence = (),
+                       dist: float = 7.0, fontsize: float = 6.5) -> list:
+    """Place labels next to points, clear of other texts, markers and (softly) curves.
+
+    The figure's layout must be final (see :func:`settle`).
+
+    Parameters
+    ----------
+    ax : Axes
+        Its limits must be final.
+    items : iterable of (xy, text, color, direction)
+        Data point, label text, colour, and the preferred side (rad, screen angle).
+    avoid : sequence of (x, y)
+        Data points (markers) no label may cover.
+    curves : sequence of array_like, shape (n, 2)
+        Drawn curves (data coordinates) the labels should cover as little as possible.
+    dist : float
+        Offset of the nearest ring (points).
+    fontsize : float
+
+    Returns
+    -------
+    list of Annotation
+        The labels, in the order of ``items``.
+    """
+    fig = ax.figure
+    renderer = fig.canvas.get_renderer()
+    px = fig.dpi / 72.0
+    pad = PAD_PT * px
+    axbox = ax.get_window_extent(renderer)
+    taken = [b.padded(pad) for b in text_extents(ax, renderer)]
+    marks = np.array([ax.transData.transform(p) for p in avoid]).reshape(-1, 2)
+    pts = [ax.transData.transform(np.asarray(c, float).reshape(-1, 2)) for c in curves]
+    cloud = np.concatenate(pts) if pts else np.empty((0, 2))
+    out = []
+    for xy, text, color, direction in items:
+        probe = ax.text(0, 0, text, fontsize=fontsize, transform=ax.transAxes)
+        w, h = (probe.get_window_extent(renderer).width + 2 * px,
+                probe.get_window_extent(renderer).height + 2 * px)
+        probe.remove()
+        anchor = ax.transData.transform(xy)
+        best = None
+        for ri, ring in enumerate(RINGS):
+            for k in range(SIDES):
+                turn = (k + 1) // 2 * (1 if k % 2 else -1)
+                d = direction + turn * 2 * math.pi / SIDES
+                dx, dy = math.cos(d) * dist * ring * px, math.sin(d) * dist * ring * px
+                box = _box(anchor, (w, h), dx, dy)
+                inside = (axbox.x0 <= box.x0 and box.x1 <= axbox.x1
+                          and axbox.y0 <= box.y0 and box.y1 <= axbox.y1)
+                hard = (not inside) + sum(box.overlaps(o) for o in taken)
+                if len(marks):
+                    near = box.padded(MARK_PT * px)
+                    hard += int(np.sum((marks[:, 0] > near.x0) & (marks[:, 0] < near.x1)
+                                       & (marks[:, 1] > near.y0) & (marks[:, 1] < near.y1)))
+                soft = 0
+                if len(cloud):
+                    soft = int(np.sum((cloud[:, 0] > box.x0) & (cloud[:, 0] < box.x1)
+                                      & (cloud[:, 1] > box.y0) & (cloud[:, 1] < box.y1)))
+                cost = HARD * hard + soft + 2.0 * ri + 0.5 * abs(turn)
+                if best is None or cost < best[0]:
+                    best = (cost, dx, dy, ri, box)
+        _, dx, dy, ri, box = best
+        ha, va = _align(dx, dy)
+        t = ax.annotate(text, xy=xy, xytext=(dx / px, dy / px), textcoords="offset points",
+                        ha=ha, va=va, fontsize=fontsize, color=color, zorder=9,
+                        arrowprops=dict(arrowstyle="-", lw=0.4, color=color, shrinkA=0,
+                                        shrinkB=1.5) if ri > 0 else None,
+                        bbox=dict(boxstyle="square,pad=0.05", fc="white", ec="none",
+                                  alpha=0.75))
+        taken.append(box.padded(pad))
+        out.append(t)
+    return out
+
+
+def queue_labels(ax, items, *, avoid: Sequence = (), curves: Sequence = ()) -> None:
+    """Queue labels of ``ax`` for :func:`settle` (arguments of :func:`place_clear_labels`)."""
+    setattr(ax, _PENDING, (list(items), list(avoid), list(curves)))
+
+
+def settle(fig) -> None:
+    """Fix the layout of ``fig``, then place every label queued by :func:`queue_labels`."""
+    pending = [(ax, getattr(ax, _PENDING)) for ax in fig.axes if hasattr(ax, _PENDING)]
+    fig.canvas.draw()
+    fig.set_layout_engine("none")
+    for ax, (items, avoid, curves) in pending:
+        place_clear_labels(ax, items, avoid=avoid, curves=curves)
+        delattr(ax, _PENDING)
