@@ -159,7 +159,7 @@ def draw_arc(ax, res: ReadingResult, params: GameParams) -> None:
                         ls=(0, (5, 3))))
     x, y, h = arc.xi_D
     draw_agent(ax, (x, y), h, S.DEFENDER, arrow=4.5, size=4, zorder=8)
-    ax.annotate("$\\xi_D$", xy=(x, y), xytext=(2, -3),
+    ax.annotate("$\\xi_D$", xy=(x, y), xytext=(4, -3),
                 textcoords="offset points", ha="left", va="top", fontsize=6.5,
                 color=S.DEFENDER)
     if arc.intervals:

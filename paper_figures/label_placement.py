@@ -10,7 +10,8 @@ position with the least cost is kept:
   that is already drawn (a note, a box, an in-axes legend), a marker to avoid, or leaving
   the axes;
 - soft (cost 1 per covered sample): covering the sampled curves given (trajectories,
-  circles), so a label sits in empty space when there is some;
+  circles) with the label or crossing them with its leader line, so a label sits in empty
+  space when there is some;
 - a small cost for distance and for turning away from the preferred side.
 
 Sizes are in display pixels of the figure's canvas; nothing of the drawn results is
@@ -33,6 +34,8 @@ RINGS = (1.0, 1.7, 2.5, 3.4, 4.5, 6.0)  # multiples of the offset; beyond the fi
 HARD = 1000.0  # cost of one forbidden overlap
 PAD_PT = 1.5  # clearance (points) kept between a label and other texts or labels
 MARK_PT = 3.0  # radius (points) of a marker's keep-out disk
+LEADER_PT = 1.5  # a curve sample this close (points) to a leader line counts as crossed
+RING_COST = 6.0  # cost of each step outwards
 
 _PENDING = "_paper_figures_clear_labels"
 
@@ -67,6 +70,22 @@ def _box(anchor, size, dx, dy):
     x = anchor[0] + dx - (w if dx < -1 else (w / 2 if abs(dx) <= 1 else 0.0))
     y = anchor[1] + dy - (h if dy < -1 else (h / 2 if abs(dy) <= 1 else 0.0))
     return Bbox.from_bounds(x, y, w, h)
+
+
+def _nearest_point(box, p):
+    """The point of ``box`` nearest to ``p`` (pixels)."""
+    return np.array([min(max(p[0], box.x0), box.x1), min(max(p[1], box.y0), box.y1)])
+
+
+def _near_segment(cloud, a, b, tol) -> int:
+    """How many points of ``cloud`` lie within ``tol`` of the segment a-b (pixels)."""
+    ab = b - a
+    den = float(ab @ ab)
+    if den == 0.0:
+        return 0
+    t = np.clip((cloud - a) @ ab / den, 0.0, 1.0)
+    d = cloud - (a + t[:, None] * ab)
+    return int(np.sum(np.einsum("ij,ij->i", d, d) < tol * tol))
 
 
 def _align(dx, dy):
@@ -134,7 +153,10 @@ def place_clear_labels(ax, items, *, avoid: Sequence = (), curves: Sequence = ()
                 if len(cloud):
                     soft = int(np.sum((cloud[:, 0] > box.x0) & (cloud[:, 0] < box.x1)
                                       & (cloud[:, 1] > box.y0) & (cloud[:, 1] < box.y1)))
-                cost = HARD * hard + soft + 2.0 * ri + 0.5 * abs(turn)
+                    if ri > 0:  # the leader line, from the point to the box's nearest corner
+                        soft += _near_segment(cloud, anchor, _nearest_point(box, anchor),
+                                              LEADER_PT * px)
+                cost = HARD * hard + soft + RING_COST * ri + 0.5 * abs(turn)
                 if best is None or cost < best[0]:
                     best = (cost, dx, dy, ri, box)
         _, dx, dy, ri, box = best
