@@ -68,7 +68,7 @@ def draw(simulations: Mapping[str, Any],
                     va="bottom", ha="right", color="#b2182b", zorder=10,
                     bbox=dict(boxstyle="square,pad=0.2", fc="white", ec="#b2182b", lw=0.4,
                               alpha=0.9))
-    handles, labels = simulation_key()
+    handles, labels = simulation_key({o for sim in simulations.values() for o in sim.outcomes})
     fig.legend(handles, labels, handler_map={tuple: HandlerTuple(ndivide=None, pad=0.3)},
                loc="outside lower center", ncol=4, fontsize=6, columnspacing=1.2)
     settle(fig)

@@ -326,40 +326,53 @@ def draw_simulation(ax, sim, *, label_games: int = 3, legend_games: int = 6,
     if legend and handles:
         hs: list = [(hd, ha) for hd, ha, _ in handles]
         ls = [t for _, _, t in handles]
-        if len(sim.games) > legend_games:
-            ls[-1] += f" (+{len(sim.games) - legend_games} more)"
+        n = len(sim.games)
+        if n > legend_games:
+            ls[-1] += f" (+{n - legend_games} more)"
         if key:
-            kh, kl = simulation_key()
+            kh, kl = simulation_key(sim.outcomes)
             hs, ls = hs + kh, ls + kl
+        head = "per game: defender solid, intruder dashed"
+        notes = [f"times of games 1-{label_games}" if n > label_games > 0 else "",
+                 f"colours repeat after {len(S.GAME_COLOURS)}"
+                 if n > len(S.GAME_COLOURS) else ""]
+        if any(notes):
+            head += "\n(" + "; ".join(x for x in notes if x) + ")"
         ax.legend(hs, ls, handler_map={tuple: HandlerTuple(ndivide=None, pad=0.3)},
                   loc="upper center", bbox_to_anchor=(0.5, -0.15),
                   ncol=2 if key or len(hs) > 3 else 3, fontsize=6, handlelength=2.6,
                   borderaxespad=0.0, columnspacing=1.0,
-                  title="per game: defender solid, intruder dashed", title_fontsize=6)
+                  title=head, title_fontsize=6)
     ax.set_xlabel("$x$")
     ax.set_ylabel("$y$")
     if title:
         ax.set_title(f"{S.READING_LABEL.get(sim.reading, sim.reading)}")
 
 
-def simulation_key() -> tuple[list, list[str]]:
+def simulation_key(outcomes=("capture", "breach")) -> tuple[list, list[str]]:
     """Legend handles and labels of the marks :func:`draw_simulation` draws (neutral grey):
-    the target, the TSR boundary and each marker kind with the time it labels."""
+    the target, the TSR boundary and each marker kind with the time it labels.
+
+    ``outcomes``: the game outcomes drawn; the engagement and capture marks are listed only
+    with a ``"capture"``, the breach mark only with a ``"breach"``.
+    """
     k = S.KEY_GREY
-    handles = [
-        Patch(fc=S.TARGET_FILL, ec=S.TARGET_EDGE, lw=0.6),
-        Line2D([], [], color=S.TSR_EDGE),
-        Line2D([], [], marker="o", color=k, ms=3.5, ls="none"),
-        Line2D([], [], marker="v", color=k, ms=3.5, ls="none"),
-        (Line2D([], [], marker="o", color=k, ms=3, ls="none"),
-         Line2D([], [], marker="o", color=k, mfc="white", ms=3, ls="none")),
-        Line2D([], [], marker="*", color=k, mec="k", mew=0.3, ms=6, ls="none"),
-        Line2D([], [], marker="X", color=k, mec="k", mew=0.3, ms=4.5, ls="none"),
+    rows = [
+        (Patch(fc=S.TARGET_FILL, ec=S.TARGET_EDGE, lw=0.6), "target $r_T$", None),
+        (Line2D([], [], color=S.TSR_EDGE), "TSR boundary $r_T+\\rho_T$", None),
+        (Line2D([], [], marker="o", color=k, ms=3.5, ls="none"), "defender start", None),
+        (Line2D([], [], marker="v", color=k, ms=3.5, ls="none"), "intruder appears ($t_0$)",
+         None),
+        ((Line2D([], [], marker="o", color=k, ms=3, ls="none"),
+          Line2D([], [], marker="o", color=k, mfc="white", ms=3, ls="none")),
+         "engagement ($t_A^*$): defender, intruder", "capture"),
+        (Line2D([], [], marker="*", color=k, mec="k", mew=0.3, ms=6, ls="none"),
+         "capture ($t_{\\rm cap}$)", "capture"),
+        (Line2D([], [], marker="X", color=k, mec="k", mew=0.3, ms=4.5, ls="none"),
+         "breach ($t_b$)", "breach"),
     ]
-    labels = ["target $r_T$", "TSR boundary $r_T+\\rho_T$", "defender start",
-              "intruder appears ($t_0$)", "engagement ($t_A^*$): defender, intruder",
-              "capture ($t_{\\rm cap}$)", "breach ($t_b$)"]
-    return handles, labels
+    kept = [(h, lab) for h, lab, need in rows if need is None or need in set(outcomes)]
+    return [h for h, _ in kept], [lab for _, lab in kept]
 
 
 def simulation_figure(sim) -> Figure:

@@ -17,6 +17,7 @@ from matplotlib.lines import Line2D
 from matplotlib.text import Text
 from matplotlib.transforms import Bbox
 
+from experiments.simulation.simulate import simulate
 from experiments.studies.figures import FigureInputs, draw_figure
 from paper_figures import fig06_capture_and_arc, fig08_trajectories
 from paper_figures.canvas import new_figure
@@ -130,6 +131,20 @@ def test_time_labels_are_all_drawn(inputs, sim_fig):
     want = 1 + sum(3 if g.outcome == "capture" else 2 for g in sim.games[:3])
     got = [t.get_text() for t in sim_fig.axes[0].texts if t.get_text().startswith("$t_")]
     assert len(got) == want
+
+
+def test_a_long_sequence_keeps_its_axes_and_its_labels_apart(inputs):
+    # ten seeded random arrivals: the legend grows (games beyond six folded, colours
+    # repeating) but the axes keep most of the width, and the labels still do not overlap
+    phis = np.random.default_rng(3).uniform(-math.pi, math.pi, 10)
+    sim = simulate(phis, inputs.params, HEAD_ON, capture_side="ccw",
+                   result=inputs.analysis[HEAD_ON])
+    fig = simulation_figure(sim)
+    r = drawn(fig)
+    ax = fig.axes[0]
+    assert ax.get_window_extent(r).width > 0.6 * fig.bbox.width
+    assert ax.get_legend().get_window_extent(r).width <= fig.bbox.width
+    assert overlapping_pairs(fig) == []
 
 
 def test_label_placer_keeps_crowded_labels_apart():
