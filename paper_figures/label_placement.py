@@ -12,6 +12,8 @@ position with the least cost is kept:
 - soft (cost 1 per covered sample): covering the sampled curves given (trajectories,
   circles) with the label or crossing them with its leader line, so a label sits in empty
   space when there is some;
+- ambiguous (cost 60): a label without leader line that is nearer to another marker than
+  to its own point, so it could be read as that marker's;
 - a small cost for distance and for turning away from the preferred side.
 
 Sizes are in display pixels of the figure's canvas; nothing of the drawn results is
@@ -36,6 +38,7 @@ PAD_PT = 1.5  # clearance (points) kept between a label and other texts or label
 MARK_PT = 3.0  # radius (points) of a marker's keep-out disk
 LEADER_PT = 1.5  # a curve sample this close (points) to a leader line counts as crossed
 RING_COST = 6.0  # cost of each step outwards
+AMBIGUOUS = 60.0  # cost of a label (without leader) nearer another marker than its own
 
 _PENDING = "_paper_figures_clear_labels"
 
@@ -75,6 +78,13 @@ def _box(anchor, size, dx, dy):
 def _nearest_point(box, p):
     """The point of ``box`` nearest to ``p`` (pixels)."""
     return np.array([min(max(p[0], box.x0), box.x1), min(max(p[1], box.y0), box.y1)])
+
+
+def _box_distance(box, pts) -> np.ndarray:
+    """Distance (pixels) from each point of ``pts`` (n, 2) to ``box`` (0 inside)."""
+    dx = np.maximum(np.maximum(box.x0 - pts[:, 0], pts[:, 0] - box.x1), 0.0)
+    dy = np.maximum(np.maximum(box.y0 - pts[:, 1], pts[:, 1] - box.y1), 0.0)
+    return np.hypot(dx, dy)
 
 
 def _near_segment(cloud, a, b, tol) -> int:
@@ -135,6 +145,7 @@ def place_clear_labels(ax, items, *, avoid: Sequence = (), curves: Sequence = ()
                 probe.get_window_extent(renderer).height + 2 * px)
         probe.remove()
         anchor = ax.transData.transform(xy)
+        others = marks[np.hypot(*(marks - anchor).T) > 1.0] if len(marks) else marks
         best = None
         for ri, ring in enumerate(RINGS):
             for k in range(SIDES):
@@ -156,6 +167,10 @@ def place_clear_labels(ax, items, *, avoid: Sequence = (), curves: Sequence = ()
                     if ri > 0:  # the leader line, from the point to the box's nearest corner
                         soft += _near_segment(cloud, anchor, _nearest_point(box, anchor),
                                               LEADER_PT * px)
+                if ri == 0 and len(others):  # no leader: nearer its point than any other
+                    d_own = _box_distance(box, anchor[None])[0]
+                    if _box_distance(box, others).min() < d_own + MARK_PT * px:
+                        soft += AMBIGUOUS
                 cost = HARD * hard + soft + RING_COST * ri + 0.5 * abs(turn)
                 if best is None or cost < best[0]:
                     best = (cost, dx, dy, ri, box)
