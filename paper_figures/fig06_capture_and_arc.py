@@ -86,12 +86,14 @@ def draw_capture(ax, res: ReadingResult, params: GameParams,
     width / height of the view (default that of VIEW); a non-unique capture point marks the
     minimizing candidates instead and says so in the title.
     """
+    if res.boundary is None or res.capture is None:  # nothing to draw: say why, no axes
+        ax.set_axis_off()
+        ax.text(0.5, 0.5, f"{S.READING_LABEL.get(res.reading, res.reading)}: undefined:\n"
+                + "\n".join(res.notes), transform=ax.transAxes, ha="center", va="center",
+                fontsize=6)
+        return
     draw_arena(ax, params, labels=False)
     ax.set_aspect("equal")
-    if res.boundary is None or res.capture is None:
-        ax.text(0.5, 0.5, "undefined:\n" + "\n".join(res.notes), transform=ax.transAxes,
-                ha="center", va="center", fontsize=6)
-        return
     _view(ax, res, VIEW[0] / VIEW[1] if aspect is None else aspect)
     draw_region(ax, [lp.vertices for lp in res.boundary.loops], lw=0.8)
     r = res.r_D
@@ -201,8 +203,10 @@ def draw(analysis: Analysis, paths: Mapping[str, CapturePaths | None]) -> Figure
             draw_arc(right, res, p)
             row = (left, right)
         else:
-            paths[name]  # the same contract for every reading: a path entry per reading
+            if name not in paths:  # the same contract for every reading
+                raise KeyError(name)
             left = fig.add_subplot(gs[i, :])
+            # both columns and the gap between them (about 2 % of the width)
             draw_capture(left, res, p, None, aspect=sum(ratios) * 1.02)
             row = (left,)
         left.set_ylabel(S.READING_LABEL[res.reading].replace(" (", "\n("), fontsize=7)

@@ -9,6 +9,7 @@ the paper's parameters (:class:`experiments.studies.figures.FigureInputs`).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -23,7 +24,7 @@ from paper_figures import fig06_capture_and_arc, fig08_trajectories
 from paper_figures.canvas import new_figure
 from paper_figures.label_placement import place_clear_labels
 from paper_figures.plots import simulation_figure
-from reach.game import HEAD_ON, POINTWISE
+from reach.game import HEAD_ON, POINTWISE, ReadingResult
 from reach.params import GameParams
 
 NO_MARKER = {"None", "none", "", " ", None}
@@ -239,3 +240,17 @@ def test_fig09_quick_is_marked_and_its_trial_counts_explained(inputs):
     notes = " ".join(t.get_text() for ax in fig.axes for t in ax.texts)
     assert "10 trials are run, not 12" in notes
     assert overlapping_pairs(fig) == []
+
+
+def test_fig06_draws_an_undefined_reading(inputs):
+    an = inputs.analysis
+    res = an[HEAD_ON]
+    undefined = ReadingResult.undefined(HEAD_ON, dataclasses.replace(res.radius, r_D=None),
+                                        ["r_D* undefined: for the test"])
+    an2 = dataclasses.replace(an, readings={POINTWISE: an[POINTWISE], HEAD_ON: undefined})
+    fig = fig06_capture_and_arc.draw(an2, {POINTWISE: None, HEAD_ON: None})
+    drawn(fig)
+    notes = [t.get_text() for ax in fig.axes for t in ax.texts]
+    assert any(t.endswith("undefined:\nr_D* undefined: for the test") for t in notes), notes
+    with pytest.raises(KeyError):
+        fig06_capture_and_arc.draw(an2, {POINTWISE: None})
