@@ -9,7 +9,7 @@ position with the least cost is kept:
 - forbidden (cost 1000 each): overlapping a label placed before, any other text of the axes
   that is already drawn (a note, a box, an in-axes legend), a marker to avoid, or leaving
   the axes;
-- soft (cost 1 per covered sample): covering the sampled curves given (trajectories,
+- soft (cost 1.5 per covered pixel of curve): covering the sampled curves given (trajectories,
   circles) with the label or crossing them with its leader line, so a label sits in empty
   space when there is some;
 - ambiguous (cost 60): a label without leader line that is nearer to another marker than
@@ -37,7 +37,8 @@ HARD = 1000.0  # cost of one forbidden overlap
 PAD_PT = 1.5  # clearance (points) kept between a label and other texts or labels
 MARK_PT = 3.0  # radius (points) of a marker's keep-out disk
 LEADER_PT = 1.5  # a curve sample this close (points) to a leader line counts as crossed
-RING_COST = 6.0  # cost of each step outwards
+RING_COST = 8.0  # cost of each step outwards
+CURVE_COST = 1.5  # cost of each pixel of curve a label covers or its leader crosses
 AMBIGUOUS = 60.0  # cost of a label (without leader) nearer another marker than its own
 
 _PENDING = "_paper_figures_clear_labels"
@@ -137,7 +138,8 @@ def place_clear_labels(ax, items, *, avoid: Sequence = (), curves: Sequence = ()
     taken = [b.padded(pad) for b in text_extents(ax, renderer)]
     marks = np.array([ax.transData.transform(p) for p in avoid]).reshape(-1, 2)
     pts = [ax.transData.transform(np.asarray(c, float).reshape(-1, 2)) for c in curves]
-    cloud = np.concatenate(pts) if pts else np.empty((0, 2))
+    # one sample per covered pixel: the cost is the drawn length, whatever the sampling step
+    cloud = np.unique(np.round(np.concatenate(pts)), axis=0) if pts else np.empty((0, 2))
     out = []
     for xy, text, color, direction in items:
         probe = ax.text(0, 0, text, fontsize=fontsize, transform=ax.transAxes)
@@ -160,18 +162,21 @@ def place_clear_labels(ax, items, *, avoid: Sequence = (), curves: Sequence = ()
                     near = box.padded(MARK_PT * px)
                     hard += int(np.sum((marks[:, 0] > near.x0) & (marks[:, 0] < near.x1)
                                        & (marks[:, 1] > near.y0) & (marks[:, 1] < near.y1)))
-                soft = 0
-                if len(cloud):
-                    soft = int(np.sum((cloud[:, 0] > box.x0) & (cloud[:, 0] < box.x1)
-                                      & (cloud[:, 1] > box.y0) & (cloud[:, 1] < box.y1)))
-                    if ri > 0:  # the leader line, from the point to the box's nearest corner
-                        soft += _near_segment(cloud, anchor, _nearest_point(box, anchor),
-                                              LEADER_PT * px)
+                # the costs only grow from here on: stop as soon as this side cannot win
+                cost = HARD * hard + RING_COST * ri + 0.5 * abs(turn)
+                if best is not None and cost >= best[0]:
+                    continue
                 if ri == 0 and len(others):  # no leader: nearer its point than any other
                     d_own = _box_distance(box, anchor[None])[0]
                     if _box_distance(box, others).min() < d_own + MARK_PT * px:
-                        soft += AMBIGUOUS
-                cost = HARD * hard + soft + RING_COST * ri + 0.5 * abs(turn)
+                        cost += AMBIGUOUS
+                if len(cloud):
+                    cost += CURVE_COST * int(np.sum(
+                        (cloud[:, 0] > box.x0) & (cloud[:, 0] < box.x1)
+                        & (cloud[:, 1] > box.y0) & (cloud[:, 1] < box.y1)))
+                    if ri > 0 and (best is None or cost < best[0]):  # its leader line
+                        cost += CURVE_COST * _near_segment(
+                            cloud, anchor, _nearest_point(box, anchor), LEADER_PT * px)
                 if best is None or cost < best[0]:
                     best = (cost, dx, dy, ri, box)
         _, dx, dy, ri, box = best
