@@ -13,6 +13,10 @@ import matplotlib
 from reach.game.readings import HEAD_ON, POINTWISE
 
 __all__ = [
+    "GAME_COLOURS",
+    "INTRUDER_DASH",
+    "KEY_GREY",
+    "PREVIEW",
     "ARC",
     "ARC_L",
     "ARC_U",
@@ -107,8 +111,7 @@ def apply() -> None:
 apply()
 
 
-# ------------------------------------------------------------------------------ added for
-# issue 18 (figure readability): sizes of the small texts, so that every figure uses the same
+# Sizes of the small texts, so that every figure uses the same.
 
 #: Font size (points) of explanatory notes and of the numbers printed under panels.
 NOTE_SIZE = 6.5
@@ -121,3 +124,13 @@ def rc_size(key: str) -> float:
     of :func:`apply` are numbers, so no name such as ``"large"`` has to be resolved.
     """
     return float(matplotlib.rcParams[key])
+
+
+# Trajectory figures (Fig. 8, ``simulate --plot``): one colour per game, from the Okabe-Ito
+# palette (distinct under the common colour-vision deficiencies), cycled; the agent is told
+# by the line style (defender solid, intruder dashed); legend keys in neutral grey.
+GAME_COLOURS = ("#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00", "#56b4e9")
+INTRUDER_DASH = (0, (4, 1.6))
+KEY_GREY = "0.35"
+#: Colour of the note that marks a reduced (quick) preview of a figure.
+PREVIEW = "#b2182b"
