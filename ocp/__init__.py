@@ -1,9 +1,9 @@
 """Minimum-time optimal control of a Dubins vehicle by CasADi direct collocation.
 
 The ground truth against which the closed forms of :mod:`reach.dubins` are checked; the only
-package that imports casadi. Entry points: :func:`solve_to_point`, :func:`solve_to_pose`
-(one multi-start solve, an :class:`OCPResult`) and :class:`OCPTimeField` (the time-field
-call shape of :class:`reach.dubins.DubinsTimeField`).
+package that imports casadi. Entry points: :func:`solve_to_point`, :func:`solve_to_pose`,
+:func:`solve_to_disk` (one multi-start solve, an :class:`OCPResult`) and
+:class:`OCPTimeField` (the time-field call shape of :class:`reach.dubins.DubinsTimeField`).
 
 Modules: :mod:`~ocp.mesh` (collocation mesh), :mod:`~ocp.words` (every word's path, the
 seeds), :mod:`~ocp.transcription` (the NLP, built once per target kind and mesh),
@@ -20,7 +20,8 @@ from reach.exports import lazy_exports
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "ocp.mesh": ("Mesh",),
     "ocp.result": ("OCPResult", "SeedAttempt"),
-    "ocp.solve": ("DEFAULT_MESH", "default_time_bound", "solve_to_point", "solve_to_pose"),
+    "ocp.solve": ("DEFAULT_MESH", "default_time_bound", "solve_to_disk", "solve_to_point",
+                  "solve_to_pose"),
     "ocp.timefield": ("OCPSolveError", "OCPTimeField"),
     "ocp.transcription": ("get_transcription",),
 })

@@ -51,11 +51,11 @@ class OCPResult:
 
     Attributes
     ----------
-    kind : {"point", "pose"}
+    kind : {"point", "pose", "disk"}
     start : tuple of float
         Start configuration (x, y, heading).
     target : tuple of float
-        Target point (x, y) or pose (x, y, heading).
+        Target point (x, y), pose (x, y, heading) or disk (x, y, eps).
     speed, turn_rate : float
         Vehicle speed (length / time) and turn-rate bound (rad / time).
     mesh : Mesh

@@ -1,4 +1,4 @@
-"""Multi-start minimum-time solves to a point (free final heading) or to a pose.
+"""Multi-start minimum-time solves to a point (free final heading), to a pose, or into a disk.
 
 Frame: global; physical units (lengths, time units, rad). Each solve scales to the
 nondimensional NLP of :mod:`ocp.transcription` (lengths / R, time * omega, start at the
@@ -20,6 +20,11 @@ generic straight-line guess. A word seed is solved in two stages on the same NLP
    better one.
 
 The generic seed runs stage 2 only, from the straight line to the target.
+
+A disk (:func:`solve_to_disk`: within eps of a point, heading free; the terminal
+inequality of :mod:`ocp.transcription`) is seeded by every point word's path to its centre
+and to the closed form's arrival point, each cut at its first entry into the disk
+(:func:`ocp.words.disk_seeds`); its fixed-word stage 1 is always IPOPT (no square system).
 """
 
 from __future__ import annotations
@@ -36,10 +41,10 @@ from reach.dubins.angles import wrap_angles
 from .mesh import Mesh
 from .result import OCPResult, SeedAttempt
 from .transcription import Transcription, get_transcription
-from .words import Seed, point_seeds, pose_seeds
+from .words import Seed, disk_seeds, point_seeds, pose_seeds
 
-__all__ = ["DEFAULT_MESH", "ENDPOINT_TOL", "default_time_bound", "solve_to_point",
-           "solve_to_pose"]
+__all__ = ["DEFAULT_MESH", "ENDPOINT_TOL", "default_time_bound", "solve_to_disk",
+           "solve_to_point", "solve_to_pose"]
 
 DEFAULT_MESH = Mesh(intervals=4, degree=4)
 """Collocation mesh of each phase of the minimum-time NLP (4 intervals, degree 4)."""
@@ -106,9 +111,11 @@ def _replay(tr: Transcription, durations, controls, psi0):
                      psi0 + np.sum(dpsi)])
 
 
-def _miss(end, tgt_local) -> float:
+def _miss(kind, end, tgt_local) -> float:
     miss = math.hypot(end[0] - tgt_local[0], end[1] - tgt_local[1])
-    if len(tgt_local) == 3:
+    if kind == "disk":  # how far outside the disk
+        return max(miss - tgt_local[2], 0.0)
+    if kind == "pose":
         miss += abs(2.0 * math.sin(0.5 * (end[2] - tgt_local[2])))
     return miss
 
@@ -174,12 +181,17 @@ def _multistart(kind, start, target, speed, turn_rate, mesh, seeds, t_max) -> OC
     tr = get_transcription(kind, mesh)
     R = speed / turn_rate
     psi0 = float(s0[2])
-    tgt_local = np.r_[(g[:2] - s0[:2]) / R, g[2:]]
+    # a disk's radius is a length like the position: scaled to radii too
+    tgt_local = np.r_[(g[:2] - s0[:2]) / R, g[2:] / R if kind == "disk" else g[2:]]
     dist = math.hypot(tgt_local[0], tgt_local[1])
+    t_lo = max(dist - tgt_local[2], 0.0) if kind == "disk" else dist  # a straight line
     t_hi = default_time_bound(dist * R, speed, turn_rate) if t_max is None else float(t_max)
-    par = np.r_[psi0, tgt_local, dist, t_hi * turn_rate]
+    par = np.r_[psi0, tgt_local, t_lo, t_hi * turn_rate]
 
-    all_seeds = (point_seeds if kind == "point" else pose_seeds)(s0, g, R)
+    if kind == "disk":
+        all_seeds = disk_seeds(s0, g[:2], float(g[2]), R)
+    else:
+        all_seeds = (point_seeds if kind == "point" else pose_seeds)(s0, g, R)
     if seeds is None:
         chosen: list[Seed | None] = [*all_seeds, None]
     else:
@@ -219,7 +231,7 @@ def _multistart(kind, start, target, speed, turn_rate, mesh, seeds, t_max) -> OC
         if ok:
             w = np.asarray(out["x"]).ravel()
             dur, ctl, sts = tr.unpack(w, psi0)
-            miss = _miss(_replay(tr, dur, ctl, psi0), tgt_local)
+            miss = _miss(kind, _replay(tr, dur, ctl, psi0), tgt_local)
             ok = miss <= ENDPOINT_TOL * max(1.0, dist)
             if not ok:
                 status = "endpoint_miss"
@@ -306,6 +318,61 @@ def solve_to_point(
         The best converged seed; ``success`` False (time NaN) if none converged.
     """
     return _multistart("point", start, point, speed, turn_rate, mesh, seeds, t_max)
+
+
+def solve_to_disk(
+    start: ArrayLike,
+    point: ArrayLike,
+    eps: float,
+    speed: float,
+    turn_rate: float,
+    *,
+    mesh: Mesh | None = None,
+    seeds: Sequence[str] | None = None,
+    t_max: float | None = None,
+) -> OCPResult:
+    """Minimum time from ``start`` until within ``eps`` of ``point`` (final heading free).
+
+    The terminal constraint is |x(T) - point|^2 <= eps^2; the seeds are every point word's
+    path to the centre and to the closed form's arrival point, cut at their first entry
+    into the disk (:func:`ocp.words.disk_seeds`), and the generic straight line.
+
+    Parameters
+    ----------
+    start : array_like, shape (3,)
+        Start configuration (x, y, heading), global frame, outside the closed disk.
+    point : array_like, shape (2,)
+        Disk centre, global frame.
+    eps : float
+        Capture radius (length), > 0 and less than the start's distance to ``point``.
+    speed, turn_rate : float
+        Forward speed (length / time) and turn-rate bound (rad / time), > 0.
+    mesh, seeds, t_max
+        As :func:`solve_to_point` (seed labels ``"LS"``, ``"LR+@hit"``, ..., ``"generic"``).
+
+    Returns
+    -------
+    OCPResult
+        ``kind`` "disk", ``target`` (x, y, eps); ``endpoint_error`` how far (length) the
+        exactly replayed path ends outside the disk. The best converged seed; ``success``
+        False (time NaN) if none converged.
+
+    Raises
+    ------
+    ValueError
+        For a start, point, speed or turn rate as :func:`solve_to_point`, or an eps not in
+        (0, distance from the start to ``point``).
+    """
+    p = np.asarray(point, float)
+    if p.shape != (2,):
+        raise ValueError(f"point must have shape (2,), got {p.shape}")
+    e = float(eps)
+    s = np.asarray(start, float)
+    d = math.hypot(*(p - s[:2])) if s.shape == (3,) else math.nan
+    if not (math.isfinite(e) and 0.0 < e < d):
+        raise ValueError(f"eps must be > 0 and less than the start's distance to the point "
+                         f"({d}), got {eps}")
+    return _multistart("disk", start, np.r_[p, e], speed, turn_rate, mesh, seeds, t_max)
 
 
 def solve_to_pose(

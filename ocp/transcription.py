@@ -12,7 +12,11 @@ collocation equations at the mesh's points; state continuity between intervals a
 Objective: the total time sum(T_p). Parameters ``p``: start heading, target (2 or 3 numbers),
 lower and upper bounds on the total time. Terminal heading of a pose target:
 ``sin((psi(T) - psi_f) / 2) = 0``, which admits every 2*pi*k equivalent with a full-rank
-Jacobian. Per-interval control bounds are passed at solve time, so the same NLP is solved
+Jacobian. A disk target (kind ``"disk"``, 2 phases, heading free) is the point (x, y) and a
+radius e (in radii), with the terminal inequality ``|x(T) - (x, y)|^2 - e^2 <= 0``; with the
+controls fixed its equations are not a square system (one terminal equation, two
+durations), so a disk NLP has no word projection (``project`` None) and a fixed word is
+solved by IPOPT. Per-interval control bounds are passed at solve time, so the same NLP is solved
 with a fixed bang/straight control per phase (a word) or with the control free in [-1, 1].
 """
 
@@ -64,14 +68,14 @@ class Transcription:
 
     Attributes
     ----------
-    kind : {"point", "pose"}
+    kind : {"point", "pose", "disk"}
     mesh : Mesh
     n_phase : int
     cold, warm : casadi.Function
         ``nlpsol`` instances of the same NLP (warm: IPOPT warm-start options).
     lbx, ubx, lbg, ubg : ndarray
         Default bounds (control free in [-1, 1]).
-    project : casadi.Function
+    project : casadi.Function or None
         ``(z0, p, u) -> (z, residual, lam_eq, lam_u)``: Newton on the equality constraints
         in the non-control variables ``z`` (durations and states) with the controls ``u``
         fixed, and the multipliers there (see :meth:`project_word`).
@@ -88,7 +92,7 @@ class Transcription:
     ubx: NDArray[np.float64]
     lbg: NDArray[np.float64]
     ubg: NDArray[np.float64]
-    project: ca.Function
+    project: ca.Function | None
     build_time: float
 
     @cached_property
@@ -148,6 +152,8 @@ class Transcription:
             Decision vector and multipliers in the NLP's layout, or None when Newton did not
             bring the residual (max norm) below ``tol`` or a duration came out negative.
         """
+        if self.project is None:
+            return None  # a disk: no square system (module docstring)
         zi, ui = self.z_index(), self.u_index().ravel()
         u = np.asarray(controls, float).ravel()
         try:
@@ -187,8 +193,8 @@ class Transcription:
 
 def _build(kind: str, mesh: Mesh) -> Transcription:
     t0 = time.perf_counter()
-    n_phase = 2 if kind == "point" else 3
-    n_tgt = 2 if kind == "point" else 3
+    n_phase = 3 if kind == "pose" else 2
+    n_tgt = 2 if kind == "point" else 3  # a disk's target: x, y, e
     d, n = mesh.degree, mesh.intervals
     lo, hi = mesh.interval_bounds()
     par = ca.SX.sym("p", 1 + n_tgt + 2)  # start heading, target, T_lo, T_hi
@@ -209,21 +215,26 @@ def _build(kind: str, mesh: Mesh) -> Transcription:
             g += residuals
             xk = xe
     n_eq = 3 * (d + 1) * n * n_phase
-    g.append(xk[0:2] - par[1:3])
-    n_eq += 2
+    ineq_lo, ineq_hi = [0.0, -np.inf], [np.inf, 0.0]  # the total-time bounds
+    if kind == "disk":  # within e of the point: one inequality, after the equations
+        g.append(ca.sumsqr(xk[0:2] - par[1:3]) - par[3] ** 2)
+        ineq_lo, ineq_hi = [-np.inf, *ineq_lo], [0.0, *ineq_hi]
+    else:
+        g.append(xk[0:2] - par[1:3])
+        n_eq += 2
     if kind == "pose":
         g.append(ca.sin(0.5 * (xk[2] - par[3])))
         n_eq += 1
     total = ca.sum1(T)
     g.append(total - par[-2])
     g.append(total - par[-1])
-    lbg = [0.0] * n_eq + [0.0, -np.inf]
-    ubg = [0.0] * n_eq + [np.inf, 0.0]
+    lbg = [0.0] * n_eq + ineq_lo
+    ubg = [0.0] * n_eq + ineq_hi
     nlp = {"x": ca.vertcat(*w), "f": total, "g": ca.vertcat(*g), "p": par}
     cold = ca.nlpsol(f"ocp_{kind}_cold", "ipopt", nlp, dict(_BASE_OPTS))
     warm = ca.nlpsol(f"ocp_{kind}_warm", "ipopt", nlp, {**_BASE_OPTS, **_WARM_OPTS})
-    project = _word_projection(kind, ca.vertcat(*zs), par, ca.vertcat(*us),
-                               ca.vertcat(*g)[:n_eq], n_phase)
+    project = None if kind == "disk" else _word_projection(
+        kind, ca.vertcat(*zs), par, ca.vertcat(*us), ca.vertcat(*g)[:n_eq], n_phase)
     return Transcription(
         kind=kind, mesh=mesh, n_phase=n_phase, cold=cold, warm=warm,
         lbx=np.array(lbx), ubx=np.array(ubx), lbg=np.array(lbg), ubg=np.array(ubg),
@@ -256,12 +267,13 @@ def _word_projection(kind, z, par, u, eq, n_phase) -> ca.Function:
 
 @lru_cache(maxsize=16)
 def get_transcription(kind: str, mesh: Mesh) -> Transcription:
-    """The cached NLP for ``kind`` ("point" or "pose") on ``mesh``; built on first use.
+    """The cached NLP for ``kind`` ("point", "pose" or "disk") on ``mesh``; built on first use.
 
     Parameters
     ----------
-    kind : {"point", "pose"}
-        Target kind: a point (final heading free; 2 phases) or a pose (3 phases).
+    kind : {"point", "pose", "disk"}
+        Target kind: a point (final heading free; 2 phases), a pose (3 phases) or a disk
+        about a point (heading free; 2 phases).
     mesh : Mesh
         Collocation mesh of each phase.
 
@@ -271,6 +283,6 @@ def get_transcription(kind: str, mesh: Mesh) -> Transcription:
         The NLP and its solvers, nondimensional (module docstring); shared by every caller
         with the same ``kind`` and ``mesh``.
     """
-    if kind not in ("point", "pose"):
-        raise ValueError(f"kind must be 'point' or 'pose', got {kind!r}")
+    if kind not in ("point", "pose", "disk"):
+        raise ValueError(f"kind must be 'point', 'pose' or 'disk', got {kind!r}")
     return _build(kind, mesh)

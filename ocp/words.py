@@ -1,10 +1,15 @@
-"""Every Dubins word's path to a point or a pose, optimal or not: the multi-start seeds.
+"""Every Dubins word's path to a point, a pose or a disk, optimal or not: the multi-start seeds.
 
 :mod:`reach.dubins` returns only the shortest word; the seeds need each word's own geometry
 (LS, RS, LR, RL to a point; LSL, LSR, RSL, RSR, RLR, LRL to a pose; both roots of the CC and
 CCC words). The formulas are those of the closed form, evaluated word by word in plain
 Python at unit radius in the start's local frame (start at the origin heading along +x),
 then returned as :class:`reach.dubins.DubinsPath` objects in the global frame.
+
+A disk target (the closed disk of radius eps about a point, heading free) is seeded by the
+paths of every point word to its centre and to the closed form's arrival point
+(:func:`reach.dubins.solve_to_disk`, ``hit``), each cut at its first entry into the disk
+(:func:`disk_seeds`).
 """
 
 from __future__ import annotations
@@ -15,9 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from reach.dubins import DubinsPath
+from reach.dubins import DubinsPath, solve_to_disk
 
-__all__ = ["Seed", "point_seeds", "pose_seeds"]
+__all__ = ["Seed", "disk_seeds", "first_entry", "point_seeds", "pose_seeds"]
 
 _TWO_PI = 2.0 * math.pi
 _HALF_PI = 0.5 * math.pi
@@ -182,3 +187,104 @@ def pose_seeds(start: ArrayLike, goal: ArrayLike, radius: float) -> list[Seed]:
     """
     x, y = _local(start, goal, radius)
     return _seeds(start, goal, radius, _pose_words(x, y, float(goal[2]) - float(start[2])))
+
+
+def first_entry(path: DubinsPath, centre: ArrayLike, eps: float) -> DubinsPath:
+    """``path`` cut at its first point within ``eps`` of ``centre`` (the whole path if none).
+
+    Each segment is intersected with the circle |q - centre| = eps in closed form: a
+    straight by the quadratic in its arc length, an arc by the angle interval of its
+    circle inside the disk.
+
+    Parameters
+    ----------
+    path : DubinsPath
+        Any path (global frame, length units).
+    centre : array_like, shape (2,)
+        Disk centre, global frame.
+    eps : float
+        Disk radius (length), >= 0.
+
+    Returns
+    -------
+    DubinsPath
+        The same word, its segments cut (a segment after the entry has length 0).
+    """
+    P = np.asarray(centre, float)
+    R = path.radius
+    starts = path.at(np.concatenate([[0.0], np.cumsum(path.segments)[:-1]]))
+    segs = list(path.segments)
+    for i, (letter, ell) in enumerate(zip(path.word, path.segments, strict=True)):
+        x, y, psi = (float(v) for v in starts[i])
+        t = _segment_entry(letter, x, y, psi, ell, R, P, float(eps))
+        if t is not None:
+            segs[i] = t
+            segs[i + 1:] = [0.0] * (len(segs) - i - 1)
+            break
+    return DubinsPath(path.start, R, path.word, tuple(segs))
+
+
+def _segment_entry(letter, x, y, psi, ell, R, P, eps) -> float | None:
+    """Arc length in [0, ell] of the first point of one segment within eps of P, or None."""
+    dx, dy = x - P[0], y - P[1]
+    c = dx * dx + dy * dy - eps * eps
+    if c <= 0.0:
+        return 0.0
+    if letter == "S":
+        b = -(dx * math.cos(psi) + dy * math.sin(psi))  # |q0 + t u - P|^2 = t^2 - 2bt + c
+        disc = b * b - c
+        if disc < 0.0 or b <= 0.0:
+            return None
+        t = b - math.sqrt(disc)
+        return t if t <= ell else None
+    sg = 1.0 if letter == "L" else -1.0
+    cx, cy = x - sg * R * math.sin(psi), y + sg * R * math.cos(psi)  # the arc's centre
+    rho = math.hypot(cx - P[0], cy - P[1])
+    if rho == 0.0:
+        return None  # P at the arc's centre and the start outside the disk: never inside
+    k = (R * R + rho * rho - eps * eps) / (2.0 * R * rho)  # inside where cos(phi - a) >= k
+    if k > 1.0:
+        return None
+    a = math.atan2(P[1] - cy, P[0] - cx)
+    phi0 = math.atan2(y - cy, x - cx)
+    w = math.acos(max(k, -1.0))
+    th = _mod2pi(a - w - phi0) if sg > 0 else _mod2pi(phi0 - a - w)
+    return R * th if R * th <= ell else None
+
+
+def disk_seeds(start: ArrayLike, point: ArrayLike, eps: float, radius: float) -> list[Seed]:
+    """Seeds into the closed disk of radius ``eps`` about ``point`` (heading free).
+
+    Every point word's path to the centre (labels as :func:`point_seeds`) and the closed
+    form's own path, the shortest point word to its arrival point on the circle
+    (:func:`reach.dubins.solve_to_disk`, ``hit``; label with ``@hit``, e.g. ``"LR+@hit"``),
+    each cut at its first entry into the disk (:func:`first_entry`); a path equal to an
+    earlier one (same word, segments within 1e-9 radii) is left out.
+
+    Parameters
+    ----------
+    start : array_like, shape (3,)
+        Start configuration (x, y, heading), global frame, outside the disk.
+    point : array_like, shape (2,)
+        Disk centre, global frame.
+    eps : float
+        Disk radius (length), >= 0.
+    radius : float
+        Turning radius (length).
+
+    Returns
+    -------
+    list of Seed
+        The cut paths, each ending on the circle (or at the centre when eps = 0).
+    """
+    P = np.asarray(point, float)
+    hit = solve_to_disk(np.asarray(start, float), P, radius, eps).hit
+    to_hit = point_seeds(start, hit, radius)
+    closed = min(to_hit, key=lambda sd: sd.path.length, default=None)
+    out: list[Seed] = []
+    for sd in [*point_seeds(start, P, radius), *([] if closed is None else [closed])]:
+        cut = first_entry(sd.path, P, eps)
+        if not any(o.path.word == cut.word and np.allclose(
+                o.path.segments, cut.segments, rtol=0.0, atol=1e-9 * radius) for o in out):
+            out.append(Seed(sd.label + ("@hit" if sd is closed else ""), cut))
+    return out

@@ -64,7 +64,9 @@ _VALIDATE_DESCRIPTION = (
     "search, so 'no shorter path found', not a proof of optimality. --knockout N withholds "
     "the optimal word's seed on N cases and reports how often the validation still finds "
     "the optimum; --sets traces reachable-set and dominance-region boundaries on the OCP "
-    "time field. Exit status 1 when a check beats the closed form or an OCP fails."
+    "time field. Every case with a point target also checks the time to come within a "
+    "capture radius eps of its point (its own disk kinds) against both problems with a "
+    "terminal disk constraint. Exit status 1 when a check beats the closed form or an OCP fails."
 )
 
 
@@ -156,7 +158,8 @@ def run_validate(args) -> int:
                                 workers=args.workers)
     except ValidationInterrupted as stop:
         part = stop.report
-        bad = len(part.closed_form_beaten) + len(part.ocp_failures)
+        bad = (len(part.closed_form_beaten) + len(part.ocp_failures) + len(part.disk_beaten)
+               + len(part.disk_failures))
         done = (f"{part.n} of {stop.total} cases finished (max rel. error "
                 f"{part.max_rel_err:.2g}, {bad} beaten or failed)")
         if out is None:
@@ -180,10 +183,7 @@ def run_validate(args) -> int:
         print_json(report_to_json(report))
     else:
         print(format_report(report))
-    bad = report.closed_form_beaten or report.ocp_failures
-    if report.independent is not None:
-        bad = bad or report.independent.beaten or report.independent.failures
-    return 1 if bad else 0
+    return 1 if report.bad else 0
 
 
 # ------------------------------------------------------------------------------ guaranteed

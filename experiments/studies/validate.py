@@ -17,8 +17,15 @@ the paper's vehicles and random ones), each checked in up to three ways:
 - **knock-out study** (the first ``knockout`` cases, off by default): the word-seeded OCP
   without the optimal word's seed, plus the word-free search, must still find the optimum:
   evidence that the check above would catch a missing word.
+- **disk rows** (every case with a point target, :mod:`experiments.studies.validate_disk`):
+  the minimum time to come within a capture radius eps of the case's point, by the closed
+  form of :mod:`reach.dubins.disk`, against the word-seeded OCP with the terminal disk
+  constraint (it must not beat the closed form) and, on the independent subset, the
+  word-free one (the same). Their own kinds (``disk_far``, ``disk_near``,
+  ``disk_inside``) and summaries; the point and pose summaries do not include them.
 
-The closed form under test is a parameter (``closed_form``, default :func:`closed_form`),
+The closed forms under test are parameters (``closed_form``, default :func:`closed_form`;
+``disk_closed_form``, default :func:`~experiments.studies.validate_disk.disk_closed_form`),
 so a deliberately broken one can show that the checks fail. Cases run in worker processes
 (:func:`experiments.io.run_jobs`); every case draws from its own ``SeedSequence`` child, so
 the numbers do not depend on the number of workers. Frames: global; time units as in
@@ -35,7 +42,7 @@ import math
 import resource
 import time as _time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -48,8 +55,18 @@ from experiments.studies.validate_checks import (
     KnockoutSummary,
     independent_solves,
     knockout_solves,
+    summarize_disk_independent,
     summarize_independent,
     summarize_knockout,
+)
+from experiments.studies.validate_disk import (
+    DISK_KINDS,
+    DiskClosedForm,
+    DiskRow,
+    disk_closed_form,
+    disk_row,
+    disk_rows_of,
+    make_disk_spec,
 )
 from ocp.mesh import Mesh
 from ocp.solve import DEFAULT_MESH
@@ -169,6 +186,9 @@ class Case:
         The word-free check of each solve, when this case is in its subset.
     knockout : tuple of KnockoutSolve or None
         The knock-out re-solve of each solve, when this case is in its subset.
+    disk : DiskRow or None
+        The disk row of a point-target case (None for a pose); its own checks, not part of
+        ``rel_err``, ``beaten`` or ``failed``.
     """
 
     index: int
@@ -182,6 +202,7 @@ class Case:
     failed: bool
     independent: tuple[IndependentSolve, ...] | None = None
     knockout: tuple[KnockoutSolve, ...] | None = None
+    disk: DiskRow | None = None
 
     def __repr__(self) -> str:
         return (f"Case({self.index}, {self.kind}, {self.params}, rel_err={self.rel_err:.3g}, "
@@ -243,6 +264,14 @@ class ValidationReport:
         The other checks' summaries (None when not run).
     sets : object or None
         The ground-truth sets (None when not run).
+    disk_per_kind : dict of str to KindStats
+        The disk rows' word-seeded check per disk kind present.
+    disk_max_rel_err, disk_median_rel_err : float
+        Over the converged disk rows (NaN if none).
+    disk_beaten, disk_failures : tuple of Case
+        Cases whose disk row's word-seeded OCP beat the closed form / failed.
+    disk_independent : IndependentSummary or None
+        The word-free check over the disk rows of the independent subset.
     """
 
     n: int
@@ -263,11 +292,25 @@ class ValidationReport:
     independent: IndependentSummary | None = None
     knockout: KnockoutSummary | None = None
     sets: object | None = None
+    disk_per_kind: dict[str, KindStats] = field(default_factory=dict)
+    disk_max_rel_err: float = math.nan
+    disk_median_rel_err: float = math.nan
+    disk_beaten: tuple[Case, ...] = ()
+    disk_failures: tuple[Case, ...] = ()
+    disk_independent: IndependentSummary | None = None
 
     def __repr__(self) -> str:
         return (f"ValidationReport(n={self.n}, seed={self.seed}, max_rel_err="
                 f"{self.max_rel_err:.3g}, beaten={len(self.closed_form_beaten)}, "
-                f"failures={len(self.ocp_failures)})")
+                f"failures={len(self.ocp_failures)}, disk beaten={len(self.disk_beaten)}, "
+                f"disk failures={len(self.disk_failures)})")
+
+    @property
+    def bad(self) -> bool:
+        """Some check beat a closed form or some solve failed (the CLI's exit status 1)."""
+        ind = [s for s in (self.independent, self.disk_independent) if s is not None]
+        return bool(self.closed_form_beaten or self.ocp_failures or self.disk_beaten
+                    or self.disk_failures or any(s.beaten or s.failures for s in ind))
 
 
 # ------------------------------------------------------------------------------ one case
@@ -293,6 +336,7 @@ class CaseJob:
     seed: np.random.SeedSequence
     mesh: Mesh
     closed_form: ClosedForm
+    disk_closed_form: DiskClosedForm
     independent: bool
     knockout: bool
     n_intervals: int
@@ -302,9 +346,11 @@ def run_case(job: CaseJob) -> Case:
     """Build case ``job.index`` and run the checks the job asks for."""
     get_transcription("point", job.mesh)  # built once per process, outside the solve timings
     get_transcription("pose", job.mesh)
+    get_transcription("disk", job.mesh)
     kind, params = case_kind(job.index)
-    spec: CaseSpec = make_case_spec(job.index, kind, params,
-                                    np.random.default_rng(job.seed))
+    rng = np.random.default_rng(job.seed)
+    spec: CaseSpec = make_case_spec(job.index, kind, params, rng)
+    ds = make_disk_spec(spec, rng)  # after the case's own draws: those are unchanged
     solves = tuple(_solve(tg, job.mesh, job.closed_form) for tg in spec.targets)
     expected, boundary = spec.expected, math.nan
     if kind == "dominance_boundary" and all(x.success for x in solves):
@@ -324,10 +370,13 @@ def run_case(job: CaseJob) -> Case:
                                  seed=job.index)
     if job.knockout:
         ko = knockout_solves(spec.targets, solves, ind, job.mesh)
+    disk = None if ds is None else disk_row(
+        ds, job.mesh, job.disk_closed_form, BEATEN_TOL, independent=job.independent,
+        n_intervals=job.n_intervals, seed=job.index)
     return Case(index=job.index, kind=kind, params=params, solves=solves,
                 expected=float(expected), boundary_err=float(boundary), rel_err=float(rel),
                 beaten=bool(beaten), failed=bool(failed),
-                independent=ind if job.independent else None, knockout=ko)
+                independent=ind if job.independent else None, knockout=ko, disk=disk)
 
 
 # ------------------------------------------------------------------------------ runner
@@ -348,6 +397,19 @@ def _stats(cases) -> KindStats:
     )
 
 
+def _disk_stats(rows) -> KindStats:
+    errs = np.array([r.rel_err for r in rows if r.success])
+    per_seed = [t for r in rows for t in r.seed_wall_times]
+    return KindStats(
+        n=len(rows), n_failures=sum(not r.success for r in rows),
+        n_beaten=sum(r.beaten for r in rows),
+        max_rel_err=float(errs.max()) if len(errs) else math.nan,
+        median_rel_err=float(np.median(errs)) if len(errs) else math.nan,
+        median_solve_time=float(np.median([r.wall_time for r in rows])) if rows else math.nan,
+        median_seed_time=float(np.median(per_seed)) if per_seed else math.nan,
+    )
+
+
 def _count(name: str, value: int | None, n: int) -> int:
     """A subset size: None means every case; else an integer >= 0, capped at ``n``."""
     if value is None:
@@ -360,7 +422,8 @@ def _count(name: str, value: int | None, n: int) -> int:
 def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None = None, *,
                    independent: int | None = DEFAULT_INDEPENDENT, knockout: int | None = 0,
                    n_intervals: int = DEFAULT_N, workers: int | None = 1,
-                   closed_form: ClosedForm = closed_form) -> ValidationReport:
+                   closed_form: ClosedForm = closed_form,
+                   disk_closed_form: DiskClosedForm = disk_closed_form) -> ValidationReport:
     """Compare the closed forms with the OCPs on ``n`` random cases, the kinds in turn.
 
     Parameters
@@ -384,6 +447,8 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
         Worker processes (None: every core; 1: inline).
     closed_form : ClosedForm
         The closed form under test (default: :mod:`reach.dubins`).
+    disk_closed_form : DiskClosedForm
+        The eps-disk closed form under test (default: :mod:`reach.dubins.disk`).
 
     Returns
     -------
@@ -401,12 +466,14 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
     t0 = _time.perf_counter()
     get_transcription("point", mesh)
     get_transcription("pose", mesh)
+    get_transcription("disk", mesh)
     build = _time.perf_counter() - t0
     children = np.random.SeedSequence(seed).spawn(n)
     # the expensive cases first, so that the pool ends evenly
     order = sorted(range(n), key=lambda i: (i >= max(n_ind, n_ko), i))
     jobs = [CaseJob(index=i, seed=children[i], mesh=mesh, closed_form=closed_form,
-                    independent=i < n_ind, knockout=i < n_ko, n_intervals=n_intervals)
+                    disk_closed_form=disk_closed_form, independent=i < n_ind,
+                    knockout=i < n_ko, n_intervals=n_intervals)
             for i in order]
     found: dict[int, Case] = {}
     bar = progress_bar(n, "validate", "case", enabled=progress)
@@ -447,6 +514,8 @@ def _report(seed, mesh, found, build, wall0, cpu0, workers, n_intervals, with_in
     n = len(cases)
     ok = np.array([c.rel_err for c in cases if not c.failed])
     seeds = [t for c in cases for x in c.solves for t in x.seed_wall_times]
+    rows = disk_rows_of(cases)
+    disk_ok = np.array([r.rel_err for _, r in rows if r.success])
     return ValidationReport(
         n=n, seed=int(seed), mesh=mesh, cases=tuple(cases),
         max_rel_err=float(ok.max()) if len(ok) else math.nan,
@@ -461,6 +530,14 @@ def _report(seed, mesh, found, build, wall0, cpu0, workers, n_intervals, with_in
         cpu_time=_cpu_now() - cpu0, workers=workers,
         independent=summarize_independent(cases, n_intervals) if with_independent else None,
         knockout=summarize_knockout(cases) if with_knockout else None,
+        disk_per_kind={k: _disk_stats([r for _, r in rows if r.spec.kind == k])
+                       for k in DISK_KINDS if any(r.spec.kind == k for _, r in rows)},
+        disk_max_rel_err=float(disk_ok.max()) if len(disk_ok) else math.nan,
+        disk_median_rel_err=float(np.median(disk_ok)) if len(disk_ok) else math.nan,
+        disk_beaten=tuple(c for c in cases if c.disk is not None and c.disk.beaten),
+        disk_failures=tuple(c for c in cases if c.disk is not None and not c.disk.success),
+        disk_independent=(summarize_disk_independent(cases, n_intervals)
+                          if with_independent and rows else None),
     )
 
 

@@ -37,8 +37,10 @@ __all__ = [
     "IndependentSummary",
     "KnockoutSolve",
     "KnockoutSummary",
+    "closed_gap",
     "independent_solves",
     "knockout_solves",
+    "summarize_disk_independent",
     "summarize_independent",
     "summarize_knockout",
 ]
@@ -103,7 +105,8 @@ class KnockoutSolve:
     wall_time: float
 
 
-def _closed_gap(t: float, t_closed: float) -> float:
+def closed_gap(t: float, t_closed: float) -> float:
+    """(t - t_closed) / t_closed, NaN when ``t`` is not finite (a failed solve)."""
     return (t - t_closed) / max(t_closed, 1e-12) if math.isfinite(t) else math.nan
 
 
@@ -134,7 +137,7 @@ def independent_solves(targets, t_closed: Sequence[float], n_intervals: int = DE
         res = solve(tg.start, tg.target, tg.speed / tg.turn_rate, tg.speed,
                     n_intervals=n_intervals, seed=seed)
         t = float(res.time) if res.success else math.nan
-        out.append(IndependentSolve(t_independent=t, gap=_closed_gap(t, tc),
+        out.append(IndependentSolve(t_independent=t, gap=closed_gap(t, tc),
                                     success=bool(res.success), status=res.status,
                                     best_start=res.best_start, wall_time=res.wall_time))
     return tuple(out)
@@ -177,8 +180,8 @@ def knockout_solves(targets, solves, independent: Sequence[IndependentSolve],
         cands = [t for t in (t_ws, ind.t_independent) if math.isfinite(t)]
         t_best = min(cands) if cands else math.nan
         out.append(KnockoutSolve(withheld=withheld, t_word_seeded=t_ws, t_best=t_best,
-                                 gap=_closed_gap(t_best, x.t_closed),
-                                 alone=bool(abs(_closed_gap(t_ws, x.t_closed))
+                                 gap=closed_gap(t_best, x.t_closed),
+                                 alone=bool(abs(closed_gap(t_ws, x.t_closed))
                                             <= RECOVERY_RTOL),
                                  wall_time=res.wall_time))
     return tuple(out)
@@ -259,21 +262,46 @@ def summarize_independent(cases, n_intervals: int) -> IndependentSummary:
     -------
     IndependentSummary
     """
-    done = [c for c in cases if c.independent is not None]
+    return _summarize([(c.index, c.independent) for c in cases if c.independent is not None],
+                      n_intervals)
+
+
+def summarize_disk_independent(cases, n_intervals: int) -> IndependentSummary:
+    """:func:`summarize_independent` over the disk rows (``Case.disk``) that have it.
+
+    Parameters
+    ----------
+    cases : sequence of Case
+        The validation's cases (those without a checked disk row are skipped).
+    n_intervals : int
+        Mesh intervals N the check used.
+
+    Returns
+    -------
+    IndependentSummary
+        A case's gap is its disk row's.
+    """
+    return _summarize([(c.index, (c.disk.independent,)) for c in cases
+                       if getattr(c, "disk", None) is not None
+                       and c.disk.independent is not None], n_intervals)
+
+
+def _summarize(done, n_intervals: int) -> IndependentSummary:
+    """The summary of (case index, its IndependentSolves) pairs."""
     gaps = []
-    for c in done:
-        g = [s.gap for s in c.independent]
+    for index, solves in done:
+        g = [s.gap for s in solves]
         if all(math.isfinite(v) for v in g):
-            gaps.append((c.index, min(g), max(abs(v) for v in g)))
+            gaps.append((index, min(g), max(abs(v) for v in g)))
     arr = np.array([g for _, g, _ in gaps], float)
-    times = [s.wall_time for c in done for s in c.independent]
+    times = [s.wall_time for _, solves in done for s in solves]
     return IndependentSummary(
         cases=len(done),
         max_gap=float(arr.max()) if arr.size else math.nan,
         median_gap=float(np.median(arr)) if arr.size else math.nan,
         min_gap=float(arr.min()) if arr.size else math.nan,
         beaten=tuple(i for i, g, _ in gaps if g < BEATEN_GAP),
-        failures=tuple(c.index for c in done if not all(s.success for s in c.independent)),
+        failures=tuple(i for i, solves in done if not all(s.success for s in solves)),
         within_1e3=(sum(a <= 1e-3 for _, _, a in gaps) / len(done)) if done else math.nan,
         n_intervals=int(n_intervals), bound=discretisation_bound(n_intervals),
         median_solve_time=float(np.median(times)) if times else math.nan,

@@ -27,9 +27,15 @@ CHECKS_PROVE = (
     "knock-out study: the word-seeded problem without the optimal word's seed, plus the "
     "word-free search, still finds the optimum within 1e-3: evidence that a missing word "
     "would be caught.",
+    "disk rows: the minimum time to come within a capture radius eps of each case's point "
+    "(the closed form of reach.dubins.disk) against both checks with the terminal "
+    "constraint |x(T) - P| <= eps: the word-seeded problem (seeded with the closed form's "
+    "path and every word's path to the centre, cut at the disk) and the word-free one. "
+    "They prove the same as above for the disk time, and say nothing about the point and "
+    "pose rows.",
 )
 """What each check proves and what it does not, in plain words: the word-seeded check, the
-independent check, the knock-out study (three strings, printed as they are)."""
+independent check, the knock-out study, the disk rows (four strings, printed as they are)."""
 
 _num = json_number
 
@@ -52,6 +58,19 @@ def _case_json(c) -> dict:
                              "success": s.success, "status": s.status,
                              "best_start": s.best_start, "wall_time": s.wall_time}
                             for s in c.independent]
+    if c.disk is not None:
+        r = c.disk
+        d["disk"] = {
+            "kind": r.spec.kind, "draw": r.spec.draw, "role": r.spec.role,
+            "speed": r.spec.speed, "turn_rate": r.spec.turn_rate, "start": list(r.spec.start),
+            "centre": list(r.spec.centre), "eps": r.spec.eps, "t_closed": _num(r.t_closed),
+            "t_ocp": _num(r.t_ocp), "seed": r.seed, "success": r.success, "status": r.status,
+            "rel_err": _num(r.rel_err), "beaten": r.beaten, "wall_time": r.wall_time}
+        if r.independent is not None:
+            s = r.independent
+            d["disk"]["independent"] = {"t_independent": _num(s.t_independent),
+                                        "gap": _num(s.gap), "success": s.success,
+                                        "status": s.status, "wall_time": s.wall_time}
     if c.knockout is not None:
         d["knockout"] = [{"withheld": list(k.withheld), "t_word_seeded": _num(k.t_word_seeded),
                           "t_best": _num(k.t_best), "gap": _num(k.gap), "alone": k.alone}
@@ -63,12 +82,12 @@ def _stats_json(s) -> dict:
     return {k: (_num(v) if isinstance(v, float) else v) for k, v in vars(s).items()}
 
 
-def _independent_json(s) -> dict:
+def _independent_json(s, proves=CHECKS_PROVE[1]) -> dict:
     return {"cases": s.cases, "max_gap": _num(s.max_gap), "median_gap": _num(s.median_gap),
             "min_gap": _num(s.min_gap), "beaten": list(s.beaten), "failures": list(s.failures),
             "within_1e-3": _num(s.within_1e3),
             "mesh": {"intervals": s.n_intervals, "discretisation_bound": s.bound},
-            "median_solve_time": _num(s.median_solve_time), "proves": CHECKS_PROVE[1]}
+            "median_solve_time": _num(s.median_solve_time), "proves": proves}
 
 
 def _knockout_json(s) -> dict:
@@ -112,7 +131,17 @@ def report_to_json(report) -> dict:
         "mesh": {"intervals": report.mesh.intervals, "degree": report.mesh.degree,
                  "scheme": report.mesh.scheme},
         "proves": {"word_seeded": CHECKS_PROVE[0], "independent": CHECKS_PROVE[1],
-                   "knockout": CHECKS_PROVE[2]},
+                   "knockout": CHECKS_PROVE[2], "disk": CHECKS_PROVE[3]},
+        "disk": {
+            "per_kind": {k: _stats_json(s) for k, s in report.disk_per_kind.items()},
+            "rows": sum(s.n for s in report.disk_per_kind.values()),
+            "max_rel_err": _num(report.disk_max_rel_err),
+            "median_rel_err": _num(report.disk_median_rel_err),
+            "beaten": [c.index for c in report.disk_beaten],
+            "failures": [c.index for c in report.disk_failures],
+            "independent": (None if report.disk_independent is None
+                            else _independent_json(report.disk_independent, CHECKS_PROVE[3])),
+            "proves": CHECKS_PROVE[3]},
     }
     if report.independent is not None:
         d["independent"] = _independent_json(report.independent)
@@ -145,6 +174,25 @@ def _word_seeded_table(report) -> list[str]:
     for c in report.ocp_failures:
         rows.append(f"FAILED case {c.index} ({c.kind}): " + "; ".join(
             f"{x.role} {x.status}" for x in c.solves if not x.success))
+    if report.disk_per_kind:
+        n = sum(s.n for s in report.disk_per_kind.values())
+        rows += ["", f"disk rows (within eps of each point-target case's point; word-seeded "
+                 f"OCP with the terminal disk constraint): {n} rows", head, "-" * len(head)]
+        for k, s in report.disk_per_kind.items():
+            rows.append(f"{k:<20}{s.n:>6}{s.n_failures:>6}{s.n_beaten:>8}"
+                        f"{s.max_rel_err:>14.3e}{s.median_rel_err:>12.3e}"
+                        f"{1e3 * s.median_solve_time:>11.2f}{1e3 * s.median_seed_time:>9.2f}")
+        rows.append("-" * len(head))
+        rows.append(f"{'all disk':<20}{n:>6}{len(report.disk_failures):>6}"
+                    f"{len(report.disk_beaten):>8}{report.disk_max_rel_err:>14.3e}"
+                    f"{report.disk_median_rel_err:>12.3e}")
+        for c in report.disk_beaten:
+            r = c.disk
+            rows.append(f"BEATEN disk case {c.index} ({r.spec.kind}, {r.spec.draw}): closed "
+                        f"{r.t_closed:.10g} ocp {r.t_ocp:.10g} ({r.seed}) start {r.spec.start} "
+                        f"centre {r.spec.centre} eps {r.spec.eps!r}")
+        for c in report.disk_failures:
+            rows.append(f"FAILED disk case {c.index} ({c.disk.spec.kind}): {c.disk.status}")
     return rows
 
 
@@ -171,6 +219,12 @@ def format_report(report) -> str:
                  f"min {s.min_gap:.3e}; within 1e-3: {s.within_1e3:.4f}",
                  f"  beaten (gap < -1e-7): {len(s.beaten)} {list(s.beaten)[:20]}; failures: "
                  f"{len(s.failures)} {list(s.failures)[:20]}; "
+                 f"{1e3 * s.median_solve_time:.0f} ms/target median"]
+    s = report.disk_independent
+    if s is not None:
+        rows += [f"  disk rows: {s.cases}; gap max {s.max_gap:.3e}, median {s.median_gap:.3e}, "
+                 f"min {s.min_gap:.3e}; beaten (gap < -1e-7): {len(s.beaten)} "
+                 f"{list(s.beaten)[:20]}; failures: {len(s.failures)} {list(s.failures)[:20]}; "
                  f"{1e3 * s.median_solve_time:.0f} ms/target median"]
     k = report.knockout
     if k is not None:

@@ -1,0 +1,253 @@
+"""The validation's disk rows: the eps-disk time against both OCP checks.
+
+Every case of a point-target kind (all of :data:`~experiments.studies.validate_cases.KINDS`
+but ``pose``) also checks the defender's minimum time to come within a capture radius eps
+of its point (:func:`reach.dubins.solve_to_disk`, the closed form under test, a parameter
+:data:`DiskClosedForm` of the run): the disk's centre is the case's point, the vehicle the
+case's (the defender on a dominance boundary), and eps is drawn from the case's own
+generator after the case itself (so the case's numbers do not change). Draws
+(:func:`make_disk_spec`), each a third of the rows:
+
+- ``typical``: eps uniform in (0, rho_A) of the paper's game for the paper's vehicles,
+  in (0, 1.5 R) for random ones;
+- ``straight_edge``: eps within 2 % of the straight part of the shortest path to the centre
+  (where the "centre's time less eps" of the closed form stops applying);
+- ``circle_edge``: eps within 5 % of the gap between the centre and the nearer turning
+  circle (the disk just touching or just missing it; a centre inside a circle: typical).
+
+eps is then kept below 0.95 times the start's distance to the centre (the start outside the
+disk). Each row's kind is its regime: ``disk_far`` (the disk misses both closed turning
+disks: the closed form's fact 3), ``disk_near`` (it meets one, the centre outside both
+circles) or ``disk_inside`` (the centre inside a turning circle).
+
+Checks: the word-seeded OCP with the terminal disk constraint (:func:`ocp.solve.solve_to_disk`,
+seeded from the closed form's path and every word's path to the centre, cut at the disk)
+must not beat the closed form by more than ``beaten_tol`` (relative), and the word-free OCP
+(:func:`ocp.wordfree.solve_disk_wordfree`) on the rows of the independent subset must not
+either (gap below :data:`~experiments.studies.validate_checks.BEATEN_GAP`). A failed solve is
+a failure, never a number. Frames: global; time units as in :mod:`reach.params`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from experiments.studies.validate_cases import CaseSpec
+from experiments.studies.validate_checks import IndependentSolve, closed_gap
+from ocp.mesh import Mesh
+from ocp.solve import solve_to_disk as ocp_disk
+from ocp.wordfree import solve_disk_wordfree
+from reach.dubins import solve_to_disk as cf_disk
+from reach.dubins import solve_to_point as cf_point
+from reach.params import GameParams
+
+__all__ = ["DISK_DRAWS", "DISK_KINDS", "DiskClosedForm", "DiskRow", "DiskSpec",
+           "disk_closed_form", "disk_row", "make_disk_spec"]
+
+DISK_KINDS = ("disk_far", "disk_near", "disk_inside")
+"""The disk rows' kinds: their regimes (module docstring)."""
+DISK_DRAWS = ("typical", "straight_edge", "circle_edge")
+"""How a row's eps is drawn (module docstring)."""
+
+DiskClosedForm = Callable[[tuple, tuple, float, float], float]
+"""``disk_closed_form(start, centre, radius, eps) -> length``: the shortest length until
+within eps of the centre; the closed form under test."""
+
+
+def disk_closed_form(start: tuple, centre: tuple, radius: float, eps: float) -> float:
+    """The closed form of :mod:`reach.dubins.disk` (:data:`DiskClosedForm`).
+
+    Parameters
+    ----------
+    start : tuple of float
+        Start configuration (x, y, heading), global frame.
+    centre : tuple of float
+        Disk centre (x, y), global frame.
+    radius : float
+        Turning radius (length), > 0.
+    eps : float
+        Capture radius (length), >= 0.
+
+    Returns
+    -------
+    float
+        Shortest length until within eps (length units).
+    """
+    return float(cf_disk(start, centre, radius, eps).length)
+
+
+@dataclass(frozen=True, kw_only=True)
+class DiskSpec:
+    """One disk row before any solve.
+
+    Attributes
+    ----------
+    kind : str
+        Its regime, one of :data:`DISK_KINDS`.
+    draw : str
+        How eps was drawn, one of :data:`DISK_DRAWS`.
+    role : str
+        The vehicle's role in its case ("vehicle" or "defender").
+    speed, turn_rate : float
+        The vehicle (length / time, rad / time).
+    start : tuple of float
+        Start configuration (x, y, heading), global frame.
+    centre : tuple of float
+        Disk centre (x, y), global frame: the case's point.
+    eps : float
+        Capture radius (length), in (0, 0.95 |centre - start|).
+    """
+
+    kind: str
+    draw: str
+    role: str
+    speed: float
+    turn_rate: float
+    start: tuple[float, float, float]
+    centre: tuple[float, float]
+    eps: float
+
+
+def _local(start, centre, R) -> tuple[float, float]:
+    c, s = math.cos(start[2]), math.sin(start[2])
+    dx, dy = centre[0] - start[0], centre[1] - start[1]
+    return (c * dx + s * dy) / R, (-s * dx + c * dy) / R
+
+
+def _regime(xl: float, yl: float, e: float) -> str:
+    """The regime of a disk of radius e about (xl, yl), start frame in radii."""
+    d = min(math.hypot(xl, yl - 1.0), math.hypot(xl, yl + 1.0))
+    if d < 1.0:
+        return "disk_inside"
+    return "disk_far" if d > 1.0 + e else "disk_near"
+
+
+def make_disk_spec(spec: CaseSpec, rng: np.random.Generator) -> DiskSpec | None:
+    """The disk row of a case (module docstring), drawn from the case's ``rng`` after the
+    case; None for a pose case.
+
+    Parameters
+    ----------
+    spec : CaseSpec
+        The case (its point and vehicle; the defender's on a dominance boundary).
+    rng : numpy.random.Generator
+        The case's own generator, after :func:`make_case_spec` drew from it.
+
+    Returns
+    -------
+    DiskSpec or None
+        The row, global frame.
+    """
+    if spec.kind == "pose":
+        return None
+    tg = spec.targets[-1]  # the vehicle, or the defender (the second of a boundary pair)
+    R = tg.speed / tg.turn_rate
+    xl, yl = _local(tg.start, tg.target, R)
+    dist = math.hypot(xl, yl) * R
+    draw = DISK_DRAWS[int(rng.integers(len(DISK_DRAWS)))]
+    u = float(rng.uniform(-1.0, 1.0))
+    top = GameParams.paper().rho_A if spec.params == "paper" else 1.5 * R
+    eps = float(rng.uniform(0.0, 1.0)) * top
+    gap = min(math.hypot(xl, yl - 1.0), math.hypot(xl, yl + 1.0)) - 1.0
+    if draw == "straight_edge":
+        path = cf_point(np.asarray(tg.start), np.asarray(tg.target), R)
+        straight = float(path.segments[..., 1]) if str(path.words).endswith("S") else 0.0
+        eps = straight * (1.0 + 0.02 * u) if straight > 0.0 else eps
+    elif draw == "circle_edge" and gap > 0.0:
+        eps = gap * R * (1.0 + 0.05 * u)
+    if not 0.0 < eps < 0.95 * dist:
+        eps = float(rng.uniform(0.05, 0.95)) * dist
+    return DiskSpec(kind=_regime(xl, yl, eps / R), draw=draw, role=tg.role,
+                    speed=tg.speed, turn_rate=tg.turn_rate, start=tg.start,
+                    centre=(float(tg.target[0]), float(tg.target[1])), eps=eps)
+
+
+@dataclass(frozen=True, kw_only=True)
+class DiskRow:
+    """One disk row solved: the closed form, the word-seeded OCP, the word-free OCP.
+
+    Attributes
+    ----------
+    spec : DiskSpec
+        The row.
+    t_closed : float
+        The closed form's time (time units).
+    t_ocp, seed : float, str
+        The word-seeded OCP's time (NaN if it failed) and its winning seed.
+    success, status : bool, str
+        Whether the word-seeded OCP converged, and its status.
+    rel_err : float
+        |t_ocp - t_closed| / t_closed (NaN if the OCP failed).
+    beaten : bool
+        The word-seeded OCP was shorter than the closed form by more than the tolerance.
+    wall_time : float
+        The word-seeded multi-start (s).
+    seed_wall_times : tuple of float
+        One entry per seed (s).
+    independent : IndependentSolve or None
+        The word-free check, when the case is in its subset.
+    """
+
+    spec: DiskSpec
+    t_closed: float
+    t_ocp: float
+    seed: str
+    success: bool
+    status: str
+    rel_err: float
+    beaten: bool
+    wall_time: float
+    seed_wall_times: tuple[float, ...]
+    independent: IndependentSolve | None = None
+
+
+def disk_row(ds: DiskSpec, mesh: Mesh, cf: DiskClosedForm, beaten_tol: float, *,
+             independent: bool, n_intervals: int, seed: int) -> DiskRow:
+    """Solve one disk row both ways (and word-free when ``independent``).
+
+    Parameters
+    ----------
+    ds : DiskSpec
+        The row.
+    mesh : Mesh
+        The word-seeded OCP's collocation mesh.
+    cf : DiskClosedForm
+        The closed form under test.
+    beaten_tol : float
+        Relative margin by which the OCP must be shorter to beat the closed form.
+    independent : bool
+        Also run the word-free OCP.
+    n_intervals, seed : int
+        Its mesh intervals N and the seed of its random starts.
+
+    Returns
+    -------
+    DiskRow
+        Times in time units.
+    """
+    R = ds.speed / ds.turn_rate
+    t_cf = float(cf(ds.start, ds.centre, R, ds.eps)) / ds.speed
+    res = ocp_disk(ds.start, ds.centre, ds.eps, ds.speed, ds.turn_rate, mesh=mesh)
+    t = float(res.time) if res.success else math.nan
+    ind = None
+    if independent:
+        wf = solve_disk_wordfree(ds.start, ds.centre, ds.eps, R, ds.speed,
+                                 n_intervals=n_intervals, seed=seed)
+        ti = float(wf.time) if wf.success else math.nan
+        ind = IndependentSolve(t_independent=ti, gap=closed_gap(ti, t_cf),
+                               success=bool(wf.success), status=wf.status,
+                               best_start=wf.best_start, wall_time=wf.wall_time)
+    return DiskRow(spec=ds, t_closed=t_cf, t_ocp=t, seed=res.seed, success=res.success,
+                   status=res.status, rel_err=abs(t - t_cf) / max(t_cf, 1e-12),
+                   beaten=bool(res.success and t_cf - t > beaten_tol * max(t_cf, 1e-12)),
+                   wall_time=res.wall_time, seed_wall_times=res.seed_wall_times,
+                   independent=ind)
+
+
+def disk_rows_of(cases: Sequence) -> list[tuple[int, DiskRow]]:
+    """(case index, row) of every case that has a disk row, in case order."""
+    return [(c.index, c.disk) for c in cases if getattr(c, "disk", None) is not None]
