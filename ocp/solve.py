@@ -25,6 +25,10 @@ A disk (:func:`solve_to_disk`: within eps of a point, heading free; the terminal
 inequality of :mod:`ocp.transcription`) is seeded by every point word's path to its centre
 and to the closed form's arrival point, each cut at its first entry into the disk
 (:func:`ocp.words.disk_seeds`); its fixed-word stage 1 is always IPOPT (no square system).
+
+Why this module is long: the three public solves (point, pose, disk) share one multi-start
+(seeds, the two stages, the exact replay of the control), and each documents its own
+parameters and failure semantics.
 """
 
 from __future__ import annotations

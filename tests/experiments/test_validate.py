@@ -21,6 +21,12 @@ from experiments.studies.validate import (  # noqa: E402
     closed_form,
     run_validation,
 )
+from experiments.studies.validate_cases import case_kind, make_case_spec  # noqa: E402
+from experiments.studies.validate_disk import (  # noqa: E402
+    DISK_DRAWS,
+    DISK_KINDS,
+    disk_closed_form,
+)
 from experiments.studies.validate_report import (  # noqa: E402
     format_report,
     report_to_json,
@@ -149,3 +155,61 @@ def test_ground_truth_sets_on_a_few_boundary_points():
     assert d["max_distance"] == pytest.approx(sets.max_distance)
     assert [s["name"] for s in d["sets"]][-1].startswith("dominance region")
     assert "ground-truth sets" in format_report(rep)
+
+
+def cs_only_disk(start, centre, radius, eps):
+    """A wrong eps-disk closed form: the centre's CS path shortened by eps wherever its
+    straight is at least eps, else the centre's whole time; it misses the single arc into
+    the disk and the arc-ending CC paths near the turning circles (every value is a real
+    path's length, so it is never below the truth, and above it where those win)."""
+    seeds = point_seeds(np.asarray(start, float), np.asarray(centre, float), radius)
+    cut = [sd.path.length - eps for sd in seeds
+           if len(sd.path.word) == 2 and sd.path.word[1] == "S" and sd.path.segments[1] >= eps]
+    return min(cut) if cut else min(sd.path.length for sd in seeds)
+
+
+def test_a_wrong_disk_closed_form_is_caught_by_both_checks():
+    n = 2 * len(KINDS)
+    rep = run_validation(n, seed=0, progress=False, independent=None,
+                         disk_closed_form=cs_only_disk)
+    rows = [c for c in rep.cases if c.disk is not None]
+    assert len(rows) == n - 2  # every case but the two poses
+    wrong = {c.index for c in rows
+             if c.disk.t_closed - disk_closed_form(c.disk.spec.start, c.disk.spec.centre,
+                                                   c.disk.spec.speed / c.disk.spec.turn_rate,
+                                                   c.disk.spec.eps) / c.disk.spec.speed
+             > 1e-5 * c.disk.t_closed}
+    assert wrong, "no disk row of this seed is won by an arc or a CC path: pick another seed"
+    assert {c.index for c in rep.disk_beaten} == wrong
+    assert set(rep.disk_independent.beaten) == wrong
+    assert rep.bad and not rep.closed_form_beaten  # the point and pose rows are right
+    text = format_report(rep)
+    assert all(f"BEATEN disk case {i} " in text for i in wrong)
+    assert report_to_json(rep)["disk"]["beaten"] == sorted(wrong)
+
+
+def test_disk_rows_have_their_own_kinds_and_leave_the_cases_unchanged():
+    n = 2 * len(KINDS)
+    rep = run_validation(n, seed=4, progress=False, independent=n)
+    assert not rep.bad and set(rep.disk_per_kind) <= set(DISK_KINDS)
+    assert rep.disk_max_rel_err <= 1e-6 and len(rep.disk_per_kind) >= 2
+    assert rep.disk_independent.cases == n - 2
+    assert 0.0 <= rep.disk_independent.min_gap and rep.disk_independent.max_gap <= (
+        rep.disk_independent.bound)
+    for c in rep.cases:
+        r = c.disk
+        assert (r is None) == (c.kind == "pose")
+        if r is not None:
+            R = r.spec.speed / r.spec.turn_rate
+            d = np.hypot(*(np.subtract(r.spec.centre, r.spec.start[:2])))
+            assert 0 < r.spec.eps < 0.95 * d and r.spec.draw in DISK_DRAWS
+            assert r.spec.centre == c.solves[-1].target and r.spec.start == c.solves[-1].start
+            assert R > 0
+    d = report_to_json(rep)
+    json.dumps(d, allow_nan=False)
+    assert set(d["disk"]["per_kind"]) == set(rep.disk_per_kind)
+    assert "disk_near" in format_report(rep) or "disk_far" in format_report(rep)
+    # the cases themselves are those of a run without disk rows: their draws come first
+    spec = make_case_spec(3, *case_kind(3), np.random.default_rng(
+        np.random.SeedSequence(4).spawn(n)[3]))
+    assert rep.cases[3].solves[0].target == spec.targets[0].target
