@@ -24,7 +24,13 @@ The generic seed runs stage 2 only, from the straight line to the target.
 A disk (:func:`solve_to_disk`: within eps of a point, heading free; the terminal
 inequality of :mod:`ocp.transcription`) is seeded by every point word's path to its centre
 and to the closed form's arrival point, each cut at its first entry into the disk
-(:func:`ocp.words.disk_seeds`); its fixed-word stage 1 is always IPOPT (no square system).
+(:func:`ocp.words.disk_seeds`), and solved by stage 2 alone, from the cut path sampled
+(cold, the control free). There is no square system for a Newton stage 1, and IPOPT on the
+fixed word was seen to wander: from an arc seeded as LR with a zero-length L, its interior
+point left the bound T_L = 0 and converged to a looping R arc of 15 rad on 4 intervals, a
+collocation artifact (rejected by the replay, but the seed lost); from the same path cold
+and free it converged to the optimum in 5 iterations (``validate --n 1000 --seed 0``,
+case 514).
 
 Why this module is long: the three public solves (point, pose, disk) share one multi-start
 (seeds, the two stages, the exact replay of the control), and each documents its own
@@ -215,7 +221,7 @@ def _multistart(kind, start, target, speed, turn_rate, mesh, seeds, t_max) -> OC
             x0 = tr.pack(dur, ctl, sts)
             projected = tr.project_word(x0, par, ctl)
             status = "Solve_Succeeded"
-            if projected is None:  # Newton failed: let IPOPT solve the fixed word
+            if projected is None and kind != "disk":  # Newton failed: IPOPT, fixed word
                 out1, status, it = _run(tr, tr.cold, x0, par, ctl)
                 iters += it
                 if status == "Solve_Succeeded":

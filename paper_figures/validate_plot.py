@@ -2,8 +2,10 @@
 
 Reads a :class:`experiments.studies.validate.ValidationReport`, or the dict it serialises to
 (``report_to_json``); recomputes nothing. Left: OCP time against closed-form time for every
-converged solve, by kind of case, with the diagonal; right: the histogram of log10 of the
-relative error |t_ocp - t_closed| / t_closed, with the 1e-5 target. Times in the report's
+converged solve, by kind of case, with the diagonal, and the disk rows (the time to within
+eps of a case's point) by their own kinds as crosses; right: the histogram of log10 of the
+relative error |t_ocp - t_closed| / t_closed of the point and pose solves and, stacked on
+it, of the disk rows, with the 1e-5 target. Times in the report's
 units. The figure keeps matplotlib's own style (this module does not import
 :mod:`paper_figures.style`); save it at :data:`VALIDATION_DPI`.
 """
@@ -43,6 +45,18 @@ def _solves(report: Any) -> list[tuple[str, float, float, bool, float]]:
             for c in _get(report, "cases") for x in _get(c, "solves")]
 
 
+def _disk_rows(report: Any) -> list[tuple[str, float, float, bool, float]]:
+    """(disk kind, t_closed, t_ocp, success, rel_err) of every disk row, in case order."""
+    out = []
+    for c in _get(report, "cases"):
+        r = c.get("disk") if isinstance(c, Mapping) else getattr(c, "disk", None)
+        if r is not None:
+            kind = _get(r, "kind") if isinstance(r, Mapping) else r.spec.kind
+            out.append((kind, _get(r, "t_closed"), _get(r, "t_ocp"), bool(_get(r, "success")),
+                        _get(r, "rel_err")))
+    return out
+
+
 def validation_figure(report: Any) -> Figure:
     """Closed-form vs OCP time scatter (by kind) and the histogram of log10 relative error.
 
@@ -60,15 +74,27 @@ def validation_figure(report: Any) -> Figure:
         if xs:
             a = np.array(xs)
             ax1.scatter(a[:, 0], a[:, 1], s=6, label=k)
-    lim = max([tc for _, tc, _, _, _ in solves] + [1.0])
+    disks = _disk_rows(report)
+    for k in sorted({kind for kind, *_ in disks}):
+        xs = [(tc, to) for kind, tc, to, ok, _ in disks if kind == k and ok]
+        if xs:
+            a = np.array(xs)
+            ax1.scatter(a[:, 0], a[:, 1], s=14, marker="x", linewidths=0.7, label=k)
+    lim = max([tc for _, tc, _, _, _ in solves + disks] + [1.0])
     ax1.plot([0, lim], [0, lim], "k-", lw=0.6)
     ax1.set_xlabel("closed-form time")
     ax1.set_ylabel("OCP time")
     ax1.set_title("closed form vs OCP")
     ax1.legend(fontsize=7, markerscale=2)
-    errs = np.array([e for _, _, _, ok, e in solves if ok], dtype=float)
-    errs = np.log10(np.maximum(errs[np.isfinite(errs)], ERROR_FLOOR))
-    ax2.hist(errs, bins=60)
+    def log_errors(rows):
+        e = np.array([e for _, _, _, ok, e in rows if ok], dtype=float)
+        return np.log10(np.maximum(e[np.isfinite(e)], ERROR_FLOOR))
+
+    errs, derrs = log_errors(solves), log_errors(disks)
+    if len(derrs):
+        ax2.hist([errs, derrs], bins=60, stacked=True, label=["points and poses", "disk rows"])
+    else:
+        ax2.hist(errs, bins=60)
     ax2.axvline(math.log10(ERROR_TARGET), color="r", lw=0.8, label="1e-5 target")
     ax2.set_xlabel("log10 relative error |t_ocp - t_closed| / t_closed")
     ax2.set_ylabel("solves")
@@ -77,7 +103,9 @@ def validation_figure(report: Any) -> Figure:
     twice = sum(len(_get(c, "solves")) == 2 for c in cases)
     why = (f"; {twice} of them solved twice, once per agent" if twice else "")
     ax2.set_title(f"error distribution: {len(errs)} converged solves of {len(solves)}\n"
-                  f"({len(cases)} cases{why})", fontsize=10)
+                  f"({len(cases)} cases{why})"
+                  + (f"\n+ {len(derrs)} converged disk rows of {len(disks)}" if disks else ""),
+                  fontsize=10)
     ax2.legend(fontsize=8)
     fig.tight_layout()  # once, now: the axes stay where they are when the figure is saved
     return fig

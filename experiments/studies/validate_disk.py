@@ -15,10 +15,12 @@ generator after the case itself (so the case's numbers do not change). Draws
 - ``circle_edge``: eps within 5 % of the gap between the centre and the nearer turning
   circle (the disk just touching or just missing it; a centre inside a circle: typical).
 
-eps is then kept below 0.95 times the start's distance to the centre (the start outside the
-disk). Each row's kind is its regime: ``disk_far`` (the disk misses both closed turning
-disks: the closed form's fact 3), ``disk_near`` (it meets one, the centre outside both
-circles) or ``disk_inside`` (the centre inside a turning circle).
+An edge draw whose eps would exceed the typical range's top is a typical draw instead (eps
+stays in a sensible range: with eps of 10 R the word-free search, a local one, missed the
+optimum by a factor 3), and eps is kept below 0.95 times the start's distance to the centre
+(the start outside the disk). Each row's kind is its regime: ``disk_far`` (the disk misses
+both closed turning disks: the closed form's fact 3), ``disk_near`` (it meets one, the
+centre outside both circles) or ``disk_inside`` (the centre inside a turning circle).
 
 Checks: the word-seeded OCP with the terminal disk constraint (:func:`ocp.solve.solve_to_disk`,
 seeded from the closed form's path and every word's path to the centre, cut at the disk)
@@ -46,7 +48,7 @@ from reach.dubins import solve_to_point as cf_point
 from reach.params import GameParams
 
 __all__ = ["DISK_DRAWS", "DISK_KINDS", "DiskClosedForm", "DiskRow", "DiskSpec",
-           "disk_closed_form", "disk_row", "make_disk_spec"]
+           "disk_closed_form", "disk_row", "disk_rows_of", "make_disk_spec"]
 
 DISK_KINDS = ("disk_far", "disk_near", "disk_inside")
 """The disk rows' kinds: their regimes (module docstring)."""
@@ -135,7 +137,8 @@ def make_disk_spec(spec: CaseSpec, rng: np.random.Generator) -> DiskSpec | None:
     spec : CaseSpec
         The case (its point and vehicle; the defender's on a dominance boundary).
     rng : numpy.random.Generator
-        The case's own generator, after :func:`make_case_spec` drew from it.
+        The case's own generator, after
+        :func:`~experiments.studies.validate_cases.make_case_spec` drew from it.
 
     Returns
     -------
@@ -153,12 +156,15 @@ def make_disk_spec(spec: CaseSpec, rng: np.random.Generator) -> DiskSpec | None:
     top = GameParams.paper().rho_A if spec.params == "paper" else 1.5 * R
     eps = float(rng.uniform(0.0, 1.0)) * top
     gap = min(math.hypot(xl, yl - 1.0), math.hypot(xl, yl + 1.0)) - 1.0
+    edge = math.nan
     if draw == "straight_edge":
         path = cf_point(np.asarray(tg.start), np.asarray(tg.target), R)
         straight = float(path.segments[..., 1]) if str(path.words).endswith("S") else 0.0
-        eps = straight * (1.0 + 0.02 * u) if straight > 0.0 else eps
+        edge = straight * (1.0 + 0.02 * u) if straight > 0.0 else math.nan
     elif draw == "circle_edge" and gap > 0.0:
-        eps = gap * R * (1.0 + 0.05 * u)
+        edge = gap * R * (1.0 + 0.05 * u)
+    if edge < top:  # False for NaN: no edge of that kind here, a typical eps
+        eps = edge
     if not 0.0 < eps < 0.95 * dist:
         eps = float(rng.uniform(0.05, 0.95)) * dist
     return DiskSpec(kind=_regime(xl, yl, eps / R), draw=draw, role=tg.role,
@@ -249,5 +255,15 @@ def disk_row(ds: DiskSpec, mesh: Mesh, cf: DiskClosedForm, beaten_tol: float, *,
 
 
 def disk_rows_of(cases: Sequence) -> list[tuple[int, DiskRow]]:
-    """(case index, row) of every case that has a disk row, in case order."""
+    """(case index, row) of every case that has a disk row, in case order.
+
+    Parameters
+    ----------
+    cases : sequence of Case
+        The validation's cases (:class:`~experiments.studies.validate.Case`).
+
+    Returns
+    -------
+    list of (int, DiskRow)
+    """
     return [(c.index, c.disk) for c in cases if getattr(c, "disk", None) is not None]

@@ -248,9 +248,14 @@ _CSV_SOLVE = ("role", "speed", "turn_rate", "x0", "y0", "psi0", "tx", "ty", "tps
               "wall_time")
 
 
+_CSV_DISK = ("kind", "draw", "eps", "t_closed", "t_ocp", "seed", "success", "beaten",
+             "rel_err", "gap")
+
+
 def write_csv(report, path: str | Path) -> Path:
     """One row per case; solve columns suffixed _1 and _2 (the second empty but for the
-    dominance boundary); ``gap_1``/``gap_2`` the independent gaps when checked.
+    dominance boundary); ``gap_1``/``gap_2`` the independent gaps when checked; the disk
+    row's columns prefixed ``disk_`` (empty for a pose case).
 
     Parameters
     ----------
@@ -266,7 +271,8 @@ def write_csv(report, path: str | Path) -> Path:
     """
     path = Path(path)
     cols = ["index", "kind", "params", "expected", "boundary_err", "rel_err", "beaten",
-            "failed"] + [f"{c}_{j}" for j in (1, 2) for c in (*_CSV_SOLVE, "gap")]
+            "failed"] + [f"{c}_{j}" for j in (1, 2) for c in (*_CSV_SOLVE, "gap")] + [
+                f"disk_{c}" for c in _CSV_DISK]
     with path.open("w", newline="") as fh:
         wr = csv.writer(fh)
         wr.writerow(cols)
@@ -284,5 +290,12 @@ def write_csv(report, path: str | Path) -> Path:
                             "" if c.independent is None else repr(c.independent[j].gap)]
                 else:
                     row += [""] * (len(_CSV_SOLVE) + 1)
+            r = c.disk
+            if r is None:
+                row += [""] * len(_CSV_DISK)
+            else:
+                row += [r.spec.kind, r.spec.draw, repr(r.spec.eps), repr(r.t_closed),
+                        repr(r.t_ocp), r.seed, int(r.success), int(r.beaten), repr(r.rel_err),
+                        "" if r.independent is None else repr(r.independent.gap)]
             wr.writerow(row)
     return path

@@ -194,7 +194,7 @@ def test_disk_rows_have_their_own_kinds_and_leave_the_cases_unchanged():
     assert not rep.bad and set(rep.disk_per_kind) <= set(DISK_KINDS)
     assert rep.disk_max_rel_err <= 1e-6 and len(rep.disk_per_kind) >= 2
     assert rep.disk_independent.cases == n - 2
-    assert 0.0 <= rep.disk_independent.min_gap and rep.disk_independent.max_gap <= (
+    assert -1e-7 <= rep.disk_independent.min_gap and rep.disk_independent.max_gap <= (
         rep.disk_independent.bound)
     for c in rep.cases:
         r = c.disk

@@ -111,3 +111,13 @@ def test_first_entry_is_the_first_point_within_eps():
             assert abs(dist[-1] - eps) <= 1e-9  # ends on the circle (the centre is on it)
             assert np.all(dist[:-1] > eps - 1e-9)  # and is outside before
         assert disk_seeds(start, P, eps, 1.0)  # at least one seed
+
+
+@pytest.mark.parametrize("regime", ["far", "near", "inside", "straight_edge"])
+def test_word_free_ocp_agrees_on_each_regime(regime):
+    for start, P, eps, R in regime_sample(regime, 2, seed=22):
+        ocp = solve_disk_wordfree(start, P, eps, R)
+        assert ocp.success, ocp.message
+        t = float(solve_to_disk(start, P, R, eps).length)
+        assert t * (1 - 1e-7) <= ocp.time <= t * (1 + DISCRETISATION_BOUND) + 1e-9, (
+            regime, ocp.time, t)
