@@ -483,13 +483,17 @@ def _guess_curve(n: int, tgt: NDArray, rng: np.random.Generator):
     return L, np.clip(np.diff(states[:, 2]) / (L / n), -1.0, 1.0), states
 
 
-def _upsample(L: float, k: NDArray, n: int, tgt: NDArray):
+def _upsample(L: float, k: NDArray, n: int, tgt: NDArray | None):
     """A coarse solution on ``n`` intervals. Each fine interval takes the curvature of the
     coarse interval that holds its midpoint, which gives the same path exactly when ``n`` is
     a multiple of the coarse count. The states are replayed exactly, then blended onto the
-    target."""
+    target; ``tgt`` None (a disk) keeps them as replayed: the path already ends in the disk,
+    and blending it onto the centre moved it by up to eps, out of its basin (measured: a
+    coarse minimum at the optimum refined to a path 59 % longer, ``validate --n 1000 --seed
+    0``, case 139)."""
     kf = k[np.minimum(((np.arange(n) + 0.5) * len(k) / n).astype(int), len(k) - 1)]
-    return L, kf, _blend(replay(L, kf), tgt)
+    states = replay(L, kf)
+    return L, kf, states if tgt is None else _blend(states, tgt)
 
 
 def _coarse_count(n: int) -> int:
@@ -657,16 +661,18 @@ def _solve(kind, start, target, radius, speed, *, n_intervals, seed, n_random, n
                 break
             if all(abs(c[0] - o[0]) > 1e-6 * c[0] for o in chosen):
                 chosen.append(c)
+        on = None if kind == "disk" else tgt  # a disk's path stays as it is (_upsample)
         for L, lab, k in chosen:
-            run(lab, "fine", n, _upsample(L, k, n, tgt), _FINE_TOL)
+            run(lab, "fine", n, _upsample(L, k, n, on), _FINE_TOL)
         if not chosen:  # nothing converged on the coarse mesh: the straight, on the fine one
             gs = _guess_straight(n, tgt)
             run("straight_slack", "fine", n, gs, _FINE_TOL, case.slack(gs))
 
     polished = None if best is None else _polish(best[2])
     if polished is not None:  # one more start: the best path without its isolated kinks
-        run(f"{best[1]}+polish", "fine", n, (best[0], polished,
-                                             _blend(replay(best[0], polished), tgt)), _FINE_TOL)
+        st = replay(best[0], polished)
+        run(f"{best[1]}+polish", "fine", n,
+            (best[0], polished, st if kind == "disk" else _blend(st, tgt)), _FINE_TOL)
     if best is None:
         why = "; ".join(f"{a.label}: {a.status}" for a in attempts)
         return _failed(base, attempts, "no_start_converged", f"no start converged ({why})",

@@ -206,6 +206,9 @@ class IndependentSummary:
         The mesh N and ``discretisation_bound(N)`` (relative).
     median_solve_time : float
         Seconds per word-free solve.
+    above_bound : tuple of int
+        Indices of the cases with a gap above ``bound``: the local search missed the closed
+        form's minimum by more than its discretisation (no defect of the closed form).
     """
 
     cases: int
@@ -218,6 +221,7 @@ class IndependentSummary:
     n_intervals: int
     bound: float
     median_solve_time: float
+    above_bound: tuple[int, ...] = ()
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -305,6 +309,7 @@ def _summarize(done, n_intervals: int) -> IndependentSummary:
         within_1e3=(sum(a <= 1e-3 for _, _, a in gaps) / len(done)) if done else math.nan,
         n_intervals=int(n_intervals), bound=discretisation_bound(n_intervals),
         median_solve_time=float(np.median(times)) if times else math.nan,
+        above_bound=tuple(i for i, _, a in gaps if a > discretisation_bound(n_intervals)),
     )
 
 

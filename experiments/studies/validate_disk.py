@@ -13,9 +13,10 @@ generator after the case itself (so the case's numbers do not change). Draws
 - ``straight_edge``: eps within 2 % of the straight part of the shortest path to the centre
   (where the "centre's time less eps" of the closed form stops applying);
 - ``circle_edge``: eps within 5 % of the gap between the centre and the nearer turning
-  circle (the disk just touching or just missing it; a centre inside a circle: typical).
+  circle (the disk just touching or just missing it).
 
-An edge draw whose eps would exceed the typical range's top is a typical draw instead (eps
+An edge draw whose eps would exceed the typical range's top (or that has no such edge: no
+straight, or a centre inside a circle) is a typical draw instead, and says so (eps
 stays in a sensible range: with eps of 10 R the word-free search, a local one, missed the
 optimum by a factor 3), and eps is kept below 0.95 times the start's distance to the centre
 (the start outside the disk). Each row's kind is its regime: ``disk_far`` (the disk misses
@@ -165,6 +166,8 @@ def make_disk_spec(spec: CaseSpec, rng: np.random.Generator) -> DiskSpec | None:
         edge = gap * R * (1.0 + 0.05 * u)
     if edge < top:  # False for NaN: no edge of that kind here, a typical eps
         eps = edge
+    else:
+        draw = "typical"
     if not 0.0 < eps < 0.95 * dist:
         eps = float(rng.uniform(0.05, 0.95)) * dist
     return DiskSpec(kind=_regime(xl, yl, eps / R), draw=draw, role=tg.role,

@@ -87,7 +87,8 @@ def _independent_json(s, proves=CHECKS_PROVE[1]) -> dict:
             "min_gap": _num(s.min_gap), "beaten": list(s.beaten), "failures": list(s.failures),
             "within_1e-3": _num(s.within_1e3),
             "mesh": {"intervals": s.n_intervals, "discretisation_bound": s.bound},
-            "median_solve_time": _num(s.median_solve_time), "proves": proves}
+            "median_solve_time": _num(s.median_solve_time),
+            "above_bound": list(s.above_bound), "proves": proves}
 
 
 def _knockout_json(s) -> dict:
@@ -218,13 +219,15 @@ def format_report(report) -> str:
                  f"t_closed) / t_closed: max {s.max_gap:.3e}, median {s.median_gap:.3e}, "
                  f"min {s.min_gap:.3e}; within 1e-3: {s.within_1e3:.4f}",
                  f"  beaten (gap < -1e-7): {len(s.beaten)} {list(s.beaten)[:20]}; failures: "
-                 f"{len(s.failures)} {list(s.failures)[:20]}; "
+                 f"{len(s.failures)} {list(s.failures)[:20]}; above the bound: "
+                 f"{len(s.above_bound)} {list(s.above_bound)[:20]}; "
                  f"{1e3 * s.median_solve_time:.0f} ms/target median"]
     s = report.disk_independent
     if s is not None:
         rows += [f"  disk rows: {s.cases}; gap max {s.max_gap:.3e}, median {s.median_gap:.3e}, "
                  f"min {s.min_gap:.3e}; beaten (gap < -1e-7): {len(s.beaten)} "
                  f"{list(s.beaten)[:20]}; failures: {len(s.failures)} {list(s.failures)[:20]}; "
+                 f"above the bound: {len(s.above_bound)} {list(s.above_bound)[:20]}; "
                  f"{1e3 * s.median_solve_time:.0f} ms/target median"]
     k = report.knockout
     if k is not None:

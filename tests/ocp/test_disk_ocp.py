@@ -121,3 +121,13 @@ def test_word_free_ocp_agrees_on_each_regime(regime):
         t = float(solve_to_disk(start, P, R, eps).length)
         assert t * (1 - 1e-7) <= ocp.time <= t * (1 + DISCRETISATION_BOUND) + 1e-9, (
             regime, ocp.time, t)
+
+
+def test_word_free_refinement_keeps_the_coarse_path_in_the_disk():
+    # validate --n 1000 --seed 0, case 139: the coarse search found the optimum, and its
+    # refinement, blended onto the centre, converged to a path 59 % longer
+    start = (11.325410014199148, -25.023543078973297, -2.249536009319695)
+    P, eps, R = (18.439087800616367, -20.412166828429644), 0.521229664132392, 1 / 0.9874137924
+    t = float(solve_to_disk(start, P, R, eps).length)
+    res = solve_disk_wordfree(start, P, eps, R, seed=139)
+    assert res.success and t * (1 - 1e-7) <= res.time <= t * (1 + DISCRETISATION_BOUND)
