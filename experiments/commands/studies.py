@@ -110,6 +110,10 @@ def add_validate(sub) -> None:
     p.add_argument("--independent", type=_subset_size("--independent"), default=200,
                    metavar="N|all", help="run the independent (word-free) check on the first "
                    "N cases, or all (default 200: every kind with both vehicle sets)")
+    p.add_argument("--disk", type=_subset_size("--disk"), default=None, metavar="N|all",
+                   help="disk rows (the time to within a capture radius eps of the case's "
+                   "point, against both problems with a terminal disk constraint) on the "
+                   "first N cases, or all (default all)")
     p.add_argument("--knockout", type=_subset_size("--knockout"), default=0, metavar="N|all",
                    help="the knock-out study on the first N cases (default 0: off)")
     p.add_argument("--sets", action="store_true",
@@ -155,7 +159,7 @@ def run_validate(args) -> int:
     try:
         report = run_validation(args.n, args.seed, progress=show_bar(args),
                                 independent=args.independent, knockout=args.knockout,
-                                workers=args.workers)
+                                workers=args.workers, disk=args.disk)
     except ValidationInterrupted as stop:
         part = stop.report
         bad = (len(part.closed_form_beaten) + len(part.ocp_failures) + len(part.disk_beaten)

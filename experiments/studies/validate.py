@@ -340,6 +340,7 @@ class CaseJob:
     independent: bool
     knockout: bool
     n_intervals: int
+    disk: bool = True
 
 
 def run_case(job: CaseJob) -> Case:
@@ -350,7 +351,8 @@ def run_case(job: CaseJob) -> Case:
     kind, params = case_kind(job.index)
     rng = np.random.default_rng(job.seed)
     spec: CaseSpec = make_case_spec(job.index, kind, params, rng)
-    ds = make_disk_spec(spec, rng)  # after the case's own draws: those are unchanged
+    # after the case's own draws: those are unchanged
+    ds = make_disk_spec(spec, rng) if job.disk else None
     solves = tuple(_solve(tg, job.mesh, job.closed_form) for tg in spec.targets)
     expected, boundary = spec.expected, math.nan
     if kind == "dominance_boundary" and all(x.success for x in solves):
@@ -422,6 +424,7 @@ def _count(name: str, value: int | None, n: int) -> int:
 def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None = None, *,
                    independent: int | None = DEFAULT_INDEPENDENT, knockout: int | None = 0,
                    n_intervals: int = DEFAULT_N, workers: int | None = 1,
+                   disk: int | None = None,
                    closed_form: ClosedForm = closed_form,
                    disk_closed_form: DiskClosedForm = disk_closed_form) -> ValidationReport:
     """Compare the closed forms with the OCPs on ``n`` random cases, the kinds in turn.
@@ -445,6 +448,8 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
         Mesh intervals N of the word-free OCP.
     workers : int or None
         Worker processes (None: every core; 1: inline).
+    disk : int or None
+        Disk rows on the first ``disk`` cases (None: all; 0: none; pose cases have none).
     closed_form : ClosedForm
         The closed form under test (default: :mod:`reach.dubins`).
     disk_closed_form : DiskClosedForm
@@ -460,6 +465,7 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
         raise ValueError(f"n must be an integer >= 1, got {n!r}")
     n_ind = _count("independent", independent, n)
     n_ko = _count("knockout", knockout, n)
+    n_disk = _count("disk", disk, n)
     workers = default_workers(workers)
     mesh = DEFAULT_MESH if mesh is None else mesh
     wall0, cpu0 = _time.perf_counter(), _cpu_now()
@@ -473,7 +479,7 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
     order = sorted(range(n), key=lambda i: (i >= max(n_ind, n_ko), i))
     jobs = [CaseJob(index=i, seed=children[i], mesh=mesh, closed_form=closed_form,
                     disk_closed_form=disk_closed_form, independent=i < n_ind,
-                    knockout=i < n_ko, n_intervals=n_intervals)
+                    knockout=i < n_ko, n_intervals=n_intervals, disk=i < n_disk)
             for i in order]
     found: dict[int, Case] = {}
     bar = progress_bar(n, "validate", "case", enabled=progress)

@@ -141,6 +141,13 @@ def test_help_says_what_each_check_proves():
 def test_cli_defaults_are_the_study_defaults():
     args = build_parser().parse_args(["validate"])
     assert args.independent == DEFAULT_INDEPENDENT >= 200 and args.knockout == 0
+    assert args.disk is None  # disk rows on every case, as run_validation's default
+
+
+def test_disk_rows_only_on_the_first_cases_asked_for():
+    rep = run_validation(4, seed=2, progress=False, independent=0, disk=2)
+    assert [c.disk is not None for c in rep.cases] == [False, True, False, False]  # 0: pose
+    assert sum(s.n for s in rep.disk_per_kind.values()) == 1
 
 
 def test_ground_truth_sets_on_a_few_boundary_points():
