@@ -106,7 +106,20 @@ class KnockoutSolve:
 
 
 def closed_gap(t: float, t_closed: float) -> float:
-    """(t - t_closed) / t_closed, NaN when ``t`` is not finite (a failed solve)."""
+    """The relative gap of a time to the closed form's.
+
+    Parameters
+    ----------
+    t : float
+        A check's time (time units; NaN for a failed solve).
+    t_closed : float
+        The closed form's time (time units), > 0 (below 1e-12 it counts as 1e-12).
+
+    Returns
+    -------
+    float
+        (t - t_closed) / t_closed, NaN when ``t`` is not finite.
+    """
     return (t - t_closed) / max(t_closed, 1e-12) if math.isfinite(t) else math.nan
 
 
