@@ -6,7 +6,8 @@ of its point (:func:`reach.dubins.solve_to_disk`, the closed form under test, a 
 :data:`DiskClosedForm` of the run): the disk's centre is the case's point, the vehicle the
 case's (the defender on a dominance boundary), and eps is drawn from the case's own
 generator after the case itself (so the case's numbers do not change). Draws
-(:func:`make_disk_spec`), each a third of the rows:
+(:func:`make_disk_spec`), each picked for a third of the rows (after the fallback below, at
+``--n 1000 --seed 0``: 719 typical, 60 straight edges, 78 circle edges of 857 rows):
 
 - ``typical``: eps uniform in (0, rho_A) of the paper's game for the paper's vehicles,
   in (0, 1.5 R) for random ones;
