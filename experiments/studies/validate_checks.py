@@ -37,8 +37,10 @@ __all__ = [
     "IndependentSummary",
     "KnockoutSolve",
     "KnockoutSummary",
+    "closed_gap",
     "independent_solves",
     "knockout_solves",
+    "summarize_disk_independent",
     "summarize_independent",
     "summarize_knockout",
 ]
@@ -103,7 +105,21 @@ class KnockoutSolve:
     wall_time: float
 
 
-def _closed_gap(t: float, t_closed: float) -> float:
+def closed_gap(t: float, t_closed: float) -> float:
+    """The relative gap of a time to the closed form's.
+
+    Parameters
+    ----------
+    t : float
+        A check's time (time units; NaN for a failed solve).
+    t_closed : float
+        The closed form's time (time units), > 0 (below 1e-12 it counts as 1e-12).
+
+    Returns
+    -------
+    float
+        (t - t_closed) / t_closed, NaN when ``t`` is not finite.
+    """
     return (t - t_closed) / max(t_closed, 1e-12) if math.isfinite(t) else math.nan
 
 
@@ -134,7 +150,7 @@ def independent_solves(targets, t_closed: Sequence[float], n_intervals: int = DE
         res = solve(tg.start, tg.target, tg.speed / tg.turn_rate, tg.speed,
                     n_intervals=n_intervals, seed=seed)
         t = float(res.time) if res.success else math.nan
-        out.append(IndependentSolve(t_independent=t, gap=_closed_gap(t, tc),
+        out.append(IndependentSolve(t_independent=t, gap=closed_gap(t, tc),
                                     success=bool(res.success), status=res.status,
                                     best_start=res.best_start, wall_time=res.wall_time))
     return tuple(out)
@@ -177,8 +193,8 @@ def knockout_solves(targets, solves, independent: Sequence[IndependentSolve],
         cands = [t for t in (t_ws, ind.t_independent) if math.isfinite(t)]
         t_best = min(cands) if cands else math.nan
         out.append(KnockoutSolve(withheld=withheld, t_word_seeded=t_ws, t_best=t_best,
-                                 gap=_closed_gap(t_best, x.t_closed),
-                                 alone=bool(abs(_closed_gap(t_ws, x.t_closed))
+                                 gap=closed_gap(t_best, x.t_closed),
+                                 alone=bool(abs(closed_gap(t_ws, x.t_closed))
                                             <= RECOVERY_RTOL),
                                  wall_time=res.wall_time))
     return tuple(out)
@@ -203,6 +219,9 @@ class IndependentSummary:
         The mesh N and ``discretisation_bound(N)`` (relative).
     median_solve_time : float
         Seconds per word-free solve.
+    above_bound : tuple of int
+        Indices of the cases with a gap above ``bound``: the local search missed the closed
+        form's minimum by more than its discretisation (no defect of the closed form).
     """
 
     cases: int
@@ -215,6 +234,7 @@ class IndependentSummary:
     n_intervals: int
     bound: float
     median_solve_time: float
+    above_bound: tuple[int, ...] = ()
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -259,24 +279,50 @@ def summarize_independent(cases, n_intervals: int) -> IndependentSummary:
     -------
     IndependentSummary
     """
-    done = [c for c in cases if c.independent is not None]
+    return _summarize([(c.index, c.independent) for c in cases if c.independent is not None],
+                      n_intervals)
+
+
+def summarize_disk_independent(cases, n_intervals: int) -> IndependentSummary:
+    """:func:`summarize_independent` over the disk rows (``Case.disk``) that have it.
+
+    Parameters
+    ----------
+    cases : sequence of Case
+        The validation's cases (those without a checked disk row are skipped).
+    n_intervals : int
+        Mesh intervals N the check used.
+
+    Returns
+    -------
+    IndependentSummary
+        A case's gap is its disk row's.
+    """
+    return _summarize([(c.index, (c.disk.independent,)) for c in cases
+                       if getattr(c, "disk", None) is not None
+                       and c.disk.independent is not None], n_intervals)
+
+
+def _summarize(done, n_intervals: int) -> IndependentSummary:
+    """The summary of (case index, its IndependentSolves) pairs."""
     gaps = []
-    for c in done:
-        g = [s.gap for s in c.independent]
+    for index, solves in done:
+        g = [s.gap for s in solves]
         if all(math.isfinite(v) for v in g):
-            gaps.append((c.index, min(g), max(abs(v) for v in g)))
+            gaps.append((index, min(g), max(abs(v) for v in g)))
     arr = np.array([g for _, g, _ in gaps], float)
-    times = [s.wall_time for c in done for s in c.independent]
+    times = [s.wall_time for _, solves in done for s in solves]
     return IndependentSummary(
         cases=len(done),
         max_gap=float(arr.max()) if arr.size else math.nan,
         median_gap=float(np.median(arr)) if arr.size else math.nan,
         min_gap=float(arr.min()) if arr.size else math.nan,
         beaten=tuple(i for i, g, _ in gaps if g < BEATEN_GAP),
-        failures=tuple(c.index for c in done if not all(s.success for s in c.independent)),
+        failures=tuple(i for i, solves in done if not all(s.success for s in solves)),
         within_1e3=(sum(a <= 1e-3 for _, _, a in gaps) / len(done)) if done else math.nan,
         n_intervals=int(n_intervals), bound=discretisation_bound(n_intervals),
         median_solve_time=float(np.median(times)) if times else math.nan,
+        above_bound=tuple(i for i, _, a in gaps if a > discretisation_bound(n_intervals)),
     )
 
 
