@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
+from paper_figures import style
 from paper_figures.canvas import new_figure
 from reach.game.readings import PAPER_READINGS as READINGS
 
@@ -34,15 +35,18 @@ def capture_figure(data: dict) -> Figure:
     matplotlib.figure.Figure
         The figure.
     """
+    style.apply()  # the shared fonts and sizes of every figure
     rows = data["rows"]
     eps = _col(rows, "eps")
     fig = new_figure(figsize=(9.0, 6.4), layout="constrained")
     (a1, a2), (a3, a4) = fig.subplots(2, 2, sharex=True)
-    for name, style in zip(READINGS, ("-o", "-s"), strict=True):
-        a1.plot(eps, _col(rows, f"{name}.r_D"), style, ms=3, label=name)
-        a2.plot(eps, _col(rows, f"{name}.p1"), style, ms=3, label=f"p1* {name}")
-        a2.plot(eps, _col(rows, f"{name}.p2"), style, ms=3, mfc="none", label=f"p2* {name}")
-        a3.plot(eps, _col(rows, f"{name}.percentage_inf"), style, ms=3, label=name)
+    for name, fmt in zip(READINGS, ("-o", "-s"), strict=True):
+        a1.plot(eps, _col(rows, f"{name}.r_D"), fmt, ms=3, label=name)
+        # p1* drawn wide and under p2*, so that equal curves (both 0 under pointwise) show
+        a2.plot(eps, _col(rows, f"{name}.p1"), fmt, ms=6, lw=3.0, alpha=0.5,
+                label=f"p1* {name}")
+        a2.plot(eps, _col(rows, f"{name}.p2"), fmt, ms=3, mfc="none", label=f"p2* {name}")
+        a3.plot(eps, _col(rows, f"{name}.percentage_inf"), fmt, ms=3, label=name)
     a1.set_ylabel("r_D* (length)")
     a2.set_ylabel("probability")
     a3.set_ylabel("percentage(inf) (%)")
