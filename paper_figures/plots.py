@@ -8,11 +8,6 @@ computation).
 
 :func:`simulation_figure` and :func:`montecarlo_figure` make the figures of the CLI's
 ``simulate --plot`` and ``montecarlo --plot``; the CLI saves them.
-
-Why this module is long: it is the one shared toolbox of the figures (geometry helpers, the
-arena, regions, paths, the simulation's and the Monte Carlo's panels), kept together so that
-every figure draws the same objects the same way; the simulation panel is the piece to split
-off first.
 """
 
 from __future__ import annotations
@@ -40,10 +35,7 @@ __all__ = [
     "draw_path",
     "draw_region",
     "draw_simulation",
-    "defer_labels",
-    "finalize",
     "montecarlo_figure",
-    "place_labels",
     "region_polylines",
     "rotate",
     "simulation_figure",
@@ -160,90 +152,6 @@ def guarding_wedges(ax, intervals, radius: float, width: float, **kw):
         out.append(ax.add_patch(Wedge((0, 0), radius + width / 2, math.degrees(lo),
                                       math.degrees(hi), width=width, **kw)))
     return out
-
-
-def place_labels(ax, items, *, dist: float = 9.0, fontsize: float = 6.5, avoid=()):
-    """Place text labels next to points without overlapping each other.
-
-    The figure's layout must be final (see :func:`finalize`): the labels are offset in
-    points from data positions, so a later change of the axes' size would move them.
-
-    Parameters
-    ----------
-    ax : Axes
-        Its limits must be final.
-    items : iterable of (xy, text, color, direction)
-        ``direction`` (rad, screen angle) is the preferred side; eight sides are tried in
-        order of closeness to it, then two farther rings (with a leader line), and the first
-        free one is kept.
-    dist : float
-        Offset from the point (points).
-    avoid : iterable of (x, y)
-        Data points the labels should not cover (e.g. markers).
-    """
-    fig = ax.figure
-    renderer = fig.canvas.get_renderer()
-    placed = []
-    marks = [ax.transData.transform(p) for p in avoid]
-    ax_box = ax.get_window_extent(renderer)
-    texts = []
-    for xy, text, color, direction in items:
-        best = None
-        for ring in (1.0, 1.8, 2.6):
-            for k in range(8):
-                d = direction + (k + 1) // 2 * (1 if k % 2 else -1) * math.pi / 4
-                dx, dy = math.cos(d) * dist * ring, math.sin(d) * dist * ring
-                ha = "left" if dx > 1 else ("right" if dx < -1 else "center")
-                va = "bottom" if dy > 1 else ("top" if dy < -1 else "center")
-                t = ax.annotate(text, xy=xy, xytext=(dx, dy), textcoords="offset points",
-                                ha=ha, va=va, fontsize=fontsize, color=color, zorder=9,
-                                arrowprops=dict(arrowstyle="-", lw=0.4, color=color,
-                                                shrinkA=0, shrinkB=1.5) if ring > 1 else None,
-                                bbox=dict(boxstyle="square,pad=0.05", fc="white", ec="none",
-                                          alpha=0.75))
-                bb = t.get_window_extent(renderer).expanded(1.04, 1.08)
-                free = (all(not bb.overlaps(o) for o in placed)
-                        and ax_box.contains(bb.x0, bb.y0) and ax_box.contains(bb.x1, bb.y1)
-                        and not any(bb.contains(mx, my) for mx, my in marks))
-                if free:
-                    best = (t, bb)
-                    break
-                t.remove()
-            if best:
-                break
-        if best is None:  # nothing free: keep the preferred side
-            d = direction
-            t = ax.annotate(text, xy=xy, xytext=(math.cos(d) * dist, math.sin(d) * dist),
-                            textcoords="offset points", fontsize=fontsize, color=color,
-                            zorder=9)
-            best = (t, t.get_window_extent(renderer))
-        placed.append(best[1])
-        texts.append(best[0])
-    return texts
-
-
-_PENDING = "_paper_figures_pending_labels"
-
-
-def defer_labels(ax, items, avoid=()) -> None:
-    """Queue labels for :func:`finalize` (placed once the layout is fixed)."""
-    setattr(ax, _PENDING, (list(items), list(avoid)))
-
-
-def finalize(fig) -> None:
-    """Fix the figure's layout, then place every queued label (:func:`defer_labels`).
-
-    The layout engine is run once and switched off, so that saving does not move the axes
-    after the labels were placed against them.
-    """
-    pending = [(ax, getattr(ax, _PENDING)) for ax in fig.axes if hasattr(ax, _PENDING)]
-    if not pending:
-        return
-    fig.canvas.draw()
-    fig.set_layout_engine("none")
-    for ax, (items, avoid) in pending:
-        place_labels(ax, items, avoid=avoid)
-        delattr(ax, _PENDING)
 
 
 # ------------------------------------------------------------------------------ simulation
