@@ -19,12 +19,13 @@ import hashlib
 import os
 import sys
 import types
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 KERNEL_SOURCES = (
     "reach/dubins/kernels.py", "reach/dubins/separation.py", "reach/dubins/given_length.py",
-    "reach/dubins/disk.py",
+    "reach/dubins/disk.py", "reach/dubins/vecmath.py",
     "reach/certify/lattice.py", "reach/certify/breach.py", "reach/game/guarding.py",
 )
 """Files (relative to the project root) that define cached kernels (a test checks it)."""
@@ -85,9 +86,36 @@ event.register("numba:compile", FirstCompileNotice())
 compiled = nb.njit(cache=True, fastmath=False, nogil=True)
 """The decorator of every cached kernel: nopython, on-disk cache, no GIL."""
 
+inlined = nb.njit(cache=True, nogil=True, forceinline=True, error_model="numpy")
+"""The decorator of the functions that vectorized loops call: inlined by LLVM (numba's
+``forceinline``; numba-IR inlining, ``inline="always"``, made each batch compile for 15-50 s),
+with numpy's error model, so that a division cannot raise (a raise keeps a branch in a loop)."""
+
+vectorized = nb.njit(cache=True, nogil=True, error_model="numpy")
+"""The decorator of a loop that LLVM should vectorize (numpy's error model: no raise)."""
+
 PARALLEL_MIN = 20000
 """Rows from which a batch runs its parallel variant (a parallel launch costs milliseconds
 when the other core is busy)."""
+
+_POOL: list[ThreadPoolExecutor] = []
+
+
+def in_threads(kernel, n: int, *args, parallel_min: int = PARALLEL_MIN) -> None:
+    """``kernel(*args, lo, hi)`` over rows 0 to ``n``, split between ``numba.get_num_threads()``
+    threads from ``parallel_min`` rows. ``kernel`` releases the GIL (``nogil``), so one
+    compilation serves both (numba's ``parallel=True`` compiles a second, far slower to
+    compile, variant)."""
+    k = nb.get_num_threads() if n >= parallel_min else 1
+    if k == 1:
+        kernel(*args, 0, n)
+        return
+    if not _POOL:
+        _POOL.append(ThreadPoolExecutor(max_workers=os.cpu_count() or 1))
+    edges = [n * j // k for j in range(k + 1)]
+    jobs = [_POOL[0].submit(kernel, *args, edges[j], edges[j + 1]) for j in range(k)]
+    for job in jobs:
+        job.result()
 
 
 def variant(body, suffix: str):

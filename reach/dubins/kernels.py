@@ -50,7 +50,8 @@ import math
 import numba as nb
 import numpy as np
 
-from reach.dubins.jit import by_size, compiled
+from reach.dubins.jit import by_size, compiled, in_threads, inlined, vectorized
+from reach.dubins.vecmath import SINCOS_MAX, acos, atan2, sin_cos, sincos
 
 TWO_PI = 2.0 * math.pi
 HALF_PI = 0.5 * math.pi
@@ -62,161 +63,169 @@ POINT_WORDS = ("LS", "RS", "LR", "RL")
 NONE = (math.inf, 0.0, 0.0, 0.0)  # (length, segments): an infeasible or skipped word
 
 
-@compiled
+@inlined
 def mod2pi(a: float) -> float:
     """``a`` reduced to [0, 2 pi), an arc within ``ANGLE_SNAP`` below 2 pi set to 0."""
     r = a - TWO_PI * math.floor(a / TWO_PI)
     return 0.0 if r >= TWO_PI - ANGLE_SNAP else r
 
 
-@compiled
+@inlined
 def wrap_pi(a: float) -> float:
     """``a`` reduced to [-pi, pi)."""
     return a - TWO_PI * math.floor((a + math.pi) / TWO_PI)
+
+
+@inlined
+def feasible(ok, path):
+    """``path`` (length, 3 numbers) where ``ok``, else ``NONE``."""
+    return path if ok else NONE
+
+
+@inlined
+def shorter(best, path):
+    """The shorter of two (length, 3 numbers) paths; ``best`` on a tie (or a nan length)."""
+    return path if path[0] < best[0] else best
 
 
 # ---------------------------------------------------------------- words to the pose (x, y, b)
 # Each returns (length, t, p, q), or NONE.
 
 
-@compiled
+@inlined
 def lsl(x, y, sb, cb, b):
     """LSL: the outer tangent of the left circles; t + q = b (mod 2 pi)."""
     vx, vy = x - sb, y + cb - 1.0  # the goal's left centre less the start's
     p = math.sqrt(vx * vx + vy * vy)
-    th = math.atan2(vy, vx)  # the straight's direction
+    th = atan2(vy, vx)  # the straight's direction
     t, q = mod2pi(th), mod2pi(b - th)
     return t + p + q, t, p, q
 
 
-@compiled
+@inlined
 def rsr(x, y, sb, cb, b):
     """RSR: the outer tangent of the right circles; t + q = -b (mod 2 pi)."""
     vx, vy = x + sb, y - cb + 1.0
     p = math.sqrt(vx * vx + vy * vy)
-    th = math.atan2(vy, vx)
+    th = atan2(vy, vx)
     t, q = mod2pi(-th), mod2pi(th - b)
     return t + p + q, t, p, q
 
 
-@compiled
+@inlined
 def lsr(x, y, sb, cb, b):
     """LSR: the inner tangent from the start's left circle to the goal's right one."""
     vx, vy = x + sb, y - cb - 1.0
     d2 = vx * vx + vy * vy - 4.0  # straight^2 = centre distance^2 - (1 + 1)^2
     p = math.sqrt(max(d2, 0.0))
-    if d2 < -4.0 * CLIP_TOL:
-        return NONE  # the circles overlap
-    th = math.atan2(vy * p + 2.0 * vx, vx * p - 2.0 * vy)  # angle(v) + atan2(2, p)
+    th = atan2(vy * p + 2.0 * vx, vx * p - 2.0 * vy)  # angle(v) + atan2(2, p)
     t, q = mod2pi(th), mod2pi(th - b)
-    return t + p + q, t, p, q
+    return feasible(d2 >= -4.0 * CLIP_TOL, (t + p + q, t, p, q))  # else the circles overlap
 
 
-@compiled
+@inlined
 def rsl(x, y, sb, cb, b):
     """RSL: the inner tangent from the start's right circle to the goal's left one."""
     vx, vy = x - sb, y + cb + 1.0
     d2 = vx * vx + vy * vy - 4.0
     p = math.sqrt(max(d2, 0.0))
-    if d2 < -4.0 * CLIP_TOL:
-        return NONE
-    th = math.atan2(vy * p - 2.0 * vx, vx * p + 2.0 * vy)  # angle(v) - atan2(2, p)
+    th = atan2(vy * p - 2.0 * vx, vx * p + 2.0 * vy)  # angle(v) - atan2(2, p)
     t, q = mod2pi(-th), mod2pi(b - th)
-    return t + p + q, t, p, q
+    return feasible(d2 >= -4.0 * CLIP_TOL, (t + p + q, t, p, q))
 
 
-@compiled
+@inlined
 def middle_circle(vx, vy):
-    """delta of the CCC roots on end circles offset by (vx, vy); nan if over 4 apart.
+    """(direction, delta) of the CCC roots on end circles offset by (vx, vy); delta nan if
+    they are over 4 apart (no middle circle touches both).
 
     The centres form a triangle of sides 2, 2 and D = |v|: the middle centre is at
     angle(v) -+ delta from the start's, cos(delta) = D / 4, and the middle arc is
     pi + 2 delta (the long root) or pi - 2 delta (the short one).
     """
     D = math.sqrt(vx * vx + vy * vy)
-    return math.acos(min(D / 4.0, 1.0)) if D <= 4.0 * (1.0 + CLIP_TOL) else math.nan
+    delta = acos(min(D / 4.0, 1.0))
+    return atan2(vy, vx), (delta if D <= 4.0 * (1.0 + CLIP_TOL) else math.nan)
 
 
-@compiled
+@inlined
 def rlr(x, y, sb, cb, b):
     """RLR: a left middle circle touching both right circles (the shorter root);
-    t + q = p - b (mod 2 pi)."""
-    vx, vy = x + sb, y - cb + 1.0
-    delta = middle_circle(vx, vy)
-    if delta != delta:
-        return NONE  # the end circles are over 4 apart: no middle circle touches both
-    base, out = math.atan2(vy, vx), NONE
-    for a, p in ((base - delta, math.pi + 2.0 * delta), (base + delta, math.pi - 2.0 * delta)):
-        t = mod2pi(HALF_PI - a)  # a: the direction to the middle centre
-        q = mod2pi(p - b - t)
-        out = (t + p + q, t, p, q) if t + p + q < out[0] else out  # false for nan
-    return out
+    t + q = p - b (mod 2 pi). a: the direction to the middle centre."""
+    base, delta = middle_circle(x + sb, y - cb + 1.0)
+    a1, p1, a2, p2 = base - delta, math.pi + 2.0 * delta, base + delta, math.pi - 2.0 * delta
+    t1, t2 = mod2pi(HALF_PI - a1), mod2pi(HALF_PI - a2)
+    q1, q2 = mod2pi(p1 - b - t1), mod2pi(p2 - b - t2)
+    return feasible(delta == delta, shorter((t1 + p1 + q1, t1, p1, q1), (t2 + p2 + q2, t2, p2, q2)))
 
 
-@compiled
+@inlined
 def lrl(x, y, sb, cb, b):
     """LRL: a right middle circle touching both left circles (the shorter root);
     t + q = b + p (mod 2 pi)."""
-    vx, vy = x - sb, y + cb - 1.0
-    delta = middle_circle(vx, vy)
-    if delta != delta:
-        return NONE  # the end circles are over 4 apart: no middle circle touches both
-    base, out = math.atan2(vy, vx), NONE
-    for a, p in ((base + delta, math.pi + 2.0 * delta), (base - delta, math.pi - 2.0 * delta)):
-        t = mod2pi(a + HALF_PI)
-        q = mod2pi(b - t + p)
-        out = (t + p + q, t, p, q) if t + p + q < out[0] else out
-    return out
+    base, delta = middle_circle(x - sb, y + cb - 1.0)
+    a1, p1, a2, p2 = base + delta, math.pi + 2.0 * delta, base - delta, math.pi - 2.0 * delta
+    t1, t2 = mod2pi(a1 + HALF_PI), mod2pi(a2 + HALF_PI)
+    q1, q2 = mod2pi(b - t1 + p1), mod2pi(b - t2 + p2)
+    return feasible(delta == delta, shorter((t1 + p1 + q1, t1, p1, q1), (t2 + p2 + q2, t2, p2, q2)))
 
 
-@compiled
-def shorter(best, word, path):
-    """``best`` (length, word, 3 numbers) or the ``word``'s ``path`` if it is shorter."""
-    return (path[0], word, path[1], path[2], path[3]) if path[0] < best[0] else best
+@inlined
+def csc_word(x, y, sb, cb, b):
+    """The shortest CSC path: (length, word, t, p, q); on a tie, the first of LSL, RSR, LSR,
+    RSL (the word an index into ``POSE_WORDS``)."""
+    best = lsl(x, y, sb, cb, b) + (0.0,)
+    best = shorter(best, rsr(x, y, sb, cb, b) + (3.0,))
+    best = shorter(best, lsr(x, y, sb, cb, b) + (1.0,))
+    return shorter(best, rsl(x, y, sb, cb, b) + (2.0,))
+
+
+@inlined
+def ccc_word(x, y, sb, cb, b):
+    """The shortest CCC path: (length, word, t, p, q); RLR on a tie."""
+    return shorter(rlr(x, y, sb, cb, b) + (4.0,), lrl(x, y, sb, cb, b) + (5.0,))
+
+
+@inlined
+def pose_path(x, y, sb, cb, b):
+    """Shortest path to the pose (x, y, b) given sin b and cos b: (length, t, p, q, word).
+    An optimal CCC path is longer than pi: CCC is taken only where no CSC path is that short."""
+    csc, ccc = csc_word(x, y, sb, cb, b), ccc_word(x, y, sb, cb, b)
+    return shorter(csc, ccc) if csc[0] > math.pi else csc
 
 
 @compiled
 def pose_word(x: float, y: float, b: float, segments: bool = True):
     """Shortest path to the pose (x, y, b): (length, word, t, p, q); on a tie, the first
     of LSL, RSR, LSR, RSL, RLR, LRL. ``segments`` is ignored (they are always computed)."""
-    sb, cb = math.sin(b), math.cos(b)
-    best = shorter((math.inf, -1, 0.0, 0.0, 0.0), 0, lsl(x, y, sb, cb, b))
-    best = shorter(best, 3, rsr(x, y, sb, cb, b))
-    best = shorter(best, 1, lsr(x, y, sb, cb, b))
-    best = shorter(best, 2, rsl(x, y, sb, cb, b))
-    if best[0] <= math.pi:  # an optimal CCC path is longer than pi
-        return best
-    best = shorter(best, 4, rlr(x, y, sb, cb, b))
-    return shorter(best, 5, lrl(x, y, sb, cb, b))
+    sb, cb = sin_cos(b)
+    L, t, p, q, w = pose_path(x, y, sb, cb, b)
+    return L, int(w), t, p, q
 
 
 # ------------------------------------------------------------- words to the point (x, y)
 # Each returns (length, t, u, arrival heading), or NONE.
 
 
-@compiled
+@inlined
 def ls(x, y):
     """LS: left arc, then the tangent from the left circle (0, 1) to the point."""
     r2 = x * x + y * (y - 2.0)  # |point - centre|^2 - 1, without cancelling the 1s
     s = math.sqrt(max(r2, 0.0))
-    if r2 < -2.0 * CLIP_TOL:  # inside the circle: no tangent
-        return NONE
-    h = math.atan2((y - 1.0) * s + x, x * s - (y - 1.0))  # the straight's heading
-    return mod2pi(h) + s, mod2pi(h), s, h
+    h = atan2((y - 1.0) * s + x, x * s - (y - 1.0))  # the straight's heading
+    return feasible(r2 >= -2.0 * CLIP_TOL, (mod2pi(h) + s, mod2pi(h), s, h))  # else inside
 
 
-@compiled
+@inlined
 def rs(x, y):
     """RS: right arc, then the tangent from the right circle (0, -1) to the point."""
     r2 = x * x + y * (y + 2.0)
     s = math.sqrt(max(r2, 0.0))
-    if r2 < -2.0 * CLIP_TOL:
-        return NONE
-    h = math.atan2((y + 1.0) * s - x, x * s + (y + 1.0))
-    return mod2pi(-h) + s, mod2pi(-h), s, h
+    h = atan2((y + 1.0) * s - x, x * s + (y + 1.0))
+    return feasible(r2 >= -2.0 * CLIP_TOL, (mod2pi(-h) + s, mod2pi(-h), s, h))
 
 
-@compiled
+@inlined
 def second_circles(x, y, cy):
     """The two CC roots (a, centre x, centre y) of circles touching the first circle
     (centre (0, cy)) and through the point (x, y); nan where there are none.
@@ -226,55 +235,80 @@ def second_circles(x, y, cy):
     """
     qy = y - cy
     rho = math.sqrt(x * x + qy * qy)
-    feasible = 1.0 - CLIP_TOL <= rho <= 3.0 * (1.0 + CLIP_TOL)
-    delta = math.acos(min((rho * rho + 3.0) / (4.0 * rho), 1.0)) if feasible else math.nan
-    base = math.atan2(qy, x)
+    ok = 1.0 - CLIP_TOL <= rho <= 3.0 * (1.0 + CLIP_TOL)
+    delta = acos(min((rho * rho + 3.0) / (4.0 * rho), 1.0)) if ok else math.nan
+    base = atan2(qy, x)
     a1, a2 = base - delta, base + delta
-    return ((a1, 2.0 * math.cos(a1), cy + 2.0 * math.sin(a1)),
-            (a2, 2.0 * math.cos(a2), cy + 2.0 * math.sin(a2)))
+    s1, c1 = sin_cos(a1)
+    s2, c2 = sin_cos(a2)
+    return (a1, 2.0 * c1, cy + 2.0 * s1), (a2, 2.0 * c2, cy + 2.0 * s2)
 
 
-@compiled
+@inlined
 def lr(x, y):
     """LR: left arc on (0, 1), then a right arc to the point (the shorter root)."""
-    out = NONE
-    for a, cx, cy in second_circles(x, y, 1.0):
-        g = math.atan2(y - cy, x - cx)  # the point's direction from the second centre
-        t, u = mod2pi(a + HALF_PI), mod2pi(a + math.pi - g)
-        out = (t + u, t, u, g - HALF_PI) if t + u < out[0] else out  # false for nan
-    return out
+    (a1, cx1, cy1), (a2, cx2, cy2) = second_circles(x, y, 1.0)
+    g1, g2 = atan2(y - cy1, x - cx1), atan2(y - cy2, x - cx2)  # the point from the centre
+    t1, u1 = mod2pi(a1 + HALF_PI), mod2pi(a1 + math.pi - g1)
+    t2, u2 = mod2pi(a2 + HALF_PI), mod2pi(a2 + math.pi - g2)
+    return feasible(a1 == a1, shorter((t1 + u1, t1, u1, g1 - HALF_PI),
+                                      (t2 + u2, t2, u2, g2 - HALF_PI)))
 
 
-@compiled
+@inlined
 def rl(x, y):
     """RL: right arc on (0, -1), then a left arc to the point (the shorter root)."""
-    out = NONE
-    for a, cx, cy in second_circles(x, y, -1.0):
-        g = math.atan2(y - cy, x - cx)
-        t, u = mod2pi(HALF_PI - a), mod2pi(g - a - math.pi)
-        out = (t + u, t, u, g + HALF_PI) if t + u < out[0] else out
-    return out
+    (a1, cx1, cy1), (a2, cx2, cy2) = second_circles(x, y, -1.0)
+    g1, g2 = atan2(y - cy1, x - cx1), atan2(y - cy2, x - cx2)
+    t1, u1 = mod2pi(HALF_PI - a1), mod2pi(g1 - a1 - math.pi)
+    t2, u2 = mod2pi(HALF_PI - a2), mod2pi(g2 - a2 - math.pi)
+    return feasible(a1 == a1, shorter((t1 + u1, t1, u1, g1 + HALF_PI),
+                                      (t2 + u2, t2, u2, g2 + HALF_PI)))
+
+
+@inlined
+def cs_word(x, y):
+    """The shortest CS path to the point: (length, t, u, heading, word); LS on a tie."""
+    return shorter(ls(x, y) + (0.0,), rs(x, y) + (1.0,))
+
+
+@inlined
+def cc_needed(x, y, cs_length):
+    """Whether a CC path can beat the CS one: it is longer than pi, and ends inside a circle."""
+    return cs_length > math.pi and min(x * x + (y - 1.0) ** 2, x * x + (y + 1.0) ** 2) <= CC_MARGIN
+
+
+@inlined
+def point_path(x, y):
+    """Shortest path to the point (x, y), heading free: (length, t, u, heading, word)."""
+    cs = cs_word(x, y)
+    cc = shorter(lr(x, y) + (2.0,), rl(x, y) + (3.0,))
+    return shorter(cs, cc) if cc_needed(x, y, cs[0]) else cs
 
 
 @compiled
 def point_word(x: float, y: float):
     """Shortest path to the point (x, y), heading free: (length, word, t, u, heading), the
     arrival heading in this frame, not reduced; on a tie, the first of LS, RS, LR, RL."""
-    best = shorter(shorter((math.inf, -1, 0.0, 0.0, 0.0), 0, ls(x, y)), 1, rs(x, y))
-    if best[0] <= math.pi or min(x * x + (y - 1.0) ** 2, x * x + (y + 1.0) ** 2) > CC_MARGIN:
-        return best  # an optimal CC path is longer than pi, and ends inside a circle
-    return shorter(shorter(best, 2, lr(x, y)), 3, rl(x, y))
+    L, t, u, h, w = point_path(x, y)
+    return L, int(w), t, u, h
 
 
 # -------------------------------------------------------------- global frame, any radius
 
 
+@inlined
+def rotate_in(x0, y0, s0, c0, x1, y1, radius):
+    """(x1, y1) in the frame of the start (x0, y0) heading with sine s0 and cosine c0, in radii."""
+    dx, dy = x1 - x0, y1 - y0
+    return (c0 * dx + s0 * dy) / radius, (-s0 * dx + c0 * dy) / radius
+
+
 @compiled
 def to_local(x0, y0, psi0, x1, y1, radius):
     """(x1, y1) in the frame of the start (x0, y0, psi0), in radii."""
-    s, c = math.sin(psi0), math.cos(psi0)
-    dx, dy = x1 - x0, y1 - y0
-    return (c * dx + s * dy) / radius, (-s * dx + c * dy) / radius
+    s0, c0 = sin_cos(psi0)
+    return rotate_in(x0, y0, s0, c0, x1, y1, radius)
 
 
 @compiled
@@ -314,14 +348,6 @@ def _pose_batch(start, goal, radius, out_len, out_word, out_seg):
             start[i, 0], start[i, 1], start[i, 2], radius[i], goal[i, 0], goal[i, 1], goal[i, 2])
 
 
-def _pose_length_batch(start, goal, radius, out_len):
-    """Shortest lengths to poses."""
-    for i in nb.prange(out_len.shape[0]):
-        R = radius[i]
-        lx, ly = to_local(start[i, 0], start[i, 1], start[i, 2], goal[i, 0], goal[i, 1], R)
-        out_len[i] = pose_word(lx, ly, goal[i, 2] - start[i, 2])[0] * R
-
-
 def _point_batch(start, point, radius, out_len, out_head, out_word, out_seg):
     """Shortest paths to points, heading free: lengths, arrival headings, words, segments."""
     for i in nb.prange(out_len.shape[0]):
@@ -333,18 +359,79 @@ def _point_batch(start, point, radius, out_len, out_head, out_word, out_seg):
 
 
 pose_batch = by_size(_pose_batch, 0)
-pose_length_batch = by_size(_pose_length_batch, 0)
 point_batch = by_size(_point_batch, 0)
 
 
+# The vectorized batches: the rows of one (7, n) or (6, n) array of inputs (start x, y,
+# heading, goal x, y[, heading], radius), ``lo`` to ``hi``; a nan marks a row the loop cannot
+# do (a heading beyond SINCOS_MAX, or a point where a CC path may be the shortest), which
+# :func:`redo_poses` and :func:`redo_points` then do one by one.
+
+
+@vectorized
+def pose_lengths(rows, out, lo, hi):
+    """Shortest lengths to poses, every word evaluated (a vectorizable loop)."""
+    for i in range(lo, hi):
+        x0, y0, h0, R, b = rows[0, i], rows[1, i], rows[2, i], rows[6, i], rows[5, i] - rows[2, i]
+        s0, c0 = sincos(h0)
+        sb, cb = sincos(b)
+        x, y = rotate_in(x0, y0, s0, c0, rows[3, i], rows[4, i], R)
+        L = pose_path(x, y, sb, cb, b)[0] * R
+        out[i] = L if max(abs(h0), abs(b)) <= SINCOS_MAX else math.nan
+
+
+@vectorized
+def point_lengths(rows, out_len, out_head, lo, hi):
+    """Shortest CS lengths and arrival headings to points (a vectorizable loop)."""
+    for i in range(lo, hi):
+        x0, y0, h0, R = rows[0, i], rows[1, i], rows[2, i], rows[5, i]
+        s0, c0 = sincos(h0)
+        x, y = rotate_in(x0, y0, s0, c0, rows[3, i], rows[4, i], R)
+        L, _, _, h, _ = point_path(x, y)
+        out_len[i] = L * R if abs(h0) <= SINCOS_MAX else math.nan
+        out_head[i] = wrap_pi(h + h0)
+
+
+@compiled
+def redo_poses(rows, out, index):
+    """:func:`pose_lengths` one row at a time, for the rows ``index``."""
+    for i in index:
+        out[i] = pose_length(rows[0, i], rows[1, i], rows[2, i], rows[6, i], rows[3, i],
+                             rows[4, i], rows[5, i])
+
+
+@compiled
+def redo_points(rows, out_len, out_head, index):
+    """:func:`point_lengths` one row at a time, for the rows ``index``."""
+    for i in index:
+        out_len[i], out_head[i] = point_length(rows[0, i], rows[1, i], rows[2, i], rows[5, i],
+                                               rows[3, i], rows[4, i])
+
+
+def pose_length_rows(rows, out):
+    """:func:`pose_lengths` over all rows, in threads from ``PARALLEL_MIN`` rows, then the
+    rows it marked."""
+    in_threads(pose_lengths, rows.shape[1], rows, out)
+    redo_poses(rows, out, np.flatnonzero(np.isnan(out)))
+
+
+def point_length_rows(rows, out_len, out_head):
+    """:func:`point_lengths` over all rows, then the rows it marked."""
+    in_threads(point_lengths, rows.shape[1], rows, out_len, out_head)
+    redo_points(rows, out_len, out_head, np.flatnonzero(np.isnan(out_len)))
+
+
 def warmup() -> None:
-    """Compile (or load from the cache) the batch kernels, serial and parallel."""
+    """Compile (or load from the cache) the batch kernels."""
     s, g, r = np.zeros((1, 3)), np.ones((1, 3)), np.ones(1)
     for mode in ("serial", "parallel"):
         getattr(pose_batch, mode)(s, g, r, np.empty(1), np.empty(1, np.int64), np.empty((1, 3)))
-        getattr(pose_length_batch, mode)(s, g, r, np.empty(1))
         getattr(point_batch, mode)(s, g[:, :2].copy(), r, np.empty(1), np.empty(1),
                                    np.empty(1, np.int64), np.empty((1, 2)))
+    pose_length_rows(np.ones((7, 1)), np.empty(1))
+    redo_poses(np.ones((7, 1)), np.empty(1), np.zeros(1, np.int64))
+    point_length_rows(np.ones((6, 1)), np.empty(1), np.empty(1))
+    redo_points(np.ones((6, 1)), np.empty(1), np.empty(1), np.zeros(1, np.int64))
 
 
 # ------------------------------------------------------------------------- along a path

@@ -75,6 +75,27 @@ def _broadcast(start, target, radius, width):
     return s, g, rr, shape
 
 
+def _rows(start, target, radius, width):
+    """The inputs as one (3 + width + 1, n) array: start x, y, heading, the target's
+    coordinates, the radius (the vectorized kernels' layout), and the broadcast shape."""
+    start = _configs("start", start, 3)
+    target = _configs("goal" if width == 3 else "point", target, width)
+    r = _radius_array(radius)
+    try:
+        shape = np.broadcast_shapes(start.shape[:-1], target.shape[:-1], r.shape)
+    except ValueError:
+        raise ValueError(
+            f"start {start.shape}, {'goal' if width == 3 else 'point'} {target.shape} and "
+            f"radius {r.shape} do not broadcast over their leading axes"
+        ) from None
+    rows = np.empty((4 + width, math.prod(shape)))
+    for k, a in ((0, start), (3, target)):
+        a = a.reshape((1,) * (len(shape) + 1 - a.ndim) + a.shape)  # to the broadcast's ndim
+        rows[k:k + a.shape[-1]].reshape((a.shape[-1],) + shape)[...] = np.moveaxis(a, -1, 0)
+    rows[-1].reshape(shape)[...] = r
+    return rows, shape
+
+
 def _refuse_overflow(length, start, target, radius, name: str) -> None:
     """Raise where a batched length is not finite: with finite inputs and radii that means
     a square overflowed in the kernels, the target being ~1e154 turning radii away or more
@@ -110,10 +131,10 @@ def length_to_pose(start: ArrayLike, goal: ArrayLike, radius: ArrayLike) -> NDAr
         Length of the shortest of the six words LSL, LSR, RSL, RSR, RLR, LRL. ValueError
         for bad shapes or values, and for a goal ~1e154 turning radii away or more.
     """
-    s, g, r, shape = _broadcast(start, goal, radius, 3)
-    out = np.empty(len(r))
-    K.pose_length_batch(s, g, r, out)
-    _refuse_overflow(out, s, g, r, "goal")
+    rows, shape = _rows(start, goal, radius, 3)
+    out = np.empty(rows.shape[1])
+    K.pose_length_rows(rows, out)
+    _refuse_overflow(out, rows[:3].T, rows[3:6].T, rows[6], "goal")
     return out.reshape(shape)
 
 
@@ -213,8 +234,11 @@ def length_to_point(
     final_heading : ndarray, shape (...)
         Heading on arrival, in [-pi, pi), global frame.
     """
-    sol = solve_to_point(start, point, radius)
-    return sol.length, sol.heading
+    rows, shape = _rows(start, point, radius, 2)
+    length, heading = np.empty(rows.shape[1]), np.empty(rows.shape[1])
+    K.point_length_rows(rows, length, heading)
+    _refuse_overflow(length, rows[:3].T, rows[3:5].T, rows[5], "point")
+    return length.reshape(shape), heading.reshape(shape)
 
 
 def _speed_rate(speed: float, turn_rate: float) -> tuple[float, float]:
