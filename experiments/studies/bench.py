@@ -52,6 +52,7 @@ from numpy.typing import NDArray
 
 from reach.dubins import kernels as K
 from reach.dubins import length_to_point, length_to_pose
+from reach.dubins.jit import in_threads
 
 __all__ = [
     "FAR_SIDE",
@@ -346,22 +347,31 @@ def _boundary_timing(n_vertices: int, repeats: int) -> tuple[Timing | None, str]
 
 
 def _optimization_jobs(poses, points, radius: float):
-    """(plain, optimized) kernel calls per kept optimization, kind and case: the batch
-    loops serial and parallel (``numba`` threads)."""
+    """(plain, optimized) kernel calls per kept optimization, kind and case, on the kernels'
+    (7, n) / (6, n) rows:
+
+    - *vectorized loop*: the same words one row at a time (``redo_poses`` / ``redo_points``
+      over every row, one thread) against the vectorized loop (``pose_lengths`` /
+      ``point_lengths``, one thread);
+    - *threads*: the vectorized loop on one thread against it split by ``in_threads``.
+    """
     jobs = {}
     for case in CASES:
-        s, g = poses[case]
-        sp, p = points[case]
-        r, rp, out = np.full(len(s), radius), np.full(len(sp), radius), np.empty(len(s))
-        outs = (np.empty(len(sp)), np.empty(len(sp)), np.empty(len(sp), np.int64),
-                np.empty((len(sp), 2)))
-        for parallel in (False, True):
-            pose = K.pose_length_batch.parallel if parallel else K.pose_length_batch.serial
-            point = K.point_batch.parallel if parallel else K.point_batch.serial
-            jobs[("parallel loop, pose " + case, parallel)] = (
-                lambda f=pose, s=s, g=g, r=r, out=out: f(s, g, r, out), len(s))
-            jobs[("parallel loop, point " + case, parallel)] = (
-                lambda f=point, sp=sp, p=p, rp=rp, outs=outs: f(sp, p, rp, *outs), len(sp))
+        for kind, (s, g) in (("pose", poses[case]), ("point", points[case])):
+            rows = np.ascontiguousarray(np.vstack([s.T, g.T, np.full(len(s), radius)]))
+            n, outs = len(s), (np.empty(len(s)),) if kind == "pose" else (
+                np.empty(len(s)), np.empty(len(s)))
+            loop, one_by_one = ((K.pose_lengths, K.redo_poses) if kind == "pose"
+                                else (K.point_lengths, K.redo_points))
+            every = np.arange(n)
+            jobs[(f"vectorized loop, {kind} {case}", False)] = (
+                lambda f=one_by_one, rows=rows, outs=outs, every=every: f(rows, *outs, every), n)
+            jobs[(f"vectorized loop, {kind} {case}", True)] = (
+                lambda f=loop, rows=rows, outs=outs, n=n: f(rows, *outs, 0, n), n)
+            jobs[(f"threads, {kind} {case}", False)] = jobs[(f"vectorized loop, {kind} {case}",
+                                                             True)]
+            jobs[(f"threads, {kind} {case}", True)] = (
+                lambda f=loop, rows=rows, outs=outs, n=n: in_threads(f, n, rows, *outs), n)
     return jobs
 
 
@@ -439,7 +449,14 @@ def run_benchmarks(
     ours.update(_time_interleaved(
         {f"point_{c}_{threads}": (lambda c=c: length_to_point(*points[c], radius), n_point)
          for c in CASES}, repeats))
-    timed = _time_interleaved(_optimization_jobs(poses, points, radius), repeats)
+    jobs = _optimization_jobs(poses, points, radius)
+    one_thread = {k: v for k, v in jobs.items() if k[0].startswith("vectorized loop")}
+    timed = _time_interleaved({k: v for k, v in jobs.items() if k not in one_thread}, repeats)
+    try:
+        numba.set_num_threads(1)
+        timed.update(_time_interleaved(one_thread, repeats))
+    finally:
+        numba.set_num_threads(threads)
     optimizations = {key: (timed[(key, False)], timed[(key, True)])
                      for key, optimized in timed if optimized}
     try:
@@ -526,7 +543,8 @@ def format_bench(report: BenchReport) -> str:
     for case in CASES:
         lines.append(f"  {case:28}  {_ns(r.ours[f'point_{case}_{n}'])}  "
                      f"{_ns(r.ours[f'point_{case}_1'])}")
-    lines += ["", f"kept optimizations (kernel calls, {n} threads): plain, optimized, gain"]
+    lines += ["", "kept optimizations (kernel calls; vectorized loop: 1 thread; threads: 1 "
+              f"against {n}): plain, optimized, gain"]
     for key in r.optimizations:
         plain, optimized = r.optimizations[key]
         lines.append(f"  {key:28}  {_ns(plain)}  {_ns(optimized)}  {_x(r.gain(key))}")

@@ -239,8 +239,8 @@ def second_circles(x, y, cy):
     delta = acos(min((rho * rho + 3.0) / (4.0 * rho), 1.0)) if ok else math.nan
     base = atan2(qy, x)
     a1, a2 = base - delta, base + delta
-    s1, c1 = sin_cos(a1)
-    s2, c2 = sin_cos(a2)
+    s1, c1 = sincos(a1)  # |a| <= 2 pi
+    s2, c2 = sincos(a2)
     return (a1, 2.0 * c1, cy + 2.0 * s1), (a2, 2.0 * c2, cy + 2.0 * s2)
 
 
@@ -371,7 +371,7 @@ point_batch = by_size(_point_batch, 0)
 @vectorized
 def pose_lengths(rows, out, lo, hi):
     """Shortest lengths to poses, every word evaluated (a vectorizable loop)."""
-    for i in range(lo, hi):
+    for i in range(np.uint64(lo), np.uint64(hi)):  # unsigned: no wraparound of i < 0
         x0, y0, h0, R, b = rows[0, i], rows[1, i], rows[2, i], rows[6, i], rows[5, i] - rows[2, i]
         s0, c0 = sincos(h0)
         sb, cb = sincos(b)
@@ -383,7 +383,7 @@ def pose_lengths(rows, out, lo, hi):
 @vectorized
 def point_lengths(rows, out_len, out_head, lo, hi):
     """Shortest CS lengths and arrival headings to points (a vectorizable loop)."""
-    for i in range(lo, hi):
+    for i in range(np.uint64(lo), np.uint64(hi)):  # unsigned: no wraparound of i < 0
         x0, y0, h0, R = rows[0, i], rows[1, i], rows[2, i], rows[5, i]
         s0, c0 = sincos(h0)
         x, y = rotate_in(x0, y0, s0, c0, rows[3, i], rows[4, i], R)

@@ -68,8 +68,8 @@ def test_ompl_figures_when_installed(report):
 
 
 def test_each_kept_optimization_has_a_gain(report):
-    assert {f"parallel loop, {k} {c}" for k in ("pose", "point") for c in ("near", "far")} <= set(
-        report.optimizations)
+    assert {f"{o}, {k} {c}" for o in ("vectorized loop", "threads") for k in ("pose", "point")
+            for c in ("near", "far")} <= set(report.optimizations)
     for key, (plain, optimized) in report.optimizations.items():
         assert plain.n == optimized.n == 2000
         _positive_finite(key, report.gain(key))
@@ -95,7 +95,8 @@ def test_json_round_trips(report):
 def test_format_mentions_every_section(report):
     text = format_bench(report)
     for needle in ("length_to_pose", "length_to_point", "boundary", "load average",
-                   "numba threads", "1 thread", "kept optimizations", "parallel loop, pose near"):
+                   "numba threads", "1 thread", "kept optimizations", "vectorized loop, pose near",
+                   "threads, point far"):
         assert needle in text
 
 
