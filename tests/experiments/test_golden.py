@@ -111,10 +111,12 @@ def test_validate_30_unchanged():
 
 # The best breach's margin is set by its closest point to the defender (``min_at``), which
 # many entry points share: the maximizer lies on a plateau of equal margins (to 1e-13), and a
-# rounding-level change in a word's length moves the argmax along it. So its location is not
-# pinned, and ``min_at`` (a minimizer of a smooth margin: sensitive as the square root of
-# rounding) only to 1e-6; its margin and every family's best margin are pinned to 1e-9.
-BREACH_ARGMAX = ("parameters", "entry_point", "path", "min_at")
+# rounding-level change in a word's length moves the argmax along it, or to another family
+# whose best ties it (pose, gate and field agree to 1e-13 at the paper's parameters). So its
+# family and location are not pinned, and ``min_at`` (a minimizer of a smooth margin:
+# sensitive as the square root of rounding) only to 1e-6; its margin and every family's best
+# margin (``by_family``) are pinned to 1e-9.
+BREACH_ARGMAX = ("family", "parameters", "entry_point", "path", "min_at")
 
 
 @pytest.mark.slow
@@ -127,7 +129,9 @@ def assert_guaranteed_same(new, old):
     path = new["breach"]["path"]
     assert path["start"] == old["breach"]["path"]["start"]
     assert np.allclose(path["end"][:2], new["breach"]["entry_point"], atol=1e-9)
-    assert math.isclose(path["end"][2], new["breach"]["parameters"][1], abs_tol=1e-9)
+    if new["breach"]["family"] == "pose":  # (entry angle, heading)
+        assert math.isclose(path["end"][2], new["breach"]["parameters"][1], abs_tol=1e-9)
+    assert new["breach"]["margin"] == max(new["breach"]["by_family"].values())
     assert np.allclose(new["breach"]["min_at"], old["breach"]["min_at"], atol=1e-6)
     for k in BREACH_ARGMAX:
         del new["breach"][k], old["breach"][k]
