@@ -347,31 +347,30 @@ def _boundary_timing(n_vertices: int, repeats: int) -> tuple[Timing | None, str]
 
 
 def _optimization_jobs(poses, points, radius: float):
-    """(plain, optimized) kernel calls per kept optimization, kind and case, on the kernels'
-    (7, n) / (6, n) rows:
+    """(plain, optimized) kernel calls per kept optimization, kind and case, with the
+    outputs of ``length_to_pose`` (length) and ``length_to_point`` (length, heading):
 
     - *vectorized loop*: the same words one row at a time (``redo_poses`` / ``redo_points``
-      over every row, one thread) against the vectorized loop (``pose_lengths`` /
-      ``point_lengths``, one thread);
+      over every row) against the vectorized loop (``pose_paths`` / ``point_paths``), both
+      on one thread;
     - *threads*: the vectorized loop on one thread against it split by ``in_threads``.
     """
     jobs = {}
     for case in CASES:
         for kind, (s, g) in (("pose", poses[case]), ("point", points[case])):
-            rows = np.ascontiguousarray(np.vstack([s.T, g.T, np.full(len(s), radius)]))
-            n, outs = len(s), (np.empty(len(s)),) if kind == "pose" else (
-                np.empty(len(s)), np.empty(len(s)))
-            loop, one_by_one = ((K.pose_lengths, K.redo_poses) if kind == "pose"
-                                else (K.point_lengths, K.redo_points))
-            every = np.arange(n)
+            args = tuple(K.read_only(np.ascontiguousarray(a)) for a in (s, g, np.full(len(s),
+                                                                                   radius)))
+            n, out, every = len(s), np.empty((1 if kind == "pose" else 2, len(s))), np.arange(
+                len(s))
+            loop, redo = ((K.pose_paths, K.redo_poses) if kind == "pose"
+                          else (K.point_paths, K.redo_points))
+            vectorized = (lambda f=loop, a=args, out=out, n=n: f(*a, out, 0, n), n)
             jobs[(f"vectorized loop, {kind} {case}", False)] = (
-                lambda f=one_by_one, rows=rows, outs=outs, every=every: f(rows, *outs, every), n)
-            jobs[(f"vectorized loop, {kind} {case}", True)] = (
-                lambda f=loop, rows=rows, outs=outs, n=n: f(rows, *outs, 0, n), n)
-            jobs[(f"threads, {kind} {case}", False)] = jobs[(f"vectorized loop, {kind} {case}",
-                                                             True)]
+                lambda f=redo, a=args, out=out, every=every: f(*a, out, every), n)
+            jobs[(f"vectorized loop, {kind} {case}", True)] = vectorized
+            jobs[(f"threads, {kind} {case}", False)] = vectorized
             jobs[(f"threads, {kind} {case}", True)] = (
-                lambda f=loop, rows=rows, outs=outs, n=n: in_threads(f, n, rows, *outs), n)
+                lambda f=loop, a=args, out=out, n=n: in_threads(f, n, *a, out), n)
     return jobs
 
 

@@ -47,10 +47,9 @@ from __future__ import annotations
 
 import math
 
-import numba as nb
 import numpy as np
 
-from reach.dubins.jit import by_size, compiled, in_threads, inlined, vectorized
+from reach.dubins.jit import compiled, in_threads, inlined, vectorized
 from reach.dubins.vecmath import SINCOS_MAX, acos, atan2, sin_cos, sincos
 
 TWO_PI = 2.0 * math.pi
@@ -340,98 +339,127 @@ def point_length(x0, y0, psi0, radius, x, y):
     return L, h
 
 
-def _pose_batch(start, goal, radius, out_len, out_word, out_seg):
-    """Shortest paths to poses: lengths, words, segments (inputs flat: start (n, 3), goal
-    (n, 3) or point (n, 2), radius (n,), as in the two loops below)."""
-    for i in nb.prange(out_len.shape[0]):
-        out_len[i], out_word[i], out_seg[i, 0], out_seg[i, 1], out_seg[i, 2] = pose_solve(
-            start[i, 0], start[i, 1], start[i, 2], radius[i], goal[i, 0], goal[i, 1], goal[i, 2])
+# The batches. A loop over columns of inputs (start x, y, heading, goal x, y[, heading],
+# radius) is vectorized by LLVM: every word is evaluated, and the loop marks with a nan
+# length each column it cannot do (a heading beyond SINCOS_MAX), which ``redo_*`` then does
+# one by one with the C library's sin and cos. The inputs arrive as rows (start (n, 3) ...);
+# each thread copies BLOCK of them at a time into columns, which stay in the cache.
+
+BLOCK = 256
 
 
-def _point_batch(start, point, radius, out_len, out_head, out_word, out_seg):
-    """Shortest paths to points, heading free: lengths, arrival headings, words, segments."""
-    for i in nb.prange(out_len.shape[0]):
-        R = radius[i]
-        lx, ly = to_local(start[i, 0], start[i, 1], start[i, 2], point[i, 0], point[i, 1], R)
-        L, out_word[i], t, u, h = point_word(lx, ly)
-        out_len[i], out_seg[i, 0], out_seg[i, 1] = L * R, t * R, u * R
-        out_head[i] = wrap_pi(h + start[i, 2])
+@inlined
+def to_columns(cols, start, target, radius, first, m):
+    """Rows ``first`` to ``first + m`` of the inputs into the columns of ``cols``."""
+    w = target.shape[1]
+    for k in range(m):
+        j = first + k
+        cols[0, k], cols[1, k], cols[2, k], cols[3 + w, k] = (start[j, 0], start[j, 1],
+                                                              start[j, 2], radius[j])
+        for c in range(w):
+            cols[3 + c, k] = target[j, c]
 
 
-pose_batch = by_size(_pose_batch, 0)
-point_batch = by_size(_point_batch, 0)
+@inlined
+def from_columns(out, res, first, m):
+    """The first ``out.shape[0]`` rows of the results ``res`` into ``out``'s columns."""
+    for r in range(out.shape[0]):
+        for k in range(m):
+            out[r, first + k] = res[r, k]
 
 
-# The vectorized batches: the rows of one (7, n) or (6, n) array of inputs (start x, y,
-# heading, goal x, y[, heading], radius), ``lo`` to ``hi``; a nan marks a row the loop cannot
-# do (a heading beyond SINCOS_MAX, or a point where a CC path may be the shortest), which
-# :func:`redo_poses` and :func:`redo_points` then do one by one.
-
-
-@vectorized
-def pose_lengths(rows, out, lo, hi):
-    """Shortest lengths to poses, every word evaluated (a vectorizable loop)."""
-    for i in range(np.uint64(lo), np.uint64(hi)):  # unsigned: no wraparound of i < 0
-        x0, y0, h0, R, b = rows[0, i], rows[1, i], rows[2, i], rows[6, i], rows[5, i] - rows[2, i]
+@inlined
+def pose_columns(cols, res, m):
+    """Shortest paths to poses: ``res`` rows length, word, t, p, q (length units)."""
+    for i in range(np.uint64(m)):  # unsigned: no wraparound of i < 0, which LLVM would check
+        x0, y0, h0, R, b = cols[0, i], cols[1, i], cols[2, i], cols[6, i], cols[5, i] - cols[2, i]
         s0, c0 = sincos(h0)
         sb, cb = sincos(b)
-        x, y = rotate_in(x0, y0, s0, c0, rows[3, i], rows[4, i], R)
-        L = pose_path(x, y, sb, cb, b)[0] * R
-        out[i] = L if max(abs(h0), abs(b)) <= SINCOS_MAX else math.nan
+        L, t, p, q, w = pose_path(*rotate_in(x0, y0, s0, c0, cols[3, i], cols[4, i], R), sb, cb, b)
+        res[0, i] = L * R if max(abs(h0), abs(b)) <= SINCOS_MAX else math.nan
+        res[1, i], res[2, i], res[3, i], res[4, i] = w, t * R, p * R, q * R
+
+
+@inlined
+def point_columns(cols, res, m):
+    """Shortest paths to points: ``res`` rows length, arrival heading (global frame, in
+    [-pi, pi)), word, t, u."""
+    for i in range(np.uint64(m)):
+        x0, y0, h0, R = cols[0, i], cols[1, i], cols[2, i], cols[5, i]
+        s0, c0 = sincos(h0)
+        L, t, u, h, w = point_path(*rotate_in(x0, y0, s0, c0, cols[3, i], cols[4, i], R))
+        res[0, i] = L * R if abs(h0) <= SINCOS_MAX else math.nan
+        res[1, i], res[2, i], res[3, i], res[4, i] = wrap_pi(h + h0), w, t * R, u * R
 
 
 @vectorized
-def point_lengths(rows, out_len, out_head, lo, hi):
-    """Shortest CS lengths and arrival headings to points (a vectorizable loop)."""
-    for i in range(np.uint64(lo), np.uint64(hi)):  # unsigned: no wraparound of i < 0
-        x0, y0, h0, R = rows[0, i], rows[1, i], rows[2, i], rows[5, i]
-        s0, c0 = sincos(h0)
-        x, y = rotate_in(x0, y0, s0, c0, rows[3, i], rows[4, i], R)
-        L, _, _, h, _ = point_path(x, y)
-        out_len[i] = L * R if abs(h0) <= SINCOS_MAX else math.nan
-        out_head[i] = wrap_pi(h + h0)
+def pose_paths(start, goal, radius, out, lo, hi):
+    """:func:`pose_columns` for the rows ``lo`` to ``hi`` of start (n, 3), goal (n, 3) and
+    radius (n,), its first ``out.shape[0]`` results into ``out`` (k, n)."""
+    cols, res = np.empty((7, BLOCK)), np.empty((5, BLOCK))
+    for first in range(lo, hi, BLOCK):
+        m = min(BLOCK, hi - first)
+        to_columns(cols, start, goal, radius, first, m)
+        pose_columns(cols, res, m)
+        from_columns(out, res, first, m)
+
+
+@vectorized
+def point_paths(start, point, radius, out, lo, hi):
+    """:func:`pose_paths` for points (n, 2) and :func:`point_columns`."""
+    cols, res = np.empty((6, BLOCK)), np.empty((5, BLOCK))
+    for first in range(lo, hi, BLOCK):
+        m = min(BLOCK, hi - first)
+        to_columns(cols, start, point, radius, first, m)
+        point_columns(cols, res, m)
+        from_columns(out, res, first, m)
 
 
 @compiled
-def redo_poses(rows, out, index):
-    """:func:`pose_lengths` one row at a time, for the rows ``index``."""
+def redo_poses(start, goal, radius, out, index):
+    """:func:`pose_paths` one row at a time, for the rows ``index``."""
     for i in index:
-        out[i] = pose_length(rows[0, i], rows[1, i], rows[2, i], rows[6, i], rows[3, i],
-                             rows[4, i], rows[5, i])
+        L, w, t, p, q = pose_solve(start[i, 0], start[i, 1], start[i, 2], radius[i], goal[i, 0],
+                                   goal[i, 1], goal[i, 2])
+        path = (L, float(w), t, p, q)
+        for r in range(out.shape[0]):
+            out[r, i] = path[r]
 
 
 @compiled
-def redo_points(rows, out_len, out_head, index):
-    """:func:`point_lengths` one row at a time, for the rows ``index``."""
+def redo_points(start, point, radius, out, index):
+    """:func:`point_paths` one row at a time, for the rows ``index``."""
     for i in index:
-        out_len[i], out_head[i] = point_length(rows[0, i], rows[1, i], rows[2, i], rows[5, i],
-                                               rows[3, i], rows[4, i])
+        L, w, t, u, h = point_solve(start[i, 0], start[i, 1], start[i, 2], radius[i],
+                                    point[i, 0], point[i, 1])
+        path = (L, h, float(w), t, u)
+        for r in range(out.shape[0]):
+            out[r, i] = path[r]
 
 
-def pose_length_rows(rows, out):
-    """:func:`pose_lengths` over all rows, in threads from ``PARALLEL_MIN`` rows, then the
-    rows it marked."""
-    in_threads(pose_lengths, rows.shape[1], rows, out)
-    redo_poses(rows, out, np.flatnonzero(np.isnan(out)))
-
-
-def point_length_rows(rows, out_len, out_head):
-    """:func:`point_lengths` over all rows, then the rows it marked."""
-    in_threads(point_lengths, rows.shape[1], rows, out_len, out_head)
-    redo_points(rows, out_len, out_head, np.flatnonzero(np.isnan(out_len)))
+def solve_rows(start, target, radius, out):
+    """The shortest paths from the rows of ``start`` (n, 3) to ``target`` (n, 3) poses or
+    (n, 2) points on ``radius`` (n,), the first ``out.shape[0]`` rows of the results into
+    ``out``; in threads from ``PARALLEL_MIN`` rows, then the rows the loop marked."""
+    loop, redo = (pose_paths, redo_poses) if target.shape[1] == 3 else (point_paths, redo_points)
+    in_threads(loop, len(radius), start, target, radius, out)
+    redo(start, target, radius, out, np.flatnonzero(np.isnan(out[0])))
 
 
 def warmup() -> None:
     """Compile (or load from the cache) the batch kernels."""
-    s, g, r = np.zeros((1, 3)), np.ones((1, 3)), np.ones(1)
-    for mode in ("serial", "parallel"):
-        getattr(pose_batch, mode)(s, g, r, np.empty(1), np.empty(1, np.int64), np.empty((1, 3)))
-        getattr(point_batch, mode)(s, g[:, :2].copy(), r, np.empty(1), np.empty(1),
-                                   np.empty(1, np.int64), np.empty((1, 2)))
-    pose_length_rows(np.ones((7, 1)), np.empty(1))
-    redo_poses(np.ones((7, 1)), np.empty(1), np.zeros(1, np.int64))
-    point_length_rows(np.ones((6, 1)), np.empty(1), np.empty(1))
-    redo_points(np.ones((6, 1)), np.empty(1), np.empty(1), np.zeros(1, np.int64))
+    for width, redo in ((3, redo_poses), (2, redo_points)):
+        start, target, radius = (read_only(np.ones(shape)) for shape in ((1, 3), (1, width), 1))
+        solve_rows(start, target, radius, np.empty((5, 1)))
+        redo(start, target, radius, np.empty((5, 1)), np.zeros(1, np.int64))
+
+
+def read_only(a):
+    """A read-only view of ``a``: the batches take their inputs read-only, so that one
+    compilation serves views and copies alike."""
+    v = a.view()
+    v.flags.writeable = False
+    return v
 
 
 # ------------------------------------------------------------------------- along a path

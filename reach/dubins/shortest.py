@@ -57,7 +57,9 @@ def _configs(name: str, a: ArrayLike, width: int) -> NDArray[np.float64]:
     return arr
 
 
-def _broadcast(start, target, radius, width):
+def _inputs(start, target, radius, width):
+    """start (n, 3), target (n, width) and radius (n,), broadcast, C-ordered and read-only
+    (the kernels' one signature), and the broadcast shape."""
     start = _configs("start", start, 3)
     target = _configs("goal" if width == 3 else "point", target, width)
     r = _radius_array(radius)
@@ -72,46 +74,29 @@ def _broadcast(start, target, radius, width):
     s = np.ascontiguousarray(np.broadcast_to(start, shape + (3,)).reshape(n, 3))
     g = np.ascontiguousarray(np.broadcast_to(target, shape + (width,)).reshape(n, width))
     rr = np.ascontiguousarray(np.broadcast_to(r, shape).reshape(n))
-    return s, g, rr, shape
+    return K.read_only(s), K.read_only(g), K.read_only(rr), shape
 
 
-def _rows(start, target, radius, width):
-    """The inputs as one (3 + width + 1, n) array: start x, y, heading, the target's
-    coordinates, the radius (the vectorized kernels' layout), and the broadcast shape."""
-    start = _configs("start", start, 3)
-    target = _configs("goal" if width == 3 else "point", target, width)
-    r = _radius_array(radius)
-    try:
-        shape = np.broadcast_shapes(start.shape[:-1], target.shape[:-1], r.shape)
-    except ValueError:
-        raise ValueError(
-            f"start {start.shape}, {'goal' if width == 3 else 'point'} {target.shape} and "
-            f"radius {r.shape} do not broadcast over their leading axes"
-        ) from None
-    rows = np.empty((4 + width, math.prod(shape)))
-    for k, a in ((0, start), (3, target)):
-        a = a.reshape((1,) * (len(shape) + 1 - a.ndim) + a.shape)  # to the broadcast's ndim
-        rows[k:k + a.shape[-1]].reshape((a.shape[-1],) + shape)[...] = np.moveaxis(a, -1, 0)
-    rows[-1].reshape(shape)[...] = r
-    return rows, shape
-
-
-def _refuse_overflow(length, start, target, radius, name: str) -> None:
-    """Raise where a batched length is not finite: with finite inputs and radii that means
+def _solve(start, target, radius, width, rows=5):
+    """(the first ``rows`` (of 5) rows of ``kernels.solve_rows``'s output, the broadcast
+    shape). ValueError where a length is not finite: with finite inputs and radii that means
     a square overflowed in the kernels, the target being ~1e154 turning radii away or more
-    (the single-path functions refuse beyond ``MAX_RADII`` (1e150)). One pass over ``length``
-    when all is well."""
-    if np.isfinite(np.sum(length)):
-        return
-    bad = np.flatnonzero(~np.isfinite(length))
+    (the single-path functions refuse beyond ``MAX_RADII`` (1e150)). One pass over the
+    lengths when all is well."""
+    s, g, r, shape = _inputs(start, target, radius, width)
+    out = np.empty((rows, len(r)))
+    K.solve_rows(s, g, r, out)
+    if np.isfinite(np.sum(out[0])):
+        return out, shape
+    bad = np.flatnonzero(~np.isfinite(out[0]))
     if len(bad) == 0:  # the sum overflowed, not a length
-        return
-    i = int(bad[0])
+        return out, shape
+    i, name = int(bad[0]), "goal" if width == 3 else "point"
     with np.errstate(over="ignore"):
-        ratio = float(np.hypot(*(target[i, :2] - start[i, :2]))) / float(radius[i])
+        ratio = float(np.hypot(*(g[i, :2] - s[i, :2]))) / float(r[i])
     raise ValueError(
         f"{name} {i} (flattened) is {ratio:.3g} turning radii from its start (radius "
-        f"{float(radius[i]):.3g}); the closed forms overflow beyond ~1e154: rescale the problem"
+        f"{float(r[i]):.3g}); the closed forms overflow beyond ~1e154: rescale the problem"
     )
 
 
@@ -131,11 +116,8 @@ def length_to_pose(start: ArrayLike, goal: ArrayLike, radius: ArrayLike) -> NDAr
         Length of the shortest of the six words LSL, LSR, RSL, RSR, RLR, LRL. ValueError
         for bad shapes or values, and for a goal ~1e154 turning radii away or more.
     """
-    rows, shape = _rows(start, goal, radius, 3)
-    out = np.empty(rows.shape[1])
-    K.pose_length_rows(rows, out)
-    _refuse_overflow(out, rows[:3].T, rows[3:6].T, rows[6], "goal")
-    return out.reshape(shape)
+    out, shape = _solve(start, goal, radius, 3, rows=1)
+    return out[0].reshape(shape)
 
 
 @dataclass(frozen=True)
@@ -179,12 +161,9 @@ def solve_to_pose(start: ArrayLike, goal: ArrayLike, radius: ArrayLike) -> PoseS
         ``length`` (...), ``word`` (...) indexing :data:`POSE_WORDS` and ``segments``
         (..., 3), lengths in the unit of ``radius``.
     """
-    s, g, r, shape = _broadcast(start, goal, radius, 3)
-    n = len(r)
-    L, w, seg = np.empty(n), np.empty(n, np.int64), np.empty((n, 3))
-    K.pose_batch(s, g, r, L, w, seg)
-    _refuse_overflow(L, s, g, r, "goal")
-    return PoseSolution(L.reshape(shape), w.reshape(shape), seg.reshape(shape + (3,)))
+    out, shape = _solve(start, goal, radius, 3)
+    return PoseSolution(out[0].reshape(shape), out[1].astype(np.int64).reshape(shape),
+                        out[2:].T.reshape(shape + (3,)))
 
 
 def solve_to_point(start: ArrayLike, point: ArrayLike, radius: ArrayLike) -> PointSolution:
@@ -202,14 +181,9 @@ def solve_to_point(start: ArrayLike, point: ArrayLike, radius: ArrayLike) -> Poi
         indexing :data:`POINT_WORDS` and ``segments`` (..., 2), lengths in the unit of
         ``radius``.
     """
-    s, g, r, shape = _broadcast(start, point, radius, 2)
-    n = len(r)
-    L, h, w, seg = np.empty(n), np.empty(n), np.empty(n, np.int64), np.empty((n, 2))
-    K.point_batch(s, g, r, L, h, w, seg)
-    _refuse_overflow(L, s, g, r, "point")
-    return PointSolution(
-        L.reshape(shape), h.reshape(shape), w.reshape(shape), seg.reshape(shape + (2,))
-    )
+    out, shape = _solve(start, point, radius, 2)
+    return PointSolution(out[0].reshape(shape), out[1].reshape(shape),
+                         out[2].astype(np.int64).reshape(shape), out[3:].T.reshape(shape + (2,)))
 
 
 def length_to_point(
@@ -234,11 +208,8 @@ def length_to_point(
     final_heading : ndarray, shape (...)
         Heading on arrival, in [-pi, pi), global frame.
     """
-    rows, shape = _rows(start, point, radius, 2)
-    length, heading = np.empty(rows.shape[1]), np.empty(rows.shape[1])
-    K.point_length_rows(rows, length, heading)
-    _refuse_overflow(length, rows[:3].T, rows[3:5].T, rows[5], "point")
-    return length.reshape(shape), heading.reshape(shape)
+    out, shape = _solve(start, point, radius, 2, rows=2)
+    return out[0].reshape(shape), out[1].reshape(shape)
 
 
 def _speed_rate(speed: float, turn_rate: float) -> tuple[float, float]:
