@@ -37,22 +37,20 @@ from __future__ import annotations
 
 import dataclasses
 import gc
-import hashlib
 import inspect
 import math
 import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from pathlib import Path
 
 import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from reach.dubins import kernels as K
+from reach.dubins import batches as B
 from reach.dubins import length_to_point, length_to_pose
-from reach.dubins.jit import in_threads
+from reach.dubins.jit import in_threads, sources_digest
 
 __all__ = [
     "FAR_SIDE",
@@ -134,7 +132,8 @@ class BenchReport:
     boundary_status : str
         "ok", or why the boundary was not timed.
     kernels_sha1 : str
-        First 12 hex digits of the SHA-1 of ``reach/dubins/kernels.py`` as measured.
+        First 12 hex digits of the SHA-1 of the kernel sources as measured
+        (:func:`reach.dubins.jit.sources_digest`).
     """
 
     n_pose: int
@@ -350,27 +349,23 @@ def _optimization_jobs(poses, points, radius: float):
     """(plain, optimized) kernel calls per kept optimization, kind and case, with the
     outputs of ``length_to_pose`` (length) and ``length_to_point`` (length, heading):
 
-    - *vectorized loop*: the same words one row at a time (``redo_poses`` / ``redo_points``
-      over every row) against the vectorized loop (``pose_paths`` / ``point_paths``), both
-      on one thread;
+    - *vectorized loop*: the same words one row at a time (``batches.redo`` over every row)
+      against the vectorized loop (``batches.paths``), both on one thread;
     - *threads*: the vectorized loop on one thread against it split by ``in_threads``.
     """
     jobs = {}
     for case in CASES:
         for kind, (s, g) in (("pose", poses[case]), ("point", points[case])):
-            args = tuple(K.read_only(np.ascontiguousarray(a)) for a in (s, g, np.full(len(s),
-                                                                                   radius)))
-            n, out, every = len(s), np.empty((1 if kind == "pose" else 2, len(s))), np.arange(
-                len(s))
-            loop, redo = ((K.pose_paths, K.redo_poses) if kind == "pose"
-                          else (K.point_paths, K.redo_points))
-            vectorized = (lambda f=loop, a=args, out=out, n=n: f(*a, out, 0, n), n)
+            n, width = len(s), 1 if kind == "pose" else 2
+            args = tuple(B.read_only(np.ascontiguousarray(a)) for a in (s, g, np.full(n, radius)))
+            out, every = np.empty((width, n)), np.arange(n)
+            vectorized = (lambda a=args, out=out, n=n: B.paths(*a, out, 0, n), n)
             jobs[(f"vectorized loop, {kind} {case}", False)] = (
-                lambda f=redo, a=args, out=out, every=every: f(*a, out, every), n)
+                lambda a=args, out=out, every=every: B.redo(*a, out, every), n)
             jobs[(f"vectorized loop, {kind} {case}", True)] = vectorized
             jobs[(f"threads, {kind} {case}", False)] = vectorized
             jobs[(f"threads, {kind} {case}", True)] = (
-                lambda f=loop, a=args, out=out, n=n: in_threads(f, n, *a, out), n)
+                lambda a=args, out=out, n=n: in_threads(B.paths, n, *a, out), n)
     return jobs
 
 
@@ -408,7 +403,7 @@ def run_benchmarks(
             raise ValueError(f"{name} must be an integer >= 1, got {v!r}")
     radius = RADIUS
     load_before = os.getloadavg()
-    K.warmup()  # compile (or load from the cache) before anything is timed
+    B.warmup()  # compile (or load from the cache) before anything is timed
     ss = np.random.SeedSequence(seed).spawn(4)
     poses = {c: pose_pairs(n_pose, side, radius, np.random.default_rng(ss[i]))
              for i, (c, side) in enumerate(zip(CASES, (NEAR_SIDE, FAR_SIDE), strict=True))}
@@ -476,7 +471,7 @@ def run_benchmarks(
         load_after=tuple(float(v) for v in os.getloadavg()),
         ours=ours, ompl=ompl, ompl_max_abs_diff=max_diff, optimizations=optimizations,
         boundary=boundary, boundary_status=status,
-        kernels_sha1=hashlib.sha1(Path(K.__file__).read_bytes()).hexdigest()[:12],
+        kernels_sha1=sources_digest()[:12],
     )
 
 

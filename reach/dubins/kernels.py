@@ -1,4 +1,4 @@
-"""Compiled Dubins shortest paths: one function per word, the minimum, the batch loops.
+"""Compiled Dubins shortest paths: one function per word, and the minimum over them.
 
 Frame: unit turning radius in the start's frame (start at the origin heading along +x);
 lengths in radii, arcs in radians. A path is a word (an index into ``POSE_WORDS`` or
@@ -24,23 +24,12 @@ a turning-circle centre (a CC path is optimal only inside or on a circle). An op
 only when no CSC (CS) path is that short. Both roots are tried: where the tolerances decide
 (circles that nearly coincide or touch), a short root can be the shortest to rounding.
 
-Kept optimization (``dubins-defense bench`` prints its gain, measured in the same run): the
-batch loops run in parallel (numba ``prange``) from ``jit.PARALLEL_MIN`` rows.
-
-Tried and not kept (same-run measurements, one thread, CPU time; below 1.3x, or see why):
-inlining the words into :func:`pose_word` and :func:`point_word` at numba-IR level
-(``inline="always"``: 1.1-1.2x on poses, 1.0x on points); skipping words by lower bounds of
-their length (1.1x); numba ``fastmath`` without nnan / ninf (1.05x; with them the inf / nan
-markers below break); a rational atan2 alone (1.05-1.2x); Intel SVML (not usable: numba
-reports "llvmlite Using SVML Patched LLVM: False" for PyPI's llvmlite, so
-``intel-cmplr-lib-rt`` cannot help on this machine). One more that does buy speed and is
-still not kept: polynomial atan2, sincos and acos (Cephes / fdlibm coefficients) with
-``error_model="numpy"`` and every word always evaluated, so that LLVM vectorizes the batch
-loop (4 doubles per AVX2 instruction): 1.7x on the pose batch (252 -> 150 ns per pair).
-It would bring back the hand-written transcendental functions and branch-free word code
-this kernel was written to replace; whether to is an open decision (issue 17). The cost of
-not having it, or the old SIMD kernel: ``guaranteed`` took 19.2 s of CPU with this kernel
-against 16.5-17.5 s with the old one, ``analyze --reading all`` 11.6 s against 10.0 s.
+The words have no branch and no call (the arcsine, arctangent, sine and cosine are those of
+:mod:`reach.dubins.vecmath`; an infeasible word is a conditional expression, which LLVM
+turns into a select), and are inlined into their callers by LLVM (numba's ``forceinline``),
+so that the loops of :mod:`reach.dubins.batches` over them are vectorized. Every word is
+evaluated: CCC (CC) is taken where no CSC (CS) path is shorter than pi (and the point is
+near a circle), which gives the path of the classic formulation's early exit.
 """
 
 from __future__ import annotations
@@ -49,8 +38,8 @@ import math
 
 import numpy as np
 
-from reach.dubins.jit import compiled, in_threads, inlined, vectorized
-from reach.dubins.vecmath import SINCOS_MAX, acos, atan2, sin_cos, sincos
+from reach.dubins.jit import compiled, inlined
+from reach.dubins.vecmath import acos, atan2, sin_cos, sincos
 
 TWO_PI = 2.0 * math.pi
 HALF_PI = 0.5 * math.pi
@@ -337,129 +326,6 @@ def point_length(x0, y0, psi0, radius, x, y):
     """Shortest free-heading length to (x, y) and the arrival heading, global frame."""
     L, _, _, _, h = point_solve(x0, y0, psi0, radius, x, y)
     return L, h
-
-
-# The batches. A loop over columns of inputs (start x, y, heading, goal x, y[, heading],
-# radius) is vectorized by LLVM: every word is evaluated, and the loop marks with a nan
-# length each column it cannot do (a heading beyond SINCOS_MAX), which ``redo_*`` then does
-# one by one with the C library's sin and cos. The inputs arrive as rows (start (n, 3) ...);
-# each thread copies BLOCK of them at a time into columns, which stay in the cache.
-
-BLOCK = 256
-
-
-@inlined
-def to_columns(cols, start, target, radius, first, m):
-    """Rows ``first`` to ``first + m`` of the inputs into the columns of ``cols``."""
-    w = target.shape[1]
-    for k in range(m):
-        j = first + k
-        cols[0, k], cols[1, k], cols[2, k], cols[3 + w, k] = (start[j, 0], start[j, 1],
-                                                              start[j, 2], radius[j])
-        for c in range(w):
-            cols[3 + c, k] = target[j, c]
-
-
-@inlined
-def from_columns(out, res, first, m):
-    """The first ``out.shape[0]`` rows of the results ``res`` into ``out``'s columns."""
-    for r in range(out.shape[0]):
-        for k in range(m):
-            out[r, first + k] = res[r, k]
-
-
-@inlined
-def pose_columns(cols, res, m):
-    """Shortest paths to poses: ``res`` rows length, word, t, p, q (length units)."""
-    for i in range(np.uint64(m)):  # unsigned: no wraparound of i < 0, which LLVM would check
-        x0, y0, h0, R, b = cols[0, i], cols[1, i], cols[2, i], cols[6, i], cols[5, i] - cols[2, i]
-        s0, c0 = sincos(h0)
-        sb, cb = sincos(b)
-        L, t, p, q, w = pose_path(*rotate_in(x0, y0, s0, c0, cols[3, i], cols[4, i], R), sb, cb, b)
-        res[0, i] = L * R if max(abs(h0), abs(b)) <= SINCOS_MAX else math.nan
-        res[1, i], res[2, i], res[3, i], res[4, i] = w, t * R, p * R, q * R
-
-
-@inlined
-def point_columns(cols, res, m):
-    """Shortest paths to points: ``res`` rows length, arrival heading (global frame, in
-    [-pi, pi)), word, t, u."""
-    for i in range(np.uint64(m)):
-        x0, y0, h0, R = cols[0, i], cols[1, i], cols[2, i], cols[5, i]
-        s0, c0 = sincos(h0)
-        L, t, u, h, w = point_path(*rotate_in(x0, y0, s0, c0, cols[3, i], cols[4, i], R))
-        res[0, i] = L * R if abs(h0) <= SINCOS_MAX else math.nan
-        res[1, i], res[2, i], res[3, i], res[4, i] = wrap_pi(h + h0), w, t * R, u * R
-
-
-@vectorized
-def pose_paths(start, goal, radius, out, lo, hi):
-    """:func:`pose_columns` for the rows ``lo`` to ``hi`` of start (n, 3), goal (n, 3) and
-    radius (n,), its first ``out.shape[0]`` results into ``out`` (k, n)."""
-    cols, res = np.empty((7, BLOCK)), np.empty((5, BLOCK))
-    for first in range(lo, hi, BLOCK):
-        m = min(BLOCK, hi - first)
-        to_columns(cols, start, goal, radius, first, m)
-        pose_columns(cols, res, m)
-        from_columns(out, res, first, m)
-
-
-@vectorized
-def point_paths(start, point, radius, out, lo, hi):
-    """:func:`pose_paths` for points (n, 2) and :func:`point_columns`."""
-    cols, res = np.empty((6, BLOCK)), np.empty((5, BLOCK))
-    for first in range(lo, hi, BLOCK):
-        m = min(BLOCK, hi - first)
-        to_columns(cols, start, point, radius, first, m)
-        point_columns(cols, res, m)
-        from_columns(out, res, first, m)
-
-
-@compiled
-def redo_poses(start, goal, radius, out, index):
-    """:func:`pose_paths` one row at a time, for the rows ``index``."""
-    for i in index:
-        L, w, t, p, q = pose_solve(start[i, 0], start[i, 1], start[i, 2], radius[i], goal[i, 0],
-                                   goal[i, 1], goal[i, 2])
-        path = (L, float(w), t, p, q)
-        for r in range(out.shape[0]):
-            out[r, i] = path[r]
-
-
-@compiled
-def redo_points(start, point, radius, out, index):
-    """:func:`point_paths` one row at a time, for the rows ``index``."""
-    for i in index:
-        L, w, t, u, h = point_solve(start[i, 0], start[i, 1], start[i, 2], radius[i],
-                                    point[i, 0], point[i, 1])
-        path = (L, h, float(w), t, u)
-        for r in range(out.shape[0]):
-            out[r, i] = path[r]
-
-
-def solve_rows(start, target, radius, out):
-    """The shortest paths from the rows of ``start`` (n, 3) to ``target`` (n, 3) poses or
-    (n, 2) points on ``radius`` (n,), the first ``out.shape[0]`` rows of the results into
-    ``out``; in threads from ``PARALLEL_MIN`` rows, then the rows the loop marked."""
-    loop, redo = (pose_paths, redo_poses) if target.shape[1] == 3 else (point_paths, redo_points)
-    in_threads(loop, len(radius), start, target, radius, out)
-    redo(start, target, radius, out, np.flatnonzero(np.isnan(out[0])))
-
-
-def warmup() -> None:
-    """Compile (or load from the cache) the batch kernels."""
-    for width, redo in ((3, redo_poses), (2, redo_points)):
-        start, target, radius = (read_only(np.ones(shape)) for shape in ((1, 3), (1, width), 1))
-        solve_rows(start, target, radius, np.empty((5, 1)))
-        redo(start, target, radius, np.empty((5, 1)), np.zeros(1, np.int64))
-
-
-def read_only(a):
-    """A read-only view of ``a``: the batches take their inputs read-only, so that one
-    compilation serves views and copies alike."""
-    v = a.view()
-    v.flags.writeable = False
-    return v
 
 
 # ------------------------------------------------------------------------- along a path

@@ -28,6 +28,7 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from reach.dubins import batches as B
 from reach.dubins import kernels as K
 from reach.dubins.kernels import ANGLE_SNAP, CLIP_TOL, POINT_WORDS, POSE_WORDS
 from reach.params import check_positive_finite
@@ -74,18 +75,18 @@ def _inputs(start, target, radius, width):
     s = np.ascontiguousarray(np.broadcast_to(start, shape + (3,)).reshape(n, 3))
     g = np.ascontiguousarray(np.broadcast_to(target, shape + (width,)).reshape(n, width))
     rr = np.ascontiguousarray(np.broadcast_to(r, shape).reshape(n))
-    return K.read_only(s), K.read_only(g), K.read_only(rr), shape
+    return B.read_only(s), B.read_only(g), B.read_only(rr), shape
 
 
 def _solve(start, target, radius, width, rows=5):
-    """(the first ``rows`` (of 5) rows of ``kernels.solve_rows``'s output, the broadcast
+    """(the first ``rows`` (of 5) rows of ``batches.solve``'s output, the broadcast
     shape). ValueError where a length is not finite: with finite inputs and radii that means
     a square overflowed in the kernels, the target being ~1e154 turning radii away or more
     (the single-path functions refuse beyond ``MAX_RADII`` (1e150)). One pass over the
     lengths when all is well."""
     s, g, r, shape = _inputs(start, target, radius, width)
     out = np.empty((rows, len(r)))
-    K.solve_rows(s, g, r, out)
+    B.solve(s, g, r, out)
     if np.isfinite(np.sum(out[0])):
         return out, shape
     bad = np.flatnonzero(~np.isfinite(out[0]))
