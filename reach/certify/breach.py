@@ -31,7 +31,6 @@ import math
 import time
 from dataclasses import dataclass, field
 
-import numba as nb
 import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import minimize
@@ -49,7 +48,7 @@ from reach.certify.defender import DefenderModel
 from reach.certify.guaranteed import GuaranteedRegion
 from reach.dubins import DubinsTimeField, defender_field, path_to_point, path_to_pose
 from reach.dubins import kernels as K
-from reach.dubins.jit import by_size, compiled
+from reach.dubins.jit import compiled, in_threads
 from reach.params import GameParams
 from reach.sets.head_on_configuration import head_on
 
@@ -192,35 +191,42 @@ def _gate_score(xA, yA, psiA, RA, nu, dfd, tc, c, theta, psi, phi):
     return min(a, b)
 
 
-def _score_poses_body(xA, yA, psiA, RA, nu, dfd, tc, phi, psi):
-    out = np.empty(phi.shape[0])
-    for i in nb.prange(phi.shape[0]):
+@compiled
+def _score_poses_body(xA, yA, psiA, RA, nu, dfd, tc, phi, psi, out, lo, hi):
+    for i in range(lo, hi):
         gx = tc[0] + tc[2] * math.cos(phi[i])
         gy = tc[1] + tc[2] * math.sin(phi[i])
         v, entered, _ = _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, psi[i])
         out[i] = v if entered else -1e300
-    return out
 
 
-def _score_points_body(xA, yA, psiA, RA, nu, dfd, tc, phi):
-    out = np.empty(phi.shape[0])
-    for i in nb.prange(phi.shape[0]):
+@compiled
+def _score_points_body(xA, yA, psiA, RA, nu, dfd, tc, phi, out, lo, hi):
+    for i in range(lo, hi):
         out[i] = _point_leg_score(xA, yA, psiA, 0.0, RA, nu, dfd, tc,
                                   tc[0] + tc[2] * math.cos(phi[i]),
                                   tc[1] + tc[2] * math.sin(phi[i]))
-    return out
 
 
-def _score_gates_body(xA, yA, psiA, RA, nu, dfd, tc, circ, theta, psi, phi):
-    out = np.empty(theta.shape[0])
-    for i in nb.prange(theta.shape[0]):
+@compiled
+def _score_gates_body(xA, yA, psiA, RA, nu, dfd, tc, circ, theta, psi, phi, out, lo, hi):
+    for i in range(lo, hi):
         out[i] = _gate_score(xA, yA, psiA, RA, nu, dfd, tc, circ[i], theta[i], psi[i], phi[i])
-    return out
 
 
-_score_poses = by_size(_score_poses_body, -1)
-_score_points = by_size(_score_points_body, -1)
-_score_gates = by_size(_score_gates_body, -1)
+def _in_threads(body):
+    """``body`` over its last argument's rows, into a new array (threads from
+    ``jit.PARALLEL_MIN`` rows)."""
+    def run(*args):
+        out = np.empty(args[-1].shape[0])
+        in_threads(body, len(out), *args, out)
+        return out
+    return run
+
+
+_score_poses = _in_threads(_score_poses_body)
+_score_points = _in_threads(_score_points_body)
+_score_gates = _in_threads(_score_gates_body)
 
 
 # ----------------------------------------------------------------------- search

@@ -49,12 +49,11 @@ from __future__ import annotations
 
 import math
 
-import numba as nb
 import numpy as np
 
 from reach.dubins import kernels as K
 from reach.dubins.disk import disk_length
-from reach.dubins.jit import by_size, compiled
+from reach.dubins.jit import compiled, in_threads
 
 GATE_OFFSET = 1e-9
 """Relative push of a gate pose off the defender's turning circle (outside, where t_D is
@@ -510,23 +509,22 @@ def refine_gate(xA, yA, psiA, RA, nu, dfd, c, theta, psi, px, py, tdp, n_per_RD,
     return F[k], P[k, 0], P[k, 1]
 
 
+@compiled
 def _gate_field(px, py, c, theta, psi, xA, yA, psiA, RA, nu, dfd, n_per_RD, d_theta, d_psi,
-               max_eval):
-    """:func:`refine_gate` at many points (in parallel); returns (value, theta, psi)."""
-    n = px.shape[0]
-    out = np.empty(n)
-    th = np.empty(n)
-    ps = np.empty(n)
-    for q in nb.prange(n):
+                max_eval, out, th, ps, lo, hi):
+    """:func:`refine_gate` at the points ``lo`` to ``hi``: (value, theta, psi) into ``out``,
+    ``th``, ``ps``."""
+    for q in range(lo, hi):
         tdp = t_D(dfd, px[q], py[q])
         out[q], th[q], ps[q] = refine_gate(xA, yA, psiA, RA, nu, dfd, c[q], theta[q], psi[q],
                                            px[q], py[q], tdp, n_per_RD, d_theta, d_psi,
                                            max_eval)
-    return out, th, ps
 
 
+@compiled
 def _anchor_field(px, py, gx, gy, gpsi, gt, gm, gc, sx, sy, spsi, st, sm, cell_start,
-                 cell_order, nx, ny, x0, y0, h, w, RA, nu, dfd, n_per_RD, floor):
+                  cell_order, nx, ny, x0, y0, h, w, RA, nu, dfd, n_per_RD, floor, out, arg, glob,
+                  lo, hi):
     """f(p) = max(floor, max over anchors a of min(margin of a, certified margin of the
     shortest leg a -> p)).
 
@@ -535,13 +533,10 @@ def _anchor_field(px, py, gx, gy, gpsi, gt, gm, gc, sx, sy, spsi, st, sm, cell_s
     every lattice state (``sx, sy, spsi, st, sm``) in the cells within ``w`` cells of p's cell
     (``cell_start``/``cell_order``: states grouped by cell id j * nx + i). Returns f, which
     anchor (global anchor g >= 0, lattice state -(s + 2), or -1 when nothing beats
-    ``floor``) and, per circle, the best global anchor in it (n, 2; -1: none).
+    ``floor``) and, per circle, the best global anchor in it (n, 2; -1: none), for the points
+    ``lo`` to ``hi``, into ``out``, ``arg`` and ``glob``.
     """
-    n = px.shape[0]
-    out = np.empty(n)
-    arg = np.empty(n, np.int64)
-    glob = np.full((n, 2), -1, np.int64)
-    for q in nb.prange(n):
+    for q in range(lo, hi):
         b3 = np.full(3, floor)  # best per class: circle 0, circle 1, elsewhere
         i3 = np.full(3, -1, np.int64)
         tdp = t_D(dfd, px[q], py[q])
@@ -576,13 +571,24 @@ def _anchor_field(px, py, gx, gy, gpsi, gt, gm, gc, sx, sy, spsi, st, sm, cell_s
                         bi = -(a + 2)
         out[q] = best
         arg[q] = bi
-    return out, arg, glob
 
 
 PARALLEL_MIN = 64
-"""Batches at least this large run on every core; smaller ones serially (a parallel launch
-costs milliseconds when another process holds a core)."""
+"""Batches at least this large run in threads on every core; smaller ones in one (a thread
+hand-off costs tens of microseconds, a point of these fields about a millisecond)."""
 
 
-gate_field = by_size(_gate_field, 0, PARALLEL_MIN)
-anchor_field = by_size(_anchor_field, 0, PARALLEL_MIN)
+def gate_field(px, *args):
+    """:func:`refine_gate` at many points (threads from ``PARALLEL_MIN``): (value, theta, psi)."""
+    out = (np.empty(px.shape[0]), np.empty(px.shape[0]), np.empty(px.shape[0]))
+    in_threads(_gate_field, px.shape[0], px, *args, *out, parallel_min=PARALLEL_MIN)
+    return out
+
+
+def anchor_field(px, *args):
+    """The anchor field at many points (threads from ``PARALLEL_MIN``; see
+    :func:`_anchor_field`): (f, anchor, best global anchor per circle)."""
+    n = px.shape[0]
+    out = (np.empty(n), np.empty(n, np.int64), np.full((n, 2), -1, np.int64))
+    in_threads(_anchor_field, n, px, *args, *out, parallel_min=PARALLEL_MIN)
+    return out

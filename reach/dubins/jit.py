@@ -18,7 +18,6 @@ from __future__ import annotations
 import hashlib
 import os
 import sys
-import types
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -95,50 +94,26 @@ vectorized = nb.njit(cache=True, nogil=True, error_model="numpy")
 """The decorator of a loop that LLVM should vectorize (numpy's error model: no raise)."""
 
 PARALLEL_MIN = 20000
-"""Rows from which a batch runs its parallel variant (a parallel launch costs milliseconds
-when the other core is busy)."""
+"""Rows from which :func:`in_threads` splits a batch (a hand-off to the threads costs tens
+of microseconds, and milliseconds when the other core is busy)."""
 
-_POOL: list[ThreadPoolExecutor] = []
+_POOLS: dict[int, ThreadPoolExecutor] = {}
+"""The threads, by process id: a forked child inherits the pool but not its threads."""
 
 
 def in_threads(kernel, n: int, *args, parallel_min: int = PARALLEL_MIN) -> None:
     """``kernel(*args, lo, hi)`` over rows 0 to ``n``, split between ``numba.get_num_threads()``
     threads from ``parallel_min`` rows. ``kernel`` releases the GIL (``nogil``), so one
-    compilation serves both (numba's ``parallel=True`` compiles a second, far slower to
-    compile, variant)."""
+    compilation serves one thread and many (numba's ``parallel=True`` would compile a second
+    variant of each kernel, slower to compile)."""
     k = nb.get_num_threads() if n >= parallel_min else 1
     if k == 1:
         kernel(*args, 0, n)
         return
-    if not _POOL:
-        _POOL.append(ThreadPoolExecutor(max_workers=os.cpu_count() or 1))
+    pool = _POOLS.get(os.getpid())
+    if pool is None:
+        pool = _POOLS[os.getpid()] = ThreadPoolExecutor(max_workers=os.cpu_count() or 1)
     edges = [n * j // k for j in range(k + 1)]
-    jobs = [_POOL[0].submit(kernel, *args, edges[j], edges[j + 1]) for j in range(k)]
+    jobs = [pool.submit(kernel, *args, edges[j], edges[j + 1]) for j in range(k)]
     for job in jobs:
         job.result()
-
-
-def variant(body, suffix: str):
-    """A copy of ``body`` under its own qualified name: numba's cache keys an entry by
-    qualified name, line and signature, not by compile flags, so a serial and a parallel
-    compilation of one function would otherwise share an entry."""
-    f = types.FunctionType(body.__code__, body.__globals__, body.__name__ + suffix,
-                           body.__defaults__, body.__closure__)
-    f.__qualname__ = body.__qualname__ + suffix
-    f.__doc__ = body.__doc__
-    return f
-
-
-def by_size(body, batch_arg: int = -1, parallel_min: int = PARALLEL_MIN):
-    """``body`` compiled serial and parallel; a call runs the parallel one when its argument
-    number ``batch_arg`` has at least ``parallel_min`` rows."""
-    serial = nb.njit(cache=True, nogil=True)(variant(body, "_serial"))
-    parallel = nb.njit(cache=True, nogil=True, parallel=True)(variant(body, "_parallel"))
-
-    def run(*args):
-        return (parallel if args[batch_arg].shape[0] >= parallel_min else serial)(*args)
-
-    run.__doc__ = body.__doc__
-    run.serial = serial
-    run.parallel = parallel
-    return run

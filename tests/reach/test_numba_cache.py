@@ -29,8 +29,7 @@ _CACHED = re.compile(r"^[^#]*\bcache=True", re.MULTILINE)
 
 
 def _cached_dispatchers():
-    """Every numba dispatcher with an on-disk cache in the modules of the packages (and the
-    serial / parallel variants behind ``jit.by_size``)."""
+    """Every numba dispatcher with an on-disk cache in the modules of the packages."""
     found = {}
     for package in ("reach", "experiments", "ocp", "paper_figures"):
         pkg = importlib.import_module(package)
@@ -38,9 +37,8 @@ def _cached_dispatchers():
                              if not m.name.endswith("__main__")]
         for name in names:
             for obj in vars(importlib.import_module(name)).values():
-                for d in (obj, getattr(obj, "serial", None), getattr(obj, "parallel", None)):
-                    if isinstance(d, CPUDispatcher) and d.stats.cache_path:
-                        found[id(d)] = d
+                if isinstance(obj, CPUDispatcher) and obj.stats.cache_path:
+                    found[id(obj)] = obj
     return list(found.values())
 
 
