@@ -191,32 +191,8 @@ def _gate_score(xA, yA, psiA, RA, nu, dfd, tc, c, theta, psi, phi):
     return min(a, b)
 
 
-@compiled
-def _score_poses_body(xA, yA, psiA, RA, nu, dfd, tc, phi, psi, out, lo, hi):
-    for i in range(lo, hi):
-        gx = tc[0] + tc[2] * math.cos(phi[i])
-        gy = tc[1] + tc[2] * math.sin(phi[i])
-        v, entered, _ = _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, psi[i])
-        out[i] = v if entered else -1e300
-
-
-@compiled
-def _score_points_body(xA, yA, psiA, RA, nu, dfd, tc, phi, out, lo, hi):
-    for i in range(lo, hi):
-        out[i] = _point_leg_score(xA, yA, psiA, 0.0, RA, nu, dfd, tc,
-                                  tc[0] + tc[2] * math.cos(phi[i]),
-                                  tc[1] + tc[2] * math.sin(phi[i]))
-
-
-@compiled
-def _score_gates_body(xA, yA, psiA, RA, nu, dfd, tc, circ, theta, psi, phi, out, lo, hi):
-    for i in range(lo, hi):
-        out[i] = _gate_score(xA, yA, psiA, RA, nu, dfd, tc, circ[i], theta[i], psi[i], phi[i])
-
-
-def _in_threads(body):
-    """``body`` over its last argument's rows, into a new array (threads from
-    ``jit.PARALLEL_MIN`` rows)."""
+def _into_new(body):
+    """``body`` over the rows of its last argument, into a new array (in threads)."""
     def run(*args):
         out = np.empty(args[-1].shape[0])
         in_threads(body, len(out), *args, out)
@@ -224,9 +200,30 @@ def _in_threads(body):
     return run
 
 
-_score_poses = _in_threads(_score_poses_body)
-_score_points = _in_threads(_score_points_body)
-_score_gates = _in_threads(_score_gates_body)
+@_into_new
+@compiled
+def _score_poses(xA, yA, psiA, RA, nu, dfd, tc, phi, psi, out, lo, hi):
+    for i in range(lo, hi):
+        gx = tc[0] + tc[2] * math.cos(phi[i])
+        gy = tc[1] + tc[2] * math.sin(phi[i])
+        v, entered, _ = _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, psi[i])
+        out[i] = v if entered else -1e300
+
+
+@_into_new
+@compiled
+def _score_points(xA, yA, psiA, RA, nu, dfd, tc, phi, out, lo, hi):
+    for i in range(lo, hi):
+        out[i] = _point_leg_score(xA, yA, psiA, 0.0, RA, nu, dfd, tc,
+                                  tc[0] + tc[2] * math.cos(phi[i]),
+                                  tc[1] + tc[2] * math.sin(phi[i]))
+
+
+@_into_new
+@compiled
+def _score_gates(xA, yA, psiA, RA, nu, dfd, tc, circ, theta, psi, phi, out, lo, hi):
+    for i in range(lo, hi):
+        out[i] = _gate_score(xA, yA, psiA, RA, nu, dfd, tc, circ[i], theta[i], psi[i], phi[i])
 
 
 # ----------------------------------------------------------------------- search
@@ -375,8 +372,6 @@ def breach_search(
                         target_radius=float(tc[2]), best=overall, by_family=by_family,
                         n_candidates=n_cand, n_positive=n_pos,
                         wall_time=time.perf_counter() - t0)
-
-
 
 
 def head_on_breach(params: GameParams, r: float, lattice: GuaranteedRegion | None = None,
