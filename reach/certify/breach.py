@@ -148,7 +148,7 @@ def _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, gpsi):
     """(margin up to the target entry or -inf if none, entered?, end state, time) of the
     shortest path to the pose (gx, gy, gpsi)."""
     lx, ly = K.to_local(xA, yA, psiA, gx, gy, RA)
-    L, w, t, p, q = K.pose_word(lx, ly, gpsi - psiA, True)
+    L, w, t, p, q = K.pose_word(lx, ly, gpsi - psiA)
     kk = KL.POSE_KINDS[w]
     l1, l2, l3 = t * RA, p * RA, q * RA
     s = _first_entry(xA, yA, psiA, RA, kk[0], l1, kk[1], l2, kk[2], l3, tc)

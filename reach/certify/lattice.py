@@ -375,7 +375,7 @@ def polish(xA, yA, psiA, RA, nu, dfd, ax, ay, apsi, at, am, n):
     segs = np.zeros((m, 3))
     for i in range(m):
         lx, ly = K.to_local(xA, yA, psiA, ax[i], ay[i], RA)
-        L, w, t, p, q = K.pose_word(lx, ly, apsi[i] - psiA, True)
+        L, w, t, p, q = K.pose_word(lx, ly, apsi[i] - psiA)
         T = L * RA / nu
         if not T < at[i]:
             continue
@@ -427,7 +427,7 @@ def gate_value(xA, yA, psiA, RA, nu, dfd, c, theta, psi, px, py, tdp, n_per_RD, 
     gx = cx + RD * (1.0 + GATE_OFFSET) * math.cos(theta)
     gy = cy + RD * (1.0 + GATE_OFFSET) * math.sin(theta)
     lx, ly = K.to_local(xA, yA, psiA, gx, gy, RA)
-    L, w, t, p, q = K.pose_word(lx, ly, psi - psiA, True)
+    L, w, t, p, q = K.pose_word(lx, ly, psi - psiA)
     T = L * RA / nu
     if tdp - (T + math.hypot(px - gx, py - gy) / nu) <= floor:
         return -1e300

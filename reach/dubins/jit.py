@@ -57,8 +57,9 @@ from numba.core import event  # noqa: E402
 if nb.config.CACHE_DIR != str(CACHE_DIR):  # numba was imported before this module
     nb.config.CACHE_DIR = str(CACHE_DIR)
 
-NOTICE = "dubins-defense: compiling kernels, once: about 10 s"
-"""The first-run line (the estimate: the kernels of one command on the 2-core machine)."""
+NOTICE = "dubins-defense: compiling kernels, once: 5 to 15 s"
+"""The first-run line (the estimate: the kernels of one command on the 2-core machine, 4 s
+for ``analyze``, 15 s for ``guaranteed``)."""
 QUIET_ENV = "DUBINS_DEFENSE_QUIET"
 """Environment variable that, when set to a non-empty value, silences :data:`NOTICE` (the
 command line sets it for ``--quiet``; worker processes inherit it)."""

@@ -66,13 +66,14 @@ def wrap_pi(a: float) -> float:
 
 @inlined
 def feasible(ok, path):
-    """``path`` (length, 3 numbers) where ``ok``, else ``NONE``."""
+    """``path`` (length, 3 numbers) where ``ok``, else ``NONE`` (a select, not a branch)."""
     return path if ok else NONE
 
 
 @inlined
 def shorter(best, path):
-    """The shorter of two (length, 3 numbers) paths; ``best`` on a tie (or a nan length)."""
+    """The shorter of two paths (tuples led by their length); ``best`` on a tie or where
+    ``path``'s length is nan."""
     return path if path[0] < best[0] else best
 
 
@@ -160,8 +161,8 @@ def lrl(x, y, sb, cb, b):
 
 @inlined
 def csc_word(x, y, sb, cb, b):
-    """The shortest CSC path: (length, word, t, p, q); on a tie, the first of LSL, RSR, LSR,
-    RSL (the word an index into ``POSE_WORDS``)."""
+    """The shortest CSC path: (length, t, p, q, word); on a tie, the first of LSL, RSR, LSR,
+    RSL (the word an index into ``POSE_WORDS``, as a float)."""
     best = lsl(x, y, sb, cb, b) + (0.0,)
     best = shorter(best, rsr(x, y, sb, cb, b) + (3.0,))
     best = shorter(best, lsr(x, y, sb, cb, b) + (1.0,))
@@ -170,7 +171,7 @@ def csc_word(x, y, sb, cb, b):
 
 @inlined
 def ccc_word(x, y, sb, cb, b):
-    """The shortest CCC path: (length, word, t, p, q); RLR on a tie."""
+    """The shortest CCC path: (length, t, p, q, word); RLR on a tie."""
     return shorter(rlr(x, y, sb, cb, b) + (4.0,), lrl(x, y, sb, cb, b) + (5.0,))
 
 
@@ -183,9 +184,9 @@ def pose_path(x, y, sb, cb, b):
 
 
 @compiled
-def pose_word(x: float, y: float, b: float, segments: bool = True):
+def pose_word(x: float, y: float, b: float):
     """Shortest path to the pose (x, y, b): (length, word, t, p, q); on a tie, the first
-    of LSL, RSR, LSR, RSL, RLR, LRL. ``segments`` is ignored (they are always computed)."""
+    of LSL, RSR, LSR, RSL, RLR, LRL."""
     sb, cb = sin_cos(b)
     L, t, p, q, w = pose_path(x, y, sb, cb, b)
     return L, int(w), t, p, q
