@@ -11,9 +11,9 @@ then does it with the C library's sine and cosine.
 Kept optimizations (``dubins-defense bench`` prints each gain, measured in the same run;
 figures of 2026-12-24 on the 2-core machine, near / far pairs):
 
-- the vectorized loop, against the same words one row at a time: 10.1x / 8.7x on poses,
-  8.7x / 7.8x on points (one thread; 19 against 192 ns per pose pair, near);
-- threads (:func:`reach.dubins.jit.in_threads`): 1.9-2.0x on 2 cores;
+- the vectorized loop, against the same words one row at a time: 9.6x / 8.5x on poses,
+  8.2x / 7.6x on points (one thread; 19.7 against 189 ns per pose pair, near);
+- threads (:func:`reach.dubins.jit.in_threads`): 2.0x on 2 cores;
 - the block copy into columns, against a copy of all the inputs into a (7, n) array first:
   20 -> 13 ns per pose pair through ``length_to_pose`` (2 threads); the loop over the rows
   themselves, (n, 3) with interleaved coordinates, does not vectorize (115 ns).

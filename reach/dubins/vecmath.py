@@ -12,10 +12,12 @@ within 5e-16 for :func:`atan2` and :func:`acos`, and for :func:`sincos` on
 :func:`sin_cos` falls back on the C library there, and a vectorized loop must send such
 rows elsewhere.
 
-Why hand-written (measured, one thread, ns per value): 3.5 (atan2), 4.6 (sincos), 2.4 (acos)
-in a vectorized loop, against 23, 26 and 18 for the C library; NumPy's ufuncs take 17-24 ns
-on this AVX2 machine, and Intel SVML is unusable with PyPI's llvmlite (numba reports
-"Using SVML Patched LLVM: False").
+Why hand-written (ns per value in a loop over 10^6, one thread, 2026-12-24, an AMD EPYC with
+AVX-512; ``dubins-defense bench`` shows what they buy in the batches): atan2 0.85, acos 0.68,
+sincos 0.77, against the C library's 18.3, 13.0 and 18.9 (sin and cos) called from numba.
+NumPy's own SIMD ufuncs reach 1.27 (arctan2) and 0.70 (arccos) but cannot be called from
+a numba loop, and its sin and cos took 29.5; Intel SVML is unusable with PyPI's llvmlite
+(numba reports "Using SVML Patched LLVM: False").
 """
 
 from __future__ import annotations
