@@ -586,8 +586,8 @@ def gate_field(px, *args):
 
 
 def anchor_field(px, *args):
-    """The anchor field at many points (threads from ``PARALLEL_MIN``; see
-    :func:`_anchor_field`): (f, anchor, best global anchor per circle)."""
+    """The anchor field f at many points (threads from ``PARALLEL_MIN``): (f, which anchor,
+    the best global anchor per circle), as the kernel ``_anchor_field`` describes."""
     n = px.shape[0]
     out = (np.empty(n), np.empty(n, np.int64), np.full((n, 2), -1, np.int64))
     in_threads(_anchor_field, n, px, *args, *out, parallel_min=PARALLEL_MIN)
