@@ -39,7 +39,7 @@ import math
 import numpy as np
 
 from reach.dubins.jit import compiled, inlined
-from reach.dubins.vecmath import acos, atan2, sin_cos, sincos
+from reach.dubins.vecmath import acos, atan2, reduced, sin_cos, sincos
 
 TWO_PI = 2.0 * math.pi
 HALF_PI = 0.5 * math.pi
@@ -187,6 +187,7 @@ def pose_path(x, y, sb, cb, b):
 def pose_word(x: float, y: float, b: float):
     """Shortest path to the pose (x, y, b): (length, word, t, p, q); on a tie, the first
     of LSL, RSR, LSR, RSL, RLR, LRL."""
+    b = reduced(b)
     sb, cb = sin_cos(b)
     L, t, p, q, w = pose_path(x, y, sb, cb, b)
     return L, int(w), t, p, q
@@ -304,7 +305,7 @@ def to_local(x0, y0, psi0, x1, y1, radius):
 def pose_solve(x0, y0, psi0, radius, x, y, psi):
     """Shortest path to a pose, global frame: (length, word, t, p, q) in length units."""
     lx, ly = to_local(x0, y0, psi0, x, y, radius)
-    L, w, t, p, q = pose_word(lx, ly, psi - psi0)
+    L, w, t, p, q = pose_word(lx, ly, reduced(psi) - reduced(psi0))  # each exact
     return L * radius, w, t * radius, p * radius, q * radius
 
 
@@ -313,7 +314,7 @@ def point_solve(x0, y0, psi0, radius, x, y):
     """Shortest path to a point, global frame: (length, word, t, u, arrival heading)."""
     lx, ly = to_local(x0, y0, psi0, x, y, radius)
     L, w, t, u, h = point_word(lx, ly)
-    return L * radius, w, t * radius, u * radius, wrap_pi(h + psi0)
+    return L * radius, w, t * radius, u * radius, wrap_pi(h + reduced(psi0))
 
 
 @compiled

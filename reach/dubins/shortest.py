@@ -31,6 +31,7 @@ from numpy.typing import ArrayLike, NDArray
 from reach.dubins import batches as B
 from reach.dubins import kernels as K
 from reach.dubins.kernels import ANGLE_SNAP, CLIP_TOL, POINT_WORDS, POSE_WORDS
+from reach.dubins.vecmath import reduced
 from reach.params import check_positive_finite
 
 __all__ = [
@@ -303,10 +304,10 @@ class DubinsPath:
     @cached_property
     def end(self) -> tuple[float, float, float]:
         """End configuration (heading wrapped to [-pi, pi)), by exact segment integration."""
-        x, y, psi = self.start
+        x, y, psi = self._start
         for kind, seg in zip(self.word, self.segments, strict=True):
             x, y, psi = K.advance(x, y, psi, _KIND[kind], seg, self.radius)
-        return (x, y, float(K.wrap_pi(psi)))
+        return (x, y, float(K.wrap_pi(reduced(psi))))
 
     def at(self, s: ArrayLike) -> NDArray[np.float64]:
         """Configurations at arc lengths ``s`` (clipped to [0, length]); shape s.shape + (3,).
@@ -317,8 +318,14 @@ class DubinsPath:
         s = np.asarray(s, dtype=float)
         flat = np.ascontiguousarray(s.reshape(-1))
         out = np.empty((flat.size, 3))
-        K.sample_path(*self.start, self.radius, self._kinds, self._segs, flat, out)
+        K.sample_path(*self._start, self.radius, self._kinds, self._segs, flat, out)
         return out.reshape(s.shape + (3,))
+
+    @cached_property
+    def _start(self) -> tuple[float, float, float]:
+        """``start`` with its heading reduced where it is beyond ``vecmath.SINCOS_MAX`` (the
+        arcs added to a heading of 1e15 rad would be lost to rounding)."""
+        return self.start[0], self.start[1], float(reduced(self.start[2]))
 
     @cached_property
     def _kinds(self) -> NDArray[np.int64]:

@@ -120,3 +120,11 @@ def sin_cos(x):
     if abs(x) <= SINCOS_MAX:
         return sincos(x)
     return math.sin(x), math.cos(x)
+
+
+@inlined
+def reduced(a):
+    """``a``, or where |a| > ``SINCOS_MAX`` the same angle in [-pi, pi] (from the C library's
+    sine and cosine, which reduce exactly): ``a - 2 pi floor(a / 2 pi)`` is garbage from
+    |a| ~ 1e16 on, and gave negative lengths."""
+    return a if abs(a) <= SINCOS_MAX else atan2(math.sin(a), math.cos(a))

@@ -17,7 +17,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from reach.dubins import length_to_point, length_to_pose, vecmath
+from reach.dubins import length_to_point, length_to_pose, path_to_point, path_to_pose, vecmath
 
 ULP_PI = 4.5e-16  # two units in the last place of numbers near pi: the absolute bound used
 
@@ -122,3 +122,26 @@ def test_headings_beyond_the_vectorized_range_give_the_same_lengths():
     L0, h0 = length_to_point(start, goal[:, :2], 1.0)
     assert np.allclose(L, L0, atol=tol)
     assert np.allclose(np.angle(np.exp(1j * (h - h0))), 0.0, atol=tol)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.floats(1e6, 1e300), st.floats(-np.pi, np.pi), st.floats(-8, 8), st.floats(-8, 8),
+       st.sampled_from([1.0, -1.0]))
+def test_paths_from_headings_near_the_float_limit_reach_their_goal(h0, b, gx, gy, sign):
+    """A start heading of up to 1e300 rad (an angle only to its ulp, but a valid input):
+    the path ends at the goal, its length is the batched one and at least the distance, the
+    headings are in [-pi, pi). ``a - 2 pi floor(a / 2 pi)`` fails from |a| ~ 1e16 on, which
+    gave negative lengths and paths that missed the goal before the reduction."""
+    start, goal = (0.0, 0.0, sign * h0), (gx, gy, b)
+    path = path_to_pose(start, goal, 1.0)
+    assert np.allclose(path.end[:2], goal[:2], atol=1e-9)
+    assert abs(math.remainder(path.end[2] - b, 2 * math.pi)) <= 1e-9
+    L = float(length_to_pose(start, goal, 1.0))
+    assert math.isclose(path.length, L, rel_tol=1e-12, abs_tol=1e-12)
+    assert L >= math.hypot(gx, gy) - 1e-12
+    to_point = path_to_point(start, goal[:2], 1.0)
+    assert np.allclose(to_point.end[:2], goal[:2], atol=1e-9)
+    length, heading = length_to_point(start, goal[:2], 1.0)
+    assert math.isclose(to_point.length, float(length), rel_tol=1e-12, abs_tol=1e-12)
+    assert -math.pi <= float(heading) < math.pi and -math.pi <= to_point.end[2] <= math.pi
+    assert abs(math.remainder(to_point.end[2] - float(heading), 2 * math.pi)) <= 1e-9
