@@ -50,7 +50,6 @@ from reach.dubins.angles import wrap_angles
 from reach.dubins.jit import compiled
 from reach.dubins.shortest import solve_to_point
 from reach.dubins.time_field import DubinsTimeField
-from reach.dubins.vecmath import reduced
 from reach.params import GameParams, check_nonnegative_finite, check_positive_finite
 
 __all__ = ["DiskSolution", "DiskTimeField", "arrival_states", "defender_field", "disk_length",
@@ -87,10 +86,10 @@ def disk_length(x0: float, y0: float, psi0: float, radius: float, eps: float, px
     lx, ly = K.to_local(x0, y0, psi0, px, py, radius)
     e = eps / radius
     if lx * lx + ly * ly <= e * e:
-        return 0.0, K.wrap_pi(reduced(psi0))
+        return 0.0, K.wrap_pi(K.reduced(psi0))
     L0, _, _, _, h0 = K.point_word(lx, ly)
     if min(lx * lx + (ly - 1.0) ** 2, lx * lx + (ly + 1.0) ** 2) > (1.0 + e) ** 2:
-        return (L0 - e) * radius, K.wrap_pi(h0 + reduced(psi0))
+        return (L0 - e) * radius, K.wrap_pi(h0 + K.reduced(psi0))
     best, bh = math.inf, 0.0
     for sg in (1.0, -1.0):  # the left circle, and the right one by the mirror y -> -y
         y = sg * ly
@@ -137,7 +136,7 @@ def disk_length(x0: float, y0: float, psi0: float, radius: float, eps: float, px
             best, ib, tb = fd, i, d
     if ib >= 0:  # a sampled point won: its heading
         bh = K.point_word(lx + e * math.cos(tb), ly + e * math.sin(tb))[4]
-    return best * radius, K.wrap_pi(bh + reduced(psi0))
+    return best * radius, K.wrap_pi(bh + K.reduced(psi0))
 
 
 @dataclass(frozen=True)
