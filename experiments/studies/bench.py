@@ -18,9 +18,10 @@ What is measured (times per pair / point / call, in ns unless stated):
   loop, which is the only way OMPL's Python binding can be called. Also ours on the near
   pairs with each goal heading set to its start's (structured inputs, b = 0).
 - **Free heading** (:func:`reach.dubins.length_to_point`): random points, near and far.
-- **Kept optimizations**: each optimization of :mod:`reach.dubins.kernels` (its docstring
-  lists them) measured against the plain kernel on the same flat arrays (kernel calls, no
-  input checks), interleaved: the gain is plain time / optimized time.
+- **Kept optimizations**: each optimization of :mod:`reach.dubins.batches` (its docstring
+  lists them) measured against the plain kernel on the same arrays (kernel calls, no input
+  checks), interleaved: the gain is plain time / optimized time. Also, per value, the
+  functions of :mod:`reach.dubins.vecmath` against the C library's in the same numba loop.
 - **Reachable-set boundary** (``reach.sets.reachable.reachable_boundary``), if that module and
   function exist with the expected signature; otherwise reported as not available.
 
@@ -49,7 +50,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from reach.dubins import batches as B
-from reach.dubins import length_to_point, length_to_pose
+from reach.dubins import length_to_point, length_to_pose, vecmath
 from reach.dubins.jit import in_threads, sources_digest
 
 __all__ = [
@@ -345,6 +346,58 @@ def _boundary_timing(n_vertices: int, repeats: int) -> tuple[Timing | None, str]
 # ------------------------------------------------------------------------------ run
 
 
+@numba.njit(nogil=True)
+def _atan2_c(y, x, out):
+    for i in range(y.shape[0]):
+        out[i] = math.atan2(y[i], x[i])
+
+
+@numba.njit(nogil=True)
+def _atan2_ours(y, x, out):
+    for i in range(np.uint64(y.shape[0])):
+        out[i] = vecmath.atan2(y[i], x[i])
+
+
+@numba.njit(nogil=True)
+def _acos_c(x, out):
+    for i in range(x.shape[0]):
+        out[i] = math.acos(x[i])
+
+
+@numba.njit(nogil=True)
+def _acos_ours(x, out):
+    for i in range(np.uint64(x.shape[0])):
+        out[i] = vecmath.acos(x[i])
+
+
+@numba.njit(nogil=True)
+def _sincos_c(x, out):
+    for i in range(x.shape[0]):
+        out[0, i], out[1, i] = math.sin(x[i]), math.cos(x[i])
+
+
+@numba.njit(nogil=True)
+def _sincos_ours(x, out):
+    for i in range(np.uint64(x.shape[0])):
+        out[0, i], out[1, i] = vecmath.sincos(x[i])
+
+
+def _function_jobs(poses):
+    """(plain, optimized) per value for :mod:`reach.dubins.vecmath`'s functions, each in a
+    numba loop over the near pairs' offsets and headings: the C library's, and ours."""
+    s, g = poses["near"]
+    y, x, h = g[:, 1] - s[:, 1], g[:, 0] - s[:, 0], np.ascontiguousarray(s[:, 2])
+    c, n, out = np.cos(h), len(h), np.empty((2, len(h)))
+    return {
+        ("function atan2", False): (lambda: _atan2_c(y, x, out[0]), n),
+        ("function atan2", True): (lambda: _atan2_ours(y, x, out[0]), n),
+        ("function acos", False): (lambda: _acos_c(c, out[0]), n),
+        ("function acos", True): (lambda: _acos_ours(c, out[0]), n),
+        ("function sincos", False): (lambda: _sincos_c(h, out), n),
+        ("function sincos", True): (lambda: _sincos_ours(h, out), n),
+    }
+
+
 def _optimization_jobs(poses, points, radius: float):
     """(plain, optimized) kernel calls per kept optimization, kind and case, with the
     outputs of ``length_to_pose`` (length) and ``length_to_point`` (length, heading):
@@ -443,8 +496,8 @@ def run_benchmarks(
     ours.update(_time_interleaved(
         {f"point_{c}_{threads}": (lambda c=c: length_to_point(*points[c], radius), n_point)
          for c in CASES}, repeats))
-    jobs = _optimization_jobs(poses, points, radius)
-    one_thread = {k: v for k, v in jobs.items() if k[0].startswith("vectorized loop")}
+    jobs = {**_optimization_jobs(poses, points, radius), **_function_jobs(poses)}
+    one_thread = {k: v for k, v in jobs.items() if not k[0].startswith("threads")}
     timed = _time_interleaved({k: v for k, v in jobs.items() if k not in one_thread}, repeats)
     try:
         numba.set_num_threads(1)
@@ -538,7 +591,8 @@ def format_bench(report: BenchReport) -> str:
         lines.append(f"  {case:28}  {_ns(r.ours[f'point_{case}_{n}'])}  "
                      f"{_ns(r.ours[f'point_{case}_1'])}")
     lines += ["", "kept optimizations (kernel calls; vectorized loop: 1 thread; threads: 1 "
-              f"against {n}): plain, optimized, gain"]
+              f"against {n}; function: the C library's against reach.dubins.vecmath's, per "
+              "value, 1 thread): plain, optimized, gain"]
     for key in r.optimizations:
         plain, optimized = r.optimizations[key]
         lines.append(f"  {key:28}  {_ns(plain)}  {_ns(optimized)}  {_x(r.gain(key))}")
