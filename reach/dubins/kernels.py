@@ -48,7 +48,7 @@ CLIP_TOL = 1e-10
 CC_MARGIN = (1.0 + 1e-6) ** 2
 POSE_WORDS = ("LSL", "LSR", "RSL", "RSR", "RLR", "LRL")
 POINT_WORDS = ("LS", "RS", "LR", "RL")
-NONE = (math.inf, 0.0, 0.0, 0.0)  # (length, segments): an infeasible or skipped word
+NONE = (math.inf, 0.0, 0.0, 0.0)  # (length, segments): an infeasible word
 
 
 @inlined

@@ -307,7 +307,7 @@ class DubinsPath:
         x, y, psi = self._start
         for kind, seg in zip(self.word, self.segments, strict=True):
             x, y, psi = K.advance(x, y, psi, _KIND[kind], seg, self.radius)
-        return (x, y, float(K.wrap_pi(reduced(psi))))
+        return (x, y, float(K.wrap_pi(psi)))  # psi starts reduced (_start)
 
     def at(self, s: ArrayLike) -> NDArray[np.float64]:
         """Configurations at arc lengths ``s`` (clipped to [0, length]); shape s.shape + (3,).
