@@ -86,12 +86,16 @@ def test_interrupted_sweep_resumes_to_the_same_table(local_run, tmp_path):
     """)
     proc = subprocess.Popen([sys.executable, "-c", script], start_new_session=True)
     pts = out / "points"
+
+    def finished():  # not atomic_write's temporary ".<key>.XXXX.json", which * also matches
+        return [p for p in pts.glob("*.json") if not p.name.startswith(".")] if pts.exists() else []
+
     deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and not (pts.exists() and any(pts.glob("*.json"))):
+    while time.monotonic() < deadline and not finished():
         time.sleep(0.05)
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
-    done = list(pts.glob("*.json"))
+    done = finished()
     assert 1 <= len(done) < 4, "the kill should land mid-sweep"
     for f in done:  # every finished point is complete JSON (atomic writes)
         json.loads(f.read_text())
