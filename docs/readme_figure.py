@@ -6,7 +6,7 @@ Run from the repository root (about a minute: the guaranteed reading runs lattic
 
 It writes ``docs/images/dominance_paper_engagement.png``. Computed with the public API
 (:func:`reach.analyze` under all three readings, :func:`reach.head_on`,
-:func:`reach.certify.head_on_breach`), drawn with :mod:`paper_figures`. Head-on local frame:
+:func:`reach.game.head_on_breach`), drawn with :mod:`paper_figures`. Head-on local frame:
 the target disk at the origin, the defender at (r, 0) heading +x, the intruder at
 (r + rho_A, 0) heading -x, with r the head-on reading's r_D* (8.333, the radius implied by
 the paper's printed t_A* = 23.33). The dashed circles are the three readings' r_D*.
@@ -23,7 +23,7 @@ import reach
 from paper_figures import style as S
 from paper_figures.canvas import new_figure
 from paper_figures.plots import draw_agent, draw_arena, draw_path, draw_region
-from reach.certify import head_on_breach
+from reach.game import head_on_breach
 
 OUT = Path(__file__).resolve().parent / "images" / "dominance_paper_engagement.png"
 RADIUS_STYLE = {"pointwise": ("0.25", (0, (5, 2))), "head-on": (S.DEFENDER, (0, (2, 1.5))),
@@ -37,7 +37,7 @@ def main() -> Path:
     r = analysis["head-on"].r_D
     engagement = reach.head_on(params, r)
     C = engagement.region("local").boundary()
-    breach = head_on_breach(params, r).best
+    breach = head_on_breach(engagement).best
 
     fig = new_figure(figsize=(S.DOUBLE, 0.5 * S.DOUBLE))
     full, zoom = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1.0, 1.45]})

@@ -1,7 +1,7 @@
 """On demand, off the interaction path: the best breach path and the guaranteed region G.
 
 The breach search (:func:`explorer.scene.breach`, about a second once compiled) runs on the
-session's worker thread. G (:func:`reach.certify.head_on_guaranteed`, tens of seconds) runs
+session's worker thread. G (:func:`reach.game.head_on_guaranteed`, tens of seconds) runs
 in a child process started fresh ("spawn"), so that it can be cancelled (the process is
 terminated) and the page stays responsive; a progress indicator shows the elapsed time. A
 parameter change cancels a running G and clears both, which belong to the old parameters.

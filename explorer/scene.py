@@ -1,6 +1,6 @@
 """What the explorer shows, computed with the toolkit's API (never reimplemented here).
 
-Frame: the head-on local frame of :mod:`reach.sets.head_on_configuration` (target at the
+Frame: the head-on local frame of :mod:`reach.game.setting` (target at the
 origin, the intruder arriving along +x) for the engagement; global for the game. Lengths in
 the paper's units, times with the defender's speed 1, angles in radians.
 
@@ -25,15 +25,22 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from reach.certify import BreachSearch, head_on_breach, head_on_guaranteed
-from reach.dubins import DubinsPath, DubinsTimeField, path_to_point
+from reach.certify import BreachSearch
+from reach.dubins import DubinsPath, path_to_point
 from reach.dubins import kernels as dubins_kernels
-from reach.game import analyze_reading, base_boundary, engagement_radius
+from reach.game import (
+    HeadOnEngagement,
+    analyze_reading,
+    base_boundary,
+    engagement_radius,
+    head_on,
+    head_on_breach,
+    head_on_guaranteed,
+)
 from reach.game.engagement import EngagementRadius
 from reach.game.reading_result import ReadingResult
 from reach.game.readings import PAPER_READINGS, POINTWISE
 from reach.params import GameParams
-from reach.sets import head_on
 from reach.sets.contour import Loop
 from reach.sets.dominance import DominanceBoundary
 
@@ -82,6 +89,8 @@ class QuickScene:
     ----------
     params : GameParams
         The parameters shown.
+    engagement : HeadOnEngagement
+        The head-on engagement at r = 0 (both time fields, built once per scene).
     base : DominanceBoundary
         C of the head-on engagement at r = 0, local frame (C at radius r is it moved by
         (r, 0)).
@@ -90,6 +99,7 @@ class QuickScene:
     """
 
     params: GameParams
+    engagement: HeadOnEngagement
     base: DominanceBoundary
     radii: dict[str, EngagementRadius]
 
@@ -112,12 +122,13 @@ def quick_scene(params: GameParams) -> QuickScene:
     reach.sets.ResolutionError
         When the grid method cannot resolve C at these parameters.
     """
-    base = base_boundary(params)
+    engagement = head_on(params, 0.0)
+    base = base_boundary(engagement)
     radii = {}
     for name in PAPER_READINGS:
         kw = {"boundary": base} if name == POINTWISE else {}
-        radii[name] = engagement_radius(params, name, **kw)
-    return QuickScene(params, base, radii)
+        radii[name] = engagement_radius(engagement, name, **kw)
+    return QuickScene(params, engagement, base, radii)
 
 
 def reading_details(scene: QuickScene, reading: str) -> ReadingResult:
@@ -135,7 +146,7 @@ def reading_details(scene: QuickScene, reading: str) -> ReadingResult:
     ReadingResult
         As :func:`reach.game.analyze_reading` (head-on local frame at the engagement).
     """
-    return analyze_reading(scene.params, reading, scene.base)
+    return analyze_reading(scene.engagement, reading, scene.base)
 
 
 def engagement_r(scene: QuickScene, reading: str) -> float:
@@ -155,10 +166,7 @@ def engagement_r(scene: QuickScene, reading: str) -> float:
         rho_A (the intruder's first sensing).
     """
     r = scene.radii[reading].r_D
-    if r is not None:
-        return float(r)
-    p = scene.params
-    return p.r_T + p.rho_T - p.rho_A
+    return float(r) if r is not None else scene.params.r_max
 
 
 def c_polygons(loops: Sequence[Loop], shift: float = 0.0) -> list[list[NDArray]]:
@@ -211,7 +219,8 @@ def time_field_grid(params: GameParams, r: float, agent: str, extent: float,
         The engagement radius (length): the defender at (r, 0, 0), the intruder at
         (r + rho_A, 0, pi).
     agent : {"defender", "intruder", "margin"}
-        Whose time (time units); ``margin`` is t_D - t_A (>= 0 exactly on C).
+        Whose time (time units; the defender's to capture, within its capture radius);
+        ``margin`` is t_D - t_A (>= 0 exactly on C).
     extent : float
         The grid covers [-extent, extent]^2 (length).
     n : int
@@ -226,9 +235,9 @@ def time_field_grid(params: GameParams, r: float, agent: str, extent: float,
     g = np.linspace(-extent, extent, n)
     pts = np.stack(np.meshgrid(g, g), axis=-1)
     if agent == "defender":
-        return DubinsTimeField(1.0, params.omega_D)(e.xi_D_local, pts)[0]
+        return e.field_D(e.xi_D_local, pts)[0]
     if agent == "intruder":
-        return DubinsTimeField(params.nu, params.omega_A)(e.xi_A_local, pts)[0]
+        return e.field_A(e.xi_A_local, pts)[0]
     if agent == "margin":
         return e.region("local").margin(pts)
     raise ValueError(f"agent must be defender, intruder or margin, got {agent!r}")
@@ -337,13 +346,13 @@ def breach(params: GameParams, r: float) -> BreachSearch:
     Returns
     -------
     BreachSearch
-        As :func:`reach.certify.head_on_breach` (local frame; about a second once compiled).
+        As :func:`reach.game.head_on_breach` (local frame; about a second once compiled).
     """
-    return head_on_breach(params, r)
+    return head_on_breach(head_on(params, r))
 
 
 def guaranteed_job(values: dict[str, float], r: float, conn) -> None:
-    """Child-process entry: G at radius ``r`` (:func:`reach.certify.head_on_guaranteed`,
+    """Child-process entry: G at radius ``r`` (:func:`reach.game.head_on_guaranteed`,
     tens of seconds). A process so that the page can cancel it (terminate) and the session
     stays responsive.
 
@@ -358,7 +367,7 @@ def guaranteed_job(values: dict[str, float], r: float, conn) -> None:
         ``("error", line)``; closed afterwards.
     """
     try:
-        g = head_on_guaranteed(GameParams(**values), r)
+        g = head_on_guaranteed(head_on(GameParams(**values), r))
         conn.send(("ok", list(g.loops), float(g.area),
                    float(g.timings.total)))
     except Exception as exc:  # the page shows one line; the child's traceback stays here

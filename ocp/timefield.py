@@ -17,6 +17,8 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from reach.dubins import point_arrival_states
+
 from .mesh import Mesh
 from .result import OCPResult
 from .solve import DEFAULT_MESH, solve_to_point, solve_to_pose
@@ -91,6 +93,17 @@ class OCPTimeField:
     def radius(self) -> float:
         """Turning radius speed / turn_rate (length)."""
         return self.speed / self.turn_rate
+
+    @property
+    def capture_radius(self) -> float:
+        """0: point capture (the times are to the points themselves)."""
+        return 0.0
+
+    def arrival_states(self, start: ArrayLike, points: ArrayLike) -> NDArray[np.float64]:
+        """(x, y, heading) on arrival at ``points`` (..., 2): each point and the solved
+        arrival heading, (..., 3) (:func:`reach.dubins.point_arrival_states`); NaN headings
+        where a solve failed."""
+        return point_arrival_states(self, start, points)
 
     def _solve_all(self, start, targets, width, solve):
         s = np.asarray(start, float)

@@ -6,7 +6,8 @@ The mathematics of the toolkit, in layers that import downward only::
       -> reach.dubins   closed-form Dubins times and paths; the TimeField contract
       -> reach.sets     reachable sets, holonomic baselines, dominance regions C
       -> reach.certify  path certificates, the guaranteed region G, breach search
-      -> reach.game     r_D* under each reading, capture point, guarding arcs, the chain,
+      -> reach.game     the game's setting (both time fields, the head-on engagement),
+                        r_D* under each reading, capture point, guarding arcs, the chain,
                         analyze, the paper's assumptions
 
 ``ocp`` (CasADi minimum-time problems) plugs in wherever a :class:`TimeField` is expected;
@@ -32,9 +33,10 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
         "path_of_length", "path_to_point", "path_to_pose", "time_to_point", "time_to_pose",
     ),
     "reach.game": (
-        "Analysis", "AssumptionReport", "EngagementRadius", "PAPER_READINGS", "READINGS",
-        "ReadingResult", "TwoStateChain", "analyze", "check_assumptions", "engagement_radius",
+        "Analysis", "AssumptionReport", "EngagementRadius", "HeadOnEngagement", "PAPER_READINGS",
+        "READINGS", "ReadingResult", "TwoStateChain", "analyze", "check_assumptions",
+        "engagement_radius", "head_on",
     ),
     "reach.params": ("GameParams",),
-    "reach.sets": ("DominanceRegion", "dominance_region", "head_on", "reachable_boundary",),
+    "reach.sets": ("DominanceRegion", "dominance_region", "reachable_boundary",),
 })

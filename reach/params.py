@@ -220,3 +220,14 @@ class GameParams:
     def r_spawn(self) -> float:
         """Radius r_T + rho_T of the TSR boundary circle where intruders appear (length)."""
         return self.r_T + self.rho_T
+
+    @property
+    def r_max(self) -> float:
+        """Largest engagement radius r_T + rho_T - rho_A (length), the paper's rho_hat_T: the
+        intruder senses a defender there as soon as it appears on the TSR boundary circle."""
+        return self.r_T + self.rho_T - self.rho_A
+
+    def time_to_engagement(self, r: float) -> float:
+        """The intruder's time from its appearance to the head-on engagement at radius ``r``,
+        (r_max - r) / nu (time; ``r`` the defender's distance from the target centre, length)."""
+        return (self.r_max - r) / self.nu

@@ -239,7 +239,7 @@ def run_guaranteed(args) -> int:
     """
     params = params_from_args(args)
     if args.r is not None:
-        lo, hi = max(params.r_T - params.rho_A, 0.0), params.r_T + params.rho_T - params.rho_A
+        lo, hi = max(params.r_T - params.rho_A, 0.0), params.r_max
         if not lo < args.r <= hi:
             raise UsageError(
                 f"--r must be in (r_T - rho_A, r_T + rho_T - rho_A] = ({lo:g}, {hi:g}] (the "

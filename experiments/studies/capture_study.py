@@ -19,8 +19,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from reach.certify.breach import head_on_breach
-from reach.game.analysis import analyze
+from reach.game import HEAD_ON, analyze, engagement_radius, head_on, head_on_breach
 from reach.game.readings import PAPER_READINGS
 from reach.params import GameParams
 
@@ -61,7 +60,7 @@ class CaptureStudy:
 
 
 def _margin(params: GameParams, eps: float, r: float) -> tuple[float, str]:
-    s = head_on_breach(params.replace(capture_radius=eps), r)
+    s = head_on_breach(head_on(params.replace(capture_radius=eps), r))
     return (s.margin, s.best.family) if s.best is not None else (-math.inf, "")
 
 
@@ -82,7 +81,8 @@ def run_capture_study(
     params : GameParams, optional
         Default: the paper's.
     r_engage : float, optional
-        Radius of the breach margins (length); default r_T - rho_A / (1 + nu).
+        Radius of the breach margins (length); default the head-on r_D* of point capture,
+        r_T - rho_A / (1 + nu).
     r_other : float, optional
         A second radius of breach margins (length), e.g. the guaranteed r_D*.
     threshold_tol : float
@@ -96,7 +96,11 @@ def run_capture_study(
         The curves and the threshold.
     """
     params = GameParams.paper() if params is None else params
-    r_engage = params.r_T - params.rho_A / (1 + params.nu) if r_engage is None else r_engage
+    if r_engage is None:
+        r_engage = engagement_radius(params.replace(capture_radius=0.0), HEAD_ON).r_D
+        if r_engage is None:
+            raise ValueError("r_engage: the head-on r_D* of point capture is undefined for "
+                             "these parameters; give the radius")
     say = progress or (lambda msg: None)
     rows = []
     for e in eps:

@@ -47,9 +47,9 @@ from paper_figures.fig03_reachable_sets import OCPFrontCheck
 from paper_figures.fig05_critical import CriticalConfiguration
 from paper_figures.fig06_capture_and_arc import CapturePaths
 from reach.dubins import path_to_point, path_to_pose
-from reach.game import Analysis, OutcomeExamples, analyze, outcome_examples
+from reach.game import Analysis, OutcomeExamples, analyze, head_on, outcome_examples
 from reach.params import GameParams
-from reach.sets import DominanceBoundary, ReachableBoundary, head_on, reachable_boundary
+from reach.sets import DominanceBoundary, ReachableBoundary, reachable_boundary
 
 __all__ = [
     "DEFAULT_OUT",

@@ -15,18 +15,12 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from reach.certify.breach import BreachSearch, head_on_breach
-from reach.certify.guaranteed import (
-    DEFAULT_RESOLUTION,
-    GuaranteedRegion,
-    LatticeResolution,
-    head_on_guaranteed,
-)
-from reach.game import guaranteed_engagement_radius
+from reach.certify.breach import BreachSearch
+from reach.certify.guaranteed import DEFAULT_RESOLUTION, GuaranteedRegion, LatticeResolution
+from reach.game import guaranteed_engagement_radius, head_on, head_on_breach, head_on_guaranteed
 from reach.game.engagement import EngagementRadius, engagement_radius
 from reach.game.readings import HEAD_ON
 from reach.params import GameParams
-from reach.sets import head_on
 from reach.sets.dominance import DominanceBoundary
 
 __all__ = ["STAGES", "GuaranteedReport", "run_guaranteed"]
@@ -123,8 +117,9 @@ def run_guaranteed(
     """
     t0 = time.perf_counter()
     params = GameParams.paper() if params is None else params
+    base = head_on(params, 0.0)  # both time fields, once
     if r is None:
-        rad = engagement_radius(params, HEAD_ON)
+        rad = engagement_radius(base, HEAD_ON)
         if rad.r_D is None:
             raise ValueError(f"no head-on r_D* for these parameters ({rad.note}); pass r")
         r, source = float(rad.r_D), "head-on r_D*"
@@ -137,16 +132,17 @@ def run_guaranteed(
         if on_stage is not None:
             on_stage(name)
 
+    at_r = base.at(r)
     stage(STAGES[0])
-    region = head_on_guaranteed(params, r, resolution)
+    region = head_on_guaranteed(at_r, resolution)
     stage(STAGES[1])
-    dominance = head_on(params, r).region("local").boundary()
+    dominance = at_r.region("local").boundary()
     point, dist = region.closest_to((0.0, 0.0))
     stage(STAGES[2])
-    breach = head_on_breach(params, r, lattice=region)
+    breach = head_on_breach(at_r, lattice=region)
     if with_radius:
         stage(STAGES[3])
-    radius = guaranteed_engagement_radius(params, resolution) if with_radius else None
+    radius = guaranteed_engagement_radius(base, resolution) if with_radius else None
     return GuaranteedReport(params=params, r=r, r_source=source, region=region,
                             dominance=dominance, closest_point=point, closest_distance=dist,
                             meets_target=bool(dist < params.r_T), breach=breach, radius=radius,

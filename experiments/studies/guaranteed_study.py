@@ -40,11 +40,10 @@ from scipy.spatial import cKDTree
 
 from experiments.present import json_number
 from reach.certify.certificate import CurvaturePath, path_margin
-from reach.certify.guaranteed import GuaranteedRegion, LatticeResolution, head_on_guaranteed
+from reach.certify.guaranteed import GuaranteedRegion, LatticeResolution
 from reach.dubins import DubinsTimeField
-from reach.game.engagement import engagement_radius
+from reach.game import HEAD_ON, engagement_radius, head_on, head_on_guaranteed
 from reach.params import GameParams
-from reach.sets import head_on
 
 __all__ = [
     "DEFAULT_RESOLUTIONS",
@@ -264,21 +263,22 @@ def run_study(
     if n_boundary is None:
         n_boundary = QUICK_BOUNDARY if quick else 16
     params = GameParams.paper() if params is None else params
+    base = head_on(params, 0.0)  # both time fields, once
     if r is None:
-        r = float(engagement_radius(params, "head-on").r_D)
+        r = float(engagement_radius(base, HEAD_ON).r_D)
+    e = base.at(r)
     regions = []
     for res in resolutions:
-        regions.append(head_on_guaranteed(params, r, res))
+        regions.append(head_on_guaranteed(e, res))
         if progress:
             print(f"lattice {res.label()}: {regions[-1].timings.total:.1f} s", flush=True,
                   file=sys.stderr)
     ref = regions[-1]
-    e = head_on(params, r)
     C = e.region("local").boundary()
     rng = np.random.default_rng(seed)
     picks = _pick(ref, C.loops, n_boundary, rng)
-    fA = DubinsTimeField(params.nu, params.omega_A)
-    fD = DubinsTimeField(1.0, params.omega_D)
+    fA = e.field_A
+    fD = DubinsTimeField(1.0, params.omega_D)  # point capture: the OCP's certificates
     v = C.vertices()
     sur = td_surrogate(e.xi_D_local, fD, v.min(0) - 2.0, v.max(0) + 2.0)
     t0 = time.perf_counter()

@@ -6,9 +6,9 @@ form's boundaries:
 
 - the reachable set R(xi0, T) of the paper's defender (speed 1, omega_D) for T = 5 and
   T = 9 (boundary: :func:`reach.sets.reachable_boundary`, closed form);
-- the dominance region C at the paper's head-on engagement, r = 8.333
-  (``reach.sets.head_on(params, 8.333).region("local")``, its closed-form boundary), and
-  the same region with both time fields replaced by OCP fields.
+- the dominance region C at the paper's head-on engagement, r = the head-on reading's r_D*
+  (8.3333 for the paper's values; ``reach.game.head_on(params, r).region("local")``, its
+  closed-form boundary), and the same region with both time fields replaced by OCP fields.
 
 Tracing: at ``n_points`` closed-form boundary vertices p (evenly spread over the loops'
 vertices), the OCP boundary is the root s* of g(s) = t_OCP(p + s n) - T (reachable set) or
@@ -31,13 +31,12 @@ from scipy.optimize import brentq
 
 from experiments.present import json_number
 from ocp.timefield import OCPTimeField
+from reach.game import head_on, head_on_radius
 from reach.params import GameParams
-from reach.sets import DominanceRegion, head_on, reachable_boundary
+from reach.sets import DominanceRegion, reachable_boundary
 
 __all__ = ["SetComparison", "SetsReport", "ground_truth_sets"]
 
-HEAD_ON_R = 8.333
-"""The paper's head-on engagement radius (rounded, as in the issue)."""
 REACH_TIMES = (5.0, 9.0)
 
 
@@ -172,8 +171,12 @@ def ground_truth_sets(params: GameParams | None = None, n_points: int = 32,
         picks = _picks([outer], n_points)
         out.append(_trace(lambda q, T=T: fD.at_point(start, q[0], q[1])[0] - T, picks,
                           bracket * fD.radius, f"reachable set T = {T:g} (defender)"))
-    e = head_on(params, HEAD_ON_R)
-    closed = e.region("local")
+    base = head_on(params, 0.0)
+    r_head_on = head_on_radius(base).r_D
+    if r_head_on is None:
+        raise ValueError("the dominance region is traced at the head-on r_D*, which is "
+                         "undefined for these parameters")
+    closed = base.at(r_head_on).region("local")
     C = closed.boundary()
     ocp_region = DominanceRegion(closed.xi_A, closed.xi_D, OCPTimeField(params.nu,
                                                                          params.omega_A), fD)
@@ -181,5 +184,5 @@ def ground_truth_sets(params: GameParams | None = None, n_points: int = 32,
     # t_D - t_A is >= 0 on C, so -margin crosses from <= 0 (inside) to > 0 (outside)
     out.append(_trace(lambda q: -ocp_region.margin_at(q), picks,
                       bracket * min(params.R_A, 1.0 / params.omega_D),
-                      f"dominance region, head-on r = {HEAD_ON_R:g}"))
+                      f"dominance region, head-on r = {r_head_on:g}"))
     return SetsReport(tuple(out))

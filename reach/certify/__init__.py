@@ -20,7 +20,7 @@ from reach.exports import lazy_exports
 
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "reach.certify.anchor_field": ("AnchorField", "Anchors",),
-    "reach.certify.breach": ("BreachSearch", "breach_search", "head_on_breach",),
+    "reach.certify.breach": ("BreachSearch", "breach_search",),
     "reach.certify.breach_candidates": ("BreachCandidate", "truncate_at_disk",),
     "reach.certify.certificate": (
         "CurvaturePath", "Margin", "PathLike", "margin_profile", "path_margin",
@@ -28,7 +28,6 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "reach.certify.defender": ("DefenderModel",),
     "reach.certify.guaranteed": (
         "GuaranteedRegion", "LatticeTimings", "MAX_LATTICE_BYTES", "guaranteed_region",
-        "head_on_guaranteed",
     ),
     "reach.certify.lattice_states": ("LatticeStates",),
     "reach.certify.resolution": ("DEFAULT_RESOLUTION", "LatticeResolution",),

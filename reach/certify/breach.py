@@ -46,13 +46,11 @@ from reach.certify.breach_candidates import (
 )
 from reach.certify.defender import DefenderModel
 from reach.certify.guaranteed import GuaranteedRegion
-from reach.dubins import DubinsTimeField, defender_field, path_to_point, path_to_pose
+from reach.dubins import DubinsTimeField, path_to_point, path_to_pose
 from reach.dubins import kernels as K
 from reach.dubins.jit import compiled, in_threads
-from reach.params import GameParams
-from reach.sets.head_on_configuration import head_on
 
-__all__ = ["BreachSearch", "breach_search", "head_on_breach"]
+__all__ = ["BreachSearch", "breach_search"]
 
 INSIDE_SAMPLES = 8
 """Samples of a path per defender radius of length inside its turning circles."""
@@ -372,29 +370,3 @@ def breach_search(
                         target_radius=float(tc[2]), best=overall, by_family=by_family,
                         n_candidates=n_cand, n_positive=n_pos,
                         wall_time=time.perf_counter() - t0)
-
-
-def head_on_breach(params: GameParams, r: float, lattice: GuaranteedRegion | None = None,
-                   **kw) -> BreachSearch:
-    """:func:`breach_search` at the head-on engagement with the defender at radius ``r``
-    (local frame: target disk of radius r_T at the origin).
-
-    Parameters
-    ----------
-    params : GameParams
-        The game's parameters.
-    r : float
-        Defender's distance from the target centre (length).
-    lattice : GuaranteedRegion, optional
-        G at this engagement (local frame); adds the ``lattice`` and ``field`` families.
-    **kw
-        Further options of :func:`breach_search` (grid sizes, ``n_refine``).
-
-    Returns
-    -------
-    BreachSearch
-        As :func:`breach_search`, in the head-on local frame.
-    """
-    e = head_on(params, r)
-    return breach_search(e.xi_A_local, e.xi_D_local, DubinsTimeField(params.nu, params.omega_A),
-                         defender_field(params), (0.0, 0.0), params.r_T, lattice=lattice, **kw)

@@ -29,7 +29,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import minimize_scalar
 
-from reach.dubins import DubinsPath, DubinsTimeField
+from reach.dubins import DubinsPath, TimeField
 from reach.dubins import kernels as K
 
 __all__ = [
@@ -183,7 +183,7 @@ def _breakpoints(path) -> NDArray[np.float64]:
 def margin_profile(
     path: PathLike,
     speed_A: float,
-    t_D_field: DubinsTimeField,
+    t_D_field: TimeField,
     xi_D: tuple[float, float, float],
     u: ArrayLike,
     t_offset: float = 0.0,
@@ -196,7 +196,7 @@ def margin_profile(
         The intruder's path, arc-length parametrized (length units).
     speed_A : float
         The intruder's speed (length / time), > 0.
-    t_D_field : DubinsTimeField or compatible
+    t_D_field : TimeField
         The defender's free-heading time field.
     xi_D : tuple of float
         The defender's configuration at time 0 (same frame as the path).
@@ -219,7 +219,7 @@ def margin_profile(
 def path_margin(
     path: PathLike,
     speed_A: float,
-    t_D_field: DubinsTimeField,
+    t_D_field: TimeField,
     xi_D: tuple[float, float, float],
     t_offset: float = 0.0,
     *,
@@ -234,7 +234,7 @@ def path_margin(
         The intruder's path, arc-length parametrized (length units).
     speed_A : float
         The intruder's speed (length / time), > 0.
-    t_D_field : DubinsTimeField or compatible
+    t_D_field : TimeField
         The defender's free-heading time field; needs ``__call__`` and ``at_point``.
     xi_D : tuple of float
         The defender's configuration at time 0 (same frame as the path).

@@ -15,7 +15,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reach.certify.lattice import GATE_OFFSET
-from reach.dubins import DubinsTimeField
+from reach.dubins import TimeField
 
 __all__ = ["DefenderModel"]
 
@@ -46,12 +46,12 @@ class DefenderModel:
     capture_radius: float = 0.0
 
     @classmethod
-    def from_field(cls, xi_D: ArrayLike, field_D: DubinsTimeField) -> DefenderModel:
+    def from_field(cls, xi_D: ArrayLike, field_D: TimeField) -> DefenderModel:
         """The defender at ``xi_D`` (x, y, heading) with the radius, speed and capture radius
-        (0 when it has none: point capture) of ``field_D``."""
+        (0 for point capture) of ``field_D``."""
         x, y, p = (float(v) for v in xi_D)
         return cls(x=x, y=y, heading=p, radius=float(field_D.radius), speed=float(field_D.speed),
-                   capture_radius=float(getattr(field_D, "capture_radius", 0.0)))
+                   capture_radius=float(field_D.capture_radius))
 
     @property
     def xi(self) -> tuple[float, float, float]:

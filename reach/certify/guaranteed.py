@@ -53,10 +53,8 @@ from reach.certify.field_boundary import cell_loops, field_loops
 from reach.certify.lattice_states import LatticeStates
 from reach.certify.resolution import DEFAULT_RESOLUTION, LatticeResolution
 from reach.dubins import DubinsPath, DubinsTimeField
-from reach.params import GameParams
 from reach.sets.contour import Loop
-from reach.sets.dominance import DominanceRegion, ResolutionError, dominance_region
-from reach.sets.head_on_configuration import head_on
+from reach.sets.dominance import DominanceRegion, ResolutionError
 
 __all__ = [
     "DEFAULT_RESOLUTION",
@@ -65,7 +63,6 @@ __all__ = [
     "LatticeResolution",
     "LatticeTimings",
     "guaranteed_region",
-    "head_on_guaranteed",
 ]
 
 MAX_LATTICE_BYTES = 3_000_000_000
@@ -336,32 +333,3 @@ def guaranteed_region(
         timings=LatticeTimings(window=t1 - t0, search=t2 - t1, boundary=t3 - t2),
         n_field_evaluations=int(n_eval),
     )
-
-
-def head_on_guaranteed(
-    params: GameParams, r: float, resolution: LatticeResolution = DEFAULT_RESOLUTION, **kw
-) -> GuaranteedRegion:
-    """G at the head-on engagement with the defender at radius ``r`` (local frame: target at
-    the origin, defender (r, 0, 0), intruder (r + rho_A, 0, pi)).
-
-    Parameters
-    ----------
-    params : GameParams
-        The game's parameters.
-    r : float
-        Defender's distance from the target centre (length).
-    resolution : LatticeResolution
-        The lattice's resolution.
-    **kw
-        Further options of :func:`guaranteed_region` (``boundary``, ``window``,
-        ``max_states``).
-
-    Returns
-    -------
-    GuaranteedRegion
-        G in the head-on local frame.
-    """
-    e = head_on(params, r)
-    reg = dominance_region(params, e.xi_A_local, e.xi_D_local)
-    return guaranteed_region(e.xi_A_local, e.xi_D_local, reg.field_A, reg.field_D, resolution,
-                             **kw)

@@ -18,7 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from reach.certify.defender import DefenderModel
 from reach.certify.resolution import LatticeResolution
-from reach.dubins import DubinsPath, DubinsTimeField
+from reach.dubins import DubinsPath, TimeField
 
 __all__ = ["LatticeStates"]
 
@@ -31,7 +31,7 @@ class LatticeStates:
     ----------
     xi_A, xi_D : tuple of float
         Intruder and defender configurations at time 0 (frame of the lattice).
-    field_A, field_D : DubinsTimeField
+    field_A, field_D : TimeField
         Their time fields (speeds and turn rates).
     resolution : LatticeResolution
     origin : tuple of float
@@ -57,8 +57,8 @@ class LatticeStates:
 
     xi_A: tuple[float, float, float]
     xi_D: tuple[float, float, float]
-    field_A: DubinsTimeField
-    field_D: DubinsTimeField
+    field_A: TimeField
+    field_D: TimeField
     resolution: LatticeResolution
     origin: tuple[float, float]
     shape: tuple[int, int]

@@ -20,8 +20,7 @@ from reach.exports import lazy_exports
 
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "reach.dubins.angles": ("wrap_angles",),
-    "reach.dubins.disk": ("DiskSolution", "DiskTimeField", "arrival_states", "defender_field",
-                          "solve_to_disk",),
+    "reach.dubins.disk": ("DiskSolution", "DiskTimeField", "solve_to_disk",),
     "reach.dubins.given_length": ("LengthPathResult", "path_of_length",),
     "reach.dubins.separation": ("separation_bounds",),
     "reach.dubins.shortest": (
@@ -29,5 +28,5 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
         "length_to_pose", "path_to_point", "path_to_pose", "solve_to_point", "solve_to_pose",
         "time_to_point", "time_to_pose",
     ),
-    "reach.dubins.time_field": ("DubinsTimeField", "TimeField",),
+    "reach.dubins.time_field": ("DubinsTimeField", "TimeField", "point_arrival_states",),
 })

@@ -49,11 +49,9 @@ from reach.dubins import kernels as K
 from reach.dubins.angles import wrap_angles
 from reach.dubins.jit import compiled
 from reach.dubins.shortest import solve_to_point
-from reach.dubins.time_field import DubinsTimeField
-from reach.params import GameParams, check_nonnegative_finite, check_positive_finite
+from reach.params import check_nonnegative_finite, check_positive_finite
 
-__all__ = ["DiskSolution", "DiskTimeField", "arrival_states", "defender_field", "disk_length",
-           "solve_to_disk"]
+__all__ = ["DiskSolution", "DiskTimeField", "disk_length", "solve_to_disk"]
 
 SAMPLES = 32  #: phi samples on the eps-circle for a point near the turning circles (see below)
 GOLDEN_STEPS = 40  #: golden-section steps per bracket (width 2 * 2 pi / SAMPLES * 0.618^40)
@@ -345,56 +343,12 @@ class DiskTimeField:
                            self.capture_radius, float(x), float(y))
         return L / self.speed, h
 
+    def arrival_states(self, start: ArrayLike, points: ArrayLike) -> NDArray[np.float64]:
+        """(x, y, heading) where the shortest path from ``start`` enters the eps-disk about
+        each of ``points`` (..., 2) (``DiskSolution.hit``, heading): (..., 3)."""
+        sol = self.solve(start, np.asarray(points, float))
+        return np.concatenate([sol.hit, sol.heading[..., None]], axis=-1)
+
     def to_pose(self, start: ArrayLike, goals: ArrayLike) -> NDArray[np.float64]:
         """Not defined for a capture disk: raises ``TypeError``."""
         raise TypeError("a capture-disk time field has no time to a pose")
-
-
-def defender_field(params: GameParams) -> DubinsTimeField | DiskTimeField:
-    """The game's defender (speed 1, rate omega_D) as a time field of its capture: the
-    free-heading :class:`~reach.dubins.DubinsTimeField` itself at eps = 0 (point capture:
-    the paper's model, the same code as before eps existed), else a :class:`DiskTimeField`.
-
-    Parameters
-    ----------
-    params : GameParams
-        The game's parameters (``omega_D``, ``capture_radius``).
-
-    Returns
-    -------
-    DubinsTimeField or DiskTimeField
-        Times (defender speed 1) and arrival headings.
-    """
-    if params.capture_radius == 0.0:
-        return DubinsTimeField(1.0, params.omega_D)
-    return DiskTimeField(1.0, params.omega_D, params.capture_radius)
-
-
-def arrival_states(field: DubinsTimeField | DiskTimeField, start: ArrayLike,
-                   points: ArrayLike) -> NDArray[np.float64]:
-    """The vehicle's configuration when it captures at ``points``: (x, y, heading), (..., 3).
-
-    For point capture the position is the point itself; for a capture disk it is where the
-    shortest path enters the disk (``DiskSolution.hit``). Global frame (or whatever frame
-    ``start`` and ``points`` share); headings in rad.
-
-    Parameters
-    ----------
-    field : DubinsTimeField or DiskTimeField
-        The vehicle's time field.
-    start : array_like, shape (3,)
-        Its start configuration.
-    points : array_like, shape (..., 2)
-        Capture points (the intruder's positions at capture).
-
-    Returns
-    -------
-    ndarray, shape (..., 3)
-        Arrival configurations.
-    """
-    pts = np.asarray(points, float)
-    if isinstance(field, DiskTimeField):
-        sol = field.solve(start, pts)
-        return np.concatenate([sol.hit, sol.heading[..., None]], axis=-1)
-    _, h = field(start, pts)
-    return np.concatenate([pts, np.asarray(h)[..., None]], axis=-1)

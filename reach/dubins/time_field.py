@@ -19,19 +19,30 @@ from reach.dubins.kernels import point_length
 from reach.dubins.shortest import length_to_point, length_to_pose
 from reach.params import check_positive_finite
 
-__all__ = ["DubinsTimeField", "TimeField"]
+__all__ = ["DubinsTimeField", "TimeField", "point_arrival_states"]
 
 
 @runtime_checkable
 class TimeField(Protocol):
     """What a time field provides (frame: global; lengths, times, radians): ``speed``
-    (length / time), ``turn_rate`` (rad / time) and ``radius`` = speed / turn_rate."""
+    (length / time), ``turn_rate`` (rad / time), ``radius`` = speed / turn_rate, and the
+    ``capture_radius`` eps (length) its times are to: the time to come within eps of a point,
+    0 for point capture (the time to the point itself). :meth:`arrival_states` gives where
+    the vehicle is when its time runs out: at the point for point capture, on the eps-circle
+    about it otherwise."""
 
     speed: float
     turn_rate: float
 
     @property
     def radius(self) -> float: ...
+
+    @property
+    def capture_radius(self) -> float: ...
+
+    def arrival_states(self, start: ArrayLike, points: ArrayLike) -> NDArray[np.float64]:
+        """The configurations (x, y, heading) on arrival at ``points`` (..., 2): (..., 3)."""
+        ...
 
     def __call__(self, start: ArrayLike,
                  points: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -46,6 +57,30 @@ class TimeField(Protocol):
                  y: float) -> tuple[float, float]:
         """(time, arrival heading) to the one point (x, y)."""
         ...
+
+
+def point_arrival_states(field: TimeField, start: ArrayLike,
+                         points: ArrayLike) -> NDArray[np.float64]:
+    """The arrival configurations of a point-capture field: each point with the arrival
+    heading of ``field(start, points)``; (..., 3), the frame of ``start`` and ``points``.
+
+    Parameters
+    ----------
+    field : TimeField
+        A field with ``capture_radius`` 0.
+    start : array_like, shape (3,)
+        The start configuration (x, y, heading).
+    points : array_like, shape (..., 2)
+        The points reached.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        (x, y, heading) on arrival: the point and the arrival heading (rad).
+    """
+    pts = np.asarray(points, float)
+    _, h = field(start, pts)
+    return np.concatenate([pts, np.asarray(h)[..., None]], axis=-1)
 
 
 @dataclass(frozen=True)
@@ -74,6 +109,16 @@ class DubinsTimeField:
     def radius(self) -> float:
         """Minimum turning radius speed / turn_rate (length)."""
         return self.speed / self.turn_rate
+
+    @property
+    def capture_radius(self) -> float:
+        """0: point capture (the free-heading time is to the point itself)."""
+        return 0.0
+
+    def arrival_states(self, start: ArrayLike, points: ArrayLike) -> NDArray[np.float64]:
+        """(x, y, heading) on arrival at ``points`` (..., 2): each point and its arrival
+        heading, (..., 3) (:func:`point_arrival_states`)."""
+        return point_arrival_states(self, start, points)
 
     def __call__(
         self, start: ArrayLike, points: ArrayLike

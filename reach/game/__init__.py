@@ -1,8 +1,11 @@
 """The paper's game: r_D* under each reading, capture point, guarding arcs, the chain.
 
-Frame: the head-on local frame (:mod:`reach.sets.head_on_configuration`) unless a function says
-global; lengths in the paper's units, times with the defender's speed 1, angles in radians.
+Frame: the head-on local frame (:mod:`reach.game.setting`) unless a function says global;
+lengths in the paper's units, times with the defender's speed 1, angles in radians.
 
+- :mod:`~reach.game.setting`: the game's setting, built once: the parameters' two time
+  fields and the :class:`HeadOnEngagement` at a radius (C, t_A; :meth:`HeadOnEngagement.at`
+  moves it); :mod:`~reach.game.certified`: G and the breach search at an engagement;
 - :mod:`~reach.game.readings`: the registry of readings; :mod:`~reach.game.reading_result`:
   :class:`ReadingResult`, everything under one reading;
 - :mod:`~reach.game.engagement`: r_D* under the ``pointwise`` and ``head-on`` readings;
@@ -21,18 +24,22 @@ global; lengths in the paper's units, times with the defender's speed 1, angles 
 from reach.exports import lazy_exports
 
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
-    "reach.game.analysis": ("Analysis", "analyze", "analyze_reading", "base_boundary",),
+    "reach.game.analysis": ("Analysis", "analyze", "analyze_reading", "base_boundary",
+                            "paper_reading",),
     "reach.game.as_worded": ("SearchOptions", "as_worded_check",),
     "reach.game.assumptions": (
         "AssumptionReport", "TOUCH_TOL", "assumption2_check", "assumption2_sides",
         "check_assumptions", "return_time",
     ),
     "reach.game.capture": ("CapturePoint", "capture_point",),
+    "reach.game.certified": ("check_engagement", "head_on_breach", "head_on_guaranteed",),
     "reach.game.chain_sampling": ("ChainSample", "outcomes_from_uniforms", "sample_chain",),
-    "reach.game.checks": ("Check", "Witness", "rho_hat",),
-    "reach.game.engagement": ("EngagementRadius", "engagement_radius",),
+    "reach.game.checks": ("Check", "Witness",),
+    "reach.game.engagement": ("EngagementRadius", "engagement_radius", "head_on_radius",
+                              "pointwise_radius",),
     "reach.game.guaranteed_reading": ("analyze_guaranteed", "guaranteed_engagement_radius",),
-    "reach.game.guarding": ("GuardingArc", "engagement_time", "guarding_arc",),
+    "reach.game.guarding": ("GuardingArc", "engagement_time", "guarding_arc",
+                            "guarding_arc_unchecked",),
     "reach.game.markov": ("INDEXINGS", "Indexing", "TwoStateChain",),
     "reach.game.outcomes": (
         "BREACH_ONLY", "BREACH_OR_ESCAPE", "CAPTURE_ONLY", "ESCAPE_ONLY", "OUTCOMES",
@@ -41,6 +48,8 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     ),
     "reach.game.pipeline": ("reading_from_radius",),
     "reach.game.reading_result": ("ReadingResult",),
+    "reach.game.setting": ("HeadOnEngagement", "defender_field", "engagement_of", "head_on",
+                           "intruder_field",),
     "reach.game.readings": (
         "GUARANTEED", "HEAD_ON", "PAPER_READINGS", "POINTWISE", "READINGS", "READING_GROUPS",
         "normalize_reading", "reading_slug", "resolve_readings",

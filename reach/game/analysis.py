@@ -10,15 +10,15 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from reach.game.engagement import engagement_radius
+from reach.game.engagement import head_on_radius, pointwise_radius
 from reach.game.guaranteed_reading import analyze_guaranteed
 from reach.game.pipeline import reading_from_radius
 from reach.game.reading_result import ReadingResult
-from reach.game.readings import GUARANTEED, POINTWISE, normalize_reading, resolve_readings
+from reach.game.readings import GUARANTEED, HEAD_ON, POINTWISE, normalize_reading, resolve_readings
+from reach.game.setting import HeadOnEngagement, engagement_of
 from reach.params import GameParams
 from reach.sets.contour import Loop
 from reach.sets.dominance import DominanceBoundary
-from reach.sets.head_on_configuration import HeadOnEngagement, head_on
 
 __all__ = ["Analysis", "analyze", "analyze_reading", "base_boundary"]
 
@@ -52,54 +52,84 @@ class Analysis:
         return "\n".join(lines) + "\n)"
 
 
-def base_boundary(params: GameParams) -> DominanceBoundary:
+def base_boundary(game: GameParams | HeadOnEngagement) -> DominanceBoundary:
     """C at the head-on configuration with r = 0 (local frame). C at radius r is this set
     translated by (r, 0), so one boundary serves every reading.
 
     Parameters
     ----------
-    params : GameParams
-        The game's parameters.
+    game : GameParams or HeadOnEngagement
+        The game's parameters, or an engagement whose time fields are used.
 
     Returns
     -------
     DominanceBoundary
         The boundary loops of C(0) in the head-on local frame (lengths).
     """
-    return head_on(params, 0.0).region("local").boundary()
+    return engagement_of(game).at(0.0).region("local").boundary()
 
 
 def analyze_reading(
-    params: GameParams, reading: str, base: DominanceBoundary | None = None
+    game: GameParams | HeadOnEngagement, reading: str, base: DominanceBoundary | None = None
 ) -> ReadingResult:
     """Run the pipeline for one of the paper's readings (``pointwise`` or ``head-on``).
 
     Parameters
     ----------
-    params : GameParams
+    game : GameParams or HeadOnEngagement
+        The game's parameters, or an engagement whose time fields are used.
     reading : str
         ``pointwise`` or ``head-on``.
     base : DominanceBoundary, optional
-        :func:`base_boundary` of ``params``, computed when not given.
+        :func:`base_boundary` of ``game``, computed when not given.
 
     Returns
     -------
     ReadingResult
         r_D*, t_A*, the capture point, guarding arcs, p1*, p2* and the chain for the
         reading (:meth:`ReadingResult.undefined` when r_D* is undefined).
+
+    Raises
+    ------
+    ValueError
+        For ``guaranteed`` (:func:`reach.game.analyze_guaranteed`) or a name that is not a
+        reading.
     """
     reading = normalize_reading(reading)
+    if reading not in (POINTWISE, HEAD_ON):
+        raise ValueError(f"reading must be {POINTWISE!r} or {HEAD_ON!r} here, got {reading!r} "
+                         "(the guaranteed reading is reach.game.analyze_guaranteed)")
+    engagement = engagement_of(game)
+    return paper_reading(engagement, reading,
+                         base_boundary(engagement) if base is None else base)
+
+
+def paper_reading(engagement: HeadOnEngagement, reading: str,
+                  base: DominanceBoundary) -> ReadingResult:
+    """:func:`analyze_reading` for a reading name already checked (``pointwise`` or
+    ``head-on``, the registry's spelling) and the base boundary C(0) of ``engagement``.
+
+    Parameters
+    ----------
+    engagement : HeadOnEngagement
+        The game's engagement at any radius (its fields are used).
+    reading : str
+        :data:`reach.game.readings.POINTWISE` or :data:`reach.game.readings.HEAD_ON`.
+    base : DominanceBoundary
+        C at r = 0 (local frame) of ``engagement``'s fields.
+
+    Returns
+    -------
+    ReadingResult
+        As :func:`analyze_reading`.
+    """
     notes = []
-    b0 = base_boundary(params) if base is None else base
-    if reading == POINTWISE:
-        rad = engagement_radius(params, POINTWISE, boundary=b0)
-    else:
-        rad = engagement_radius(params, reading)
+    rad = pointwise_radius(engagement, base) if reading == POINTWISE else head_on_radius(engagement)
     if rad.r_D is None:
         notes.append(f"r_D* undefined: {rad.note}")
         return ReadingResult.undefined(reading, rad, notes)
-    boundary = _translated(b0, head_on(params, rad.r_D))
-    return reading_from_radius(params, reading, rad, boundary, notes)
+    at_r = engagement.at(rad.r_D)
+    return reading_from_radius(at_r, reading, rad, _translated(base, at_r), notes)
 
 
 def _translated(b0: DominanceBoundary, eng: HeadOnEngagement) -> DominanceBoundary:
@@ -108,14 +138,18 @@ def _translated(b0: DominanceBoundary, eng: HeadOnEngagement) -> DominanceBounda
     return DominanceBoundary(eng.region("local"), loops, b0.spacing)
 
 
-def analyze(params: GameParams | None = None, reading: str = "both", *,
+def analyze(game: GameParams | HeadOnEngagement | None = None, reading: str = "both", *,
             on_reading: Callable[[str], object] | None = None) -> Analysis:
     """Run the analysis under ``reading``.
 
+    The game's setting is built once: both time fields, then the head-on engagement at each
+    radius the readings visit (:meth:`reach.game.HeadOnEngagement.at`).
+
     Parameters
     ----------
-    params : GameParams, optional
-        Default: the paper's simulation values.
+    game : GameParams or HeadOnEngagement, optional
+        The game's parameters, or an engagement whose time fields are used (e.g. fields of
+        another model). Default: the paper's simulation values.
     reading : str
         'pointwise', 'head-on', 'guaranteed', 'both' (pointwise and head-on, the default:
         the two readings of the paper's definition) or 'all' (the three; the guaranteed
@@ -127,15 +161,15 @@ def analyze(params: GameParams | None = None, reading: str = "both", *,
     -------
     Analysis
     """
-    params = GameParams.paper() if params is None else params
+    engagement = engagement_of(GameParams.paper() if game is None else game).at(0.0)
     names = resolve_readings(reading)
-    b0 = base_boundary(params)
+    b0 = base_boundary(engagement)
     out = {}
     for name in names:
         if on_reading is not None:
             on_reading(name)
         if name == GUARANTEED:
-            out[name] = analyze_guaranteed(params)
+            out[name] = analyze_guaranteed(engagement)
         else:
-            out[name] = analyze_reading(params, name, b0)
-    return Analysis(params, out)
+            out[name] = paper_reading(engagement, name, b0)
+    return Analysis(engagement.params, out)

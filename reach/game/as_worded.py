@@ -24,7 +24,8 @@ from scipy.optimize import minimize
 from scipy.spatial import ConvexHull, QhullError, cKDTree
 
 from reach.dubins.kernels import wrap_pi
-from reach.game.checks import DEPENDS, Check, Witness, rho_hat
+from reach.game.checks import DEPENDS, Check, Witness
+from reach.game.setting import defender_field, intruder_field
 from reach.params import GameParams
 from reach.sets.dominance import DominanceRegion, ResolutionError, dominance_region
 
@@ -72,7 +73,7 @@ class SearchOptions:
 
 def _shape_region(params: GameParams, a: float, d: float) -> DominanceRegion:
     xi_A = (params.rho_A * math.cos(a), params.rho_A * math.sin(a), d)
-    return dominance_region(params, xi_A, (0.0, 0.0, 0.0))
+    return dominance_region(xi_A, (0.0, 0.0, 0.0), intruder_field(params), defender_field(params))
 
 
 def _crossings(M, xs, ys) -> NDArray[np.float64]:
@@ -130,7 +131,7 @@ def _shape(params: GameParams, a: float, d: float, n_coarse: int = 80,
     """Boundary point cloud of C for one shape on a two-stage grid (surrogate for search)."""
     reg = _shape_region(params, a, d)
     xA = np.asarray(reg.xi_A[:2])
-    rh = rho_hat(params)
+    rh = params.r_max
     # C contains x_A; a point of C farther than 2 rho_hat from x_A rules every placement out
     L = min(reg.bounding_radius(), 2.0 * rh + params.rho_A)
     capped = L < reg.bounding_radius()
@@ -168,7 +169,7 @@ def _worst_margin(params: GameParams, shape: _Shape, origins: NDArray[np.float64
     dmin, _ = shape.tree.query(origins)
     inside = shape.inside(origins)
     dmin = np.where(inside, -dmin, dmin)  # signed: negative inside C
-    return np.minimum(dmin - params.r_T, rho_hat(params) - dmax)
+    return np.minimum(dmin - params.r_T, params.r_max - dmax)
 
 
 def _best_origin(params: GameParams, shape: _Shape, o0=None,
@@ -178,7 +179,7 @@ def _best_origin(params: GameParams, shape: _Shape, o0=None,
     A 41 x 41 grid of origins within rho_hat of C, then (``polish``) Nelder-Mead from the
     best grid point.
     """
-    rh = rho_hat(params)
+    rh = params.r_max
     g = np.linspace(-rh, rh, 41)
     G = np.stack(np.meshgrid(g, g), -1).reshape(-1, 2) + shape.centre
     if o0 is not None:
@@ -212,10 +213,10 @@ def _to_global(params: GameParams, a: float, d: float, o) -> tuple[tuple, tuple,
 
 def _verify(params: GameParams, a, d, o) -> Witness:
     xi_A, xi_D, r, bearing = _to_global(params, a, d, o)
-    b = dominance_region(params, xi_A, xi_D).boundary()
+    b = dominance_region(xi_A, xi_D, intruder_field(params), defender_field(params)).boundary()
     lo = float(b.closest_to((0.0, 0.0)).distance)
     hi = float(b.farthest_from((0.0, 0.0)).distance)
-    w = min(lo - params.r_T, rho_hat(params) - hi)
+    w = min(lo - params.r_T, params.r_max - hi)
     return Witness(xi_A=tuple(map(float, xi_A)), xi_D=tuple(map(float, xi_D)), r=r,
                    bearing=bearing, min_radius=lo, max_radius=hi, worst_margin=w)
 
@@ -302,7 +303,7 @@ def as_worded_check(params: GameParams, opts: SearchOptions) -> Check:
     desc = (f"x_D = ({best.xi_D[0]:.6g}, 0) heading {best.xi_D[2]:.6g}, x_A = "
             f"({best.xi_A[0]:.6g}, {best.xi_A[1]:.6g}) heading {best.xi_A[2]:.6g} (global "
             f"frame): min |x| over C = {best.min_radius:.6g} (r_T = {params.r_T:.6g}), max |x| = "
-            f"{best.max_radius:.6g} (rho_hat = {rho_hat(params):.6g})")
+            f"{best.max_radius:.6g} (rho_hat = {params.r_max:.6g})")
     if best.worst_margin > 0:
         note = f"witness: {desc}; lhs = min(min|x| - r_T, rho_hat - max|x|); {search}"
     else:

@@ -69,9 +69,10 @@ from reach.dubins import time_to_point, wrap_angles
 from reach.game.analysis import Analysis, analyze_reading
 from reach.game.as_worded import SearchOptions, as_worded_check
 from reach.game.capture import LEVEL_TOL
-from reach.game.checks import DEPENDS, Check, rho_hat, undefined_check
+from reach.game.checks import DEPENDS, Check, undefined_check
 from reach.game.reading_result import ReadingResult
 from reach.game.readings import PAPER_READINGS, reading_slug
+from reach.game.setting import head_on
 from reach.params import GameParams
 from reach.sets.dominance import ResolutionError
 
@@ -151,7 +152,7 @@ def assumption2_sides(params: GameParams) -> tuple[float | None, float, float | 
     m : float or None
         2 rho_hat omega_D / (rho_hat^2 - 1); None when rho_hat^2 = 1.
     """
-    rh = rho_hat(params)
+    rh = params.r_max
     denom = rh * rh - 1.0
     rhs = params.rho_T / params.nu
     if denom == 0.0:
@@ -191,7 +192,7 @@ def _assumption1_head_on(params: GameParams, rr: ReadingResult | None, slug: str
         return [undefined_check(base + "_disjoint", "disjoint", why),
                 undefined_check(base + "_max_radius", "max_radius", why)]
     b = rr.boundary
-    rT, rh = params.r_T, rho_hat(params)
+    rT, rh = params.r_T, params.r_max
     near = b.closest_to((0.0, 0.0))
     far = b.farthest_from((0.0, 0.0))
     tol = TOUCH_TOL * params.r_spawn
@@ -238,7 +239,7 @@ def assumption2_check(params: GameParams) -> Check:
         when rho_hat^2 = 1 makes m infinite. The note gives the dimensionally consistent form.
     """
     lhs, rhs, m = assumption2_sides(params)
-    rh = rho_hat(params)
+    rh = params.r_max
     RD = params.R_D
     unit = ("evaluated as printed: rho_hat^2 - 1 adds a length squared to a pure number, so "
             "m (and the result) changes with the unit of length")
@@ -366,7 +367,7 @@ def _deadlock(params: GameParams, rr: ReadingResult | None, slug: str, why: str)
     name = f"deadlock_{slug}"
     if rr is None or rr.r_D is None:
         return undefined_check(name, "deadlock", why or "r_D* undefined")
-    rh = rho_hat(params)
+    rh = params.r_max
     r_D = float(rr.r_D)
     cr = _capture_radii(rr) if rr.capture is not None else None
     if cr is None:
@@ -420,12 +421,13 @@ def check_assumptions(
     search = SearchOptions() if search is None else search
     readings: dict[str, ReadingResult | None] = {}
     why: dict[str, str] = {}
+    engagement = head_on(params, 0.0)  # both time fields, once for every reading
     for name in PAPER_READINGS if analysis is None else tuple(analysis.readings):
         if analysis is not None:
             readings[name] = analysis.readings[name]
             continue
         try:
-            readings[name] = analyze_reading(params, name)
+            readings[name] = analyze_reading(engagement, name)
         except ResolutionError as exc:
             readings[name] = None
             why[name] = str(exc)

@@ -20,11 +20,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from reach.dubins import arrival_states, length_to_pose, wrap_angles
-from reach.game.guarding import guarding_arc
-from reach.params import GameParams
+from reach.dubins import length_to_pose, wrap_angles
+from reach.game.guarding import guarding_arc_unchecked
+from reach.game.setting import HeadOnEngagement
 from reach.sets.dominance import DominanceBoundary, refine_along_boundary
-from reach.sets.head_on_configuration import head_on
 
 __all__ = ["CapturePoint", "capture_point"]
 
@@ -97,19 +96,17 @@ def _coarse_measures(xi, r_D, t_A, omega_D):
 
 
 def capture_point(
-    params: GameParams,
-    r_D: float,
-    t_A: float,
+    engagement: HeadOnEngagement,
     boundary: DominanceBoundary | None = None,
     tol: float = 1e-9,
 ) -> CapturePoint:
-    """Solve the capture-point problem at the head-on engagement with radius ``r_D``.
+    """Solve the capture-point problem at the head-on engagement.
 
     Parameters
     ----------
-    params : GameParams
-    r_D, t_A : float
-        Engagement radius and the intruder's time to it (one reading of r_D*).
+    engagement : HeadOnEngagement
+        The engagement at r_D* (one reading's): its radius r_D, the intruder's time t_A to
+        it, the defender's field and capture radius.
     boundary : DominanceBoundary, optional
         Boundary of C at the engagement (local frame); computed when not given.
     tol : float
@@ -120,25 +117,27 @@ def capture_point(
     CapturePoint
         The capture point x_cap (local frame), its radius, angle and guarding measure.
     """
+    params = engagement.params
+    r_D, t_A = engagement.r, engagement.t_A
     if boundary is None:
-        boundary = head_on(params, r_D).region("local").boundary()
+        boundary = engagement.region("local").boundary()
     reg = boundary.region
     wD = params.omega_D
     cands = []
     for li, lp in enumerate(boundary.loops):
         rad = np.hypot(lp.vertices[:, 0], lp.vertices[:, 1])
-        ok = (lp.residual <= LEVEL_TOL) & (rad > params.r_T) & (rad < params.r_T + params.rho_T)
+        ok = (lp.residual <= LEVEL_TOL) & (rad > params.r_T) & (rad < params.r_spawn)
         cands += [(li, int(k)) for k in np.flatnonzero(ok)]
     if not cands:
         return CapturePoint(note="no simultaneous-arrival boundary point of C lies outside "
                             "the target and inside the TSR boundary")
     pts = np.array([boundary.loops[li].vertices[k] for li, k in cands])
-    eps = params.capture_radius
+    eps = engagement.capture_radius
     if eps == 0.0:
         _, _, _, psi = reg.times(pts)
         xi = np.column_stack([pts, psi])
     else:  # the defender is where it enters the eps-disk about the capture point
-        xi = arrival_states(reg.field_D, reg.xi_D, pts)
+        xi = reg.field_D.arrival_states(reg.xi_D, pts)
         psi = xi[:, 2]
     J = _coarse_measures(xi, r_D, t_A, wD)
     # The coarse pass resolves |theta_G| to one grid step: every candidate within that of
@@ -154,7 +153,7 @@ def capture_point(
         keep = np.unique(np.linspace(0, len(tied) - 1, MAX_EXACT).round().astype(int))
         ext = [tied[f(v[tied])] for v in (rad_all, thc_all, tD_all) for f in (np.argmin, np.argmax)]
         tied = np.union1d(tied[keep], [int(np.argmin(J)), *ext])
-    exact = np.array([guarding_arc(xi[k], r_D, t_A, wD).measure for k in tied])
+    exact = np.array([guarding_arc_unchecked(xi[k], r_D, t_A, wD).measure for k in tied])
     emin = float(exact.min())
     flat = tied[exact <= emin + FLAT_TOL]
     # A plateau: minimizers spread along the boundary (mirror pairs folded onto y >= 0)
@@ -183,10 +182,10 @@ def capture_point(
 
         def objective(p):
             if eps > 0.0:
-                return guarding_arc(tuple(arrival_states(reg.field_D, reg.xi_D, p)), r_D, t_A,
-                                    wD).measure
+                return guarding_arc_unchecked(reg.field_D.arrival_states(reg.xi_D, p), r_D,
+                                              t_A, wD).measure
             h = reg.field_D.at_point(reg.xi_D, float(p[0]), float(p[1]))[1]
-            return guarding_arc((p[0], p[1], h), r_D, t_A, wD).measure
+            return guarding_arc_unchecked((p[0], p[1], h), r_D, t_A, wD).measure
 
         p, v = refine_along_boundary(reg.margin_at, lp.vertices, k, objective, boundary.spacing,
                                      tol)
@@ -201,7 +200,7 @@ def capture_point(
     theta_cap = float(wrap_angles(ang - psi_cap))
     defender = None
     if eps > 0.0:  # the defender at capture, turned by -angle(x_cap) as the arc at capture
-        qx, qy, qh = arrival_states(reg.field_D, reg.xi_D, p)
+        qx, qy, qh = reg.field_D.arrival_states(reg.xi_D, p)
         c, s = math.cos(ang), math.sin(ang)
         defender = (float(c * qx + s * qy), float(-s * qx + c * qy),
                     float(wrap_angles(qh - ang)))

@@ -9,9 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from reach.params import GameParams
-
-__all__ = ["DEPENDS", "Check", "Witness", "rho_hat", "undefined_check"]
+__all__ = ["DEPENDS", "Check", "Witness", "undefined_check"]
 
 DEPENDS: dict[str, tuple[str, ...]] = {
     "disjoint": ("r_D*", "theta_G", "p1*", "p2*", "percentage(n)", "percentage(inf)"),
@@ -46,7 +44,7 @@ class Witness:
     min_radius, max_radius : float
         min and max |x| over C(xi_A, xi_D), from its exact boundary.
     worst_margin : float
-        min(min_radius - r_T, rho_hat - max_radius).
+        min(min_radius - r_T, rho_hat - max_radius), rho_hat = r_max (``GameParams.r_max``).
     """
 
     xi_A: tuple[float, float, float]
@@ -116,20 +114,3 @@ def undefined_check(name: str, kind: str, why: str) -> Check:
     """
     return Check(name=name, holds=None, lhs=None, rhs=None, margin=None,
                  note=f"undefined: {why}", depends_on=DEPENDS[kind])
-
-
-def rho_hat(params: GameParams) -> float:
-    """r_T + rho_T - rho_A (length): the largest radius from which a defender cannot be
-    sensed by an intruder on the TSR boundary circle.
-
-    Parameters
-    ----------
-    params : GameParams
-        The game's parameters.
-
-    Returns
-    -------
-    float
-        rho_hat (length).
-    """
-    return params.r_T + params.rho_T - params.rho_A

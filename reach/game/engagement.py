@@ -1,6 +1,6 @@
 """The engagement radius r_D* under the paper's two readings, with the evidence for it.
 
-Frame: the head-on local frame of :mod:`reach.sets.head_on_configuration` (target at the
+Frame: the head-on local frame of :mod:`reach.game.setting` (target at the
 origin, arrival angle 0); lengths in the paper's units, the defender's speed 1.
 
 Two readings of r_D* (paper, eq. (optimization): the smallest r whose dominance region at the
@@ -13,24 +13,24 @@ head-on configuration misses the target disk):
   paper's printed numbers (r_D* = 8.33, t_A* = 23.33) correspond to this one.
 
 The third reading, ``guaranteed``, is :mod:`reach.game.guaranteed_reading`; the names come
-from :mod:`reach.game.readings`.
+from :mod:`reach.game.readings`. :func:`engagement_radius` checks the name; the analysis,
+which has checked it already, calls :func:`pointwise_radius` and :func:`head_on_radius`.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import brentq
 
 from reach.game.readings import HEAD_ON, POINTWISE, normalize_reading
+from reach.game.setting import HeadOnEngagement, engagement_of
 from reach.params import GameParams
-from reach.sets.dominance import DominanceBoundary, ResolutionError, refine_along_boundary
-from reach.sets.head_on_configuration import head_on, r_max, time_to_engagement
-from reach.sets.target_clearance import free_radii, touching_candidates
+from reach.sets.dominance import DominanceBoundary, ResolutionError
+from reach.sets.target_clearance import first_free_radius
 
-__all__ = ["EngagementRadius", "engagement_radius"]
+__all__ = ["EngagementRadius", "engagement_radius", "head_on_radius", "pointwise_radius"]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -66,14 +66,16 @@ class EngagementRadius:
 
 
 def engagement_radius(
-    params: GameParams, reading: str = POINTWISE, boundary: DominanceBoundary | None = None
+    game: GameParams | HeadOnEngagement, reading: str = POINTWISE,
+    boundary: DominanceBoundary | None = None,
 ) -> EngagementRadius:
     """r_D* under ``reading`` (see the module docstring).
 
     Parameters
     ----------
-    params : GameParams
-        The game's parameters.
+    game : GameParams or HeadOnEngagement
+        The game's parameters, or an engagement whose time fields are used
+        (:func:`reach.game.setting.engagement_of`).
     reading : str
         ``pointwise`` or ``head-on`` (:mod:`reach.game.readings`).
     boundary : DominanceBoundary, optional
@@ -92,34 +94,66 @@ def engagement_radius(
     """
     reading = normalize_reading(reading)
     if reading == HEAD_ON:
-        return _head_on_radius(params)
+        return head_on_radius(engagement_of(game))
     if reading == POINTWISE:
-        return _pointwise_radius(params, boundary)
+        return pointwise_radius(engagement_of(game), boundary)
     raise ValueError(f"reading must be {POINTWISE!r} or {HEAD_ON!r} here, got {reading!r} "
                      "(the guaranteed reading is reach.game.guaranteed_engagement_radius)")
 
 
-def _head_on_radius(params: GameParams) -> EngagementRadius:
+def head_on_radius(engagement: HeadOnEngagement) -> EngagementRadius:
+    """r_D* under the ``head-on`` reading, from the straight head-on meeting point.
+
+    Parameters
+    ----------
+    engagement : HeadOnEngagement
+        The game's engagement at any radius (its fields are used at r = 0).
+
+    Returns
+    -------
+    EngagementRadius
+        Reading ``head-on``: r_D* = r_T - s with s the meeting point's distance ahead of the
+        defender (rho_A / (1 + nu) for straight runs); None outside [0, r_max].
+    """
     # the straight head-on meeting point, from the Dubins times along the axis (both agents
     # go straight there); it lies rho_A / (1 + nu) ahead of the defender
-    reg = head_on(params, 0.0).region("local")
+    params = engagement.params
+    reg = engagement.at(0.0).region("local")
     s = brentq(lambda x: reg.margin_at((x, 0.0)), 0.0, params.rho_A, xtol=1e-15, rtol=1e-15)
     r = params.r_T - s
     note = "keeps only the straight head-on meeting point out of the target"
-    if not 0.0 <= r <= r_max(params):
+    if not 0.0 <= r <= params.r_max:
         return EngagementRadius(reading=HEAD_ON, r_D=None, t_A=None, closest_point=None,
                                 note=note + "; outside [0, r_max]")
-    return EngagementRadius(reading=HEAD_ON, r_D=r, t_A=time_to_engagement(params, r),
+    return EngagementRadius(reading=HEAD_ON, r_D=r, t_A=params.time_to_engagement(r),
                             closest_point=(params.r_T, 0.0), note=note)
 
 
-def _pointwise_radius(params: GameParams, boundary: DominanceBoundary | None) -> EngagementRadius:
+def pointwise_radius(engagement: HeadOnEngagement,
+                     boundary: DominanceBoundary | None = None) -> EngagementRadius:
+    """r_D* under the ``pointwise`` reading: the first radius whose C misses the target.
+
+    Parameters
+    ----------
+    engagement : HeadOnEngagement
+        The game's engagement at any radius (its fields are used at r = 0).
+    boundary : DominanceBoundary, optional
+        The boundary of C at r = 0 (local frame); computed when not given.
+
+    Returns
+    -------
+    EngagementRadius
+        Reading ``pointwise``, with the touching point and the feasible radii.
+    """
+    params = engagement.params
     if boundary is None:
-        boundary = head_on(params, 0.0).region("local").boundary()
+        boundary = engagement.at(0.0).region("local").boundary()
     reg = boundary.region
-    rT, rmax = params.r_T, r_max(params)
+    rT, rmax = params.r_T, params.r_max
     h = boundary.spacing
-    free = free_radii((lp.vertices for lp in boundary.loops), rT, h, reg.contains, rmax)
+    first = first_free_radius([lp.vertices for lp in boundary.loops], rT, h, reg.contains,
+                              reg.margin_at, rmax, 3, 1e-12)
+    free = first.free
     note = "computed over all of C, exact Dubins times"
     if not free:
         return EngagementRadius(
@@ -129,37 +163,24 @@ def _pointwise_radius(params: GameParams, boundary: DominanceBoundary | None) ->
     r0 = free[0][0]
     if r0 == 0.0:
         return EngagementRadius(reading=POINTWISE, r_D=0.0,
-                                t_A=time_to_engagement(params, 0.0), closest_point=None,
+                                t_A=params.time_to_engagement(0.0), closest_point=None,
                                 feasible_set=tuple(free), note=note)
-
-    def neg_upper(p):
-        return -(-p[0] + math.sqrt(max(rT**2 - p[1] ** 2, 0.0)))
-
-    # refine: r_D* is the largest -y1 + sqrt(r_T^2 - y2^2) over the boundary piece that
-    # ends the blocked interval; maximize it along the boundary from the best vertices
-    best = None
-    for lp in boundary.loops:
-        y = lp.vertices
-        for k in touching_candidates(y, rT, r0, h, 3):
-            p, v = refine_along_boundary(reg.margin_at, y, int(k), neg_upper, h, 1e-12)
-            if best is None or v < best[1]:
-                best = (p, v)
-    if best is None:
+    if first.point is None:
         # no boundary vertex near the end of the blocked interval lies within r_T of the
         # axis (r_T below the grid spacing): bracket where the gap closes instead
-        best = _touching_by_distance(boundary, rT, r0, h, rmax)
-    p, v = best
-    r = -v
+        p, r = _touching_by_distance(boundary, rT, r0, h, rmax)
+    else:
+        p, r = first.point, first.radius
     if abs(r - r0) > 2 * h:
         raise RuntimeError(f"pointwise r_D*: refinement moved {r0} to {r}; boundary too coarse")
     free = ((r, free[0][1]),) + tuple(free[1:])
     closest = (float(p[0] + r), float(p[1]))
-    return EngagementRadius(reading=POINTWISE, r_D=r, t_A=time_to_engagement(params, r),
+    return EngagementRadius(reading=POINTWISE, r_D=r, t_A=params.time_to_engagement(r),
                             closest_point=closest, feasible_set=free, note=note)
 
 
 def _touching_by_distance(boundary, rT, r0, h, rmax):
-    """(point of C_0, -r) where the distance from (-r, 0) to C_0 rises through r_T near r0."""
+    """(point of C_0, r) where the distance from (-r, 0) to C_0 rises through r_T near r0."""
 
     def gap(r):
         return boundary.closest_to((-r, 0.0)).distance - rT
@@ -172,4 +193,4 @@ def _touching_by_distance(boundary, rT, r0, h, rmax):
         )
     r = brentq(gap, a, b, xtol=1e-12, rtol=1e-14)
     q = boundary.closest_to((-r, 0.0)).point
-    return np.asarray(q, float), -r
+    return np.asarray(q, float), r

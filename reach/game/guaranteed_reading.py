@@ -6,29 +6,22 @@ What is computed is the smallest head-on engagement radius whose guaranteed regi
 smallest radius at which the search found no certified breach. That is a lower bound on any
 radius at which capture could be guaranteed, not a proof that capture is guaranteed there;
 and the certificates are for point capture (the paper's model). Frame: the head-on local
-frame (:mod:`reach.sets.head_on_configuration`).
+frame (:mod:`reach.game.setting`).
 """
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from reach.certify.guaranteed import (
-    DEFAULT_RESOLUTION,
-    GuaranteedRegion,
-    LatticeResolution,
-    head_on_guaranteed,
-)
+from reach.certify.guaranteed import DEFAULT_RESOLUTION, GuaranteedRegion, LatticeResolution
+from reach.game.certified import head_on_guaranteed
 from reach.game.engagement import EngagementRadius
 from reach.game.pipeline import reading_from_radius
 from reach.game.reading_result import ReadingResult
 from reach.game.readings import GUARANTEED
+from reach.game.setting import HeadOnEngagement, engagement_of
 from reach.params import GameParams
-from reach.sets.dominance import refine_along_boundary
-from reach.sets.head_on_configuration import head_on, r_max
-from reach.sets.target_clearance import free_radii, touching_candidates
+from reach.sets.target_clearance import first_free_radius
 
 __all__ = ["analyze_guaranteed", "guaranteed_engagement_radius"]
 
@@ -40,11 +33,11 @@ NOTE_LOWER_BOUND = (
 
 
 def guaranteed_engagement_radius(
-    params: GameParams,
+    game: GameParams | HeadOnEngagement,
     resolution: LatticeResolution = DEFAULT_RESOLUTION,
     region: GuaranteedRegion | None = None,
     tol: float = 1e-8,
-):
+) -> EngagementRadius:
     """r_D* under the ``guaranteed`` reading: the smallest head-on engagement radius r in
     [0, r_max] whose guaranteed region G misses the target disk.
 
@@ -53,11 +46,13 @@ def guaranteed_engagement_radius(
     about the origin meets G(r) iff the disk about (-r, 0) meets G(0). Each boundary vertex
     y of G(0) blocks r in [-y1 - w, -y1 + w], w = sqrt(r_T^2 - y2^2), the centre lying in G
     blocks r, and r_D* is the first free radius; it is then refined on G's boundary by
-    maximizing -y1 + sqrt(r_T^2 - y2^2) with the anchor field (the touching point).
+    maximizing -y1 + sqrt(r_T^2 - y2^2) with the anchor field (the touching point;
+    :func:`reach.sets.target_clearance.first_free_radius`, as the pointwise reading).
 
     Parameters
     ----------
-    params : GameParams
+    game : GameParams or HeadOnEngagement
+        The game's parameters, or an engagement whose time fields are used.
     resolution : LatticeResolution
     region : GuaranteedRegion, optional
         G at the head-on configuration with r = 0 (local frame); computed when not given.
@@ -71,12 +66,19 @@ def guaranteed_engagement_radius(
         at r_D*; ``feasible_set`` the radii whose G misses the target (ends other than r_D*
         to the boundary's accuracy).
     """
+    engagement = engagement_of(game)
+    params = engagement.params
     if region is None:
-        region = head_on_guaranteed(params, 0.0, resolution)
-    rT, rmax = params.r_T, r_max(params)
+        region = head_on_guaranteed(engagement.at(0.0), resolution)
+    rT, rmax = params.r_T, params.r_max
     h = region.spacing
-    free = free_radii((lp.vertices for lp in region.loops if not lp.is_hole), rT, h,
-                      region.contains, rmax)
+
+    def margin(pt):
+        return float(region.certified_margin(np.asarray(pt, float)[None])[0][0])
+
+    first = first_free_radius([lp.vertices for lp in region.loops if not lp.is_hole], rT, h,
+                              region.contains, margin, rmax, 1, tol)
+    free = first.free
     note = ("G from the lattice search with the anchor field "
             f"({resolution.label()}){NOTE_LOWER_BOUND}")
     if not free:
@@ -85,30 +87,14 @@ def guaranteed_engagement_radius(
                                 "the target")
     r0 = free[0][0]
     if r0 == 0.0:
-        t_A = (rmax - 0.0) / params.nu
-        return EngagementRadius(reading=GUARANTEED, r_D=0.0, t_A=t_A, closest_point=None,
+        return EngagementRadius(reading=GUARANTEED, r_D=0.0,
+                                t_A=params.time_to_engagement(0.0), closest_point=None,
                                 feasible_set=tuple(free), note=note)
-
-    def margin(pt):
-        return float(region.certified_margin(np.asarray(pt, float)[None])[0][0])
-
-    def neg_upper(pt):
-        return -(-pt[0] + math.sqrt(max(rT**2 - pt[1] ** 2, 0.0)))
-
-    best = None
-    for lp in region.loops:
-        if lp.is_hole:
-            continue
-        y = lp.vertices
-        for k in touching_candidates(y, rT, r0, h, 1):
-            p, v = refine_along_boundary(margin, y, int(k), neg_upper, h, tol)
-            if best is None or v < best[1]:
-                best = (p, v)
-    if best is None:
-        best = (np.array([-r0 + rT, 0.0]), -r0)
-    p, v = best
-    r = max(-v, r0)
-    t_A = (rmax - r) / params.nu
+    if first.point is None:
+        p, r = np.array([-r0 + rT, 0.0]), r0
+    else:
+        p, r = first.point, max(first.radius, r0)
+    t_A = params.time_to_engagement(r)
     free = ((r, free[0][1]),) + tuple(free[1:])
     closest = (float(p[0] + r), float(p[1]))
     return EngagementRadius(reading=GUARANTEED, r_D=float(r), t_A=float(t_A),
@@ -116,10 +102,10 @@ def guaranteed_engagement_radius(
 
 
 def analyze_guaranteed(
-    params: GameParams | None = None,
+    game: GameParams | HeadOnEngagement | None = None,
     resolution: LatticeResolution = DEFAULT_RESOLUTION,
     region: GuaranteedRegion | None = None,
-):
+) -> ReadingResult:
     """The analysis pipeline under the ``guaranteed`` reading of r_D*.
 
     r_D* is :func:`guaranteed_engagement_radius`: the smallest head-on engagement radius at
@@ -134,8 +120,9 @@ def analyze_guaranteed(
 
     Parameters
     ----------
-    params : GameParams, optional
-        Default: the paper's simulation values.
+    game : GameParams or HeadOnEngagement, optional
+        The game's parameters, or an engagement whose time fields are used. Default: the
+        paper's simulation values.
     resolution : LatticeResolution
         Resolution of the lattice breach search behind G.
     region : GuaranteedRegion, optional
@@ -146,8 +133,8 @@ def analyze_guaranteed(
     reach.game.analysis.ReadingResult
         Reading ``guaranteed``, ``boundary`` the boundary of C at r_D* (local frame).
     """
-    params = GameParams.paper() if params is None else params
-    rad = guaranteed_engagement_radius(params, resolution, region)
+    engagement = engagement_of(GameParams.paper() if game is None else game)
+    rad = guaranteed_engagement_radius(engagement, resolution, region)
     notes = [
         "capture point: the paper's capture-point problem on dC at the guaranteed r_D*; "
         "C meets the target there (only certified breaches count under this reading)"
@@ -155,5 +142,5 @@ def analyze_guaranteed(
     if rad.r_D is None:
         notes.append(f"r_D* undefined: {rad.note}")
         return ReadingResult.undefined(GUARANTEED, rad, notes)
-    boundary = head_on(params, rad.r_D).region("local").boundary()
-    return reading_from_radius(params, GUARANTEED, rad, boundary, notes)
+    at_r = engagement.at(rad.r_D)
+    return reading_from_radius(at_r, GUARANTEED, rad, at_r.region("local").boundary(), notes)

@@ -22,7 +22,7 @@ from reach.dubins import length_to_pose, wrap_angles
 from reach.dubins.jit import compiled
 from reach.params import check_positive_finite
 
-__all__ = ["GuardingArc", "guarding_arc", "engagement_time"]
+__all__ = ["GuardingArc", "engagement_time", "guarding_arc", "guarding_arc_unchecked"]
 
 TWO_PI = 2.0 * math.pi
 
@@ -162,7 +162,30 @@ def guarding_arc(
     omega_D = check_positive_finite("omega_D", omega_D)
     if not (math.isfinite(t_A) and t_A >= 0):
         raise ValueError(f"t_A must be finite and >= 0, got {t_A}")
+    return guarding_arc_unchecked(xi, r_D, t_A, omega_D, speed, n_grid, tol)
 
+
+def guarding_arc_unchecked(xi_D: tuple[float, float, float], r_D: float, t_A: float,
+                           omega_D: float, speed: float = 1.0, n_grid: int = 1440,
+                           tol: float = 1e-10) -> GuardingArc:
+    """:func:`guarding_arc` for arguments already checked (the capture point's inner loop).
+
+    Parameters
+    ----------
+    xi_D : tuple of float
+        Defender (x, y, heading), global frame: three finite numbers.
+    r_D, t_A, omega_D : float
+        Engagement radius (> 0, length), the intruder's time (finite, >= 0) and the
+        defender's turn-rate bound (> 0, rad / time), as :func:`guarding_arc` checks them.
+    speed, n_grid, tol
+        As :func:`guarding_arc`.
+
+    Returns
+    -------
+    GuardingArc
+        As :func:`guarding_arc`.
+    """
+    xi = (float(xi_D[0]), float(xi_D[1]), float(xi_D[2]))
     R = speed / omega_D
     step = TWO_PI / n_grid
     grid = _sample_angles(xi, r_D, speed * t_A, R, n_grid)

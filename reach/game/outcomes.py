@@ -1,6 +1,6 @@
 """The four outcomes of a head-on engagement, classified over the engagement radius r.
 
-Frame: the head-on local frame of :mod:`reach.sets.head_on_configuration` (target centre at the
+Frame: the head-on local frame of :mod:`reach.game.setting` (target centre at the
 origin, defender at (r, 0) heading 0, intruder at (r + rho_A, 0) heading pi); lengths in the
 paper's units. The dominance region at radius r is C(r) = C(0) + (r, 0): both time fields are
 translation invariant, so one boundary of C(0) serves every r (as in
@@ -34,10 +34,11 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from reach.game.engagement import engagement_radius
-from reach.game.readings import HEAD_ON, PAPER_READINGS, POINTWISE, normalize_reading
+from reach.game.engagement import head_on_radius, pointwise_radius
+from reach.game.readings import PAPER_READINGS, POINTWISE, normalize_reading
+from reach.game.setting import engagement_of
 from reach.params import GameParams
-from reach.sets import DominanceBoundary, ExtremePoint, r_max, true_runs
+from reach.sets import DominanceBoundary, ExtremePoint, true_runs
 
 __all__ = [
     "BREACH_ONLY",
@@ -234,13 +235,13 @@ def classify_outcomes(params: GameParams, reading: str, base: DominanceBoundary,
     reading = _paper_reading(reading)
     rs = np.asarray(radii, dtype=float)
     if reading == POINTWISE:
-        er = engagement_radius(params, POINTWISE, boundary=base)
+        er = pointwise_radius(engagement_of(params), base)
         free = np.zeros(len(rs), dtype=bool)
         for lo, hi in er.feasible_set:
             free |= (rs >= lo) & (rs <= hi)
         breach = ~free
     else:
-        er = engagement_radius(params, HEAD_ON)
+        er = head_on_radius(engagement_of(params))
         breach = rs < er.r_D if er.r_D is not None else np.ones(len(rs), dtype=bool)
     escape = _farthest_vertex(base, rs) > params.r_spawn
     return OutcomeScan(params=params, reading=reading, radii=rs, breach=breach, escape=escape)
@@ -292,7 +293,7 @@ def outcome_examples(params: GameParams, reading: str, base: DominanceBoundary, 
             continue
         p = params.replace(rho_T=rho_T)
         scan = classify_outcomes(p, reading, base,
-                                 np.arange(0.0, r_max(p) + step / 2, step))
+                                 np.arange(0.0, p.r_max + step / 2, step))
         for outcome in OUTCOMES:
             if outcome in chosen:
                 continue
@@ -301,7 +302,7 @@ def outcome_examples(params: GameParams, reading: str, base: DominanceBoundary, 
                 k = max(runs, key=len)
                 run = (float(scan.radii[k[0]]), float(scan.radii[k[-1]]))
                 chosen[outcome] = _example(outcome, p, base, run, float(scan.radii[k].mean()))
-    er = engagement_radius(params, HEAD_ON)
+    er = head_on_radius(engagement_of(params))
     meet = None if er.r_D is None else er.closest_point[0] - er.r_D
     return OutcomeExamples(reading=reading, params=params, base=base, meeting_offset=meet,
                            examples={k: chosen[k] for k in OUTCOMES if k in chosen})

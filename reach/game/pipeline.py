@@ -1,6 +1,6 @@
 """The rest of the pipeline once a reading has fixed r_D*: capture point, guarding arcs, chain.
 
-Frame: the head-on local frame at the engagement (:mod:`reach.sets.head_on_configuration`);
+Frame: the head-on local frame at the engagement (:mod:`reach.game.setting`);
 lengths in the paper's units, times with the defender's speed 1, angles in radians."""
 
 from __future__ import annotations
@@ -12,14 +12,14 @@ from reach.game.engagement import EngagementRadius
 from reach.game.guarding import guarding_arc
 from reach.game.markov import TwoStateChain
 from reach.game.reading_result import ReadingResult
-from reach.params import GameParams
+from reach.game.setting import HeadOnEngagement
 from reach.sets.dominance import DominanceBoundary
 
 __all__ = ["reading_from_radius"]
 
 
 def reading_from_radius(
-    params: GameParams,
+    engagement: HeadOnEngagement,
     reading: str,
     rad: EngagementRadius,
     boundary: DominanceBoundary,
@@ -31,8 +31,8 @@ def reading_from_radius(
 
     Parameters
     ----------
-    params : GameParams
-        The game's parameters.
+    engagement : HeadOnEngagement
+        The engagement at the reading's r_D* (its radius ``rad.r_D``).
     reading : str
         The reading's name (:mod:`reach.game.readings`).
     rad : EngagementRadius
@@ -48,8 +48,11 @@ def reading_from_radius(
         The reading's full result; p2* and the chain are None when no capture point exists.
     """
     notes = list(notes or [])
+    params = engagement.params
     r_D, t_A = rad.r_D, rad.t_A
-    cap = capture_point(params, r_D, t_A, boundary=boundary)
+    if engagement.r != r_D:
+        raise ValueError(f"engagement is at r = {engagement.r}, the reading's r_D* is {r_D}")
+    cap = capture_point(engagement, boundary=boundary)
     arc0 = guarding_arc((0.0, 0.0, 0.0), r_D, t_A, params.omega_D)
     p1 = arc0.fraction
     arc_cap = None
@@ -72,6 +75,7 @@ def reading_from_radius(
     elif p1 == 0.0:
         chain = TwoStateChain(0.0, 0.0)
         notes.append("p1* = 0: the chain never leaves S1, so p2* does not matter")
-    return ReadingResult(reading=reading, radius=rad, boundary=boundary, capture=cap,
+    return ReadingResult(reading=reading, radius=rad, engagement=engagement,
+                         boundary=boundary, capture=cap,
                          arc_centre=arc0, arc_capture=arc_cap, p1=p1, p2=p2, chain=chain,
                          notes=tuple(notes))

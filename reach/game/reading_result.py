@@ -12,6 +12,7 @@ from reach.game.capture import CapturePoint
 from reach.game.engagement import EngagementRadius
 from reach.game.guarding import GuardingArc
 from reach.game.markov import TwoStateChain
+from reach.game.setting import HeadOnEngagement
 from reach.sets.dominance import DominanceBoundary
 
 __all__ = ["ReadingResult"]
@@ -27,6 +28,8 @@ class ReadingResult:
         A name of :data:`READINGS`.
     radius : EngagementRadius
         r_D*, t_A* and the evidence for them.
+    engagement : HeadOnEngagement or None
+        The head-on engagement at r_D* (parameters, time fields; None when undefined).
     boundary : DominanceBoundary or None
         C at the engagement configuration, local frame (None when r_D* is undefined).
     capture : CapturePoint or None
@@ -47,6 +50,7 @@ class ReadingResult:
 
     reading: str
     radius: EngagementRadius
+    engagement: HeadOnEngagement | None = None
     boundary: DominanceBoundary | None = None
     capture: CapturePoint | None = None
     arc_centre: GuardingArc | None = None

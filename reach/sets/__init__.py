@@ -1,8 +1,9 @@
 """Sets built on time fields: reachable sets, holonomic baselines, dominance regions.
 
 Frame: whatever frame the configurations are given in (global, or the head-on local frame of
-:mod:`~reach.sets.head_on_configuration`); lengths in the paper's units, times with the
-defender's speed 1, angles in radians.
+:mod:`reach.game.setting`); lengths in the paper's units, times with the defender's speed 1,
+angles in radians. The sets take time fields and configurations, never the game's
+parameters: :mod:`reach.game.setting` builds those.
 
 - :mod:`~reach.sets.reachable`: the reachable set of a Dubins vehicle in time T (exact
   boundary from the CS/CC families, whose closed-form pieces and regimes are
@@ -11,7 +12,6 @@ defender's speed 1, angles in radians.
 - :mod:`~reach.sets.dominance`: the intruder's dominance region C = {t_A <= t_D};
 - :mod:`~reach.sets.contour`, :mod:`~reach.sets.horns`: grid contouring and the horns
   cut in at the agents;
-- :mod:`~reach.sets.head_on_configuration`: the head-on engagement configuration;
 - :mod:`~reach.sets.target_clearance`: engagement radii at which a set moved along the head-on
   axis misses the target.
 """
@@ -26,9 +26,6 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     ),
     "reach.sets.target_clearance": (
         "disk_reach", "free_radii", "interval_complement", "touching_candidates", "true_runs",
-    ),
-    "reach.sets.head_on_configuration": (
-        "HeadOnEngagement", "head_on", "r_max", "time_to_engagement",
     ),
     "reach.sets.holonomic": ("ApolloniusCircle", "Disk", "apollonius_circle", "holonomic_disk",),
     "reach.sets.reachable": (

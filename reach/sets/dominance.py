@@ -1,8 +1,9 @@
 """The intruder's dominance region C(xi_A, xi_D) = {x : t_A(x) <= t_D(x)}.
 
-t_A and t_D are free-heading minimum times (closed form by default, any time field with the
-call shape of :class:`reach.dubins.DubinsTimeField` otherwise). Frame: whatever frame the
-two configurations are given in (global or the head-on local frame); results are in it.
+t_A and t_D are the two vehicles' minimum times, from any :class:`reach.dubins.TimeField`
+(closed form or OCP; the defender's with its capture radius: then C is C_eps). Frame:
+whatever frame the two configurations are given in (global or the head-on local frame);
+results are in it.
 
 For Dubins agents C is not the Apollonius-like lobe of the holonomic case: it can have several
 components and holes, horns, and parts beside and behind the defender. Its boundary is
@@ -21,8 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq, minimize_scalar
 
-from reach.dubins import DubinsTimeField, defender_field
-from reach.params import GameParams
+from reach.dubins import TimeField
 from reach.sets.contour import Loop, grid_loops
 from reach.sets.horns import cut_horns
 
@@ -47,8 +47,6 @@ class ResolutionError(RuntimeError):
     region). The message names the sizes involved.
     """
 
-TimeField = Callable[[ArrayLike, ArrayLike], tuple[NDArray[np.float64], NDArray[np.float64]]]
-
 
 @dataclass(frozen=True)
 class DominanceRegion:
@@ -58,14 +56,14 @@ class DominanceRegion:
     ----------
     xi_A, xi_D : tuple of float
         Intruder and defender configurations (x, y, heading).
-    field_A, field_D : DubinsTimeField or compatible
+    field_A, field_D : TimeField
         Time fields (start, points) -> (times, arrival headings).
     """
 
     xi_A: tuple[float, float, float]
     xi_D: tuple[float, float, float]
-    field_A: DubinsTimeField
-    field_D: DubinsTimeField
+    field_A: TimeField
+    field_D: TimeField
 
     def times(self, points: ArrayLike) -> tuple[NDArray, NDArray, NDArray, NDArray]:
         """(t_A, t_D, psi_A, psi_D) at ``points`` (..., 2): times and arrival headings."""
@@ -115,30 +113,30 @@ class DominanceRegion:
 
 
 def dominance_region(
-    params: GameParams, xi_A: ArrayLike, xi_D: ArrayLike
+    xi_A: ArrayLike, xi_D: ArrayLike, field_A: TimeField, field_D: TimeField
 ) -> DominanceRegion:
-    """C for the game's intruder (speed nu, rate omega_A) and defender (speed 1, omega_D).
+    """C = {x : t_A(x) <= t_D(x)} for an intruder and a defender with given time fields.
 
     Parameters
     ----------
-    params : GameParams
-        The game's parameters.
     xi_A, xi_D : array_like, shape (3,)
         Intruder and defender configurations (x, y, heading): lengths, heading in radians
         from +x counter-clockwise, in any one frame (global or head-on local).
+    field_A, field_D : TimeField
+        The intruder's and the defender's time fields; with a capture radius eps > 0 on the
+        defender's, t_D is its time to come within eps of x: C_eps. The game's two fields
+        are :func:`reach.game.intruder_field` and :func:`reach.game.defender_field`.
 
     Returns
     -------
     DominanceRegion
-        C = {x : t_A(x) <= t_D(x)} with closed-form Dubins time fields, in the frame of
-        ``xi_A`` and ``xi_D``. With a capture radius eps > 0, t_D is the defender's time to
-        come within eps of x (:func:`reach.dubins.defender_field`): C_eps.
+        C in the frame of ``xi_A`` and ``xi_D``.
     """
     return DominanceRegion(
         tuple(float(v) for v in np.asarray(xi_A, float)),
         tuple(float(v) for v in np.asarray(xi_D, float)),
-        DubinsTimeField(params.nu, params.omega_A),
-        defender_field(params),
+        field_A,
+        field_D,
     )
 
 

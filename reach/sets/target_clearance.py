@@ -1,24 +1,26 @@
 """Engagement radii at which a set, moved along the head-on axis, misses the target disk.
 
-Frame: the head-on local frame at r = 0 (:mod:`reach.sets.head_on_configuration`). A set S(r) =
+Frame: the head-on local frame at r = 0 (:mod:`reach.game.setting`). A set S(r) =
 S_0 + (r, 0) (the dominance region C, or the guaranteed region G) meets the target disk of
 radius r_T about the origin iff the disk about (-r, 0) meets S_0: iff it meets a boundary point
 of S_0, or its centre lies in S_0. A boundary vertex y blocks r in [-y1 - w, -y1 + w] with w =
 sqrt(r_T^2 - y2^2); the first radius left free is the set's engagement radius, refined on the
-boundary by maximizing :func:`disk_reach`. Used by the pointwise and the guaranteed readings of
-r_D*."""
+boundary by maximizing :func:`disk_reach` (:func:`first_free_radius`, the one routine of the
+pointwise and the guaranteed readings of r_D*)."""
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-from reach.sets.dominance import MAX_GRID_POINTS, ResolutionError
+from reach.sets.dominance import MAX_GRID_POINTS, ResolutionError, refine_along_boundary
 
-__all__ = ["disk_reach", "free_radii", "interval_complement", "touching_candidates", "true_runs"]
+__all__ = ["FirstFreeRadius", "disk_reach", "first_free_radius", "free_radii",
+           "interval_complement", "touching_candidates", "true_runs"]
 
 
 def true_runs(mask: NDArray[np.bool_]) -> list[NDArray[np.intp]]:
@@ -180,3 +182,83 @@ def touching_candidates(
     u = np.where(ok, disk_reach(y, r_T), -np.inf)
     cand = np.flatnonzero(np.abs(u - r0) <= 2 * spacing + 1e-12)
     return cand[np.argsort(-u[cand])][:count]
+
+
+@dataclass(frozen=True)
+class FirstFreeRadius:
+    """The radii at which S(r) misses the target disk, and the first one refined.
+
+    Attributes
+    ----------
+    free : tuple of (float, float)
+        :func:`free_radii`'s intervals (to the vertices' accuracy); empty when none.
+    point : ndarray, shape (2,), or None
+        The point of S_0 on the boundary where the disk last touches at the first free
+        radius r0 > 0 (local frame at r = 0); None when nothing is free, r0 = 0, or no
+        vertex near r0 lies within r_T of the axis (then the caller brackets otherwise).
+    radius : float or None
+        The refined first free radius, :func:`disk_reach` at ``point`` (length).
+    """
+
+    free: tuple[tuple[float, float], ...]
+    point: NDArray[np.float64] | None = None
+    radius: float | None = None
+
+
+def first_free_radius(
+    vertex_loops: Sequence[NDArray[np.float64]],
+    r_T: float,
+    spacing: float,
+    contains: Callable[[NDArray[np.float64]], NDArray[np.bool_]],
+    margin_at: Callable[[NDArray[np.float64]], float],
+    r_max: float,
+    starts: int,
+    tol: float,
+) -> FirstFreeRadius:
+    """The free radii of S(r) (:func:`free_radii`) and the first one, r0, refined on the
+    boundary of S_0: the largest :func:`disk_reach` along the boundary from the ``starts``
+    best :func:`touching_candidates` of each loop (:func:`reach.sets.dominance.
+    refine_along_boundary` on ``margin_at``).
+
+    Parameters
+    ----------
+    vertex_loops : sequence of ndarray, shape (n, 2)
+        Boundary vertices of S_0's loops (head-on local frame at r = 0; lengths).
+    r_T : float
+        Target radius (length).
+    spacing : float
+        Grid spacing of the boundary (length).
+    contains : callable
+        Membership of S_0, batched (points (..., 2) -> bool).
+    margin_at : callable
+        A scalar function of one point, >= 0 exactly on S_0 (its edge is the boundary).
+    r_max : float
+        Largest engagement radius (length).
+    starts : int
+        Refinement starts per loop.
+    tol : float
+        Tolerance of the refinement along the boundary (length).
+
+    Returns
+    -------
+    FirstFreeRadius
+        The intervals, and the refined first radius with its touching point.
+    """
+    free = tuple(free_radii(vertex_loops, r_T, spacing, contains, r_max))
+    if not free or free[0][0] == 0.0:
+        return FirstFreeRadius(free)
+    r0 = free[0][0]
+
+    def neg_upper(p):
+        return -(-p[0] + math.sqrt(max(r_T**2 - p[1] ** 2, 0.0)))
+
+    best = None
+    for y in vertex_loops:
+        for k in touching_candidates(y, r_T, r0, spacing, starts):
+            p, v = refine_along_boundary(margin_at, y, int(k), neg_upper, spacing, tol)
+            if best is None or v < best[1]:
+                best = (p, v)
+    if best is None:
+        return FirstFreeRadius(free)
+    return FirstFreeRadius(free, np.asarray(best[0], float), -best[1])
+

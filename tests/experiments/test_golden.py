@@ -140,7 +140,7 @@ def assert_guaranteed_same(new, old):
 
 # ------------------------------------------------------------- an explicit eps = 0 (issue 21)
 # Point capture given explicitly (--capture-radius 0) is the paper's model: every number is
-# the golden one, by the same code path (reach.dubins.defender_field returns the
+# the golden one, by the same code path (reach.game.defender_field returns the
 # free-heading field at eps = 0).
 
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from ocp import OCPTimeField
-from reach.dubins import DubinsTimeField, TimeField
+from reach.dubins import DiskTimeField, DubinsTimeField, TimeField, time_to_point
 from reach.sets import DominanceRegion
 
 FIELDS = [(1.0, 0.5), (0.8, 1.5)]  # the paper's defender and intruder
@@ -54,3 +54,46 @@ def test_a_dominance_region_runs_on_the_ocp_fields():
     ocp = DominanceRegion(xi_A, xi_D, OCPTimeField(0.8, 1.5), OCPTimeField(1.0, 0.5))
     for p in [(2.0, 0.5), (4.0, -1.0), (-1.0, 2.0)]:
         assert ocp.margin_at(p) == pytest.approx(closed.margin_at(p), abs=1e-6)
+
+
+def test_every_field_states_its_capture_radius_and_where_it_arrives():
+    # point capture: the field's time is to the point itself, where it arrives with the
+    # field's arrival heading; the closed form is the oracle of the OCP's
+    far = np.array([[5.0, 2.0], [-3.0, 1.5]])
+    cf = DubinsTimeField(1.0, 0.5)
+    _, heading = cf(START, far)
+    for f, pts in ((cf, far), (OCPTimeField(1.0, 0.5), far[:1])):
+        assert isinstance(f, TimeField) and f.capture_radius == 0.0
+        arrival = f.arrival_states(START, pts)
+        assert arrival.shape == (len(pts), 3)
+        np.testing.assert_array_equal(arrival[:, :2], pts)
+        np.testing.assert_allclose(np.cos(arrival[:, 2] - heading[:len(pts)]), 1.0, atol=1e-8)
+
+
+def test_a_capture_disk_field_arrives_on_its_circle_when_its_time_runs_out():
+    eps = 0.3
+    disk = DiskTimeField(1.0, 0.5, eps)
+    assert isinstance(disk, TimeField) and disk.capture_radius == eps
+    pts = np.array([[5.0, 2.0], [-3.0, 1.5], [1.5, -1.0]])
+    arrival = disk.arrival_states(START, pts)
+    np.testing.assert_allclose(np.hypot(*(arrival[:, :2] - pts).T), eps, atol=1e-9)
+    # independently: the free-heading time to the arrival point is the disk time, and that
+    # path arrives with the arrival heading
+    t_disk, _ = disk(START, pts)
+    t_free, h_free = time_to_point(START, arrival[:, :2], 1.0, 0.5)
+    np.testing.assert_allclose(t_free, t_disk, atol=1e-9)
+    np.testing.assert_allclose(np.cos(arrival[:, 2] - h_free), 1.0, atol=1e-9)
+
+
+def test_the_capture_radius_is_part_of_the_contract():
+    class NoCaptureRadius:  # everything a time field has but its capture radius
+        speed, turn_rate, radius = 1.0, 0.5, 2.0
+
+        def __call__(self, start, points): ...
+        def to_pose(self, start, goals): ...
+        def at_point(self, start, x, y): ...
+        def arrival_states(self, start, points): ...
+
+    assert not isinstance(NoCaptureRadius(), TimeField)
+    NoCaptureRadius.capture_radius = 0.0
+    assert isinstance(NoCaptureRadius(), TimeField)

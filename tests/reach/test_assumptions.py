@@ -19,6 +19,7 @@ import reach.game.assumptions as A
 from experiments.cli import main
 from experiments.present import check_to_json, format_check
 from reach.dubins import time_to_point
+from reach.game import defender_field, intruder_field
 from reach.game.analysis import analyze
 from reach.game.as_worded import SearchOptions
 from reach.params import GameParams
@@ -106,7 +107,7 @@ def test_paper_assumption1_as_worded_witness_is_genuine(paper_report):
     assert math.dist(w.xi_A[:2], w.xi_D[:2]) == pytest.approx(PAPER.rho_A, rel=1e-12)
     assert w.xi_D[1] == 0.0 and w.xi_D[0] == pytest.approx(w.r)
     # recompute C at the witness independently of the search
-    b = dominance_region(PAPER, w.xi_A, w.xi_D).boundary()
+    b = dominance_region(w.xi_A, w.xi_D, intruder_field(PAPER), defender_field(PAPER)).boundary()
     lo = b.closest_to((0.0, 0.0))
     hi = b.farthest_from((0.0, 0.0))
     assert not lo.inside and lo.distance > PAPER.r_T

@@ -11,10 +11,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from reach.certify.breach import head_on_breach
 from reach.certify.certificate import path_margin
 from reach.dubins import DiskTimeField, solve_to_disk
 from reach.dubins.disk import disk_length
+from reach.game import head_on, head_on_breach
 from reach.params import GameParams
 
 PAPER = GameParams.paper()
@@ -31,7 +31,7 @@ def _dense_margin(path, eps):
 
 @pytest.fixture(scope="module")
 def search_01():
-    return head_on_breach(PAPER.replace(capture_radius=0.1), R_PAPER)
+    return head_on_breach(head_on(PAPER.replace(capture_radius=0.1), R_PAPER))
 
 
 def test_certified_breach_at_eps_0_1(search_01):
@@ -44,7 +44,7 @@ def test_certified_breach_at_eps_0_1(search_01):
 
 @pytest.mark.slow
 def test_certified_breach_at_eps_0_179():
-    s = head_on_breach(PAPER.replace(capture_radius=0.179), R_PAPER)
+    s = head_on_breach(head_on(PAPER.replace(capture_radius=0.179), R_PAPER))
     assert s.breached and s.margin > 0.0, s
     assert s.margin <= _dense_margin(s.best.path, 0.179) + 1e-9
 
@@ -60,7 +60,7 @@ def test_a_path_margin_does_not_grow_with_eps(search_01):
 
 
 def test_point_capture_search_unchanged_in_its_best_margin():
-    s = head_on_breach(PAPER, R_PAPER)
+    s = head_on_breach(head_on(PAPER, R_PAPER))
     assert s.margin == pytest.approx(0.2242796441665309, abs=1e-9)  # as before eps existed
 
 

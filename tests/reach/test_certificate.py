@@ -16,8 +16,8 @@ import pytest
 
 from reach.certify.certificate import CurvaturePath, margin_profile, path_margin
 from reach.dubins import DubinsTimeField, length_to_point, path_to_point, path_to_pose
+from reach.game import head_on
 from reach.params import GameParams
-from reach.sets import head_on
 
 P = GameParams.paper()
 FD = DubinsTimeField(1.0, P.omega_D)

@@ -17,8 +17,8 @@ import pytest
 from scipy.spatial import cKDTree
 
 from reach.dubins import time_to_point
+from reach.game import defender_field, head_on, intruder_field
 from reach.params import GameParams
-from reach.sets import head_on
 from reach.sets.dominance import ResolutionError, dominance_region
 
 LEVEL = 1e-9  # residual below which a boundary vertex is on the level curve t_A = t_D
@@ -37,13 +37,18 @@ RANDOM_CONFIGS = {
 CASES = ["paper-head-on-r0", *RANDOM_CONFIGS]
 
 
+def game_region(p, xi_A, xi_D):
+    """C of the game's two vehicles (parameters p) at the configurations given."""
+    return dominance_region(xi_A, xi_D, intruder_field(p), defender_field(p))
+
+
 def _region(name):
     if name == "paper-head-on-r0":
         p = GameParams.paper()
         return p, head_on(p, 0.0).region("local")
     kw, xi_A, xi_D = RANDOM_CONFIGS[name]
     p = GameParams.paper().replace(**kw)
-    return p, dominance_region(p, xi_A, xi_D)
+    return p, game_region(p, xi_A, xi_D)
 
 
 @functools.cache
@@ -337,7 +342,7 @@ def holonomic_sequence():
     out = []
     for s in (1.0, 3.0, 9.0):
         p = GameParams.paper().replace(nu=nu, omega_A=1.5 * s, omega_D=1.0 * s)
-        reg = dominance_region(p, xi_A, xi_D)
+        reg = game_region(p, xi_A, xi_D)
         b = reg.boundary(spacing=min(0.08, 0.5 * p.R_D))
         out.append((p, reg, b, _hausdorff_to_circle(b.vertices(), centre, rho)))
     return centre, rho, out
@@ -450,7 +455,7 @@ def _seeded_regions(seed, n, nu, omega_A, omega_D, d):
         r, th = rng.uniform(*d), rng.uniform(-math.pi, math.pi)
         xi_D = (0.0, 0.0, rng.uniform(-math.pi, math.pi))
         xi_A = (r * math.cos(th), r * math.sin(th), rng.uniform(-math.pi, math.pi))
-        reg = dominance_region(p, xi_A, xi_D)
+        reg = game_region(p, xi_A, xi_D)
         try:
             b = reg.boundary()
         except ResolutionError:
@@ -501,7 +506,7 @@ _STRAY_LOOP_CONFIGS = {
 def test_defender_horn_cut_past_stray_grid_loops(name):
     kw, xi_A, heading = _STRAY_LOOP_CONFIGS[name]
     p = GameParams.paper().replace(**kw)
-    reg = dominance_region(p, xi_A, (0.0, 0.0, heading))
+    reg = game_region(p, xi_A, (0.0, 0.0, heading))
     b = reg.boundary()
     member, pip = _ray_agrees(reg, b, reg.xi_D, 0.3)
     assert not member.any()  # the ray is in the horn all the way
@@ -543,7 +548,7 @@ _NECK_CONFIGS = {
 def test_horn_neck_beyond_a_resolved_tip_is_cut_in(name):
     kw, xi_A, heading, who, upto = _NECK_CONFIGS[name]
     p = GameParams.paper().replace(**kw)
-    reg = dominance_region(p, xi_A, (0.0, 0.0, heading))
+    reg = game_region(p, xi_A, (0.0, 0.0, heading))
     b = reg.boundary()
     member, pip = _ray_agrees(reg, b, reg.xi_D if who == "D" else reg.xi_A, upto)
     assert member.all() == (who == "A") and member.any() == (who == "A")  # one horn

@@ -16,9 +16,9 @@ import pytest
 
 from reach.dubins import time_to_point
 from reach.game import PAPER_READINGS as READINGS
+from reach.game import head_on
 from reach.game.engagement import engagement_radius
 from reach.params import GameParams
-from reach.sets import head_on, r_max
 
 # Two random valid parameter sets (drawn once with numpy.random.default_rng(31), rounded)
 # besides the paper's.
@@ -123,7 +123,7 @@ def test_pointwise_rD_is_the_smallest_feasible_radius_by_dense_sampling(pointwis
     rs = np.linspace(0.0, er.r_D - 2 * h, 400)
     blocked = [bool(np.any(np.abs(r + c[:, 0]) < w)) for r in rs]
     assert all(blocked), rs[~np.array(blocked)][:5]
-    rs = np.linspace(er.r_D + DR, r_max(p), 400)
+    rs = np.linspace(er.r_D + DR, p.r_max, 400)
     free = [not np.any(np.abs(r + c[:, 0]) < w) for r in rs]
     assert all(free), rs[~np.array(free)][:5]
 
@@ -133,7 +133,7 @@ def test_pointwise_feasible_set_starts_at_rD(pointwise):
     assert er.reading == "pointwise"
     assert er.feasible_set[0][0] == er.r_D
     for a, b in er.feasible_set:
-        assert 0.0 <= a < b <= r_max(p) + 1e-12
+        assert 0.0 <= a < b <= p.r_max + 1e-12
     assert er.t_A == pytest.approx((p.r_T + p.rho_T - p.rho_A - er.r_D) / p.nu, rel=1e-14)
 
 
@@ -141,7 +141,7 @@ def test_translation_property_C_r_equals_C_0_shifted():
     p = GameParams.paper()
     rng = np.random.default_rng(4)
     reg0 = head_on(p, 0.0).region("local")
-    for r in rng.uniform(0.0, r_max(p), 5):
+    for r in rng.uniform(0.0, p.r_max, 5):
         reg = head_on(p, r).region("local")
         x = rng.uniform(-40, 40, (5000, 2))
         m = reg.margin(x)
@@ -177,7 +177,7 @@ def test_head_on_radius_is_straight_meeting_point_on_random_params():
                        omega_D=rng.uniform(0.3, 3))
         er = engagement_radius(p, "head-on")
         expect = p.r_T - p.rho_A / (1 + p.nu)
-        if 0.0 <= expect <= r_max(p):
+        if 0.0 <= expect <= p.r_max:
             assert er.r_D == pytest.approx(expect, abs=1e-12)
             # t_A*: the intruder's straight run from the TSR boundary to r_D* + rho_A
             t, _ = time_to_point(np.array([p.r_spawn, 0.0, math.pi]),

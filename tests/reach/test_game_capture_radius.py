@@ -15,9 +15,9 @@ import pytest
 
 import reach
 from reach.dubins import solve_to_point
+from reach.game import head_on
 from reach.game.engagement import engagement_radius
 from reach.game.guarding import guarding_arc
-from reach.sets.head_on_configuration import head_on
 
 PAPER = reach.GameParams.paper()
 

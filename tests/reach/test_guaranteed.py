@@ -16,16 +16,14 @@ import numpy as np
 import pytest
 
 from reach.certify import lattice as KL
-from reach.certify.breach import head_on_breach
 from reach.certify.breach_candidates import truncate_at_disk
 from reach.certify.certificate import CurvaturePath, path_margin
 from reach.certify.defender import DefenderModel
-from reach.certify.guaranteed import LatticeResolution, head_on_guaranteed
+from reach.certify.guaranteed import LatticeResolution
 from reach.dubins import DubinsTimeField, length_to_point, path_to_point, time_to_point
-from reach.game import analyze_guaranteed
+from reach.game import analyze_guaranteed, head_on, head_on_breach, head_on_guaranteed
 from reach.game.engagement import engagement_radius
 from reach.params import GameParams
-from reach.sets import head_on
 
 P = GameParams.paper()
 RES = LatticeResolution(0.1, 16)
@@ -38,8 +36,8 @@ OTHER = GameParams(r_T=5.358, rho_T=12.648, rho_A=4.915, nu=0.606, omega_A=1.803
 @functools.cache
 def region(which="paper"):
     if which == "paper":
-        return head_on_guaranteed(P, R_PAPER, RES)
-    return head_on_guaranteed(OTHER, 3.0, RES)
+        return head_on_guaranteed(head_on(P, R_PAPER), RES)
+    return head_on_guaranteed(head_on(OTHER, 3.0), RES)
 
 
 @pytest.mark.parametrize("which", ["paper", "other"])
@@ -128,7 +126,7 @@ def head_on_area_C():
 
 
 def test_breach_of_the_paper_engagement():
-    b = head_on_breach(P, R_PAPER, n_angles=90, n_headings=32, n_aims=12)
+    b = head_on_breach(head_on(P, R_PAPER), n_angles=90, n_headings=32, n_aims=12)
     assert b.breached and b.margin > 0.2
     best = b.best
     # the reported margin against an independent computation: the minimum over dense samples
@@ -147,13 +145,13 @@ def test_breach_of_the_paper_engagement():
 
 def test_translation_behind_the_guaranteed_radius():
     # G(r) = G(0) + (r, 0): the tip of G at r = 0 sets where G leaves the target
-    g0 = head_on_guaranteed(P, 0.0, RES, boundary="cells")
+    g0 = head_on_guaranteed(head_on(P, 0.0), RES, boundary="cells")
     tip = g0.states.x.min()
     g1 = region()
     assert g1.states.x.min() == pytest.approx(tip + R_PAPER, abs=2 * RES.spacing)
     # just below the radius where the tip touches the target, a certified breach exists
     r_touch = P.r_T - tip
-    assert head_on_breach(P, r_touch - 0.3, n_angles=60, n_headings=24, n_aims=8).breached
+    assert head_on_breach(head_on(P, r_touch - 0.3), n_angles=60, n_headings=24, n_aims=8).breached
 
 
 def test_truncate_at_disk():
@@ -201,7 +199,7 @@ def test_ocp_agrees_with_the_lattice_on_a_few_points():
 
 
 def test_guaranteed_reading_between_the_others():
-    g0 = head_on_guaranteed(P, 0.0, RES)
+    g0 = head_on_guaranteed(head_on(P, 0.0), RES)
     res = analyze_guaranteed(P, RES, region=g0)
     assert res.reading == "guaranteed"
     r = res.r_D
@@ -212,8 +210,8 @@ def test_guaranteed_reading_between_the_others():
     # the touching point lies on the target circle, at r_D* the breach margin changes sign
     x, y = res.radius.closest_point
     assert math.hypot(x, y) == pytest.approx(P.r_T, abs=1e-6)
-    lo = head_on_breach(P, r - 0.02, lattice=head_on_guaranteed(P, r - 0.02, RES))
-    hi = head_on_breach(P, r + 0.02, lattice=head_on_guaranteed(P, r + 0.02, RES))
+    lo = head_on_breach(head_on(P, r - 0.02), lattice=head_on_guaranteed(head_on(P, r - 0.02), RES))
+    hi = head_on_breach(head_on(P, r + 0.02), lattice=head_on_guaranteed(head_on(P, r + 0.02), RES))
     assert lo.breached and not hi.breached
 
 

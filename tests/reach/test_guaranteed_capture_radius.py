@@ -9,9 +9,10 @@ import functools
 import numpy as np
 import pytest
 
-from reach.certify import LatticeResolution, head_on_guaranteed
+from reach.certify import LatticeResolution
 from reach.certify.certificate import path_margin
 from reach.dubins import DiskTimeField, solve_to_disk
+from reach.game import head_on, head_on_guaranteed
 from reach.params import GameParams
 
 P = GameParams.paper()
@@ -22,7 +23,7 @@ EPS = 0.2
 
 @functools.cache
 def region(eps):
-    return head_on_guaranteed(P.replace(capture_radius=eps), R_PAPER, RES)
+    return head_on_guaranteed(head_on(P.replace(capture_radius=eps), R_PAPER), RES)
 
 
 def test_states_are_reached_before_the_defender_comes_within_eps():

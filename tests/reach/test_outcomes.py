@@ -28,10 +28,10 @@ from reach.game import (
     POINTWISE,
     RHO_T_FALLBACK,
     classify_outcomes,
+    head_on,
     outcome_examples,
 )
 from reach.params import GameParams
-from reach.sets import head_on, r_max
 
 PARAMS = {
     "paper": GameParams.paper(),
@@ -55,7 +55,7 @@ def base(name: str):
 @functools.cache
 def scan(name: str, reading: str):
     p = PARAMS[name]
-    return classify_outcomes(p, reading, base(name), np.arange(0.0, r_max(p), STEP))
+    return classify_outcomes(p, reading, base(name), np.arange(0.0, p.r_max, STEP))
 
 
 def polar_samples(r_lo: float, r_hi: float) -> np.ndarray:
@@ -151,7 +151,7 @@ def test_examples_show_their_outcome(reading):
     assert list(exs.examples) == list(OUTCOMES)  # the paper's parameters give all four
     for outcome, ex in exs.examples.items():
         lo, hi = ex.interval
-        assert 0.0 <= lo <= ex.r <= hi <= r_max(ex.params) + 1e-12
+        assert 0.0 <= lo <= ex.r <= hi <= ex.params.r_max + 1e-12
         assert ex.params.replace(rho_T=p.rho_T) == p  # only rho_T may be reduced
         assert outcome_of(*oracle(ex.params, reading, ex.r)) == outcome
         # closest and farthest points of C(r), against C's boundary recomputed at r: on
@@ -178,7 +178,7 @@ def test_a_missing_outcome_is_sought_with_a_narrower_tsr(reading):
         if rho_T == ex.params.rho_T:
             break
         q = p.replace(rho_T=rho_T)
-        rs = np.arange(0.0, r_max(q), STEP)
+        rs = np.arange(0.0, q.r_max, STEP)
         assert not classify_outcomes(q, reading, base("paper"), rs).mask(BREACH_OR_ESCAPE).any()
 
 

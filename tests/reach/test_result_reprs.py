@@ -17,8 +17,6 @@ from reach.certify import (
     CurvaturePath,
     DefenderModel,
     LatticeResolution,
-    head_on_breach,
-    head_on_guaranteed,
     path_margin,
 )
 from reach.dubins import DubinsTimeField, path_to_point
@@ -33,9 +31,12 @@ from reach.game import (
     analyze_guaranteed,
     check_assumptions,
     guarding_arc,
+    head_on,
+    head_on_breach,
+    head_on_guaranteed,
 )
 from reach.params import GameParams
-from reach.sets import apollonius_circle, head_on, holonomic_disk, reachable_boundary
+from reach.sets import apollonius_circle, holonomic_disk, reachable_boundary
 
 P = GameParams.paper()
 MAX_CHARS = 2000
@@ -44,10 +45,10 @@ MAX_LINES = 8
 
 def _results():
     a = analyze(P)
-    g = head_on_guaranteed(P, 25 / 3, LatticeResolution(0.15, 16))
+    g = head_on_guaranteed(head_on(P, 25 / 3), LatticeResolution(0.15, 16))
     guaranteed = analyze_guaranteed(P, LatticeResolution(0.2, 16))
     everything = Analysis(P, {**a.readings, GUARANTEED: guaranteed})
-    b = head_on_breach(P, 25 / 3, n_angles=30, n_headings=12, n_aims=4)
+    b = head_on_breach(head_on(P, 25 / 3), n_angles=30, n_headings=12, n_aims=4)
     report = check_assumptions(P, a, SearchOptions(n_shapes=2, n_refine=1, max_evals=3,
                                                    n_verify=1))
     point, head = a[POINTWISE], a[HEAD_ON]
