@@ -1,6 +1,6 @@
 """The explorer's game tab: the sequential game replayed as an animation.
 
-The games are played by :func:`experiments.simulation.simulate` (exact Dubins trajectories,
+The games are played by :func:`reach.game.simulate` (exact Dubins trajectories,
 the paper's Algorithm 1) under the reading drawn in the engagement view, for the paper's
 three arrivals, typed arrival angles, or ``n`` angles drawn from a seed as
 ``dubins-defense simulate --n N --seed S`` draws them. Frame: global, target at the origin;
@@ -15,9 +15,9 @@ from functools import partial
 import numpy as np
 import panel as pn
 
-from experiments.simulation.simulate import simulate
 from explorer import figures, text
 from explorer.scene import kernel_guard
+from reach.game import simulate
 from reach.params import GameParams
 
 __all__ = ["FRAMES", "PAPER_ARRIVALS", "GameTab", "arrival_angles", "motion"]
@@ -72,7 +72,7 @@ def motion(pieces, times: np.ndarray) -> np.ndarray:
 
     Parameters
     ----------
-    pieces : sequence of experiments.simulation.simulate.Piece
+    pieces : sequence of reach.dubins.Piece
         In time order; each piece holds from its start time until the next one's.
     times : ndarray
         Absolute times (time units).

@@ -43,7 +43,7 @@ def draw(simulations: Mapping[str, Any],
     Parameters
     ----------
     simulations : Mapping of str to Simulation
-        By reading, in panel order (:class:`experiments.simulation.simulate.Simulation`).
+        By reading, in panel order (:class:`reach.game.Simulation`).
     problems : Mapping of str to sequence of str, optional
         By reading: what the checks of each simulation found (printed in red in its panel).
     """

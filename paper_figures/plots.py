@@ -166,7 +166,7 @@ def _pieces_xy(pieces, step):
 def draw_simulation(ax, sim, *, label_games: int = 3, legend_games: int = 6,
                     step: float = 0.05, legend: bool = True, title: bool = True,
                     key: bool = True):
-    """Trajectories of a :class:`experiments.simulation.simulate.Simulation` (global frame).
+    """Trajectories of a :class:`reach.game.Simulation` (global frame).
 
     One colour per game (:data:`paper_figures.style.GAME_COLOURS`, colour-blind safe,
     cycled): the defender's path solid, the intruder's dashed; the target and the TSR

@@ -8,7 +8,7 @@ The mathematics of the toolkit, in layers that import downward only::
       -> reach.certify  path certificates, the guaranteed region G, breach search
       -> reach.game     the game's setting (both time fields, the head-on engagement),
                         r_D* under each reading, capture point, guarding arcs, the chain,
-                        analyze, the paper's assumptions
+                        analyze, the simulator (Algorithm 1), the paper's assumptions
 
 ``ocp`` (CasADi minimum-time problems) plugs in wherever a :class:`TimeField` is expected;
 ``experiments`` runs studies and the CLI; ``paper_figures`` draws results.
@@ -35,7 +35,7 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "reach.game": (
         "Analysis", "AssumptionReport", "EngagementRadius", "HeadOnEngagement", "PAPER_READINGS",
         "READINGS", "ReadingResult", "TwoStateChain", "analyze", "check_assumptions",
-        "engagement_radius", "head_on",
+        "engagement_radius", "head_on", "simulate",
     ),
     "reach.params": ("GameParams",),
     "reach.sets": ("DominanceRegion", "dominance_region", "reachable_boundary",),

@@ -23,11 +23,11 @@ from experiments.commands.args import (
 from experiments.commands.outputs import check_plot_file
 from experiments.commands.runtime import Interrupted, add_quiet, note, show_bar
 from reach.game.readings import HEAD_ON, PAPER_READINGS
+from reach.game.simulation_records import CAPTURE_SIDES  # light: the records only
 
 __all__ = ["add_montecarlo", "add_simulate", "run_montecarlo", "run_simulate"]
 
 PAPER_ARRIVALS = (1.1, 0.2, -2.0)  # the paper's three-intruder example (rad)
-CAPTURE_SIDES = ("ccw", "cw", "random")  # as experiments.simulation.simulate.CAPTURE_SIDES
 MONTECARLO_MODES = ("trajectory", "chain")  # as experiments.simulation.montecarlo.MODES
 MAX_GAMES = 50_000_000
 """Largest --trials x --arrivals a Monte Carlo takes: the result keeps every game (a capture
@@ -91,7 +91,7 @@ def run_simulate(args) -> int:
     if args.plot:
         check_plot_file("--plot", args.plot)
     # heavy (numba kernels, scipy): imported once the input is known to be valid
-    from experiments.simulation.simulate import simulate
+    from reach.game import simulate
 
     if args.n is not None:
         arrivals = np.random.default_rng(args.seed).uniform(-np.pi, np.pi, args.n)

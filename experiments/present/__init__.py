@@ -8,8 +8,8 @@ to JSON through :func:`json_number` (finite float or ``null``).
 - :mod:`~experiments.present.game`: :class:`~reach.game.Analysis` (one column per reading),
   :class:`~reach.game.ReadingResult`, :class:`~reach.game.AssumptionReport`,
   :class:`~reach.dubins.DubinsPath`;
-- :mod:`~experiments.present.simulation`: :class:`~experiments.simulation.simulate.Simulation`,
-  :class:`~experiments.simulation.simulate.GameRecord`,
+- :mod:`~experiments.present.simulation`: :class:`~reach.game.Simulation`,
+  :class:`~reach.game.GameRecord`,
   :class:`~experiments.simulation.montecarlo.MonteCarloResult`;
 - :mod:`~experiments.present.studies`: :class:`~experiments.studies.sweep_grid.SweepSpec`,
   :class:`~experiments.studies.sweep_grid.SweepResult`,
@@ -50,11 +50,11 @@ from experiments.present.studies import (
     sweep_to_json,
 )
 from experiments.simulation.montecarlo import MonteCarloResult
-from experiments.simulation.simulate import GameRecord, Simulation
 from experiments.studies.guaranteed import GuaranteedReport
 from experiments.studies.sweep_grid import SweepResult, SweepSpec
 from reach.dubins import DubinsPath
 from reach.game import Analysis, AssumptionReport, ReadingResult
+from reach.game.simulation_records import GameRecord, Simulation
 
 __all__ = [
     "PAPER_VALUES",

@@ -11,7 +11,7 @@ import numpy as np
 
 from experiments.present.layout import json_number
 from experiments.simulation.montecarlo import MonteCarloResult
-from experiments.simulation.simulate import GameRecord, Simulation
+from reach.game.simulation_records import GameRecord, Simulation
 
 __all__ = [
     "format_montecarlo",

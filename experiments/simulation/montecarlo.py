@@ -5,7 +5,7 @@ arrival uniforms u (arrival angle phi = -pi + 2 pi u), so the results do not dep
 number of workers. Two modes:
 
 - ``trajectory``: every game is played by the trajectory simulator
-  (:mod:`experiments.simulation.simulate`);
+  (:func:`reach.game.simulate`);
 - ``chain``: the two-state chain is sampled directly (capture iff u < p of the state).
 """
 
@@ -18,8 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from experiments.io import default_workers, progress_bar, run_jobs
-from experiments.simulation.simulate import simulate
-from reach.game import ChainSample, ReadingResult, analyze
+from reach.game import ChainSample, ReadingResult, analyze, simulate
 from reach.game.chain_sampling import outcomes_from_uniforms
 from reach.game.readings import HEAD_ON
 from reach.params import GameParams

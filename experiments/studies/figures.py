@@ -30,7 +30,6 @@ from matplotlib.figure import Figure
 
 from experiments.io import save_figure
 from experiments.simulation.montecarlo import MonteCarloResult, run_montecarlo
-from experiments.simulation.simulate import Simulation, simulate
 from ocp import OCPTimeField
 from paper_figures import (
     fig01_setting,
@@ -47,7 +46,15 @@ from paper_figures.fig03_reachable_sets import OCPFrontCheck
 from paper_figures.fig05_critical import CriticalConfiguration
 from paper_figures.fig06_capture_and_arc import CapturePaths
 from reach.dubins import path_to_point, path_to_pose
-from reach.game import Analysis, OutcomeExamples, analyze, head_on, outcome_examples
+from reach.game import (
+    Analysis,
+    OutcomeExamples,
+    Simulation,
+    analyze,
+    head_on,
+    outcome_examples,
+    simulate,
+)
 from reach.params import GameParams
 from reach.sets import DominanceBoundary, ReachableBoundary, reachable_boundary
 

@@ -10,7 +10,10 @@ counter-clockwise positive; ``radius`` is the minimum turning radius (length).
 - :mod:`~reach.dubins.disk`: the minimum time to come within a capture radius eps of a point
   (:class:`DiskTimeField`, :func:`solve_to_disk`);
 - :mod:`~reach.dubins.given_length`: a path of exactly a given length to a pose;
-- :mod:`~reach.dubins.separation`: bounds on the distance between two moving vehicles;
+- :mod:`~reach.dubins.motion`: a vehicle moving along a path in time (:class:`Piece`) and
+  the distance between two of them with interval bounds (:class:`Separation`, its compiled
+  kernel :mod:`~reach.dubins.separation`); :mod:`~reach.dubins.events`: the first time such
+  a function reaches 0 (:func:`first_crossing`, the simulator's event search);
 - :mod:`~reach.dubins.angles`: :func:`wrap_angles`, angles of arrays to [-pi, pi);
 - :mod:`~reach.dubins.kernels`: the compiled kernels (one function per word);
   :mod:`~reach.dubins.jit`: the compiler plumbing (numba's cache, the first-run notice).
@@ -22,11 +25,13 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "reach.dubins.angles": ("wrap_angles",),
     "reach.dubins.disk": ("DiskSolution", "DiskTimeField", "solve_to_disk",),
     "reach.dubins.given_length": ("LengthPathResult", "path_of_length",),
+    "reach.dubins.events": ("first_crossing",),
+    "reach.dubins.motion": ("Piece", "Separation",),
     "reach.dubins.separation": ("separation_bounds",),
     "reach.dubins.shortest": (
-        "ANGLE_SNAP", "CLIP_TOL", "DubinsPath", "POINT_WORDS", "POSE_WORDS", "length_to_point",
-        "length_to_pose", "path_to_point", "path_to_pose", "solve_to_point", "solve_to_pose",
-        "time_to_point", "time_to_pose",
+        "ANGLE_SNAP", "CLIP_TOL", "DubinsPath", "POINT_WORDS", "POSE_WORDS", "TURN_CODES",
+        "length_to_point", "length_to_pose", "path_to_point", "path_to_pose", "solve_to_point",
+        "solve_to_pose", "time_to_point", "time_to_pose",
     ),
     "reach.dubins.time_field": ("DubinsTimeField", "TimeField", "point_arrival_states",),
 })

@@ -3,7 +3,7 @@
 Frame: global; physical units. A motion is a Dubins path (start, radius, word kinds, segment
 lengths) travelled from time ``t0`` at constant ``speed``; before t0 and after its end it
 rests at its first / last configuration. This is the inner loop of the simulator's event
-search (:func:`experiments.simulation.simulate.first_crossing`), where numpy's per-call overhead on
+search (:func:`reach.dubins.events.first_crossing`), where numpy's per-call overhead on
 arrays of a few hundred samples cost more than the arithmetic.
 """
 

@@ -35,9 +35,9 @@ from reach.dubins.vecmath import reduced
 from reach.params import check_positive_finite
 
 __all__ = [
-    "ANGLE_SNAP", "CLIP_TOL", "POINT_WORDS", "POSE_WORDS", "DubinsPath", "length_to_point",
-    "length_to_pose", "path_to_point", "path_to_pose", "solve_to_point", "solve_to_pose",
-    "time_to_point", "time_to_pose",
+    "ANGLE_SNAP", "CLIP_TOL", "POINT_WORDS", "POSE_WORDS", "TURN_CODES", "DubinsPath",
+    "length_to_point", "length_to_pose", "path_to_point", "path_to_pose", "solve_to_point",
+    "solve_to_pose", "time_to_point", "time_to_pose",
 ]
 
 
@@ -270,7 +270,8 @@ def time_to_point(
 # --------------------------------------------------------------------------- path objects
 
 
-_KIND = {"L": 1, "R": -1, "S": 0}
+TURN_CODES = {"L": 1, "R": -1, "S": 0}
+"""The kernels' code of a segment's turn (:func:`reach.dubins.kernels.sample_path`)."""
 
 
 @dataclass(frozen=True)
@@ -306,7 +307,7 @@ class DubinsPath:
         """End configuration (heading wrapped to [-pi, pi)), by exact segment integration."""
         x, y, psi = self._start
         for kind, seg in zip(self.word, self.segments, strict=True):
-            x, y, psi = K.advance(x, y, psi, _KIND[kind], seg, self.radius)
+            x, y, psi = K.advance(x, y, psi, TURN_CODES[kind], seg, self.radius)
         return (x, y, float(K.wrap_pi(psi)))  # psi starts reduced (_start)
 
     def at(self, s: ArrayLike) -> NDArray[np.float64]:
@@ -327,9 +328,14 @@ class DubinsPath:
         arcs added to a heading of 1e15 rad would be lost to rounding)."""
         return self.start[0], self.start[1], float(reduced(self.start[2]))
 
+    @property
+    def turn_codes(self) -> tuple[int, ...]:
+        """Each segment's turn as the kernels code it (:data:`TURN_CODES`: +1 L, -1 R, 0 S)."""
+        return tuple(TURN_CODES[c] for c in self.word)
+
     @cached_property
     def _kinds(self) -> NDArray[np.int64]:
-        return np.array([_KIND[c] for c in self.word], dtype=np.int64)
+        return np.array(self.turn_codes, dtype=np.int64)
 
     @cached_property
     def _segs(self) -> NDArray[np.float64]:

@@ -16,6 +16,9 @@ lengths in the paper's units, times with the defender's speed 1, angles in radia
   :mod:`~reach.game.chain_sampling` the game process simulated directly;
 - :mod:`~reach.game.pipeline`, :mod:`~reach.game.analysis`: everything for one reading,
   and :func:`analyze` for all;
+- :mod:`~reach.game.simulation`: :func:`simulate`, the paper's Algorithm 1 with exact
+  trajectories (one game: :mod:`~reach.game.game_play`; the records:
+  :mod:`~reach.game.simulation_records`);
 - :mod:`~reach.game.assumptions`: the paper's assumptions and the exact conditions
   (:mod:`~reach.game.checks` one check; :mod:`~reach.game.as_worded` the search behind
   Assumption 1 as worded); angle wrapping for arrays is :func:`reach.dubins.wrap_angles`.
@@ -48,6 +51,9 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     ),
     "reach.game.pipeline": ("reading_from_radius",),
     "reach.game.reading_result": ("ReadingResult",),
+    "reach.game.game_play": ("play_game", "wrap_to_pi",),
+    "reach.game.simulation": ("simulate",),
+    "reach.game.simulation_records": ("CAPTURE_SIDES", "GameRecord", "Simulation",),
     "reach.game.setting": ("HeadOnEngagement", "defender_field", "engagement_of", "head_on",
                            "intruder_field",),
     "reach.game.readings": (

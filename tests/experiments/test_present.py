@@ -20,9 +20,8 @@ from experiments.present import (
 )
 from experiments.present.layout import table
 from experiments.simulation.montecarlo import run_montecarlo
-from experiments.simulation.simulate import simulate
 from reach.dubins import path_to_pose
-from reach.game import analyze
+from reach.game import analyze, simulate
 from reach.game.readings import HEAD_ON
 from reach.params import GameParams
 

@@ -1,4 +1,4 @@
-"""Tests for experiments.simulation.simulate: the paper's Algorithm 1 with exact trajectories.
+"""Tests for reach.game.simulate: the paper's Algorithm 1 with exact trajectories.
 
 The trajectories are checked independently of the simulator's own checks: every Piece is
 re-integrated here in closed form (:func:`_pose_at`, no call into :mod:`reach`) and sampled
@@ -15,7 +15,8 @@ import numpy as np
 import pytest
 
 from experiments.present import to_json
-from experiments.simulation.simulate import first_crossing, simulate
+from reach.dubins.events import first_crossing
+from reach.game import simulate
 from reach.game.analysis import analyze
 from reach.params import GameParams
 
@@ -513,8 +514,8 @@ def testfirst_crossing_smooth_against_brute_force():
 
 # ------------------------------------------------------------------- Separation bounds
 def _random_piece(rng, t_lo, t_hi):
-    from experiments.simulation.simulate import Piece
     from reach.dubins import DubinsPath
+    from reach.dubins.motion import Piece
 
     word = "".join(rng.choice(list("LSR"), size=int(rng.integers(1, 4))))
     segs = tuple(float(v) for v in rng.uniform(0.0, 4.0, len(word)))
@@ -527,7 +528,7 @@ def _random_piece(rng, t_lo, t_hi):
 def test_separation_bounds_are_lower_bounds_of_the_exact_distance():
     """Each interval bound is below the distance sampled densely with the independent
     integrator, on random motions that start, turn, switch and stop inside the window."""
-    from experiments.simulation.simulate import Separation
+    from reach.dubins.motion import Separation
 
     rng = np.random.default_rng(23)
     tight = 0
@@ -554,8 +555,8 @@ def test_separation_bounds_are_lower_bounds_of_the_exact_distance():
 def test_separation_certifies_an_approach_to_contact_in_one_pass():
     """Head-on approach to distance exactly rho at the window end (the engagement): the
     expansion bound proves no earlier contact from the first 257 samples."""
-    from experiments.simulation.simulate import Piece, Separation
     from reach.dubins import DubinsPath
+    from reach.dubins.motion import Piece, Separation
 
     d = Piece(0.0, 1.0, DubinsPath((0.0, 0.0, 0.0), 2.0, "S", (10.0,)))
     a = Piece(0.0, 0.8, DubinsPath((3.0 + 18.0, 0.0, math.pi), 0.5, "S", (8.0,)))

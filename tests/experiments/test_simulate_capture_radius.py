@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from experiments.simulation.montecarlo import run_montecarlo
-from experiments.simulation.simulate import simulate
+from reach.game import simulate
 from reach.game.analysis import analyze
 from reach.params import GameParams
 

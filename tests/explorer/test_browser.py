@@ -22,9 +22,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from experiments.simulation.simulate import simulate
 from reach.dubins import path_to_point
-from reach.game import engagement_radius
+from reach.game import engagement_radius, simulate
 from reach.game.readings import PAPER_READINGS
 from reach.params import GameParams
 

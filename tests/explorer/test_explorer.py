@@ -156,7 +156,7 @@ def test_arrival_angles_typed_and_seeded():
 
 
 def test_motion_is_continuous_across_the_pieces():
-    from experiments.simulation.simulate import simulate  # heavy; only this test plays games
+    from reach.game import simulate  # heavy; only this test plays games
 
     sim = simulate([1.1, 0.2, -2.0], GameParams.paper())
     pieces = [q for g in sim.games for q in g.defender]

@@ -18,13 +18,12 @@ from matplotlib.lines import Line2D
 from matplotlib.text import Text
 from matplotlib.transforms import Bbox
 
-from experiments.simulation.simulate import simulate
 from experiments.studies.figures import FigureInputs, draw_figure
 from paper_figures import fig06_capture_and_arc, fig08_trajectories
 from paper_figures.canvas import new_figure
 from paper_figures.label_placement import place_clear_labels
 from paper_figures.plots import simulation_figure
-from reach.game import HEAD_ON, POINTWISE, ReadingResult
+from reach.game import HEAD_ON, POINTWISE, ReadingResult, simulate
 from reach.params import GameParams
 
 NO_MARKER = {"None", "none", "", " ", None}
