@@ -1,7 +1,10 @@
 """The house rules of the code, checked on the source (issue 16).
 
-- the import layers and forbidden imports of ``[tool.importlinter]`` in pyproject.toml
-  (import-linter), and no import cycle among the modules of the four packages;
+- the import layers, forbidden and protected imports of ``[tool.importlinter]`` in
+  pyproject.toml (import-linter), with no ``ignore_imports`` exception, each contract broken
+  by a planted violation in a copy of the tree; no import cycle among the modules;
+- below the game floor (``reach.dubins``, ``reach.sets``, ``reach.certify``) no code names
+  ``GameParams``: those layers work on time fields and configurations (issue 28);
 - no underscore name crosses a module boundary: no ``from m import _x``, and an attribute
   ``obj._x`` is read only in the module that defines ``_x`` (a library's private internals
   included);
@@ -16,9 +19,11 @@
 from __future__ import annotations
 
 import ast
+import os
 import shutil
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 import pytest
@@ -44,18 +49,63 @@ def tree(path: Path) -> ast.Module:
 
 
 def rel(path: Path) -> str:
-    return path.relative_to(ROOT).as_posix()
+    return path.relative_to(ROOT).as_posix() if path.is_relative_to(ROOT) else str(path)
 
 
 # ------------------------------------------------------------------------------ imports
 
 
 def test_import_contracts_hold():
+    proc = lint_imports(ROOT)
+    assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-2000:]
+
+
+def lint_imports(root: Path, env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
     exe = shutil.which("lint-imports", path=str(Path(sys.executable).parent))
     if exe is None:
         pytest.fail("lint-imports not installed (the test extra has import-linter)")
-    proc = subprocess.run([exe, "--no-cache"], cwd=ROOT, capture_output=True, text=True)
-    assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-2000:]
+    return subprocess.run([exe, "--no-cache"], cwd=root, capture_output=True, text=True,
+                          env=env)
+
+
+def contracts() -> list[dict]:
+    return tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["importlinter"][
+        "contracts"]
+
+
+def test_import_contracts_have_no_exceptions():
+    found = [(c["name"], k) for c in contracts() for k in c if "ignore" in k]
+    assert not found, found
+
+
+# one planted import per contract (the contract's name -> the module planted and its import)
+PLANTS = {
+    "reach is layered": ("reach/dubins/probe_up.py", "import reach.game.setting"),
+    "reach imports none": ("reach/game/probe_ocp.py", "import ocp.timefield"),
+    "ocp imports only": ("ocp/probe_sets.py", "import reach.sets.dominance"),
+    "paper_figures draws": ("paper_figures/probe_cli.py", "import experiments.io"),
+    "explorer draws": ("explorer/probe_cli.py", "import experiments.io"),
+    "nothing imports explorer": ("experiments/studies/probe_explorer.py",
+                                 "import explorer.scene"),
+}
+
+
+def test_every_import_contract_breaks_on_a_planted_violation(tmp_path):
+    names = [c["name"] for c in contracts()]
+    assert sorted(names) == sorted(n for n in names if any(n.startswith(k) for k in PLANTS))
+    for pkg in PACKAGES:
+        shutil.copytree(ROOT / pkg, tmp_path / pkg,
+                        ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    shutil.copy(ROOT / "pyproject.toml", tmp_path)
+    env = {**os.environ, "PYTHONPATH": str(tmp_path)}  # the copy, ahead of the editable install
+    clean = lint_imports(tmp_path, env)
+    assert clean.returncode == 0, clean.stdout[-4000:] + clean.stderr[-2000:]
+    for rel_path, line in PLANTS.values():
+        (tmp_path / rel_path).write_text(line + "\n")
+    proc = lint_imports(tmp_path, env)
+    assert proc.returncode != 0
+    broken = [n for n in names if f"{n} BROKEN" in proc.stdout]
+    assert sorted(broken) == sorted(names), proc.stdout[-4000:]
 
 
 def import_graph() -> dict[str, set[str]]:
@@ -119,6 +169,42 @@ def test_no_import_cycles():
         if v not in index:
             strong(v)
     assert not cycles, cycles
+
+
+# ------------------------------------------------------------------------- the game floor
+
+BELOW_THE_GAME = ("reach/dubins", "reach/sets", "reach/certify")
+
+
+def names_game_params(path: Path) -> list[str]:
+    """Where a module's code names ``GameParams`` (an identifier, attribute, import or string
+    annotation; docstrings and comments may mention it)."""
+    found = []
+    for node in ast.walk(tree(path)):
+        hit = ((isinstance(node, ast.Name) and node.id == "GameParams")
+               or (isinstance(node, ast.Attribute) and node.attr == "GameParams")
+               or (isinstance(node, ast.alias) and "GameParams" in (node.name, node.asname))
+               or (isinstance(node, ast.arg) and node.annotation is not None
+                   and "GameParams" in ast.unparse(node.annotation)))
+        if hit:
+            found.append(f"{rel(path)}:{getattr(node, 'lineno', '?')}")
+    return found
+
+
+def test_nothing_below_the_game_names_game_params():
+    found = [f for d in BELOW_THE_GAME for p in sorted((ROOT / d).rglob("*.py"))
+             for f in names_game_params(p)]
+    assert not found, "\n".join(found)
+
+
+def test_game_params_check_can_fail(tmp_path):
+    p = tmp_path / "probe.py"
+    p.write_text("from reach.params import GameParams, check_positive_finite\n"
+                 "import reach.params as rp\n"
+                 "def f(params: 'GameParams'):\n    return rp.GameParams.paper()\n")
+    assert len(names_game_params(p)) == 3  # the import, the annotation, the attribute
+    p.write_text("from reach.params import check_positive_finite\n")
+    assert names_game_params(p) == []
 
 
 # ------------------------------------------------------------------------ private names
