@@ -44,7 +44,18 @@ State = tuple[float, float, float]
 
 
 def wrap_to_pi(angle: float) -> float:
-    """An angle (rad) reduced to [-pi, pi] (``math.remainder``)."""
+    """An angle reduced to [-pi, pi] (``math.remainder``; pi and -pi both stay).
+
+    Parameters
+    ----------
+    angle : float
+        The angle (rad).
+
+    Returns
+    -------
+    float
+        The same direction in [-pi, pi] (rad).
+    """
     return math.remainder(angle, 2 * math.pi)
 
 
