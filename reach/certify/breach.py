@@ -46,7 +46,7 @@ from reach.certify.breach_candidates import (
 )
 from reach.certify.defender import DefenderModel
 from reach.certify.guaranteed import GuaranteedRegion
-from reach.dubins import DubinsTimeField, path_to_point, path_to_pose
+from reach.dubins import TimeField, path_to_point, path_to_pose
 from reach.dubins import kernels as K
 from reach.dubins.jit import compiled, in_threads
 
@@ -230,8 +230,8 @@ def _score_gates(xA, yA, psiA, RA, nu, dfd, tc, circ, theta, psi, phi, out, lo, 
 def breach_search(
     xi_A: ArrayLike,
     xi_D: ArrayLike,
-    field_A: DubinsTimeField,
-    field_D: DubinsTimeField,
+    field_A: TimeField,
+    field_D: TimeField,
     target_centre: ArrayLike,
     target_radius: float,
     *,
@@ -247,7 +247,7 @@ def breach_search(
     ----------
     xi_A, xi_D : array_like, shape (3,)
         Intruder and defender configurations at time 0 (one frame).
-    field_A, field_D : DubinsTimeField
+    field_A, field_D : TimeField
     target_centre : array_like, shape (2,)
     target_radius : float
     n_angles : int

@@ -21,7 +21,7 @@ from scipy.optimize import minimize, minimize_scalar
 
 from reach.certify.certificate import Margin, path_margin
 from reach.certify.guaranteed import GuaranteedRegion
-from reach.dubins import DubinsPath, DubinsTimeField
+from reach.dubins import DubinsPath, TimeField
 
 __all__ = [
     "BreachCandidate",
@@ -150,7 +150,7 @@ def concatenate_paths(a: DubinsPath, b: DubinsPath) -> DubinsPath:
 
 def certified_candidate(
     family: str, parameters, path: DubinsPath, target: NDArray[np.float64], speed_A: float,
-    field_D: DubinsTimeField, xi_D: tuple[float, float, float]
+    field_D: TimeField, xi_D: tuple[float, float, float]
 ) -> BreachCandidate | None:
     """``path`` cut at its entry into the target disk ``target`` = (cx, cy, r) and certified
     exactly; None when it never enters.
@@ -167,7 +167,7 @@ def certified_candidate(
         The target disk (cx, cy, r) (lengths, frame of the path).
     speed_A : float
         Intruder's speed (nu; lengths per unit time).
-    field_D : DubinsTimeField
+    field_D : TimeField
         Defender's time field.
     xi_D : tuple of float
         Defender configuration (x, y, heading) at time 0, same frame.
@@ -198,7 +198,7 @@ def lattice_candidate(region: GuaranteedRegion, target, speed_A, field_D, xi_D,
         The target disk (cx, cy, r) (lengths, frame of the path).
     speed_A : float
         Intruder's speed (nu; lengths per unit time).
-    field_D : DubinsTimeField
+    field_D : TimeField
         Defender's time field.
     xi_D : tuple of float
         Defender configuration (x, y, heading) at time 0, same frame.
@@ -240,7 +240,7 @@ def field_candidate(region: GuaranteedRegion, target, speed_A, field_D, xi_D, ph
         The target disk (cx, cy, r) (lengths, frame of the path).
     speed_A : float
         Intruder's speed (nu; lengths per unit time).
-    field_D : DubinsTimeField
+    field_D : TimeField
         Defender's time field.
     xi_D : tuple of float
         Defender configuration (x, y, heading) at time 0, same frame.

@@ -52,7 +52,7 @@ from reach.certify.defender import DefenderModel
 from reach.certify.field_boundary import cell_loops, field_loops
 from reach.certify.lattice_states import LatticeStates
 from reach.certify.resolution import DEFAULT_RESOLUTION, LatticeResolution
-from reach.dubins import DubinsPath, DubinsTimeField
+from reach.dubins import DubinsPath, TimeField
 from reach.sets.contour import Loop
 from reach.sets.dominance import DominanceRegion, ResolutionError
 
@@ -273,8 +273,8 @@ def _sweep(xi_A, xi_D, field_A, field_D, resolution, lo, hi, max_states) -> Latt
 def guaranteed_region(
     xi_A: ArrayLike,
     xi_D: ArrayLike,
-    field_A: DubinsTimeField,
-    field_D: DubinsTimeField,
+    field_A: TimeField,
+    field_D: TimeField,
     resolution: LatticeResolution = DEFAULT_RESOLUTION,
     *,
     boundary: str = "field",
@@ -287,7 +287,7 @@ def guaranteed_region(
     ----------
     xi_A, xi_D : array_like, shape (3,)
         Intruder and defender configurations at time 0 (one frame, e.g. head-on local).
-    field_A, field_D : DubinsTimeField
+    field_A, field_D : TimeField
         Their closed-form time fields; the intruder must be slower.
     resolution : LatticeResolution
     boundary : {"field", "cells"}
