@@ -6,7 +6,7 @@ and are inlined by LLVM (numba's ``forceinline``). They are the rational and pol
 approximations of Cephes (S. L. Moshier, *Methods and Programs for Mathematical Functions*,
 1989; the coefficients as in Cephes' atan.c, asin.c and sin.c).
 
-Accuracy, against the C library on 10^6 values per range (``tests/reach/test_vecmath.py``):
+Accuracy, against the C library on 10^6 values per range (``tests/reach/dubins/test_vecmath.py``):
 within 5e-16 for :func:`atan2` and :func:`acos`, and for :func:`sincos` on
 |x| <= ``SINCOS_MAX``. Beyond that the reduction by pi / 2 in three parts loses digits:
 :func:`sin_cos` falls back on the C library there, and a vectorized loop must send such

@@ -26,7 +26,7 @@ probability of the *second* intruder, ``p^T M [1, 0]^T``, not ``p1``). The slip 
 proof: from the (correct) recursion ``E[c_{n+1}] = E[c_n] + p^T eta_n`` and ``c_0 = 0`` one
 gets ``E[c_n] = sum_{i=0}^{n-1} p^T eta_i``; the paper writes ``sum_{i=1}^n``. A direct
 Monte Carlo of the game process (:mod:`reach.game.chain_sampling`) agrees with the
-start-of-game indexing and rejects the literal one (see ``tests/reach/test_markov.py``).
+start-of-game indexing and rejects the literal one (see ``tests/reach/game/test_markov.py``).
 ``percentage(n, indexing="start-of-game")`` is the correct value (default);
 ``indexing="paper"`` reproduces the Lemma literally. Both have the same limit
 ``percentage_inf``.
