@@ -72,7 +72,6 @@ from reach.game.capture import LEVEL_TOL
 from reach.game.checks import DEPENDS, Check, undefined_check
 from reach.game.reading_result import ReadingResult
 from reach.game.readings import PAPER_READINGS, reading_slug
-from reach.game.setting import head_on
 from reach.params import GameParams
 from reach.sets.dominance import ResolutionError
 
@@ -421,13 +420,12 @@ def check_assumptions(
     search = SearchOptions() if search is None else search
     readings: dict[str, ReadingResult | None] = {}
     why: dict[str, str] = {}
-    engagement = head_on(params, 0.0)  # both time fields, once for every reading
     for name in PAPER_READINGS if analysis is None else tuple(analysis.readings):
         if analysis is not None:
             readings[name] = analysis.readings[name]
             continue
         try:
-            readings[name] = analyze_reading(engagement, name)
+            readings[name] = analyze_reading(params, name)
         except ResolutionError as exc:
             readings[name] = None
             why[name] = str(exc)
