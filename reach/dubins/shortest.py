@@ -270,8 +270,7 @@ def time_to_point(
 # --------------------------------------------------------------------------- path objects
 
 
-TURN_CODES = {"L": 1, "R": -1, "S": 0}
-"""The kernels' code of a segment's turn (:func:`reach.dubins.kernels.sample_path`)."""
+TURN_CODES = {"L": 1, "R": -1, "S": 0}  #: A segment's turn as the kernels code it.
 
 
 @dataclass(frozen=True)
@@ -330,7 +329,7 @@ class DubinsPath:
 
     @property
     def turn_codes(self) -> tuple[int, ...]:
-        """Each segment's turn as the kernels code it (:data:`TURN_CODES`: +1 L, -1 R, 0 S)."""
+        """Each segment's turn as the kernels code it (:data:`TURN_CODES`)."""
         return tuple(TURN_CODES[c] for c in self.word)
 
     @cached_property
