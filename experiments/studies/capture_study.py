@@ -2,7 +2,7 @@
 
 For each eps of a grid: r_D* and t_A* of the paper's readings (``pointwise``, ``head-on``),
 p1*, p2* and percentage(inf) of each, and the best certified breach margin (time units; > 0
-proves a breach, :func:`reach.certify.head_on_breach`) at the paper's engagement radius
+proves a breach, :func:`reach.game.head_on_breach`) at the paper's engagement radius
 r = r_T - rho_A / (1 + nu) (8.333 for the paper's values; point capture's head-on r_D*) and,
 optionally, at another radius (e.g. point capture's guaranteed r_D*). Then the threshold:
 the eps at which the paper's engagement stops being certifiably breachable, by bisection of

@@ -217,8 +217,8 @@ def first_free_radius(
 ) -> FirstFreeRadius:
     """The free radii of S(r) (:func:`free_radii`) and the first one, r0, refined on the
     boundary of S_0: the largest :func:`disk_reach` along the boundary from the ``starts``
-    best :func:`touching_candidates` of each loop (:func:`reach.sets.dominance.
-    refine_along_boundary` on ``margin_at``).
+    best :func:`touching_candidates` of each loop (``refine_along_boundary`` of
+    :mod:`reach.sets.dominance` on ``margin_at``).
 
     Parameters
     ----------
