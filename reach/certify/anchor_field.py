@@ -23,6 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reach.certify import lattice as KL
+from reach.certify.defender import DefenderRecord
 from reach.certify.lattice_states import LatticeStates
 from reach.dubins import POSE_WORDS, DubinsPath, path_to_pose
 
@@ -99,7 +100,7 @@ def global_anchors(states: LatticeStates) -> Anchors:
     ax, ay, ap = states.x[idx], states.y[idx], states.headings[idx]
     x0, y0, p0 = states.xi_A
     t, m, w, segs = KL.polish(x0, y0, p0, states.radius_A, states.field_A.speed,
-                              defender.packed(), ax, ay, ap, states.times[idx],
+                              defender.record(), ax, ay, ap, states.times[idx],
                               states.margin[idx], POLISH_SAMPLES)
     order = np.argsort(-m, kind="stable")
     circle = defender.circle_of(ax, ay)
@@ -138,8 +139,8 @@ class AnchorField:
         return 8.0 * (1.0 / s.field_D.speed + 1.0 / s.field_A.speed) * s.spacing
 
     @cached_property
-    def _packed_defender(self) -> NDArray[np.float64]:
-        return self.states.defender.packed()
+    def _defender_record(self) -> DefenderRecord:
+        return self.states.defender.record()
 
     def evaluate(
         self, points: ArrayLike, floor: float | None = None
@@ -158,7 +159,7 @@ class AnchorField:
             g.circle, s.x, s.y, np.ascontiguousarray(s.headings),
             np.ascontiguousarray(s.times), s.margin, start, order, nx, ny, s.origin[0],
             s.origin[1], s.spacing, s.resolution.neighbourhood, s.radius_A, s.field_A.speed,
-            self._packed_defender, INSIDE_SAMPLES, floor,
+            self._defender_record, INSIDE_SAMPLES, floor,
         )
 
     def refine(
@@ -190,7 +191,7 @@ class AnchorField:
             v, t1, p1 = KL.gate_field(
                 np.ascontiguousarray(flat[sel, 0]), np.ascontiguousarray(flat[sel, 1]),
                 np.full(sel.size, c, np.int64), th0, g.heading[a].copy(), s.xi_A[0],
-                s.xi_A[1], s.xi_A[2], s.radius_A, s.field_A.speed, self._packed_defender,
+                s.xi_A[1], s.xi_A[2], s.radius_A, s.field_A.speed, self._defender_record,
                 INSIDE_SAMPLES, GATE_DTHETA, GATE_DPSI, GATE_EVALS,
             )
             better = v > f[sel]

@@ -152,7 +152,7 @@ def _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, gpsi):
     kk = KL.POSE_KINDS[w]
     l1, l2, l3 = t * RA, p * RA, q * RA
     s = _first_entry(xA, yA, psiA, RA, kk[0], l1, kk[1], l2, kk[2], l3, tc)
-    n = max(2, int(math.ceil(L * RA / dfd[3] * INSIDE_SAMPLES)))
+    n = max(2, int(math.ceil(L * RA / dfd.radius * INSIDE_SAMPLES)))
     if s >= 0.0:
         a = _truncated(kk[0], l1, kk[1], l2, kk[2], l3, s)
         lo, _ = KL.piece_margin(xA, yA, psiA, RA, a[0], a[1], a[2], a[3], a[4], a[5], 0.0, nu,
@@ -172,7 +172,7 @@ def _point_leg_score(ax, ay, apsi, t0, RA, nu, dfd, tc, px, py):
     if s < 0.0:
         return -1e300
     a = _truncated(k1, l1, k2, l2, 0, 0.0, s)
-    n = max(2, int(math.ceil(s / dfd[3] * INSIDE_SAMPLES)))
+    n = max(2, int(math.ceil(s / dfd.radius * INSIDE_SAMPLES)))
     lo, _ = KL.piece_margin(ax, ay, apsi, RA, a[0], a[1], a[2], a[3], 0, 0.0, t0, nu, dfd, n,
                             -1e300)
     return lo
@@ -180,9 +180,10 @@ def _point_leg_score(ax, ay, apsi, t0, RA, nu, dfd, tc, px, py):
 
 @compiled
 def _gate_score(xA, yA, psiA, RA, nu, dfd, tc, c, theta, psi, phi):
-    RD = dfd[3]
-    gx = dfd[5 + 2 * c] + RD * (1.0 + KL.GATE_OFFSET) * math.cos(theta)
-    gy = dfd[6 + 2 * c] + RD * (1.0 + KL.GATE_OFFSET) * math.sin(theta)
+    RD = dfd.radius
+    cx, cy = KL.centre(dfd, c)
+    gx = cx + RD * (1.0 + KL.GATE_OFFSET) * math.cos(theta)
+    gy = cy + RD * (1.0 + KL.GATE_OFFSET) * math.sin(theta)
     a, entered, T = _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, psi)
     if entered:
         return a
@@ -276,7 +277,7 @@ def breach_search(
     xi_D = tuple(float(v) for v in np.asarray(xi_D, float))
     tc = np.array([*np.asarray(target_centre, float), float(target_radius)])
     defender = DefenderModel.from_field(xi_D, field_D)
-    dfd = defender.packed()
+    dfd = defender.record()
     RA, nu = field_A.radius, field_A.speed
     phi = -math.pi + 2 * math.pi * np.arange(n_angles) / n_angles
     psi = -math.pi + 2 * math.pi * np.arange(n_headings) / n_headings
@@ -302,7 +303,7 @@ def breach_search(
     # scores are sampled inside the circles (module lattice), where they overestimate.
     packings = [dfd]
     if defender.capture_radius > 0.0:
-        packings.append(dataclasses.replace(defender, capture_radius=0.0).packed())
+        packings.append(dataclasses.replace(defender, capture_radius=0.0).record())
     for dfd in packings:
         args = (xi_A[0], xi_A[1], xi_A[2], RA, nu, dfd, tc)
         families = {}

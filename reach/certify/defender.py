@@ -2,14 +2,15 @@
 
 Frame: that of the region (e.g. the head-on local frame); lengths, times, radians. The
 kernels of :mod:`reach.certify.lattice` and :mod:`reach.certify.breach` take the defender
-as one packed float array; :meth:`DefenderModel.packed` is the only plain-Python code that
-knows its layout, and everything outside the kernels reads the named fields instead.
+as a :class:`DefenderRecord` (a named tuple of floats, passed by value: no reference
+counting on each call), built by :meth:`DefenderModel.record`; everything reads it by name.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -17,7 +18,25 @@ from numpy.typing import ArrayLike, NDArray
 from reach.certify.lattice import GATE_OFFSET
 from reach.dubins import DubinsTimeField
 
-__all__ = ["DefenderModel"]
+__all__ = ["DefenderModel", "DefenderRecord"]
+
+
+class DefenderRecord(NamedTuple):
+    """The defender as the compiled kernels read it (frame of the region; lengths, times,
+    radians): position ``x, y``, ``heading``, turning ``radius`` R_D, ``speed`` v_D, the
+    centres ``lx, ly`` (left) and ``rx, ry`` (right) of its turning circles, and the capture
+    radius ``eps`` (0: point capture)."""
+
+    x: float
+    y: float
+    heading: float
+    radius: float
+    speed: float
+    lx: float
+    ly: float
+    rx: float
+    ry: float
+    eps: float
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -95,9 +114,7 @@ class DefenderModel:
         return (cx + self.radius * (1 + GATE_OFFSET) * math.cos(theta),
                 cy + self.radius * (1 + GATE_OFFSET) * math.sin(theta))
 
-    def packed(self) -> NDArray[np.float64]:
-        """The kernels' array ``dfd`` = [x, y, heading, R_D, v_D, c_Lx, c_Ly, c_Rx, c_Ry,
-        cos heading, sin heading, eps]."""
-        s, c = math.sin(self.heading), math.cos(self.heading)
-        return np.array([self.x, self.y, self.heading, self.radius, self.speed,
-                         *self.left_centre, *self.right_centre, c, s, self.capture_radius])
+    def record(self) -> DefenderRecord:
+        """The kernels' :class:`DefenderRecord`."""
+        return DefenderRecord(self.x, self.y, self.heading, self.radius, self.speed,
+                              *self.left_centre, *self.right_centre, self.capture_radius)

@@ -257,7 +257,7 @@ def _sweep(xi_A, xi_D, field_A, field_D, resolution, lo, hi, max_states) -> Latt
             f"guaranteed region: a {nx} x {ny} x {K} lattice (spacing {h:g}) needs more than "
             f"{MAX_LATTICE_BYTES} bytes of visited table; coarsen the resolution"
         )
-    dfd = DefenderModel.from_field(xi_D, field_D).packed()
+    dfd = DefenderModel.from_field(xi_D, field_D).record()
     x, y, k, s, par, marg, nmarg, trunc = KL.lattice_search(
         xi_A[0], xi_A[1], xi_A[2], field_A.radius, field_A.speed, dfd, float(lo[0]),
         float(lo[1]), h, nx, ny, K, resolution.bins(field_A.radius), resolution.substeps, 0.0,

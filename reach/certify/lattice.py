@@ -24,7 +24,7 @@ at one of
   bound between samples (reported paths are re-certified by
   :func:`reach.certify.certificate.path_margin`).
 
-With a capture radius eps > 0 (``dfd[11]``), t_D is the time to come within eps
+With a capture radius eps > 0 (``dfd.eps``), t_D is the time to come within eps
 (``reach.dubins.disk.disk_length``) and the same events hold with the circles of radius
 R_D + eps about the turning centres: outside them t_D,eps = t_D - eps / v_D (fact 3 of
 :mod:`reach.dubins.disk`), so the margin decreases there as before; t_D,eps is continuous
@@ -32,8 +32,7 @@ across them; inside them it has no bound like pi R_D / v_D (it is 0 near x_D): a
 skipped only where the straight-line bound (|x - x_D| - eps) / v_D already exceeds the
 running minimum. At eps = 0 every kernel runs the point-capture code as before.
 
-The defender is the packed array ``dfd`` = [x_D, y_D, psi_D, R_D, v_D, c_Lx, c_Ly, c_Rx,
-c_Ry, cos psi_D, sin psi_D, eps] of :meth:`reach.certify.defender.DefenderModel.packed`; a gate
+The defender ``dfd`` is a :class:`reach.certify.defender.DefenderRecord`; a gate
 pose on turning circle c (0 left, 1 right) sits at angle theta on it, pushed out by
 :data:`GATE_OFFSET` R_D. Segments are (kind, length) with kind +1 L, -1 R, 0 S, integrated
 by :func:`reach.dubins.kernels.advance`.
@@ -61,22 +60,28 @@ the lower limit of its jump)."""
 
 
 @compiled
+def centre(dfd, c):
+    """Centre of the defender's turning circle ``c``: 0 left, 1 right."""
+    return (dfd.lx, dfd.ly) if c == 0 else (dfd.rx, dfd.ry)
+
+
+@compiled
 def t_D(dfd, px, py):
     """The defender's free-heading minimum time to (px, py) (to within eps of it when the
-    capture radius dfd[11] is > 0)."""
-    if dfd[11] > 0.0:
-        return disk_length(dfd[0], dfd[1], dfd[2], dfd[3], dfd[11], px, py)[0] / dfd[4]
-    return K.point_length(dfd[0], dfd[1], dfd[2], dfd[3], px, py)[0] / dfd[4]
+    capture radius dfd.eps is > 0)."""
+    if dfd.eps > 0.0:
+        return disk_length(dfd.x, dfd.y, dfd.heading, dfd.radius, dfd.eps, px, py)[0] / dfd.speed
+    return K.point_length(dfd.x, dfd.y, dfd.heading, dfd.radius, px, py)[0] / dfd.speed
 
 
 @compiled
 def inside(dfd, px, py):
     """1 / 2 when (px, py) is strictly inside the defender's left / right turning circle
     (of radius R_D + eps with a capture radius eps)."""
-    R2 = (dfd[3] + dfd[11]) ** 2 if dfd[11] > 0.0 else dfd[3] * dfd[3]
-    if (px - dfd[5]) ** 2 + (py - dfd[6]) ** 2 < R2:
+    R2 = (dfd.radius + dfd.eps) ** 2 if dfd.eps > 0.0 else dfd.radius * dfd.radius
+    if (px - dfd.lx) ** 2 + (py - dfd.ly) ** 2 < R2:
         return 1
-    if (px - dfd[7]) ** 2 + (py - dfd[8]) ** 2 < R2:
+    if (px - dfd.rx) ** 2 + (py - dfd.ry) ** 2 < R2:
         return 2
     return 0
 
@@ -86,10 +91,10 @@ def deep_inside_bound(dfd, px, py):
     """pi R_D / v_D where the closed eps-disk about (px, py) lies inside one open turning
     circle (every point of it has t_D > pi R_D / v_D there), else 0: a lower bound of
     t_D,eps."""
-    R = dfd[3] - dfd[11]
-    if R > 0.0 and min((px - dfd[5]) ** 2 + (py - dfd[6]) ** 2,
-                       (px - dfd[7]) ** 2 + (py - dfd[8]) ** 2) < R * R:
-        return math.pi * dfd[3] / dfd[4]
+    R = dfd.radius - dfd.eps
+    if R > 0.0 and min((px - dfd.lx) ** 2 + (py - dfd.ly) ** 2,
+                       (px - dfd.rx) ** 2 + (py - dfd.ry) ** 2) < R * R:
+        return math.pi * dfd.radius / dfd.speed
     return 0.0
 
 
@@ -169,10 +174,10 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
     already exceed the running minimum, and the end. Returns (lower, end margin); stops
     early, returning the value, once lower <= eps.
     """
-    RD = dfd[3]
-    vD = dfd[4]
+    RD = dfd.radius
+    vD = dfd.speed
     t_in = math.pi * RD / vD
-    eps_D = dfd[11]
+    eps_D = dfd.eps
     if eps_D > 0.0:  # capture radius: the circles where t_D,eps = t_D - eps / v_D ends
         RD = RD + eps_D
     L = l1 + l2 + l3
@@ -187,8 +192,8 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
             continue
         n0 = nh
         for cidx in range(2):
-            nh = circle_entries(cx_, cy_, cp_, R, k, ln, dfd[5 + 2 * cidx], dfd[6 + 2 * cidx],
-                                RD, hits, nh)
+            ccx, ccy = centre(dfd, cidx)
+            nh = circle_entries(cx_, cy_, cp_, R, k, ln, ccx, ccy, RD, hits, nh)
         for q in range(n0, nh):
             hits[q] += off
         cx_, cy_, cp_ = K.advance(cx_, cy_, cp_, k, ln, R)
@@ -198,8 +203,7 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
         sv = hits[q]
         hx, hy, _ = point3(x, y, psi, R, k1, l1, k2, l2, k3, l3, sv)
         for cidx in range(2):  # push out of the circle it lies on
-            cx = dfd[5 + 2 * cidx]
-            cy = dfd[6 + 2 * cidx]
+            cx, cy = centre(dfd, cidx)
             dd = math.hypot(hx - cx, hy - cy)
             if abs(dd - RD) <= 1e-9 * RD and dd > 0.0:
                 sc = RD * (1.0 + 1e-12) / dd
@@ -218,7 +222,7 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
         # with a capture radius: the straight-line bound (|x - x_D| - eps) / v_D, or pi R_D /
         # v_D where the whole eps-disk lies inside one turning circle
         if eps_D > 0.0 and max(deep_inside_bound(dfd, px, py), (math.hypot(
-                px - dfd[0], py - dfd[1]) - eps_D) / vD) - (t0 + sv / nu) >= lower:
+                px - dfd.x, py - dfd.y) - eps_D) / vD) - (t0 + sv / nu) >= lower:
             continue
         if inside(dfd, px, py) != 0:
             v = t_D(dfd, px, py) - (t0 + sv / nu)
@@ -407,7 +411,7 @@ def leg_margin(ax, ay, apsi, t0, am, RA, nu, px, py, tdp, dfd, n_per_RD, floor):
     k1, l1, k2, l2, L = leg(ax, ay, apsi, RA, px, py)
     if min(am, tdp - (t0 + L / nu)) <= floor:
         return -1e300
-    n = max(2, int(math.ceil(L / dfd[3] * n_per_RD)))
+    n = max(2, int(math.ceil(L / dfd.radius * n_per_RD)))
     lower, _ = piece_margin(ax, ay, apsi, RA, k1, l1, k2, l2, 0, 0.0, t0, nu, dfd, n, floor)
     return min(am, lower)
 
@@ -421,9 +425,8 @@ def gate_value(xA, yA, psiA, RA, nu, dfd, c, theta, psi, px, py, tdp, n_per_RD, 
     intruder's shortest path to that pose, the second its shortest path to p. Returns
     -1e300 when a bound shows it cannot beat ``floor``.
     """
-    RD = dfd[3]
-    cx = dfd[5 + 2 * c]
-    cy = dfd[6 + 2 * c]
+    RD = dfd.radius
+    cx, cy = centre(dfd, c)
     gx = cx + RD * (1.0 + GATE_OFFSET) * math.cos(theta)
     gy = cy + RD * (1.0 + GATE_OFFSET) * math.sin(theta)
     lx, ly = K.to_local(xA, yA, psiA, gx, gy, RA)

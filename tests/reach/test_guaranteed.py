@@ -217,14 +217,14 @@ def test_guaranteed_reading_between_the_others():
     assert lo.breached and not hi.breached
 
 
-def test_defender_model_packs_what_the_kernels_read():
-    # the kernels read the packed array; their answers must match the named fields
+def test_defender_record_is_what_the_kernels_read():
+    # the kernels read the record; their answers must match the named fields
     rng = np.random.default_rng(2)
     for _ in range(5):
         xi = (*rng.uniform(-5, 5, 2), rng.uniform(-math.pi, math.pi))
         fD = DubinsTimeField(rng.uniform(0.5, 2.0), rng.uniform(0.2, 2.0))
         d = DefenderModel.from_field(xi, fD)
-        dfd = d.packed()
+        dfd = d.record()
         assert d.xi == tuple(xi)
         pts = np.asarray(xi[:2]) + rng.uniform(-3, 3, (400, 2)) * d.radius
         side = d.circle_of(pts[:, 0], pts[:, 1])
