@@ -181,6 +181,13 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
     if eps_D > 0.0:  # capture radius: the circles where t_D,eps = t_D - eps / v_D ends
         RD = RD + eps_D
     L = l1 + l2 + l3
+    # the end first: the minimum is the same in any order, and a small running minimum lets
+    # the inside samples below be skipped by their bound
+    px, py, _ = point3(x, y, psi, R, k1, l1, k2, l2, k3, l3, L)
+    v_end = t_D(dfd, px, py) - (t0 + L / nu)
+    lower = v_end
+    if lower <= eps:
+        return lower, v_end
     hits = np.empty(12)
     nh = 0
     cx_, cy_, cp_ = x, y, psi
@@ -198,7 +205,6 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
             hits[q] += off
         cx_, cy_, cp_ = K.advance(cx_, cy_, cp_, k, ln, R)
         off += ln
-    lower = 1e300
     for q in range(nh):
         sv = hits[q]
         hx, hy, _ = point3(x, y, psi, R, k1, l1, k2, l2, k3, l3, sv)
@@ -213,7 +219,7 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
         if v < lower:
             lower = v
             if lower <= eps:
-                return lower, v
+                return lower, v_end
     for q in range(1, n):
         sv = L * q / n
         if eps_D == 0.0 and t_in - (t0 + sv / nu) >= lower:
@@ -229,11 +235,8 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
             if v < lower:
                 lower = v
                 if lower <= eps:
-                    return lower, v
-    px, py, _ = point3(x, y, psi, R, k1, l1, k2, l2, k3, l3, L)
-    v = t_D(dfd, px, py) - (t0 + L / nu)
-    lower = min(lower, v)
-    return lower, v
+                    return lower, v_end
+    return lower, v_end
 
 
 @compiled
