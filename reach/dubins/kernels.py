@@ -189,7 +189,11 @@ def pose_word(x: float, y: float, b: float):
     of LSL, RSR, LSR, RSL, RLR, LRL."""
     b = reduced(b)
     sb, cb = sin_cos(b)
-    L, t, p, q, w = pose_path(x, y, sb, cb, b)
+    # pose_path's choice with a branch: a scalar call skips the CCC words where they cannot
+    # win (the vectorized batches compute every word, branch-free)
+    L, t, p, q, w = csc_word(x, y, sb, cb, b)
+    if L > math.pi:
+        L, t, p, q, w = shorter((L, t, p, q, w), ccc_word(x, y, sb, cb, b))
     return L, int(w), t, p, q
 
 
@@ -280,7 +284,11 @@ def point_path(x, y):
 def point_word(x: float, y: float):
     """Shortest path to the point (x, y), heading free: (length, word, t, u, heading), the
     arrival heading in this frame, not reduced; on a tie, the first of LS, RS, LR, RL."""
-    L, t, u, h, w = point_path(x, y)
+    # point_path's choice with a branch: a scalar call skips the CC words where they cannot
+    # win (the vectorized batches compute every word, branch-free)
+    L, t, u, h, w = cs_word(x, y)
+    if cc_needed(x, y, L):
+        L, t, u, h, w = shorter((L, t, u, h, w), shorter(lr(x, y) + (2.0,), rl(x, y) + (3.0,)))
     return L, int(w), t, u, h
 
 
