@@ -528,6 +528,19 @@ def _gate_field(px, py, c, theta, psi, xA, yA, psiA, RA, nu, dfd, n_per_RD, d_th
 
 
 @compiled
+def far(dx, dy, slack, floor, nu):
+    """True when a leg of at least the distance |(dx, dy)| cannot end above ``floor``:
+    slack - |d| / nu <= floor, with slack = t_D(p) - (the anchor's time). Decided without a
+    square root, and only where the squares leave no doubt, so :func:`leg_margin`'s own
+    test prunes the rest (a conservative pre-test: it drops no leg that test keeps)."""
+    if slack <= floor:
+        return True
+    # the radius, inflated past any rounding of slack - floor
+    r = nu * (slack - floor + 1e-12 * (1.0 + abs(slack) + abs(floor)))
+    return dx * dx + dy * dy > r * r * (1.0 + 1e-9)
+
+
+@compiled
 def _anchor_field(px, py, gx, gy, gpsi, gt, gm, gc, sx, sy, spsi, st, sm, cell_start,
                   cell_order, nx, ny, x0, y0, h, w, RA, nu, dfd, n_per_RD, floor, out, arg, glob,
                   lo, hi):
@@ -548,7 +561,7 @@ def _anchor_field(px, py, gx, gy, gpsi, gt, gm, gc, sx, sy, spsi, st, sm, cell_s
         tdp = t_D(dfd, px[q], py[q])
         for g in range(gx.shape[0]):
             k = gc[g] if gc[g] >= 0 else 2
-            if gm[g] <= b3[k]:
+            if gm[g] <= b3[k] or far(px[q] - gx[g], py[q] - gy[g], tdp - gt[g], b3[k], nu):
                 continue
             v = leg_margin(gx[g], gy[g], gpsi[g], gt[g], gm[g], RA, nu, px[q], py[q], tdp, dfd,
                            n_per_RD, b3[k])
@@ -570,6 +583,8 @@ def _anchor_field(px, py, gx, gy, gpsi, gt, gm, gc, sx, sy, spsi, st, sm, cell_s
                 c = j * nx + i
                 for r in range(cell_start[c], cell_start[c + 1]):
                     a = cell_order[r]
+                    if far(px[q] - sx[a], py[q] - sy[a], tdp - st[a], best, nu):
+                        continue
                     v = leg_margin(sx[a], sy[a], spsi[a], st[a], sm[a], RA, nu, px[q], py[q],
                                    tdp, dfd, n_per_RD, best)
                     if v > best:
