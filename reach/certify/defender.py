@@ -17,6 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from reach.certify.lattice import GATE_OFFSET
 from reach.dubins import DubinsTimeField
+from reach.dubins.kernels import sin_cos
 
 __all__ = ["DefenderModel", "DefenderRecord"]
 
@@ -25,7 +26,8 @@ class DefenderRecord(NamedTuple):
     """The defender as the compiled kernels read it (frame of the region; lengths, times,
     radians): position ``x, y``, ``heading``, turning ``radius`` R_D, ``speed`` v_D, the
     centres ``lx, ly`` (left) and ``rx, ry`` (right) of its turning circles, and the capture
-    radius ``eps`` (0: point capture)."""
+    radius ``eps`` (0: point capture); ``sin``, ``cos`` of the heading, as
+    :func:`reach.dubins.kernels.sin_cos` gives them (the kernels' own values)."""
 
     x: float
     y: float
@@ -37,6 +39,8 @@ class DefenderRecord(NamedTuple):
     rx: float
     ry: float
     eps: float
+    sin: float
+    cos: float
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -116,5 +120,7 @@ class DefenderModel:
 
     def record(self) -> DefenderRecord:
         """The kernels' :class:`DefenderRecord`."""
+        s, c = sin_cos(self.heading)
         return DefenderRecord(self.x, self.y, self.heading, self.radius, self.speed,
-                              *self.left_centre, *self.right_centre, self.capture_radius)
+                              *self.left_centre, *self.right_centre, self.capture_radius,
+                              float(s), float(c))

@@ -71,7 +71,9 @@ def t_D(dfd, px, py):
     capture radius dfd.eps is > 0)."""
     if dfd.eps > 0.0:
         return disk_length(dfd.x, dfd.y, dfd.heading, dfd.radius, dfd.eps, px, py)[0] / dfd.speed
-    return K.point_length(dfd.x, dfd.y, dfd.heading, dfd.radius, px, py)[0] / dfd.speed
+    # K.point_length's length, without the arrival heading, from the record's sin and cos
+    lx, ly = K.rotate_in(dfd.x, dfd.y, dfd.sin, dfd.cos, px, py, dfd.radius)
+    return K.point_word(lx, ly)[0] * dfd.radius / dfd.speed
 
 
 @compiled
@@ -99,19 +101,29 @@ def deep_inside_bound(dfd, px, py):
 
 
 @compiled
-def point3(x, y, psi, R, k1, l1, k2, l2, k3, l3, s):
-    """(x, y, heading) at arc length s along up to three constant-turn segments."""
-    a = min(s, l1)
-    x, y, psi = K.advance(x, y, psi, k1, a, R)
-    r = s - a
-    if r <= 0.0 or l2 + l3 <= 0.0:
-        return x, y, psi
-    a = min(r, l2)
-    x, y, psi = K.advance(x, y, psi, k2, a, R)
-    r -= a
-    if r <= 0.0 or l3 <= 0.0:
-        return x, y, psi
-    return K.advance(x, y, psi, k3, min(r, l3), R)
+def segment_starts(x, y, psi, R, k1, l1, k2, l2):
+    """The configurations at the ends of the first two of up to three constant-turn
+    segments: ((x2, y2, p2), (x3, y3, p3)), the starts of the second and the third."""
+    x2, y2, p2 = K.advance(x, y, psi, k1, l1, R)
+    return (x2, y2, p2), K.advance(x2, y2, p2, k2, l2, R)
+
+
+@compiled
+def point_from(x, y, psi, x2, y2, p2, x3, y3, p3, R, k1, l1, k2, l2, k3, l3, s):
+    """(x, y, heading) at arc length s along up to three constant-turn segments from (x, y,
+    psi), given the starts of the second and third (:func:`segment_starts`): at most one
+    :func:`reach.dubins.kernels.advance` per point."""
+    if s <= l1:
+        return K.advance(x, y, psi, k1, s, R)
+    r = s - l1
+    if l2 + l3 <= 0.0:
+        return x2, y2, p2
+    if r <= l2:
+        return K.advance(x2, y2, p2, k2, r, R)
+    r -= l2
+    if l3 <= 0.0:
+        return x3, y3, p3
+    return K.advance(x3, y3, p3, k3, min(r, l3), R)
 
 
 @compiled
@@ -181,9 +193,10 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
     if eps_D > 0.0:  # capture radius: the circles where t_D,eps = t_D - eps / v_D ends
         RD = RD + eps_D
     L = l1 + l2 + l3
+    (x2, y2, p2), (x3, y3, p3) = segment_starts(x, y, psi, R, k1, l1, k2, l2)
     # the end first: the minimum is the same in any order, and a small running minimum lets
     # the inside samples below be skipped by their bound
-    px, py, _ = point3(x, y, psi, R, k1, l1, k2, l2, k3, l3, L)
+    px, py, _ = point_from(x, y, psi, x2, y2, p2, x3, y3, p3, R, k1, l1, k2, l2, k3, l3, L)
     v_end = t_D(dfd, px, py) - (t0 + L / nu)
     lower = v_end
     if lower <= eps:
@@ -207,7 +220,7 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
         off += ln
     for q in range(nh):
         sv = hits[q]
-        hx, hy, _ = point3(x, y, psi, R, k1, l1, k2, l2, k3, l3, sv)
+        hx, hy, _ = point_from(x, y, psi, x2, y2, p2, x3, y3, p3, R, k1, l1, k2, l2, k3, l3, sv)
         for cidx in range(2):  # push out of the circle it lies on
             cx, cy = centre(dfd, cidx)
             dd = math.hypot(hx - cx, hy - cy)
@@ -224,7 +237,7 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
         sv = L * q / n
         if eps_D == 0.0 and t_in - (t0 + sv / nu) >= lower:
             continue
-        px, py, _ = point3(x, y, psi, R, k1, l1, k2, l2, k3, l3, sv)
+        px, py, _ = point_from(x, y, psi, x2, y2, p2, x3, y3, p3, R, k1, l1, k2, l2, k3, l3, sv)
         # with a capture radius: the straight-line bound (|x - x_D| - eps) / v_D, or pi R_D /
         # v_D where the whole eps-disk lies inside one turning circle
         if eps_D > 0.0 and max(deep_inside_bound(dfd, px, py), (math.hypot(
