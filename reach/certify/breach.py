@@ -113,7 +113,6 @@ class BreachSearch:
 @compiled
 def _first_entry(x, y, psi, R, k1, l1, k2, l2, k3, l3, tc):
     """Arc length of the first entry into the target disk tc = (cx, cy, r), or -1."""
-    hits = np.empty(4)
     cx_, cy_, cp_ = x, y, psi
     off = 0.0
     best = -1.0
@@ -124,10 +123,11 @@ def _first_entry(x, y, psi, R, k1, l1, k2, l2, k3, l3, tc):
         ln = l1 if seg == 0 else (l2 if seg == 1 else l3)
         if ln <= 0.0:
             continue
-        nh = KL.circle_entries(cx_, cy_, cp_, R, k, ln, tc[0], tc[1], tc[2], hits, 0)
+        nh, e1, e2 = KL.circle_entries(cx_, cy_, cp_, R, k, ln, tc[0], tc[1], tc[2])
         for q in range(nh):
-            if best < 0.0 or off + hits[q] < best:
-                best = off + hits[q]
+            e = e1 if q == 0 else e2
+            if best < 0.0 or off + e < best:
+                best = off + e
         if best >= 0.0:
             return best
         cx_, cy_, cp_ = K.advance(cx_, cy_, cp_, k, ln, R)
@@ -275,7 +275,8 @@ def breach_search(
     t0 = time.perf_counter()
     xi_A = tuple(float(v) for v in np.asarray(xi_A, float))
     xi_D = tuple(float(v) for v in np.asarray(xi_D, float))
-    tc = np.array([*np.asarray(target_centre, float), float(target_radius)])
+    # the target disk (cx, cy, r) as a tuple: the kernels take it by value
+    tc = (*(float(v) for v in np.asarray(target_centre, float)), float(target_radius))
     defender = DefenderModel.from_field(xi_D, field_D)
     dfd = defender.record()
     RA, nu = field_A.radius, field_A.speed

@@ -127,9 +127,10 @@ def point_from(x, y, psi, x2, y2, p2, x3, y3, p3, R, k1, l1, k2, l2, k3, l3, s):
 
 
 @compiled
-def circle_entries(x, y, psi, R, k, ln, cx, cy, RD, out, n):
-    """Arc lengths in (0, ln] where one segment (k = +1 L, -1 R, 0 S, from (x, y, psi))
-    enters or touches the circle (cx, cy, RD); appended to ``out`` from index n."""
+def circle_entries(x, y, psi, R, k, ln, cx, cy, RD):
+    """Where one segment (k = +1 L, -1 R, 0 S, from (x, y, psi)) enters or touches the
+    circle (cx, cy, RD): (count, s1, s2), count in 0..2 arc lengths in (0, ln], in order
+    found (no array: the kernels call this for every primitive)."""
     tol = 1e-12 * (RD + R)
     if k == 0:
         ux = math.cos(psi)
@@ -140,13 +141,12 @@ def circle_entries(x, y, psi, R, k, ln, cx, cy, RD, out, n):
         c = wx * wx + wy * wy - RD * RD
         disc = b * b - c
         if disc < -tol * RD:
-            return n
+            return 0, 0.0, 0.0
         sq = math.sqrt(max(disc, 0.0))
         s1 = -b - sq  # the entry (or the touching point when disc ~ 0)
         if 0.0 < s1 <= ln:
-            out[n] = s1
-            n += 1
-        return n
+            return 1, s1, 0.0
+        return 0, 0.0, 0.0
     # arc: intersect the path's own circle (centre ca, radius R) with the defender's
     ax = x - k * R * math.sin(psi)
     ay = y + k * R * math.cos(psi)
@@ -154,12 +154,14 @@ def circle_entries(x, y, psi, R, k, ln, cx, cy, RD, out, n):
     dy = cy - ay
     d = math.hypot(dx, dy)
     if d > R + RD + tol or d < abs(RD - R) - tol or d == 0.0:
-        return n
+        return 0, 0.0, 0.0
     a = (R * R - RD * RD + d * d) / (2.0 * d)
     hh = math.sqrt(max(R * R - a * a, 0.0))
     ex = dx / d
     ey = dy / d
     phi0 = math.atan2(y - ay, x - ax)
+    n = 0
+    found = (0.0, 0.0)
     for sg in (-1.0, 1.0):
         qx = ax + a * ex - sg * hh * ey
         qy = ay + a * ey + sg * hh * ex
@@ -170,11 +172,11 @@ def circle_entries(x, y, psi, R, k, ln, cx, cy, RD, out, n):
         # entering when the velocity points into the defender's circle
         hd = psi + k * sv / R
         if (qx - cx) * math.cos(hd) + (qy - cy) * math.sin(hd) <= tol:
-            out[n] = sv
+            found = (sv, 0.0) if n == 0 else (found[0], sv)
             n += 1
         if hh == 0.0:
             break
-    return n
+    return n, found[0], found[1]
 
 
 @compiled
@@ -201,38 +203,33 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
     lower = v_end
     if lower <= eps:
         return lower, v_end
-    hits = np.empty(12)
-    nh = 0
-    cx_, cy_, cp_ = x, y, psi
     off = 0.0
     for seg in range(3):
         k = k1 if seg == 0 else (k2 if seg == 1 else k3)
         ln = l1 if seg == 0 else (l2 if seg == 1 else l3)
         if ln <= 0.0:
             continue
-        n0 = nh
+        sx, sy, sp = (x, y, psi) if seg == 0 else ((x2, y2, p2) if seg == 1 else (x3, y3, p3))
         for cidx in range(2):
             ccx, ccy = centre(dfd, cidx)
-            nh = circle_entries(cx_, cy_, cp_, R, k, ln, ccx, ccy, RD, hits, nh)
-        for q in range(n0, nh):
-            hits[q] += off
-        cx_, cy_, cp_ = K.advance(cx_, cy_, cp_, k, ln, R)
+            nh, e1, e2 = circle_entries(sx, sy, sp, R, k, ln, ccx, ccy, RD)
+            for j in range(nh):
+                sv = (e1 if j == 0 else e2) + off
+                hx, hy, _ = point_from(x, y, psi, x2, y2, p2, x3, y3, p3, R, k1, l1, k2, l2, k3,
+                                       l3, sv)
+                for c2 in range(2):  # push out of the circle it lies on
+                    cx, cy = centre(dfd, c2)
+                    dd = math.hypot(hx - cx, hy - cy)
+                    if abs(dd - RD) <= 1e-9 * RD and dd > 0.0:
+                        sc = RD * (1.0 + 1e-12) / dd
+                        hx = cx + (hx - cx) * sc
+                        hy = cy + (hy - cy) * sc
+                v = t_D(dfd, hx, hy) - (t0 + sv / nu)
+                if v < lower:
+                    lower = v
+                    if lower <= eps:
+                        return lower, v_end
         off += ln
-    for q in range(nh):
-        sv = hits[q]
-        hx, hy, _ = point_from(x, y, psi, x2, y2, p2, x3, y3, p3, R, k1, l1, k2, l2, k3, l3, sv)
-        for cidx in range(2):  # push out of the circle it lies on
-            cx, cy = centre(dfd, cidx)
-            dd = math.hypot(hx - cx, hy - cy)
-            if abs(dd - RD) <= 1e-9 * RD and dd > 0.0:
-                sc = RD * (1.0 + 1e-12) / dd
-                hx = cx + (hx - cx) * sc
-                hy = cy + (hy - cy) * sc
-        v = t_D(dfd, hx, hy) - (t0 + sv / nu)
-        if v < lower:
-            lower = v
-            if lower <= eps:
-                return lower, v_end
     for q in range(1, n):
         sv = L * q / n
         if eps_D == 0.0 and t_in - (t0 + sv / nu) >= lower:
