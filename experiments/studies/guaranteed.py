@@ -138,7 +138,10 @@ def run_guaranteed(
             on_stage(name)
 
     stage(STAGES[0])
-    region = head_on_guaranteed(params, r, resolution)
+    # one lattice, at r = 0, serves the engagement at r (G moves with both agents) and the
+    # guaranteed reading of r_D*
+    region0 = head_on_guaranteed(params, 0.0, resolution)
+    region = region0.translated(r, 0.0)
     stage(STAGES[1])
     dominance = head_on(params, r).region("local").boundary()
     point, dist = region.closest_to((0.0, 0.0))
@@ -146,7 +149,8 @@ def run_guaranteed(
     breach = head_on_breach(params, r, lattice=region)
     if with_radius:
         stage(STAGES[3])
-    radius = guaranteed_engagement_radius(params, resolution) if with_radius else None
+    radius = (guaranteed_engagement_radius(params, resolution, region=region0) if with_radius
+              else None)
     return GuaranteedReport(params=params, r=r, r_source=source, region=region,
                             dominance=dominance, closest_point=point, closest_distance=dist,
                             meets_target=bool(dist < params.r_T), breach=breach, radius=radius,

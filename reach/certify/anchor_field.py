@@ -16,6 +16,7 @@ circles). Frame: that of the lattice; lengths, times, radians.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -71,6 +72,10 @@ class Anchors:
 
     def __len__(self) -> int:
         return int(self.state.size)
+
+    def translated(self, dx: float, dy: float) -> Anchors:
+        """The same anchors moved by (dx, dy) (length)."""
+        return dataclasses.replace(self, x=self.x + dx, y=self.y + dy)
 
     def __repr__(self) -> str:
         n_in = [int((self.circle == c).sum()) for c in (0, 1)]
@@ -130,6 +135,11 @@ class AnchorField:
     def build(cls, states: LatticeStates) -> AnchorField:
         """The field over ``states``, with its global anchors polished."""
         return cls(states=states, anchors=global_anchors(states))
+
+    def translated(self, dx: float, dy: float) -> AnchorField:
+        """The field of the configurations moved by (dx, dy) (length): f moved with them."""
+        return AnchorField(states=self.states.translated(dx, dy),
+                           anchors=self.anchors.translated(dx, dy))
 
     @property
     def floor(self) -> float:

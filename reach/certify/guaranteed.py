@@ -38,6 +38,7 @@ of the boundary and its convergence are measured against the path-constrained OC
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import asdict, dataclass
@@ -168,6 +169,18 @@ class GuaranteedRegion:
     def truncated(self) -> bool:
         """True when the search stopped at its state budget (G is then incomplete)."""
         return self.states.truncated
+
+    def translated(self, dx: float, dy: float) -> GuaranteedRegion:
+        """G of the configurations moved by (dx, dy) (length): this G moved with them.
+
+        The time fields are translation invariant, so G of (xi_A + d, xi_D + d) is G + d
+        (the head-on engagement at radius r is the one at 0 moved by (r, 0): one lattice
+        serves every radius). The field, its anchors and the boundary loops move; the cells
+        of the lattice are carried over.
+        """
+        return dataclasses.replace(
+            self, field=self.field.translated(dx, dy),
+            loops=tuple(Loop(lp.vertices + (dx, dy), lp.residual) for lp in self.loops))
 
     # ---------------------------------------------------------------- membership
     def certified_margin(

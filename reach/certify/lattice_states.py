@@ -9,6 +9,7 @@ times, radians.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from functools import cached_property
@@ -21,6 +22,10 @@ from reach.certify.resolution import LatticeResolution
 from reach.dubins import DubinsPath, DubinsTimeField
 
 __all__ = ["LatticeStates"]
+
+
+def _moved(xi: tuple[float, float, float], dx: float, dy: float) -> tuple[float, float, float]:
+    return (xi[0] + dx, xi[1] + dy, xi[2])
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -156,6 +161,21 @@ class LatticeStates:
         out = np.zeros(np.shape(i), bool)
         out[ok] = self.reached[j[ok], i[ok]]
         return out
+
+    def translated(self, dx: float, dy: float) -> LatticeStates:
+        """The same states moved by (dx, dy) (length), with the cells they were settled in.
+
+        Both time fields are translation invariant, so the lattice of configurations moved
+        by (dx, dy) is this one moved: its states, margins and parents are these, at
+        positions (x + dx, y + dy). The cell of each state is carried over (not recomputed
+        from the moved positions, which could round across a cell edge).
+        """
+        moved = dataclasses.replace(
+            self, xi_A=_moved(self.xi_A, dx, dy), xi_D=_moved(self.xi_D, dx, dy),
+            origin=(self.origin[0] + dx, self.origin[1] + dy), x=self.x + dx, y=self.y + dy)
+        moved.__dict__["reached"] = self.reached
+        moved.__dict__["cell_groups"] = self.cell_groups
+        return moved
 
     # ---------------------------------------------------------------- paths
     def path_to_state(self, index: int) -> DubinsPath:
