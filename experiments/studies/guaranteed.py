@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 from reach.certify.breach import BreachSearch, head_on_breach
@@ -146,11 +147,14 @@ def run_guaranteed(
     dominance = head_on(params, r).region("local").boundary()
     point, dist = region.closest_to((0.0, 0.0))
     stage(STAGES[2])
-    breach = head_on_breach(params, r, lattice=region)
-    if with_radius:
+    if with_radius:  # the breach search and the reading are independent: one core each
         stage(STAGES[3])
-    radius = (guaranteed_engagement_radius(params, resolution, region=region0) if with_radius
-              else None)
+        with ThreadPoolExecutor(max_workers=2) as pool:
+            job = pool.submit(guaranteed_engagement_radius, params, resolution, region=region0)
+            breach = head_on_breach(params, r, lattice=region)
+            radius = job.result()
+    else:
+        breach, radius = head_on_breach(params, r, lattice=region), None
     return GuaranteedReport(params=params, r=r, r_source=source, region=region,
                             dominance=dominance, closest_point=point, closest_distance=dist,
                             meets_target=bool(dist < params.r_T), breach=breach, radius=radius,
