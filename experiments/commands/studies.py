@@ -343,9 +343,26 @@ def add_bench(sub) -> None:
         "batches and compare them with OMPL's Dubins state space (the bench extra), and "
         "print the throughput per size.")
     p.add_argument("--quick", action="store_true",
-                   help="10^5 sizes instead of 10^6 (default: 10^6)")
+                   help="10^5 sizes instead of 10^6 (default: 10^6); with --certify, point "
+                   "capture only")
+    p.add_argument("--certify", action="store_true",
+                   help="time the certified answers (G, the breach search, the guaranteed "
+                   "reading, guaranteed, analyze --reading all) and each kept optimization")
+    p.add_argument("--baseline", metavar="DIR", type=existing_checkout,
+                   help="with --certify: a checkout of another version (e.g. a git worktree "
+                   "of the commit before a change), timed beside this one; prints the ratios")
     add_quiet(p)
     p.set_defaults(run=run_bench)
+
+
+def existing_checkout(text: str) -> Path:
+    """``--baseline``: a folder holding the toolkit's packages (``reach`` and
+    ``experiments``)."""
+    path = Path(text)
+    if not (path / "reach").is_dir() or not (path / "experiments").is_dir():
+        raise argparse.ArgumentTypeError(f"{text!r} is not a checkout of dubins-defense "
+                                         "(no reach/ and experiments/ folders)")
+    return path
 
 
 def run_bench(args) -> int:
@@ -361,6 +378,17 @@ def run_bench(args) -> int:
     int
         Exit status: 0.
     """
+    if args.baseline is not None and not args.certify:
+        raise ValueError("--baseline needs --certify")
+    if args.certify:
+        from experiments.studies.bench_certify import format_certify_bench, run_certify_bench
+
+        note(args, "started: certified answers" + (f", beside {args.baseline}"
+                                                   if args.baseline else ""))
+        text = format_certify_bench(run_certify_bench(args.baseline, quick=args.quick))
+        note(args, "done")
+        print(text)
+        return 0
     # heavy (numba kernels, OMPL): imported when the subcommand runs
     from experiments.studies.bench import QUICK_SIZES, format_bench, run_benchmarks
 
