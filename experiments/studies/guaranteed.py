@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 from reach.certify.breach import BreachSearch
@@ -104,7 +105,7 @@ def run_guaranteed(
     resolution : LatticeResolution
         The lattice's resolution.
     with_radius : bool
-        Also compute the guaranteed reading of r_D* (one more lattice, at r = 0).
+        Also compute the guaranteed reading of r_D* (from the same lattice, built at r = 0).
     on_stage : callable, optional
         Called with the name of each stage as it starts (:data:`STAGES`, the last only with
         ``with_radius``), e.g. for a progress bar.
@@ -134,15 +135,22 @@ def run_guaranteed(
 
     at_r = base.at(r)
     stage(STAGES[0])
-    region = head_on_guaranteed(at_r, resolution)
+    # one lattice, at r = 0, serves the engagement at r (G moves with both agents) and the
+    # guaranteed reading of r_D*
+    region0 = head_on_guaranteed(base, resolution)
+    region = region0.translated(r, 0.0)
     stage(STAGES[1])
     dominance = at_r.region("local").boundary()
     point, dist = region.closest_to((0.0, 0.0))
     stage(STAGES[2])
-    breach = head_on_breach(at_r, lattice=region)
-    if with_radius:
+    if with_radius:  # the breach search and the reading are independent: one core each
         stage(STAGES[3])
-    radius = guaranteed_engagement_radius(base, resolution) if with_radius else None
+        with ThreadPoolExecutor(max_workers=2) as pool:
+            job = pool.submit(guaranteed_engagement_radius, base, resolution, region=region0)
+            breach = head_on_breach(at_r, lattice=region)
+            radius = job.result()
+    else:
+        breach, radius = head_on_breach(at_r, lattice=region), None
     return GuaranteedReport(params=params, r=r, r_source=source, region=region,
                             dominance=dominance, closest_point=point, closest_distance=dist,
                             meets_target=bool(dist < params.r_T), breach=breach, radius=radius,

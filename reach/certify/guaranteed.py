@@ -38,6 +38,7 @@ of the boundary and its convergence are measured against the path-constrained OC
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import asdict, dataclass
@@ -166,6 +167,18 @@ class GuaranteedRegion:
         """True when the search stopped at its state budget (G is then incomplete)."""
         return self.states.truncated
 
+    def translated(self, dx: float, dy: float) -> GuaranteedRegion:
+        """G of the configurations moved by (dx, dy) (length): this G moved with them.
+
+        The time fields are translation invariant, so G of (xi_A + d, xi_D + d) is G + d
+        (the head-on engagement at radius r is the one at 0 moved by (r, 0): one lattice
+        serves every radius). The field, its anchors and the boundary loops move; the cells
+        of the lattice are carried over.
+        """
+        return dataclasses.replace(
+            self, field=self.field.translated(dx, dy),
+            loops=tuple(Loop(lp.vertices + (dx, dy), lp.residual) for lp in self.loops))
+
     # ---------------------------------------------------------------- membership
     def certified_margin(
         self, points: ArrayLike, floor: float | None = None, refine: bool = True
@@ -254,7 +267,7 @@ def _sweep(xi_A, xi_D, field_A, field_D, resolution, lo, hi, max_states) -> Latt
             f"guaranteed region: a {nx} x {ny} x {K} lattice (spacing {h:g}) needs more than "
             f"{MAX_LATTICE_BYTES} bytes of visited table; coarsen the resolution"
         )
-    dfd = DefenderModel.from_field(xi_D, field_D).packed()
+    dfd = DefenderModel.from_field(xi_D, field_D).record()
     x, y, k, s, par, marg, nmarg, trunc = KL.lattice_search(
         xi_A[0], xi_A[1], xi_A[2], field_A.radius, field_A.speed, dfd, float(lo[0]),
         float(lo[1]), h, nx, ny, K, resolution.bins(field_A.radius), resolution.substeps, 0.0,

@@ -24,7 +24,7 @@ at one of
   bound between samples (reported paths are re-certified by
   :func:`reach.certify.certificate.path_margin`).
 
-With a capture radius eps > 0 (``dfd[11]``), t_D is the time to come within eps
+With a capture radius eps > 0 (``dfd.eps``), t_D is the time to come within eps
 (``reach.dubins.disk.disk_length``) and the same events hold with the circles of radius
 R_D + eps about the turning centres: outside them t_D,eps = t_D - eps / v_D (fact 3 of
 :mod:`reach.dubins.disk`), so the margin decreases there as before; t_D,eps is continuous
@@ -32,8 +32,7 @@ across them; inside them it has no bound like pi R_D / v_D (it is 0 near x_D): a
 skipped only where the straight-line bound (|x - x_D| - eps) / v_D already exceeds the
 running minimum. At eps = 0 every kernel runs the point-capture code as before.
 
-The defender is the packed array ``dfd`` = [x_D, y_D, psi_D, R_D, v_D, c_Lx, c_Ly, c_Rx,
-c_Ry, cos psi_D, sin psi_D, eps] of :meth:`reach.certify.defender.DefenderModel.packed`; a gate
+The defender ``dfd`` is a :class:`reach.certify.defender.DefenderRecord`; a gate
 pose on turning circle c (0 left, 1 right) sits at angle theta on it, pushed out by
 :data:`GATE_OFFSET` R_D. Segments are (kind, length) with kind +1 L, -1 R, 0 S, integrated
 by :func:`reach.dubins.kernels.advance`.
@@ -61,22 +60,30 @@ the lower limit of its jump)."""
 
 
 @compiled
+def centre(dfd, c):
+    """Centre of the defender's turning circle ``c``: 0 left, 1 right."""
+    return (dfd.lx, dfd.ly) if c == 0 else (dfd.rx, dfd.ry)
+
+
+@compiled
 def t_D(dfd, px, py):
     """The defender's free-heading minimum time to (px, py) (to within eps of it when the
-    capture radius dfd[11] is > 0)."""
-    if dfd[11] > 0.0:
-        return disk_length(dfd[0], dfd[1], dfd[2], dfd[3], dfd[11], px, py)[0] / dfd[4]
-    return K.point_length(dfd[0], dfd[1], dfd[2], dfd[3], px, py)[0] / dfd[4]
+    capture radius dfd.eps is > 0)."""
+    if dfd.eps > 0.0:
+        return disk_length(dfd.x, dfd.y, dfd.heading, dfd.radius, dfd.eps, px, py)[0] / dfd.speed
+    # K.point_length's length, without the arrival heading, from the record's sin and cos
+    lx, ly = K.rotate_in(dfd.x, dfd.y, dfd.sin, dfd.cos, px, py, dfd.radius)
+    return K.point_word(lx, ly)[0] * dfd.radius / dfd.speed
 
 
 @compiled
 def inside(dfd, px, py):
     """1 / 2 when (px, py) is strictly inside the defender's left / right turning circle
     (of radius R_D + eps with a capture radius eps)."""
-    R2 = (dfd[3] + dfd[11]) ** 2 if dfd[11] > 0.0 else dfd[3] * dfd[3]
-    if (px - dfd[5]) ** 2 + (py - dfd[6]) ** 2 < R2:
+    R2 = (dfd.radius + dfd.eps) ** 2 if dfd.eps > 0.0 else dfd.radius * dfd.radius
+    if (px - dfd.lx) ** 2 + (py - dfd.ly) ** 2 < R2:
         return 1
-    if (px - dfd[7]) ** 2 + (py - dfd[8]) ** 2 < R2:
+    if (px - dfd.rx) ** 2 + (py - dfd.ry) ** 2 < R2:
         return 2
     return 0
 
@@ -86,33 +93,44 @@ def deep_inside_bound(dfd, px, py):
     """pi R_D / v_D where the closed eps-disk about (px, py) lies inside one open turning
     circle (every point of it has t_D > pi R_D / v_D there), else 0: a lower bound of
     t_D,eps."""
-    R = dfd[3] - dfd[11]
-    if R > 0.0 and min((px - dfd[5]) ** 2 + (py - dfd[6]) ** 2,
-                       (px - dfd[7]) ** 2 + (py - dfd[8]) ** 2) < R * R:
-        return math.pi * dfd[3] / dfd[4]
+    R = dfd.radius - dfd.eps
+    if R > 0.0 and min((px - dfd.lx) ** 2 + (py - dfd.ly) ** 2,
+                       (px - dfd.rx) ** 2 + (py - dfd.ry) ** 2) < R * R:
+        return math.pi * dfd.radius / dfd.speed
     return 0.0
 
 
 @compiled
-def point3(x, y, psi, R, k1, l1, k2, l2, k3, l3, s):
-    """(x, y, heading) at arc length s along up to three constant-turn segments."""
-    a = min(s, l1)
-    x, y, psi = K.advance(x, y, psi, k1, a, R)
-    r = s - a
-    if r <= 0.0 or l2 + l3 <= 0.0:
-        return x, y, psi
-    a = min(r, l2)
-    x, y, psi = K.advance(x, y, psi, k2, a, R)
-    r -= a
-    if r <= 0.0 or l3 <= 0.0:
-        return x, y, psi
-    return K.advance(x, y, psi, k3, min(r, l3), R)
+def segment_starts(x, y, psi, R, k1, l1, k2, l2):
+    """The configurations at the ends of the first two of up to three constant-turn
+    segments: ((x2, y2, p2), (x3, y3, p3)), the starts of the second and the third."""
+    x2, y2, p2 = K.advance(x, y, psi, k1, l1, R)
+    return (x2, y2, p2), K.advance(x2, y2, p2, k2, l2, R)
 
 
 @compiled
-def circle_entries(x, y, psi, R, k, ln, cx, cy, RD, out, n):
-    """Arc lengths in (0, ln] where one segment (k = +1 L, -1 R, 0 S, from (x, y, psi))
-    enters or touches the circle (cx, cy, RD); appended to ``out`` from index n."""
+def point_from(x, y, psi, x2, y2, p2, x3, y3, p3, R, k1, l1, k2, l2, k3, l3, s):
+    """(x, y, heading) at arc length s along up to three constant-turn segments from (x, y,
+    psi), given the starts of the second and third (:func:`segment_starts`): at most one
+    :func:`reach.dubins.kernels.advance` per point."""
+    if s <= l1:
+        return K.advance(x, y, psi, k1, s, R)
+    r = s - l1
+    if l2 + l3 <= 0.0:
+        return x2, y2, p2
+    if r <= l2:
+        return K.advance(x2, y2, p2, k2, r, R)
+    r -= l2
+    if l3 <= 0.0:
+        return x3, y3, p3
+    return K.advance(x3, y3, p3, k3, min(r, l3), R)
+
+
+@compiled
+def circle_entries(x, y, psi, R, k, ln, cx, cy, RD):
+    """Where one segment (k = +1 L, -1 R, 0 S, from (x, y, psi)) enters or touches the
+    circle (cx, cy, RD): (count, s1, s2), count in 0..2 arc lengths in (0, ln], in order
+    found (no array: the kernels call this for every primitive)."""
     tol = 1e-12 * (RD + R)
     if k == 0:
         ux = math.cos(psi)
@@ -123,13 +141,12 @@ def circle_entries(x, y, psi, R, k, ln, cx, cy, RD, out, n):
         c = wx * wx + wy * wy - RD * RD
         disc = b * b - c
         if disc < -tol * RD:
-            return n
+            return 0, 0.0, 0.0
         sq = math.sqrt(max(disc, 0.0))
         s1 = -b - sq  # the entry (or the touching point when disc ~ 0)
         if 0.0 < s1 <= ln:
-            out[n] = s1
-            n += 1
-        return n
+            return 1, s1, 0.0
+        return 0, 0.0, 0.0
     # arc: intersect the path's own circle (centre ca, radius R) with the defender's
     ax = x - k * R * math.sin(psi)
     ay = y + k * R * math.cos(psi)
@@ -137,12 +154,14 @@ def circle_entries(x, y, psi, R, k, ln, cx, cy, RD, out, n):
     dy = cy - ay
     d = math.hypot(dx, dy)
     if d > R + RD + tol or d < abs(RD - R) - tol or d == 0.0:
-        return n
+        return 0, 0.0, 0.0
     a = (R * R - RD * RD + d * d) / (2.0 * d)
     hh = math.sqrt(max(R * R - a * a, 0.0))
     ex = dx / d
     ey = dy / d
     phi0 = math.atan2(y - ay, x - ax)
+    n = 0
+    found = (0.0, 0.0)
     for sg in (-1.0, 1.0):
         qx = ax + a * ex - sg * hh * ey
         qy = ay + a * ey + sg * hh * ex
@@ -153,11 +172,11 @@ def circle_entries(x, y, psi, R, k, ln, cx, cy, RD, out, n):
         # entering when the velocity points into the defender's circle
         hd = psi + k * sv / R
         if (qx - cx) * math.cos(hd) + (qy - cy) * math.sin(hd) <= tol:
-            out[n] = sv
+            found = (sv, 0.0) if n == 0 else (found[0], sv)
             n += 1
         if hh == 0.0:
             break
-    return n
+    return n, found[0], found[1]
 
 
 @compiled
@@ -169,67 +188,65 @@ def piece_margin(x, y, psi, R, k1, l1, k2, l2, k3, l3, t0, nu, dfd, n, eps):
     already exceed the running minimum, and the end. Returns (lower, end margin); stops
     early, returning the value, once lower <= eps.
     """
-    RD = dfd[3]
-    vD = dfd[4]
+    RD = dfd.radius
+    vD = dfd.speed
     t_in = math.pi * RD / vD
-    eps_D = dfd[11]
+    eps_D = dfd.eps
     if eps_D > 0.0:  # capture radius: the circles where t_D,eps = t_D - eps / v_D ends
         RD = RD + eps_D
     L = l1 + l2 + l3
-    hits = np.empty(12)
-    nh = 0
-    cx_, cy_, cp_ = x, y, psi
+    (x2, y2, p2), (x3, y3, p3) = segment_starts(x, y, psi, R, k1, l1, k2, l2)
+    # the end first: the minimum is the same in any order, and a small running minimum lets
+    # the inside samples below be skipped by their bound
+    px, py, _ = point_from(x, y, psi, x2, y2, p2, x3, y3, p3, R, k1, l1, k2, l2, k3, l3, L)
+    v_end = t_D(dfd, px, py) - (t0 + L / nu)
+    lower = v_end
+    if lower <= eps:
+        return lower, v_end
     off = 0.0
     for seg in range(3):
         k = k1 if seg == 0 else (k2 if seg == 1 else k3)
         ln = l1 if seg == 0 else (l2 if seg == 1 else l3)
         if ln <= 0.0:
             continue
-        n0 = nh
+        sx, sy, sp = (x, y, psi) if seg == 0 else ((x2, y2, p2) if seg == 1 else (x3, y3, p3))
         for cidx in range(2):
-            nh = circle_entries(cx_, cy_, cp_, R, k, ln, dfd[5 + 2 * cidx], dfd[6 + 2 * cidx],
-                                RD, hits, nh)
-        for q in range(n0, nh):
-            hits[q] += off
-        cx_, cy_, cp_ = K.advance(cx_, cy_, cp_, k, ln, R)
+            ccx, ccy = centre(dfd, cidx)
+            nh, e1, e2 = circle_entries(sx, sy, sp, R, k, ln, ccx, ccy, RD)
+            for j in range(nh):
+                sv = (e1 if j == 0 else e2) + off
+                hx, hy, _ = point_from(x, y, psi, x2, y2, p2, x3, y3, p3, R, k1, l1, k2, l2, k3,
+                                       l3, sv)
+                for c2 in range(2):  # push out of the circle it lies on
+                    cx, cy = centre(dfd, c2)
+                    dd = math.hypot(hx - cx, hy - cy)
+                    if abs(dd - RD) <= 1e-9 * RD and dd > 0.0:
+                        sc = RD * (1.0 + 1e-12) / dd
+                        hx = cx + (hx - cx) * sc
+                        hy = cy + (hy - cy) * sc
+                v = t_D(dfd, hx, hy) - (t0 + sv / nu)
+                if v < lower:
+                    lower = v
+                    if lower <= eps:
+                        return lower, v_end
         off += ln
-    lower = 1e300
-    for q in range(nh):
-        sv = hits[q]
-        hx, hy, _ = point3(x, y, psi, R, k1, l1, k2, l2, k3, l3, sv)
-        for cidx in range(2):  # push out of the circle it lies on
-            cx = dfd[5 + 2 * cidx]
-            cy = dfd[6 + 2 * cidx]
-            dd = math.hypot(hx - cx, hy - cy)
-            if abs(dd - RD) <= 1e-9 * RD and dd > 0.0:
-                sc = RD * (1.0 + 1e-12) / dd
-                hx = cx + (hx - cx) * sc
-                hy = cy + (hy - cy) * sc
-        v = t_D(dfd, hx, hy) - (t0 + sv / nu)
-        if v < lower:
-            lower = v
-            if lower <= eps:
-                return lower, v
     for q in range(1, n):
         sv = L * q / n
         if eps_D == 0.0 and t_in - (t0 + sv / nu) >= lower:
             continue
-        px, py, _ = point3(x, y, psi, R, k1, l1, k2, l2, k3, l3, sv)
+        px, py, _ = point_from(x, y, psi, x2, y2, p2, x3, y3, p3, R, k1, l1, k2, l2, k3, l3, sv)
         # with a capture radius: the straight-line bound (|x - x_D| - eps) / v_D, or pi R_D /
         # v_D where the whole eps-disk lies inside one turning circle
         if eps_D > 0.0 and max(deep_inside_bound(dfd, px, py), (math.hypot(
-                px - dfd[0], py - dfd[1]) - eps_D) / vD) - (t0 + sv / nu) >= lower:
+                px - dfd.x, py - dfd.y) - eps_D) / vD) - (t0 + sv / nu) >= lower:
             continue
         if inside(dfd, px, py) != 0:
             v = t_D(dfd, px, py) - (t0 + sv / nu)
             if v < lower:
                 lower = v
                 if lower <= eps:
-                    return lower, v
-    px, py, _ = point3(x, y, psi, R, k1, l1, k2, l2, k3, l3, L)
-    v = t_D(dfd, px, py) - (t0 + L / nu)
-    lower = min(lower, v)
-    return lower, v
+                    return lower, v_end
+    return lower, v_end
 
 
 @compiled
@@ -407,7 +424,7 @@ def leg_margin(ax, ay, apsi, t0, am, RA, nu, px, py, tdp, dfd, n_per_RD, floor):
     k1, l1, k2, l2, L = leg(ax, ay, apsi, RA, px, py)
     if min(am, tdp - (t0 + L / nu)) <= floor:
         return -1e300
-    n = max(2, int(math.ceil(L / dfd[3] * n_per_RD)))
+    n = max(2, int(math.ceil(L / dfd.radius * n_per_RD)))
     lower, _ = piece_margin(ax, ay, apsi, RA, k1, l1, k2, l2, 0, 0.0, t0, nu, dfd, n, floor)
     return min(am, lower)
 
@@ -421,9 +438,8 @@ def gate_value(xA, yA, psiA, RA, nu, dfd, c, theta, psi, px, py, tdp, n_per_RD, 
     intruder's shortest path to that pose, the second its shortest path to p. Returns
     -1e300 when a bound shows it cannot beat ``floor``.
     """
-    RD = dfd[3]
-    cx = dfd[5 + 2 * c]
-    cy = dfd[6 + 2 * c]
+    RD = dfd.radius
+    cx, cy = centre(dfd, c)
     gx = cx + RD * (1.0 + GATE_OFFSET) * math.cos(theta)
     gy = cy + RD * (1.0 + GATE_OFFSET) * math.sin(theta)
     lx, ly = K.to_local(xA, yA, psiA, gx, gy, RA)
@@ -522,6 +538,19 @@ def _gate_field(px, py, c, theta, psi, xA, yA, psiA, RA, nu, dfd, n_per_RD, d_th
 
 
 @compiled
+def far(dx, dy, slack, floor, nu):
+    """True when a leg of at least the distance |(dx, dy)| cannot end above ``floor``:
+    slack - |d| / nu <= floor, with slack = t_D(p) - (the anchor's time). Decided without a
+    square root, and only where the squares leave no doubt, so :func:`leg_margin`'s own
+    test prunes the rest (a conservative pre-test: it drops no leg that test keeps)."""
+    if slack <= floor:
+        return True
+    # the radius, inflated past any rounding of slack - floor
+    r = nu * (slack - floor + 1e-12 * (1.0 + abs(slack) + abs(floor)))
+    return dx * dx + dy * dy > r * r * (1.0 + 1e-9)
+
+
+@compiled
 def _anchor_field(px, py, gx, gy, gpsi, gt, gm, gc, sx, sy, spsi, st, sm, cell_start,
                   cell_order, nx, ny, x0, y0, h, w, RA, nu, dfd, n_per_RD, floor, out, arg, glob,
                   lo, hi):
@@ -542,7 +571,7 @@ def _anchor_field(px, py, gx, gy, gpsi, gt, gm, gc, sx, sy, spsi, st, sm, cell_s
         tdp = t_D(dfd, px[q], py[q])
         for g in range(gx.shape[0]):
             k = gc[g] if gc[g] >= 0 else 2
-            if gm[g] <= b3[k]:
+            if gm[g] <= b3[k] or far(px[q] - gx[g], py[q] - gy[g], tdp - gt[g], b3[k], nu):
                 continue
             v = leg_margin(gx[g], gy[g], gpsi[g], gt[g], gm[g], RA, nu, px[q], py[q], tdp, dfd,
                            n_per_RD, b3[k])
@@ -564,6 +593,8 @@ def _anchor_field(px, py, gx, gy, gpsi, gt, gm, gc, sx, sy, spsi, st, sm, cell_s
                 c = j * nx + i
                 for r in range(cell_start[c], cell_start[c + 1]):
                     a = cell_order[r]
+                    if far(px[q] - sx[a], py[q] - sy[a], tdp - st[a], best, nu):
+                        continue
                     v = leg_margin(sx[a], sy[a], spsi[a], st[a], sm[a], RA, nu, px[q], py[q],
                                    tdp, dfd, n_per_RD, best)
                     if v > best:
