@@ -39,11 +39,15 @@ import json, sys, time
 from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 from reach.params import GameParams
-try:  # the engagement's entry points moved from reach.certify to reach.game
-    from reach.game import head_on_breach, head_on_guaranteed
+try:  # the engagement's entry points moved to reach.game and take an engagement
+    from reach.game import head_on, head_on_breach, head_on_guaranteed
+    def G(p, r):
+        return head_on_guaranteed(head_on(p, r))
+    def B(p, r, lattice):
+        return head_on_breach(head_on(p, r), lattice=lattice)
 except ImportError:
-    from reach.certify.breach import head_on_breach
-    from reach.certify.guaranteed import head_on_guaranteed
+    from reach.certify.breach import head_on_breach as B
+    from reach.certify.guaranteed import head_on_guaranteed as G
 from reach.game import analyze, guaranteed_engagement_radius
 from experiments.studies.guaranteed import run_guaranteed
 eps_list, repeats, own = json.loads(sys.argv[1])
@@ -58,24 +62,24 @@ def timed(name, f, n=None):
 for eps in eps_list:
     p = GameParams.paper().replace(capture_radius=eps)
     tag, n = f" (eps {eps:g})", (None if eps == 0.0 else 1)
-    g0 = head_on_guaranteed(p, 0.0)
-    g = g0.translated(r, 0.0) if own else head_on_guaranteed(p, r)
-    timed("G at the engagement" + tag, lambda: head_on_guaranteed(p, r), n)
-    timed("breach search with G" + tag, lambda: head_on_breach(p, r, lattice=g), n)
+    g0 = G(p, 0.0)
+    g = g0.translated(r, 0.0) if own else G(p, r)
+    timed("G at the engagement" + tag, lambda: G(p, r), n)
+    timed("breach search with G" + tag, lambda: B(p, r, lattice=g), n)
     timed("guaranteed r_D*" + tag, lambda: guaranteed_engagement_radius(p, region=g0), n)
     timed("dubins-defense guaranteed" + tag, lambda: run_guaranteed(p), n)
     timed("analyze --reading all" + tag, lambda: analyze(p, "all"), n)
     if own:
         timed("[lattice] G at r = 0 and at r" + tag,
-              lambda: (head_on_guaranteed(p, 0.0), head_on_guaranteed(p, r)), n)
+              lambda: (G(p, 0.0), G(p, r)), n)
         timed("[lattice] G at r = 0, moved to r" + tag,
-              lambda: head_on_guaranteed(p, 0.0).translated(r, 0.0), n)
+              lambda: G(p, 0.0).translated(r, 0.0), n)
         def serial():
-            head_on_breach(p, r, lattice=g); guaranteed_engagement_radius(p, region=g0)
+            B(p, r, lattice=g); guaranteed_engagement_radius(p, region=g0)
         def side_by_side():
             with ThreadPoolExecutor(2) as pool:
                 job = pool.submit(guaranteed_engagement_radius, p, region=g0)
-                head_on_breach(p, r, lattice=g); job.result()
+                B(p, r, lattice=g); job.result()
         timed("[side by side] breach, then reading" + tag, serial, n)
         timed("[side by side] breach beside reading" + tag, side_by_side, n)
 if own:
