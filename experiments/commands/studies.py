@@ -381,6 +381,7 @@ def run_bench(args) -> int:
     if args.baseline is not None and not args.certify:
         raise ValueError("--baseline needs --certify")
     if args.certify:
+        # the workloads run in subprocesses; this module only times them
         from experiments.studies.bench_certify import format_certify_bench, run_certify_bench
 
         note(args, "started: certified answers" + (f", beside {args.baseline}"
