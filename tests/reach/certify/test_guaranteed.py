@@ -154,6 +154,30 @@ def test_translation_behind_the_guaranteed_radius():
     assert head_on_breach(head_on(P, r_touch - 0.3), n_angles=60, n_headings=24, n_aims=8).breached
 
 
+@pytest.mark.parametrize("which", ["paper", "other"])
+def test_translated_lattice_is_the_lattice_built_there(which):
+    # G of configurations moved by d is G moved by d (both fields are translation
+    # invariant): the same states and margins, the same field at moved points. The boundary
+    # agrees to the rounding of near-ties: anchors whose legs tie to 1e-14 are ranked by
+    # rounding, and the gate refinement starts from the winner (at h = 0.1 the area moved
+    # by 2e-6 of itself; the paper's resolution gives the same area, test_golden)
+    params, r = (P, R_PAPER) if which == "paper" else (OTHER, 3.0)
+    g0 = head_on_guaranteed(head_on(params, 0.0), RES)
+    moved, direct = g0.translated(r, 0.0), region(which)
+    assert moved.n_states == direct.n_states
+    np.testing.assert_allclose(moved.states.x, direct.states.x, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(moved.states.heading_index, direct.states.heading_index)
+    np.testing.assert_allclose(moved.states.margin, direct.states.margin, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(moved.states.reached, direct.states.reached)
+    assert moved.area == pytest.approx(direct.area, rel=1e-5)
+    rng = np.random.default_rng(4)
+    pts = direct.vertices()[rng.choice(len(direct.vertices()), 200, replace=False)]
+    pts = pts + rng.normal(0.0, RES.spacing, pts.shape)
+    np.testing.assert_allclose(moved.field.evaluate(pts)[0], direct.field.evaluate(pts)[0],
+                               rtol=0, atol=1e-12)
+    assert moved.xi_A == pytest.approx(direct.xi_A) and moved.xi_D == pytest.approx(direct.xi_D)
+
+
 def test_truncate_at_disk():
     path = path_to_point((15.0, 0.0, math.pi), (0.0, 0.0), P.R_A)
     tr = truncate_at_disk(path, (0.0, 0.0), 10.0)
@@ -210,8 +234,9 @@ def test_guaranteed_reading_between_the_others():
     # the touching point lies on the target circle, at r_D* the breach margin changes sign
     x, y = res.radius.closest_point
     assert math.hypot(x, y) == pytest.approx(P.r_T, abs=1e-6)
-    lo = head_on_breach(head_on(P, r - 0.02), lattice=head_on_guaranteed(head_on(P, r - 0.02), RES))
-    hi = head_on_breach(head_on(P, r + 0.02), lattice=head_on_guaranteed(head_on(P, r + 0.02), RES))
+    # G at r -+ 0.02 is G(0) moved there (test_translated_lattice_is_the_lattice_built_there)
+    lo = head_on_breach(head_on(P, r - 0.02), lattice=g0.translated(r - 0.02, 0.0))
+    hi = head_on_breach(head_on(P, r + 0.02), lattice=g0.translated(r + 0.02, 0.0))
     assert lo.breached and not hi.breached
 
 
