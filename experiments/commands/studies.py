@@ -350,7 +350,8 @@ def add_bench(sub) -> None:
                    "reading, guaranteed, analyze --reading all) and each kept optimization")
     p.add_argument("--baseline", metavar="DIR", type=existing_checkout,
                    help="with --certify: a checkout of another version (e.g. a git worktree "
-                   "of the commit before a change), timed beside this one; prints the ratios")
+                   "of the commit before a change), timed beside this one; prints the ratios "
+                   "(default: none, this version alone)")
     add_quiet(p)
     p.set_defaults(run=run_bench)
 

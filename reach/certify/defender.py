@@ -23,11 +23,26 @@ __all__ = ["DefenderModel", "DefenderRecord"]
 
 
 class DefenderRecord(NamedTuple):
-    """The defender as the compiled kernels read it (frame of the region; lengths, times,
-    radians): position ``x, y``, ``heading``, turning ``radius`` R_D, ``speed`` v_D, the
-    centres ``lx, ly`` (left) and ``rx, ry`` (right) of its turning circles, and the capture
-    radius ``eps`` (0: point capture); ``sin``, ``cos`` of the heading, as
-    :func:`reach.dubins.kernels.sin_cos` gives them (the kernels' own values)."""
+    """The defender as the compiled kernels read it (passed by value, read by name).
+
+    Attributes
+    ----------
+    x, y : float
+        Position, frame of the region, length units.
+    heading : float
+        Heading, radians from the frame's x axis.
+    radius : float
+        Minimum turning radius R_D, length units.
+    speed : float
+        Speed v_D, length per time unit.
+    lx, ly, rx, ry : float
+        Centres of the left and right turning circles, frame of the region.
+    eps : float
+        Capture radius, length units (0: point capture).
+    sin, cos : float
+        Sine and cosine of the heading, as :func:`reach.dubins.kernels.sin_cos` gives
+        them (the kernels' own values).
+    """
 
     x: float
     y: float

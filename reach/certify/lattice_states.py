@@ -106,14 +106,14 @@ class LatticeStates:
     def n_states(self) -> int:
         return int(self.x.size)
 
-    @property
+    @cached_property
     def times(self) -> NDArray[np.float64]:
-        """Arrival time of every state (time)."""
+        """Arrival time of every state (time; computed once: every field evaluation reads it)."""
         return self.steps * self.time_step
 
-    @property
+    @cached_property
     def headings(self) -> NDArray[np.float64]:
-        """Heading of every state (rad, not wrapped)."""
+        """Heading of every state (rad, not wrapped; computed once)."""
         return self.xi_A[2] + self.heading_index * (2.0 * math.pi / self.resolution.headings)
 
     @cached_property
@@ -173,8 +173,8 @@ class LatticeStates:
         moved = dataclasses.replace(
             self, xi_A=_moved(self.xi_A, dx, dy), xi_D=_moved(self.xi_D, dx, dy),
             origin=(self.origin[0] + dx, self.origin[1] + dy), x=self.x + dx, y=self.y + dy)
-        moved.__dict__["reached"] = self.reached
-        moved.__dict__["cell_groups"] = self.cell_groups
+        for name in ("reached", "cell_groups", "times", "headings"):  # unmoved by a move
+            moved.__dict__[name] = getattr(self, name)
         return moved
 
     # ---------------------------------------------------------------- paths
