@@ -15,7 +15,8 @@ from ocp import wordfree as wf
 from ocp.wordfree import DEFAULT_N, solve_point_wordfree, solve_pose_wordfree
 from reach.dubins import length_to_point, length_to_pose
 
-SOURCE = Path(wf.__file__)
+PACKAGE = Path(wf.__file__).parent  # ocp/wordfree/
+SOURCES = sorted(PACKAGE.glob("*.py"))
 BELOW = 1e-7  # the word-free time may undercut the closed form by this much (relative), no more
 # and may exceed it by at most this much at DEFAULT_N: stricter than DISCRETISATION_BOUND
 # (1.25e-3); the largest gap of the 40 cases below is 7.6e-4 (pose_near5)
@@ -28,15 +29,15 @@ WITHIN = 1e-3
 def _imported_modules(tree: ast.AST) -> set[str]:
     """Every module an ``import`` statement anywhere in ``tree`` names, with the names a
     ``from X import a`` brings in as ``X.a`` too (they may be submodules); relative imports
-    resolved inside the ``ocp`` package."""
+    resolved inside the ``ocp.wordfree`` package (a module of ``ocp.wordfree``)."""
     out: set[str] = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             out.update(a.name for a in node.names)
         elif isinstance(node, ast.ImportFrom):
             if node.level:
-                assert node.level == 1, "no imports from above the ocp package"
-                mod = "ocp" + (f".{node.module}" if node.module else "")
+                assert node.level == 1, "no imports from outside the ocp.wordfree package"
+                mod = "ocp.wordfree" + (f".{node.module}" if node.module else "")
             else:
                 mod = node.module or ""
             out.add(mod)
@@ -47,35 +48,41 @@ def _imported_modules(tree: ast.AST) -> set[str]:
 def _forbidden(mod: str) -> bool:
     if mod == "reach" or mod.startswith("reach."):
         return not (mod == "reach.params" or mod.startswith("reach.params."))
-    return mod in ("ocp", "ocp.words", "ocp.solve", "ocp.certified", "ocp.timefield") or \
-        mod.startswith(("ocp.words.", "ocp.solve.", "ocp.certified.", "ocp.timefield."))
+    if mod == "ocp.wordfree" or mod.startswith("ocp.wordfree."):
+        return False  # the package's own modules (each is parsed too)
+    return mod == "ocp" or mod.startswith("ocp.")
 
 
 def test_imports_nothing_that_knows_dubins_words():
-    tree = ast.parse(SOURCE.read_text())
-    mods = _imported_modules(tree)
-    bad = sorted(m for m in mods if _forbidden(m))
-    assert not bad, f"ocp/wordfree.py imports {bad}"
+    assert len(SOURCES) >= 5, SOURCES  # every module of the package is parsed
+    mods: set[str] = set()
+    for path in SOURCES:
+        tree = ast.parse(path.read_text())
+        these = _imported_modules(tree)
+        bad = sorted(m for m in these if _forbidden(m))
+        assert not bad, f"ocp/wordfree/{path.name} imports {bad}"
+        names = {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)}
+        assert not {"__import__", "importlib"} & (names | these), "no dynamic imports"
+        mods |= these
     assert {"casadi", "numpy"} <= mods
-    names = {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)}
-    assert not {"__import__", "importlib"} & (names | mods), "no dynamic imports"
 
 
 def test_the_import_check_can_fail():
-    probe = ast.parse("from .words import point_seeds\nimport reach.dubins.kernels\n"
+    probe = ast.parse("from .nlp import replay\nimport reach.dubins.kernels\n"
                       "from reach import dubins\nfrom reach.params import GameParams\n"
-                      "def f():\n    from ocp import solve\n")
+                      "import ocp.words\ndef f():\n    from ocp import solve\n")
     bad = sorted(m for m in _imported_modules(probe) if _forbidden(m))
-    assert bad == ["ocp", "ocp.solve", "ocp.words", "ocp.words.point_seeds", "reach",
-                   "reach.dubins", "reach.dubins.kernels"]
+    assert bad == ["ocp", "ocp.solve", "ocp.words", "reach", "reach.dubins",
+                   "reach.dubins.kernels"]
 
 
-def test_the_file_runs_standalone_without_reach():
-    """Loaded by path outside its package, the module solves a case and has loaded nothing
-    of ``reach`` or of the other ocp modules."""
+def test_the_package_runs_standalone_without_reach():
+    """Loaded by path outside ``ocp``, the package solves a case and has loaded nothing of
+    ``reach`` or of the other ocp modules."""
     code = (
         "import importlib.util, sys\n"
-        f"spec = importlib.util.spec_from_file_location('wf_alone', {str(SOURCE)!r})\n"
+        f"spec = importlib.util.spec_from_file_location('wf_alone', "
+        f"{str(PACKAGE / '__init__.py')!r}, submodule_search_locations=[{str(PACKAGE)!r}])\n"
         "m = sys.modules['wf_alone'] = importlib.util.module_from_spec(spec)\n"
         "spec.loader.exec_module(m)\n"
         "r = m.solve_point_wordfree((0.0, 0.0, 0.0), (3.0, 0.0), 1.0, n_random=0, n_curves=0)\n"
@@ -308,7 +315,7 @@ def test_importing_it_through_the_package_loads_no_word_code():
     code = ("import sys, ocp.wordfree\n"
             "print(' '.join(k for k in sys.modules if k.split('.')[0] in ('reach', 'ocp')))\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         timeout=120, cwd=str(SOURCE.parents[1]))
+                         timeout=120, cwd=str(PACKAGE.parents[1]))
     assert out.returncode == 0, out.stderr
     loaded = set(out.stdout.split())
     assert "ocp.wordfree" in loaded
