@@ -12,17 +12,21 @@ the paper's vehicles and random ones), each checked in up to three ways:
 - **independent check** (the first ``independent`` cases; they cover every kind and both
   vehicle sets): the word-free OCP of :mod:`ocp.wordfree`
   (:mod:`experiments.studies.validate_checks`). What it proves: a search that knows no
-  Dubins word found no shorter path, to its discretisation bound 8 / N^2. What it does not:
-  it is a local search, so "no shorter path found", not a proof of optimality.
-- **knock-out study** (the first ``knockout`` cases, off by default): the word-seeded OCP
-  without the optimal word's seed, plus the word-free search, must still find the optimum:
-  evidence that the check above would catch a missing word.
+  Dubins word found no shorter path, and landed within its discretisation bound 8 / N^2
+  above the closed form. A row above the bound is restarted from more generic starts and,
+  still above it, is unresolved (the validation fails). What it does not: it is a local
+  search, so "no shorter path found", not a proof of optimality.
+- **knock-out study** (the first ``knockout`` cases, off by default,
+  :mod:`experiments.studies.validate_knockout`): the word-seeded OCP without the optimal
+  word's seed, plus the word-free search, must still find the optimum: evidence that the
+  check above would catch a missing word.
 - **disk rows** (every case with a point target, :mod:`experiments.studies.validate_disk`):
   the minimum time to come within a capture radius eps of the case's point, by the closed
   form of :mod:`reach.dubins.disk`, against the word-seeded OCP with the terminal disk
-  constraint (it must not beat the closed form) and, on the independent subset, the
-  word-free one (the same). Their own kinds (``disk_far``, ``disk_near``,
-  ``disk_inside``) and summaries; the point and pose summaries do not include them.
+  constraint (seeded from the closed form's path: it must not beat the closed form) and,
+  on the independent subset, the word-free one (the same, and within its bound). Their own
+  kinds (``disk_far``, ``disk_near``, ``disk_inside``) and summaries; the point and pose
+  summaries do not include them.
 
 The closed forms under test are parameters (``closed_form``, default :func:`closed_form`;
 ``disk_closed_form``, default :func:`~experiments.studies.validate_disk.disk_closed_form`),
@@ -51,13 +55,9 @@ from experiments.studies.validate_cases import KINDS, CaseSpec, Target, case_kin
 from experiments.studies.validate_checks import (
     IndependentSolve,
     IndependentSummary,
-    KnockoutSolve,
-    KnockoutSummary,
     independent_solves,
-    knockout_solves,
     summarize_disk_independent,
     summarize_independent,
-    summarize_knockout,
 )
 from experiments.studies.validate_disk import (
     DISK_KINDS,
@@ -67,6 +67,12 @@ from experiments.studies.validate_disk import (
     disk_row,
     disk_rows_of,
     make_disk_spec,
+)
+from experiments.studies.validate_knockout import (
+    KnockoutSolve,
+    KnockoutSummary,
+    knockout_solves,
+    summarize_knockout,
 )
 from ocp.mesh import Mesh
 from ocp.solve import DEFAULT_MESH
@@ -307,10 +313,12 @@ class ValidationReport:
 
     @property
     def bad(self) -> bool:
-        """Some check beat a closed form or some solve failed (the CLI's exit status 1)."""
+        """Some check beat a closed form, some solve failed, or a word-free row stayed above
+        its discretisation bound after its restart (unresolved): the CLI's exit status 1."""
         ind = [s for s in (self.independent, self.disk_independent) if s is not None]
         return bool(self.closed_form_beaten or self.ocp_failures or self.disk_beaten
-                    or self.disk_failures or any(s.beaten or s.failures for s in ind))
+                    or self.disk_failures
+                    or any(s.beaten or s.failures or s.unresolved for s in ind))
 
 
 # ------------------------------------------------------------------------------ one case

@@ -1,19 +1,20 @@
-"""The validation's second and third checks: the word-free search and the knock-out study.
+"""The validation's second check: the word-free search, and its summaries.
 
-- **Independent check** (:func:`independent_solves`): every target of a case is solved again
-  by the word-free OCP of :mod:`ocp.wordfree` (uniform mesh of N intervals, exact arcs,
-  generic starts only; no Dubins word anywhere). gap = (t_independent - t_closed) / t_closed.
-  Every converged word-free path is exactly feasible, so gap < 0 beyond IPOPT's tolerance
-  (:data:`BEATEN_GAP`) is a path shorter than the closed form: a defect of the closed form.
-  gap >= 0 says the search found nothing shorter; the search is local and its own excess is
-  bounded by ``discretisation_bound(N)`` = 8 / N^2, so it is no proof of optimality.
-- **Knock-out** (:func:`knockout_solves`): the word-seeded OCP again, with the seed of the
-  optimal word withheld (every seed with the closed form's word, and the winning seed). A
-  case is recovered when the best of that OCP and the word-free search is within
-  :data:`RECOVERY_RTOL` of the closed form: the validation would still have found the
-  optimum had the word been missing from the closed form and from :mod:`ocp.words`.
-
-Summaries over cases: :func:`summarize_independent`, :func:`summarize_knockout`.
+- **Independent check** (:func:`independent_solves`, :func:`wordfree_check`): every target
+  of a case is solved again by the word-free OCP of :mod:`ocp.wordfree` (uniform mesh of N
+  intervals, exact arcs, generic starts only; no Dubins word anywhere). gap = (t_independent
+  - t_closed) / t_closed. Every converged word-free path is exactly feasible, so gap < 0
+  beyond IPOPT's tolerance (:data:`BEATEN_GAP`) is a path shorter than the closed form: a
+  defect of the closed form. 0 <= gap <= ``discretisation_bound(N)`` (= 8 / N^2) says the
+  search found nothing shorter and landed within its bound: the two **agree** (a local
+  search, so no proof of optimality). A gap above the bound agrees with nothing: either the
+  search missed the optimum or the closed form is too short. Such a row is searched again
+  from more generic starts (:data:`RESTART`, a seed of its own); if the best of both
+  searches is still above the bound the row is **unresolved**, listed by case, and the
+  validation fails (a closed form that overstated a time by 1 % where the search misses by
+  51 % would otherwise go unseen).
+Summaries over cases: :func:`summarize_independent`, :func:`summarize_disk_independent`;
+the knock-out study is :mod:`experiments.studies.validate_knockout`.
 """
 
 from __future__ import annotations
@@ -24,31 +25,38 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ocp.mesh import Mesh
-from ocp.solve import solve_to_point as ocp_point
-from ocp.solve import solve_to_pose as ocp_pose
-from ocp.wordfree import DEFAULT_N, discretisation_bound, solve_point_wordfree, solve_pose_wordfree
-from ocp.words import point_seeds, pose_seeds
+from ocp.wordfree import (
+    DEFAULT_N,
+    discretisation_bound,
+    solve_disk_wordfree,
+    solve_point_wordfree,
+    solve_pose_wordfree,
+)
 
 __all__ = [
     "BEATEN_GAP",
-    "RECOVERY_RTOL",
+    "RESTART",
+    "RESTART_SEED",
     "IndependentSolve",
     "IndependentSummary",
-    "KnockoutSolve",
-    "KnockoutSummary",
     "closed_gap",
     "independent_solves",
-    "knockout_solves",
     "summarize_disk_independent",
     "summarize_independent",
-    "summarize_knockout",
+    "wordfree_check",
 ]
 
 BEATEN_GAP = -1e-7
 """An independent time below the closed form by more than this (relative) beats it."""
-RECOVERY_RTOL = 1e-3
-"""A knock-out case is recovered when the validation's best is within this (relative)."""
+RESTART = {"n_random": 12, "n_curves": 8, "n_extra": 8, "n_refine": 4}
+"""The more generic starts of a restarted word-free search (:func:`wordfree_check`): three
+times the random curvature profiles and four times the random curves of the first search,
+more extra starts and refined minima; a disk's search also aims at twice the rim points
+(:data:`RESTART_AIMS`)."""
+RESTART_AIMS = 8
+"""Rim points of a disk the restarted search aims at (the first search: 4)."""
+RESTART_SEED = 1_000_003
+"""Added to a row's seed for its restart, so that its random starts are new ones."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -66,7 +74,15 @@ class IndependentSolve:
     best_start : str
         The start whose refinement won ("" on failure).
     wall_time : float
-        Seconds of the solve.
+        Seconds of the solve (both searches when restarted).
+    restarted : bool
+        The first search ended above the discretisation bound (or failed) and was restarted
+        from more generic starts (:data:`RESTART`); the time is the best of both.
+    first_gap : float
+        The first search's gap when restarted (NaN if it failed or was not restarted).
+    unresolved : bool
+        The gap is still above ``discretisation_bound(N)`` after the restart: the search and
+        the closed form do not agree (:func:`wordfree_check`).
     """
 
     t_independent: float
@@ -75,34 +91,9 @@ class IndependentSolve:
     status: str
     best_start: str
     wall_time: float
-
-
-@dataclass(frozen=True, kw_only=True)
-class KnockoutSolve:
-    """One target re-solved without the optimal word's seed.
-
-    Attributes
-    ----------
-    withheld : tuple of str
-        The seed labels left out.
-    t_word_seeded : float
-        The remaining seeds' best time (time units; NaN if none converged).
-    t_best : float
-        Min of that and the word-free time (NaN if neither converged).
-    gap : float
-        (t_best - t_closed) / t_closed.
-    alone : bool
-        The word-seeded OCP alone came within :data:`RECOVERY_RTOL` of the closed form.
-    wall_time : float
-        Seconds of the word-seeded re-solve.
-    """
-
-    withheld: tuple[str, ...]
-    t_word_seeded: float
-    t_best: float
-    gap: float
-    alone: bool
-    wall_time: float
+    restarted: bool = False
+    first_gap: float = math.nan
+    unresolved: bool = False
 
 
 def closed_gap(t: float, t_closed: float) -> float:
@@ -121,6 +112,63 @@ def closed_gap(t: float, t_closed: float) -> float:
         (t - t_closed) / t_closed, NaN when ``t`` is not finite.
     """
     return (t - t_closed) / max(t_closed, 1e-12) if math.isfinite(t) else math.nan
+
+
+def wordfree_check(start: tuple, target: tuple, radius: float, speed: float, t_closed: float,
+                   *, eps: float = 0.0, n_intervals: int = DEFAULT_N,
+                   seed: int = 0) -> IndependentSolve:
+    """The word-free OCP on one target against its closed-form time, restarted from more
+    generic starts (:data:`RESTART`, seed ``seed + RESTART_SEED``) when its gap is above
+    ``discretisation_bound(n_intervals)`` or it failed (module docstring).
+
+    Parameters
+    ----------
+    start : tuple of float
+        Start configuration (x, y, heading), global frame.
+    target : tuple of float
+        A point (x, y) or a pose (x, y, heading), global frame; with ``eps`` > 0 the centre
+        (x, y) of a capture disk.
+    radius, speed : float
+        The vehicle's turning radius (length) and speed (length / time).
+    t_closed : float
+        The closed form's time (time units).
+    eps : float
+        Capture radius (length): 0 for a point or a pose, > 0 for a disk.
+    n_intervals : int
+        Mesh intervals N of the word-free OCP.
+    seed : int
+        Seed of its random starts.
+
+    Returns
+    -------
+    IndependentSolve
+        The best of the searches run; ``unresolved`` when still above the bound.
+    """
+    bound = discretisation_bound(n_intervals)
+
+    def search(restart: bool):
+        more = dict(RESTART, seed=seed + RESTART_SEED) if restart else {"seed": seed}
+        if eps > 0.0:
+            aims = {"n_aims": RESTART_AIMS} if restart else {}
+            return solve_disk_wordfree(start, target, eps, radius, speed,
+                                       n_intervals=n_intervals, **more, **aims)
+        solve = solve_pose_wordfree if len(target) == 3 else solve_point_wordfree
+        return solve(start, target, radius, speed, n_intervals=n_intervals, **more)
+
+    runs = [search(False)]
+    first = closed_gap(float(runs[0].time) if runs[0].success else math.nan, t_closed)
+    restarted = not first <= bound  # above the bound, or failed (NaN)
+    if restarted:
+        runs.append(search(True))
+    ok = [r for r in runs if r.success]
+    best = min(ok, key=lambda r: r.time) if ok else runs[-1]
+    t = float(best.time) if ok else math.nan
+    gap = closed_gap(t, t_closed)
+    return IndependentSolve(t_independent=t, gap=gap, success=bool(ok), status=best.status,
+                            best_start=best.best_start,
+                            wall_time=sum(r.wall_time for r in runs), restarted=restarted,
+                            first_gap=first if restarted else math.nan,
+                            unresolved=bool(gap > bound))
 
 
 def independent_solves(targets, t_closed: Sequence[float], n_intervals: int = DEFAULT_N,
@@ -142,62 +190,11 @@ def independent_solves(targets, t_closed: Sequence[float], n_intervals: int = DE
     Returns
     -------
     tuple of IndependentSolve
-        One per target, in order.
+        One per target, in order (:func:`wordfree_check`).
     """
-    out = []
-    for tg, tc in zip(targets, t_closed, strict=True):
-        solve = solve_pose_wordfree if len(tg.target) == 3 else solve_point_wordfree
-        res = solve(tg.start, tg.target, tg.speed / tg.turn_rate, tg.speed,
-                    n_intervals=n_intervals, seed=seed)
-        t = float(res.time) if res.success else math.nan
-        out.append(IndependentSolve(t_independent=t, gap=closed_gap(t, tc),
-                                    success=bool(res.success), status=res.status,
-                                    best_start=res.best_start, wall_time=res.wall_time))
-    return tuple(out)
-
-
-def knockout_solves(targets, solves, independent: Sequence[IndependentSolve],
-                    mesh: Mesh) -> tuple[KnockoutSolve, ...]:
-    """The word-seeded OCP on each target without the seeds of the closed form's word
-    (``solves[i].word_closed``) and without the winning seed (``solves[i].seed``).
-
-    Parameters
-    ----------
-    targets : sequence of Target
-        The case's targets, global frame.
-    solves : sequence of Solve
-        Their word-seeded solves (:class:`~experiments.studies.validate.Solve`).
-    independent : sequence of IndependentSolve
-        Their word-free solves (:func:`independent_solves`).
-    mesh : Mesh
-        The word-seeded OCP's collocation mesh.
-
-    Returns
-    -------
-    tuple of KnockoutSolve
-        One per target, in order.
-    """
-    out = []
-    for tg, x, ind in zip(targets, solves, independent, strict=True):
-        pose = len(tg.target) == 3
-        R = tg.speed / tg.turn_rate
-        seeds = (pose_seeds if pose else point_seeds)(np.asarray(tg.start), np.asarray(
-            tg.target), R)
-        keep = [sd.label for sd in seeds if sd.path.word != x.word_closed and sd.label != x.seed]
-        withheld = tuple(sd.label for sd in seeds if sd.label not in keep)
-        if x.seed != "generic":
-            keep.append("generic")
-        res = (ocp_pose if pose else ocp_point)(tg.start, tg.target, tg.speed, tg.turn_rate,
-                                                mesh=mesh, seeds=keep)
-        t_ws = float(res.time) if res.success else math.nan
-        cands = [t for t in (t_ws, ind.t_independent) if math.isfinite(t)]
-        t_best = min(cands) if cands else math.nan
-        out.append(KnockoutSolve(withheld=withheld, t_word_seeded=t_ws, t_best=t_best,
-                                 gap=closed_gap(t_best, x.t_closed),
-                                 alone=bool(abs(closed_gap(t_ws, x.t_closed))
-                                            <= RECOVERY_RTOL),
-                                 wall_time=res.wall_time))
-    return tuple(out)
+    return tuple(wordfree_check(tg.start, tg.target, tg.speed / tg.turn_rate, tg.speed, tc,
+                                n_intervals=n_intervals, seed=seed)
+                 for tg, tc in zip(targets, t_closed, strict=True))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -209,7 +206,8 @@ class IndependentSummary:
     cases : int
         Cases checked.
     max_gap, median_gap, min_gap : float
-        Over the cases whose every target converged (NaN if none).
+        Over the cases whose every target converged (NaN if none): the largest gap of any
+        of their targets, the median and the smallest of the cases' gaps.
     beaten, failures : tuple of int
         Indices of the cases with gap < :data:`BEATEN_GAP` / with a word-free solve that
         did not converge.
@@ -218,10 +216,14 @@ class IndependentSummary:
     n_intervals, bound : int, float
         The mesh N and ``discretisation_bound(N)`` (relative).
     median_solve_time : float
-        Seconds per word-free solve.
-    above_bound : tuple of int
-        Indices of the cases with a gap above ``bound``: the local search missed the closed
-        form's minimum by more than its discretisation (no defect of the closed form).
+        Seconds per word-free solve (both searches of a restarted one).
+    unresolved : tuple of int
+        Indices of the cases with a target still above ``bound`` after its restart: the
+        search and the closed form do not agree (either may be wrong), and the validation
+        fails.
+    restarted : tuple of int
+        Indices of the cases with a target whose first search ended above ``bound`` (or
+        failed) and was restarted from more generic starts (resolved or not).
     """
 
     cases: int
@@ -234,35 +236,8 @@ class IndependentSummary:
     n_intervals: int
     bound: float
     median_solve_time: float
-    above_bound: tuple[int, ...] = ()
-
-
-@dataclass(frozen=True, kw_only=True)
-class KnockoutSummary:
-    """The knock-out study: cases, how many the validation recovered (word-seeded without the
-    optimal word plus word-free), and how many the word-seeded OCP alone recovered.
-
-    Attributes
-    ----------
-    cases, recovered : int
-        Cases in the study, and those whose every target came within
-        :data:`RECOVERY_RTOL` of the closed form.
-    recovered_fraction : float
-        recovered / cases (NaN without cases).
-    word_seeded_alone : int
-        Cases the word-seeded OCP recovered without the word-free search.
-    not_recovered : tuple of int
-        Indices of the others.
-    max_gap : float
-        Largest relative gap over the targets (NaN if none finite).
-    """
-
-    cases: int
-    recovered: int
-    recovered_fraction: float
-    word_seeded_alone: int
-    not_recovered: tuple[int, ...]
-    max_gap: float
+    unresolved: tuple[int, ...] = ()
+    restarted: tuple[int, ...] = ()
 
 
 def summarize_independent(cases, n_intervals: int) -> IndependentSummary:
@@ -305,47 +280,23 @@ def summarize_disk_independent(cases, n_intervals: int) -> IndependentSummary:
 
 def _summarize(done, n_intervals: int) -> IndependentSummary:
     """The summary of (case index, its IndependentSolves) pairs."""
-    gaps = []
+    gaps = []  # (case, min gap, max gap, max |gap|) of the cases whose targets converged
     for index, solves in done:
         g = [s.gap for s in solves]
         if all(math.isfinite(v) for v in g):
-            gaps.append((index, min(g), max(abs(v) for v in g)))
-    arr = np.array([g for _, g, _ in gaps], float)
+            gaps.append((index, min(g), max(g), max(abs(v) for v in g)))
+    arr = np.array([g[1] for g in gaps], float)
     times = [s.wall_time for _, solves in done for s in solves]
     return IndependentSummary(
         cases=len(done),
-        max_gap=float(arr.max()) if arr.size else math.nan,
+        max_gap=max(g[2] for g in gaps) if gaps else math.nan,
         median_gap=float(np.median(arr)) if arr.size else math.nan,
         min_gap=float(arr.min()) if arr.size else math.nan,
-        beaten=tuple(i for i, g, _ in gaps if g < BEATEN_GAP),
+        beaten=tuple(g[0] for g in gaps if g[1] < BEATEN_GAP),
         failures=tuple(i for i, solves in done if not all(s.success for s in solves)),
-        within_1e3=(sum(a <= 1e-3 for _, _, a in gaps) / len(done)) if done else math.nan,
+        within_1e3=(sum(g[3] <= 1e-3 for g in gaps) / len(done)) if done else math.nan,
         n_intervals=int(n_intervals), bound=discretisation_bound(n_intervals),
         median_solve_time=float(np.median(times)) if times else math.nan,
-        above_bound=tuple(i for i, _, a in gaps if a > discretisation_bound(n_intervals)),
-    )
-
-
-def summarize_knockout(cases) -> KnockoutSummary:
-    """Summary of the cases that have ``knockout``.
-
-    Parameters
-    ----------
-    cases : sequence of Case
-        The validation's cases (those without the study are skipped).
-
-    Returns
-    -------
-    KnockoutSummary
-    """
-    done = [c for c in cases if c.knockout is not None]
-    ok = [c.index for c in done
-          if all(math.isfinite(k.gap) and abs(k.gap) <= RECOVERY_RTOL for k in c.knockout)]
-    gaps = [k.gap for c in done for k in c.knockout if math.isfinite(k.gap)]
-    return KnockoutSummary(
-        cases=len(done), recovered=len(ok),
-        recovered_fraction=len(ok) / len(done) if done else math.nan,
-        word_seeded_alone=sum(all(k.alone for k in c.knockout) for c in done),
-        not_recovered=tuple(c.index for c in done if c.index not in set(ok)),
-        max_gap=max(gaps) if gaps else math.nan,
+        unresolved=tuple(i for i, solves in done if any(s.unresolved for s in solves)),
+        restarted=tuple(i for i, solves in done if any(s.restarted for s in solves)),
     )

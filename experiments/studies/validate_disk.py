@@ -26,10 +26,15 @@ centre outside both circles) or ``disk_inside`` (the centre inside a turning cir
 
 Checks: the word-seeded OCP with the terminal disk constraint (:func:`ocp.solve.solve_to_disk`,
 seeded from the closed form's path and every word's path to the centre, cut at the disk)
-must not beat the closed form by more than ``beaten_tol`` (relative), and the word-free OCP
-(:func:`ocp.wordfree.solve_disk_wordfree`) on the rows of the independent subset must not
-either (gap below :data:`~experiments.studies.validate_checks.BEATEN_GAP`). A failed solve is
-a failure, never a number. Frames: global; time units as in :mod:`reach.params`.
+must not beat the closed form by more than ``beaten_tol`` (relative). It is seeded from the
+closed form's own path, so it can follow a wrong closed form; the word-free OCP
+(:func:`ocp.wordfree.solve_disk_wordfree`, starts aimed at the disk's centre and rim, none
+from the closed form) on the rows of the independent subset is the check that cannot: it
+must not beat the closed form either (gap below
+:data:`~experiments.studies.validate_checks.BEATEN_GAP`), and a row above its
+discretisation bound after a restart from more generic starts is unresolved
+(:func:`~experiments.studies.validate_checks.wordfree_check`). A failed solve is a
+failure, never a number. Frames: global; time units as in :mod:`reach.params`.
 """
 
 from __future__ import annotations
@@ -41,16 +46,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from experiments.studies.validate_cases import CaseSpec
-from experiments.studies.validate_checks import IndependentSolve, closed_gap
+from experiments.studies.validate_checks import IndependentSolve, wordfree_check
 from ocp.mesh import Mesh
 from ocp.solve import solve_to_disk as ocp_disk
-from ocp.wordfree import solve_disk_wordfree
 from reach.dubins import solve_to_disk as cf_disk
 from reach.dubins import solve_to_point as cf_point
 from reach.params import GameParams
 
 __all__ = ["DISK_DRAWS", "DISK_KINDS", "DiskClosedForm", "DiskRow", "DiskSpec",
-           "disk_closed_form", "disk_row", "disk_rows_of", "make_disk_spec"]
+           "disk_closed_form", "disk_row", "disk_rows_of", "make_disk_spec", "regime_of"]
 
 DISK_KINDS = ("disk_far", "disk_near", "disk_inside")
 """The disk rows' kinds: their regimes (module docstring)."""
@@ -128,6 +132,22 @@ def _regime(xl: float, yl: float, e: float) -> str:
     if d < 1.0:
         return "disk_inside"
     return "disk_far" if d > 1.0 + e else "disk_near"
+
+
+def regime_of(start: tuple, centre: tuple, radius: float, eps: float) -> str:
+    """The regime of a disk row (module docstring), one of :data:`DISK_KINDS`.
+
+    Parameters
+    ----------
+    start, centre, radius, eps
+        As :func:`disk_closed_form` (global frame, lengths).
+
+    Returns
+    -------
+    str
+        ``disk_far``, ``disk_near`` or ``disk_inside``.
+    """
+    return _regime(*_local(start, centre, radius), eps / radius)
 
 
 def make_disk_spec(spec: CaseSpec, rng: np.random.Generator) -> DiskSpec | None:
@@ -243,14 +263,8 @@ def disk_row(ds: DiskSpec, mesh: Mesh, cf: DiskClosedForm, beaten_tol: float, *,
     t_cf = float(cf(ds.start, ds.centre, R, ds.eps)) / ds.speed
     res = ocp_disk(ds.start, ds.centre, ds.eps, ds.speed, ds.turn_rate, mesh=mesh)
     t = float(res.time) if res.success else math.nan
-    ind = None
-    if independent:
-        wf = solve_disk_wordfree(ds.start, ds.centre, ds.eps, R, ds.speed,
-                                 n_intervals=n_intervals, seed=seed)
-        ti = float(wf.time) if wf.success else math.nan
-        ind = IndependentSolve(t_independent=ti, gap=closed_gap(ti, t_cf),
-                               success=bool(wf.success), status=wf.status,
-                               best_start=wf.best_start, wall_time=wf.wall_time)
+    ind = None if not independent else wordfree_check(
+        ds.start, ds.centre, R, ds.speed, t_cf, eps=ds.eps, n_intervals=n_intervals, seed=seed)
     return DiskRow(spec=ds, t_closed=t_cf, t_ocp=t, seed=res.seed, success=res.success,
                    status=res.status, rel_err=abs(t - t_cf) / max(t_cf, 1e-12),
                    beaten=bool(res.success and t_cf - t > beaten_tol * max(t_cf, 1e-12)),

@@ -22,17 +22,21 @@ CHECKS_PROVE = (
     "word absent from both the closed form and the seeds would go unseen.",
     "independent check: a word-free minimum-time problem (uniform mesh of N intervals, each "
     "an exact arc, generic starts only). Proves: a search that knows no Dubins word found no "
-    "shorter path, up to its discretisation bound 8/N^2 above the optimum. Does not prove "
-    "optimality: it is a local search, so 'no shorter path found'.",
+    "shorter path, and landed within its discretisation bound 8/N^2 above the closed form "
+    "(the two agree). A row above the bound is searched again from more generic starts; "
+    "still above it, it is unresolved (listed by case; exit status 1): the search missed or "
+    "the closed form is too short. Does not prove optimality: it is a local search, so "
+    "'no shorter path found'.",
     "knock-out study: the word-seeded problem without the optimal word's seed, plus the "
     "word-free search, still finds the optimum within 1e-3: evidence that a missing word "
     "would be caught.",
     "disk rows: the minimum time to come within a capture radius eps of each case's point "
     "(the closed form of reach.dubins.disk) against both checks with the terminal "
     "constraint |x(T) - P| <= eps: the word-seeded problem (seeded with the closed form's "
-    "path and every word's path to the centre, cut at the disk) and the word-free one. "
-    "They prove the same as above for the disk time, and say nothing about the point and "
-    "pose rows.",
+    "path and every word's path to the centre, cut at the disk, so it can follow a wrong "
+    "closed form) and the word-free one (starts aimed at the disk's centre and rim, none "
+    "from the closed form). They prove the same as above for the disk time, and say "
+    "nothing about the point and pose rows.",
 )
 """What each check proves and what it does not, in plain words: the word-seeded check, the
 independent check, the knock-out study, the disk rows (four strings, printed as they are)."""
@@ -54,10 +58,7 @@ def _case_json(c) -> dict:
         } for x in c.solves],
     }
     if c.independent is not None:
-        d["independent"] = [{"t_independent": _num(s.t_independent), "gap": _num(s.gap),
-                             "success": s.success, "status": s.status,
-                             "best_start": s.best_start, "wall_time": s.wall_time}
-                            for s in c.independent]
+        d["independent"] = [_solve_json(s) for s in c.independent]
     if c.disk is not None:
         r = c.disk
         d["disk"] = {
@@ -67,15 +68,20 @@ def _case_json(c) -> dict:
             "t_ocp": _num(r.t_ocp), "seed": r.seed, "success": r.success, "status": r.status,
             "rel_err": _num(r.rel_err), "beaten": r.beaten, "wall_time": r.wall_time}
         if r.independent is not None:
-            s = r.independent
-            d["disk"]["independent"] = {"t_independent": _num(s.t_independent),
-                                        "gap": _num(s.gap), "success": s.success,
-                                        "status": s.status, "wall_time": s.wall_time}
+            d["disk"]["independent"] = _solve_json(r.independent)
     if c.knockout is not None:
         d["knockout"] = [{"withheld": list(k.withheld), "t_word_seeded": _num(k.t_word_seeded),
                           "t_best": _num(k.t_best), "gap": _num(k.gap), "alone": k.alone}
                          for k in c.knockout]
     return d
+
+
+def _solve_json(s) -> dict:
+    """One word-free row (an IndependentSolve)."""
+    return {"t_independent": _num(s.t_independent), "gap": _num(s.gap), "success": s.success,
+            "status": s.status, "best_start": s.best_start, "wall_time": s.wall_time,
+            "restarted": s.restarted, "first_gap": _num(s.first_gap),
+            "unresolved": s.unresolved}
 
 
 def _stats_json(s) -> dict:
@@ -88,7 +94,8 @@ def _independent_json(s, proves=CHECKS_PROVE[1]) -> dict:
             "within_1e-3": _num(s.within_1e3),
             "mesh": {"intervals": s.n_intervals, "discretisation_bound": s.bound},
             "median_solve_time": _num(s.median_solve_time),
-            "above_bound": list(s.above_bound), "proves": proves}
+            "unresolved": list(s.unresolved), "restarted": list(s.restarted),
+            "proves": proves}
 
 
 def _knockout_json(s) -> dict:
@@ -197,6 +204,51 @@ def _word_seeded_table(report) -> list[str]:
     return rows
 
 
+def _summary_line(s) -> str:
+    """The counts of one IndependentSummary, its case lists cut at 20."""
+    def listed(name, idx):
+        return f"{name}: {len(idx)} {list(idx)[:20]}"
+    return "; ".join([listed("beaten (gap < -1e-7)", s.beaten), listed("failures", s.failures),
+                      listed("unresolved (above the bound after a restart)", s.unresolved),
+                      listed("restarted", s.restarted),
+                      f"{1e3 * s.median_solve_time:.0f} ms/target median"])
+
+
+def _unresolved_rows(report) -> list[str]:
+    """One line per word-free row still above its bound, by case: what disagrees."""
+    out = []
+    for c in report.cases:
+        rows = [(f"{x.role} {list(x.target)}", x.t_closed, s)
+                for x, s in zip(c.solves, c.independent or (), strict=False)]
+        if c.disk is not None and c.disk.independent is not None:
+            r = c.disk
+            rows.append((f"disk row ({r.spec.kind}, {r.spec.draw}) centre {list(r.spec.centre)} "
+                         f"eps {r.spec.eps:.6g}", r.t_closed, r.independent))
+        out += [f"UNRESOLVED case {c.index} ({c.kind}): {what}: closed {t:.10g}, word-free "
+                f"{s.t_independent:.10g} (gap {s.gap:+.3e}; first search {s.first_gap:+.3e}, "
+                f"then restarted from more generic starts)"
+                for what, t, s in rows if s.unresolved]
+    return out
+
+
+def _independent_lines(report) -> list[str]:
+    """The independent check's summaries (point and pose rows, disk rows) and its misses."""
+    s, d = report.independent, report.disk_independent
+    if s is None and d is None:
+        return []
+    first = s if s is not None else d
+    rows = ["", f"independent check (word-free OCP, N = {first.n_intervals}, bound "
+            f"{first.bound:.2e}; a gap within [0, bound] agrees)"]
+    if s is not None:
+        rows += [f"  first {s.cases} cases: gap = (t_independent - t_closed) / t_closed: max "
+                 f"{s.max_gap:.3e}, median {s.median_gap:.3e}, min {s.min_gap:.3e}; within "
+                 f"1e-3: {s.within_1e3:.4f}", f"  {_summary_line(s)}"]
+    if d is not None:
+        rows += [f"  disk rows: {d.cases}; gap max {d.max_gap:.3e}, median {d.median_gap:.3e}, "
+                 f"min {d.min_gap:.3e}", f"  {_summary_line(d)}"]
+    return rows + _unresolved_rows(report)
+
+
 def format_report(report) -> str:
     """The word-seeded table per kind, the independent check, the knock-out study, the sets,
     the timings, and what each check proves.
@@ -212,23 +264,7 @@ def format_report(report) -> str:
         The text report (per-target and per-seed times in ms, totals in s).
     """
     rows = _word_seeded_table(report)
-    s = report.independent
-    if s is not None:
-        rows += ["", f"independent check (word-free OCP, N = {s.n_intervals}, bound "
-                 f"{s.bound:.2e}): first {s.cases} cases", f"  gap = (t_independent - "
-                 f"t_closed) / t_closed: max {s.max_gap:.3e}, median {s.median_gap:.3e}, "
-                 f"min {s.min_gap:.3e}; within 1e-3: {s.within_1e3:.4f}",
-                 f"  beaten (gap < -1e-7): {len(s.beaten)} {list(s.beaten)[:20]}; failures: "
-                 f"{len(s.failures)} {list(s.failures)[:20]}; above the bound: "
-                 f"{len(s.above_bound)} {list(s.above_bound)[:20]}; "
-                 f"{1e3 * s.median_solve_time:.0f} ms/target median"]
-    s = report.disk_independent
-    if s is not None:
-        rows += [f"  disk rows: {s.cases}; gap max {s.max_gap:.3e}, median {s.median_gap:.3e}, "
-                 f"min {s.min_gap:.3e}; beaten (gap < -1e-7): {len(s.beaten)} "
-                 f"{list(s.beaten)[:20]}; failures: {len(s.failures)} {list(s.failures)[:20]}; "
-                 f"above the bound: {len(s.above_bound)} {list(s.above_bound)[:20]}; "
-                 f"{1e3 * s.median_solve_time:.0f} ms/target median"]
+    rows += _independent_lines(report)
     k = report.knockout
     if k is not None:
         rows += ["", f"knock-out study (optimal word's seed withheld): first {k.cases} cases",

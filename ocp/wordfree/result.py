@@ -23,9 +23,10 @@ class WordFreeAttempt:
     label : str
         ``"<level>:<start>"``. Level ``coarse`` means the search mesh and ``fine`` the
         result's mesh. The start is ``straight``, ``straight_slack``, ``left_loop``,
-        ``right_loop``, ``curve_<j>`` or ``profile_<j>``. A fine attempt keeps the name of
-        the coarse start it refines, with ``+polish`` appended for the re-solve of
-        :func:`~ocp.wordfree.search.polish`.
+        ``right_loop``, ``curve_<j>`` or ``profile_<j>``; for a disk also ``straight@<j>``,
+        ``left_loop@<j>`` and ``right_loop@<j>``, aimed at its j-th rim point. A fine
+        attempt keeps the name of the coarse start it refines, with ``+polish`` appended
+        for the re-solve of :func:`~ocp.wordfree.search.polish`.
     success : bool
         IPOPT returned ``Solve_Succeeded`` and the replayed path meets the target within
         :data:`~ocp.wordfree.nlp.TERMINAL_TOL`.

@@ -49,6 +49,8 @@ from .starts import (
     guess_straight,
     length_bound,
     random_order,
+    rim_aims,
+    rim_point,
     upsample,
 )
 
@@ -119,10 +121,12 @@ class SearchCase:
 
 def multi_start(kind, start, target, radius, speed, *, n_intervals, seed, n_random, n_curves,
                 n_extra, coarse_intervals, n_refine, agree_rtol, t_max, max_iter,
-                heading_form="half") -> WordFreeResult:
+                heading_form="half", n_aims=0) -> WordFreeResult:
     """The search of one case (module docstring): ``kind`` "point", "pose" or "disk" (its
-    target (x, y, eps)); the other parameters as :func:`~ocp.wordfree.solve_pose_wordfree`.
-    Global frame, the caller's units. Bad input raises ``ValueError`` naming it."""
+    target (x, y, eps)); ``n_aims`` the disk's rim points the deterministic starts also aim
+    at; the other parameters as :func:`~ocp.wordfree.solve_pose_wordfree` and
+    :func:`~ocp.wordfree.solve_disk_wordfree`. Global frame, the caller's units. Bad input
+    raises ``ValueError`` naming it."""
     wall0 = _time.perf_counter()
     s0, g = np.asarray(start, float), np.asarray(target, float)
     width = 2 if kind == "point" else 3  # a disk's target is (x, y, eps)
@@ -168,24 +172,30 @@ def multi_start(kind, start, target, radius, speed, *, n_intervals, seed, n_rand
             best = (L, label, k, miss)
 
     def random_start(j, family):
+        # a disk's random starts aim at a random point of its rim (starts.py)
+        aim = tgt if kind != "disk" else rim_point(tgt, case.e, rng.uniform(0.0, 2.0 * math.pi))
         if family == "c":
-            gs = guess_curve(nc, tgt, rng)
+            gs = guess_curve(nc, aim, rng)
             return f"curve_{j}", gs, case.slack(gs) if "curve" in _SLACK_FAMILIES else None
-        gs = guess_profile(nc, tgt, rng)
+        gs = guess_profile(nc, aim, rng)
         return f"profile_{j}", gs, case.slack(gs) if "profile" in _SLACK_FAMILIES else None
 
     base = dict(kind=kind, start=tuple(float(v) for v in s0),
                 target=tuple(float(v) for v in g), radius=radius, speed=speed, n_intervals=n)
     if case.L_hi < case.dist:
         return failed_result(base, attempts, "time_bound_below_distance",
-                       f"t_max = {t_max} is below the straight-line time "
-                       f"{case.dist * radius / speed:.6g}", wall0)
+                             f"t_max = {t_max} is below the straight-line time "
+                             f"{case.dist * radius / speed:.6g}", wall0)
 
     level, tol = ("coarse", COARSE_TOL) if nc < n else ("fine", FINE_TOL)
     straight = guess_straight(nc, tgt)
     starts = [("straight", straight, None), ("straight_slack", straight, case.slack(straight)),
               ("left_loop", guess_loop(nc, tgt, 1.0), None),
               ("right_loop", guess_loop(nc, tgt, -1.0), None)]
+    for j, aim in enumerate(rim_aims(tgt, case.e, n_aims) if kind == "disk" else []):
+        starts += [(f"straight@{j}", guess_straight(nc, aim), None),
+                   (f"left_loop@{j}", guess_loop(nc, aim, 1.0), None),
+                   (f"right_loop@{j}", guess_loop(nc, aim, -1.0), None)]
     order = random_order(n_random, n_curves)
     starts += [random_start(j, fam) for j, fam in enumerate(order)]
     for lab, gs, feas in starts:
@@ -216,8 +226,8 @@ def multi_start(kind, start, target, radius, speed, *, n_intervals, seed, n_rand
             (best[0], polished, st if kind == "disk" else blend(st, tgt)), FINE_TOL)
     if best is None:
         why = "; ".join(f"{a.label}: {a.status}" for a in attempts)
-        return failed_result(base, attempts, "no_start_converged", f"no start converged ({why})",
-                       wall0)
+        return failed_result(base, attempts, "no_start_converged",
+                             f"no start converged ({why})", wall0)
     L, label, k, miss = best
     states = replay(L * radius, k, s0, radius)
     n_ok = sum(a.success for a in attempts)
@@ -252,7 +262,7 @@ def polish(k: NDArray, jump: float = 0.5) -> NDArray | None:
 
 
 def failed_result(base: dict, attempts: list, status: str, message: str,
-            wall0: float) -> WordFreeResult:
+                  wall0: float) -> WordFreeResult:
     return WordFreeResult(
         **base, time=math.nan, length=math.nan, heading_final=math.nan, success=False,
         status=status, message=message, starts_tried=len(attempts),

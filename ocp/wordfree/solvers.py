@@ -234,10 +234,17 @@ def solve_disk_wordfree(
     n_random: int = 4,
     n_curves: int = 2,
     n_extra: int = 4,
+    n_aims: int = 4,
+    n_refine: int = 2,
     max_iter: int = 200,
 ) -> WordFreeResult:
     """Minimum time from ``start`` until the vehicle is within ``eps`` of ``point`` (final
     heading free), without Dubins words: the terminal constraint |x(T) - P|^2 <= eps^2.
+
+    The target is every point of the disk, so the generic starts aim at it all: the
+    straight line and the two loops at the centre and at ``n_aims`` points of the rim, and
+    the random curves and profiles at random points of the rim
+    (:mod:`ocp.wordfree.starts` says why the centre alone is not enough).
 
     Parameters
     ----------
@@ -247,8 +254,11 @@ def solve_disk_wordfree(
         Disk centre P (x, y), global frame.
     eps : float
         Capture radius (length), > 0 (use :func:`solve_point_wordfree` for 0).
-    radius, speed, n_intervals, seed, n_random, n_curves, n_extra, max_iter
+    radius, speed, n_intervals, seed, n_random, n_curves, n_extra, n_refine, max_iter
         As :func:`solve_point_wordfree`.
+    n_aims : int, optional
+        Points of the rim (evenly spaced from the one nearest the start) at which a straight
+        line and a left and a right loop also aim, >= 0.
 
     Returns
     -------
@@ -259,15 +269,18 @@ def solve_disk_wordfree(
     Raises
     ------
     ValueError
-        As :func:`solve_point_wordfree`, and for eps not > 0 and finite.
+        As :func:`solve_point_wordfree`, for eps not > 0 and finite, and for ``n_aims``
+        not an integer >= 0.
     """
     eps = float(eps)
     if not (math.isfinite(eps) and eps > 0):
         raise ValueError(f"eps must be > 0 and finite, got {eps}")
+    if not (isinstance(n_aims, int | np.integer) and n_aims >= 0):
+        raise ValueError(f"n_aims must be an integer >= 0, got {n_aims!r}")
     p = np.asarray(point, float)
     if p.shape != (2,):
         raise ValueError(f"point must have shape (2,), got {p.shape}")
     return multi_start("disk", start, np.r_[p, eps], radius, speed, n_intervals=n_intervals,
                        seed=seed, n_random=n_random, n_curves=n_curves, n_extra=n_extra,
-                       coarse_intervals=None, n_refine=2, agree_rtol=AGREE_RTOL, t_max=None,
-                       max_iter=max_iter)
+                       coarse_intervals=None, n_refine=n_refine, agree_rtol=AGREE_RTOL,
+                       t_max=None, max_iter=max_iter, n_aims=int(n_aims))

@@ -3,8 +3,13 @@
 A start is a guess (L, k, states): the length, the N curvatures and the N + 1 node states,
 built without any knowledge of Dubins words: a straight line, a left and a right loop,
 random smooth curves and random smooth curvature profiles, each aimed at a point of the
-target. Also the exact upsampling of a coarse solution and the search's mesh and length
-bounds.
+target. For a capture disk the target is every point of the disk, so the starts aim at its
+centre and at points of its rim (:func:`rim_point`): a start aimed only at the centre
+ends eps inside the disk, and IPOPT's first steps, pulled by the objective alone, cut the
+length to its lower bound max(dist - eps, 0), where most such starts ended "locally
+infeasible" (measured: 8 of the 10 starts of ``validate --n 100 --seed 7``, disk row 16,
+whose best converged path was then 51 % above the optimum). Also the exact upsampling of a
+coarse solution and the search's mesh and length bounds.
 """
 
 from __future__ import annotations
@@ -87,6 +92,20 @@ def guess_curve(n: int, tgt: NDArray, rng: np.random.Generator):
     states = np.column_stack([np.interp(sn, s, pts[:, 0]), np.interp(sn, s, pts[:, 1]),
                               np.interp(sn, s, psi - psi[0])])
     return L, np.clip(np.diff(states[:, 2]) / (L / n), -1.0, 1.0), states
+
+
+def rim_point(centre: NDArray, e: float, angle: float) -> NDArray:
+    """The point of a disk (centre, radius ``e``; start frame, radii) at ``angle`` (rad, from
+    +x) from its centre, just inside its circle (0.999 e: a guess ending there meets the
+    terminal inequality)."""
+    return centre + 0.999 * e * np.array([math.cos(angle), math.sin(angle)])
+
+
+def rim_aims(centre: NDArray, e: float, n_aims: int) -> list[NDArray]:
+    """``n_aims`` points of the disk's rim (:func:`rim_point`), evenly spaced in angle from
+    the one nearest the start (the origin of the start frame)."""
+    near = math.atan2(-centre[1], -centre[0])
+    return [rim_point(centre, e, near + 2.0 * math.pi * j / n_aims) for j in range(n_aims)]
 
 
 def upsample(L: float, k: NDArray, n: int, tgt: NDArray | None):
