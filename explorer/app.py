@@ -254,7 +254,7 @@ class Explorer:
             (x, y), (mx, my) = cap.point, cap.mirror
             self.src["capture"].data = {"x": [x, mx], "y": [y, my],
                                         "label": ["x_cap", "mirror"]}
-            cx, cy = figures.circle_xy(cap.radius)
+            cx, cy = figures.circle_xy(cap.capture_circle_radius)
             self.src["capture_circle"].data = {"x": cx, "y": cy}
         for key, arc, radius in (("arcs", res.arc_centre, p.r_spawn + 1.0),
                                  ("arcs2", res.arc_capture, p.r_spawn + 2.5)):

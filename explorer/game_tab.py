@@ -168,7 +168,7 @@ class GameTab:
         rings = {"x": [], "y": [], "dash": [], "label": []}
         res = sim.analysis
         for radius, label in ((res.r_D, "r_D*"),
-                              (None if res.capture is None else res.capture.radius,
+                              (None if res.capture is None else res.capture.capture_circle_radius,
                                "capture circle")):
             if radius is not None:
                 x, y = figures.circle_xy(radius)

@@ -76,7 +76,8 @@ def _num(v: float | None, digits: int = 4) -> str:
 
 def readings_table(radii: dict[str, EngagementRadius],
                    details: dict[str, ReadingResult], colours: dict[str, str]) -> str:
-    """HTML table of r_D*, t_A*, the capture radius, p1*, p2* and percentage(inf) per reading.
+    """HTML table per reading: r_D*, t_A*, the capture circle's radius, p1*, p2* and
+    percentage(inf).
 
     Parameters
     ----------
@@ -95,7 +96,7 @@ def readings_table(radii: dict[str, EngagementRadius],
     rows = []
     for name, rad in radii.items():
         d = details.get(name)
-        cap = None if d is None or d.capture is None else d.capture.radius
+        cap = None if d is None or d.capture is None else d.capture.capture_circle_radius
         pending = "&hellip;" if d is None else None
 
         def cell(v, digits=4, pending=pending):

@@ -109,16 +109,17 @@ def draw_capture(ax, res: ReadingResult, params: GameParams,
                  f"on the {len(cap.minimizers)} marked candidates"]
         rng = cap.ranges
         if rng:
+            r_lo, r_hi = rng["capture_circle_radius"]
             lines.append(
-                f"over them $|\\mathbf{{x}}_{{\\rm cap}}|\\in[{rng['radius'][0]:.2f}, "
-                f"{rng['radius'][1]:.2f}]$, $t_{{\\rm cap}}-t_A^*\\in"
+                f"over them $|\\mathbf{{x}}_{{\\rm cap}}|\\in[{r_lo:.2f}, "
+                f"{r_hi:.2f}]$, $t_{{\\rm cap}}-t_A^*\\in"
                 f"[{rng['capture_time'][0]:.2f}, {rng['capture_time'][1]:.2f}]$: no single "
                 "defender state, so no guarding arc to draw")
         ax.set_title("\n".join(lines), fontsize=7)
     else:
         draw_path(ax, paths.defender, color=S.DEFENDER, lw=1.0, ls=(0, (3, 1.5)), zorder=5)
         draw_path(ax, paths.intruder, color=S.INTRUDER, lw=1.0, ls=(0, (3, 1.5)), zorder=5)
-        ax.add_patch(Circle((0, 0), cap.radius, fill=False, ec=S.DEFENDER, lw=0.6,
+        ax.add_patch(Circle((0, 0), cap.capture_circle_radius, fill=False, ec=S.DEFENDER, lw=0.6,
                             ls=(0, (5, 3)), zorder=2))
         ax.plot(*cap.point, "*", ms=8, color=S.DEFENDER, mec="k", mew=0.4, zorder=9)
         ax.plot(*cap.mirror, "*", ms=8, mfc="white", mec=S.DEFENDER, mew=0.7, zorder=9)
@@ -127,7 +128,7 @@ def draw_capture(ax, res: ReadingResult, params: GameParams,
                     xytext=(0, 12), textcoords="offset points", ha="center", fontsize=6.5,
                     color=S.DEFENDER, zorder=10,
                     bbox=dict(boxstyle="square,pad=0.05", fc="white", ec="none", alpha=0.8))
-        ax.set_title(f"{head}: $|\\mathbf{{x}}_{{\\rm cap}}|={cap.radius:.2f}$, "
+        ax.set_title(f"{head}: $|\\mathbf{{x}}_{{\\rm cap}}|={cap.capture_circle_radius:.2f}$, "
                      f"$\\psi_{{\\rm cap}}={cap.heading:.2f}$\n"
                      f"$t_{{\\rm cap}}-t_A^*={cap.capture_time:.2f}$, "
                      f"$|\\theta_G(\\mathbf{{x}}_{{\\rm cap}},\\psi_{{\\rm cap}})|="
@@ -157,7 +158,7 @@ def draw_arc(ax, res: ReadingResult, params: GameParams) -> None:
     ax.set_ylim(-lim, lim)
     ax.set_aspect("equal")
     cap, arc = res.capture, res.arc_capture
-    ax.add_patch(Circle((0, 0), cap.radius, fill=False, ec=S.DEFENDER, lw=0.6,
+    ax.add_patch(Circle((0, 0), cap.capture_circle_radius, fill=False, ec=S.DEFENDER, lw=0.6,
                         ls=(0, (5, 3))))
     x, y, h = arc.xi_D
     draw_agent(ax, (x, y), h, S.DEFENDER, arrow=4.5, size=4, zorder=8)

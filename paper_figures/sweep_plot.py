@@ -26,8 +26,8 @@ _PARAM_LABELS = {"r_T": "$r_T$", "rho_T": r"$\rho_T$", "rho_A": r"$\rho_A$", "nu
                  "omega_A": r"$\omega_A$", "omega_D": r"$\omega_D$"}
 _FIELD_LABELS = {"r_D_star": "$r_D^*$", "t_A_star": "$t_A^*$", "p1": "$p_1^*$",
                  "p2": "$p_2^*$", "percentage_inf": r"percentage($\infty$) %",
-                 "capture_radius": "capture radius", "theta_cap": r"$\theta_{cap}$ (rad)",
-                 "capture_time": "capture time"}
+                 "capture_circle_radius": "capture circle radius",
+                 "theta_cap": r"$\theta_{cap}$ (rad)", "capture_time": "capture time"}
 MAX_TICKS = 10
 """Up to this many sampled values, every one is a tick."""
 

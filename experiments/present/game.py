@@ -37,7 +37,7 @@ __all__ = [
 PAPER_VALUES = {
     "r_D_star": 8.33,
     "t_A_star": 23.33,
-    "capture_radius": math.hypot(5.06, 14.58),
+    "capture_circle_radius": math.hypot(5.06, 14.58),
     "theta_cap": math.atan2(14.58, 5.06) - 1.41,
     "capture_time": 30.45 - 23.33,
 }
@@ -73,7 +73,7 @@ def reading_to_json(r: ReadingResult) -> dict:
         "p1": json_number(r.p1),
         "p2": json_number(r.p2),
         "percentage_inf": json_number(r.percentage_inf),
-        "capture_radius": json_number(cap.radius) if cap else None,
+        "capture_circle_radius": json_number(cap.capture_circle_radius) if cap else None,
         "theta_cap": json_number(cap.theta_cap) if cap else None,
         "capture_time": json_number(cap.capture_time) if cap else None,
         "capture_point_local": list(cap.point) if cap and cap.point else None,
@@ -130,7 +130,7 @@ def _cell(x, fmt="{:.4f}") -> str:
 _ANALYSIS_ROWS = (
     ("r_D*", "r_D_star"),
     ("t_A*", "t_A_star"),
-    ("capture radius", "capture_radius"),
+    ("capture circle radius", "capture_circle_radius"),
     ("theta_cap (rad)", "theta_cap"),
     ("capture time", "capture_time"),
     ("x_cap (local)", "capture_point_local"),

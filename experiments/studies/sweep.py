@@ -39,7 +39,7 @@ __all__ = ["READING_FIELDS", "GridMismatch", "SchedulerUnreachable", "SweepResul
 #: them ``<reading>.note`` says why a reading's values are blank (r_D* undefined, ...).
 READING_FIELDS = (
     "r_D_star", "t_A_star", "p1", "p2", "percentage_inf",
-    "capture_radius", "theta_cap", "capture_time",
+    "capture_circle_radius", "theta_cap", "capture_time",
 )
 
 
@@ -174,6 +174,22 @@ def _write_json(path: Path, obj) -> None:
     atomic_write(path, w)
 
 
+#: The keys of a reading's record renamed since sweeps were first written: old -> new. The
+#: capture circle's radius |x_cap| was ``<reading>.capture_radius``, the name of the
+#: parameter eps (issue 27).
+RENAMED_FIELDS = {"capture_radius": "capture_circle_radius"}
+
+
+def _migrated(rec: dict) -> dict:
+    """A point record with the renamed reading fields under their new names (a top-level
+    ``capture_radius`` is the parameter eps and stays)."""
+    out = {}
+    for k, v in rec.items():
+        reading, dot, name = k.rpartition(".")
+        out[f"{reading}.{RENAMED_FIELDS[name]}" if dot and name in RENAMED_FIELDS else k] = v
+    return out
+
+
 def _load_point(path: Path, values) -> dict | None:
     try:
         rec = json.loads(path.read_text())
@@ -181,7 +197,10 @@ def _load_point(path: Path, values) -> dict | None:
         return None  # unreadable: recompute (atomic writes make this rare)
     if any(rec.get(k) != float(values[k]) for k in PARAM_NAMES):
         return None
-    return rec
+    new = _migrated(rec)
+    if new != rec:  # written before a rename: rewritten under the new names, same values
+        _write_json(path, new)
+    return new
 
 
 def run_sweep(

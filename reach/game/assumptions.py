@@ -273,9 +273,9 @@ def _capture_radii(rr: ReadingResult):
     if cap is None:
         return None
     if cap.unique:
-        return cap.radius, cap.radius, ""
+        return cap.capture_circle_radius, cap.capture_circle_radius, ""
     if cap.ranges:
-        lo, hi = cap.ranges["radius"]
+        lo, hi = cap.ranges["capture_circle_radius"]
         return lo, hi, (f"capture point not unique ({cap.note}); r_cap over the minimizers in "
                         f"[{lo:.6g}, {hi:.6g}], worst case used")
     return None
@@ -292,7 +292,7 @@ def _capture_states(params: GameParams, rr: ReadingResult):
     if cap is None:
         return None
     if cap.unique:
-        return np.array([cap.radius]), np.array([cap.theta_cap]), ""
+        return np.array([cap.capture_circle_radius]), np.array([cap.theta_cap]), ""
     if not cap.ranges:
         return None
     b = rr.boundary
@@ -310,7 +310,7 @@ def _capture_states(params: GameParams, rr: ReadingResult):
                     f"capture point not unique ({cap.note}); worst case over all {len(pts)} "
                     "capture candidates (simultaneous-arrival boundary points of C inside the "
                     "TSR), a superset of the minimizers: conservative")
-    rlo, rhi = cap.ranges["radius"]
+    rlo, rhi = cap.ranges["capture_circle_radius"]
     tlo, thi = cap.ranges["theta_cap"]
     R, T = np.meshgrid(np.linspace(rlo, rhi, 61), np.linspace(tlo, thi, 61))
     return (R.ravel(), T.ravel(),

@@ -48,8 +48,8 @@ class CapturePoint:
         The clockwise mirror solution (x, -y).
     heading : float or None
         psi_cap, the defender's heading on arrival at ``point`` (local frame).
-    radius : float or None
-        Capture-circle radius |x_cap|.
+    capture_circle_radius : float or None
+        The capture circle's radius |x_cap| (length; not the capture radius eps).
     theta_cap : float or None
         angle(x_cap) - psi_cap, wrapped to [-pi, pi).
     capture_time : float or None
@@ -59,7 +59,7 @@ class CapturePoint:
     unique : bool
         False when the objective is flat over the candidates (then point etc. are None).
     ranges : dict of str to (float, float)
-        For a non-unique minimizer: (min, max) of ``radius``, ``theta_cap`` and
+        For a non-unique minimizer: (min, max) of ``capture_circle_radius``, ``theta_cap`` and
         ``capture_time`` over the minimizing candidates; empty otherwise.
     defender : tuple of float or None
         With a capture radius eps > 0: the defender's configuration (x, y, heading) at the
@@ -76,7 +76,7 @@ class CapturePoint:
     point: tuple[float, float] | None = None
     mirror: tuple[float, float] | None = None
     heading: float | None = None
-    radius: float | None = None
+    capture_circle_radius: float | None = None
     theta_cap: float | None = None
     capture_time: float | None = None
     guarding_measure: float | None = None
@@ -164,7 +164,7 @@ def capture_point(
     if spread > PLATEAU_SPACINGS * boundary.spacing:
         rads, thc, tD = rad_all[flat], thc_all[flat], tD_all[flat]
         ranges = {
-            "radius": (float(rads.min()), float(rads.max())),
+            "capture_circle_radius": (float(rads.min()), float(rads.max())),
             "theta_cap": (float(thc.min()), float(thc.max())),
             "capture_time": (float(tD.min()), float(tD.max())),
         }
@@ -209,7 +209,7 @@ def capture_point(
         point=(float(p[0]), float(p[1])),
         mirror=(float(p[0]), float(-p[1])),
         heading=psi_cap,
-        radius=float(math.hypot(*p)),
+        capture_circle_radius=float(math.hypot(*p)),
         theta_cap=theta_cap,
         capture_time=float(tD_[0]),
         guarding_measure=float(v),

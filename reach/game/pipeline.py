@@ -57,7 +57,8 @@ def reading_from_radius(
     if cap.unique:
         # the defender at capture: at x_cap (turned onto +x) for point capture, else on the
         # eps-circle about it (CapturePoint.defender)
-        xi_cap = (cap.radius, 0.0, -cap.theta_cap) if cap.defender is None else cap.defender
+        xi_cap = ((cap.capture_circle_radius, 0.0, -cap.theta_cap) if cap.defender is None
+                  else cap.defender)
         arc_cap = guarding_arc(xi_cap, r_D, t_A, params.omega_D)
         p2 = arc_cap.fraction
     elif cap.guarding_measure is not None:

@@ -14,7 +14,7 @@ from reach.game.readings import GUARANTEED, HEAD_ON, PAPER_READINGS, READING_GRO
 from reach.params import GameParams
 
 READING_KEYS = {
-    "r_D_star", "t_A_star", "p1", "p2", "percentage_inf", "capture_radius", "theta_cap",
+    "r_D_star", "t_A_star", "p1", "p2", "percentage_inf", "capture_circle_radius", "theta_cap",
     "capture_time", "capture_point_local", "guarding_arc_centre",
 }
 

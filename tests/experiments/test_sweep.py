@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -74,6 +75,27 @@ def test_rerun_reuses_every_point(local_run):
     again = run_sweep(SPEC, local_run.out_dir, workers=1)
     assert again.n_computed == 0 and again.n_reused == 4
     assert _table(again) == _table(local_run)
+
+
+def test_points_written_under_the_old_field_name_are_migrated(local_run, tmp_path):
+    """A point file from before the rename (the capture circle's radius under
+    ``<reading>.capture_radius``, the name of eps) is reused under the new name, never as a
+    second column that a heatmap would call the capture radius."""
+    out = tmp_path / "old_sweep"
+    shutil.copytree(local_run.out_dir, out)
+    for f in (out / "points").glob("*.json"):
+        rec = json.loads(f.read_text())
+        rec["head-on.capture_radius"] = rec.pop("head-on.capture_circle_radius")
+        f.write_text(json.dumps(rec))
+    res = run_sweep(SPEC, out, workers=1)
+    assert res.n_reused == 4 and res.n_computed == 0
+    assert list(res.rows) == list(local_run.rows)  # the same fields and values
+    columns = {k for r in res.rows for k in r}  # the table's columns
+    assert "head-on.capture_circle_radius" in columns and "head-on.capture_radius" not in columns
+    for f in (out / "points").glob("*.json"):
+        rec = json.loads(f.read_text())
+        assert "head-on.capture_radius" not in rec and rec["capture_radius"] == 0.0
+        assert rec["head-on.capture_circle_radius"] > rec["r_T"]
 
 
 def test_interrupted_sweep_resumes_to_the_same_table(local_run, tmp_path):

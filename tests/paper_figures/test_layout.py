@@ -216,7 +216,7 @@ def test_fig06_marks_the_tied_minimizers_of_a_non_unique_capture_point(inputs, f
     cap = inputs.analysis[POINTWISE].capture
     assert not cap.unique and len(cap.minimizers) > 1
     rad = np.hypot(*np.asarray(cap.minimizers).T)
-    lo, hi = cap.ranges["radius"]
+    lo, hi = cap.ranges["capture_circle_radius"]
     assert rad.min() == pytest.approx(lo) and rad.max() == pytest.approx(hi)
     v = inputs.analysis[POINTWISE].boundary.vertices()
     gap = np.min(np.linalg.norm(np.asarray(cap.minimizers)[:, None] - v[None], axis=2), 1)

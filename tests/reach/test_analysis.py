@@ -24,7 +24,7 @@ TWO_PI = 2 * math.pi
 N_DENSE = 20_000
 PHI = -math.pi + TWO_PI * np.arange(N_DENSE) / N_DENSE
 READING_KEYS = {
-    "r_D_star", "t_A_star", "p1", "p2", "percentage_inf", "capture_radius", "theta_cap",
+    "r_D_star", "t_A_star", "p1", "p2", "percentage_inf", "capture_circle_radius", "theta_cap",
     "capture_time", "capture_point_local", "guarding_arc_centre", "note",
 }
 
@@ -80,7 +80,7 @@ def test_p2_is_guarding_arc_fraction_at_capture_state(paper, reading):
         assert cap.point is None and cap.ranges
         assert r.p2 * TWO_PI == pytest.approx(cap.guarding_measure, abs=1e-12)
         return
-    state = (cap.radius, 0.0, -cap.theta_cap)
+    state = (cap.capture_circle_radius, 0.0, -cap.theta_cap)
     arc = guarding_arc(state, r.r_D, r.t_A, p.omega_D)
     assert r.p2 == pytest.approx(arc.fraction, abs=1e-12)
     assert r.p2 == pytest.approx(_sampled_fraction(state, r.r_D, r.t_A, p.omega_D),
@@ -142,13 +142,14 @@ def test_json_shape_and_values(paper):
         assert rec["percentage_inf"] == r.percentage_inf
         if r.capture.unique:
             assert rec["capture_point_local"] == list(r.capture.point)
-            assert rec["capture_radius"] == r.capture.radius
+            assert rec["capture_circle_radius"] == r.capture.capture_circle_radius
             assert rec["theta_cap"] == r.capture.theta_cap
             assert rec["capture_time"] == r.capture.capture_time
         else:  # undefined: null, with the note and the ranges
-            assert rec["capture_point_local"] is None and rec["capture_radius"] is None
+            assert rec["capture_point_local"] is None and rec["capture_circle_radius"] is None
             assert "not unique" in rec["note"]
-            assert set(rec["capture_ranges"]) == {"radius", "theta_cap", "capture_time"}
+            assert set(rec["capture_ranges"]) == {"capture_circle_radius", "theta_cap",
+                                                  "capture_time"}
         assert rec["guarding_arc_centre"] == [list(iv) for iv in r.arc_centre.intervals]
         for iv in rec["guarding_arc_centre"]:
             assert len(iv) == 2 and iv[0] < iv[1]

@@ -188,7 +188,7 @@ def test_reset_matches_time_to_point(paper_analysis, paper_report):
             # worst case over the capture candidates: at least the time from the capture
             # radius range's ends with the best heading, at most the time around the circle
             c = paper_report[f"reset_{slug}"]
-            lo, hi = cap.ranges["radius"]
+            lo, hi = cap.ranges["capture_circle_radius"]
             assert c.lhs >= hi - 1e-9 and "not unique" in c.note
             continue
         x, y = cap.point

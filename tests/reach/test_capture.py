@@ -167,8 +167,8 @@ def test_theta_cap_radius_and_annulus(case):
     expect = math.remainder(math.atan2(y, x) - cap.heading, 2 * math.pi)
     assert abs(math.remainder(cap.theta_cap - expect, 2 * math.pi)) <= 1e-12
     assert -math.pi <= cap.theta_cap <= math.pi
-    assert cap.radius == pytest.approx(math.hypot(x, y), abs=1e-12)
-    assert p.r_T < cap.radius < p.r_T + p.rho_T
+    assert cap.capture_circle_radius == pytest.approx(math.hypot(x, y), abs=1e-12)
+    assert p.r_T < cap.capture_circle_radius < p.r_T + p.rho_T
 
 
 def test_capture_measure_is_that_of_the_arc_at_the_capture_state(case):
@@ -177,7 +177,7 @@ def test_capture_measure_is_that_of_the_arc_at_the_capture_state(case):
     p, res, _ = case
     cap = res.capture
     a = guarding_arc((*cap.point, cap.heading), res.r_D, res.t_A, p.omega_D)
-    b = guarding_arc((cap.radius, 0.0, -cap.theta_cap), res.r_D, res.t_A, p.omega_D)
+    b = guarding_arc((cap.capture_circle_radius, 0.0, -cap.theta_cap), res.r_D, res.t_A, p.omega_D)
     assert a.measure == pytest.approx(cap.guarding_measure, abs=1e-9)
     assert b.measure == pytest.approx(a.measure, abs=1e-8)
 
@@ -194,7 +194,7 @@ def test_flat_objective_is_reported_not_unique():
     V = _candidates(p, res)
     J = _J(p, res, V[:: max(1, len(V) // 40)])
     assert np.allclose(J, 2 * math.pi)
-    lo, hi = cap.ranges["radius"]
+    lo, hi = cap.ranges["capture_circle_radius"]
     rad = np.hypot(V[:, 0], V[:, 1])
     assert lo == pytest.approx(rad.min()) and hi == pytest.approx(rad.max())
 

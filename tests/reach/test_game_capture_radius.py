@@ -63,7 +63,7 @@ def test_capture_state_of_the_head_on_reading(analyses):
         assert cap.unique and cap.defender is not None
         qx, qy, qh = cap.defender
         # x_cap is (radius, 0) in the turned frame; the defender is on the eps-circle about it
-        assert math.hypot(qx - cap.radius, qy) == pytest.approx(eps, abs=1e-9)
+        assert math.hypot(qx - cap.capture_circle_radius, qy) == pytest.approx(eps, abs=1e-9)
         # reached in exactly t_D,eps = t_A(x_cap) from the engagement (local frame, turned)
         ang = math.atan2(cap.point[1], cap.point[0])
         c, s = math.cos(ang), math.sin(ang)
