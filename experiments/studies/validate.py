@@ -55,6 +55,7 @@ from experiments.studies.validate_cases import KINDS, CaseSpec, Target, case_kin
 from experiments.studies.validate_checks import (
     IndependentSolve,
     IndependentSummary,
+    beats_closed_form,
     independent_solves,
     summarize_disk_independent,
     summarize_independent,
@@ -88,7 +89,9 @@ __all__ = ["BEATEN_TOL", "DEFAULT_INDEPENDENT", "KINDS", "Case", "ClosedForm", "
            "run_validation"]
 
 BEATEN_TOL = 1e-6
-"""The word-seeded OCP beats the closed form when shorter by more than this, relative."""
+"""The word-seeded OCP beats the closed form when shorter by more than this, relative, plus
+the time its path's endpoint miss could save
+(:func:`~experiments.studies.validate_checks.beats_closed_form`)."""
 DEFAULT_INDEPENDENT = 200
 """Cases of the independent check by default (the CLI's ``--independent``): the first 200,
 which cover every kind with both vehicle sets (the kinds in turn, the sets alternating
@@ -146,6 +149,8 @@ class Solve:
         The whole multi-start (s).
     seed_wall_times : tuple of float
         One entry per seed (s).
+    endpoint_error : float
+        How far the OCP's replayed path ends from the target (length; NaN if it failed).
     """
 
     role: str
@@ -162,6 +167,7 @@ class Solve:
     rel_err: float
     wall_time: float
     seed_wall_times: tuple[float, ...]
+    endpoint_error: float = math.nan
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -333,7 +339,8 @@ def _solve(tg: Target, mesh: Mesh, cf: ClosedForm) -> Solve:
     return Solve(role=tg.role, speed=tg.speed, turn_rate=tg.turn_rate, start=tg.start,
                  target=tg.target, t_closed=t_cf, word_closed=word, t_ocp=float(res.time),
                  seed=res.seed, success=res.success, status=res.status, rel_err=rel,
-                 wall_time=res.wall_time, seed_wall_times=res.seed_wall_times)
+                 wall_time=res.wall_time, seed_wall_times=res.seed_wall_times,
+                 endpoint_error=float(res.endpoint_error))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -370,7 +377,8 @@ def run_case(job: CaseJob) -> Case:
     if math.isnan(expected):
         expected = solves[0].t_closed
     failed = not all(x.success for x in solves)
-    beaten = any(x.success and (x.t_closed - x.t_ocp) > BEATEN_TOL * max(x.t_closed, 1e-12)
+    beaten = any(x.success and beats_closed_form(x.t_closed, x.t_ocp,
+                                                 x.endpoint_error / x.speed, BEATEN_TOL)
                  for x in solves)
     rel = math.nan if failed else max([x.rel_err for x in solves]
                                       + ([] if math.isnan(boundary) else [boundary]))

@@ -39,6 +39,7 @@ __all__ = [
     "RESTART_SEED",
     "IndependentSolve",
     "IndependentSummary",
+    "beats_closed_form",
     "closed_gap",
     "independent_solves",
     "summarize_disk_independent",
@@ -112,6 +113,31 @@ def closed_gap(t: float, t_closed: float) -> float:
         (t - t_closed) / t_closed, NaN when ``t`` is not finite.
     """
     return (t - t_closed) / max(t_closed, 1e-12) if math.isfinite(t) else math.nan
+
+
+def beats_closed_form(t_closed: float, t_check: float, miss_time: float, rtol: float) -> bool:
+    """Whether a check's time beats the closed form's: shorter by more than ``rtol``
+    (relative) plus the time its path's endpoint miss could save (a path that ends
+    ``miss`` short of the target is up to ``miss`` shorter than one that reaches it).
+
+    Parameters
+    ----------
+    t_closed : float
+        The closed form's time (time units).
+    t_check : float
+        The check's time (time units; NaN for a failed solve, which beats nothing).
+    miss_time : float
+        The check path's endpoint miss over the speed (time units; NaN counts as 0).
+    rtol : float
+        Relative tolerance of the check (its solver's accuracy).
+
+    Returns
+    -------
+    bool
+    """
+    slack = miss_time if math.isfinite(miss_time) else 0.0
+    return bool(math.isfinite(t_check)
+                and t_closed - t_check > rtol * max(t_closed, 1e-12) + slack)
 
 
 def wordfree_check(start: tuple, target: tuple, radius: float, speed: float, t_closed: float,

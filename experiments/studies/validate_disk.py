@@ -26,7 +26,10 @@ centre outside both circles) or ``disk_inside`` (the centre inside a turning cir
 
 Checks: the word-seeded OCP with the terminal disk constraint (:func:`ocp.solve.solve_to_disk`,
 seeded from the closed form's path and every word's path to the centre, cut at the disk)
-must not beat the closed form by more than ``beaten_tol`` (relative). It is seeded from the
+must not beat the closed form by more than ``beaten_tol`` (relative) plus what its path's
+endpoint miss could save (:func:`~experiments.studies.validate_checks.beats_closed_form`:
+validate --n 1000 --seed 7, case 286, a row of 0.0029 time units that the OCP "beat" by
+1.16e-8 with a path ending 1.14e-8 short of the disk). It is seeded from the
 closed form's own path, so it can follow a wrong closed form; the word-free OCP
 (:func:`ocp.wordfree.solve_disk_wordfree`, starts aimed at the disk's centre and rim, none
 from the closed form) on the rows of the independent subset is the check that cannot: it
@@ -46,7 +49,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from experiments.studies.validate_cases import CaseSpec
-from experiments.studies.validate_checks import IndependentSolve, wordfree_check
+from experiments.studies.validate_checks import (
+    IndependentSolve,
+    beats_closed_form,
+    wordfree_check,
+)
 from ocp.mesh import Mesh
 from ocp.solve import solve_to_disk as ocp_disk
 from reach.dubins import solve_to_disk as cf_disk
@@ -213,13 +220,17 @@ class DiskRow:
     rel_err : float
         |t_ocp - t_closed| / t_closed (NaN if the OCP failed).
     beaten : bool
-        The word-seeded OCP was shorter than the closed form by more than the tolerance.
+        The word-seeded OCP was shorter than the closed form by more than the tolerance
+        and its endpoint miss.
     wall_time : float
         The word-seeded multi-start (s).
     seed_wall_times : tuple of float
         One entry per seed (s).
     independent : IndependentSolve or None
         The word-free check, when the case is in its subset.
+    endpoint_error : float
+        How far the word-seeded OCP's replayed path ends outside the disk (length; NaN if
+        it failed).
     """
 
     spec: DiskSpec
@@ -233,6 +244,7 @@ class DiskRow:
     wall_time: float
     seed_wall_times: tuple[float, ...]
     independent: IndependentSolve | None = None
+    endpoint_error: float = math.nan
 
 
 def disk_row(ds: DiskSpec, mesh: Mesh, cf: DiskClosedForm, beaten_tol: float, *,
@@ -267,9 +279,9 @@ def disk_row(ds: DiskSpec, mesh: Mesh, cf: DiskClosedForm, beaten_tol: float, *,
         ds.start, ds.centre, R, ds.speed, t_cf, eps=ds.eps, n_intervals=n_intervals, seed=seed)
     return DiskRow(spec=ds, t_closed=t_cf, t_ocp=t, seed=res.seed, success=res.success,
                    status=res.status, rel_err=abs(t - t_cf) / max(t_cf, 1e-12),
-                   beaten=bool(res.success and t_cf - t > beaten_tol * max(t_cf, 1e-12)),
+                   beaten=beats_closed_form(t_cf, t, res.endpoint_error / ds.speed, beaten_tol),
                    wall_time=res.wall_time, seed_wall_times=res.seed_wall_times,
-                   independent=ind)
+                   independent=ind, endpoint_error=float(res.endpoint_error))
 
 
 def disk_rows_of(cases: Sequence) -> list[tuple[int, DiskRow]]:

@@ -54,7 +54,7 @@ def _case_json(c) -> dict:
             "start": list(x.start), "target": list(x.target), "t_closed": _num(x.t_closed),
             "word_closed": x.word_closed, "t_ocp": _num(x.t_ocp), "seed": x.seed,
             "success": x.success, "status": x.status, "rel_err": _num(x.rel_err),
-            "wall_time": x.wall_time,
+            "wall_time": x.wall_time, "endpoint_error": _num(x.endpoint_error),
         } for x in c.solves],
     }
     if c.independent is not None:
@@ -66,7 +66,8 @@ def _case_json(c) -> dict:
             "speed": r.spec.speed, "turn_rate": r.spec.turn_rate, "start": list(r.spec.start),
             "centre": list(r.spec.centre), "eps": r.spec.eps, "t_closed": _num(r.t_closed),
             "t_ocp": _num(r.t_ocp), "seed": r.seed, "success": r.success, "status": r.status,
-            "rel_err": _num(r.rel_err), "beaten": r.beaten, "wall_time": r.wall_time}
+            "rel_err": _num(r.rel_err), "beaten": r.beaten, "wall_time": r.wall_time,
+            "endpoint_error": _num(r.endpoint_error)}
         if r.independent is not None:
             d["disk"]["independent"] = _solve_json(r.independent)
     if c.knockout is not None:

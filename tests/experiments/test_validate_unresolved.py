@@ -10,14 +10,21 @@ import pytest
 
 pytest.importorskip("casadi")
 
-from experiments.studies.validate import run_validation  # noqa: E402
+from experiments.studies.validate import BEATEN_TOL, run_validation  # noqa: E402
 from experiments.studies.validate_checks import (  # noqa: E402
     BEATEN_GAP,
     IndependentSolve,
+    beats_closed_form,
     wordfree_check,
 )
-from experiments.studies.validate_disk import disk_closed_form, regime_of  # noqa: E402
+from experiments.studies.validate_disk import (  # noqa: E402
+    DiskSpec,
+    disk_closed_form,
+    disk_row,
+    regime_of,
+)
 from experiments.studies.validate_report import format_report, report_to_json  # noqa: E402
+from ocp.solve import DEFAULT_MESH  # noqa: E402
 from ocp.wordfree import DISCRETISATION_BOUND  # noqa: E402
 from reach.dubins import solve_to_disk  # noqa: E402
 
@@ -55,6 +62,30 @@ def test_a_closed_form_too_short_is_unresolved_after_a_restart():
 def test_a_closed_form_too_long_is_beaten_by_the_word_free_search():
     s = row_16(1.01)
     assert s.gap < BEATEN_GAP and not s.restarted and not s.unresolved
+
+
+def test_beating_needs_more_than_the_endpoint_miss():
+    assert beats_closed_form(1.0, 1.0 - 2e-6, 0.0, 1e-6)
+    assert not beats_closed_form(1.0, 1.0 - 2e-6, 1.5e-6, 1e-6)  # it may end that short
+    assert not beats_closed_form(1.0, float("nan"), 0.0, 1e-6)  # a failure beats nothing
+    assert beats_closed_form(1.0, 0.5, float("nan"), 1e-6)
+
+
+def test_a_disk_row_the_ocp_misses_by_its_endpoint_error_is_not_beaten():
+    # validate --n 1000 --seed 7, case 286: a row of 0.0029 time units; the word-seeded OCP
+    # came 1.16e-8 under the closed form with a path that ends 1.14e-8 short of the disk
+    ds = DiskSpec(kind="disk_inside", draw="typical", role="defender", speed=1.0,
+                  turn_rate=0.5, start=(-15.867200722826798, 11.72539690812204,
+                                        2.120653160145766),
+                  centre=(-15.874432197175967, 11.744398169535621), eps=0.017452087572571332)
+    row = disk_row(ds, DEFAULT_MESH, disk_closed_form, BEATEN_TOL, independent=True,
+                   n_intervals=80, seed=286)
+    assert row.success and row.t_closed - row.t_ocp > BEATEN_TOL * row.t_closed
+    assert not row.beaten and row.endpoint_error > 0
+    assert not row.independent.unresolved and row.independent.gap >= BEATEN_GAP
+    wrong = disk_row(ds, DEFAULT_MESH, lambda *a: 1.01 * disk_closed_form(*a), BEATEN_TOL,
+                     independent=False, n_intervals=80, seed=286)
+    assert wrong.beaten  # 1 % too long is still caught
 
 
 def planted(factors: dict[str, float]):
