@@ -10,6 +10,7 @@ Frame: the head-on local frame at the drawn engagement; margins in time units.
 
 from __future__ import annotations
 
+import html
 import logging
 import multiprocessing
 import time
@@ -57,7 +58,8 @@ class OnDemand:
         self.cancel_button.on_click(lambda _e: self.cancel("G cancelled."))
 
     def controls(self) -> pn.viewable.Viewable:
-        return pn.Column(pn.pane.HTML("<b>beyond the paper</b> (point capture)"),
+        return pn.Column(pn.pane.HTML("<b>beyond the paper</b> (certificates for the capture "
+                                      "radius set above; 0: point capture)"),
                          pn.Row(self.breach_button, self.g_button), self.cancel_button,
                          self.progress, self.status)
 
@@ -88,9 +90,10 @@ class OnDemand:
             line = f"dubins-defense: internal error: {text.one_line(exc)}"
             self.explorer.doc.add_next_tick_callback(partial(self.say, line))
             return
-        self.explorer.doc.add_next_tick_callback(partial(self.show_breach, found, gen))
+        self.explorer.doc.add_next_tick_callback(
+            partial(self.show_breach, found, gen, scene.params.capture_condition))
 
-    def show_breach(self, found, gen: int) -> None:
+    def show_breach(self, found, gen: int, capture: str = "point capture") -> None:
         if gen != self.explorer.generation:
             return
         if found.best is None:
@@ -102,8 +105,9 @@ class OnDemand:
                                             "label": [""] * len(xy)}
         self.explorer.src["breach_end"].data = {"x": [xy[-1, 0]], "y": [xy[-1, 1]]}
         verdict = "certified breach" if found.breached else "no certified breach"
-        self.say(f"{verdict}: best margin {found.margin:+.4f} ({found.best.family} family, "
-                 f"{path.word}, {found.n_candidates} candidates, {found.wall_time:.2f} s)")
+        self.say(f"{verdict} for {html.escape(capture)}: best margin {found.margin:+.4f} "
+                 f"({found.best.family} family, {path.word}, {found.n_candidates} candidates, "
+                 f"{found.wall_time:.2f} s)")
 
     # ----------------------------------------------------------------- G
 

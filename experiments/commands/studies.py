@@ -60,13 +60,17 @@ _VALIDATE_DESCRIPTION = (
     "shortest of its candidate words and integrates them right; it cannot see a word "
     "missing from both. (2) Independent: a word-free problem (N intervals, exact arcs, "
     "generic starts) on the first --independent cases. It proves that a search that knows "
-    "no Dubins word found no shorter path, to its discretisation bound 8/N^2; it is a local "
-    "search, so 'no shorter path found', not a proof of optimality. --knockout N withholds "
+    "no Dubins word found no shorter path, and landed within its discretisation bound "
+    "8/N^2; it is a local search, so 'no shorter path found', not a proof of optimality. "
+    "--knockout N withholds "
     "the optimal word's seed on N cases and reports how often the validation still finds "
-    "the optimum; --sets traces reachable-set and dominance-region boundaries on the OCP "
-    "time field. Every case with a point target also checks the time to come within a "
-    "capture radius eps of its point (its own disk kinds) against both problems with a "
-    "terminal disk constraint. Exit status 1 when a check beats the closed form or an OCP fails."
+    "the optimum; --sets traces reachable-set and dominance-region boundaries on the "
+    "word-seeded OCP time field (a consistency check, not ground truth). Every case with a "
+    "point target also checks the time to come within a capture radius eps of its point "
+    "(its own disk kinds) against both problems with a terminal disk constraint. A word-free "
+    "row above its bound is searched again from more generic starts; still above it, it is "
+    "unresolved. Exit status 1 when a check beats the closed form, an OCP fails or a "
+    "word-free row is unresolved."
 )
 
 
@@ -117,8 +121,9 @@ def add_validate(sub) -> None:
     p.add_argument("--knockout", type=_subset_size("--knockout"), default=0, metavar="N|all",
                    help="the knock-out study on the first N cases (default 0: off)")
     p.add_argument("--sets", action="store_true",
-                   help="ground-truth sets: reachable-set and dominance-region boundaries "
-                   "traced on the OCP time field against the closed form (default: off)")
+                   help="a consistency check of the sets, not ground truth: reachable-set "
+                   "and dominance-region boundaries traced on the word-seeded OCP time "
+                   "field against the closed form's (default: off)")
     p.add_argument("--workers", type=positive_int("--workers"), default=None,
                    help="worker processes (default: every core)")
     p.add_argument("--out", metavar="DIR", default=None,
@@ -140,7 +145,8 @@ def run_validate(args) -> int:
     Returns
     -------
     int
-        Exit status: 0, or 1 when a closed form is beaten or an OCP fails.
+        Exit status: 0, or 1 when a closed form is beaten, an OCP fails or a word-free row
+        is unresolved.
     """
     out = None if args.out is None else check_out_dir("--out", args.out)
     # heavy (CasADi, numba kernels): imported once the input is known to be valid
@@ -174,9 +180,9 @@ def run_validate(args) -> int:
         raise Interrupted(f"{done}, kept in {kept}; run again to validate all") from None
     note(args, f"done: {report.n} cases in {report.wall_time:.1f} s")
     if args.sets:
-        from experiments.studies.validate_sets import ground_truth_sets  # heavy, as above
+        from experiments.studies.validate_sets import trace_sets_on_ocp  # heavy, as above
 
-        report = dataclasses.replace(report, sets=ground_truth_sets())
+        report = dataclasses.replace(report, sets=trace_sets_on_ocp())
     if out is not None:
         # heavy (matplotlib), and needed only with --out
         from paper_figures.validate_plot import VALIDATION_DPI, validation_figure

@@ -9,8 +9,9 @@ from __future__ import annotations
 
 from experiments.present.game import path_to_json
 from experiments.present.layout import json_number, params_line
-from experiments.studies.guaranteed import GuaranteedReport
+from experiments.studies.guaranteed import TIE_TOL, GuaranteedReport
 from experiments.studies.sweep_grid import SWEEP_SEARCH, SweepResult, SweepSpec
+from reach.params import CERTIFICATE_STATEMENT, certified_claim
 
 __all__ = [
     "format_guaranteed",
@@ -163,6 +164,12 @@ def guaranteed_to_json(rep: GuaranteedReport) -> dict:
             "path": path_to_json(best.path) if best else None,
             "by_family": {k: json_number(v.value) for k, v in b.by_family.items()},
             "n_candidates": b.n_candidates,
+            # the families' best paths within TIE_TOL of the best margin (1: unique)
+            "tied": [{"family": c.family, "margin": json_number(c.value),
+                      "word": c.path.word, "entry_point": list(c.entry)} for c in rep.tied],
+            "tie_tol": TIE_TOL,
+            "capture_condition": rep.params.capture_condition,
+            "certifies": certified_claim(rep.params.capture_radius) if b.breached else None,
         },
         "guaranteed_r_D_star": None,
         "wall_time": rep.wall_time,
@@ -209,8 +216,10 @@ def format_guaranteed(rep: GuaranteedReport) -> str:
         lines.append("breach search: no candidate path enters the target")
     else:
         best = b.best
-        verdict = ("certified breach (no defender strategy can stop it, for point capture)"
-                   if b.breached else "no certified breach found (not a proof of capture)")
+        verdict = (f"certified breach for {p.capture_condition}: "
+                   f"{certified_claim(p.capture_radius)}" if b.breached else
+                   f"no certified breach found for {p.capture_condition} (not a proof of "
+                   "capture)")
         lines += [
             f"breach search: best margin {best.value:+.6g} ({best.family}), {verdict}",
             f"  path {best.path.word} segments "
@@ -221,6 +230,15 @@ def format_guaranteed(rep: GuaranteedReport) -> str:
                                              if best.margin.at_jump else ""),
             "  by family: " + ", ".join(f"{k} {v.value:+.4g}" for k, v in b.by_family.items()),
         ]
+        tied = rep.tied
+        if len(tied) > 1:
+            tol = f"{TIE_TOL:g}".replace("e-0", "e-")  # 1e-9
+            lines.append(
+                f"  the best path is not unique: {len(tied)} families' best paths tie within "
+                f"{tol} of its margin: " + "; ".join(
+                    f"{c.family} {c.path.word} enters at ({c.entry[0]:.6g}, {c.entry[1]:.6g})"
+                    for c in tied))
+    lines.append(f"certificates: {CERTIFICATE_STATEMENT}")
     if rep.radius is not None:
         rr = rep.radius
         lines.append("guaranteed r_D*: " + ("undefined" if rr.r_D is None else

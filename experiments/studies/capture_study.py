@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from reach.certify.breach import head_on_breach
 from reach.game.analysis import analyze
 from reach.game.readings import PAPER_READINGS
-from reach.params import GameParams
+from reach.params import CERTIFICATE_STATEMENT, GameParams
 
 __all__ = ["CaptureStudy", "capture_study_to_json", "format_capture_study", "run_capture_study"]
 
@@ -187,4 +187,5 @@ def format_capture_study(study: CaptureStudy) -> str:
         a, b = study.threshold_bracket
         lines.append(f"threshold: certified breaches at the engagement up to eps = {a:.4f}, "
                      f"none found from {b:.4f} (threshold ~ {study.threshold:.4f})")
+    lines.append(f"margins (time; > 0 proves a breach): {CERTIFICATE_STATEMENT}")
     return "\n".join(lines)

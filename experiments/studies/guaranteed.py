@@ -16,6 +16,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from reach.certify.breach import BreachSearch, head_on_breach
+from reach.certify.breach_candidates import BreachCandidate
 from reach.certify.guaranteed import (
     DEFAULT_RESOLUTION,
     GuaranteedRegion,
@@ -29,10 +30,14 @@ from reach.params import GameParams
 from reach.sets import head_on
 from reach.sets.dominance import DominanceBoundary
 
-__all__ = ["STAGES", "GuaranteedReport", "run_guaranteed"]
+__all__ = ["STAGES", "TIE_TOL", "GuaranteedReport", "run_guaranteed"]
 
 STAGES = ("lattice of G", "dominance region C", "breach search", "guaranteed r_D*")
 """The stages of :func:`run_guaranteed`, in order (the last only ``with_radius``)."""
+TIE_TOL = 1e-9
+"""Breach paths whose margins are within this of the best (time units) tie with it: the
+best path is then not unique (at the paper's engagement the pose, gate and field families'
+best paths agree to about 1e-13 and enter the target at different points)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -81,6 +86,17 @@ class GuaranteedReport:
     @property
     def area_C(self) -> float:
         return self.dominance.area
+
+    @property
+    def tied(self) -> tuple[BreachCandidate, ...]:
+        """The families' best breach paths within :data:`TIE_TOL` of the best margin, best
+        first (the best itself among them; empty without a candidate): more than one says
+        the best path is not unique."""
+        best = self.breach.best
+        if best is None:
+            return ()
+        return tuple(sorted((c for c in self.breach.by_family.values()
+                             if c.value >= best.value - TIE_TOL), key=lambda c: -c.value))
 
     def __repr__(self) -> str:
         verdict = "meets" if self.meets_target else "misses"

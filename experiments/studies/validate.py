@@ -1,4 +1,4 @@
-"""Validation of the closed-form Dubins times (reach.dubins) against CasADi ground truths.
+"""Validation of the closed-form Dubins times (reach.dubins) against CasADi minimum-time problems.
 
 Random cases of seven kinds (:mod:`experiments.studies.validate_cases`: points far, near,
 inside either turning circle, behind; poses; reachable-set and dominance-boundary points;
@@ -275,7 +275,8 @@ class ValidationReport:
     independent, knockout : IndependentSummary, KnockoutSummary or None
         The other checks' summaries (None when not run).
     sets : object or None
-        The ground-truth sets (None when not run).
+        The sets' consistency check (None when not run;
+        :mod:`experiments.studies.validate_sets`).
     disk_per_kind : dict of str to KindStats
         The disk rows' word-seeded check per disk kind present.
     disk_max_rel_err, disk_median_rel_err : float

@@ -1,4 +1,5 @@
-"""Ground-truth sets: reachable-set and dominance-region boundaries traced on the OCP field.
+"""The sets' consistency check: reachable-set and dominance-region boundaries traced on the
+word-seeded OCP field against the closed form's.
 
 The sets of :mod:`reach.sets` take any :class:`reach.dubins.TimeField`; here they are built
 on :class:`ocp.OCPTimeField` (the word-seeded multi-start OCP) and compared with the closed
@@ -9,6 +10,15 @@ form's boundaries:
 - the dominance region C at the paper's head-on engagement, r = 8.333
   (``reach.sets.head_on(params, 8.333).region("local")``, its closed-form boundary), and
   the same region with both time fields replaced by OCP fields.
+
+What it proves: the set code, run on a second time field, puts the boundaries where the
+closed form's field puts them (to the distances reported), so the sets follow the times.
+It is a **consistency check, not ground truth**: the word-seeded OCP starts from the
+closed form's own words, so a missing word would move both fields alike. The word-free OCP
+(:mod:`ocp.wordfree`), which would be ground truth, is not used: its times sit above the
+minimum by up to its discretisation gap (8 / N^2 relative), which moves a traced boundary
+by far more than the 1e-6 this check resolves unless N is several hundred, an NLP ten times
+the size at every solve (``docs/guide/validate.md`` gives the measurements).
 
 Tracing: at ``n_points`` closed-form boundary vertices p (evenly spread over the loops'
 vertices), the OCP boundary is the root s* of g(s) = t_OCP(p + s n) - T (reachable set) or
@@ -34,7 +44,14 @@ from ocp.timefield import OCPTimeField
 from reach.params import GameParams
 from reach.sets import DominanceRegion, head_on, reachable_boundary
 
-__all__ = ["SetComparison", "SetsReport", "ground_truth_sets"]
+__all__ = ["SETS_CHECK", "SetComparison", "SetsReport", "trace_sets_on_ocp"]
+
+SETS_CHECK = (
+    "sets (consistency check, not ground truth): reachable-set and dominance-region "
+    "boundaries traced on the word-seeded OCP time field against the closed form's; "
+    "the word-seeded OCP starts from the closed form's words, so a missing word would move "
+    "both alike")
+"""What ``validate --sets`` is, in the words the report and the CLI print."""
 
 HEAD_ON_R = 8.333
 """The paper's head-on engagement radius (rounded, as in the issue)."""
@@ -67,7 +84,7 @@ class SetComparison:
 
 @dataclass(frozen=True)
 class SetsReport:
-    """Every :class:`SetComparison` of :func:`ground_truth_sets`.
+    """Every :class:`SetComparison` of :func:`trace_sets_on_ocp`.
 
     Attributes
     ----------
@@ -83,15 +100,14 @@ class SetsReport:
         return max(d) if d else math.nan
 
     def to_json(self) -> dict:
-        return {"max_distance": json_number(self.max_distance),
+        return {"check": SETS_CHECK, "max_distance": json_number(self.max_distance),
                 "sets": [{"name": s.name, "points": s.points, "bracketed": s.bracketed,
                           "max_distance": json_number(s.max_distance),
                           "median_distance": json_number(s.median_distance)}
                          for s in self.sets]}
 
     def format_lines(self) -> list[str]:
-        out = [f"ground-truth sets (boundaries traced on the OCP time field): max distance "
-               f"from the closed form's {self.max_distance:.2e}"]
+        out = [f"{SETS_CHECK}: max distance from the closed form's {self.max_distance:.2e}"]
         out += [f"  {s.name}: {s.bracketed}/{s.points} points traced, max distance "
                 f"{s.max_distance:.2e}, median {s.median_distance:.2e}" for s in self.sets]
         return out
@@ -142,7 +158,7 @@ def _trace(g, picks, h: float, name: str) -> SetComparison:
                          distances=tuple(float(x) for x in d))
 
 
-def ground_truth_sets(params: GameParams | None = None, n_points: int = 32,
+def trace_sets_on_ocp(params: GameParams | None = None, n_points: int = 32,
                       bracket: float = 1e-3) -> SetsReport:
     """Trace the reachable sets (T in ``REACH_TIMES``) and the head-on dominance region
     on OCP fields at ``n_points`` boundary points each (module docstring).

@@ -1,7 +1,10 @@
 """Beyond the paper: certificates that a trajectory of the intruder cannot be met.
 
 Frame: that of the configurations given (e.g. the head-on local frame); lengths, times,
-radians. Point capture (the paper's model) throughout.
+radians. The certificates are for the defender's time field they are given: with a capture
+radius eps (:func:`reach.dubins.defender_field`) a positive margin proves that no defender
+strategy comes within eps of the intruder (:data:`reach.params.CERTIFICATE_STATEMENT`);
+with the free-heading field, point capture (the paper's model).
 
 - :mod:`~reach.certify.certificate`: the certificate margin of an intruder path against
   every defender strategy (the defender's free-heading minimum time along the path);

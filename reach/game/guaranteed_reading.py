@@ -5,8 +5,9 @@ What is computed is the smallest head-on engagement radius whose guaranteed regi
 (:mod:`reach.certify.guaranteed`, found by a lattice search) misses the target disk: the
 smallest radius at which the search found no certified breach. That is a lower bound on any
 radius at which capture could be guaranteed, not a proof that capture is guaranteed there;
-and the certificates are for point capture (the paper's model). Frame: the head-on local
-frame (:mod:`reach.sets.head_on_configuration`).
+and the certificates are for the capture radius of the parameters
+(:data:`reach.params.CERTIFICATE_STATEMENT`; the default 0 is point capture, the paper's
+model). Frame: the head-on local frame (:mod:`reach.sets.head_on_configuration`).
 """
 
 from __future__ import annotations
@@ -35,8 +36,9 @@ __all__ = ["analyze_guaranteed", "guaranteed_engagement_radius"]
 
 NOTE_LOWER_BOUND = (
     "; the smallest head-on radius at which the breach search found no certified breach: "
-    "a lower bound on any radius where capture could be guaranteed, for point capture")
-"""What the guaranteed r_D* is and is not, in every note that reports it."""
+    "a lower bound on any radius where capture could be guaranteed, for {capture}")
+"""What the guaranteed r_D* is and is not, in every note that reports it; ``{capture}`` is
+the parameters' :attr:`~reach.params.GameParams.capture_condition`."""
 
 
 def guaranteed_engagement_radius(
@@ -78,7 +80,8 @@ def guaranteed_engagement_radius(
     free = free_radii((lp.vertices for lp in region.loops if not lp.is_hole), rT, h,
                       region.contains, rmax)
     note = ("G from the lattice search with the anchor field "
-            f"({resolution.label()}){NOTE_LOWER_BOUND}")
+            f"({resolution.label()})"
+            + NOTE_LOWER_BOUND.format(capture=params.capture_condition))
     if not free:
         return EngagementRadius(reading=GUARANTEED, r_D=None, t_A=None, closest_point=None,
                                 note=note + "; no head-on radius in [0, r_max] keeps G off "

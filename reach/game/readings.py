@@ -6,7 +6,8 @@
   paper's printed r_D* = 8.33 and t_A* = 23.33 follow (:mod:`reach.game.engagement`);
 - ``guaranteed``: beyond the paper, the smallest radius at which the breach search found no
   certified breach (:mod:`reach.game.guaranteed_reading`): a lower bound on any radius at
-  which capture could be guaranteed (point capture).
+  which capture could be guaranteed, for the parameters' capture radius (point capture by
+  default).
 
 Everything that names a reading (``analyze``, the CLI choices, the sweep, the figures) takes
 the names from here; the per-reading result is :class:`reach.game.reading_result.ReadingResult`.

@@ -1,29 +1,21 @@
 """The guaranteed reading through the CLI: ``guaranteed --json``, ``analyze --reading
 guaranteed --json`` and ``analyze --reading all --json`` (the paper's parameters; each run
-is a lattice search of about a minute, done once per module)."""
+is a lattice search of about a minute, done once per test process: the fixtures of
+tests/conftest.py, which the doc-number tests share)."""
 
 from __future__ import annotations
 
-import functools
-import json
 import math
-import subprocess
-import sys
 
 import pytest
 
+from experiments.present.studies import format_guaranteed, guaranteed_to_json
+from experiments.studies.guaranteed import run_guaranteed
+from reach.certify import LatticeResolution
 from reach.game.readings import GUARANTEED, HEAD_ON, POINTWISE
 from reach.params import GameParams
 
 R_PAPER = 25 / 3  # the paper's engagement radius, 8.333 (the head-on r_D*)
-
-
-@functools.cache
-def cli(*args: str) -> dict:
-    proc = subprocess.run([sys.executable, "-m", "experiments.cli", *args, "--json"],
-                          capture_output=True, text=True, timeout=900)
-    assert proc.returncode == 0, proc.stderr
-    return json.loads(proc.stdout)
 
 
 def finite_numbers(obj, path="$"):
@@ -38,8 +30,8 @@ def finite_numbers(obj, path="$"):
         yield path, obj
 
 
-def test_guaranteed_json():
-    d = cli("guaranteed")
+def test_guaranteed_json(paper_guaranteed):
+    d = paper_guaranteed
     assert {"params", "frame", "r", "resolution", "G", "C", "breach",
             "guaranteed_r_D_star"} <= set(d)
     assert all(math.isfinite(v) for _, v in finite_numbers(d))
@@ -55,11 +47,18 @@ def test_guaranteed_json():
     assert math.hypot(x, y) == pytest.approx(GameParams.paper().r_T, abs=1e-6)
     g = d["guaranteed_r_D_star"]
     assert R_PAPER < g["r_D_star"]  # the paper's radius is breached, so r_D* lies above
+    # the families' best paths that tie with the best: it first, every margin within 1e-9
+    tied = b["tied"]
+    assert tied[0]["margin"] == b["margin"] and tied[0]["entry_point"] == b["entry_point"]
+    assert all(b["margin"] - t["margin"] <= b["tie_tol"] == 1e-9 for t in tied)
+    untied = [v for k, v in b["by_family"].items() if k not in {t["family"] for t in tied}]
+    assert all(b["margin"] - v > 1e-9 for v in untied)
+    assert b["capture_condition"] == "point capture" and "position" in b["certifies"]
 
 
 @pytest.mark.parametrize("reading", [GUARANTEED, "all"])
-def test_analyze_guaranteed_reading(reading):
-    d = cli("analyze", "--reading", reading)
+def test_analyze_guaranteed_reading(reading, cli_json):
+    d = cli_json("analyze", "--reading", reading)
     readings = d["readings"]
     assert GUARANTEED in readings
     if reading == "all":
@@ -67,11 +66,30 @@ def test_analyze_guaranteed_reading(reading):
     g = readings[GUARANTEED]
     assert {"r_D_star", "t_A_star", "p1", "p2", "feasible_radii", "note"} <= set(g)
     assert all(math.isfinite(v) for _, v in finite_numbers(d))
-    pointwise = cli("analyze", "--reading", "all")["readings"][POINTWISE]["r_D_star"]
+    pointwise = cli_json("analyze", "--reading", "all")["readings"][POINTWISE]["r_D_star"]
     # certified breaches are a subset of all breaches: 0 < guaranteed r_D* <= pointwise
     assert 0 < g["r_D_star"] <= pointwise
     P = GameParams.paper()
     assert g["t_A_star"] == pytest.approx((P.r_T + P.rho_T - P.rho_A - g["r_D_star"]) / P.nu)
     # both runs of the guaranteed reading give the same radius
-    other = cli("analyze", "--reading", "all" if reading == GUARANTEED else GUARANTEED)
+    other = cli_json("analyze", "--reading", "all" if reading == GUARANTEED else GUARANTEED)
     assert other["readings"][GUARANTEED]["r_D_star"] == pytest.approx(g["r_D_star"])
+
+
+@pytest.mark.slow
+def test_the_verdict_names_the_capture_radius_it_was_computed_with():
+    # a coarse lattice: the verdict is the breach search's, at eps = 0.1 (it used to say
+    # "for point capture" whatever eps was)
+    params = GameParams.paper().replace(capture_radius=0.1)
+    rep = run_guaranteed(params, R_PAPER, LatticeResolution(spacing=0.5, headings=8),
+                         with_radius=False)
+    text = format_guaranteed(rep)
+    assert rep.breach.breached  # +0.0993 at r = 8.333
+    assert ("certified breach for capture radius eps = 0.1: no defender strategy ever comes "
+            "within eps = 0.1 of the intruder") in text
+    assert "point capture:" not in text and "for point capture" not in text
+    b = guaranteed_to_json(rep)["breach"]
+    assert b["capture_condition"] == "capture radius eps = 0.1"
+    assert len(b["tied"]) == len(rep.tied) >= 1
+    if len(rep.tied) > 1:
+        assert f"the best path is not unique: {len(rep.tied)} families' best paths tie" in text

@@ -32,7 +32,7 @@ from experiments.studies.validate_report import (  # noqa: E402
     report_to_json,
     write_csv,
 )
-from experiments.studies.validate_sets import ground_truth_sets  # noqa: E402
+from experiments.studies.validate_sets import SETS_CHECK, trace_sets_on_ocp  # noqa: E402
 from ocp.words import point_seeds, pose_seeds  # noqa: E402
 
 REMOVED = {"LS", "RSR"}  # one point word and one pose word
@@ -150,8 +150,8 @@ def test_disk_rows_only_on_the_first_cases_asked_for():
     assert sum(s.n for s in rep.disk_per_kind.values()) == 1
 
 
-def test_ground_truth_sets_on_a_few_boundary_points():
-    sets = ground_truth_sets(n_points=3)
+def test_sets_consistency_check_on_a_few_boundary_points():
+    sets = trace_sets_on_ocp(n_points=3)
     assert [s.points for s in sets.sets] == [3, 3, 3]
     assert all(s.bracketed == s.points for s in sets.sets)
     # the word-seeded OCP field's boundaries lie on the closed form's
@@ -161,7 +161,8 @@ def test_ground_truth_sets_on_a_few_boundary_points():
     d = report_to_json(rep)["sets"]
     assert d["max_distance"] == pytest.approx(sets.max_distance)
     assert [s["name"] for s in d["sets"]][-1].startswith("dominance region")
-    assert "ground-truth sets" in format_report(rep)
+    assert SETS_CHECK in format_report(rep) and "not ground truth" in SETS_CHECK
+    assert report_to_json(rep)["sets"]["check"] == SETS_CHECK
 
 
 def cs_only_disk(start, centre, radius, eps):
