@@ -4,6 +4,7 @@ status 1); a planted 1 % error of the disk closed form in one regime fails the r
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import pytest
@@ -86,6 +87,14 @@ def test_a_disk_row_the_ocp_misses_by_its_endpoint_error_is_not_beaten():
     wrong = disk_row(ds, DEFAULT_MESH, lambda *a: 1.01 * disk_closed_form(*a), BEATEN_TOL,
                      independent=False, n_intervals=80, seed=286)
     assert wrong.beaten  # 1 % too long is still caught
+
+
+def test_an_unresolved_row_alone_fails_the_run():
+    rep = run_validation(1, seed=0, progress=False, independent=1, disk=0)  # one pose case
+    assert not rep.bad and rep.independent.unresolved == ()
+    missed = dataclasses.replace(rep.independent, unresolved=(0,))  # nothing else wrong
+    assert dataclasses.replace(rep, independent=missed).bad
+    assert dataclasses.replace(rep, disk_independent=missed).bad
 
 
 def planted(factors: dict[str, float]):
