@@ -13,6 +13,7 @@
   searches is still above the bound the row is **unresolved**, listed by case, and the
   validation fails (a closed form that overstated a time by 1 % where the search misses by
   51 % would otherwise go unseen).
+
 Summaries over cases: :func:`summarize_independent`, :func:`summarize_disk_independent`;
 the knock-out study is :mod:`experiments.studies.validate_knockout`.
 """
@@ -36,6 +37,7 @@ from ocp.wordfree import (
 __all__ = [
     "BEATEN_GAP",
     "RESTART",
+    "RESTART_AIMS",
     "RESTART_SEED",
     "IndependentSolve",
     "IndependentSummary",

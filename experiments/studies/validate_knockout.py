@@ -70,7 +70,7 @@ def knockout_solves(targets, solves, independent: Sequence[IndependentSolve],
     solves : sequence of Solve
         Their word-seeded solves (:class:`~experiments.studies.validate.Solve`).
     independent : sequence of IndependentSolve
-        Their word-free solves (:func:`independent_solves`).
+        Their word-free solves (:func:`~experiments.studies.validate_checks.independent_solves`).
     mesh : Mesh
         The word-seeded OCP's collocation mesh.
 

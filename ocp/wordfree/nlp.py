@@ -5,7 +5,7 @@ curvature k in [-1, 1] (turn rate k v / R). Positions are in the **start frame**
 the start, +x along the start heading), and headings are relative to the start heading. The
 start, the target and R are NLP parameters and the rotation and scaling happen inside the
 NLP, so one NLP per (kind, N) serves every case. It is built once and cached
-(:func:`transcription`). :func:`replay` integrates a path in the caller's units and frame.
+(``transcription``). :func:`replay` integrates a path in the caller's units and frame.
 
 Transcription. The decision vector is ``[L, (k_j, x_{j+1}, y_{j+1}, psi_{j+1}) for j = 0 ..
 N-1]``, with node 0 at the start. With h = L / N and a = k_j h:
@@ -13,7 +13,7 @@ N-1]``, with node 0 at the start. With h = L / N and a = k_j h:
     x_{j+1} = x_j + h cos(psi_j + a/2) sinc(a/2),
     y_{j+1} = y_j + h sin(psi_j + a/2) sinc(a/2),   psi_{j+1} = psi_j + a,
 
-where sinc(z) = sin(z) / z (:func:`sinc`: a Taylor polynomial near 0, smooth and exact to
+where sinc(z) = sin(z) / z (``sinc``: a Taylor polynomial near 0, smooth and exact to
 rounding). Terminal conditions: (x_N, y_N) on the target, and for a pose
 ``sin((psi_N - psi_goal) / 2) = 0``. The heading is unwrapped; this form accepts every 2 pi k
 equivalent with a full-rank Jacobian. The alternative sin(dpsi) = 0 with cos(dpsi) >= 0

@@ -26,10 +26,10 @@ class WordFreeAttempt:
         ``right_loop``, ``curve_<j>`` or ``profile_<j>``; for a disk also ``straight@<j>``,
         ``left_loop@<j>`` and ``right_loop@<j>``, aimed at its j-th rim point. A fine
         attempt keeps the name of the coarse start it refines, with ``+polish`` appended
-        for the re-solve of :func:`~ocp.wordfree.search.polish`.
+        for the re-solve of ``polish`` (:mod:`ocp.wordfree.search`).
     success : bool
         IPOPT returned ``Solve_Succeeded`` and the replayed path meets the target within
-        :data:`~ocp.wordfree.nlp.TERMINAL_TOL`.
+        :data:`~ocp.wordfree.TERMINAL_TOL`.
     status : str
         IPOPT's return status, or ``"terminal_miss"`` when IPOPT succeeded but the replay
         missed the target.
@@ -40,7 +40,7 @@ class WordFreeAttempt:
     n_intervals : int
         Mesh intervals of this solve.
     terminal_error : float
-        Miss of the replayed path (length unit; see :data:`~ocp.wordfree.nlp.TERMINAL_TOL`).
+        Miss of the replayed path (length unit; see :data:`~ocp.wordfree.TERMINAL_TOL`).
     wall_time : float
         Seconds spent.
     """

@@ -203,7 +203,7 @@ def solve_pose_wordfree(
     max_iter : int, optional
         IPOPT iteration limit per solve.
     heading_form : {"half", "sincos"}, optional
-        Terminal heading constraint (:data:`HEADING_FORMS`).
+        Terminal heading constraint (:data:`~ocp.wordfree.HEADING_FORMS`).
 
     Returns
     -------

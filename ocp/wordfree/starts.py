@@ -4,7 +4,7 @@ A start is a guess (L, k, states): the length, the N curvatures and the N + 1 no
 built without any knowledge of Dubins words: a straight line, a left and a right loop,
 random smooth curves and random smooth curvature profiles, each aimed at a point of the
 target. For a capture disk the target is every point of the disk, so the starts aim at its
-centre and at points of its rim (:func:`rim_point`): a start aimed only at the centre
+centre and at points of its rim (``rim_point``): a start aimed only at the centre
 ends eps inside the disk, and IPOPT's first steps, pulled by the objective alone, cut the
 length to its lower bound max(dist - eps, 0), where most such starts ended "locally
 infeasible" (measured: 8 of the 10 starts of ``validate --n 100 --seed 7``, disk row 16,
@@ -102,7 +102,7 @@ def rim_point(centre: NDArray, e: float, angle: float) -> NDArray:
 
 
 def rim_aims(centre: NDArray, e: float, n_aims: int) -> list[NDArray]:
-    """``n_aims`` points of the disk's rim (:func:`rim_point`), evenly spaced in angle from
+    """``n_aims`` points of the disk's rim (``rim_point``), evenly spaced in angle from
     the one nearest the start (the origin of the start frame)."""
     near = math.atan2(-centre[1], -centre[0])
     return [rim_point(centre, e, near + 2.0 * math.pi * j / n_aims) for j in range(n_aims)]

@@ -38,7 +38,7 @@ NOTE_LOWER_BOUND = (
     "; the smallest head-on radius at which the breach search found no certified breach: "
     "a lower bound on any radius where capture could be guaranteed, for {capture}")
 """What the guaranteed r_D* is and is not, in every note that reports it; ``{capture}`` is
-the parameters' :attr:`~reach.params.GameParams.capture_condition`."""
+the parameters' :func:`~reach.params.capture_condition`."""
 
 
 def guaranteed_engagement_radius(
