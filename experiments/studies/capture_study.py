@@ -2,7 +2,7 @@
 
 For each eps of a grid: r_D* and t_A* of the paper's readings (``pointwise``, ``head-on``),
 p1*, p2* and percentage(inf) of each, and the best certified breach margin (time units; > 0
-proves a breach, :func:`reach.certify.head_on_breach`) at the paper's engagement radius
+proves a breach, :func:`reach.game.head_on_breach`) at the paper's engagement radius
 r = r_T - rho_A / (1 + nu) (8.333 for the paper's values; point capture's head-on r_D*) and,
 optionally, at another radius (e.g. point capture's guaranteed r_D*). Then the threshold:
 the eps at which the paper's engagement stops being certifiably breachable, by bisection of
@@ -19,8 +19,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from reach.certify.breach import head_on_breach
-from reach.game.analysis import analyze
+from reach.game import HEAD_ON, analyze, engagement_radius, head_on, head_on_breach
 from reach.game.readings import PAPER_READINGS
 from reach.params import CERTIFICATE_STATEMENT, GameParams
 
@@ -61,7 +60,7 @@ class CaptureStudy:
 
 
 def _margin(params: GameParams, eps: float, r: float) -> tuple[float, str]:
-    s = head_on_breach(params.replace(capture_radius=eps), r)
+    s = head_on_breach(head_on(params.replace(capture_radius=eps), r))
     return (s.margin, s.best.family) if s.best is not None else (-math.inf, "")
 
 
@@ -82,7 +81,8 @@ def run_capture_study(
     params : GameParams, optional
         Default: the paper's.
     r_engage : float, optional
-        Radius of the breach margins (length); default r_T - rho_A / (1 + nu).
+        Radius of the breach margins (length); default the head-on r_D* of point capture,
+        r_T - rho_A / (1 + nu).
     r_other : float, optional
         A second radius of breach margins (length), e.g. the guaranteed r_D*.
     threshold_tol : float
@@ -96,7 +96,11 @@ def run_capture_study(
         The curves and the threshold.
     """
     params = GameParams.paper() if params is None else params
-    r_engage = params.r_T - params.rho_A / (1 + params.nu) if r_engage is None else r_engage
+    if r_engage is None:
+        r_engage = engagement_radius(params.replace(capture_radius=0.0), HEAD_ON).r_D
+        if r_engage is None:
+            raise ValueError("r_engage: the head-on r_D* of point capture is undefined for "
+                             "these parameters; give the radius")
     say = progress or (lambda msg: None)
     rows = []
     for e in eps:

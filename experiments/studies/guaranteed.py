@@ -13,21 +13,16 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
-from reach.certify.breach import BreachSearch, head_on_breach
+from reach.certify.breach import BreachSearch
 from reach.certify.breach_candidates import BreachCandidate
-from reach.certify.guaranteed import (
-    DEFAULT_RESOLUTION,
-    GuaranteedRegion,
-    LatticeResolution,
-    head_on_guaranteed,
-)
-from reach.game import guaranteed_engagement_radius
+from reach.certify.guaranteed import DEFAULT_RESOLUTION, GuaranteedRegion, LatticeResolution
+from reach.game import guaranteed_engagement_radius, head_on, head_on_breach, head_on_guaranteed
 from reach.game.engagement import EngagementRadius, engagement_radius
 from reach.game.readings import HEAD_ON
 from reach.params import GameParams
-from reach.sets import head_on
 from reach.sets.dominance import DominanceBoundary
 
 __all__ = ["STAGES", "TIE_TOL", "GuaranteedReport", "run_guaranteed"]
@@ -126,7 +121,7 @@ def run_guaranteed(
     resolution : LatticeResolution
         The lattice's resolution.
     with_radius : bool
-        Also compute the guaranteed reading of r_D* (one more lattice, at r = 0).
+        Also compute the guaranteed reading of r_D* (from the same lattice, built at r = 0).
     on_stage : callable, optional
         Called with the name of each stage as it starts (:data:`STAGES`, the last only with
         ``with_radius``), e.g. for a progress bar.
@@ -139,8 +134,9 @@ def run_guaranteed(
     """
     t0 = time.perf_counter()
     params = GameParams.paper() if params is None else params
+    base = head_on(params, 0.0)  # both time fields, once
     if r is None:
-        rad = engagement_radius(params, HEAD_ON)
+        rad = engagement_radius(base, HEAD_ON)
         if rad.r_D is None:
             raise ValueError(f"no head-on r_D* for these parameters ({rad.note}); pass r")
         r, source = float(rad.r_D), "head-on r_D*"
@@ -153,16 +149,24 @@ def run_guaranteed(
         if on_stage is not None:
             on_stage(name)
 
+    at_r = base.at(r)
     stage(STAGES[0])
-    region = head_on_guaranteed(params, r, resolution)
+    # one lattice, at r = 0, serves the engagement at r (G moves with both agents) and the
+    # guaranteed reading of r_D*
+    region0 = head_on_guaranteed(base, resolution)
+    region = region0.translated(r, 0.0)
     stage(STAGES[1])
-    dominance = head_on(params, r).region("local").boundary()
+    dominance = at_r.region("local").boundary()
     point, dist = region.closest_to((0.0, 0.0))
     stage(STAGES[2])
-    breach = head_on_breach(params, r, lattice=region)
-    if with_radius:
+    if with_radius:  # the breach search and the reading are independent: one core each
         stage(STAGES[3])
-    radius = guaranteed_engagement_radius(params, resolution) if with_radius else None
+        with ThreadPoolExecutor(max_workers=2) as pool:
+            job = pool.submit(guaranteed_engagement_radius, base, resolution, region=region0)
+            breach = head_on_breach(at_r, lattice=region)
+            radius = job.result()
+    else:
+        breach, radius = head_on_breach(at_r, lattice=region), None
     return GuaranteedReport(params=params, r=r, r_source=source, region=region,
                             dominance=dominance, closest_point=point, closest_distance=dist,
                             meets_target=bool(dist < params.r_T), breach=breach, radius=radius,

@@ -2,7 +2,7 @@
 
 Frame: that of the configurations given (e.g. the head-on local frame); lengths, times,
 radians. The certificates are for the defender's time field they are given: with a capture
-radius eps (:func:`reach.dubins.defender_field`) a positive margin proves that no defender
+radius eps (:class:`reach.dubins.DiskTimeField`) a positive margin proves that no defender
 strategy comes within eps of the intruder (:data:`reach.params.CERTIFICATE_STATEMENT`);
 with the free-heading field, point capture (the paper's model).
 
@@ -23,7 +23,7 @@ from reach.exports import lazy_exports
 
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "reach.certify.anchor_field": ("AnchorField", "Anchors",),
-    "reach.certify.breach": ("BreachSearch", "breach_search", "head_on_breach",),
+    "reach.certify.breach": ("BreachSearch", "breach_search",),
     "reach.certify.breach_candidates": ("BreachCandidate", "truncate_at_disk",),
     "reach.certify.certificate": (
         "CurvaturePath", "Margin", "PathLike", "margin_profile", "path_margin",
@@ -31,7 +31,6 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "reach.certify.defender": ("DefenderModel",),
     "reach.certify.guaranteed": (
         "GuaranteedRegion", "LatticeTimings", "MAX_LATTICE_BYTES", "guaranteed_region",
-        "head_on_guaranteed",
     ),
     "reach.certify.lattice_states": ("LatticeStates",),
     "reach.certify.resolution": ("DEFAULT_RESOLUTION", "LatticeResolution",),

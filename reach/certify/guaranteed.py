@@ -38,6 +38,7 @@ of the boundary and its convergence are measured against the path-constrained OC
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import asdict, dataclass
@@ -52,11 +53,9 @@ from reach.certify.defender import DefenderModel
 from reach.certify.field_boundary import cell_loops, field_loops
 from reach.certify.lattice_states import LatticeStates
 from reach.certify.resolution import DEFAULT_RESOLUTION, LatticeResolution
-from reach.dubins import DubinsPath, DubinsTimeField
-from reach.params import GameParams
+from reach.dubins import DubinsPath, TimeField
 from reach.sets.contour import Loop
-from reach.sets.dominance import DominanceRegion, ResolutionError, dominance_region
-from reach.sets.head_on_configuration import head_on
+from reach.sets.dominance import DominanceRegion, ResolutionError
 
 __all__ = [
     "DEFAULT_RESOLUTION",
@@ -65,7 +64,6 @@ __all__ = [
     "LatticeResolution",
     "LatticeTimings",
     "guaranteed_region",
-    "head_on_guaranteed",
 ]
 
 MAX_LATTICE_BYTES = 3_000_000_000
@@ -169,6 +167,18 @@ class GuaranteedRegion:
         """True when the search stopped at its state budget (G is then incomplete)."""
         return self.states.truncated
 
+    def translated(self, dx: float, dy: float) -> GuaranteedRegion:
+        """G of the configurations moved by (dx, dy) (length): this G moved with them.
+
+        The time fields are translation invariant, so G of (xi_A + d, xi_D + d) is G + d
+        (the head-on engagement at radius r is the one at 0 moved by (r, 0): one lattice
+        serves every radius). The field, its anchors and the boundary loops move; the cells
+        of the lattice are carried over.
+        """
+        return dataclasses.replace(
+            self, field=self.field.translated(dx, dy),
+            loops=tuple(Loop(lp.vertices + (dx, dy), lp.residual) for lp in self.loops))
+
     # ---------------------------------------------------------------- membership
     def certified_margin(
         self, points: ArrayLike, floor: float | None = None, refine: bool = True
@@ -257,7 +267,7 @@ def _sweep(xi_A, xi_D, field_A, field_D, resolution, lo, hi, max_states) -> Latt
             f"guaranteed region: a {nx} x {ny} x {K} lattice (spacing {h:g}) needs more than "
             f"{MAX_LATTICE_BYTES} bytes of visited table; coarsen the resolution"
         )
-    dfd = DefenderModel.from_field(xi_D, field_D).packed()
+    dfd = DefenderModel.from_field(xi_D, field_D).record()
     x, y, k, s, par, marg, nmarg, trunc = KL.lattice_search(
         xi_A[0], xi_A[1], xi_A[2], field_A.radius, field_A.speed, dfd, float(lo[0]),
         float(lo[1]), h, nx, ny, K, resolution.bins(field_A.radius), resolution.substeps, 0.0,
@@ -276,8 +286,8 @@ def _sweep(xi_A, xi_D, field_A, field_D, resolution, lo, hi, max_states) -> Latt
 def guaranteed_region(
     xi_A: ArrayLike,
     xi_D: ArrayLike,
-    field_A: DubinsTimeField,
-    field_D: DubinsTimeField,
+    field_A: TimeField,
+    field_D: TimeField,
     resolution: LatticeResolution = DEFAULT_RESOLUTION,
     *,
     boundary: str = "field",
@@ -290,7 +300,7 @@ def guaranteed_region(
     ----------
     xi_A, xi_D : array_like, shape (3,)
         Intruder and defender configurations at time 0 (one frame, e.g. head-on local).
-    field_A, field_D : DubinsTimeField
+    field_A, field_D : TimeField
         Their closed-form time fields; the intruder must be slower.
     resolution : LatticeResolution
     boundary : {"field", "cells"}
@@ -336,32 +346,3 @@ def guaranteed_region(
         timings=LatticeTimings(window=t1 - t0, search=t2 - t1, boundary=t3 - t2),
         n_field_evaluations=int(n_eval),
     )
-
-
-def head_on_guaranteed(
-    params: GameParams, r: float, resolution: LatticeResolution = DEFAULT_RESOLUTION, **kw
-) -> GuaranteedRegion:
-    """G at the head-on engagement with the defender at radius ``r`` (local frame: target at
-    the origin, defender (r, 0, 0), intruder (r + rho_A, 0, pi)).
-
-    Parameters
-    ----------
-    params : GameParams
-        The game's parameters.
-    r : float
-        Defender's distance from the target centre (length).
-    resolution : LatticeResolution
-        The lattice's resolution.
-    **kw
-        Further options of :func:`guaranteed_region` (``boundary``, ``window``,
-        ``max_states``).
-
-    Returns
-    -------
-    GuaranteedRegion
-        G in the head-on local frame.
-    """
-    e = head_on(params, r)
-    reg = dominance_region(params, e.xi_A_local, e.xi_D_local)
-    return guaranteed_region(e.xi_A_local, e.xi_D_local, reg.field_A, reg.field_D, resolution,
-                             **kw)

@@ -9,6 +9,7 @@ times, radians.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from functools import cached_property
@@ -18,9 +19,13 @@ from numpy.typing import ArrayLike, NDArray
 
 from reach.certify.defender import DefenderModel
 from reach.certify.resolution import LatticeResolution
-from reach.dubins import DubinsPath, DubinsTimeField
+from reach.dubins import DubinsPath, TimeField
 
 __all__ = ["LatticeStates"]
+
+
+def _moved(xi: tuple[float, float, float], dx: float, dy: float) -> tuple[float, float, float]:
+    return (xi[0] + dx, xi[1] + dy, xi[2])
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -31,7 +36,7 @@ class LatticeStates:
     ----------
     xi_A, xi_D : tuple of float
         Intruder and defender configurations at time 0 (frame of the lattice).
-    field_A, field_D : DubinsTimeField
+    field_A, field_D : TimeField
         Their time fields (speeds and turn rates).
     resolution : LatticeResolution
     origin : tuple of float
@@ -57,8 +62,8 @@ class LatticeStates:
 
     xi_A: tuple[float, float, float]
     xi_D: tuple[float, float, float]
-    field_A: DubinsTimeField
-    field_D: DubinsTimeField
+    field_A: TimeField
+    field_D: TimeField
     resolution: LatticeResolution
     origin: tuple[float, float]
     shape: tuple[int, int]
@@ -156,6 +161,21 @@ class LatticeStates:
         out = np.zeros(np.shape(i), bool)
         out[ok] = self.reached[j[ok], i[ok]]
         return out
+
+    def translated(self, dx: float, dy: float) -> LatticeStates:
+        """The same states moved by (dx, dy) (length), with the cells they were settled in.
+
+        Both time fields are translation invariant, so the lattice of configurations moved
+        by (dx, dy) is this one moved: its states, margins and parents are these, at
+        positions (x + dx, y + dy). The cell of each state is carried over (not recomputed
+        from the moved positions, which could round across a cell edge).
+        """
+        moved = dataclasses.replace(
+            self, xi_A=_moved(self.xi_A, dx, dy), xi_D=_moved(self.xi_D, dx, dy),
+            origin=(self.origin[0] + dx, self.origin[1] + dy), x=self.x + dx, y=self.y + dy)
+        moved.__dict__["reached"] = self.reached
+        moved.__dict__["cell_groups"] = self.cell_groups
+        return moved
 
     # ---------------------------------------------------------------- paths
     def path_to_state(self, index: int) -> DubinsPath:

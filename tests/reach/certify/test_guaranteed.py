@@ -16,16 +16,14 @@ import numpy as np
 import pytest
 
 from reach.certify import lattice as KL
-from reach.certify.breach import head_on_breach
 from reach.certify.breach_candidates import truncate_at_disk
 from reach.certify.certificate import CurvaturePath, path_margin
 from reach.certify.defender import DefenderModel
-from reach.certify.guaranteed import LatticeResolution, head_on_guaranteed
+from reach.certify.guaranteed import LatticeResolution
 from reach.dubins import DubinsTimeField, length_to_point, path_to_point, time_to_point
-from reach.game import analyze_guaranteed
+from reach.game import analyze_guaranteed, head_on, head_on_breach, head_on_guaranteed
 from reach.game.engagement import engagement_radius
 from reach.params import GameParams
-from reach.sets import head_on
 
 P = GameParams.paper()
 RES = LatticeResolution(0.1, 16)
@@ -38,8 +36,8 @@ OTHER = GameParams(r_T=5.358, rho_T=12.648, rho_A=4.915, nu=0.606, omega_A=1.803
 @functools.cache
 def region(which="paper"):
     if which == "paper":
-        return head_on_guaranteed(P, R_PAPER, RES)
-    return head_on_guaranteed(OTHER, 3.0, RES)
+        return head_on_guaranteed(head_on(P, R_PAPER), RES)
+    return head_on_guaranteed(head_on(OTHER, 3.0), RES)
 
 
 @pytest.mark.parametrize("which", ["paper", "other"])
@@ -128,7 +126,7 @@ def head_on_area_C():
 
 
 def test_breach_of_the_paper_engagement():
-    b = head_on_breach(P, R_PAPER, n_angles=90, n_headings=32, n_aims=12)
+    b = head_on_breach(head_on(P, R_PAPER), n_angles=90, n_headings=32, n_aims=12)
     assert b.breached and b.margin > 0.2
     best = b.best
     # the reported margin against an independent computation: the minimum over dense samples
@@ -147,13 +145,37 @@ def test_breach_of_the_paper_engagement():
 
 def test_translation_behind_the_guaranteed_radius():
     # G(r) = G(0) + (r, 0): the tip of G at r = 0 sets where G leaves the target
-    g0 = head_on_guaranteed(P, 0.0, RES, boundary="cells")
+    g0 = head_on_guaranteed(head_on(P, 0.0), RES, boundary="cells")
     tip = g0.states.x.min()
     g1 = region()
     assert g1.states.x.min() == pytest.approx(tip + R_PAPER, abs=2 * RES.spacing)
     # just below the radius where the tip touches the target, a certified breach exists
     r_touch = P.r_T - tip
-    assert head_on_breach(P, r_touch - 0.3, n_angles=60, n_headings=24, n_aims=8).breached
+    assert head_on_breach(head_on(P, r_touch - 0.3), n_angles=60, n_headings=24, n_aims=8).breached
+
+
+@pytest.mark.parametrize("which", ["paper", "other"])
+def test_translated_lattice_is_the_lattice_built_there(which):
+    # G of configurations moved by d is G moved by d (both fields are translation
+    # invariant): the same states and margins, the same field at moved points. The boundary
+    # agrees to the rounding of near-ties: anchors whose legs tie to 1e-14 are ranked by
+    # rounding, and the gate refinement starts from the winner (at h = 0.1 the area moved
+    # by 2e-6 of itself; the paper's resolution gives the same area, test_golden)
+    params, r = (P, R_PAPER) if which == "paper" else (OTHER, 3.0)
+    g0 = head_on_guaranteed(head_on(params, 0.0), RES)
+    moved, direct = g0.translated(r, 0.0), region(which)
+    assert moved.n_states == direct.n_states
+    np.testing.assert_allclose(moved.states.x, direct.states.x, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(moved.states.heading_index, direct.states.heading_index)
+    np.testing.assert_allclose(moved.states.margin, direct.states.margin, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(moved.states.reached, direct.states.reached)
+    assert moved.area == pytest.approx(direct.area, rel=1e-5)
+    rng = np.random.default_rng(4)
+    pts = direct.vertices()[rng.choice(len(direct.vertices()), 200, replace=False)]
+    pts = pts + rng.normal(0.0, RES.spacing, pts.shape)
+    np.testing.assert_allclose(moved.field.evaluate(pts)[0], direct.field.evaluate(pts)[0],
+                               rtol=0, atol=1e-12)
+    assert moved.xi_A == pytest.approx(direct.xi_A) and moved.xi_D == pytest.approx(direct.xi_D)
 
 
 def test_truncate_at_disk():
@@ -201,7 +223,7 @@ def test_ocp_agrees_with_the_lattice_on_a_few_points():
 
 
 def test_guaranteed_reading_between_the_others():
-    g0 = head_on_guaranteed(P, 0.0, RES)
+    g0 = head_on_guaranteed(head_on(P, 0.0), RES)
     res = analyze_guaranteed(P, RES, region=g0)
     assert res.reading == "guaranteed"
     r = res.r_D
@@ -212,19 +234,20 @@ def test_guaranteed_reading_between_the_others():
     # the touching point lies on the target circle, at r_D* the breach margin changes sign
     x, y = res.radius.closest_point
     assert math.hypot(x, y) == pytest.approx(P.r_T, abs=1e-6)
-    lo = head_on_breach(P, r - 0.02, lattice=head_on_guaranteed(P, r - 0.02, RES))
-    hi = head_on_breach(P, r + 0.02, lattice=head_on_guaranteed(P, r + 0.02, RES))
+    # G at r -+ 0.02 is G(0) moved there (test_translated_lattice_is_the_lattice_built_there)
+    lo = head_on_breach(head_on(P, r - 0.02), lattice=g0.translated(r - 0.02, 0.0))
+    hi = head_on_breach(head_on(P, r + 0.02), lattice=g0.translated(r + 0.02, 0.0))
     assert lo.breached and not hi.breached
 
 
-def test_defender_model_packs_what_the_kernels_read():
-    # the kernels read the packed array; their answers must match the named fields
+def test_defender_record_is_what_the_kernels_read():
+    # the kernels read the record; their answers must match the named fields
     rng = np.random.default_rng(2)
     for _ in range(5):
         xi = (*rng.uniform(-5, 5, 2), rng.uniform(-math.pi, math.pi))
         fD = DubinsTimeField(rng.uniform(0.5, 2.0), rng.uniform(0.2, 2.0))
         d = DefenderModel.from_field(xi, fD)
-        dfd = d.packed()
+        dfd = d.record()
         assert d.xi == tuple(xi)
         pts = np.asarray(xi[:2]) + rng.uniform(-3, 3, (400, 2)) * d.radius
         side = d.circle_of(pts[:, 0], pts[:, 1])
