@@ -1,4 +1,4 @@
-"""Validation of the closed-form Dubins times (reach.dubins) against CasADi ground truths.
+"""Validation of the closed-form Dubins times (reach.dubins) against CasADi minimum-time problems.
 
 Random cases of seven kinds (:mod:`experiments.studies.validate_cases`: points far, near,
 inside either turning circle, behind; poses; reachable-set and dominance-boundary points;
@@ -12,17 +12,21 @@ the paper's vehicles and random ones), each checked in up to three ways:
 - **independent check** (the first ``independent`` cases; they cover every kind and both
   vehicle sets): the word-free OCP of :mod:`ocp.wordfree`
   (:mod:`experiments.studies.validate_checks`). What it proves: a search that knows no
-  Dubins word found no shorter path, to its discretisation bound 8 / N^2. What it does not:
-  it is a local search, so "no shorter path found", not a proof of optimality.
-- **knock-out study** (the first ``knockout`` cases, off by default): the word-seeded OCP
-  without the optimal word's seed, plus the word-free search, must still find the optimum:
-  evidence that the check above would catch a missing word.
+  Dubins word found no shorter path, and landed within its discretisation bound 8 / N^2
+  above the closed form. A row above the bound is restarted from more generic starts and,
+  still above it, is unresolved (the validation fails). What it does not: it is a local
+  search, so "no shorter path found", not a proof of optimality.
+- **knock-out study** (the first ``knockout`` cases, off by default,
+  :mod:`experiments.studies.validate_knockout`): the word-seeded OCP without the optimal
+  word's seed, plus the word-free search, must still find the optimum: evidence that the
+  check above would catch a missing word.
 - **disk rows** (every case with a point target, :mod:`experiments.studies.validate_disk`):
   the minimum time to come within a capture radius eps of the case's point, by the closed
   form of :mod:`reach.dubins.disk`, against the word-seeded OCP with the terminal disk
-  constraint (it must not beat the closed form) and, on the independent subset, the
-  word-free one (the same). Their own kinds (``disk_far``, ``disk_near``,
-  ``disk_inside``) and summaries; the point and pose summaries do not include them.
+  constraint (seeded from the closed form's path: it must not beat the closed form) and,
+  on the independent subset, the word-free one (the same, and within its bound). Their own
+  kinds (``disk_far``, ``disk_near``, ``disk_inside``) and summaries; the point and pose
+  summaries do not include them.
 
 The closed forms under test are parameters (``closed_form``, default :func:`closed_form`;
 ``disk_closed_form``, default :func:`~experiments.studies.validate_disk.disk_closed_form`),
@@ -51,13 +55,10 @@ from experiments.studies.validate_cases import KINDS, CaseSpec, Target, case_kin
 from experiments.studies.validate_checks import (
     IndependentSolve,
     IndependentSummary,
-    KnockoutSolve,
-    KnockoutSummary,
+    beats_closed_form,
     independent_solves,
-    knockout_solves,
     summarize_disk_independent,
     summarize_independent,
-    summarize_knockout,
 )
 from experiments.studies.validate_disk import (
     DISK_KINDS,
@@ -67,6 +68,12 @@ from experiments.studies.validate_disk import (
     disk_row,
     disk_rows_of,
     make_disk_spec,
+)
+from experiments.studies.validate_knockout import (
+    KnockoutSolve,
+    KnockoutSummary,
+    knockout_solves,
+    summarize_knockout,
 )
 from ocp.mesh import Mesh
 from ocp.solve import DEFAULT_MESH
@@ -82,7 +89,9 @@ __all__ = ["BEATEN_TOL", "DEFAULT_INDEPENDENT", "KINDS", "Case", "ClosedForm", "
            "run_validation"]
 
 BEATEN_TOL = 1e-6
-"""The word-seeded OCP beats the closed form when shorter by more than this, relative."""
+"""The word-seeded OCP beats the closed form when shorter by more than this, relative, plus
+the time its path's endpoint miss could save
+(:func:`~experiments.studies.validate_checks.beats_closed_form`)."""
 DEFAULT_INDEPENDENT = 200
 """Cases of the independent check by default (the CLI's ``--independent``): the first 200,
 which cover every kind with both vehicle sets (the kinds in turn, the sets alternating
@@ -140,6 +149,8 @@ class Solve:
         The whole multi-start (s).
     seed_wall_times : tuple of float
         One entry per seed (s).
+    endpoint_error : float
+        How far the OCP's replayed path ends from the target (length; NaN if it failed).
     """
 
     role: str
@@ -156,6 +167,7 @@ class Solve:
     rel_err: float
     wall_time: float
     seed_wall_times: tuple[float, ...]
+    endpoint_error: float = math.nan
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -263,7 +275,8 @@ class ValidationReport:
     independent, knockout : IndependentSummary, KnockoutSummary or None
         The other checks' summaries (None when not run).
     sets : object or None
-        The ground-truth sets (None when not run).
+        The sets' consistency check (None when not run;
+        :mod:`experiments.studies.validate_sets`).
     disk_per_kind : dict of str to KindStats
         The disk rows' word-seeded check per disk kind present.
     disk_max_rel_err, disk_median_rel_err : float
@@ -307,10 +320,12 @@ class ValidationReport:
 
     @property
     def bad(self) -> bool:
-        """Some check beat a closed form or some solve failed (the CLI's exit status 1)."""
+        """Some check beat a closed form, some solve failed, or a word-free row stayed above
+        its discretisation bound after its restart (unresolved): the CLI's exit status 1."""
         ind = [s for s in (self.independent, self.disk_independent) if s is not None]
         return bool(self.closed_form_beaten or self.ocp_failures or self.disk_beaten
-                    or self.disk_failures or any(s.beaten or s.failures for s in ind))
+                    or self.disk_failures
+                    or any(s.beaten or s.failures or s.unresolved for s in ind))
 
 
 # ------------------------------------------------------------------------------ one case
@@ -325,7 +340,8 @@ def _solve(tg: Target, mesh: Mesh, cf: ClosedForm) -> Solve:
     return Solve(role=tg.role, speed=tg.speed, turn_rate=tg.turn_rate, start=tg.start,
                  target=tg.target, t_closed=t_cf, word_closed=word, t_ocp=float(res.time),
                  seed=res.seed, success=res.success, status=res.status, rel_err=rel,
-                 wall_time=res.wall_time, seed_wall_times=res.seed_wall_times)
+                 wall_time=res.wall_time, seed_wall_times=res.seed_wall_times,
+                 endpoint_error=float(res.endpoint_error))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -362,7 +378,8 @@ def run_case(job: CaseJob) -> Case:
     if math.isnan(expected):
         expected = solves[0].t_closed
     failed = not all(x.success for x in solves)
-    beaten = any(x.success and (x.t_closed - x.t_ocp) > BEATEN_TOL * max(x.t_closed, 1e-12)
+    beaten = any(x.success and beats_closed_form(x.t_closed, x.t_ocp,
+                                                 x.endpoint_error / x.speed, BEATEN_TOL)
                  for x in solves)
     rel = math.nan if failed else max([x.rel_err for x in solves]
                                       + ([] if math.isnan(boundary) else [boundary]))

@@ -26,10 +26,18 @@ centre outside both circles) or ``disk_inside`` (the centre inside a turning cir
 
 Checks: the word-seeded OCP with the terminal disk constraint (:func:`ocp.solve.solve_to_disk`,
 seeded from the closed form's path and every word's path to the centre, cut at the disk)
-must not beat the closed form by more than ``beaten_tol`` (relative), and the word-free OCP
-(:func:`ocp.wordfree.solve_disk_wordfree`) on the rows of the independent subset must not
-either (gap below :data:`~experiments.studies.validate_checks.BEATEN_GAP`). A failed solve is
-a failure, never a number. Frames: global; time units as in :mod:`reach.params`.
+must not beat the closed form by more than ``beaten_tol`` (relative) plus what its path's
+endpoint miss could save (:func:`~experiments.studies.validate_checks.beats_closed_form`:
+validate --n 1000 --seed 7, case 286, a row of 0.0029 time units that the OCP "beat" by
+1.16e-8 with a path ending 1.14e-8 short of the disk). It is seeded from the
+closed form's own path, so it can follow a wrong closed form; the word-free OCP
+(:func:`ocp.wordfree.solve_disk_wordfree`, starts aimed at the disk's centre and rim, none
+from the closed form) on the rows of the independent subset is the check that cannot: it
+must not beat the closed form either (gap below
+:data:`~experiments.studies.validate_checks.BEATEN_GAP`), and a row above its
+discretisation bound after a restart from more generic starts is unresolved
+(:func:`~experiments.studies.validate_checks.wordfree_check`). A failed solve is a
+failure, never a number. Frames: global; time units as in :mod:`reach.params`.
 """
 
 from __future__ import annotations
@@ -41,16 +49,19 @@ from dataclasses import dataclass
 import numpy as np
 
 from experiments.studies.validate_cases import CaseSpec
-from experiments.studies.validate_checks import IndependentSolve, closed_gap
+from experiments.studies.validate_checks import (
+    IndependentSolve,
+    beats_closed_form,
+    wordfree_check,
+)
 from ocp.mesh import Mesh
 from ocp.solve import solve_to_disk as ocp_disk
-from ocp.wordfree import solve_disk_wordfree
 from reach.dubins import solve_to_disk as cf_disk
 from reach.dubins import solve_to_point as cf_point
 from reach.params import GameParams
 
 __all__ = ["DISK_DRAWS", "DISK_KINDS", "DiskClosedForm", "DiskRow", "DiskSpec",
-           "disk_closed_form", "disk_row", "disk_rows_of", "make_disk_spec"]
+           "disk_closed_form", "disk_row", "disk_rows_of", "make_disk_spec", "regime_of"]
 
 DISK_KINDS = ("disk_far", "disk_near", "disk_inside")
 """The disk rows' kinds: their regimes (module docstring)."""
@@ -130,6 +141,22 @@ def _regime(xl: float, yl: float, e: float) -> str:
     return "disk_far" if d > 1.0 + e else "disk_near"
 
 
+def regime_of(start: tuple, centre: tuple, radius: float, eps: float) -> str:
+    """The regime of a disk row (module docstring), one of :data:`DISK_KINDS`.
+
+    Parameters
+    ----------
+    start, centre, radius, eps
+        As :func:`disk_closed_form` (global frame, lengths).
+
+    Returns
+    -------
+    str
+        ``disk_far``, ``disk_near`` or ``disk_inside``.
+    """
+    return _regime(*_local(start, centre, radius), eps / radius)
+
+
 def make_disk_spec(spec: CaseSpec, rng: np.random.Generator) -> DiskSpec | None:
     """The disk row of a case (module docstring), drawn from the case's ``rng`` after the
     case; None for a pose case.
@@ -193,13 +220,17 @@ class DiskRow:
     rel_err : float
         |t_ocp - t_closed| / t_closed (NaN if the OCP failed).
     beaten : bool
-        The word-seeded OCP was shorter than the closed form by more than the tolerance.
+        The word-seeded OCP was shorter than the closed form by more than the tolerance
+        and its endpoint miss.
     wall_time : float
         The word-seeded multi-start (s).
     seed_wall_times : tuple of float
         One entry per seed (s).
     independent : IndependentSolve or None
         The word-free check, when the case is in its subset.
+    endpoint_error : float
+        How far the word-seeded OCP's replayed path ends outside the disk (length; NaN if
+        it failed).
     """
 
     spec: DiskSpec
@@ -213,6 +244,7 @@ class DiskRow:
     wall_time: float
     seed_wall_times: tuple[float, ...]
     independent: IndependentSolve | None = None
+    endpoint_error: float = math.nan
 
 
 def disk_row(ds: DiskSpec, mesh: Mesh, cf: DiskClosedForm, beaten_tol: float, *,
@@ -243,19 +275,13 @@ def disk_row(ds: DiskSpec, mesh: Mesh, cf: DiskClosedForm, beaten_tol: float, *,
     t_cf = float(cf(ds.start, ds.centre, R, ds.eps)) / ds.speed
     res = ocp_disk(ds.start, ds.centre, ds.eps, ds.speed, ds.turn_rate, mesh=mesh)
     t = float(res.time) if res.success else math.nan
-    ind = None
-    if independent:
-        wf = solve_disk_wordfree(ds.start, ds.centre, ds.eps, R, ds.speed,
-                                 n_intervals=n_intervals, seed=seed)
-        ti = float(wf.time) if wf.success else math.nan
-        ind = IndependentSolve(t_independent=ti, gap=closed_gap(ti, t_cf),
-                               success=bool(wf.success), status=wf.status,
-                               best_start=wf.best_start, wall_time=wf.wall_time)
+    ind = None if not independent else wordfree_check(
+        ds.start, ds.centre, R, ds.speed, t_cf, eps=ds.eps, n_intervals=n_intervals, seed=seed)
     return DiskRow(spec=ds, t_closed=t_cf, t_ocp=t, seed=res.seed, success=res.success,
                    status=res.status, rel_err=abs(t - t_cf) / max(t_cf, 1e-12),
-                   beaten=bool(res.success and t_cf - t > beaten_tol * max(t_cf, 1e-12)),
+                   beaten=beats_closed_form(t_cf, t, res.endpoint_error / ds.speed, beaten_tol),
                    wall_time=res.wall_time, seed_wall_times=res.seed_wall_times,
-                   independent=ind)
+                   independent=ind, endpoint_error=float(res.endpoint_error))
 
 
 def disk_rows_of(cases: Sequence) -> list[tuple[int, DiskRow]]:
