@@ -11,6 +11,7 @@ is written.
 from __future__ import annotations
 
 import argparse
+import errno
 import os
 import re
 import signal
@@ -18,9 +19,21 @@ import sys
 import threading
 from collections.abc import Callable, Sequence
 
-from experiments.commands import capture, explore, game, simulation, studies, sweep
+from experiments.commands import (
+    capture,
+    explore,
+    game,
+    guaranteed,
+    simulation,
+    studies,
+    sweep,
+    validate,
+)
 from experiments.commands.args import UsageError, params_from_args
+from experiments.commands.limits import SizeError
 from experiments.commands.runtime import INTERRUPTED, Interrupted
+from experiments.io.files import WriteError
+from experiments.io.provenance import utc_now
 
 __all__ = ["EXIT_STATUSES", "SUBCOMMANDS", "UsageError", "build_parser", "main",
            "params_from_args"]
@@ -29,9 +42,10 @@ __all__ = ["EXIT_STATUSES", "SUBCOMMANDS", "UsageError", "build_parser", "main",
 QUIET_ENV = "DUBINS_DEFENSE_QUIET"  # as reach.dubins.jit.QUIET_ENV (numba: not imported here)
 
 EXIT_STATUSES = (
-    "exit status: 0 done; 1 a check failed (check, validate); 2 invalid input (one line "
-    "naming the option); 3 valid input the method cannot resolve; 130 interrupted (Ctrl-C: "
-    "one line saying what was kept)"
+    "exit status: 0 done; 1 a check failed (check, validate) or a sweep point failed; 2 "
+    "invalid input (one line naming the option); 3 valid input the method cannot resolve, "
+    "a size beyond memory or time, or a file that cannot be written (one line); 130 "
+    "interrupted (Ctrl-C: one line saying what was kept)"
 )
 """The exit statuses, as every ``--help`` ends (and the README says)."""
 
@@ -74,12 +88,12 @@ SUBCOMMANDS: tuple[Callable[..., None], ...] = (
     game.add_check,
     simulation.add_simulate,
     simulation.add_montecarlo,
-    studies.add_validate,
+    validate.add_validate,
     studies.add_bench,
     sweep.add_sweep,
     studies.add_figures,
-    studies.add_guaranteed,
-    studies.add_guaranteed_study,
+    guaranteed.add_guaranteed,
+    guaranteed.add_guaranteed_study,
     capture.add_capture_study,
     game.add_path,
     explore.add_explore,
@@ -113,7 +127,11 @@ def _one_line(exc: BaseException) -> str:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit status (0 ok, 1 a check failed, 2 invalid input,
-    3 valid input the grid method cannot resolve, 130 interrupted: :data:`EXIT_STATUSES`).
+    3 valid input the method cannot resolve or a write error, 130 interrupted:
+    :data:`EXIT_STATUSES`).
+
+    Run as the program (``argv`` None), a Ctrl-C that comes after the command has finished
+    (while the process ends) still prints one line and exits with status 130.
 
     Parameters
     ----------
@@ -125,8 +143,31 @@ def main(argv: Sequence[str] | None = None) -> int:
     int
         The exit status.
     """
+    as_program = argv is None
+    argv = list(sys.argv[1:] if argv is None else argv)
+    started = utc_now()
+    status = _main(argv, started)
+    if as_program and threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, _late_interrupt)
+    return status
+
+
+def _late_interrupt(signum, frame) -> None:
+    """Ctrl-C once the command is done (its output complete), while the process ends."""
+    try:
+        sys.stdout.flush()
+    except (OSError, ValueError):
+        pass  # stdout closed or full: the line below is what matters
+    os.write(2, b"dubins-defense: interrupted: after the command had finished (its output "
+                b"is complete)\n")
+    os._exit(INTERRUPTED)
+
+
+def _main(argv: list[str], started: str) -> int:
+    """:func:`main` for parsed-to-be ``argv``: the exit status of the command."""
     try:
         args = build_parser().parse_args(argv)
+        args.argv, args.started = argv, started  # for the outputs' provenance
         return _run_quietly(args) if getattr(args, "quiet", False) else args.run(args)
     except RuntimeError as exc:  # valid parameters, out of the method's reach?
         # heavy (numba kernels) at first import; here the subcommand has loaded it already
@@ -134,6 +175,9 @@ def main(argv: Sequence[str] | None = None) -> int:
 
         if not isinstance(exc, ResolutionError):
             raise
+        print(f"dubins-defense: cannot compute: {_one_line(exc)}", file=sys.stderr)
+        return 3
+    except SizeError as exc:  # valid, but a size beyond the memory or time budget
         print(f"dubins-defense: cannot compute: {_one_line(exc)}", file=sys.stderr)
         return 3
     except (OverflowError, MemoryError) as exc:  # valid, but beyond floats or memory
@@ -146,8 +190,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:  # output piped into e.g. head
         sys.stderr.close()
         return 0
+    except OSError as exc:  # a full disk, a folder that went away, ...: nothing half-written
+        print(f"dubins-defense: {_os_error_line(exc)}", file=sys.stderr)
+        return 3
     except KeyboardInterrupt as exc:
         return _interrupted(exc)
+
+
+def _os_error_line(exc: OSError) -> str:
+    """One line for an operating-system error: the path and the errno's name."""
+    if isinstance(exc, WriteError):
+        return str(exc)
+    code = errno.errorcode.get(exc.errno, str(exc.errno)) if exc.errno else "?"
+    where = f" ({exc.filename})" if exc.filename else ""
+    return f"system error{where}: [{code}] {_one_line(exc.strerror or exc)}"
 
 
 def _run_quietly(args: argparse.Namespace) -> int:

@@ -9,11 +9,11 @@ from __future__ import annotations
 
 import html
 import math
-import tomllib
 
 from reach.game.engagement import EngagementRadius
 from reach.game.reading_result import ReadingResult
 from reach.params import GameParams
+from reach.params_toml import params_from_toml
 
 __all__ = [
     "PARAM_ORDER",
@@ -243,19 +243,8 @@ def params_from_upload(data: bytes, filename: str, current: GameParams) -> GameP
     Raises
     ------
     ValueError
-        One line naming the fault, worded as ``--params`` in the CLI.
+        One line naming the fault, worded as ``--params`` in the CLI (the same reader:
+        :func:`reach.params_toml.params_from_toml`, with its size, depth and key limits).
     """
-    try:
-        values = tomllib.loads(data.decode("utf-8"))
-    except UnicodeDecodeError as exc:
-        raise ValueError(f"--params: {filename} is not UTF-8 text (TOML): {exc}") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise ValueError(f"--params: {filename} is not valid TOML: {exc}") from None
-    for k, v in values.items():
-        if isinstance(v, bool) or not isinstance(v, int | float):
-            raise ValueError(f"--params: {k} must be a number, got {v!r}")
-    unknown = sorted(set(values) - set(PARAM_ORDER))
-    if unknown:
-        raise ValueError(f"--params: unknown key(s) {', '.join(unknown)}; allowed: "
-                         f"{', '.join(PARAM_ORDER)}")
+    values = params_from_toml(data, filename, PARAM_ORDER)  # the CLI's reader and bounds
     return current.replace(**values)

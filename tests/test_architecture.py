@@ -163,9 +163,18 @@ def private_crossings(path: Path) -> list[str]:
                     found.append(f"{rel(path)}:{node.lineno}: import of private {a.name}")
         elif isinstance(node, ast.Attribute):
             a = node.attr
-            if a.startswith("_") and not a.startswith("__") and a not in own:
+            if a.startswith("_") and not a.startswith("__") and a not in own and not (
+                    _documented_public(node)):
                 found.append(f"{rel(path)}:{node.lineno}: .{a}")
     return found
+
+
+PUBLIC_UNDERSCORED = {("os", "_exit")}
+"""Standard-library names that are public despite the underscore (documented API)."""
+
+
+def _documented_public(node: ast.Attribute) -> bool:
+    return isinstance(node.value, ast.Name) and (node.value.id, node.attr) in PUBLIC_UNDERSCORED
 
 
 def test_no_private_name_crosses_a_module():

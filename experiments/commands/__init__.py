@@ -5,8 +5,13 @@ the parser from them and dispatches.
   ``--reading`` from the registry, printing a result (:mod:`experiments.present`);
 - :mod:`~experiments.commands.game`: ``path``, ``analyze``, ``check``;
 - :mod:`~experiments.commands.simulation`: ``simulate``, ``montecarlo``;
-- :mod:`~experiments.commands.studies`: ``validate``, ``sweep``, ``guaranteed``,
-  ``guaranteed-study``, ``bench``, ``figures``;
-- :mod:`~experiments.commands.explore`: ``explore`` (the live explorer, the package ``explorer``).
-- :mod:`~experiments.commands.capture`: ``capture-study`` (issue 21, the capture radius).
+- :mod:`~experiments.commands.validate`: ``validate``;
+- :mod:`~experiments.commands.guaranteed`: ``guaranteed``, ``guaranteed-study``;
+- :mod:`~experiments.commands.sweep`: ``sweep``;
+- :mod:`~experiments.commands.studies`: ``bench``, ``figures``;
+- :mod:`~experiments.commands.explore`: ``explore`` (the live explorer, the package ``explorer``);
+- :mod:`~experiments.commands.capture`: ``capture-study`` (the capture radius);
+- :mod:`~experiments.commands.outputs`, :mod:`~experiments.commands.limits`,
+  :mod:`~experiments.commands.resume`, :mod:`~experiments.commands.runtime`: output paths,
+  sizes, kept work and the behaviour of a long command (progress, Ctrl-C).
 """

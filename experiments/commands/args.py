@@ -10,25 +10,30 @@ exit status 2.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import math
 import sys
-import tomllib
 from collections.abc import Callable, Sequence
 
+from experiments.io.files import read_regular_file
 from reach.game.readings import normalize_reading
 from reach.params import GameParams
+from reach.params_toml import MAX_BYTES as MAX_PARAMS_BYTES
+from reach.params_toml import params_from_toml
 
 __all__ = [
     "PARAM_FLAGS",
     "UsageError",
     "add_param_args",
+    "check_engagement_radius",
     "emit",
     "finite_float",
     "params_from_args",
     "positive_int",
     "print_json",
     "reading_arg",
+    "run_provenance",
     "seed_arg",
 ]
 
@@ -183,28 +188,14 @@ def add_param_args(p: argparse.ArgumentParser) -> None:
                    + ", at the top level (default: none; flags win over the file)")
 
 
-def _params_file(path: str) -> dict:
+def _params_file(path: str) -> tuple[dict, dict]:
+    """The values of a ``--params`` file and its source record (path, SHA-256)."""
     try:
-        with open(path, "rb") as fh:
-            data = tomllib.load(fh)
-    except OSError as exc:
-        raise UsageError(f"--params: cannot read {path}: {exc.strerror}") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise UsageError(f"--params: {path} is not valid TOML: {exc}") from None
-    except UnicodeDecodeError as exc:
-        raise UsageError(f"--params: {path} is not UTF-8 text (TOML): {exc}") from None
-    for k, v in data.items():
-        if isinstance(v, dict):
-            raise UsageError(f"--params: [{k}] is a table; put the parameters at the top "
-                             f"level of {path} (e.g. nu = 0.8), without a table header")
-        if isinstance(v, bool) or not isinstance(v, int | float):
-            raise UsageError(f"--params: {k} must be a number, got {v!r}")
-    unknown = sorted(set(data) - set(PARAM_FLAGS))
-    if unknown:
-        raise UsageError(
-            f"--params: unknown key(s) {', '.join(unknown)}; allowed: {', '.join(PARAM_FLAGS)}"
-        )
-    return data
+        data = read_regular_file(path, MAX_PARAMS_BYTES, "--params")
+        values = params_from_toml(data, path, tuple(PARAM_FLAGS))
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    return values, {"path": str(path), "sha256": hashlib.sha256(data).hexdigest()}
 
 
 def params_from_args(args: argparse.Namespace) -> GameParams:
@@ -220,7 +211,10 @@ def params_from_args(args: argparse.Namespace) -> GameParams:
     GameParams
         The paper's values overridden by the file, then by the flags.
     """
-    values: dict = {} if args.params is None else _params_file(args.params)
+    values: dict = {}
+    args.params_source = None  # for the provenance of the outputs
+    if args.params is not None:
+        values, args.params_source = _params_file(args.params)
     for name in PARAM_FLAGS:
         v = getattr(args, name, None)
         if v is not None:
@@ -229,6 +223,54 @@ def params_from_args(args: argparse.Namespace) -> GameParams:
 
 
 # ------------------------------------------------------------------------------ output
+
+
+def check_engagement_radius(option: str, r: float | None, params: GameParams) -> None:
+    """Refuse an engagement radius outside (r_T - rho_A, r_T + rho_T - rho_A] (the intruder,
+    at r + rho_A, between the target and the TSR's edge); None passes (the default radius).
+
+    Parameters
+    ----------
+    option : str
+        The flag, for the message (e.g. ``"--r"``).
+    r : float or None
+        The radius given (length).
+    params : GameParams
+        The game's parameters.
+    """
+    if r is None:
+        return
+    lo, hi = max(params.r_T - params.rho_A, 0.0), params.r_T + params.rho_T - params.rho_A
+    if not lo < r <= hi:
+        raise UsageError(
+            f"{option} must be in (r_T - rho_A, r_T + rho_T - rho_A] = ({lo:g}, {hi:g}] (the "
+            f"intruder, at r + rho_A, between the target and the TSR's edge), got {r:g}")
+
+
+def run_provenance(args: argparse.Namespace, params: GameParams | None = None,
+                   seed: int | None = None) -> dict:
+    """The provenance of this run's outputs (:func:`experiments.io.provenance.provenance`):
+    the version, the command line, the parameters and their file, the seed, the start time.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments (``argv`` and ``started``, set by :func:`experiments.cli.main`).
+    params : GameParams, optional
+        The parameters used.
+    seed : int, optional
+        The run's seed.
+
+    Returns
+    -------
+    dict
+        JSON-ready.
+    """
+    # light (no numpy): the provenance module imports only the standard library
+    from experiments.io.provenance import provenance
+
+    return provenance(getattr(args, "argv", None), None if params is None else params.as_dict(),
+                      getattr(args, "params_source", None), seed, getattr(args, "started", None))
 
 
 def print_json(obj: object) -> None:
@@ -243,7 +285,7 @@ def print_json(obj: object) -> None:
     sys.stdout.write("\n")
 
 
-def emit(result: object, as_json: bool) -> None:
+def emit(result: object, as_json: bool, provenance: dict | None = None) -> None:
     """Print ``result`` as JSON or as text (:mod:`experiments.present`).
 
     Parameters
@@ -252,11 +294,14 @@ def emit(result: object, as_json: bool) -> None:
         A result object :mod:`experiments.present` knows.
     as_json : bool
         JSON (:func:`print_json`) when True, else the text summary.
+    provenance : dict, optional
+        :func:`run_provenance`, put first in the JSON under ``provenance``.
     """
     # heavy (the result types: numba kernels, scipy): loaded when a subcommand prints
     from experiments.present import to_json, to_text
 
     if as_json:
-        print_json(to_json(result))
+        data = to_json(result)
+        print_json(data if provenance is None else {"provenance": provenance, **data})
     else:
         print(to_text(result))

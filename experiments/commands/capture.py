@@ -3,19 +3,32 @@
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
-from experiments.commands.args import UsageError, add_param_args, finite_float, params_from_args
+from experiments.commands.args import (
+    UsageError,
+    add_param_args,
+    check_engagement_radius,
+    finite_float,
+    params_from_args,
+    run_provenance,
+)
+from experiments.commands.limits import SizeError
 from experiments.commands.outputs import check_out_file, check_plot_file
-from experiments.commands.runtime import add_quiet
+from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
+from experiments.commands.runtime import Interrupted, add_quiet
 
 __all__ = ["add_capture_study", "run_capture_study"]
 
 
+MAX_EPS = 200
+"""Most eps values a study takes (each costs an analysis and a breach search or two)."""
+
+
 def _grid(text: str) -> list[float]:
-    """``lo:hi:n`` (n evenly spaced values) or a comma list."""
+    """``lo:hi:n`` (n evenly spaced values, ends included; lo = hi only with n = 1) or a
+    comma list; at most :data:`MAX_EPS` values, counted before any is made."""
     try:
         if ":" in text:
             lo, hi, n = text.split(":")
@@ -23,11 +36,21 @@ def _grid(text: str) -> list[float]:
             if n < 1:
                 raise ValueError
             lo, hi = float(lo), float(hi)
-            return [lo + (hi - lo) * i / (n - 1) for i in range(n)] if n > 1 else [lo]
-        return [float(v) for v in text.split(",")]
+        else:
+            vals = [float(v) for v in text.split(",")]
+            n = len(vals)
     except ValueError:
         raise UsageError(f"--eps: expected lo:hi:n or a comma list of numbers, got {text!r}"
                          ) from None
+    if n > MAX_EPS:
+        raise SizeError(f"--eps: {n} values, each an analysis and a breach search or two "
+                        f"(minutes each); at most {MAX_EPS} are run (split the range)")
+    if ":" not in text:
+        return vals
+    if n == 1 and lo != hi:
+        raise UsageError(f"--eps {text}: one value cannot span {lo:g} to {hi:g}; give n >= 2 "
+                         f"or lo = hi")
+    return [lo + (hi - lo) * i / (n - 1) for i in range(n)] if n > 1 else [lo]
 
 
 def add_capture_study(sub) -> None:
@@ -47,13 +70,15 @@ def add_capture_study(sub) -> None:
         "stops being certifiably breachable.",
     )
     add_param_args(p)
-    p.add_argument("--eps", default="0:0.5:11", help="capture radii: lo:hi:n or a,b,c "
-                   "(default 0:0.5:11)")
+    p.add_argument("--eps", default="0:0.5:11", help="capture radii: lo:hi:n or a,b,c, at "
+                   f"most {MAX_EPS} values; the study sets the capture radius itself, so "
+                   "--capture-radius is refused (default 0:0.5:11)")
     p.add_argument("--r", type=finite_float("--r"), default=None, dest="r_engage",
-                   help="engagement radius of the margins (default: r_T - rho_A / (1 + nu), "
-                   "the head-on r_D*)")
+                   help="engagement radius of the margins, in (r_T - rho_A, r_T + rho_T - "
+                   "rho_A] (default: r_T - rho_A / (1 + nu), the head-on r_D*)")
     p.add_argument("--r-other", type=finite_float("--r-other"), default=None,
-                   help="a second radius of margins, e.g. the guaranteed r_D* (default: none)")
+                   help="a second radius of margins, e.g. the guaranteed r_D*, in the same "
+                   "range (default: none)")
     p.add_argument("--json", metavar="FILE", default=None,
                    help="also write the study as JSON to FILE (default: none)")
     p.add_argument("--plot", metavar="FILE", default=None,
@@ -74,32 +99,45 @@ def run_capture_study(args) -> int:
     Returns
     -------
     int
-        Exit status: 0.
+        Exit status: 0 (2 invalid input, 3 too many eps values, 130 interrupted: the finished
+        rows are kept and reused by the same command).
     """
     params = params_from_args(args)
+    if params.capture_radius != 0.0:
+        raise UsageError("--capture-radius: capture-study sets the capture radius itself, to "
+                         "each value of --eps; give the values there (and none in --params)")
     eps = _grid(args.eps)
     for e in eps:
         params.replace(capture_radius=e)  # validate every eps before any heavy work
+    check_engagement_radius("--r", args.r_engage, params)
+    check_engagement_radius("--r-other", args.r_other, params)
     if args.json:
         check_out_file("--json", args.json)
     if args.plot:
         check_plot_file("--plot", args.plot)
     # heavy (numba kernels, scipy, matplotlib): imported once the input is known to be valid
-    from experiments.io import atomic_write, save_figure
+    from experiments.io import save_figure, write_json
     from experiments.studies import capture_study as cs  # heavy, as above
 
     def say(msg: str) -> None:  # a line per stage, on a terminal too (the study has no bar)
         print(f"dubins-defense capture-study: {msg}", file=sys.stderr, flush=True)
 
-    study = cs.run_capture_study(eps, params, args.r_engage, args.r_other,
-                                 progress=None if args.quiet else say)
+    store = open_checkpoint("capture-study", {"params": params.as_dict(), "eps": eps,
+                                              "r": args.r_engage, "r_other": args.r_other})
+    say_resumed(args, store, len(eps), "eps rows and bisection steps")
+    try:
+        study = cs.run_capture_study(eps, params, args.r_engage, args.r_other,
+                                     progress=None if args.quiet else say, store=store)
+    except KeyboardInterrupt:
+        rows = sum(k.startswith("row-") for k in store.keys())
+        raise Interrupted(interrupted_line(rows, len(eps), "eps rows", store)) from None
     data = cs.capture_study_to_json(study)
     print(cs.format_capture_study(study))
     if args.json:
-        text = json.dumps(data, indent=1, allow_nan=False)
-        atomic_write(Path(args.json), lambda tmp: tmp.write_text(text))
+        write_json(Path(args.json), {"provenance": run_provenance(args, params), **data})
     if args.plot:
         from paper_figures.capture_plot import capture_figure  # heavy (matplotlib), as above
 
         save_figure(capture_figure(data), args.plot, dpi=150)
+    store.discard()
     return 0

@@ -16,8 +16,10 @@ from experiments.commands.args import (
     finite_float,
     params_from_args,
     reading_arg,
+    run_provenance,
 )
-from experiments.commands.runtime import Stages, add_quiet, note
+from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
+from experiments.commands.runtime import Interrupted, Stages, add_quiet, note
 from reach.game.readings import GUARANTEED, READING_GROUPS, READINGS, resolve_readings
 
 __all__ = ["add_analyze", "add_check", "add_path", "run_analyze", "run_check", "run_path"]
@@ -71,7 +73,7 @@ def run_path(args) -> int:
     from reach.dubins import path_to_point, path_to_pose
 
     path = (path_to_pose if len(target) == 3 else path_to_point)(start, target, args.radius)
-    emit(path, args.json)
+    emit(path, args.json, provenance=run_provenance(args))
     return 0
 
 
@@ -117,20 +119,32 @@ def run_analyze(args) -> int:
     """
     params = params_from_args(args)
     # heavy (numba kernels, scipy): imported once the input is known to be valid
-    from reach.game import analyze
+    from reach.game import Analysis, analyze
 
     names = resolve_readings(args.reading)
     long = GUARANTEED in names  # lattice searches, tens of seconds; the others take ~2 s
-    if long:
-        note(args, f"started: readings {', '.join(names)}")
+    if not long:
+        emit(analyze(params, args.reading), args.json, provenance=run_provenance(args, params))
+        return 0
+    # one unit per reading, kept as it finishes: a rerun after Ctrl-C reuses them
+    store = open_checkpoint("analyze", {"params": params.as_dict(), "readings": list(names)})
+    say_resumed(args, store, len(names), "readings")
+    note(args, f"started: readings {', '.join(names)}")
     bar = Stages(args, len(names), "analyze")
+    results: dict = {}
     try:
-        result = analyze(params, args.reading, on_reading=bar.start)
+        for name in names:
+            bar.start(name)
+            results[name] = store.unit(name, lambda name=name: analyze(params, name)[name])
+    except KeyboardInterrupt:
+        bar.close()
+        raise Interrupted(interrupted_line(len(results), len(names), "readings", store)
+                          ) from None
     finally:
         bar.close()
-    if long:
-        note(args, "done")
-    emit(result, args.json)
+    note(args, "done")
+    emit(Analysis(params, results), args.json, provenance=run_provenance(args, params))
+    store.discard()
     return 0
 
 
@@ -178,5 +192,5 @@ def run_check(args) -> int:
     note(args, "started")
     report = check_assumptions(params)
     note(args, "done")
-    emit(report, args.json)
+    emit(report, args.json, provenance=run_provenance(args, params))
     return 0 if report.holds else 1

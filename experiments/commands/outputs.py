@@ -17,7 +17,8 @@ from pathlib import Path
 
 from experiments.commands.args import UsageError
 
-__all__ = ["check_out_dir", "check_out_file", "check_plot_file", "image_formats"]
+__all__ = ["check_out_dir", "check_out_file", "check_plot_file", "check_table_file",
+           "image_formats"]
 
 
 def _nearest_existing(path: Path) -> Path:
@@ -28,6 +29,12 @@ def _nearest_existing(path: Path) -> Path:
             break
         p = p.parent
     return p
+
+
+def _not_blank(option: str, text: str) -> None:
+    """An empty or blank path is refused (``Path("")`` would be the working folder)."""
+    if not text.strip():
+        raise UsageError(f"{option}: the path is empty")
 
 
 def _try_write(option: str, text: str, folder: Path) -> None:
@@ -57,6 +64,7 @@ def check_out_dir(option: str, text: str) -> Path:
     Path
         The folder.
     """
+    _not_blank(option, text)
     out = Path(text)
     if out.exists() and not out.is_dir():
         raise UsageError(f"{option} {text}: exists and is not a folder")
@@ -96,6 +104,7 @@ def check_out_file(option: str, text: str) -> Path:
     Path
         The file.
     """
+    _not_blank(option, text)
     path = Path(text)
     if path.is_dir():
         raise UsageError(f"{option} {text}: is a folder, expected a file")
@@ -123,6 +132,7 @@ def check_plot_file(option: str, text: str) -> Path:
     Path
         The file.
     """
+    _not_blank(option, text)
     path = Path(text)
     formats = image_formats()
     ext = path.suffix[1:].lower()
@@ -130,4 +140,31 @@ def check_plot_file(option: str, text: str) -> Path:
         got = f"{path.suffix!r} is not an image format matplotlib writes" if ext else "no extension"
         raise UsageError(f"{option} {text}: {got}; use one of ."
                          + ", .".join(sorted(formats)))
+    return check_out_file(option, text)
+
+
+def check_table_file(option: str, text: str) -> Path:
+    """``text`` as a raw-data table: ``.csv`` or ``.parquet`` (with pyarrow), and
+    :func:`check_out_file`.
+
+    Parameters
+    ----------
+    option : str
+        The option's name, for the error message (e.g. ``"--out"``).
+    text : str
+        The file as given.
+
+    Returns
+    -------
+    Path
+        The file.
+    """
+    # light (the standard library and numpy, which the parameters loaded already)
+    from experiments.io.tables import table_format
+
+    _not_blank(option, text)
+    try:
+        table_format(text)
+    except ValueError as exc:
+        raise UsageError(f"{option} {exc}") from None
     return check_out_file(option, text)

@@ -69,7 +69,9 @@ def note(args: argparse.Namespace, text: str) -> None:
 
 
 class Stages:
-    """A progress bar over named stages on stderr (only when :func:`show_bar`).
+    """Named stages of unknown length on stderr (only when :func:`show_bar`): a spinner with
+    the stage's number, name and elapsed time, and no ETA
+    (:class:`experiments.io.progress.StageSpinner`).
 
     Call :meth:`start` with each stage's name as it begins and :meth:`close` at the end;
     without a terminal (or with ``--quiet``) both do nothing.
@@ -81,18 +83,16 @@ class Stages:
     total : int
         Number of stages.
     desc : str
-        The bar's label (the subcommand).
+        The label (the subcommand).
     """
 
     def __init__(self, args: argparse.Namespace, total: int, desc: str) -> None:
-        self._bar = None
-        self._started = 0
-        self._desc = desc
+        self._spinner = None
         if show_bar(args):
-            # tqdm (~0.2 s to import): only when a bar is shown, not at every start-up
-            from experiments.io import progress_bar
+            # tqdm (~0.2 s to import, in io): only when a spinner is shown
+            from experiments.io.progress import StageSpinner
 
-            self._bar = progress_bar(total, desc, "stage")
+            self._spinner = StageSpinner(desc, total)
 
     def start(self, name: str) -> None:
         """Stage ``name`` begins (the one before it is done).
@@ -100,19 +100,12 @@ class Stages:
         Parameters
         ----------
         name : str
-            The stage's name, shown beside the bar.
+            The stage's name, shown beside the counter.
         """
-        if self._bar is None:
-            return
-        if self._started:
-            self._bar.update(1)
-        self._started += 1
-        self._bar.set_description(f"{self._desc}: {name}")
+        if self._spinner is not None:
+            self._spinner.start(name)
 
     def close(self) -> None:
-        """The last stage is done; the bar disappears."""
-        if self._bar is None:
-            return
-        if self._started:
-            self._bar.update(1)
-        self._bar.close()
+        """The last stage is done; the spinner's line is erased."""
+        if self._spinner is not None:
+            self._spinner.close()

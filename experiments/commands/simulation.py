@@ -8,6 +8,8 @@ status. The computing and drawing modules are imported once the input is known t
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 
 from experiments.commands.args import (
@@ -18,9 +20,11 @@ from experiments.commands.args import (
     params_from_args,
     positive_int,
     reading_arg,
+    run_provenance,
     seed_arg,
 )
-from experiments.commands.outputs import check_plot_file
+from experiments.commands.limits import COSTS, SizeError, check_need, check_size, check_workers
+from experiments.commands.outputs import check_plot_file, check_table_file
 from experiments.commands.runtime import Interrupted, add_quiet, note, show_bar
 from reach.game.readings import HEAD_ON, PAPER_READINGS
 
@@ -29,12 +33,10 @@ __all__ = ["add_montecarlo", "add_simulate", "run_montecarlo", "run_simulate"]
 PAPER_ARRIVALS = (1.1, 0.2, -2.0)  # the paper's three-intruder example (rad)
 CAPTURE_SIDES = ("ccw", "cw", "random")  # as experiments.simulation.simulate.CAPTURE_SIDES
 MONTECARLO_MODES = ("trajectory", "chain")  # as experiments.simulation.montecarlo.MODES
-MAX_GAMES = 50_000_000
-"""Largest --trials x --arrivals a Monte Carlo takes: the result keeps every game (a capture
-flag and a running percentage) besides the arrival draws."""
-BYTES_PER_GAME = 25
-"""Memory per game of a Monte Carlo: uniform draw (8 B, twice in chain mode), capture flag
-(1 B), running percentage (8 B)."""
+MAX_TABLE_ROWS = 10_000_000
+"""Most rows an ``--out`` table takes (a few hundred MB of CSV)."""
+OUT_STEP = 0.1
+"""Default sampling step of ``simulate --out`` (time)."""
 
 
 def add_simulate(sub) -> None:
@@ -70,6 +72,13 @@ def add_simulate(sub) -> None:
     p.add_argument("--plot", metavar="FILE",
                    help="also draw the trajectories to FILE, format from its extension "
                    "(.png, .pdf, ...; its folder must exist) (default: no figure)")
+    p.add_argument("--out", metavar="FILE", default=None,
+                   help="also write both agents' trajectories to FILE, a table (.csv, or "
+                   ".parquet with pyarrow) of game, agent, piece, t, x, y, heading, global "
+                   "frame (default: none)")
+    p.add_argument("--out-step", type=finite_float("--out-step"), default=OUT_STEP,
+                   metavar="DT", help="sampling step of --out in time units, each piece's "
+                   f"ends included (default: {OUT_STEP:g})")
     p.add_argument("--json", action="store_true", help="print JSON instead of the table")
     p.set_defaults(run=run_simulate)
 
@@ -88,8 +97,14 @@ def run_simulate(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
+    if args.n is not None:
+        check_size("--n", args.n, "simulated game")
     if args.plot:
         check_plot_file("--plot", args.plot)
+    if args.out is not None:
+        check_table_file("--out", args.out)
+        if not args.out_step > 0:
+            raise UsageError(f"--out-step must be > 0, got {args.out_step:g}")
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from experiments.simulation.simulate import simulate
 
@@ -104,8 +119,23 @@ def run_simulate(args) -> int:
         from paper_figures.plots import simulation_figure  # matplotlib, as above
 
         save_figure(simulation_figure(sim), args.plot)
-    emit(sim, args.json)
+    if args.out is not None:
+        _write_trajectories(sim, args.out, args.out_step)
+    emit(sim, args.json, provenance=run_provenance(args, params, seed=args.seed))
     return 0
+
+
+def _write_trajectories(sim, path: str, step: float) -> None:
+    """``simulate --out``: the sampled trajectories as a table, its size checked first."""
+    # numpy and the table writers: needed only with --out
+    from experiments.io.tables import write_columns
+    from experiments.present.tables import trajectory_columns, trajectory_rows  # as above
+
+    rows = trajectory_rows(sim, step)
+    if rows > MAX_TABLE_ROWS:
+        raise SizeError(f"--out-step {step:g}: {rows:.4g} rows of trajectories; at most "
+                        f"{MAX_TABLE_ROWS:.4g} are written (a larger --out-step)")
+    write_columns(path, trajectory_columns(sim, step))
 
 
 def add_montecarlo(sub) -> None:
@@ -144,6 +174,10 @@ def add_montecarlo(sub) -> None:
     p.add_argument("--plot", metavar="FILE",
                    help="also draw the curves to FILE, format from its extension (.png, "
                    ".pdf, ...; its folder must exist) (default: no figure)")
+    p.add_argument("--out", metavar="FILE", default=None,
+                   help="also write every game's outcome to FILE, a table (.csv, or .parquet "
+                   "with pyarrow) of trial, game, capture (1/0) and the trial's running "
+                   "capture percentage (default: none)")
     p.add_argument("--json", action="store_true", help="print JSON instead of the table")
     add_quiet(p)
     p.set_defaults(run=run_montecarlo)
@@ -164,13 +198,25 @@ def run_montecarlo(args) -> int:
     """
     params = params_from_args(args)
     games = args.trials * args.arrivals
-    if games > MAX_GAMES:
-        raise UsageError(
-            f"--trials x --arrivals: {args.trials} x {args.arrivals} = {games:.3g} games "
-            f"would need about {games * BYTES_PER_GAME / 2**30:.3g} GiB of memory; the limit "
-            f"is {MAX_GAMES:.3g} games (about {MAX_GAMES * BYTES_PER_GAME / 2**30:.2g} GiB)")
+    if args.mode == "trajectory":
+        check_workers("--workers", args.workers)
+    workers = 1 if args.mode == "chain" else (args.workers or os.cpu_count() or 1)
+    game = "trajectory game" if args.mode == "trajectory" else "monte carlo game"
+    # the per-trial streams and draws, every game's flag and percentage, and in trajectory
+    # mode one trial's games at a time on each worker
+    check_need("--trials x --arrivals", f"{args.trials} x {args.arrivals} = {games:.4g} games",
+               args.trials * COSTS["monte carlo trial"].bytes_each
+               + games * COSTS[game].bytes_each
+               + (workers * args.arrivals * COSTS["simulated game"].bytes_each
+                  if args.mode == "trajectory" else 0),
+               games * COSTS[game].seconds_each, workers)
     if args.plot:
         check_plot_file("--plot", args.plot)
+    if args.out is not None:
+        check_table_file("--out", args.out)
+        if games > MAX_TABLE_ROWS:
+            raise SizeError(f"--out: {games:.4g} rows (trials x arrivals); at most "
+                            f"{MAX_TABLE_ROWS:.4g} are written")
     # heavy (numba kernels, scipy): imported once the input is known to be valid
     from experiments.simulation.montecarlo import (  # heavy, as above
         MonteCarloInterrupted,
@@ -196,5 +242,11 @@ def run_montecarlo(args) -> int:
         from paper_figures.plots import montecarlo_figure  # matplotlib, as above
 
         save_figure(montecarlo_figure(mc), args.plot)
-    emit(mc, args.json)
+    if args.out is not None:
+        # the table writers: needed only with --out
+        from experiments.io.tables import write_columns
+        from experiments.present.tables import montecarlo_columns  # as above
+
+        write_columns(args.out, montecarlo_columns(mc))
+    emit(mc, args.json, provenance=run_provenance(args, params, seed=args.seed))
     return 0

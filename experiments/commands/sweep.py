@@ -12,6 +12,10 @@ many and how to resume).
 from __future__ import annotations
 
 import argparse
+import difflib
+import math
+import os
+import sys
 from pathlib import Path
 
 from experiments.commands.args import (
@@ -23,10 +27,14 @@ from experiments.commands.args import (
     params_from_args,
     positive_int,
     reading_arg,
+    run_provenance,
 )
+from experiments.commands.limits import SizeError, check_size, check_workers
 from experiments.commands.outputs import check_out_dir
+from experiments.commands.resume import warn_line
 from experiments.commands.runtime import Interrupted, add_quiet, note, show_bar
 from reach.game.readings import PAPER_READINGS, READING_GROUPS, resolve_readings
+from reach.params import GameParams
 
 __all__ = ["add_sweep", "run_sweep"]
 
@@ -34,25 +42,69 @@ SCHEDULER_TIMEOUT = 3.0
 """Seconds to wait for ``--scheduler`` to answer before giving up (s)."""
 
 
-def _axis(text: str) -> tuple[str, tuple[float, ...]]:
-    """NAME=START:STOP:COUNT, NAME=V1,V2,... or NAME=V."""
+MAX_POINTS = 100_000
+"""Most grid points a sweep takes (each a record in memory and a file; see also
+:mod:`experiments.commands.limits` for the time they take)."""
+MAX_FAILED_LINES = 10
+"""Failed points named one line each on stderr; beyond, a count and the table's name."""
+
+
+def _axis(text: str) -> tuple[str, int, str]:
+    """NAME=START:STOP:COUNT, NAME=V1,V2,... or NAME=V: (name, count, spec), the name one of
+    the parameters exactly, the count known before any value is made."""
     name, sep, spec = text.partition("=")
     if not sep or not name:
         raise UsageError(f"sweep axis {text!r}: expected NAME=START:STOP:COUNT or NAME=V1,V2")
+    if name not in PARAM_FLAGS:
+        close = difflib.get_close_matches(name, PARAM_FLAGS, n=1, cutoff=0.6)
+        hint = f" (did you mean {close[0]}?)" if close else ""
+        raise UsageError(f"sweep axis {name!r}: not a parameter{hint}; the axes are "
+                         f"{', '.join(PARAM_FLAGS)}, spelled exactly")
     label = f"sweep axis {name}"
     try:
         if ":" in spec:
             parts = spec.split(":")
             if len(parts) != 3:
                 raise UsageError(f"{label}: expected START:STOP:COUNT, got {spec!r}")
-            a, b = finite_float(label)(parts[0]), finite_float(label)(parts[1])
             n = positive_int(f"{label} COUNT")(parts[2])
-            vals = (a,) if n == 1 else tuple(a + (b - a) * k / (n - 1) for k in range(n))
         else:
-            vals = tuple(finite_float(label)(v) for v in spec.split(","))
+            n = spec.count(",") + 1
     except argparse.ArgumentTypeError as exc:
         raise UsageError(str(exc)) from None
-    return name, vals
+    return name, n, spec
+
+
+def _axis_values(name: str, spec: str) -> tuple[float, ...]:
+    """The values of an axis whose count is checked (:func:`_axis`)."""
+    label = f"sweep axis {name}"
+    try:
+        if ":" in spec:
+            a_text, b_text, n_text = spec.split(":")
+            a, b = finite_float(label)(a_text), finite_float(label)(b_text)
+            n = int(n_text)
+            if n == 1 and a != b:
+                raise UsageError(f"{label}: {spec} has one value but two ends ({a:g} and "
+                                 f"{b:g}); give COUNT >= 2, or START = STOP")
+            return (a,) if n == 1 else tuple(a + (b - a) * k / (n - 1) for k in range(n))
+        return tuple(finite_float(label)(v) for v in spec.split(","))
+    except argparse.ArgumentTypeError as exc:
+        raise UsageError(str(exc)) from None
+
+
+def _grid(texts: list[str]) -> list[tuple[str, tuple[float, ...]]]:
+    """The axes, their names exact and unique, the grid's size checked before any value is
+    made."""
+    shapes = [_axis(a) for a in texts]
+    names = [n for n, _, _ in shapes]
+    if len(set(names)) != len(names):
+        twice = sorted({n for n in names if names.count(n) > 1})
+        raise UsageError(f"sweep: axis {', '.join(twice)} given twice")
+    size = math.prod(n for _, n, _ in shapes)
+    if size > MAX_POINTS:
+        dims = " x ".join(str(n) for _, n, _ in shapes)
+        raise SizeError(f"sweep: {size:.4g} grid points ({dims}); at most {MAX_POINTS} are "
+                        "run (each a record in memory and a file)")
+    return [(name, _axis_values(name, spec)) for name, _, spec in shapes]
 
 
 def add_sweep(sub) -> None:
@@ -112,12 +164,11 @@ def run_sweep(args) -> int:
     Returns
     -------
     int
-        Exit status: 0.
+        Exit status: 0 when every point is computed, 1 when a point failed or is invalid
+        (each named on stderr), 2 invalid input (an unknown axis, every point invalid),
+        3 a grid too large, 130 interrupted (the finished points are kept).
     """
-    axes = [_axis(a) for a in args.axes]
-    names = [n for n, _ in axes]
-    if len(set(names)) != len(names):
-        raise UsageError("sweep: an axis is given twice")
+    axes = _grid(args.axes)
     base = params_from_args(args).as_dict()  # flags / file, validated; paper values else
     swept = tuple((n, v) for n, v in axes if len(v) > 1)
     base.update({n: v[0] for n, v in axes if len(v) == 1})
@@ -125,8 +176,10 @@ def run_sweep(args) -> int:
         swept = tuple((n, v) for n, v in axes)
     fixed = tuple((k, base[k]) for k in PARAM_FLAGS if k not in dict(swept))
     out = check_out_dir("--out", args.out)
+    if args.scheduler is None:
+        check_workers("--workers", args.workers)
     # heavy (numba kernels, scipy): imported once the input is known to be valid
-    from experiments.io import save_figure
+    from experiments.io import FolderBusy, save_figure
     from experiments.studies.sweep import (  # heavy, as above
         GridMismatch,
         SchedulerUnreachable,
@@ -136,16 +189,24 @@ def run_sweep(args) -> int:
     )
 
     spec = SweepSpec(swept, fixed, resolve_readings(args.reading), checks=not args.no_checks)
-    n = len(spec.points())
+    points = spec.points()
+    n = len(points)
+    _refuse_all_invalid(points)
+    if args.scheduler is None:
+        cores = args.workers or os.cpu_count() or 1
+        check_size("sweep", n, "sweep point" if spec.checks else "sweep point (no checks)",
+                   workers=cores)
     try:
         res = run_sweep(spec, out, workers=args.workers, scheduler=args.scheduler,
                         progress=show_bar(args), overwrite=args.overwrite,
                         scheduler_timeout=SCHEDULER_TIMEOUT,
                         on_start=lambda: note(args, f"started: {n} points into {out}" + (
-                            f" on {args.scheduler}" if args.scheduler else "")))
-    except GridMismatch as exc:
-        raise UsageError(f"--out {args.out}: {exc}; give --overwrite to replace it, or "
-                         "another --out") from None
+                            f" on {args.scheduler}" if args.scheduler else "")),
+                        provenance=run_provenance(args), warn=warn_line("sweep"))
+    except (GridMismatch, FolderBusy) as exc:
+        hint = ("; give --overwrite to replace it, or another --out"
+                if isinstance(exc, GridMismatch) else "")
+        raise UsageError(f"--out {args.out}: {exc}{hint}") from None
     except SchedulerUnreachable as exc:
         raise UsageError(f"--scheduler {args.scheduler}: {exc}") from None
     except KeyboardInterrupt:
@@ -160,5 +221,32 @@ def run_sweep(args) -> int:
         for name, fig in heatmap_figures(res).items():
             save_figure(fig, Path(out) / "heatmaps" / name, dpi=HEATMAP_DPI)
     note(args, f"done: {res.n_computed} computed, {res.n_reused} reused")
-    emit(res, args.json)
-    return 0
+    emit(res, args.json, provenance=run_provenance(args))
+    return _say_failed(res)
+
+
+def _refuse_all_invalid(points: list[dict]) -> None:
+    """Exit 2 (one line) when no point of the grid has valid parameters."""
+    first = None
+    for p in points:
+        try:
+            GameParams.from_mapping(p)
+            return
+        except ValueError as exc:
+            first = first or " ".join(str(exc).split())
+    raise UsageError(f"sweep: every one of the {len(points)} grid point(s) is invalid, e.g. "
+                     f"{first}")
+
+
+def _say_failed(res) -> int:
+    """One stderr line per failed or invalid point (the first few, then a count and the
+    table); exit status 1 when there is any, else 0."""
+    bad = [r for r in res.rows if r["status"] != "ok"]
+    for r in bad[:MAX_FAILED_LINES]:
+        where = " ".join(f"{k}={r[k]:g}" for k, _ in res.spec.axes)
+        print(f"dubins-defense sweep: point {where}: {r['status']}: "
+              f"{' '.join(str(r['reason']).split())}", file=sys.stderr)
+    if len(bad) > MAX_FAILED_LINES:
+        print(f"dubins-defense sweep: ... and {len(bad) - MAX_FAILED_LINES} more failed or "
+              f"invalid point(s): the status column of {res.table}", file=sys.stderr)
+    return 1 if bad else 0

@@ -99,8 +99,8 @@ def format_simulation(sim: Simulation) -> str:
 
 
 def montecarlo_to_json(mc: MonteCarloResult) -> dict:
-    """The inputs, p1*, p2*, and per n = 1..arrivals: empirical mean, standard error, theory
-    (percentages); ``percentage_inf`` repeated per n so that every list is indexed alike.
+    """The inputs, p1*, p2*, percentage(inf), and per n = 1..arrivals: empirical mean,
+    standard error, theory (percentages).
 
     Parameters
     ----------
@@ -125,7 +125,7 @@ def montecarlo_to_json(mc: MonteCarloResult) -> dict:
         "empirical_mean": mc.empirical_mean.tolist(),
         "stderr": mc.stderr.tolist(),
         "theory": mc.theory.tolist(),
-        "percentage_inf": [mc.percentage_inf] * mc.arrivals,
+        "percentage_inf": mc.percentage_inf,
     }
 
 

@@ -17,7 +17,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from experiments.io import default_workers, progress_bar, run_jobs
+from experiments.io.progress import progress_bar
+from experiments.io.workers import default_workers, run_jobs
 from experiments.simulation.simulate import simulate
 from reach.game import ChainSample, ReadingResult, analyze
 from reach.game.chain_sampling import outcomes_from_uniforms
@@ -187,13 +188,13 @@ def run_montecarlo(
         jobs = [(params, reading, res, [us[k] for k in idx]) for idx in order]
         caps = np.zeros((trials, arrivals), dtype=bool)
         done: list[int] = []
-        bar = progress_bar(len(jobs), "trials", "chunk", progress)
+        bar = progress_bar(trials, "montecarlo", "trial", progress)
         try:
             for i, (c, v) in run_jobs(_trajectory_trials, jobs, workers):
                 caps[order[i]] = c
                 violations += v
                 done += order[i]
-                bar.update(1)
+                bar.update(len(order[i]))
         except KeyboardInterrupt:
             bar.close()
             if not done:

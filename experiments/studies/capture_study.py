@@ -19,6 +19,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from experiments.io.checkpoint import Checkpoint, kept_or_computed
 from reach.certify.breach import head_on_breach
 from reach.game.analysis import analyze
 from reach.game.readings import PAPER_READINGS
@@ -65,6 +66,21 @@ def _margin(params: GameParams, eps: float, r: float) -> tuple[float, str]:
     return (s.margin, s.best.family) if s.best is not None else (-math.inf, "")
 
 
+def _row(params: GameParams, e: float, r_engage: float, r_other: float | None) -> dict:
+    """One eps: the paper's readings and the breach margin(s)."""
+    a = analyze(params.replace(capture_radius=e), "both")  # the paper's readings
+    row: dict = {"eps": e}
+    for name in PAPER_READINGS:
+        res = a[name]
+        vals = (res.r_D, res.t_A, res.p1, res.p2, res.percentage_inf)
+        for f, v in zip(READING_FIELDS, vals, strict=True):
+            row[f"{name}.{f}"] = None if v is None else float(v)
+    row["margin"], row["family"] = _margin(params, e, r_engage)
+    if r_other is not None:
+        row["margin_other"], row["family_other"] = _margin(params, e, r_other)
+    return row
+
+
 def run_capture_study(
     eps: Sequence[float],
     params: GameParams | None = None,
@@ -72,6 +88,7 @@ def run_capture_study(
     r_other: float | None = None,
     threshold_tol: float = 1e-3,
     progress=None,
+    store: Checkpoint | None = None,
 ) -> CaptureStudy:
     """The readings, p1*, p2*, percentage(inf) and the best breach margin for each eps.
 
@@ -89,6 +106,9 @@ def run_capture_study(
         Width of the final bisection bracket of the threshold (length).
     progress : callable, optional
         Called with a one-line message after each step.
+    store : Checkpoint, optional
+        Keeps each finished eps row (``row-<i>``) and bisection step (``bisect-<eps>``),
+        and reuses those it holds (the inputs are the store's to check).
 
     Returns
     -------
@@ -99,18 +119,10 @@ def run_capture_study(
     r_engage = params.r_T - params.rho_A / (1 + params.nu) if r_engage is None else r_engage
     say = progress or (lambda msg: None)
     rows = []
-    for e in eps:
-        p = params.replace(capture_radius=float(e))  # validates eps
-        a = analyze(p, "both")  # the paper's readings (PAPER_READINGS)
-        row: dict = {"eps": float(e)}
-        for name in PAPER_READINGS:
-            res = a[name]
-            vals = (res.r_D, res.t_A, res.p1, res.p2, res.percentage_inf)
-            for f, v in zip(READING_FIELDS, vals, strict=True):
-                row[f"{name}.{f}"] = None if v is None else float(v)
-        row["margin"], row["family"] = _margin(params, float(e), r_engage)
-        if r_other is not None:
-            row["margin_other"], row["family_other"] = _margin(params, float(e), r_other)
+    for i, e in enumerate(eps):
+        params.replace(capture_radius=float(e))  # validates eps
+        row = kept_or_computed(store, f"row-{i}",
+                               lambda e=e: _row(params, float(e), r_engage, r_other))
         rows.append(row)
         say(f"eps = {e:g}: margin {row['margin']:+.5f} at r = {r_engage:.4g}")
     threshold = bracket = None
@@ -119,7 +131,8 @@ def run_capture_study(
             a, b = lo["eps"], hi["eps"]
             while b - a > threshold_tol:
                 m = 0.5 * (a + b)
-                v, _ = _margin(params, m, r_engage)
+                v, _ = kept_or_computed(store, f"bisect-{m!r}",
+                                        lambda m=m: _margin(params, m, r_engage))
                 say(f"threshold bisection: eps = {m:.5f}, margin {v:+.5f}")
                 a, b = (m, b) if v > 0.0 else (a, m)
             threshold, bracket = 0.5 * (a + b), (a, b)

@@ -15,6 +15,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from experiments.io.checkpoint import Checkpoint, kept_or_computed
 from reach.certify.breach import BreachSearch, head_on_breach
 from reach.certify.guaranteed import (
     DEFAULT_RESOLUTION,
@@ -29,10 +30,12 @@ from reach.params import GameParams
 from reach.sets import head_on
 from reach.sets.dominance import DominanceBoundary
 
-__all__ = ["STAGES", "GuaranteedReport", "run_guaranteed"]
+__all__ = ["STAGES", "STAGE_KEYS", "GuaranteedReport", "run_guaranteed"]
 
 STAGES = ("lattice of G", "dominance region C", "breach search", "guaranteed r_D*")
 """The stages of :func:`run_guaranteed`, in order (the last only ``with_radius``)."""
+STAGE_KEYS = ("G", "C", "breach", "radius")
+"""The key of each stage's unit in a :class:`~experiments.io.checkpoint.Checkpoint`."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -97,6 +100,7 @@ def run_guaranteed(
     *,
     with_radius: bool = True,
     on_stage: Callable[[str], object] | None = None,
+    store: Checkpoint | None = None,
 ) -> GuaranteedReport:
     """G, C and the breach search at the head-on engagement with radius ``r``.
 
@@ -114,6 +118,9 @@ def run_guaranteed(
     on_stage : callable, optional
         Called with the name of each stage as it starts (:data:`STAGES`, the last only with
         ``with_radius``), e.g. for a progress bar.
+    store : Checkpoint, optional
+        Keeps each finished stage (:data:`STAGE_KEYS`) and reuses the stages it holds, so
+        that an interrupted run's rerun resumes (the inputs are the store's to check).
 
     Returns
     -------
@@ -137,16 +144,16 @@ def run_guaranteed(
         if on_stage is not None:
             on_stage(name)
 
-    stage(STAGES[0])
-    region = head_on_guaranteed(params, r, resolution)
-    stage(STAGES[1])
-    dominance = head_on(params, r).region("local").boundary()
+    def run(i: int, compute: Callable[[], object]):
+        stage(STAGES[i])
+        return kept_or_computed(store, STAGE_KEYS[i], compute)
+
+    region = run(0, lambda: head_on_guaranteed(params, r, resolution))
+    dominance = run(1, lambda: head_on(params, r).region("local").boundary())
     point, dist = region.closest_to((0.0, 0.0))
-    stage(STAGES[2])
-    breach = head_on_breach(params, r, lattice=region)
-    if with_radius:
-        stage(STAGES[3])
-    radius = guaranteed_engagement_radius(params, resolution) if with_radius else None
+    breach = run(2, lambda: head_on_breach(params, r, lattice=region))
+    radius = (run(3, lambda: guaranteed_engagement_radius(params, resolution))
+              if with_radius else None)
     return GuaranteedReport(params=params, r=r, r_source=source, region=region,
                             dominance=dominance, closest_point=point, closest_distance=dist,
                             meets_target=bool(dist < params.r_T), breach=breach, radius=radius,

@@ -13,13 +13,13 @@ The grid (:class:`SweepSpec`) and the outcome (:class:`SweepResult`) are defined
 
 from __future__ import annotations
 
-import csv
 import json
 from collections.abc import Callable, Iterable, Sequence
-from importlib import metadata
 from pathlib import Path
 
-from experiments.io import atomic_write, default_workers, progress_bar, run_jobs
+from experiments.io.files import FolderLock, write_json
+from experiments.io.progress import progress_bar
+from experiments.io.workers import default_workers, run_jobs
 from experiments.present import reading_to_json, sweep_spec_to_json
 from experiments.present.layout import json_number
 from experiments.studies.sweep_grid import (
@@ -29,11 +29,20 @@ from experiments.studies.sweep_grid import (
     SweepSpec,
     point_key,
 )
+from experiments.studies.sweep_store import (
+    STATUSES,
+    columns,
+    kept_point,
+    point_problem,
+    points_store,
+    write_table,
+)
 from reach.game import Analysis, SearchOptions, analyze_reading, check_assumptions
 from reach.params import GameParams
 
-__all__ = ["READING_FIELDS", "GridMismatch", "SchedulerUnreachable", "SweepResult", "SweepSpec",
-           "evaluate_point", "finished_points", "point_key", "run_sweep"]
+__all__ = ["READING_FIELDS", "STATUSES", "GridMismatch", "SchedulerUnreachable", "SweepResult",
+           "SweepSpec", "columns", "evaluate_point", "finished_points", "point_key",
+           "point_problem", "run_sweep"]
 
 #: The quantities of a reading's JSON record (experiments.present) kept per point; beside
 #: them ``<reading>.note`` says why a reading's values are blank (r_D* undefined, ...).
@@ -110,7 +119,7 @@ def _blank_reason(rec: dict, blank: list[str]) -> str:
 
 
 def finished_points(spec: SweepSpec, out_dir: str | Path) -> int:
-    """How many of the grid's points have a finished record under ``out_dir/points``.
+    """How many of the grid's points have a finished, verified record under ``out_dir/points``.
 
     Parameters
     ----------
@@ -124,9 +133,9 @@ def finished_points(spec: SweepSpec, out_dir: str | Path) -> int:
     int
         The number of points a resumed run would reuse.
     """
-    pts_dir = Path(out_dir) / "points"
+    store = points_store(Path(out_dir))
     readings = tuple(spec.readings)
-    return sum(_load_point(pts_dir / f"{point_key(p, readings, spec.checks)}.json", p)
+    return sum(kept_point(store, point_key(p, readings, spec.checks), p, spec, READING_FIELDS)
                is not None for p in spec.points())
 
 
@@ -160,30 +169,6 @@ def _connect(scheduler: str, timeout: float):
             f"({' '.join(str(exc).split()) or type(exc).__name__})") from None
 
 
-def _version() -> str:
-    try:
-        return metadata.version("dubins-defense")
-    except metadata.PackageNotFoundError:
-        return "unknown"
-
-
-def _write_json(path: Path, obj) -> None:
-    def w(tmp: Path) -> None:
-        tmp.write_text(json.dumps(obj, indent=1, sort_keys=True, allow_nan=False))
-
-    atomic_write(path, w)
-
-
-def _load_point(path: Path, values) -> dict | None:
-    try:
-        rec = json.loads(path.read_text())
-    except (OSError, ValueError):
-        return None  # unreadable: recompute (atomic writes make this rare)
-    if any(rec.get(k) != float(values[k]) for k in PARAM_NAMES):
-        return None
-    return rec
-
-
 def run_sweep(
     spec: SweepSpec,
     out_dir: str | Path,
@@ -193,6 +178,8 @@ def run_sweep(
     overwrite: bool = False,
     scheduler_timeout: float = 10.0,
     on_start: Callable[[], object] | None = None,
+    provenance: dict | None = None,
+    warn: Callable[[str], object] | None = None,
 ) -> SweepResult:
     """Run (or resume) a sweep and write its table and manifest into ``out_dir``.
 
@@ -216,6 +203,18 @@ def run_sweep(
     on_start : callable, optional
         Called once the folder is checked and the scheduler connected, before the points
         run (e.g. to print a start note only when the run really starts).
+    provenance : dict, optional
+        The run's provenance (:func:`experiments.io.provenance.provenance`), written into
+        the manifest.
+    warn : callable, optional
+        Called with one line per point file not reused and per failed Dask task.
+
+    Raises
+    ------
+    GridMismatch
+        ``out_dir`` holds another grid's manifest (and not ``overwrite``).
+    experiments.io.files.FolderBusy
+        Another run holds ``out_dir``.
 
     Returns
     -------
@@ -223,20 +222,26 @@ def run_sweep(
         Where the table and manifest were written, the point counts and one row per point.
     """
     out = Path(out_dir)
-    pts_dir = out / "points"  # made when the first point is written (atomic_write)
     if not overwrite:
         _check_manifest(out, spec)
-    client = None if scheduler is None else _connect(scheduler, scheduler_timeout)
-    if on_start is not None:
-        on_start()
+    lock = FolderLock(out).acquire()
     try:
-        return _run(spec, out, pts_dir, workers, client, progress)
+        if not overwrite:  # another run may have finished between the check and the lock
+            _check_manifest(out, spec)
+        client = None if scheduler is None else _connect(scheduler, scheduler_timeout)
+        if on_start is not None:
+            on_start()
+        try:
+            return _run(spec, out, points_store(out, warn), workers, client, progress,
+                        provenance, warn or (lambda line: None))
+        finally:
+            if client is not None:
+                client.close()
     finally:
-        if client is not None:
-            client.close()
+        lock.release()
 
 
-def _run(spec, out, pts_dir, workers, client, progress) -> SweepResult:
+def _run(spec, out, store, workers, client, progress, provenance, warn) -> SweepResult:
     """:func:`run_sweep` once the folder is checked and the client (or None) connected."""
     readings = tuple(spec.readings)
     points = spec.points()
@@ -244,7 +249,7 @@ def _run(spec, out, pts_dir, workers, client, progress) -> SweepResult:
     rows: dict[str, dict] = {}
     todo = []
     for key, p in zip(keys, points, strict=True):
-        rec = _load_point(pts_dir / f"{key}.json", p)
+        rec = kept_point(store, key, p, spec, READING_FIELDS)
         if rec is None:
             todo.append((key, p))
         else:
@@ -252,18 +257,19 @@ def _run(spec, out, pts_dir, workers, client, progress) -> SweepResult:
     n_reused = len(rows)
     bar = progress_bar(len(todo), "sweep", "point", progress)
     try:
-        for key, rec in _execute(todo, readings, spec.checks, workers, client):
-            _write_json(pts_dir / f"{key}.json", rec)
+        for key, rec, keep in _execute(todo, readings, spec.checks, workers, client, warn):
+            if keep:
+                store.save(key, rec)
             rows[key] = rec
             bar.update(1)
     finally:
         bar.close()
     ordered = tuple(rows[k] for k in keys)
-    table = _write_table(out, ordered)
+    table = write_table(out, ordered, columns(spec, ordered, READING_FIELDS))
     manifest = out / "manifest.json"
-    _write_json(manifest, {
+    write_json(manifest, {
+        "provenance": provenance,
         "spec": sweep_spec_to_json(spec),
-        "version": _version(),
         "n_points": len(points),
         "table": table.name,
         "keys": keys,
@@ -277,51 +283,42 @@ def _evaluate_job(job: tuple[dict, Sequence[str], bool]) -> dict:
     return evaluate_point(*job)
 
 
-def _execute(todo, readings, checks, workers, client) -> Iterable[tuple[str, dict]]:
-    """Yield (key, record) as points finish, on Dask (``client``), local processes, or
-    inline."""
+def _execute(todo, readings, checks, workers, client,
+             warn) -> Iterable[tuple[str, dict, bool]]:
+    """Yield (key, record, keep) as points finish, on Dask (``client``), local processes,
+    or inline; a failed Dask task gives an error record that is not kept."""
     if not todo:
         return
     if client is not None:
         # optional dependency (the dask extra), needed only with --scheduler
         from distributed import as_completed
 
-        futs = {client.submit(evaluate_point, p, readings, checks, pure=False): key
+        futs = {client.submit(evaluate_point, p, readings, checks, pure=False): (key, p)
                 for key, p in todo}
         try:
             for fut in as_completed(futs):
-                yield futs[fut], fut.result()
+                key, p = futs[fut]
+                try:
+                    yield key, fut.result(), True
+                except Exception as exc:  # noqa: BLE001 - the cluster's failure, one line
+                    reason = " ".join(f"{type(exc).__name__}: {exc}".split())
+                    warn(f"point {_point_label(p)}: the Dask task failed ({reason}); not "
+                         "kept, a rerun computes it again")
+                    yield key, _failed_record(p, f"dask task failed: {reason}"), False
         except BaseException:
             client.cancel(list(futs))
             raise
         return
     jobs = [(p, readings, checks) for _, p in todo]
     for i, rec in run_jobs(_evaluate_job, jobs, default_workers(workers)):
-        yield todo[i][0], rec
+        yield todo[i][0], rec, True
 
 
-def _write_table(out: Path, rows: Sequence[dict]) -> Path:
-    """One tidy table, a row per point (Parquet if pyarrow is importable, else CSV)."""
-    cols: list[str] = []
-    for r in rows:
-        for k in r:
-            if k not in cols:
-                cols.append(k)
-    try:
-        import pyarrow as pa  # optional dependency (the parquet extra)
-        import pyarrow.parquet as pq  # optional, as above
-    except ImportError:
+def _point_label(values: dict) -> str:
+    return " ".join(f"{k}={float(values[k]):g}" for k in PARAM_NAMES)
 
-        def w(tmp: Path) -> None:
-            with open(tmp, "w", newline="") as fh:
-                wr = csv.DictWriter(fh, fieldnames=cols)
-                wr.writeheader()
-                for r in rows:
-                    wr.writerow({k: ("" if r.get(k) is None else r.get(k)) for k in cols})
 
-        return atomic_write(out / "results.csv", w)
-
-    def wp(tmp: Path) -> None:
-        pq.write_table(pa.table({k: [r.get(k) for r in rows] for k in cols}), tmp)
-
-    return atomic_write(out / "results.parquet", wp)
+def _failed_record(values: dict, reason: str) -> dict:
+    row: dict = {k: float(values[k]) for k in PARAM_NAMES}
+    row.update(status="error", reason=reason)
+    return row

@@ -29,11 +29,12 @@ The closed forms under test are parameters (``closed_form``, default :func:`clos
 so a deliberately broken one can show that the checks fail. Cases run in worker processes
 (:func:`experiments.io.run_jobs`); every case draws from its own ``SeedSequence`` child, so
 the numbers do not depend on the number of workers. Frames: global; time units as in
-:mod:`reach.params`. Entry point :func:`run_validation`; writers in
-:mod:`experiments.studies.validate_report`.
-
-Why this module is long: one case and the runner over them share the records (Solve, Case,
-KindStats, ValidationReport), whose numpydoc Attributes a reader of the report needs.
+:mod:`reach.params`. Entry point :func:`run_validation`; its records are in
+:mod:`experiments.studies.validate_records`, its writers in
+:mod:`experiments.studies.validate_report`. Given a
+:class:`~experiments.io.checkpoint.Checkpoint`, a run keeps every finished case and reuses
+the cases an interrupted run of the same inputs kept (the cases are seeded per index, so a
+reused case is the one the run would compute).
 """
 
 from __future__ import annotations
@@ -42,17 +43,15 @@ import math
 import resource
 import time as _time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
-from experiments.io import default_workers, progress_bar, run_jobs
+from experiments.io.checkpoint import MISSING, Checkpoint
+from experiments.io.progress import progress_bar
+from experiments.io.workers import default_workers, run_jobs
 from experiments.studies.validate_cases import KINDS, CaseSpec, Target, case_kind, make_case_spec
 from experiments.studies.validate_checks import (
-    IndependentSolve,
-    IndependentSummary,
-    KnockoutSolve,
-    KnockoutSummary,
     independent_solves,
     knockout_solves,
     summarize_disk_independent,
@@ -62,12 +61,12 @@ from experiments.studies.validate_checks import (
 from experiments.studies.validate_disk import (
     DISK_KINDS,
     DiskClosedForm,
-    DiskRow,
     disk_closed_form,
     disk_row,
     disk_rows_of,
     make_disk_spec,
 )
+from experiments.studies.validate_records import Case, KindStats, Solve, ValidationReport
 from ocp.mesh import Mesh
 from ocp.solve import DEFAULT_MESH
 from ocp.solve import solve_to_point as ocp_point
@@ -79,7 +78,7 @@ from reach.dubins import solve_to_pose as cf_pose
 
 __all__ = ["BEATEN_TOL", "DEFAULT_INDEPENDENT", "KINDS", "Case", "ClosedForm", "KindStats",
            "Solve", "ValidationInterrupted", "ValidationReport", "closed_form",
-           "run_validation"]
+           "run_validation"]  # the records are re-exported from validate_records
 
 BEATEN_TOL = 1e-6
 """The word-seeded OCP beats the closed form when shorter by more than this, relative."""
@@ -114,203 +113,6 @@ def closed_form(start: tuple, target: tuple, radius: float) -> tuple[float, str]
     """
     cf = (cf_pose if len(target) == 3 else cf_point)(start, target, radius)
     return float(cf.length), str(cf.words)
-
-
-@dataclass(frozen=True, kw_only=True)
-class Solve:
-    """One target solved both ways (closed form, word-seeded OCP).
-
-    Attributes
-    ----------
-    role : str
-        "vehicle", or "intruder" / "defender" on a dominance boundary.
-    speed, turn_rate : float
-        The vehicle (length / time, rad / time).
-    start, target : tuple of float
-        Start configuration and target point or pose, global frame.
-    t_closed, word_closed : float, str
-        Closed-form time (time units) and word.
-    t_ocp, seed : float, str
-        The OCP's time (NaN if it failed) and its winning seed.
-    success, status : bool, str
-        Whether the OCP converged, and its status.
-    rel_err : float
-        |t_ocp - t_closed| / t_closed (NaN if the OCP failed).
-    wall_time : float
-        The whole multi-start (s).
-    seed_wall_times : tuple of float
-        One entry per seed (s).
-    """
-
-    role: str
-    speed: float
-    turn_rate: float
-    start: tuple[float, float, float]
-    target: tuple[float, ...]
-    t_closed: float
-    word_closed: str
-    t_ocp: float
-    seed: str
-    success: bool
-    status: str
-    rel_err: float
-    wall_time: float
-    seed_wall_times: tuple[float, ...]
-
-
-@dataclass(frozen=True, kw_only=True)
-class Case:
-    """One validation case.
-
-    Attributes
-    ----------
-    index : int
-    kind : str
-        One of :data:`KINDS`.
-    params : {"paper", "random"}
-    solves : tuple of Solve
-        One (two for ``dominance_boundary``: intruder, defender).
-    expected : float
-        The time the construction asks for: T (reach boundary), the common closed-form time
-        (dominance boundary), else the closed-form time.
-    boundary_err : float
-        Reach boundary: |t_ocp - T| / T; dominance boundary: |t_ocp,A - t_ocp,D| / t; else
-        NaN.
-    rel_err : float
-        Max over solves of ``rel_err`` and ``boundary_err``; NaN if a solve failed.
-    beaten : bool
-        The OCP was shorter than the closed form by more than :data:`BEATEN_TOL` (relative).
-    failed : bool
-        Some OCP solve failed.
-    independent : tuple of IndependentSolve or None
-        The word-free check of each solve, when this case is in its subset.
-    knockout : tuple of KnockoutSolve or None
-        The knock-out re-solve of each solve, when this case is in its subset.
-    disk : DiskRow or None
-        The disk row of a point-target case (None for a pose); its own checks, not part of
-        ``rel_err``, ``beaten`` or ``failed``.
-    """
-
-    index: int
-    kind: str
-    params: str
-    solves: tuple[Solve, ...]
-    expected: float
-    boundary_err: float
-    rel_err: float
-    beaten: bool
-    failed: bool
-    independent: tuple[IndependentSolve, ...] | None = None
-    knockout: tuple[KnockoutSolve, ...] | None = None
-    disk: DiskRow | None = None
-
-    def __repr__(self) -> str:
-        return (f"Case({self.index}, {self.kind}, {self.params}, rel_err={self.rel_err:.3g}, "
-                f"beaten={self.beaten}, failed={self.failed})")
-
-
-@dataclass(frozen=True, kw_only=True)
-class KindStats:
-    """Summary of the cases of one kind (errors over converged cases only).
-
-    Attributes
-    ----------
-    n, n_failures, n_beaten : int
-        Cases, those with a failed OCP solve, those where the OCP beat the closed form.
-    max_rel_err, median_rel_err : float
-        Relative time error (``Case.rel_err``) over the converged cases (NaN if none).
-    median_solve_time, median_seed_time : float
-        Seconds per target (whole multi-start) and per seed (one IPOPT solve).
-    """
-
-    n: int
-    n_failures: int
-    n_beaten: int
-    max_rel_err: float
-    median_rel_err: float
-    median_solve_time: float
-    median_seed_time: float
-
-
-@dataclass(frozen=True, kw_only=True)
-class ValidationReport:
-    """Result of :func:`run_validation`.
-
-    Attributes
-    ----------
-    n, seed : int
-        Cases run and the generator's seed.
-    mesh : Mesh
-        The word-seeded OCP's collocation mesh.
-    cases : tuple of Case
-        In index order.
-    max_rel_err, median_rel_err : float
-        Relative time error over the converged cases (NaN if none).
-    closed_form_beaten, ocp_failures : tuple of Case
-        Cases where the OCP beat the closed form; cases with a failed OCP solve.
-    per_kind : dict of str to KindStats
-        Per case kind present.
-    median_solve_time : float
-        Seconds per target (the whole multi-start) after the build.
-    median_seed_time : float
-        Seconds per seed (one IPOPT solve).
-    build_time : float
-        The one-time NLP build in this process (s).
-    wall_time, cpu_time : float
-        The whole run (s; CPU of this process and its finished workers).
-    workers : int
-        Worker processes used.
-    independent, knockout : IndependentSummary, KnockoutSummary or None
-        The other checks' summaries (None when not run).
-    sets : object or None
-        The ground-truth sets (None when not run).
-    disk_per_kind : dict of str to KindStats
-        The disk rows' word-seeded check per disk kind present.
-    disk_max_rel_err, disk_median_rel_err : float
-        Over the converged disk rows (NaN if none).
-    disk_beaten, disk_failures : tuple of Case
-        Cases whose disk row's word-seeded OCP beat the closed form / failed.
-    disk_independent : IndependentSummary or None
-        The word-free check over the disk rows of the independent subset.
-    """
-
-    n: int
-    seed: int
-    mesh: Mesh
-    cases: tuple[Case, ...]
-    max_rel_err: float
-    median_rel_err: float
-    closed_form_beaten: tuple[Case, ...]
-    ocp_failures: tuple[Case, ...]
-    per_kind: dict[str, KindStats]
-    median_solve_time: float
-    median_seed_time: float
-    build_time: float
-    wall_time: float
-    cpu_time: float = math.nan
-    workers: int = 1
-    independent: IndependentSummary | None = None
-    knockout: KnockoutSummary | None = None
-    sets: object | None = None
-    disk_per_kind: dict[str, KindStats] = field(default_factory=dict)
-    disk_max_rel_err: float = math.nan
-    disk_median_rel_err: float = math.nan
-    disk_beaten: tuple[Case, ...] = ()
-    disk_failures: tuple[Case, ...] = ()
-    disk_independent: IndependentSummary | None = None
-
-    def __repr__(self) -> str:
-        return (f"ValidationReport(n={self.n}, seed={self.seed}, max_rel_err="
-                f"{self.max_rel_err:.3g}, beaten={len(self.closed_form_beaten)}, "
-                f"failures={len(self.ocp_failures)}, disk beaten={len(self.disk_beaten)}, "
-                f"disk failures={len(self.disk_failures)})")
-
-    @property
-    def bad(self) -> bool:
-        """Some check beat a closed form or some solve failed (the CLI's exit status 1)."""
-        ind = [s for s in (self.independent, self.disk_independent) if s is not None]
-        return bool(self.closed_form_beaten or self.ocp_failures or self.disk_beaten
-                    or self.disk_failures or any(s.beaten or s.failures for s in ind))
 
 
 # ------------------------------------------------------------------------------ one case
@@ -426,7 +228,8 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
                    n_intervals: int = DEFAULT_N, workers: int | None = 1,
                    disk: int | None = None,
                    closed_form: ClosedForm = closed_form,
-                   disk_closed_form: DiskClosedForm = disk_closed_form) -> ValidationReport:
+                   disk_closed_form: DiskClosedForm = disk_closed_form,
+                   store: Checkpoint | None = None) -> ValidationReport:
     """Compare the closed forms with the OCPs on ``n`` random cases, the kinds in turn.
 
     Parameters
@@ -454,6 +257,9 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
         The closed form under test (default: :mod:`reach.dubins`).
     disk_closed_form : DiskClosedForm
         The eps-disk closed form under test (default: :mod:`reach.dubins.disk`).
+    store : Checkpoint, optional
+        Keeps each finished case (``case-<index>``) and reuses the cases it holds; its
+        inputs (seed, subsets, mesh) are the caller's to check.
 
     Returns
     -------
@@ -481,11 +287,15 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
                     disk_closed_form=disk_closed_form, independent=i < n_ind,
                     knockout=i < n_ko, n_intervals=n_intervals, disk=i < n_disk)
             for i in order]
-    found: dict[int, Case] = {}
+    found = {} if store is None else _kept_cases(store, n)
+    jobs = [job for job in jobs if job.index not in found]
     bar = progress_bar(n, "validate", "case", enabled=progress)
+    bar.update(len(found))
     try:
         for _, case in run_jobs(run_case, jobs, workers):
             found[case.index] = case
+            if store is not None:
+                store.save(f"case-{case.index}", case)
             bar.update(1)
     except KeyboardInterrupt:
         if not found:
@@ -495,6 +305,19 @@ def run_validation(n: int, seed: int, progress: bool = True, mesh: Mesh | None =
     finally:
         bar.close()
     return _report(seed, mesh, found, build, wall0, cpu0, workers, n_intervals, n_ind, n_ko)
+
+
+def _kept_cases(store: Checkpoint, n: int) -> dict[int, Case]:
+    """The cases 0..n-1 that ``store`` holds and that check out (a Case of that index)."""
+    def check(i: int):
+        return lambda c: None if isinstance(c, Case) and c.index == i else f"not case {i}"
+
+    found = {}
+    for i in range(n):
+        case = store.load(f"case-{i}", check(i))
+        if case is not MISSING:
+            found[i] = case
+    return found
 
 
 class ValidationInterrupted(KeyboardInterrupt):

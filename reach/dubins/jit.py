@@ -9,8 +9,11 @@ is imported, before numba is (every module with cached kernels imports this one 
 ``NUMBA_CACHE_DIR`` set by the user becomes its parent). An edit to any of those files
 starts a new directory, where each kernel compiles once, on its first call.
 
-The first compilation of a kernel of the package in a process prints :data:`NOTICE` on
-stderr (numba's ``numba:compile`` event fires on compilations only, not cache loads).
+The first compilation of a kernel of the package into a cache prints :data:`NOTICE` on
+stderr, once per cache (numba's ``numba:compile`` event fires on compilations only, not
+cache loads; a marker file in the cache, :data:`NOTICE_MARK`, records that the notice was
+given, so that the other commands that compile their own kernels into the same cache later
+do not repeat it, and neither do worker processes).
 """
 
 from __future__ import annotations
@@ -57,12 +60,33 @@ from numba.core import event  # noqa: E402
 if nb.config.CACHE_DIR != str(CACHE_DIR):  # numba was imported before this module
     nb.config.CACHE_DIR = str(CACHE_DIR)
 
-NOTICE = "dubins-defense: compiling kernels, once: 5 to 15 s"
-"""The first-run line (the estimate: the kernels of one command on the 2-core machine, 4 s
-for ``analyze``, 15 s for ``guaranteed``)."""
+NOTICE = ("dubins-defense: compiling kernels, once per cache ({module} first, into {cache}): "
+          "a command's first run takes {span} longer")
+"""The first-compile line; ``{module}`` is the module of the kernel being compiled."""
+NOTICE_START = NOTICE.split(",")[0]
+"""The line's beginning, the same for every module and cache."""
+COMPILE_SPAN = "5 s to 2 min"
+"""How much longer a command's first run takes while it compiles its kernels, from
+``analyze`` to ``guaranteed`` (an empty cache against a full one; README's "The first run
+compiles" has the measurement)."""
+NOTICE_MARK = "notice-given"
+"""The file in the cache that says the notice was printed for it."""
 QUIET_ENV = "DUBINS_DEFENSE_QUIET"
 """Environment variable that, when set to a non-empty value, silences :data:`NOTICE` (the
 command line sets it for ``--quiet``; worker processes inherit it)."""
+
+
+def _first_notice(cache: Path) -> bool:
+    """True once per cache: the marker file is created here (atomically: O_EXCL), so that
+    of several processes compiling at once only one gives the notice."""
+    try:
+        cache.mkdir(parents=True, exist_ok=True)
+        os.close(os.open(cache / NOTICE_MARK, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644))
+    except FileExistsError:
+        return False
+    except OSError:
+        return True  # no writable cache: numba compiles every run, so say it every run
+    return True
 
 
 class FirstCompileNotice(event.Listener):
@@ -72,10 +96,14 @@ class FirstCompileNotice(event.Listener):
 
     def on_start(self, ev: event.Event) -> None:
         func = getattr(ev.data["dispatcher"], "py_func", None)
-        if not self.printed and not os.environ.get(QUIET_ENV) and func is not None and Path(
+        if self.printed or func is None or not Path(
                 func.__code__.co_filename).resolve().is_relative_to(ROOT):
-            FirstCompileNotice.printed = True
-            print(NOTICE, file=sys.stderr, flush=True)
+            return
+        FirstCompileNotice.printed = True
+        if os.environ.get(QUIET_ENV) or not _first_notice(CACHE_DIR):
+            return
+        print(NOTICE.format(module=func.__module__, cache=CACHE_DIR, span=COMPILE_SPAN),
+              file=sys.stderr, flush=True)
 
     def on_end(self, ev: event.Event) -> None:
         pass

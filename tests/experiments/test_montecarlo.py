@@ -120,12 +120,15 @@ def test_invalid_mode_and_workers(head_on):
         run_montecarlo(PAPER, trials=2, arrivals=2, workers=0, result=head_on)
 
 
-def test_json_lists_indexed_by_n(chain_mc):
+def test_json_lists_indexed_by_n_and_no_repeated_constant(chain_mc):
     js = to_json(chain_mc)
-    for key in ("empirical_mean", "stderr", "theory", "percentage_inf"):
+    for key in ("empirical_mean", "stderr", "theory"):
         assert len(js[key]) == 200
     assert js["trials"] == 2000 and js["arrivals"] == 200 and js["mode"] == "chain"
-    assert set(js["percentage_inf"]) == {chain_mc.percentage_inf}
+    assert js["percentage_inf"] == chain_mc.percentage_inf  # once, not once per n (issue 30)
+    # no list in the record repeats one value throughout (a constant belongs once)
+    assert not [k for k, v in js.items() if isinstance(v, list) and len(v) > 1
+                and len(set(v)) == 1], js.keys()
     assert js["empirical_mean"] == chain_mc.empirical_mean.tolist()
 
 

@@ -103,14 +103,42 @@ def test_an_edit_to_a_helper_reaches_its_cached_callers_in_other_files(tmp_path)
     shutil.copytree(ROOT / "reach", pkg / "reach",
                     ignore=shutil.ignore_patterns("__pycache__"))
     cold, err = _probe(pkg, cache)
-    assert err.count(jit.NOTICE) == 1
+    assert err.count(jit.NOTICE_START) == 1
     warm, err = _probe(pkg, cache)
-    assert warm == cold and jit.NOTICE not in err
+    assert warm == cold and jit.NOTICE_START not in err
     kernels = pkg / "reach" / "dubins" / "kernels.py"
     text = kernels.read_text()
     old = "return pose_solve(x0, y0, psi0, radius, x, y, psi)[0]\n"
     assert text.count(old) == 1
     kernels.write_text(text.replace(old, "return 2.0 * " + old.removeprefix("return ")))
     edited, err = _probe(pkg, cache)
-    assert jit.NOTICE in err
+    assert jit.NOTICE_START in err  # a new cache (the digest changed): said once more
     assert edited - 0.5 == pytest.approx(2.0 * (cold - 0.5), rel=1e-12)
+
+
+_OTHER_KERNEL = """
+from reach.dubins import kernels
+print(repr(kernels.pose_length(0.0, 0.0, 0.0, 1.0, 3.0, 2.0, 1.0)))
+"""
+
+
+def test_the_compile_notice_is_given_once_per_cache(tmp_path):
+    """A second process compiling another kernel into the same cache says nothing (the
+    notice names the module and the cache the first time), one with another cache says it
+    again: once per cache, not once per command (issue 30)."""
+    cache = tmp_path / "cache"
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(cache)}
+    env.pop(jit.QUIET_ENV, None)
+    runs = [subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env,
+                           capture_output=True, text=True, timeout=300)
+            for code in (_PROBE, _OTHER_KERNEL)]
+    assert all(r.returncode == 0 for r in runs), [r.stderr[-2000:] for r in runs]
+    first, second = (r.stderr for r in runs)
+    assert first.count(jit.NOTICE_START) == 1, first
+    assert "reach.dubins.given_length first" in first and jit.COMPILE_SPAN in first
+    assert jit.NOTICE_START not in second, second
+    assert (jit.cache_dir(jit.sources_digest()).name in first)
+    other = subprocess.run([sys.executable, "-c", _OTHER_KERNEL], cwd=ROOT,
+                           env={**env, "NUMBA_CACHE_DIR": str(tmp_path / "other")},
+                           capture_output=True, text=True, timeout=300)
+    assert other.stderr.count(jit.NOTICE_START) == 1, other.stderr

@@ -1,12 +1,13 @@
-"""Where the studies touch the machine: atomic output files, worker processes, progress bars.
+"""Worker processes: started fresh, one kernel thread each, and never outliving the driver.
 
-- :func:`atomic_write`: a file appears whole or not at all (temporary name, then rename), so a
-  run that fails part-way leaves no partial file behind; :func:`save_figure` for a figure;
-- :func:`process_pool`: worker processes started fresh ("spawn"), one kernel thread each;
+- :func:`default_workers`: ``--workers`` checked, every core by default;
+- :func:`process_pool`: worker processes started fresh ("spawn"), one kernel thread each,
+  each asking the kernel to end it when its driver ends (``PR_SET_PDEATHSIG``), so that a
+  ``kill -9`` of the driver leaves no worker (nor, their pipes closed, the resource
+  tracker) behind;
 - :func:`run_jobs`: one function over many jobs, inline or on the pool, results as they finish;
   on Ctrl-C (or any error) the pool is shut down without waiting and its workers ended;
-- :func:`stop_workers`: end every worker process still running (the CLI's Ctrl-C path);
-- :func:`progress_bar`: a progress bar on stderr, or a silent one.
+- :func:`stop_workers`: end every worker process still running (the CLI's Ctrl-C path).
 
 Seeding is the caller's: a study that needs independent random streams per job spawns them
 from one ``numpy.random.SeedSequence`` and puts them in the jobs, so the results do not
@@ -15,80 +16,22 @@ depend on the number of workers.
 
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
 import multiprocessing
 import os
 import signal
-import sys
-import tempfile
 import threading
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from pathlib import Path
 from typing import TypeVar
 
-from tqdm import tqdm
+__all__ = ["default_workers", "end_with_parent", "process_pool", "run_jobs", "stop_workers"]
 
-__all__ = ["atomic_write", "default_workers", "process_pool", "progress_bar", "run_jobs",
-           "save_figure", "stop_workers"]
+PR_SET_PDEATHSIG = 1  #: prctl(2) option: the signal a process gets when its parent ends
 
 J = TypeVar("J")
 R = TypeVar("R")
-
-
-def atomic_write(path: str | Path, write: Callable[[Path], object]) -> Path:
-    """Call ``write(tmp_path)`` and move the result to ``path`` (same suffix kept).
-
-    The folder is created if needed; on any error the temporary file is removed.
-
-    Parameters
-    ----------
-    path : str or Path
-        The file to write.
-    write : callable
-        ``write(tmp_path)`` writes the whole file at ``tmp_path`` (its return value is
-        ignored).
-
-    Returns
-    -------
-    Path
-        ``path``.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=path.suffix, dir=path.parent)
-    os.close(fd)
-    tmp_path = Path(tmp)
-    try:
-        write(tmp_path)
-        # mkstemp creates the file 0600; give it the usual permissions (0666 less umask)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp_path, 0o666 & ~umask)
-        os.replace(tmp_path, path)
-    except BaseException:
-        tmp_path.unlink(missing_ok=True)
-        raise
-    return path
-
-
-def save_figure(fig, path: str | Path, **savefig_kw) -> Path:
-    """Write a matplotlib figure atomically (format from the suffix of ``path``).
-
-    Parameters
-    ----------
-    fig : matplotlib.figure.Figure
-        The figure.
-    path : str or Path
-        The output file (.png, .pdf, ...).
-    **savefig_kw
-        Passed to ``fig.savefig`` (e.g. ``dpi``).
-
-    Returns
-    -------
-    Path
-        ``path``.
-    """
-    return atomic_write(path, lambda tmp: fig.savefig(tmp, **savefig_kw))
 
 
 def default_workers(workers: int | None) -> int:
@@ -128,12 +71,40 @@ def process_pool(workers: int) -> ProcessPoolExecutor:
         The pool, each worker with one numba thread.
     """
     return ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
-                               initializer=_one_kernel_thread)
+                               initializer=_one_kernel_thread, initargs=(os.getpid(),))
 
 
-def _one_kernel_thread() -> None:
-    """Worker initializer: one numba thread per process (the processes are the parallelism;
-    several OpenMP pools on the same cores spin against each other)."""
+def end_with_parent(parent: int | None = None) -> bool:
+    """Ask the kernel to send this process SIGKILL when its parent ends (Linux ``prctl``);
+    if the parent ``parent`` is gone already, end now.
+
+    Parameters
+    ----------
+    parent : int, optional
+        The parent's process id as the caller knows it (default: the current parent).
+
+    Returns
+    -------
+    bool
+        Whether the kernel took the request (False off Linux: then only the driver's own
+        clean-up ends its workers).
+    """
+    name = ctypes.util.find_library("c")
+    try:
+        libc = ctypes.CDLL(name, use_errno=True)
+        ok = libc.prctl(PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0) == 0
+    except (OSError, AttributeError):
+        return False
+    if ok and parent is not None and os.getppid() != parent:
+        os._exit(1)  # the driver ended before the request: nothing to work for
+    return ok
+
+
+def _one_kernel_thread(parent: int) -> None:
+    """Worker initializer: end with the driver ``parent``; one numba thread per process (the
+    processes are the parallelism; several OpenMP pools on the same cores spin against each
+    other)."""
+    end_with_parent(parent)
     import numba  # heavy (~0.4 s): only a worker process needs it, not every importer
 
     # Ctrl-C is the driver's: it ends the workers (no traceback from each of them)
@@ -234,27 +205,3 @@ def stop_workers(processes: Sequence | None = None, timeout: float = 2.0) -> int
             c.kill()
             c.join(1.0)
     return len(children)
-
-
-def progress_bar(total: int, desc: str, unit: str, enabled: bool = True) -> tqdm:
-    """A progress bar of ``total`` steps on stderr (call ``update(1)``, then ``close()``);
-    with ``enabled`` False it prints nothing.
-
-    Parameters
-    ----------
-    total : int
-        Number of steps.
-    desc : str
-        Label printed before the bar.
-    unit : str
-        Name of one step (e.g. ``"case"``).
-    enabled : bool
-        False for a silent bar.
-
-    Returns
-    -------
-    tqdm
-        The bar.
-    """
-    return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False,
-                disable=not enabled)

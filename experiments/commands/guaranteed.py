@@ -1,0 +1,164 @@
+"""The subcommands of the guaranteed region: ``guaranteed`` (G and the breach search at one
+engagement, resumable by stage) and ``guaranteed-study`` (G's convergence against the OCP).
+
+``add_<name>(sub)`` declares the arguments and sets ``run=run_<name>``; ``run_<name>(args)``
+computes, prints, writes its files atomically and returns the exit status. The studies load
+numba kernels and CasADi, so ``run_*`` import them once the input is known to be valid.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from experiments.commands.args import (
+    add_param_args,
+    check_engagement_radius,
+    emit,
+    finite_float,
+    params_from_args,
+    run_provenance,
+)
+from experiments.commands.outputs import check_out_file, check_plot_file
+from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
+from experiments.commands.runtime import Interrupted, Stages, add_quiet, note
+
+__all__ = ["add_guaranteed", "add_guaranteed_study", "run_guaranteed", "run_guaranteed_study"]
+
+
+def add_guaranteed(sub) -> None:
+    """Declare the ``guaranteed`` subcommand: the region G and a breach-certificate search.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_guaranteed`.
+    """
+    p = sub.add_parser(
+        "guaranteed",
+        help="the intruder's guaranteed region G and a breach-certificate search",
+        description="G: points the intruder reaches on a trajectory the defender provably "
+        "cannot meet (positive margin t_D(x_A(s)) - s all the way), at the head-on "
+        "engagement with radius --r (default: the head-on r_D*, the paper's engagement).",
+    )
+    add_param_args(p)
+    p.add_argument("--r", type=finite_float("--r"), default=None,
+                   help="engagement radius, in (r_T - rho_A, r_T + rho_T - rho_A] "
+                   "(default: the head-on r_D*)")
+    p.add_argument("--no-radius", action="store_true",
+                   help="skip the guaranteed reading of r_D* (one more lattice) "
+                   "(default: compute it)")
+    p.add_argument("--plot", metavar="FILE",
+                   help="also draw G, C and the best breach path to FILE, format from its "
+                   "extension (its folder must exist) (default: no figure)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
+    add_quiet(p)
+    p.set_defaults(run=run_guaranteed)
+
+
+def run_guaranteed(args) -> int:
+    """Run ``guaranteed``: compute G and the breach search, print them, optionally draw them.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``guaranteed``.
+
+    Returns
+    -------
+    int
+        Exit status: 0.
+    """
+    params = params_from_args(args)
+    check_engagement_radius("--r", args.r, params)
+    if args.plot:
+        check_plot_file("--plot", args.plot)
+    # heavy (numba kernels): imported once the input is known to be valid
+    from experiments.io import save_figure
+    from experiments.studies.guaranteed import STAGES, run_guaranteed  # heavy, as above
+
+    n_stages = len(STAGES) - (1 if args.no_radius else 0)
+    store = open_checkpoint("guaranteed", {"params": params.as_dict(), "r": args.r,
+                                           "with_radius": not args.no_radius})
+    say_resumed(args, store, n_stages, "stages")
+    note(args, "started: lattice of G, C, breach search"
+         + ("" if args.no_radius else ", guaranteed r_D*"))
+    bar = Stages(args, n_stages, "guaranteed")
+    started: list[str] = []
+    try:
+        rep = run_guaranteed(params, args.r, with_radius=not args.no_radius,
+                             on_stage=lambda name: (started.append(name), bar.start(name)),
+                             store=store)
+    except KeyboardInterrupt:
+        bar.close()
+        done = max(len(started) - 1, 0)
+        raise Interrupted(interrupted_line(done, n_stages, "stages", store)) from None
+    finally:
+        bar.close()
+    note(args, f"done in {rep.wall_time:.1f} s")
+    if args.plot:
+        # heavy (matplotlib), and needed only with --plot
+        from paper_figures.guaranteed_plot import guaranteed_figure
+
+        save_figure(guaranteed_figure(rep), args.plot)
+    emit(rep, args.json, provenance=run_provenance(args, params))
+    store.discard()
+    return 0
+
+
+def add_guaranteed_study(sub) -> None:
+    """Declare the ``guaranteed-study`` subcommand: the lattice of G's convergence against OCPs.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        What ``add_subparsers()`` of the main parser returned; the new parser's ``run`` is
+        :func:`run_guaranteed_study`.
+    """
+    p = sub.add_parser(
+        "guaranteed-study",
+        help="convergence of the guaranteed region's lattice against certified OCPs",
+        description="The lattice of G at several resolutions against CasADi problems at "
+        "boundary probes of the finest (the paper's parameters, head-on engagement).",
+    )
+    p.add_argument("--quick", action="store_true",
+                   help="two coarse resolutions, 6 probes (default: the full study)")
+    p.add_argument("--json", metavar="FILE", default=None,
+                   help="also write the study as JSON to FILE (its folder must exist) "
+                   "(default: print only)")
+    add_quiet(p)
+    p.set_defaults(run=run_guaranteed_study)
+
+
+def run_guaranteed_study(args) -> int:
+    """Run ``guaranteed-study``: run the convergence study, print it, optionally write its JSON.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments of ``guaranteed-study``.
+
+    Returns
+    -------
+    int
+        Exit status: 0.
+    """
+    if args.json:
+        check_out_file("--json", args.json)
+    # heavy (CasADi, numba kernels): imported when the subcommand runs
+    from experiments.io import atomic_write
+    from experiments.studies.guaranteed_study import (  # heavy, as above
+        format_study,
+        run_study,
+        study_to_json,
+    )
+
+    note(args, "started" + (" (--quick)" if args.quick else ""))
+    study = run_study(args.quick, progress=not args.quiet)
+    note(args, "done")
+    print(format_study(study))
+    if args.json:
+        text = json.dumps(study_to_json(study), indent=1)
+        atomic_write(Path(args.json), lambda tmp: tmp.write_text(text))
+    return 0
