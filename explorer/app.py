@@ -35,8 +35,10 @@ from explorer.scene import (
     reading_details,
     time_field_grid,
 )
+from explorer.upload import ParamsUpload, decode_upload
 from reach.game.readings import HEAD_ON, PAPER_READINGS
 from reach.params import GameParams
+from reach.params_toml import MAX_BYTES
 from reach.sets.dominance import ResolutionError
 
 __all__ = ["SLIDERS", "Explorer", "build_page"]
@@ -85,7 +87,7 @@ class Explorer:
         self.heat = pn.widgets.Select(name="time field (heatmap)", value="none",
                                       options=["none", "defender", "intruder", "margin"],
                                       css_classes=["heat"], width=280)
-        self.upload = pn.widgets.FileInput(accept=".toml", css_classes=["upload"], width=280)
+        self.upload = ParamsUpload(css_classes=["upload"], width=280)
         self.download = pn.widgets.FileDownload(callback=self.params_file,
                                                 filename="params.toml",
                                                 label="Download params.toml", width=280)
@@ -96,24 +98,47 @@ class Explorer:
                                   width=760)
         self.command = pn.pane.HTML("", css_classes=["command"], width=280)
         self.fig, self.src, self.renderers = figures.engagement_figure()
+        self.watchers: list = []  # (widget, watcher): undone when the session ends
         self.fig.on_event(Tap, self.on_tap)
         self.chain_fig, self.chain_src = figures.chain_figure()
         self.game = GameTab(self)
         self.on_demand = OnDemand(self)
         for w in self.sliders.values():
-            w.param.watch(self.on_change, "value")
-        self.reading.param.watch(self.on_change, "value")
-        self.heat.param.watch(lambda _e: self.draw_heat(), "value")
-        self.upload.param.watch(self.on_upload, "value")
+            self.watch(w, self.on_change, "value")
+        self.watch(self.reading, self.on_change, "value")
+        self.watch(self.heat, lambda _e: self.draw_heat(), "value")
+        self.watch(self.upload, self.on_upload, "upload")
         pn.state.on_session_destroyed(self.close)
         self.redraw()
 
+    def watch(self, widget, callback, *names, onlychanged: bool = True) -> None:
+        """``widget.param.watch(callback, names, onlychanged)``, undone by :meth:`close`.
+
+        Parameters
+        ----------
+        widget : panel widget
+            What is watched.
+        callback : callable
+            Called with the change event.
+        *names : str
+            The watched parameters.
+        onlychanged : bool
+            False for a button's ``clicks`` (every click calls, as ``on_click`` does).
+        """
+        self.watchers.append((widget, widget.param.watch(callback, list(names),
+                                                         onlychanged=onlychanged)))
+
     def close(self, session_context) -> None:
         """The session ended (``session_context``: Bokeh's): stop its G process and its
-        worker thread."""
+        worker thread, and undo its watchers. Panel keeps some widgets of every session
+        (its registry of JavaScript callbacks holds them); without their watchers they no
+        longer hold this page, its figures and their data, which are freed."""
         self.on_demand.cancel("session closed")
         self.generation += 1  # queued work sees it is stale
         self.worker.shutdown(wait=False, cancel_futures=True)
+        for widget, watcher in self.watchers:
+            widget.param.unwatch(watcher)
+        self.watchers.clear()
 
     # ------------------------------------------------------------------ inputs
 
@@ -133,9 +158,12 @@ class Explorer:
         if not event.new:
             return
         try:
-            params = text.params_from_upload(event.new, self.upload.filename or "upload",
-                                             GameParams.paper())
-        except ValueError as exc:
+            name, size, data = decode_upload(event.new)
+            if data is None:  # the browser measured it and did not send it
+                raise ValueError(f"--params: {name} has {size} bytes, more than the "
+                                 f"{MAX_BYTES} a parameters file may have")
+            params = text.params_from_upload(data, name or "upload", GameParams.paper())
+        except (ValueError, TypeError) as exc:  # TypeError: a scripted page's odd value
             self.show_error(text.error_line(exc))
             return
         self.batch = True  # one redraw for the six values, none for the mixes in between
@@ -147,9 +175,9 @@ class Explorer:
         self.redraw()
 
     def show_error(self, line: str) -> None:
-        """Show one line in the message bar; the picture stays as it was."""
-        self.message.object = (f"<div class='error' style='color:#b00020;font-weight:bold'>"
-                               f"{line}</div>")
+        """Show one line in the message bar, as text (escaped); the picture stays as it
+        was."""
+        self.message.object = text.message_html(line, "error")
 
     # ------------------------------------------------------------------ redraw
 
@@ -181,13 +209,11 @@ class Explorer:
             self.draw_paths()
             self.on_demand.clear()
         self.timings["redraw total"] = time.perf_counter() - t0
-        self.message.object = (
-            f"<div class='ok' style='color:#2a6b2a'>C and r_D* redrawn in "
-            f"{1000 * self.timings['redraw total']:.0f} ms server time (compute "
-            f"{1000 * self.timings['compute C and r_D*']:.0f} ms); capture point, guarding "
-            f"arcs and chain follow.</div>")
-        self.command.object = ("<code style='font-size:11px;word-break:break-all'>"
-                               f"{text.command_line(params)}</code>")
+        self.message.object = text.message_html(
+            f"C and r_D* redrawn in {1000 * self.timings['redraw total']:.0f} ms server time "
+            f"(compute {1000 * self.timings['compute C and r_D*']:.0f} ms); capture point, "
+            "guarding arcs and chain follow.", "ok")
+        self.command.object = text.code_html(text.command_line(params))
         if self.doc is not None:  # after a pause in the changes: a drag is not slowed by it
             self.doc.add_timeout_callback(partial(self.start_details, scene, gen), DETAILS_DELAY)
 

@@ -9,6 +9,7 @@ times with the defender's speed 1; angles in radians.
 
 from __future__ import annotations
 
+import html
 import logging
 from functools import partial
 
@@ -118,8 +119,8 @@ class GameTab:
         self.fig, self.src = figures.game_figure()
         self.sim = None
         self.times = np.zeros(1)
-        self.run.on_click(self.play)
-        self.player.param.watch(self.on_frame, "value")
+        explorer.watch(self.run, self.play, "clicks", onlychanged=False)
+        explorer.watch(self.player, self.on_frame, "value")
 
     def layout(self) -> pn.viewable.Viewable:
         return pn.Column(pn.Row(self.arrivals, self.n, self.seed, self.run), self.player,
@@ -132,13 +133,14 @@ class GameTab:
             params = GameParams(**ex.values())
             phis = arrival_angles(self.arrivals.value, int(self.n.value), int(self.seed.value))
         except ValueError as exc:
-            self.status.object = f"<b style='color:#b00020'>{text.error_line(exc)}</b>"
+            self.status.object = text.message_html(text.error_line(exc), "error")
             return
         reading = ex.reading.value
-        self.status.object = f"playing {len(phis)} game(s) under the {reading} reading&hellip;"
-        self.command.object = ("<code style='font-size:11px'>" + text.simulate_command(
-            params, reading, self.arrivals.value, int(self.n.value), int(self.seed.value))
-            + "</code>")
+        self.status.object = text.message_html(
+            f"playing {len(phis)} game(s) under the {reading} reading\u2026")
+        self.command.object = text.code_html(text.simulate_command(
+            params, reading, self.arrivals.value, int(self.n.value), int(self.seed.value)),
+            "font-size:11px")
         ex.worker.submit(self.compute, params, phis, reading, int(self.seed.value))
 
     def compute(self, params, phis, reading, seed) -> None:
@@ -150,7 +152,7 @@ class GameTab:
             line = text.error_line(exc) if isinstance(exc, ValueError) else (
                 f"dubins-defense: internal error: {text.one_line(exc)}")
             self.explorer.doc.add_next_tick_callback(partial(
-                setattr, self.status, "object", f"<b style='color:#b00020'>{line}</b>"))
+                setattr, self.status, "object", text.message_html(line, "error")))
             return
         self.explorer.doc.add_next_tick_callback(partial(self.show, sim))
 
@@ -178,14 +180,15 @@ class GameTab:
                 rings["label"].append(label)
         self.src["rings"].data = rings
         n_cap = sim.outcomes.count("capture")
-        self.status.object = (f"{len(sim.games)} game(s) under the {sim.reading} reading: "
-                              f"{n_cap} capture(s), {len(sim.games) - n_cap} breach(es). "
-                              "Pause, step or replay with the player; dashed: the r_D* and "
-                              "capture circles.")
+        self.status.object = text.message_html(
+            f"{len(sim.games)} game(s) under the {sim.reading} reading: {n_cap} capture(s), "
+            f"{len(sim.games) - n_cap} breach(es). Pause, step or replay with the player; "
+            "dashed: the r_D* and capture circles.")
         rows = "".join(
             f"<tr><td>{g.index + 1}</td><td>{g.phi:.4f}</td><td><b>{g.outcome}</b></td>"
             f"<td>{g.t_appear:.3f}</td><td>{'' if g.t_engage is None else f'{g.t_engage:.3f}'}"
-            f"</td><td>{g.t_end:.3f}</td><td>{'; '.join(g.violations) or 'none'}</td></tr>"
+            f"</td><td>{g.t_end:.3f}</td><td>{html.escape('; '.join(g.violations) or 'none')}"
+            "</td></tr>"
             for g in sim.games)
         self.table.object = (
             "<table class='games' style='font-size:13px'><tr><th>game</th><th>phi</th>"

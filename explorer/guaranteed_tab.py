@@ -52,9 +52,10 @@ class OnDemand:
         self.started = 0.0
         self.poller = None
         self.generation = -1
-        self.breach_button.on_click(self.start_breach)
-        self.g_button.on_click(self.start_g)
-        self.cancel_button.on_click(lambda _e: self.cancel("G cancelled."))
+        explorer.watch(self.breach_button, self.start_breach, "clicks", onlychanged=False)
+        explorer.watch(self.g_button, self.start_g, "clicks", onlychanged=False)
+        explorer.watch(self.cancel_button, lambda _e: self.cancel("G cancelled."), "clicks",
+                       onlychanged=False)
 
     def controls(self) -> pn.viewable.Viewable:
         return pn.Column(pn.pane.HTML("<b>beyond the paper</b> (point capture)"),
@@ -76,7 +77,7 @@ class OnDemand:
         ex = self.explorer
         if ex.scene is None:
             return
-        self.status.object = "searching breach paths&hellip; (first time: compiling)"
+        self.say("searching breach paths\u2026 (first time: compiling)")
         ex.worker.submit(self.compute_breach, ex.scene, ex.r(), ex.generation)
 
     def compute_breach(self, scene, r: float, gen: int) -> None:
@@ -123,7 +124,7 @@ class OnDemand:
         self.progress.param.update(active=True, value=-1)
         self.cancel_button.disabled = False
         self.g_button.disabled = True
-        self.say("computing G (tens of seconds)&hellip;")
+        self.say("computing G (tens of seconds)\u2026")
         self.poller = pn.state.add_periodic_callback(self.poll, period=500)
 
     def poll(self) -> None:
@@ -149,7 +150,7 @@ class OnDemand:
             self.finish()
             self.say("the G process ended without an answer")
         else:
-            self.say(f"computing G&hellip; {elapsed:.0f} s")
+            self.say(f"computing G\u2026 {elapsed:.0f} s")
 
     def cancel(self, why: str) -> None:
         if self.process is not None and self.process.is_alive():
@@ -171,4 +172,5 @@ class OnDemand:
         self.g_button.disabled = False
 
     def say(self, line: str) -> None:
-        self.status.object = f"<span style='font-size:12px'>{line}</span>"
+        """Show one status line, as text (escaped)."""
+        self.status.object = text.message_html(line)

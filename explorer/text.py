@@ -17,8 +17,10 @@ from reach.params_toml import params_from_toml
 
 __all__ = [
     "PARAM_ORDER",
+    "code_html",
     "command_line",
     "error_line",
+    "message_html",
     "one_line",
     "params_from_upload",
     "params_toml",
@@ -47,6 +49,51 @@ def one_line(exc: BaseException) -> str:
         Its message with every run of whitespace made one space.
     """
     return " ".join(str(exc).split())
+
+
+MESSAGE_STYLES = {
+    "error": "color:#b00020;font-weight:bold",
+    "ok": "color:#2a6b2a",
+    "status": "font-size:12px",
+}
+"""The CSS of each kind of message line."""
+
+
+def message_html(line: str, kind: str = "status") -> str:
+    """One message line as HTML, the line escaped: whatever it quotes (an uploaded file's
+    name, key or value, a typed angle) is shown as text, never run as markup.
+
+    Parameters
+    ----------
+    line : str
+        The message, plain text.
+    kind : str
+        A key of :data:`MESSAGE_STYLES` (also the element's class).
+
+    Returns
+    -------
+    str
+        ``<div class='KIND' style='...'>escaped line</div>``.
+    """
+    return f"<div class='{kind}' style='{MESSAGE_STYLES[kind]}'>{html.escape(line)}</div>"
+
+
+def code_html(text: str, style: str = "font-size:11px;word-break:break-all") -> str:
+    """A command line as HTML code, escaped (it may quote typed text).
+
+    Parameters
+    ----------
+    text : str
+        The command, plain text.
+    style : str
+        The element's CSS.
+
+    Returns
+    -------
+    str
+        ``<code style='...'>escaped text</code>``.
+    """
+    return f"<code style='{style}'>{html.escape(text)}</code>"
 
 
 def error_line(exc: BaseException, cannot_compute: bool = False) -> str:

@@ -111,9 +111,9 @@ def run_capture_study(args) -> int:
         params.replace(capture_radius=e)  # validate every eps before any heavy work
     check_engagement_radius("--r", args.r_engage, params)
     check_engagement_radius("--r-other", args.r_other, params)
-    if args.json:
+    if args.json is not None:
         check_out_file("--json", args.json)
-    if args.plot:
+    if args.plot is not None:
         check_plot_file("--plot", args.plot)
     # heavy (numba kernels, scipy, matplotlib): imported once the input is known to be valid
     from experiments.io import save_figure, write_json
@@ -133,9 +133,9 @@ def run_capture_study(args) -> int:
         raise Interrupted(interrupted_line(rows, len(eps), "eps rows", store)) from None
     data = cs.capture_study_to_json(study)
     print(cs.format_capture_study(study))
-    if args.json:
+    if args.json is not None:
         write_json(Path(args.json), {"provenance": run_provenance(args, params), **data})
-    if args.plot:
+    if args.plot is not None:
         from paper_figures.capture_plot import capture_figure  # heavy (matplotlib), as above
 
         save_figure(capture_figure(data), args.plot, dpi=150)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import importlib.util
 
 from experiments.commands.args import UsageError
+from experiments.commands.runtime import Interrupted
 
 __all__ = ["EXTRA_HINT", "add_explore", "run_explore"]
 
@@ -34,7 +35,13 @@ def add_explore(sub) -> None:
     )
     p.add_argument("--port", type=int, default=5006, help="TCP port (default 5006; 0: any)")
     p.add_argument("--host", default="127.0.0.1",
-                   help="address to bind (default 127.0.0.1: this machine only)")
+                   help="address to bind (default 127.0.0.1: this machine only); on another "
+                   "address the page works only when served under that address (see "
+                   "--allow-origin)")
+    p.add_argument("--allow-origin", action="append", default=[], metavar="HOST[:PORT]",
+                   help="another origin whose pages may open the explorer's websocket, e.g. "
+                   "the name the machine is reached by; repeatable, never * (default: the "
+                   "--host given, and on 127.0.0.1 also localhost)")
     p.add_argument("--no-browser", action="store_true", help="do not open a browser")
     p.set_defaults(run=run_explore)
 
@@ -50,10 +57,14 @@ def run_explore(args) -> int:
     Returns
     -------
     int
-        Exit status: 0 when stopped, 2 when the extra is missing or the port is invalid.
+        Exit status: 130 when stopped (Ctrl-C), 2 when the extra is missing, the port or
+        an origin is invalid, or the address cannot be bound.
     """
     if not 0 <= args.port <= 65535:
         raise UsageError(f"--port must be in [0, 65535], got {args.port}")
+    if "*" in args.allow_origin:
+        raise UsageError("--allow-origin *: any origin would let any web page drive the "
+                         "explorer from a visitor's browser; name the hosts")
     if importlib.util.find_spec("panel") is None:
         raise UsageError(EXTRA_HINT)
     # lazy on purpose: the explorer loads Panel (the explore extra), which no other
@@ -61,10 +72,11 @@ def run_explore(args) -> int:
     from explorer.server import serve
 
     try:
-        serve(args.host, args.port, show=not args.no_browser)
+        serve(args.host, args.port, show=not args.no_browser, origins=args.allow_origin)
     except KeyboardInterrupt:
-        pass
+        pass  # Ctrl-C during the start-up; Panel's own handler stops a running server
     except OSError as exc:  # the address is taken or cannot be bound
         raise UsageError(f"--host/--port: cannot listen on {args.host}:{args.port}: "
                          f"{exc.strerror or exc}") from None
-    return 0
+    # the server returns only once stopped (Ctrl-C): an interrupt, as every command's
+    raise Interrupted("the explorer stopped; nothing was written")

@@ -8,7 +8,6 @@ numba kernels and CasADi, so ``run_*`` import them once the input is known to be
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 from experiments.commands.args import (
@@ -72,7 +71,7 @@ def run_guaranteed(args) -> int:
     """
     params = params_from_args(args)
     check_engagement_radius("--r", args.r, params)
-    if args.plot:
+    if args.plot is not None:
         check_plot_file("--plot", args.plot)
     # heavy (numba kernels): imported once the input is known to be valid
     from experiments.io import save_figure
@@ -97,7 +96,7 @@ def run_guaranteed(args) -> int:
     finally:
         bar.close()
     note(args, f"done in {rep.wall_time:.1f} s")
-    if args.plot:
+    if args.plot is not None:
         # heavy (matplotlib), and needed only with --plot
         from paper_figures.guaranteed_plot import guaranteed_figure
 
@@ -144,10 +143,10 @@ def run_guaranteed_study(args) -> int:
     int
         Exit status: 0.
     """
-    if args.json:
+    if args.json is not None:
         check_out_file("--json", args.json)
     # heavy (CasADi, numba kernels): imported when the subcommand runs
-    from experiments.io import atomic_write
+    from experiments.io import write_json
     from experiments.studies.guaranteed_study import (  # heavy, as above
         format_study,
         run_study,
@@ -158,7 +157,6 @@ def run_guaranteed_study(args) -> int:
     study = run_study(args.quick, progress=not args.quiet)
     note(args, "done")
     print(format_study(study))
-    if args.json:
-        text = json.dumps(study_to_json(study), indent=1)
-        atomic_write(Path(args.json), lambda tmp: tmp.write_text(text))
+    if args.json is not None:
+        write_json(Path(args.json), {"provenance": run_provenance(args), **study_to_json(study)})
     return 0

@@ -99,7 +99,7 @@ def run_simulate(args) -> int:
     params = params_from_args(args)
     if args.n is not None:
         check_size("--n", args.n, "simulated game")
-    if args.plot:
+    if args.plot is not None:
         check_plot_file("--plot", args.plot)
     if args.out is not None:
         check_table_file("--out", args.out)
@@ -113,7 +113,7 @@ def run_simulate(args) -> int:
     else:
         arrivals = args.arrivals if args.arrivals is not None else list(PAPER_ARRIVALS)
     sim = simulate(arrivals, params, args.reading, capture_side=args.side, seed=args.seed)
-    if args.plot:
+    if args.plot is not None:
         # heavy (matplotlib; tqdm in io), and needed only with --plot
         from experiments.io import save_figure
         from paper_figures.plots import simulation_figure  # matplotlib, as above
@@ -210,7 +210,7 @@ def run_montecarlo(args) -> int:
                + (workers * args.arrivals * COSTS["simulated game"].bytes_each
                   if args.mode == "trajectory" else 0),
                games * COSTS[game].seconds_each, workers)
-    if args.plot:
+    if args.plot is not None:
         check_plot_file("--plot", args.plot)
     if args.out is not None:
         check_table_file("--out", args.out)
@@ -236,7 +236,7 @@ def run_montecarlo(args) -> int:
         raise Interrupted(f"{stop.result.trials} of {stop.total} trials played; the "
                           "output above is of those (nothing written)") from None
     note(args, f"done: {mc.trials} trials x {mc.arrivals} arrivals")
-    if args.plot:
+    if args.plot is not None:
         # heavy (matplotlib; tqdm in io), and needed only with --plot
         from experiments.io import save_figure
         from paper_figures.plots import montecarlo_figure  # matplotlib, as above

@@ -224,21 +224,18 @@ def run_sweep(
     out = Path(out_dir)
     if not overwrite:
         _check_manifest(out, spec)
-    lock = FolderLock(out).acquire()
+    client = None if scheduler is None else _connect(scheduler, scheduler_timeout)
     try:
-        if not overwrite:  # another run may have finished between the check and the lock
-            _check_manifest(out, spec)
-        client = None if scheduler is None else _connect(scheduler, scheduler_timeout)
-        if on_start is not None:
-            on_start()
-        try:
+        with FolderLock(out):  # made now: nothing is written into a refused folder
+            if not overwrite:  # another run may have finished between the check and the lock
+                _check_manifest(out, spec)
+            if on_start is not None:
+                on_start()
             return _run(spec, out, points_store(out, warn), workers, client, progress,
                         provenance, warn or (lambda line: None))
-        finally:
-            if client is not None:
-                client.close()
     finally:
-        lock.release()
+        if client is not None:
+            client.close()
 
 
 def _run(spec, out, store, workers, client, progress, provenance, warn) -> SweepResult:

@@ -131,7 +131,10 @@ def test_reading_head_on_spelled_with_underscore_is_head_on(capsys):
     assert main(["analyze", "--reading", "head_on", "--json"]) == 0
     underscore = json.loads(capsys.readouterr().out)
     assert main(["analyze", "--reading", HEAD_ON, "--json"]) == 0
-    assert underscore == json.loads(capsys.readouterr().out)
+    dash = json.loads(capsys.readouterr().out)
+    # the provenance records each command line as given; the results are the same
+    assert underscore.pop("provenance")["argv"] != dash.pop("provenance")["argv"]
+    assert underscore == dash
     assert set(underscore["readings"]) == {HEAD_ON}
 
 

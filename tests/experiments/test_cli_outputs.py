@@ -1,30 +1,20 @@
 """Output paths are checked before any work (issue 18, item 2): every ``--out`` and
 ``--plot`` (and ``guaranteed-study --json``) that cannot be written gives one line naming the
-option, exit status 2, in under a second, and creates nothing.
+option, exit status 2, before any heavy import, and creates nothing.
 
 Each case runs the real command as a subprocess; the old code ran the whole computation first
-(or made folders, or failed with a traceback on a temporary name).
+(or made folders, or failed with a traceback on a temporary name). "Before any work" is what
+the process did (no heavy module imported), not how long it took (issue 30).
 """
 
 from __future__ import annotations
 
-import os
-import subprocess
-import sys
-import time
-from pathlib import Path
-
 import pytest
-
-ROOT = Path(__file__).resolve().parents[2]
+from testkit.cli import run_cli
 
 
 def cli(*args, cwd):
-    env = {**os.environ, "PYTHONPATH": str(ROOT), "PYTHONWARNINGS": "ignore"}
-    t0 = time.perf_counter()
-    r = subprocess.run([sys.executable, "-m", "experiments.cli", *args], capture_output=True,
-                       text=True, timeout=60, env=env, cwd=cwd)
-    return r, time.perf_counter() - t0
+    return run_cli(*args, cwd=cwd), None
 
 
 CASES = [
@@ -43,6 +33,13 @@ CASES = [
     (["guaranteed", "--plot", "/proc/g.png"], "--plot"),
     (["guaranteed-study", "--json", "/proc/s.json"], "--json"),
     (["guaranteed-study", "--json", "adir"], "--json"),
+    # issue 31, item 12: empty or blank output paths were accepted (the working folder)
+    (["validate", "--out", ""], "--out"),
+    (["sweep", "nu=0.5", "--out", "  "], "--out"),
+    (["simulate", "--plot", ""], "--plot"),
+    (["capture-study", "--json", ""], "--json"),
+    (["simulate", "--out", "t.txt"], "--out"),
+    (["montecarlo", "--out", "adir"], "--out"),
 ]
 
 
@@ -52,13 +49,13 @@ def test_bad_output_path_refused_at_once(tmp_path, argv, option):
     (tmp_path / "afile").write_text("")
     (tmp_path / "adir").mkdir()
     before = sorted(tmp_path.iterdir())
-    r, seconds = cli(*argv, cwd=tmp_path)
+    r, _ = cli(*argv, cwd=tmp_path)
     assert r.returncode == 2, r.stderr
     lines = r.stderr.splitlines()
     assert len(lines) == 1, r.stderr
-    assert lines[0].startswith(f"dubins-defense: error: {option} "), lines[0]
+    assert lines[0].startswith(f"dubins-defense: error: {option}"), lines[0]
     assert r.stdout == ""
-    assert seconds < 1.5, seconds  # 1 s wanted; slack for a loaded machine's start-up
+    assert [m for m in r.heavy() if m != "matplotlib"] == [], r.heavy()  # --plot: formats
     assert sorted(tmp_path.iterdir()) == before  # nothing created, no folder made
 
 

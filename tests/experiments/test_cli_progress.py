@@ -7,6 +7,7 @@ with stderr a pipe or a pseudo-terminal.
 from __future__ import annotations
 
 import fcntl
+import json
 import os
 import pty
 import struct
@@ -27,6 +28,13 @@ def cli(*args, cwd=ROOT):
                           capture_output=True, text=True, timeout=300, env=ENV, cwd=cwd)
 
 
+def results(stdout: str) -> dict:
+    """A command's JSON output without its provenance (which records the command line)."""
+    data = json.loads(stdout)
+    data.pop("provenance")
+    return data
+
+
 def notes(stderr: str) -> list[str]:
     return [x for x in stderr.splitlines() if "compiling kernels" not in x]
 
@@ -44,7 +52,7 @@ def test_start_and_end_note_without_a_terminal(argv, command):
     assert lines[1].startswith(f"dubins-defense {command}: done")
     q = cli(*argv, "--quiet")
     assert q.returncode == 0 and notes(q.stderr) == [], q.stderr
-    assert q.stdout == r.stdout  # the results do not depend on the notes
+    assert results(q.stdout) == results(r.stdout)  # the results do not depend on the notes
 
 
 def test_bar_on_a_terminal():
@@ -69,7 +77,8 @@ def test_bar_on_a_terminal():
         os.close(leader)
     assert proc.returncode == 0
     text = seen.decode(errors="replace")
-    assert "trials" in text and "chunk" in text, text  # tqdm's bar
+    # tqdm's bar, counting trials (6 of them), not the chunks they are played in
+    assert "/6 [" in text and "trial/s" in text and "chunk" not in text, text
     assert "started" not in text  # no note where the bar is shown
 
 
@@ -98,4 +107,4 @@ def test_quiet_silences_the_first_use_compile_notice(tmp_path):
                            env={**ENV, "NUMBA_CACHE_DIR": str(tmp_path / "b")})
     assert quiet.returncode == 0, quiet.stderr
     assert quiet.stderr == ""
-    assert quiet.stdout == loud.stdout
+    assert results(quiet.stdout) == results(loud.stdout)

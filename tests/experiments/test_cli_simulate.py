@@ -43,7 +43,9 @@ def test_simulate_explicit_arrivals_match_default(capsys):
     _, out_default, _ = _run(capsys, ["simulate", "--json"])
     code, out, _ = _run(capsys, ["simulate", "--arrivals", "1.1", "0.2", "-2", "--json"])
     assert code == 0
-    assert json.loads(out) == json.loads(out_default)
+    explicit, default = json.loads(out), json.loads(out_default)
+    assert explicit.pop("provenance")["argv"] != default.pop("provenance")["argv"]
+    assert explicit == default
 
 
 @pytest.mark.parametrize("argv,flag", [
@@ -71,12 +73,14 @@ def test_montecarlo_chain_json(capsys):
     code, out, err = _run(capsys, argv)
     assert code == 0
     data = json.loads(out)
-    for key in ("empirical_mean", "stderr", "theory", "percentage_inf"):
+    for key in ("empirical_mean", "stderr", "theory"):
         assert isinstance(data[key], list) and len(data[key]) == 20
         assert all(math.isfinite(v) for v in data[key])
     assert data["trials"] == 50 and data["arrivals"] == 20 and data["mode"] == "chain"
     assert data["theory"][0] == pytest.approx(100.0 * data["p1"])
-    assert len(set(data["percentage_inf"])) == 1
-    # reproducible: same default seed, same numbers
+    assert math.isfinite(data["percentage_inf"])  # once (issue 30), not once per n
+    # reproducible: same default seed, same numbers (the provenance's time aside)
     code2, out2, _ = _run(capsys, argv)
-    assert code2 == 0 and json.loads(out2) == data
+    again = json.loads(out2)
+    assert code2 == 0 and again.pop("provenance")["seed"] == data.pop("provenance")["seed"] == 0
+    assert again == data

@@ -6,6 +6,7 @@ import math
 import os
 
 import pytest
+from testkit.waiting import wait_until
 
 from experiments.io import atomic_write, default_workers, progress_bar, run_jobs, save_figure
 
@@ -79,11 +80,8 @@ def test_run_jobs_closed_early_ends_its_workers():
     import multiprocessing
     import time
 
-    t0 = time.monotonic()
-    gen = run_jobs(time.sleep, [0.0, 30.0, 30.0, 30.0], 2)
+    gen = run_jobs(time.sleep, [0.0, 300.0, 300.0, 300.0], 2)
     next(gen)
     gen.close()
-    while multiprocessing.active_children():
-        assert time.monotonic() - t0 < 20, multiprocessing.active_children()
-        time.sleep(0.05)
-    assert time.monotonic() - t0 < 20
+    # ended, not waited for: the sleeps of 300 s are longer than the hang guard's wait here
+    wait_until(lambda: not multiprocessing.active_children(), "the workers' end", timeout=120)

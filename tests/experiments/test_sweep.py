@@ -8,9 +8,9 @@ import signal
 import subprocess
 import sys
 import textwrap
-import time
 
 import pytest
+from testkit.waiting import wait_until
 
 from experiments.studies.sweep import SweepSpec, evaluate_point, point_key, run_sweep
 
@@ -90,9 +90,7 @@ def test_interrupted_sweep_resumes_to_the_same_table(local_run, tmp_path):
     def finished():  # not atomic_write's temporary ".<key>.XXXX.json", which * also matches
         return [p for p in pts.glob("*.json") if not p.name.startswith(".")] if pts.exists() else []
 
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and not finished():
-        time.sleep(0.05)
+    wait_until(finished, "the first finished point", while_alive=lambda: proc.poll() is None)
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
     done = finished()

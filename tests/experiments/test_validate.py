@@ -7,10 +7,10 @@ import dataclasses
 import json
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
+from testkit.cli import run_cli
 
 pytest.importorskip("casadi")
 
@@ -120,14 +120,12 @@ def test_results_do_not_depend_on_the_workers():
 def test_bad_input_is_one_line_and_exit_2_before_any_work(args, word, tmp_path):
     (tmp_path / "file").write_text("")
     args = [a.replace("{file}", str(tmp_path / "file")) for a in args]
-    t0 = time.perf_counter()
-    proc = subprocess.run([sys.executable, "-m", "experiments.cli", "validate", *args],
-                          capture_output=True, text=True, timeout=120)
+    proc = run_cli("validate", *args)
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and word in lines[0], proc.stderr
     assert proc.stdout == ""
-    assert time.perf_counter() - t0 < 60  # no case was solved (5 take minutes here)
+    assert proc.heavy() == [], proc.heavy()  # no case was solved: CasADi never loaded
 
 
 def test_help_says_what_each_check_proves():

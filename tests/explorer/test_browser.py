@@ -14,13 +14,13 @@ import shutil
 import socket
 import subprocess
 import sys
-import time
 import urllib.request
 from pathlib import Path
 
 import numpy as np
 import pytest
 from PIL import Image
+from testkit.waiting import wait_until
 
 from experiments.simulation.simulate import simulate
 from reach.dubins import path_to_point
@@ -64,18 +64,20 @@ def server():
         [sys.executable, "-m", "experiments.cli", "explore", "--no-browser", "--port",
          str(port)], cwd=ROOT, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}/"
-    deadline = time.monotonic() + 90  # a fresh clone compiles the kernels first
-    while True:  # wait for the port, then one request with a long timeout
+    def listening() -> bool:
         try:
             with socket.create_connection(("127.0.0.1", port), timeout=1):
-                break
+                return True
         except OSError:
-            pass
-        if proc.poll() is not None or time.monotonic() > deadline:
-            proc.kill()
-            out = proc.stdout.read().decode(errors="replace")
-            pytest.fail(f"the explorer did not listen on {url}: {out[-2000:]}")
-        time.sleep(0.3)
+            return False
+
+    try:  # wait for the port (a fresh clone compiles the kernels first), then one request
+        wait_until(listening, f"the explorer listening on {url}", poll=0.3,
+                   while_alive=lambda: proc.poll() is None)
+    except BaseException:
+        proc.kill()
+        print(proc.stdout.read().decode(errors="replace")[-2000:])
+        raise
     with urllib.request.urlopen(url, timeout=60) as r:
         assert r.status == 200
     yield url
@@ -102,11 +104,8 @@ def rd_text(page, reading: str) -> str:
 
 
 def wait_for_rd(page, reading: str, expected: str) -> None:
-    deadline = time.monotonic() + TIMEOUT_MS / 1000
-    while rd_text(page, reading) != expected:
-        if time.monotonic() > deadline:
-            pytest.fail(f"{reading} r_D* shows {rd_text(page, reading)!r}, expected {expected!r}")
-        time.sleep(0.1)
+    wait_until(lambda: rd_text(page, reading) == expected,
+               f"{reading} r_D* showing {expected!r}", TIMEOUT_MS / 1000, poll=0.1)
 
 
 def set_param(page, name: str, value: str) -> None:
@@ -220,13 +219,10 @@ def test_the_game_replays_the_simulators_outcomes(page):
 
 def test_g_runs_off_the_page_and_can_be_cancelled(page):
     def status() -> str:
-        return " ".join(page.locator(".on-demand-status span").all_inner_texts())
+        return " ".join(page.locator(".on-demand-status div.status").all_inner_texts())
 
     def wait_status(check, what: str) -> None:
-        deadline = time.monotonic() + 20
-        while not check(status()):
-            assert time.monotonic() < deadline, f"waiting for {what}; status {status()!r}"
-            time.sleep(0.1)
+        wait_until(lambda: check(status()), f"{what} (status {status()!r})", poll=0.1)
 
     page.get_by_role("button", name="Compute G").click()
     wait_status(lambda s: "computing G" in s, "G to start")
@@ -239,4 +235,52 @@ def test_g_runs_off_the_page_and_can_be_cancelled(page):
     cancel.wait_for(state="visible")
     cancel.click()
     wait_status(lambda s: s == "G cancelled.", "the cancel button")
+    set_param(page, "nu", "0.8")
+
+
+XSS = "<img src=x onerror=alert(1)>"
+
+
+@pytest.mark.parametrize("name, content", [
+    ("key.toml", f'"{XSS}" = 1\n'),  # the file's key
+    ("value.toml", f'nu = "{XSS}"\n'),  # a value
+    (f"{XSS}.toml", "nu = \n"),  # the file's name (in the not-TOML line)
+], ids=["key", "value", "name"])
+def test_an_upload_cannot_script_the_page(page, tmp_path, name, content):
+    """Issue 31, item 1: the upload's error text was rendered as HTML, so these three files
+    ran script in the page. The line is shown literally (the CLI's line for the same file)
+    and nothing runs: no dialog opens and no element is made from it."""
+    dialogs = []
+    page.on("dialog", lambda d: (dialogs.append(d.message), d.dismiss()))
+    path = tmp_path / "f.toml"
+    path.write_text(content)
+    cli = subprocess.run([sys.executable, "-m", "experiments.cli", "analyze", "--params",
+                          str(path)], cwd=ROOT, env=env(), capture_output=True, text=True,
+                         timeout=120)
+    assert cli.returncode == 2
+    page.locator(".upload input[type=file]").set_input_files(
+        {"name": name, "mimeType": "application/toml", "buffer": content.encode()})
+    expected = cli.stderr.strip().replace(str(path), name)
+    wait_until(lambda: page.locator(".explorer-message .error").count()
+               and page.locator(".explorer-message .error").inner_text().strip() == expected,
+               f"the line {expected!r}", TIMEOUT_MS / 1000, poll=0.1)
+    assert XSS in page.locator(".explorer-message .error").inner_text()
+    assert page.locator(".explorer-message img").count() == 0
+    page.wait_for_timeout(500)  # an onerror handler would have fired by now
+    assert dialogs == []
+
+
+def test_a_25_mb_upload_is_refused_in_one_line_and_the_page_lives(page, tmp_path):
+    """Issue 31, item 6: an upload of 25 MB closed the page's connection with no message."""
+    big = tmp_path / "big.toml"
+    with open(big, "wb") as fh:
+        fh.write(b"# " + b"x" * (25 * 10**6) + b"\n")
+    page.locator(".upload input[type=file]").set_input_files(str(big))
+    line = (f"dubins-defense: error: --params: big.toml has {big.stat().st_size} bytes, more "
+            "than the 1048576 a parameters file may have")
+    wait_until(lambda: page.locator(".explorer-message .error").count()
+               and page.locator(".explorer-message .error").inner_text().strip() == line,
+               "the size line", TIMEOUT_MS / 1000, poll=0.1)
+    set_param(page, "nu", "0.78")  # the connection is alive: the page still answers
+    wait_for_rd(page, "head-on", expected_rd(nu=0.78)["head-on"])
     set_param(page, "nu", "0.8")
