@@ -31,7 +31,7 @@ from experiments.commands import (
 )
 from experiments.commands.args import UsageError, params_from_args
 from experiments.commands.limits import SizeError
-from experiments.commands.runtime import INTERRUPTED, Interrupted
+from experiments.commands.runtime import INTERRUPTED, Interrupted, release_output
 from experiments.io.files import WriteError
 from experiments.io.provenance import utc_now
 
@@ -146,20 +146,34 @@ def main(argv: Sequence[str] | None = None) -> int:
     as_program = argv is None
     argv = list(sys.argv[1:] if argv is None else argv)
     started = utc_now()
-    status = _main(argv, started)
-    if as_program and threading.current_thread() is threading.main_thread():
-        signal.signal(signal.SIGINT, _late_interrupt)
+    try:
+        status = _main(argv, started)
+    finally:
+        late = release_output()  # a Ctrl-C that came while the output was written
+        if as_program and threading.current_thread() is threading.main_thread():
+            signal.signal(signal.SIGINT, _late_interrupt)
+    if late:
+        _say_late()
+        return INTERRUPTED
     return status
 
 
-def _late_interrupt(signum, frame) -> None:
-    """Ctrl-C once the command is done (its output complete), while the process ends."""
+LATE_LINE = ("dubins-defense: interrupted: after the command had finished (its output is "
+             "complete)")
+"""The line of a Ctrl-C that comes once the command's output is written."""
+
+
+def _say_late() -> None:
     try:
         sys.stdout.flush()
     except (OSError, ValueError):
         pass  # stdout closed or full: the line below is what matters
-    os.write(2, b"dubins-defense: interrupted: after the command had finished (its output "
-                b"is complete)\n")
+    os.write(2, (LATE_LINE + "\n").encode())
+
+
+def _late_interrupt(signum, frame) -> None:
+    """Ctrl-C once the command is done (its output complete), while the process ends."""
+    _say_late()
     os._exit(INTERRUPTED)
 
 

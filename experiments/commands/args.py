@@ -16,6 +16,7 @@ import math
 import sys
 from collections.abc import Callable, Sequence
 
+from experiments.commands.runtime import output_begins
 from experiments.io.files import read_regular_file
 from reach.game.readings import normalize_reading
 from reach.params import GameParams
@@ -281,6 +282,7 @@ def print_json(obj: object) -> None:
     obj : object
         A JSON-serializable value.
     """
+    output_begins()
     json.dump(obj, sys.stdout, indent=2, allow_nan=False)
     sys.stdout.write("\n")
 
@@ -300,6 +302,7 @@ def emit(result: object, as_json: bool, provenance: dict | None = None) -> None:
     # heavy (the result types: numba kernels, scipy): loaded when a subcommand prints
     from experiments.present import to_json, to_text
 
+    output_begins()
     if as_json:
         data = to_json(result)
         print_json(data if provenance is None else {"provenance": provenance, **data})

@@ -17,7 +17,7 @@ from experiments.commands.args import (
 from experiments.commands.limits import SizeError
 from experiments.commands.outputs import check_out_file, check_plot_file
 from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
-from experiments.commands.runtime import Interrupted, add_quiet
+from experiments.commands.runtime import Interrupted, add_quiet, output_begins
 
 __all__ = ["add_capture_study", "run_capture_study"]
 
@@ -132,6 +132,7 @@ def run_capture_study(args) -> int:
         rows = sum(k.startswith("row-") for k in store.keys())
         raise Interrupted(interrupted_line(rows, len(eps), "eps rows", store)) from None
     data = cs.capture_study_to_json(study)
+    output_begins()
     print(cs.format_capture_study(study))
     if args.json is not None:
         write_json(Path(args.json), {"provenance": run_provenance(args, params), **data})

@@ -42,7 +42,7 @@ def warn_line(command: str):
 
 
 def open_checkpoint(command: str, inputs: Mapping[str, Any], folder: Path | None = None,
-                    option: str | None = None):
+                    option: str | None = None, given: str | None = None):
     """The command's store of finished units, checked against ``inputs``.
 
     Parameters
@@ -53,8 +53,9 @@ def open_checkpoint(command: str, inputs: Mapping[str, Any], folder: Path | None
         Everything its units depend on (JSON-ready).
     folder : Path, optional
         Where to keep them (default: :func:`experiments.io.checkpoint.partial_folder`).
-    option : str, optional
-        The option that named ``folder`` (for the refusal's line, e.g. ``"--out"``).
+    option, given : str, optional
+        The option that named the folder and its value as given (for the refusal's line,
+        e.g. ``"--out"``, ``"v"``).
 
     Returns
     -------
@@ -74,7 +75,7 @@ def open_checkpoint(command: str, inputs: Mapping[str, Any], folder: Path | None
     try:
         store.check_inputs()
     except CheckpointMismatch as exc:
-        prefix = f"{option} {folder}: " if option else ""
+        prefix = f"{option} {given}: " if option else ""
         raise UsageError(f"{prefix}{exc}; rerun that command to finish it, or remove "
                          f"{where}") from None
     return store

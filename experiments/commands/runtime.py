@@ -6,15 +6,22 @@
   terminal), unless ``--quiet``;
 - :class:`Interrupted`: raised by a command that caught Ctrl-C, with the one line that says
   what was done and where the partial results are; :func:`experiments.cli.main` prints it
-  and returns :data:`INTERRUPTED` (130).
+  and returns :data:`INTERRUPTED` (130);
+- :func:`output_begins`: the command has computed everything and starts printing and
+  writing it: a Ctrl-C from here is noted until the command returns, and the command line
+  then says that the output is complete (exit status 130), instead of a line that would say
+  nothing was written (or none at all).
 """
 
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
+import threading
 
-__all__ = ["INTERRUPTED", "Interrupted", "Stages", "add_quiet", "note", "show_bar"]
+__all__ = ["INTERRUPTED", "Interrupted", "Stages", "add_quiet", "note", "output_begins",
+           "output_held", "release_output", "show_bar"]
 
 INTERRUPTED = 130
 """Exit status after Ctrl-C (128 + SIGINT, as the shells use)."""
@@ -22,6 +29,54 @@ INTERRUPTED = 130
 
 class Interrupted(KeyboardInterrupt):
     """Ctrl-C, caught by a command: ``str(exc)`` says what was done and what was kept."""
+
+
+class _Held:
+    """The state of :func:`output_begins`: the SIGINT handler it replaced, and whether a
+    Ctrl-C came while it held them."""
+
+    old = None
+    holding = False
+    pending = False
+
+
+def _hold(signum, frame) -> None:
+    _Held.pending = True
+
+
+def output_begins() -> None:
+    """From here the command prints and writes what it computed: Ctrl-C is noted, not
+    raised (main thread only), until :func:`release_output`, which the command line calls
+    once the command has returned."""
+    if threading.current_thread() is threading.main_thread() and not _Held.holding:
+        _Held.old = signal.signal(signal.SIGINT, _hold)
+        _Held.holding, _Held.pending = True, False
+
+
+def output_held() -> bool:
+    """Whether :func:`output_begins` holds Ctrl-C now.
+
+    Returns
+    -------
+    bool
+    """
+    return _Held.holding
+
+
+def release_output() -> bool:
+    """Give SIGINT its handler back if :func:`output_begins` took it.
+
+    Returns
+    -------
+    bool
+        Whether a Ctrl-C came while it was held.
+    """
+    if not _Held.holding:
+        return False
+    signal.signal(signal.SIGINT, _Held.old)
+    _Held.holding = False
+    pending, _Held.pending = _Held.pending, False
+    return pending
 
 
 def add_quiet(p: argparse.ArgumentParser) -> None:

@@ -32,7 +32,13 @@ from experiments.commands.args import (
 from experiments.commands.limits import SizeError, check_size, check_workers
 from experiments.commands.outputs import check_out_dir
 from experiments.commands.resume import warn_line
-from experiments.commands.runtime import Interrupted, add_quiet, note, show_bar
+from experiments.commands.runtime import (
+    Interrupted,
+    add_quiet,
+    note,
+    output_begins,
+    show_bar,
+)
 from reach.game.readings import PAPER_READINGS, READING_GROUPS, resolve_readings
 from reach.params import GameParams
 
@@ -169,7 +175,8 @@ def run_sweep(args) -> int:
         3 a grid too large, 130 interrupted (the finished points are kept).
     """
     axes = _grid(args.axes)
-    base = params_from_args(args).as_dict()  # flags / file, validated; paper values else
+    given = params_from_args(args)  # flags / file, validated; paper values else
+    base = given.as_dict()
     swept = tuple((n, v) for n, v in axes if len(v) > 1)
     base.update({n: v[0] for n, v in axes if len(v) == 1})
     if not swept:  # only single values: a one-point sweep
@@ -202,7 +209,7 @@ def run_sweep(args) -> int:
                         scheduler_timeout=SCHEDULER_TIMEOUT,
                         on_start=lambda: note(args, f"started: {n} points into {out}" + (
                             f" on {args.scheduler}" if args.scheduler else "")),
-                        provenance=run_provenance(args), warn=warn_line("sweep"))
+                        provenance=run_provenance(args, given), warn=warn_line("sweep"))
     except (GridMismatch, FolderBusy) as exc:
         hint = ("; give --overwrite to replace it, or another --out"
                 if isinstance(exc, GridMismatch) else "")
@@ -214,6 +221,7 @@ def run_sweep(args) -> int:
         where = f"kept in {out / 'points'}" if done else "nothing written"
         raise Interrupted(f"{done} of {n} points finished, {where}; run the same command "
                           "again to resume") from None
+    output_begins()  # the table and manifest are written: the rest is drawing and printing
     if len(spec.axes) == 2:
         # heavy (matplotlib), and needed only for a two-axis sweep
         from paper_figures.sweep_plot import HEATMAP_DPI, heatmap_figures
@@ -221,7 +229,7 @@ def run_sweep(args) -> int:
         for name, fig in heatmap_figures(res).items():
             save_figure(fig, Path(out) / "heatmaps" / name, dpi=HEATMAP_DPI)
     note(args, f"done: {res.n_computed} computed, {res.n_reused} reused")
-    emit(res, args.json, provenance=run_provenance(args))
+    emit(res, args.json, provenance=run_provenance(args, given))
     return _say_failed(res)
 
 

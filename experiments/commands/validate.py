@@ -12,11 +12,18 @@ import argparse
 import dataclasses
 import os
 
-from experiments.commands.args import positive_int, print_json, run_provenance, seed_arg
+from experiments.commands.args import (
+    UsageError,
+    positive_int,
+    print_json,
+    run_provenance,
+    seed_arg,
+)
 from experiments.commands.limits import check_size, check_workers
 from experiments.commands.outputs import check_out_dir
 from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
-from experiments.commands.runtime import Interrupted, add_quiet, note, show_bar
+from experiments.commands.runtime import Interrupted, add_quiet, note, output_begins, show_bar
+from experiments.io.files import FolderBusy, FolderLock
 
 __all__ = ["PARTIAL_CSV", "PARTIAL_DIR", "add_validate", "run_validate"]
 
@@ -122,8 +129,25 @@ def run_validate(args) -> int:
     out = None if args.out is None else check_out_dir("--out", args.out)
     check_workers("--workers", args.workers)
     check_size("--n", args.n, "validate case", workers=args.workers or os.cpu_count() or 1)
+    inputs = {"n": args.n, "seed": args.seed, "independent": args.independent,
+              "knockout": args.knockout, "disk": args.disk}
+    store = open_checkpoint("validate", inputs, None if out is None else out / PARTIAL_DIR,
+                            "--out", args.out)
+    try:
+        lock = None if out is None else FolderLock(out).acquire()
+    except FolderBusy as exc:
+        raise UsageError(f"--out {args.out}: {exc}") from None
+    try:
+        return _run(args, out, store)
+    finally:
+        if lock is not None:
+            lock.release()
+
+
+def _run(args, out, store) -> int:
+    """:func:`run_validate` once the inputs, ``--out`` and its lock are in hand."""
     # heavy (CasADi, numba kernels): imported once the input is known to be valid
-    from experiments.io import FolderLock, atomic_write, save_figure, write_json
+    from experiments.io import atomic_write, save_figure, write_json
     from experiments.studies.validate import (  # heavy, as above
         ValidationInterrupted,
         run_validation,
@@ -134,11 +158,6 @@ def run_validate(args) -> int:
         write_csv,
     )
 
-    inputs = {"n": args.n, "seed": args.seed, "independent": args.independent,
-              "knockout": args.knockout, "disk": args.disk}
-    lock = None if out is None else FolderLock(out).acquire()
-    store = open_checkpoint("validate", inputs, None if out is None else out / PARTIAL_DIR,
-                            "--out")
     say_resumed(args, store, args.n, "cases")
     note(args, f"started: {args.n} cases")
     try:
@@ -163,6 +182,7 @@ def run_validate(args) -> int:
 
         report = dataclasses.replace(report, sets=ground_truth_sets())
     data = {"provenance": run_provenance(args, seed=args.seed), **report_to_json(report)}
+    output_begins()
     if out is not None:
         # heavy (matplotlib), and needed only with --out
         from paper_figures.validate_plot import VALIDATION_DPI, validation_figure
@@ -176,6 +196,4 @@ def run_validate(args) -> int:
     else:
         print(format_report(report))
     store.discard()
-    if lock is not None:
-        lock.release()
     return 1 if report.bad else 0

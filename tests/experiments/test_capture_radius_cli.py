@@ -47,6 +47,7 @@ def test_rho_A_bound_follows_the_flag():
     assert proc.returncode == 2 and "capture_radius must be < rho_A" in proc.stderr
 
 
+@pytest.mark.slow
 def test_good_value_in_params_file_reaches_the_result(tmp_path):
     f = tmp_path / "p.toml"
     f.write_text("capture_radius = 0.25\n")

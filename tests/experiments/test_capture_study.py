@@ -42,6 +42,7 @@ def test_capture_radius_is_sweepable_and_point_keys_keep_eps_0():
     assert bad["status"] == "invalid" and "capture_radius" in bad["reason"]
 
 
+@pytest.mark.slow
 def test_sweep_cli_over_capture_radius(tmp_path):
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     proc = subprocess.run([sys.executable, "-m", "experiments.cli", "sweep",
@@ -64,6 +65,7 @@ def study():
     return run_capture_study([0.0, 0.05])
 
 
+@pytest.mark.slow
 def test_study_rows(study):
     r0, r1 = study.rows
     assert r0["margin"] == pytest.approx(0.2242796441665309, abs=1e-9)  # point capture
@@ -75,6 +77,7 @@ def test_study_rows(study):
     assert "0.050" in text and "threshold" in text
 
 
+@pytest.mark.slow
 def test_study_json_and_figure(study, tmp_path):
     data = json.loads(json.dumps(capture_study_to_json(study), allow_nan=False))
     data["threshold"] = 0.04  # the figure draws what it is given

@@ -13,6 +13,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[2]
 WIDTH = 88
 
@@ -41,6 +43,7 @@ def test_analyze_says_why_pointwise_is_zero_and_wraps_notes():
     assert text.count("the capture point is not unique)") == 1
 
 
+@pytest.mark.slow
 def test_check_says_what_each_check_tests_and_what_exit_1_means():
     r = cli("check")
     assert r.returncode == 1, r.stderr

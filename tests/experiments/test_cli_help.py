@@ -143,6 +143,7 @@ def test_negative_numbers_are_values():
     assert rc == 2 and "--seed" in err
 
 
+@pytest.mark.slow
 def test_python_m_paper_figures_writes_into_the_working_folder(tmp_path):
     env = {**os.environ, "PYTHONPATH": str(ROOT), "PYTHONWARNINGS": "ignore"}
     r = subprocess.run([sys.executable, "-m", "paper_figures", "--only", "1", "--quick"],

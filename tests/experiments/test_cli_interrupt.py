@@ -20,6 +20,7 @@ import time
 from pathlib import Path
 
 import pytest
+from testkit.cli import sigint_default
 from testkit.waiting import wait_until
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -48,7 +49,8 @@ class Running:
         env = {**os.environ, "PYTHONPATH": str(ROOT), "PYTHONWARNINGS": "ignore"}
         self.proc = subprocess.Popen([sys.executable, "-m", "experiments.cli", *argv],
                                      stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                     text=True, env=env, cwd=cwd, start_new_session=True)
+                                     text=True, env=env, cwd=cwd, start_new_session=True,
+                                     preexec_fn=sigint_default)
         self.lines: list[str] = []
         self.reader = threading.Thread(target=self._read, daemon=True)
         self.reader.start()
@@ -106,6 +108,7 @@ def test_interrupted_line_is_one_line_with_its_parts():
     assert interrupted_line(0, 4, "stages", Store()) == "0 of 4 stages finished, nothing kept"
 
 
+@pytest.mark.slow
 def test_montecarlo_worker_pool_stops(tmp_path):
     run = Running("montecarlo", "--trials", "2000", "--arrivals", "200", "--workers", "2",
                   cwd=tmp_path)
@@ -127,6 +130,7 @@ def test_montecarlo_worker_pool_stops(tmp_path):
     assert f": {played} trials x 200 arrivals" in run.proc.stdout.read()
 
 
+@pytest.mark.slow
 def test_validate_keeps_the_finished_cases(tmp_path):
     run = Running("validate", "--n", "400", "--workers", "2", "--out", "v", cwd=tmp_path)
     run.wait_for("validate: started")
@@ -144,6 +148,7 @@ def test_validate_keeps_the_finished_cases(tmp_path):
     no_partial_files(tmp_path)
 
 
+@pytest.mark.slow
 def test_sweep_keeps_points_and_resumes(tmp_path):
     run = Running("sweep", "nu=0.5:0.95:40", "--no-checks", "--workers", "2", "--out", "s",
                   cwd=tmp_path)

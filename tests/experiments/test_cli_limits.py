@@ -54,6 +54,7 @@ def test_params_file_table_is_named_as_a_table(tmp_path):
     assert "must be a number" not in line
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("argv", [["analyze", "--nu", "1e-12"], ["analyze", "--r-T", "1e300"]],
                          ids=" ".join)
 def test_valid_extremes_the_method_cannot_resolve(argv):

@@ -41,7 +41,8 @@ def notes(stderr: str) -> list[str]:
 
 @pytest.mark.parametrize("argv, command", [
     (MC, "montecarlo"),
-    (["analyze", "--reading", "guaranteed", "--json"], "analyze"),
+    pytest.param(["analyze", "--reading", "guaranteed", "--json"], "analyze",
+                 marks=pytest.mark.slow),
 ], ids=["montecarlo", "analyze-guaranteed"])
 def test_start_and_end_note_without_a_terminal(argv, command):
     r = cli(*argv)
@@ -93,6 +94,7 @@ def test_figures_prints_files_as_written_and_notes(tmp_path):
     assert q.returncode == 0 and q.stderr == "", q.stderr
 
 
+@pytest.mark.slow
 def test_quiet_silences_the_first_use_compile_notice(tmp_path):
     """With an empty kernel cache the first command compiles and says so; with --quiet it
     says nothing at all."""

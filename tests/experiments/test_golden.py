@@ -96,6 +96,7 @@ def test_analyze_guaranteed_reading_unchanged():
     assert_same(new["readings"]["guaranteed"], golden("analyze_paper")["readings"]["guaranteed"])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("which", sorted(PARAMS))
 def test_check_unchanged(which):
     assert_same(run("check", *PARAMS[which], ok=(0, 1)), golden(f"check_{which}"))
@@ -105,6 +106,7 @@ def test_three_arrival_simulation_unchanged():
     assert_same(run("simulate"), golden("simulate_paper"))
 
 
+@pytest.mark.slow
 def test_validate_30_unchanged():
     assert_same(run("validate", "--n", "30", "--seed", "0"), golden("validate_30"))
 
@@ -144,6 +146,7 @@ def assert_guaranteed_same(new, old):
 # free-heading field at eps = 0).
 
 
+@pytest.mark.slow
 def test_analyze_explicit_point_capture_unchanged():
     new = run("analyze", "--capture-radius", "0")
     old = golden("analyze_paper")

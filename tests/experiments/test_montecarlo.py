@@ -38,6 +38,7 @@ def _within_3_se(mc):
     return diff <= 3.0 * mc.stderr + 1e-9
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("which", ["trajectory_mc", "chain_mc"])
 def test_empirical_mean_within_3_standard_errors_at_every_n(which, request, head_on):
     mc = request.getfixturevalue(which)

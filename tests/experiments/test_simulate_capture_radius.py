@@ -39,6 +39,7 @@ def test_three_arrivals_capture_at_distance_eps(analysis):
             assert gaps.min() > EPS
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("reading", ["head-on", "pointwise"])
 def test_montecarlo_agrees_with_the_chain(reading, analysis):
     res = analysis[reading]

@@ -102,6 +102,7 @@ def test_interrupted_sweep_resumes_to_the_same_table(local_run, tmp_path):
     assert _table(res) == _table(local_run)
 
 
+@pytest.mark.slow
 def test_dask_local_cluster_gives_identical_numbers(local_run, tmp_path):
     distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,

@@ -66,6 +66,7 @@ def test_small_validation_run(tmp_path):
     assert len(dom.solves) == 2 and dom.boundary_err <= 1e-5
 
 
+@pytest.mark.slow
 def test_independent_check_and_knockout_report():
     rep = run_validation(len(KINDS), seed=3, progress=False, independent=None, knockout=3)
     s = rep.independent
@@ -88,6 +89,7 @@ def test_independent_check_and_knockout_report():
             assert x["seed"] in ko["withheld"] or x["seed"] == "generic"
 
 
+@pytest.mark.slow
 def test_a_closed_form_missing_a_word_is_caught():
     rep = run_validation(len(KINDS), seed=3, progress=False, independent=None,
                          closed_form=without_a_word)
@@ -100,6 +102,7 @@ def test_a_closed_form_missing_a_word_is_caught():
     assert {c.index for c in rep.closed_form_beaten} == {c.index for c in hit}
 
 
+@pytest.mark.slow
 def test_results_do_not_depend_on_the_workers():
     a = run_validation(4, seed=1, progress=False, independent=2, workers=1)
     b = run_validation(4, seed=1, progress=False, independent=2, workers=2)
@@ -148,6 +151,7 @@ def test_disk_rows_only_on_the_first_cases_asked_for():
     assert sum(s.n for s in rep.disk_per_kind.values()) == 1
 
 
+@pytest.mark.slow
 def test_ground_truth_sets_on_a_few_boundary_points():
     sets = ground_truth_sets(n_points=3)
     assert [s.points for s in sets.sets] == [3, 3, 3]
@@ -173,6 +177,7 @@ def cs_only_disk(start, centre, radius, eps):
     return min(cut) if cut else min(sd.path.length for sd in seeds)
 
 
+@pytest.mark.slow
 def test_a_wrong_disk_closed_form_is_caught_by_both_checks():
     n = 2 * len(KINDS)
     rep = run_validation(n, seed=0, progress=False, independent=None,
@@ -193,6 +198,7 @@ def test_a_wrong_disk_closed_form_is_caught_by_both_checks():
     assert report_to_json(rep)["disk"]["beaten"] == sorted(wrong)
 
 
+@pytest.mark.slow
 def test_disk_rows_have_their_own_kinds_and_leave_the_cases_unchanged():
     n = 2 * len(KINDS)
     rep = run_validation(n, seed=4, progress=False, independent=n)

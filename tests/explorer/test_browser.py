@@ -134,6 +134,7 @@ def test_changing_nu_updates_r_D(page):
         wait_for_rd(page, reading, text)
 
 
+@pytest.mark.slow
 def test_invalid_value_shows_the_cli_line_and_keeps_the_picture(page):
     set_param(page, "nu", "0.7")
     kept = expected_rd(nu=0.7)
@@ -152,6 +153,7 @@ def test_invalid_value_shows_the_cli_line_and_keeps_the_picture(page):
     assert "Traceback" not in page.content()
 
 
+@pytest.mark.slow
 def test_screenshot_is_not_blank(page):
     set_param(page, "nu", "0.8")
     wait_for_rd(page, "head-on", expected_rd()["head-on"])
@@ -163,6 +165,7 @@ def test_screenshot_is_not_blank(page):
     assert len(colours) > 50
 
 
+@pytest.mark.slow
 def test_a_click_shows_both_agents_paths_with_the_solvers_times(page):
     set_param(page, "nu", "0.8")
     wait_for_rd(page, "head-on", expected_rd()["head-on"])
@@ -185,6 +188,7 @@ def test_a_click_shows_both_agents_paths_with_the_solvers_times(page):
         assert float(cells[-1]) == pytest.approx(best.length / speed, abs=2e-3 / speed)
 
 
+@pytest.mark.slow
 def test_a_params_file_upload_redraws_and_a_bad_one_says_why(page, tmp_path):
     good = tmp_path / "p.toml"
     good.write_text("nu = 0.75\nomega_D = 0.45\n")
@@ -203,6 +207,7 @@ def test_a_params_file_upload_redraws_and_a_bad_one_says_why(page, tmp_path):
     assert shown == cli.stderr.strip().replace(str(bad), "bad.toml")
 
 
+@pytest.mark.slow
 def test_the_game_replays_the_simulators_outcomes(page):
     for name, value in (("nu", "0.8"), ("omega_D", "0.5")):
         set_param(page, name, value)
@@ -217,6 +222,7 @@ def test_the_game_replays_the_simulators_outcomes(page):
     page.get_by_text("Engagement", exact=True).click()
 
 
+@pytest.mark.slow
 def test_g_runs_off_the_page_and_can_be_cancelled(page):
     def status() -> str:
         return " ".join(page.locator(".on-demand-status div.status").all_inner_texts())
@@ -241,6 +247,7 @@ def test_g_runs_off_the_page_and_can_be_cancelled(page):
 XSS = "<img src=x onerror=alert(1)>"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name, content", [
     ("key.toml", f'"{XSS}" = 1\n'),  # the file's key
     ("value.toml", f'nu = "{XSS}"\n'),  # a value
@@ -270,6 +277,7 @@ def test_an_upload_cannot_script_the_page(page, tmp_path, name, content):
     assert dialogs == []
 
 
+@pytest.mark.slow
 def test_a_25_mb_upload_is_refused_in_one_line_and_the_page_lives(page, tmp_path):
     """Issue 31, item 6: an upload of 25 MB closed the page's connection with no message."""
     big = tmp_path / "big.toml"

@@ -19,6 +19,7 @@ import threading
 from pathlib import Path
 
 import pytest
+from testkit.cli import sigint_default
 from testkit.waiting import wait_until
 
 pytest.importorskip("panel", reason="the explore extra (panel) is not installed")
@@ -44,7 +45,8 @@ class Explore:
         self.proc = subprocess.Popen(
             [sys.executable, "-m", "experiments.cli", "explore", "--no-browser", "--port",
              str(self.port), *argv], cwd=ROOT, env=env, stdout=subprocess.PIPE,
-            stderr=subprocess.PIPE, text=True, start_new_session=True)
+            stderr=subprocess.PIPE, text=True, start_new_session=True,
+            preexec_fn=sigint_default)
         self.lines: list[str] = []
         threading.Thread(target=self._read, daemon=True).start()
 

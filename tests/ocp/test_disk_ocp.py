@@ -29,6 +29,7 @@ CASES = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_closed_form_against_ocp(name):
     start, P, eps, R = CASES[name]

@@ -189,6 +189,7 @@ def test_point_never_below_and_close_to_the_closed_form(start, point, R, v):
     assert -BELOW <= gap <= WITHIN, (gap, res)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("start, goal, R, v", POSE_CASES)
 def test_pose_never_below_and_close_to_the_closed_form(start, goal, R, v):
     res = solve_pose_wordfree(start, goal, R, v)

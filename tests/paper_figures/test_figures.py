@@ -52,6 +52,7 @@ def texts(fig: Figure) -> str:
     return "\n".join(t.get_text() for t in fig.findobj(lambda a: hasattr(a, "get_text")))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("number", sorted(FIGURES))
 def test_each_figure_is_drawn(number, inputs, tmp_path):
     fig = draw_figure(number, inputs)

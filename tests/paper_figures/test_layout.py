@@ -90,6 +90,7 @@ def sim_fig(inputs):
     return simulation_figure(inputs.simulations[HEAD_ON])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("which", ["fig08", "sim_fig"])
 def test_trajectory_labels_do_not_overlap(which, request):
     fig = request.getfixturevalue(which)

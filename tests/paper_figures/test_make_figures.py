@@ -13,6 +13,7 @@ import pytest
 from experiments.studies.figures import FIGURES, FORMATS, make_figures, simulation_problems
 
 
+@pytest.mark.slow
 def test_only_the_figures_asked_for(tmp_path):
     lines = []
     files = make_figures(tmp_path, only={7, 2}, quick=True, log=lines.append)
@@ -37,6 +38,7 @@ def test_every_figure_has_a_file_stem():
     assert set(FORMATS) == {"pdf", "png"}
 
 
+@pytest.mark.slow
 def test_python_m_paper_figures_runs_the_cli(tmp_path):
     run = [sys.executable, "-m", "paper_figures"]
     proc = subprocess.run([*run, "--out", str(tmp_path), "--only", "1", "--quick"],

@@ -285,6 +285,7 @@ def _main(argv, monkeypatch):
     return rc, out.getvalue(), err.getvalue()
 
 
+@pytest.mark.slow
 def test_cli_exit_0_when_every_check_holds(monkeypatch):
     rc, out, err = _main(["check", "--nu", "0.5", "--omega-D", "2", "--json", "--quiet"],
                          monkeypatch)
@@ -293,6 +294,7 @@ def test_cli_exit_0_when_every_check_holds(monkeypatch):
     assert d["holds"] is True and all(c["holds"] for c in d["checks"].values())
 
 
+@pytest.mark.slow
 def test_cli_exit_1_names_the_failing_checks(monkeypatch):
     rc, out, err = _main(["check", "--quiet"], monkeypatch)
     assert rc == 1 and err == ""

@@ -34,6 +34,7 @@ def search_01():
     return head_on_breach(PAPER.replace(capture_radius=0.1), R_PAPER)
 
 
+@pytest.mark.slow
 def test_certified_breach_at_eps_0_1(search_01):
     s = search_01
     assert s.breached and s.margin >= 0.099, s
@@ -49,6 +50,7 @@ def test_certified_breach_at_eps_0_179():
     assert s.margin <= _dense_margin(s.best.path, 0.179) + 1e-9
 
 
+@pytest.mark.slow
 def test_a_path_margin_does_not_grow_with_eps(search_01):
     path = search_01.best.path
     prev = np.inf

@@ -74,6 +74,7 @@ def _candidates(p, res):
     return np.concatenate(out)
 
 
+@pytest.mark.slow
 def test_capture_point_beats_every_sampled_boundary_vertex(case, request):
     p, res, key = case
     _known_suboptimal(request, key)

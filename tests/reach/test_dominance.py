@@ -190,6 +190,7 @@ def test_loop_orientation_outer_ccw_holes_cw(case):
 # ----------------------------------------------------------------------------- membership
 
 
+@pytest.mark.slow
 def test_grid_membership_matches_even_odd_polygon(case):
     _, reg, b = case
     lo, hi = _bbox(b, 3 * b.spacing)
@@ -539,6 +540,7 @@ _NECK_CONFIGS = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(_NECK_CONFIGS))
 def test_horn_neck_beyond_a_resolved_tip_is_cut_in(name):
     kw, xi_A, heading, who, upto = _NECK_CONFIGS[name]

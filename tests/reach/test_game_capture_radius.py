@@ -34,6 +34,7 @@ def analyses():
     return {eps: reach.analyze(PAPER.replace(capture_radius=eps)) for eps in (0.0, 0.1, 0.5)}
 
 
+@pytest.mark.slow
 def test_radii_do_not_grow_with_eps(analyses):
     for reading in ("pointwise", "head-on"):
         r = [analyses[e][reading].r_D for e in (0.0, 0.1, 0.5)]
@@ -56,6 +57,7 @@ def test_boundary_vertices_are_disk_level_points():
         assert ta == pytest.approx(brute, abs=2e-4)  # t_A = t_D,eps at a level vertex
 
 
+@pytest.mark.slow
 def test_capture_state_of_the_head_on_reading(analyses):
     for eps in (0.1, 0.5):
         res = analyses[eps]["head-on"]
@@ -77,5 +79,6 @@ def test_capture_state_of_the_head_on_reading(analyses):
         assert res.chain.p2 == res.p2
 
 
+@pytest.mark.slow
 def test_point_capture_has_no_defender_state(analyses):
     assert analyses[0.0]["head-on"].capture.defender is None

@@ -42,6 +42,7 @@ def region(which="paper"):
     return head_on_guaranteed(OTHER, 3.0, RES)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("which", ["paper", "other"])
 def test_G_is_inside_C(which):
     g = region(which)
@@ -72,6 +73,7 @@ def test_lattice_paths_are_certified_exactly(which):
         assert m.value >= g.states.margin[i] - 1e-6  # the kernels' running margin is not optimistic
 
 
+@pytest.mark.slow
 def test_shortest_path_certified_points_are_in_G():
     g = region()
     rng = np.random.default_rng(5)
@@ -107,6 +109,7 @@ def test_field_paths_are_certified_exactly():
         assert path_margin(path, P.nu, FD, g.xi_D).value > 0
 
 
+@pytest.mark.slow
 def test_boundary_separates_field_signs():
     g = region()
     assert g.boundary_kind == "field" and g.loops
@@ -175,6 +178,7 @@ def test_invalid_resolution():
         LatticeResolution(0.1, 4)
 
 
+@pytest.mark.slow
 def test_ocp_agrees_with_the_lattice_on_a_few_points():
     pytest.importorskip("casadi")
     from ocp.certified import solve_certified, td_surrogate  # casadi: optional
@@ -200,6 +204,7 @@ def test_ocp_agrees_with_the_lattice_on_a_few_points():
         assert res.in_G == (fq > 0), (q, fq, res.margin)
 
 
+@pytest.mark.slow
 def test_guaranteed_reading_between_the_others():
     g0 = head_on_guaranteed(P, 0.0, RES)
     res = analyze_guaranteed(P, RES, region=g0)

@@ -33,6 +33,7 @@ def test_states_are_reached_before_the_defender_comes_within_eps():
     assert not g.truncated
 
 
+@pytest.mark.slow
 def test_G_shrinks_with_eps():
     g0, g1 = region(0.0), region(EPS)
     assert g1.n_states < g0.n_states

@@ -103,6 +103,7 @@ def results():
     return _results()
 
 
+@pytest.mark.slow
 def test_the_large_cases_are_large(results):
     # the cases that would print long if the repr listed their arrays or intervals
     assert len(results["DominanceBoundary"].loops) >= 1

@@ -10,13 +10,14 @@ from __future__ import annotations
 
 import json
 import os
+import signal
 import subprocess
 import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["HEAVY", "PROBE", "ROOT", "Run", "run_cli"]
+__all__ = ["HEAVY", "PROBE", "ROOT", "Run", "run_cli", "sigint_default"]
 
 ROOT = Path(__file__).resolve().parents[2]
 PROBE = Path(__file__).with_name("probe_cli.py")
@@ -70,3 +71,11 @@ def run_cli(*args: str, cwd: str | Path | None = None, timeout: float = 600,
                               cwd=cwd or ROOT)
         modules = frozenset(json.loads(mods.read_text())) if mods.exists() else frozenset()
     return Run(proc.returncode, proc.stdout, proc.stderr, modules)
+
+
+def sigint_default() -> None:
+    """A ``preexec_fn``: SIGINT back to its default in the child. A job started in the
+    background by a non-interactive shell inherits SIGINT ignored, and so would every
+    command it starts (Python then installs no KeyboardInterrupt handler): a test that
+    sends Ctrl-C must start its command with this."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
