@@ -152,7 +152,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         late = release_output()  # a Ctrl-C that came while the output was written
         if as_program and threading.current_thread() is threading.main_thread():
             signal.signal(signal.SIGINT, _late_interrupt)
-    if late:
+    if late and status != INTERRUPTED:  # (an interrupted command has said its line)
         _say_late()
         return INTERRUPTED
     return status

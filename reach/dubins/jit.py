@@ -65,7 +65,7 @@ NOTICE = ("dubins-defense: compiling kernels, once per cache ({module} first, in
 """The first-compile line; ``{module}`` is the module of the kernel being compiled."""
 NOTICE_START = NOTICE.split(",")[0]
 """The line's beginning, the same for every module and cache."""
-COMPILE_SPAN = "5 s to 2 min"
+COMPILE_SPAN = "5 s (idle machine) to 6 min (a busy one)"
 """How much longer a command's first run takes while it compiles its kernels, from
 ``analyze`` to ``guaranteed`` (an empty cache against a full one; README's "The first run
 compiles" has the measurement)."""

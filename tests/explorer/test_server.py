@@ -208,3 +208,22 @@ def _answers(port: int) -> bool:
             return True
     except OSError:
         return False
+
+
+def test_a_session_runs_at_most_one_g_process():
+    """Item 2's limit: a page driven by a script (or a foreign origin, before) could start
+    G processes at will; a session starts one, and a second request while it runs starts
+    none."""
+    import multiprocessing
+
+    from explorer import app
+
+    page = app.Explorer()  # a session's page, outside a server
+    try:
+        for _ in range(3):
+            page.on_demand.start_g()
+        g = [c for c in multiprocessing.active_children() if c.name == "explorer-G"]
+        assert len(g) == 1
+    finally:
+        page.on_demand.cancel("test over")
+    assert not [c for c in multiprocessing.active_children() if c.name == "explorer-G"]
