@@ -23,8 +23,16 @@ __all__ = ["ParamsUpload", "decode_upload"]
 
 
 class ParamsUpload(ReactiveHTML):
-    """A ``.toml`` file input; ``upload`` is set to ``[serial, name, size, base64]`` when a
-    file is chosen (the content empty when the file is larger than ``max_bytes``)."""
+    """A ``.toml`` file input that measures the file before it sends it.
+
+    Attributes
+    ----------
+    upload : list
+        ``[serial, name, size in bytes, content in base64]``, set when a file is chosen;
+        the content is empty when the file is larger than ``max_bytes``.
+    max_bytes : int
+        The largest file sent to the server (bytes).
+    """
 
     upload = param.List(default=[], doc="[serial, name, size in bytes, content in base64]")
     max_bytes = param.Integer(default=MAX_BYTES, doc="largest file sent to the server")

@@ -37,6 +37,7 @@ def test_readme_has_a_python_example():
     assert BLOCKS, "README.md has no ```python block (issue 19 asks for a Python example)"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("line, code", BLOCKS, ids=[f"README.md:{n}" for n, _ in BLOCKS])
 def test_readme_python_block_runs(line, code, tmp_path):
     script = tmp_path / f"readme_line_{line}.py"

@@ -421,6 +421,7 @@ def _cli(*args, timeout=120):
                           cwd=Path(__file__).resolve().parents[2])
 
 
+@pytest.mark.slow
 def test_cli_refusal_is_one_line_exit_3():
     r = _cli("analyze", "--omega-A", "1e3")
     assert r.returncode == 3, r.stderr
@@ -430,6 +431,7 @@ def test_cli_refusal_is_one_line_exit_3():
     assert "grid" in lines[0]
 
 
+@pytest.mark.slow
 def test_cli_check_hard_input_json():
     r = _cli("check", "--nu", "0.999", "--json")
     assert r.returncode == 1, r.stderr

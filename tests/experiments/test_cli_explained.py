@@ -66,6 +66,7 @@ def test_montecarlo_zero_variance_z_is_exact_not_nan():
     assert "z exact: " in r.stdout
 
 
+@pytest.mark.slow
 def test_montecarlo_plot_shows_the_early_games_band_and_inputs(tmp_path):
     """Issue 18 item 8 (montecarlo --plot): the command writes the figure; drawn again from
     the same run (chain mode, seeded), it has a logarithmic n axis (the informative n < 25
@@ -92,6 +93,7 @@ def test_montecarlo_plot_shows_the_early_games_band_and_inputs(tmp_path):
     assert r"\nu$=0.8" in fig.get_supxlabel()
 
 
+@pytest.mark.slow
 def test_validate_figure_explains_its_counts(tmp_path):
     """Issue 18 item 8 (validate figure): the title says why there are more solves than
     cases, and the count axis has whole-number ticks. The command runs for real (its JSON is
@@ -119,6 +121,7 @@ def test_validate_figure_explains_its_counts(tmp_path):
     assert all(float(t).is_integer() for t in ticks), ticks
 
 
+@pytest.mark.slow
 def test_guaranteed_plot_tells_g_from_the_target(tmp_path):
     """Issue 18 item 8 (guaranteed --plot): G's fill is not the target's green, and the
     turning circles are in the legend. The command writes the figure; it is drawn again

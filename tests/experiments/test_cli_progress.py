@@ -40,7 +40,7 @@ def notes(stderr: str) -> list[str]:
 
 
 @pytest.mark.parametrize("argv, command", [
-    (MC, "montecarlo"),
+    pytest.param(MC, "montecarlo", marks=pytest.mark.slow),
     pytest.param(["analyze", "--reading", "guaranteed", "--json"], "analyze",
                  marks=pytest.mark.slow),
 ], ids=["montecarlo", "analyze-guaranteed"])
@@ -83,6 +83,7 @@ def test_bar_on_a_terminal():
     assert "started" not in text  # no note where the bar is shown
 
 
+@pytest.mark.slow
 def test_figures_prints_files_as_written_and_notes(tmp_path):
     r = cli("figures", "--only", "1", "--quick", "--out", "f", cwd=tmp_path)
     assert r.returncode == 0, r.stderr

@@ -36,6 +36,7 @@ def swept(tmp_path_factory):
     return cwd, r
 
 
+@pytest.mark.slow
 def test_prints_a_table_of_the_swept_values(swept):
     _, r = swept
     lines = r.stdout.splitlines()
@@ -46,6 +47,7 @@ def test_prints_a_table_of_the_swept_values(swept):
     assert rows[1].split()[1] == "ok" and rows[1].split()[2] == "-"  # pointwise undefined
 
 
+@pytest.mark.slow
 def test_blank_reading_gives_its_reason(swept):
     cwd, _ = swept
     with open(cwd / "s" / "results.csv", newline="") as fh:
@@ -57,6 +59,7 @@ def test_blank_reading_gives_its_reason(swept):
     assert ok["head-on.r_D_star"] != ""
 
 
+@pytest.mark.slow
 def test_other_grid_in_out_is_refused_unless_overwrite(swept, tmp_path):
     cwd, _ = swept
     manifest = (cwd / "s" / "manifest.json").read_text()
@@ -92,6 +95,7 @@ def test_unreachable_scheduler_one_line_nothing_left(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_two_axis_heatmaps_readable(tmp_path):
     """Issue 18 item 8 (sweep heatmaps): words, not column names; ticks at the sampled
     values; no colour bar for a constant field; no hatching legend under --no-checks; a
@@ -132,6 +136,7 @@ def test_two_axis_heatmaps_readable(tmp_path):
     assert "at every defined point" in figs["head-on_p1.png"].axes[0].get_title()
 
 
+@pytest.mark.slow
 def test_refusal_is_one_line_without_quiet_too(swept):
     """The start note is printed only once the run starts: a refused --out leaves one line."""
     cwd, _ = swept

@@ -6,10 +6,10 @@ hostile parameter files).
 - In-process, a few hundred cases through :func:`experiments.cli.main` with every heavy
   entry point replaced by a sentinel: each must be refused (exit 2 or 3, one line on
   stderr) or reach its work (the sentinel), never raise anything else.
-- A few dozen of the refused ones, and a few quick valid ones, as real subprocesses run by
-  one driver process that reports its children's peak memory: each exits with a documented
-  status (0, 2, 3), prints no traceback, refuses in one line, ends within 30 s (a hang
-  guard), and none passes 1 GiB.
+- A few dozen of the refused ones (and ``--help``) as real subprocesses run by one driver
+  process that reports its children's peak memory: each exits with a documented status
+  (0, 2, 3), prints no traceback, refuses in one line, ends within 30 s (a hang guard:
+  a refusal comes before any heavy import), and none passes 1 GiB.
 """
 
 from __future__ import annotations
@@ -196,16 +196,16 @@ print(json.dumps({"report": report, "peak_bytes": peak}))
 """
 
 
+@pytest.mark.slow
 def test_a_few_dozen_hostile_commands_for_real(playground, front_door):
     rng = random.Random(SEED + 1)
     (playground / "PARAMS").write_bytes(PARAMS_FILES[1])
     cases = []
-    while len(cases) < N_SUBPROCESS - 3:  # refused ones: no real command runs for minutes
+    while len(cases) < N_SUBPROCESS - 2:  # refused ones: no real command runs for minutes
         argv = materialize(case(rng), playground)
         if front_door(argv)[0] != "reached":
             cases.append(argv)
-    cases += [["path", "0", "0", "0", "3", "1", "--radius", "1"], ["--help"],
-              ["sweep", "nu=0.5:0.9:100000000"]]
+    cases += [["--help"], ["sweep", "nu=0.5:0.9:100000000"]]
     proc = subprocess.run([sys.executable, "-c", DRIVER, json.dumps(cases), str(playground)],
                           capture_output=True, text=True, timeout=900, cwd=ROOT,
                           env={**os.environ, "PYTHONPATH": str(ROOT),

@@ -82,6 +82,7 @@ def test_assert_same_can_fail():
     assert_same({"a": "at (10, 1.41531e-10)"}, {"a": "at (10, 1.41901e-10)"})
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("which", sorted(PARAMS))
 def test_analyze_paper_readings_unchanged(which):
     new = run("analyze", *PARAMS[which])

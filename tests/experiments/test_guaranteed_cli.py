@@ -38,6 +38,7 @@ def finite_numbers(obj, path="$"):
         yield path, obj
 
 
+@pytest.mark.slow
 def test_guaranteed_json():
     d = cli("guaranteed")
     assert {"params", "frame", "r", "resolution", "G", "C", "breach",
@@ -57,6 +58,7 @@ def test_guaranteed_json():
     assert R_PAPER < g["r_D_star"]  # the paper's radius is breached, so r_D* lies above
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("reading", [GUARANTEED, "all"])
 def test_analyze_guaranteed_reading(reading):
     d = cli("analyze", "--reading", reading)
@@ -75,3 +77,10 @@ def test_analyze_guaranteed_reading(reading):
     # both runs of the guaranteed reading give the same radius
     other = cli("analyze", "--reading", "all" if reading == GUARANTEED else GUARANTEED)
     assert other["readings"][GUARANTEED]["r_D_star"] == pytest.approx(g["r_D_star"])
+
+
+def test_finite_numbers_walks_every_level():
+    """The fast lane's check of this module: the walker the slow tests read results with."""
+    data = {"a": [1, {"b": 2.5, "c": None, "d": True}], "e": "x"}
+    assert list(finite_numbers(data)) == [("$.a[0]", 1), ("$.a[1].b", 2.5)]
+    assert all(math.isfinite(v) for _, v in finite_numbers({"z": [0.0, -1e300]}))

@@ -61,6 +61,7 @@ def test_each_figure_is_drawn(number, inputs, tmp_path):
     assert_drawn(fig, tmp_path, FIGURES[number])
 
 
+@pytest.mark.slow
 def test_fig04_says_when_an_outcome_is_missing(inputs, tmp_path):
     rows = [dataclasses.replace(r, examples={k: v for k, v in r.examples.items()
                                              if k != BREACH_ONLY})
@@ -80,6 +81,7 @@ def test_fig04_panels_print_their_examples(inputs):
                     f"[{ex.interval[0]:.2f}, {ex.interval[1]:.2f}]") in t
 
 
+@pytest.mark.slow
 def test_fig05_draws_an_undefined_reading(inputs, tmp_path):
     res = inputs.analysis[HEAD_ON]
     undefined = ReadingResult.undefined(HEAD_ON, dataclasses.replace(res.radius, r_D=None),
@@ -101,6 +103,7 @@ def test_fig06_needs_paths_only_for_a_unique_capture_point(inputs):
         fig06_capture_and_arc.draw(an, {POINTWISE: None})
 
 
+@pytest.mark.slow
 def test_fig08_prints_the_problems_it_is_given(inputs, tmp_path):
     problems = {HEAD_ON: ["game 2: the defender ends at |x| = 3.00, not at the centre"]}
     fig = fig08_trajectories.draw(inputs.simulations, problems)
@@ -109,6 +112,7 @@ def test_fig08_prints_the_problems_it_is_given(inputs, tmp_path):
     assert_drawn(fig, tmp_path)
 
 
+@pytest.mark.slow
 def test_fig09_draws_an_undefined_chain(inputs, tmp_path):
     results = dict(inputs.montecarlo)
     results[POINTWISE] = None
@@ -117,6 +121,7 @@ def test_fig09_draws_an_undefined_chain(inputs, tmp_path):
     assert_drawn(fig, tmp_path)
 
 
+@pytest.mark.slow
 def test_cli_plot_figures(inputs, tmp_path):
     """The simulation and Monte Carlo figures of the CLI's --plot save to any suffix."""
     for fig in (simulation_figure(inputs.simulations[HEAD_ON]),

@@ -230,6 +230,7 @@ def test_fig06_marks_the_tied_minimizers_of_a_non_unique_capture_point(inputs, f
 # ------------------------------------------------------------------------------ Fig. 9
 
 
+@pytest.mark.slow
 def test_fig09_quick_is_marked_and_its_trial_counts_explained(inputs):
     fig = draw_figure(9, inputs)
     drawn(fig)

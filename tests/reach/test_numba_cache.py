@@ -122,6 +122,7 @@ print(repr(kernels.pose_length(0.0, 0.0, 0.0, 1.0, 3.0, 2.0, 1.0)))
 """
 
 
+@pytest.mark.slow
 def test_the_compile_notice_is_given_once_per_cache(tmp_path):
     """A second process compiling another kernel into the same cache says nothing (the
     notice names the module and the cache the first time), one with another cache says it
