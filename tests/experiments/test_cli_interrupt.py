@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import os
 import re
-import signal
 import subprocess
 import sys
 import threading
@@ -21,25 +20,10 @@ from pathlib import Path
 
 import pytest
 from testkit.cli import sigint_default
+from testkit.processes import group_members, interrupt_group
 from testkit.waiting import wait_until
 
 ROOT = Path(__file__).resolve().parents[2]
-
-
-def group_members(pgid: int) -> list[int]:
-    """Live processes (not zombies) whose process group is ``pgid`` (from /proc)."""
-    out = []
-    for d in os.listdir("/proc"):
-        if not d.isdigit():
-            continue
-        try:
-            stat = Path(f"/proc/{d}/stat").read_text()
-        except OSError:
-            continue
-        fields = stat[stat.rindex(")") + 2:].split()
-        if fields[0] != "Z" and int(fields[2]) == pgid:
-            out.append(int(d))
-    return out
 
 
 class Running:
@@ -68,15 +52,9 @@ class Running:
         assert self.proc.poll() is None, "the command ended before the interrupt"
         assert len(group_members(self.proc.pid)) >= 1
         seen = len(self.lines)
-        os.killpg(self.proc.pid, signal.SIGINT)
-        try:
-            self.proc.wait(timeout=120)  # a hang guard
-        except subprocess.TimeoutExpired:
-            os.killpg(self.proc.pid, signal.SIGKILL)
-            self.proc.wait()
-            pytest.fail("hung after SIGINT")
+        rc = interrupt_group(self.proc)
         self.reader.join(5)
-        return self.proc.returncode, self.lines[seen:]
+        return rc, self.lines[seen:]
 
     def no_processes_left(self) -> None:
         wait_until(lambda: not group_members(self.proc.pid), "the group's end")

@@ -13,10 +13,10 @@ import os
 import signal
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
 from testkit.cli import ROOT, sigint_default
+from testkit.processes import group_members
 from testkit.waiting import wait_until
 
 from experiments.cli import main
@@ -76,30 +76,15 @@ def test_workers_end_with_their_driver(tmp_path):
         pts = tmp_path / "s" / "points"
         wait_until(lambda: pts.is_dir() and any(pts.glob("[!.]*.json")), "a finished point",
                    while_alive=lambda: proc.poll() is None)
-        assert len(_group(pgid)) >= 3  # the driver, two workers (and the resource tracker)
+        assert len(group_members(pgid)) >= 3  # the driver, two workers (and the resource tracker)
         os.kill(proc.pid, signal.SIGKILL)  # the driver only, as kill -9 PID does
         proc.wait()
-        wait_until(lambda: not _group(pgid), "the workers' end", timeout=60)
+        wait_until(lambda: not group_members(pgid), "the workers' end", timeout=60)
     finally:
         try:
             os.killpg(pgid, signal.SIGKILL)
         except ProcessLookupError:
             pass
-
-
-def _group(pgid: int) -> list[int]:
-    """Live processes (not zombies) of the process group ``pgid``."""
-    out = []
-    for d in os.listdir("/proc"):
-        if d.isdigit():
-            try:
-                stat = Path(f"/proc/{d}/stat").read_text()
-            except OSError:
-                continue
-            fields = stat[stat.rindex(")") + 2:].split()
-            if fields[0] != "Z" and int(fields[2]) == pgid:
-                out.append(int(d))
-    return out
 
 
 @pytest.mark.slow

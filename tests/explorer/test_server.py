@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import html
 import os
-import signal
 import socket
 import subprocess
 import sys
@@ -20,6 +19,7 @@ from pathlib import Path
 
 import pytest
 from testkit.cli import sigint_default
+from testkit.processes import interrupt_group
 from testkit.waiting import wait_until
 
 pytest.importorskip("panel", reason="the explore extra (panel) is not installed")
@@ -79,14 +79,7 @@ class Explore:
     def stop(self) -> tuple[int, list[str]]:
         """Ctrl-C to the group; (exit status, stderr lines after it)."""
         seen = len(self.lines)
-        os.killpg(self.proc.pid, signal.SIGINT)
-        try:
-            self.proc.wait(timeout=120)  # a hang guard
-        except subprocess.TimeoutExpired:
-            os.killpg(self.proc.pid, signal.SIGKILL)
-            self.proc.wait()
-            pytest.fail("the explorer hung after SIGINT")
-        return self.proc.returncode, self.lines[seen:]
+        return interrupt_group(self.proc), self.lines[seen:]
 
 
 @pytest.mark.slow
