@@ -6,15 +6,22 @@
   terminal), unless ``--quiet``;
 - :class:`Interrupted`: raised by a command that caught Ctrl-C, with the one line that says
   what was done and where the partial results are; :func:`experiments.cli.main` prints it
-  and returns :data:`INTERRUPTED` (130).
+  and returns :data:`INTERRUPTED` (130);
+- :func:`output_begins`: the command has computed everything and starts printing and
+  writing it: a Ctrl-C from here is noted until the command returns, and the command line
+  then says that the output is complete (exit status 130), instead of a line that would say
+  nothing was written (or none at all).
 """
 
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
+import threading
 
-__all__ = ["INTERRUPTED", "Interrupted", "Stages", "add_quiet", "note", "show_bar"]
+__all__ = ["INTERRUPTED", "Interrupted", "Stages", "add_quiet", "note", "output_begins",
+           "output_held", "release_output", "show_bar"]
 
 INTERRUPTED = 130
 """Exit status after Ctrl-C (128 + SIGINT, as the shells use)."""
@@ -22,6 +29,54 @@ INTERRUPTED = 130
 
 class Interrupted(KeyboardInterrupt):
     """Ctrl-C, caught by a command: ``str(exc)`` says what was done and what was kept."""
+
+
+class _Held:
+    """The state of :func:`output_begins`: the SIGINT handler it replaced, and whether a
+    Ctrl-C came while it held them."""
+
+    old = None
+    holding = False
+    pending = False
+
+
+def _hold(signum, frame) -> None:
+    _Held.pending = True
+
+
+def output_begins() -> None:
+    """From here the command prints and writes what it computed: Ctrl-C is noted, not
+    raised (main thread only), until :func:`release_output`, which the command line calls
+    once the command has returned."""
+    if threading.current_thread() is threading.main_thread() and not _Held.holding:
+        _Held.old = signal.signal(signal.SIGINT, _hold)
+        _Held.holding, _Held.pending = True, False
+
+
+def output_held() -> bool:
+    """Whether :func:`output_begins` holds Ctrl-C now.
+
+    Returns
+    -------
+    bool
+    """
+    return _Held.holding
+
+
+def release_output() -> bool:
+    """Give SIGINT its handler back if :func:`output_begins` took it.
+
+    Returns
+    -------
+    bool
+        Whether a Ctrl-C came while it was held.
+    """
+    if not _Held.holding:
+        return False
+    signal.signal(signal.SIGINT, _Held.old)
+    _Held.holding = False
+    pending, _Held.pending = _Held.pending, False
+    return pending
 
 
 def add_quiet(p: argparse.ArgumentParser) -> None:
@@ -69,7 +124,9 @@ def note(args: argparse.Namespace, text: str) -> None:
 
 
 class Stages:
-    """A progress bar over named stages on stderr (only when :func:`show_bar`).
+    """Named stages of unknown length on stderr (only when :func:`show_bar`): a spinner with
+    the stage's number, name and elapsed time, and no ETA
+    (:class:`experiments.io.progress.StageSpinner`).
 
     Call :meth:`start` with each stage's name as it begins and :meth:`close` at the end;
     without a terminal (or with ``--quiet``) both do nothing.
@@ -81,18 +138,16 @@ class Stages:
     total : int
         Number of stages.
     desc : str
-        The bar's label (the subcommand).
+        The label (the subcommand).
     """
 
     def __init__(self, args: argparse.Namespace, total: int, desc: str) -> None:
-        self._bar = None
-        self._started = 0
-        self._desc = desc
+        self._spinner = None
         if show_bar(args):
-            # tqdm (~0.2 s to import): only when a bar is shown, not at every start-up
-            from experiments.io import progress_bar
+            # tqdm (~0.2 s to import, in io): only when a spinner is shown
+            from experiments.io.progress import StageSpinner
 
-            self._bar = progress_bar(total, desc, "stage")
+            self._spinner = StageSpinner(desc, total)
 
     def start(self, name: str) -> None:
         """Stage ``name`` begins (the one before it is done).
@@ -100,19 +155,12 @@ class Stages:
         Parameters
         ----------
         name : str
-            The stage's name, shown beside the bar.
+            The stage's name, shown beside the counter.
         """
-        if self._bar is None:
-            return
-        if self._started:
-            self._bar.update(1)
-        self._started += 1
-        self._bar.set_description(f"{self._desc}: {name}")
+        if self._spinner is not None:
+            self._spinner.start(name)
 
     def close(self) -> None:
-        """The last stage is done; the bar disappears."""
-        if self._bar is None:
-            return
-        if self._started:
-            self._bar.update(1)
-        self._bar.close()
+        """The last stage is done; the spinner's line is erased."""
+        if self._spinner is not None:
+            self._spinner.close()

@@ -16,6 +16,7 @@ from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
+from experiments.io.checkpoint import Checkpoint, kept_or_computed
 from reach.certify.breach import BreachSearch
 from reach.certify.breach_candidates import BreachCandidate
 from reach.certify.guaranteed import DEFAULT_RESOLUTION, GuaranteedRegion, LatticeResolution
@@ -25,10 +26,13 @@ from reach.game.readings import HEAD_ON
 from reach.params import GameParams
 from reach.sets.dominance import DominanceBoundary
 
-__all__ = ["STAGES", "TIE_TOL", "GuaranteedReport", "run_guaranteed"]
+__all__ = ["STAGES", "STAGE_KEYS", "TIE_TOL", "GuaranteedReport", "run_guaranteed"]
 
 STAGES = ("lattice of G", "dominance region C", "breach search", "guaranteed r_D*")
 """The stages of :func:`run_guaranteed`, in order (the last only ``with_radius``)."""
+STAGE_KEYS = ("G", "C", "breach", "radius")
+"""The key of each stage's unit in a :class:`~experiments.io.checkpoint.Checkpoint` (``G``
+keeps the lattice built at r = 0)."""
 TIE_TOL = 1e-9
 """Breach paths whose margins are within this of the best (time units) tie with it: the
 best path is then not unique (at the paper's engagement the pose, gate and field families'
@@ -108,6 +112,7 @@ def run_guaranteed(
     *,
     with_radius: bool = True,
     on_stage: Callable[[str], object] | None = None,
+    store: Checkpoint | None = None,
 ) -> GuaranteedReport:
     """G, C and the breach search at the head-on engagement with radius ``r``.
 
@@ -125,6 +130,9 @@ def run_guaranteed(
     on_stage : callable, optional
         Called with the name of each stage as it starts (:data:`STAGES`, the last only with
         ``with_radius``), e.g. for a progress bar.
+    store : Checkpoint, optional
+        Keeps each finished stage (:data:`STAGE_KEYS`) and reuses the stages it holds, so
+        that an interrupted run's rerun resumes (the inputs are the store's to check).
 
     Returns
     -------
@@ -149,24 +157,30 @@ def run_guaranteed(
         if on_stage is not None:
             on_stage(name)
 
+    def run(i: int, compute: Callable[[], object]):
+        stage(STAGES[i])
+        return kept_or_computed(store, STAGE_KEYS[i], compute)
+
     at_r = base.at(r)
-    stage(STAGES[0])
     # one lattice, at r = 0, serves the engagement at r (G moves with both agents) and the
-    # guaranteed reading of r_D*
-    region0 = head_on_guaranteed(base, resolution)
+    # guaranteed reading of r_D*; the store keeps that lattice
+    region0 = run(0, lambda: head_on_guaranteed(base, resolution))
     region = region0.translated(r, 0.0)
-    stage(STAGES[1])
-    dominance = at_r.region("local").boundary()
+    dominance = run(1, lambda: at_r.region("local").boundary())
     point, dist = region.closest_to((0.0, 0.0))
-    stage(STAGES[2])
+
     if with_radius:  # the breach search and the reading are independent: one core each
+        stage(STAGES[2])
         stage(STAGES[3])
         with ThreadPoolExecutor(max_workers=2) as pool:
-            job = pool.submit(guaranteed_engagement_radius, base, resolution, region=region0)
-            breach = head_on_breach(at_r, lattice=region)
+            job = pool.submit(kept_or_computed, store, STAGE_KEYS[3],
+                              lambda: guaranteed_engagement_radius(base, resolution,
+                                                                   region=region0))
+            breach = kept_or_computed(store, STAGE_KEYS[2],
+                                      lambda: head_on_breach(at_r, lattice=region))
             radius = job.result()
     else:
-        breach, radius = head_on_breach(at_r, lattice=region), None
+        breach, radius = run(2, lambda: head_on_breach(at_r, lattice=region)), None
     return GuaranteedReport(params=params, r=r, r_source=source, region=region,
                             dominance=dominance, closest_point=point, closest_distance=dist,
                             meets_target=bool(dist < params.r_T), breach=breach, radius=radius,

@@ -30,6 +30,7 @@ def finite_numbers(obj, path="$"):
         yield path, obj
 
 
+@pytest.mark.slow
 def test_guaranteed_json(paper_guaranteed):
     d = paper_guaranteed
     assert {"params", "frame", "r", "resolution", "G", "C", "breach",
@@ -56,6 +57,7 @@ def test_guaranteed_json(paper_guaranteed):
     assert b["capture_condition"] == "point capture" and "position" in b["certifies"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("reading", [GUARANTEED, "all"])
 def test_analyze_guaranteed_reading(reading, cli_json):
     d = cli_json("analyze", "--reading", reading)
@@ -93,3 +95,10 @@ def test_the_verdict_names_the_capture_radius_it_was_computed_with():
     assert len(b["tied"]) == len(rep.tied) >= 1
     if len(rep.tied) > 1:
         assert f"the best path is not unique: {len(rep.tied)} families' best paths tie" in text
+
+
+def test_finite_numbers_walks_every_level():
+    """The fast lane's check of this module: the walker the slow tests read results with."""
+    data = {"a": [1, {"b": 2.5, "c": None, "d": True}], "e": "x"}
+    assert list(finite_numbers(data)) == [("$.a[0]", 1), ("$.a[1].b", 2.5)]
+    assert all(math.isfinite(v) for _, v in finite_numbers({"z": [0.0, -1e300]}))

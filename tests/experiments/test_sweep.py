@@ -9,9 +9,9 @@ import signal
 import subprocess
 import sys
 import textwrap
-import time
 
 import pytest
+from testkit.waiting import wait_until
 
 from experiments.studies.sweep import SweepSpec, evaluate_point, point_key, run_sweep
 
@@ -77,25 +77,23 @@ def test_rerun_reuses_every_point(local_run):
     assert _table(again) == _table(local_run)
 
 
-def test_points_written_under_the_old_field_name_are_migrated(local_run, tmp_path):
+def test_points_written_under_the_old_field_name_are_computed_again(local_run, tmp_path):
     """A point file from before the rename (the capture circle's radius under
-    ``<reading>.capture_radius``, the name of eps) is reused under the new name, never as a
-    second column that a heatmap would call the capture radius."""
+    ``<reading>.capture_radius``, the name of eps, in the plain records of that time) is not
+    reused: the point is computed again under the new name, never kept as a second column
+    that a heatmap would call the capture radius."""
     out = tmp_path / "old_sweep"
     shutil.copytree(local_run.out_dir, out)
-    for f in (out / "points").glob("*.json"):
-        rec = json.loads(f.read_text())
+    files = sorted((out / "points").glob("*.json"))
+    for f, row in zip(files, local_run.rows, strict=True):
+        rec = dict(row)
         rec["head-on.capture_radius"] = rec.pop("head-on.capture_circle_radius")
         f.write_text(json.dumps(rec))
     res = run_sweep(SPEC, out, workers=1)
-    assert res.n_reused == 4 and res.n_computed == 0
-    assert list(res.rows) == list(local_run.rows)  # the same fields and values
+    assert res.n_reused == 0 and res.n_computed == 4
+    assert _table(res) == _table(local_run)  # the same fields and values
     columns = {k for r in res.rows for k in r}  # the table's columns
     assert "head-on.capture_circle_radius" in columns and "head-on.capture_radius" not in columns
-    for f in (out / "points").glob("*.json"):
-        rec = json.loads(f.read_text())
-        assert "head-on.capture_radius" not in rec and rec["capture_radius"] == 0.0
-        assert rec["head-on.capture_circle_radius"] > rec["r_T"]
 
 
 def test_interrupted_sweep_resumes_to_the_same_table(local_run, tmp_path):
@@ -112,9 +110,7 @@ def test_interrupted_sweep_resumes_to_the_same_table(local_run, tmp_path):
     def finished():  # not atomic_write's temporary ".<key>.XXXX.json", which * also matches
         return [p for p in pts.glob("*.json") if not p.name.startswith(".")] if pts.exists() else []
 
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and not finished():
-        time.sleep(0.05)
+    wait_until(finished, "the first finished point", while_alive=lambda: proc.poll() is None)
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
     done = finished()
@@ -126,6 +122,7 @@ def test_interrupted_sweep_resumes_to_the_same_table(local_run, tmp_path):
     assert _table(res) == _table(local_run)
 
 
+@pytest.mark.slow
 def test_dask_local_cluster_gives_identical_numbers(local_run, tmp_path):
     distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,

@@ -7,10 +7,10 @@ import dataclasses
 import json
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
+from testkit.cli import run_cli
 
 pytest.importorskip("casadi")
 
@@ -66,6 +66,7 @@ def test_small_validation_run(tmp_path):
     assert len(dom.solves) == 2 and dom.boundary_err <= 1e-5
 
 
+@pytest.mark.slow
 def test_independent_check_and_knockout_report():
     rep = run_validation(len(KINDS), seed=3, progress=False, independent=None, knockout=3)
     s = rep.independent
@@ -88,6 +89,7 @@ def test_independent_check_and_knockout_report():
             assert x["seed"] in ko["withheld"] or x["seed"] == "generic"
 
 
+@pytest.mark.slow
 def test_a_closed_form_missing_a_word_is_caught():
     rep = run_validation(len(KINDS), seed=3, progress=False, independent=None,
                          closed_form=without_a_word)
@@ -100,6 +102,7 @@ def test_a_closed_form_missing_a_word_is_caught():
     assert {c.index for c in rep.closed_form_beaten} == {c.index for c in hit}
 
 
+@pytest.mark.slow
 def test_results_do_not_depend_on_the_workers():
     a = run_validation(4, seed=1, progress=False, independent=2, workers=1)
     b = run_validation(4, seed=1, progress=False, independent=2, workers=2)
@@ -120,14 +123,12 @@ def test_results_do_not_depend_on_the_workers():
 def test_bad_input_is_one_line_and_exit_2_before_any_work(args, word, tmp_path):
     (tmp_path / "file").write_text("")
     args = [a.replace("{file}", str(tmp_path / "file")) for a in args]
-    t0 = time.perf_counter()
-    proc = subprocess.run([sys.executable, "-m", "experiments.cli", "validate", *args],
-                          capture_output=True, text=True, timeout=120)
+    proc = run_cli("validate", *args)
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and word in lines[0], proc.stderr
     assert proc.stdout == ""
-    assert time.perf_counter() - t0 < 60  # no case was solved (5 take minutes here)
+    assert proc.heavy() == [], proc.heavy()  # no case was solved: CasADi never loaded
 
 
 def test_help_says_what_each_check_proves():
@@ -150,6 +151,7 @@ def test_disk_rows_only_on_the_first_cases_asked_for():
     assert sum(s.n for s in rep.disk_per_kind.values()) == 1
 
 
+@pytest.mark.slow
 def test_sets_consistency_check_on_a_few_boundary_points():
     sets = trace_sets_on_ocp(n_points=3)
     assert [s.points for s in sets.sets] == [3, 3, 3]
@@ -176,6 +178,7 @@ def cs_only_disk(start, centre, radius, eps):
     return min(cut) if cut else min(sd.path.length for sd in seeds)
 
 
+@pytest.mark.slow
 def test_a_wrong_disk_closed_form_is_caught_by_both_checks():
     n = 2 * len(KINDS)
     rep = run_validation(n, seed=0, progress=False, independent=None,
@@ -196,6 +199,7 @@ def test_a_wrong_disk_closed_form_is_caught_by_both_checks():
     assert report_to_json(rep)["disk"]["beaten"] == sorted(wrong)
 
 
+@pytest.mark.slow
 def test_disk_rows_have_their_own_kinds_and_leave_the_cases_unchanged():
     n = 2 * len(KINDS)
     rep = run_validation(n, seed=4, progress=False, independent=n)

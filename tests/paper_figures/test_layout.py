@@ -89,6 +89,7 @@ def sim_fig(inputs):
     return simulation_figure(inputs.simulations[HEAD_ON])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("which", ["fig08", "sim_fig"])
 def test_trajectory_labels_do_not_overlap(which, request):
     fig = request.getfixturevalue(which)
@@ -228,6 +229,7 @@ def test_fig06_marks_the_tied_minimizers_of_a_non_unique_capture_point(inputs, f
 # ------------------------------------------------------------------------------ Fig. 9
 
 
+@pytest.mark.slow
 def test_fig09_quick_is_marked_and_its_trial_counts_explained(inputs):
     fig = draw_figure(9, inputs)
     drawn(fig)
