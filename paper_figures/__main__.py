@@ -1,7 +1,7 @@
 """``python -m paper_figures [--out DIR] [--only 3,5] [--quick]``: ``dubins-defense figures``.
 
 The command line has one parser (:mod:`experiments.cli`), and the figures' inputs are
-computed in :mod:`experiments.studies.figures`; :mod:`paper_figures` only draws and imports
+computed in :mod:`experiments.studies.figure_inputs`; :mod:`paper_figures` only draws and imports
 neither. So this entry runs the command line as a script, with the arguments of its
 ``figures`` subcommand, instead of importing it.
 """

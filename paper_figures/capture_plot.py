@@ -2,7 +2,10 @@
 paper's readings and the best certified breach margin against eps.
 
 Reads the study's JSON data (:func:`experiments.studies.capture_study.capture_study_to_json`);
-recomputes nothing; the caller saves the figure.
+recomputes nothing; the caller saves the figure. One panel per quantity, so that the
+readings' curves of one quantity never hide each other behind another quantity's (p1* and
+p2* are both 0 under the pointwise reading); one legend for the readings below the panels,
+where it covers no curve; the margin panel has its own, with the zero line named.
 """
 
 from __future__ import annotations
@@ -10,60 +13,76 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from paper_figures import style
+from paper_figures import style as S
 from paper_figures.canvas import new_figure
 from reach.game.readings import PAPER_READINGS as READINGS
 
 __all__ = ["capture_figure"]
+
+MARKERS = ("o", "s")  # by reading, in the order of READINGS
+EPS = "capture radius $\\varepsilon$ (length)"
 
 
 def _col(rows, key):
     return np.array([np.nan if r.get(key) is None else float(r[key]) for r in rows])
 
 
-def capture_figure(data: dict) -> Figure:
-    """Four panels against the capture radius eps: r_D*; p1* and p2*; percentage(inf); the
+@S.styled("page")
+def capture_figure(data: dict, *, size: S.FigureSize) -> Figure:
+    """Five panels against the capture radius eps: r_D*; p1*; p2*; percentage(inf); the
     best certified breach margin (with the threshold).
 
     Parameters
     ----------
     data : dict
         The study as JSON data (``rows``, ``r_engage``, ``r_other``, ``threshold``).
+    size : str or FigureSize, optional
+        A size of :data:`paper_figures.style.SIZES` (default ``page``).
 
     Returns
     -------
     matplotlib.figure.Figure
         The figure.
     """
-    style.apply()  # the shared fonts and sizes of every figure
     rows = data["rows"]
     eps = _col(rows, "eps")
-    fig = new_figure(figsize=(9.0, 6.4), layout="constrained")
-    (a1, a2), (a3, a4) = fig.subplots(2, 2, sharex=True)
-    for name, fmt in zip(READINGS, ("-o", "-s"), strict=True):
-        a1.plot(eps, _col(rows, f"{name}.r_D"), fmt, ms=3, label=name)
-        # p1* drawn wide and under p2*, so that equal curves (both 0 under pointwise) show
-        a2.plot(eps, _col(rows, f"{name}.p1"), fmt, ms=6, lw=3.0, alpha=0.5,
-                label=f"p1* {name}")
-        a2.plot(eps, _col(rows, f"{name}.p2"), fmt, ms=3, mfc="none", label=f"p2* {name}")
-        a3.plot(eps, _col(rows, f"{name}.percentage_inf"), fmt, ms=3, label=name)
-    a1.set_ylabel("r_D* (length)")
-    a2.set_ylabel("probability")
-    a3.set_ylabel("percentage(inf) (%)")
-    a4.plot(eps, _col(rows, "margin"), "-o", ms=3, color="k",
-            label=f"at r = {data['r_engage']:.4g}")
+    fig = new_figure(figsize=(size.width, 0.62 * size.width))
+    axes = fig.subplots(2, 3, sharex=True)
+    a_rd, a_p1, a_p2 = axes[0]
+    a_pct, a_margin, spare = axes[1]
+    spare.axis("off")
+    panels = ((a_rd, "r_D", "$r_D^*$ (length)"), (a_p1, "p1", "$p_1^*$"),
+              (a_p2, "p2", "$p_2^*$"), (a_pct, "percentage_inf", "percentage($\\infty$) (%)"))
+    handles = []
+    for name, marker, colour in zip(READINGS, MARKERS, (S.DEFENDER, S.INTRUDER), strict=True):
+        for ax, key, label in panels:
+            h = ax.plot(eps, _col(rows, f"{name}.{key}"), "-" + marker, ms=3, color=colour,
+                        mfc="white" if marker == "s" else colour, label=f"{name} reading")[0]
+            ax.set_ylabel(label)
+        handles.append(h)
+    for ax in (a_p1, a_p2):
+        ax.set_ylim(-0.05, 1.05)
+    a_margin.plot(eps, _col(rows, "margin"), "-o", ms=3, color="k",
+                  label=f"at $r$ = {data['r_engage']:.4g}")
     if data.get("r_other") is not None:
-        a4.plot(eps, _col(rows, "margin_other"), "-^", ms=3, color="0.5",
-                label=f"at r = {data['r_other']:.4g}")
-    a4.axhline(0.0, color="r", lw=0.8)
+        a_margin.plot(eps, _col(rows, "margin_other"), "-^", ms=3, color="0.5",
+                      label=f"at $r$ = {data['r_other']:.4g}")
+    a_margin.axhline(0.0, color=S.PREVIEW, lw=0.8, label="zero margin")
     if data.get("threshold") is not None:
-        a4.axvline(data["threshold"], color="r", ls="--", lw=0.8,
-                   label=f"threshold eps = {data['threshold']:.3f}")
-    a4.set_ylabel("best certified breach margin (time)")
-    for ax in (a1, a2, a3, a4):
+        a_margin.axvline(data["threshold"], color=S.PREVIEW, ls="--", lw=0.8,
+                         label=f"threshold $\\varepsilon$ = {data['threshold']:.3f}")
+    a_margin.set_ylabel("best certified breach\nmargin (time)")
+    for ax in (*axes[0], a_pct, a_margin):
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
-    for ax in (a3, a4):
-        ax.set_xlabel("capture radius eps (length)")
-    fig.suptitle("The paper's game under a capture radius eps", fontsize=10)
+    for ax in (a_pct, a_margin):
+        ax.set_xlabel(EPS)
+    a_p2.xaxis.set_tick_params(labelbottom=True)
+    a_p2.set_xlabel(EPS)
+    # both legends in the spare panel, where they cover no curve
+    first = spare.legend(handles=handles, loc="upper left", title="$r_D^*$, $p_1^*$, $p_2^*$, "
+                         "percentage($\\infty$):", title_fontsize=S.fs("small"))
+    spare.add_artist(first)
+    spare.legend(*a_margin.get_legend_handles_labels(), loc="lower left",
+                 title="breach margin:", title_fontsize=S.fs("small"))
+    fig.suptitle("The paper's game under a capture radius $\\varepsilon$")
     return fig

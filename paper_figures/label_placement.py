@@ -3,13 +3,13 @@
 :func:`queue_labels` records labels for an axes; :func:`settle` fixes the figure's layout
 once (the layout engine is run and switched off, so saving does not move the axes again) and
 then places every queued label with :func:`place_clear_labels`. Each label is tried on
-twelve sides of its point at six distances (the farther ones with a leader line), and the
+twelve sides of its point at seven distances (the farther ones with a leader line), and the
 position with the least cost is kept:
 
 - forbidden (cost 1000 each): overlapping a label placed before, any other text of the axes
   that is already drawn (a note, a box, an in-axes legend), a marker to avoid, or leaving
   the axes;
-- soft (cost 1.5 per covered pixel of curve): covering the sampled curves given (trajectories,
+- soft (cost 3 per covered pixel of curve): covering the sampled curves given (trajectories,
   circles) with the label or crossing them with its leader line, so a label sits in empty
   space when there is some;
 - ambiguous (cost 60): a label without leader line that is nearer to another marker than
@@ -29,16 +29,18 @@ import numpy as np
 from matplotlib.text import Text
 from matplotlib.transforms import Bbox
 
+from paper_figures.style import fs
+
 __all__ = ["place_clear_labels", "queue_labels", "settle", "text_extents"]
 
 SIDES = 12  # directions tried around a point
-RINGS = (1.0, 1.7, 2.5, 3.4, 4.5, 6.0)  # multiples of the offset; beyond the first, a leader
+RINGS = (1.0, 1.7, 2.5, 3.4, 4.5, 6.0, 7.5)  # multiples of the offset; beyond the first, a leader
 HARD = 1000.0  # cost of one forbidden overlap
-PAD_PT = 1.5  # clearance (points) kept between a label and other texts or labels
+PAD_PT = 2.5  # clearance (points) kept between a label and other texts or labels
 MARK_PT = 3.0  # radius (points) of a marker's keep-out disk
 LEADER_PT = 1.5  # a curve sample this close (points) to a leader line counts as crossed
 RING_COST = 8.0  # cost of each step outwards
-CURVE_COST = 1.5  # cost of each pixel of curve a label covers or its leader crosses
+CURVE_COST = 3.0  # cost of each pixel of curve a label covers or its leader crosses
 AMBIGUOUS = 60.0  # cost of a label (without leader) nearer another marker than its own
 
 _PENDING = "_paper_figures_clear_labels"
@@ -106,7 +108,7 @@ def _align(dx, dy):
 
 
 def place_clear_labels(ax, items, *, avoid: Sequence = (), curves: Sequence = (),
-                       dist: float = 7.0, fontsize: float = 6.5) -> list:
+                       dist: float = 7.0, fontsize: float | None = None) -> list:
     """Place labels next to points, clear of other texts, markers and (softly) curves.
 
     The figure's layout must be final (see :func:`settle`).
@@ -123,7 +125,8 @@ def place_clear_labels(ax, items, *, avoid: Sequence = (), curves: Sequence = ()
         Drawn curves (data coordinates) the labels should cover as little as possible.
     dist : float
         Offset of the nearest ring (points).
-    fontsize : float
+    fontsize : float, optional
+        Points; default the style's note size (:func:`paper_figures.style.fs`).
 
     Returns
     -------
@@ -131,6 +134,7 @@ def place_clear_labels(ax, items, *, avoid: Sequence = (), curves: Sequence = ()
         The labels, in the order of ``items``.
     """
     fig = ax.figure
+    fontsize = fs("note") if fontsize is None else fontsize
     renderer = fig.canvas.get_renderer()
     px = fig.dpi / 72.0
     pad = PAD_PT * px

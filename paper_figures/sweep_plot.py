@@ -2,19 +2,23 @@
 
 Titles and colour bars name the quantity and the reading in words, the ticks sit at the
 sampled values (up to :data:`MAX_TICKS`), a field constant over the grid has no colour bar
-(its value is in the title), and the hatching is explained only when the checks ran.
+(its value is in the title), and the hatching is explained only when the checks ran, with
+the names of the checks that fail somewhere on the grid.
 
 Reads a :class:`experiments.studies.sweep.SweepResult`; recomputes nothing; the caller saves
-the figures (at :data:`HEATMAP_DPI`). They keep matplotlib's own style (this module does not
-import :mod:`paper_figures.style`).
+the figures (at :data:`HEATMAP_DPI`), drawn in the style of every figure of the toolkit
+(:mod:`paper_figures.style`, column width).
 """
 
 from __future__ import annotations
+
+import textwrap
 
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
+from paper_figures import style as S
 from paper_figures.canvas import new_figure
 
 __all__ = ["HEATMAP_DPI", "heatmap_figures"]
@@ -38,12 +42,20 @@ def _label(key: str) -> str:
     return f"{_FIELD_LABELS.get(field, field)} ({reading} reading)"
 
 
-def _heatmap(result, key: str) -> Figure:
+def _failing(row) -> list[str]:
+    """The names of the checks that fail at a sweep point (``check.<name>.holds`` False)."""
+    return [k.removeprefix("check.").removesuffix(".holds") for k in row
+            if k.endswith(".holds") and row[k] is False]
+
+
+@S.styled("column")
+def _heatmap(result, key: str, *, size: S.FigureSize) -> Figure:
     (xa, xv), (ya, yv) = result.spec.axes
     rows = {(r[xa], r[ya]): r for r in result.rows}
     Z = np.full((len(yv), len(xv)), np.nan)
     fail = np.zeros_like(Z, dtype=bool)
     bad = np.zeros_like(Z, dtype=bool)
+    failing: dict[str, None] = {}
     for i, y in enumerate(yv):
         for j, x in enumerate(xv):
             r = rows.get((float(x), float(y)))
@@ -52,8 +64,10 @@ def _heatmap(result, key: str) -> Figure:
                 continue
             v = r.get(key)
             Z[i, j] = np.nan if v is None else float(v)
-            fail[i, j] = any(r[k] is False for k in r if k.endswith(".holds"))
-    fig = new_figure(figsize=(5.0, 4.0), layout="constrained")
+            names = _failing(r)
+            fail[i, j] = bool(names)
+            failing.update(dict.fromkeys(names))
+    fig = new_figure(figsize=(size.width, 0.86 * size.width), layout="constrained")
     ax = fig.subplots()
     dx = (xv[1] - xv[0]) / 2 if len(xv) > 1 else 0.5
     dy = (yv[1] - yv[0]) / 2 if len(yv) > 1 else 0.5
@@ -78,11 +92,13 @@ def _heatmap(result, key: str) -> Figure:
         ax.set_yticks(list(yv), [f"{v:.3g}" for v in yv])
     legend = ["grey: invalid", "blank: undefined"]
     if any(k.startswith("check.") for r in result.rows for k in r):  # the checks ran
-        legend.insert(0, "hatched: a check fails")
+        legend.insert(0, "hatched: fails " + ", ".join(failing) if failing
+                      else "hatched: a check fails (none does)")
     title = _label(key)
     if constant:
         title += f": {finite[0]:.4g} at every defined point"
-    ax.set_title(f"{title}\n{'; '.join(legend)}", fontsize=8)
+    note = "\n".join(textwrap.wrap("; ".join(legend), 60))
+    ax.set_title(f"{title}\n{note}", fontsize=S.fs("small"))
     return fig
 
 

@@ -5,9 +5,9 @@ Reads a :class:`experiments.studies.validate.ValidationReport`, or the dict it s
 converged solve, by kind of case, with the diagonal, and the disk rows (the time to within
 eps of a case's point) by their own kinds as crosses; right: the histogram of log10 of the
 relative error |t_ocp - t_closed| / t_closed of the point and pose solves and, stacked on
-it, of the disk rows, with the 1e-5 target. Times in the report's
-units. The figure keeps matplotlib's own style (this module does not import
-:mod:`paper_figures.style`); save it at :data:`VALIDATION_DPI`.
+it, of the disk rows, with the 1e-5 target. Times in the report's units. Drawn in the style
+of every figure of the toolkit (:mod:`paper_figures.style`, page width); save it at
+:data:`VALIDATION_DPI`.
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
+from paper_figures import style as S
 from paper_figures.canvas import new_figure
 
 __all__ = ["VALIDATION_DPI", "validation_figure"]
@@ -28,6 +29,7 @@ VALIDATION_DPI = 120
 """Resolution the validation figure is saved at (dots per inch)."""
 ERROR_TARGET = 1e-5  # relative error the OCP is expected to reach (drawn as a red line)
 ERROR_FLOOR = 1e-16  # errors below are drawn at this (log scale)
+FIGURE_HEIGHT = 0.42  # height / width
 
 
 def _get(obj: Any, name: str) -> Any:
@@ -57,7 +59,8 @@ def _disk_rows(report: Any) -> list[tuple[str, float, float, bool, float]]:
     return out
 
 
-def validation_figure(report: Any) -> Figure:
+@S.styled("page")
+def validation_figure(report: Any, *, size: S.FigureSize) -> Figure:
     """Closed-form vs OCP time scatter (by kind) and the histogram of log10 relative error.
 
     Parameters
@@ -65,9 +68,16 @@ def validation_figure(report: Any) -> Figure:
     report : ValidationReport or Mapping
         :class:`experiments.studies.validate.ValidationReport`, or the dict of its
         ``report_to_json``.
+    size : str or FigureSize, optional
+        A size of :data:`paper_figures.style.SIZES` (default ``page``).
+
+    Returns
+    -------
+    Figure
+        The figure.
     """
     solves = _solves(report)
-    fig = new_figure(figsize=(11, 4.5), layout="none")
+    fig = new_figure(figsize=(size.width, FIGURE_HEIGHT * size.width), layout="none")
     ax1, ax2 = fig.subplots(1, 2)
     for k in _get(report, "per_kind"):
         xs = [(tc, to) for kind, tc, to, ok, _ in solves if kind == k and ok]
@@ -85,7 +95,7 @@ def validation_figure(report: Any) -> Figure:
     ax1.set_xlabel("closed-form time")
     ax1.set_ylabel("OCP time")
     ax1.set_title("closed form vs OCP")
-    ax1.legend(fontsize=7, markerscale=2)
+    ax1.legend(fontsize=S.fs("small"), markerscale=2)
     def log_errors(rows):
         e = np.array([e for _, _, _, ok, e in rows if ok], dtype=float)
         return np.log10(np.maximum(e[np.isfinite(e)], ERROR_FLOOR))
@@ -95,8 +105,8 @@ def validation_figure(report: Any) -> Figure:
         ax2.hist([errs, derrs], bins=60, stacked=True, label=["points and poses", "disk rows"])
     else:
         ax2.hist(errs, bins=60)
-    ax2.axvline(math.log10(ERROR_TARGET), color="r", lw=0.8, label="1e-5 target")
-    ax2.set_xlabel("log10 relative error |t_ocp - t_closed| / t_closed")
+    ax2.axvline(math.log10(ERROR_TARGET), color=S.PREVIEW, lw=0.8, label="$10^{-5}$ target")
+    ax2.set_xlabel("$\\log_{10}$ relative error $|t_{\\rm OCP}-t_{\\rm closed}|/t_{\\rm closed}$")
     ax2.set_ylabel("solves")
     ax2.yaxis.set_major_locator(MaxNLocator(integer=True))  # counts: whole numbers
     cases = _get(report, "cases")
@@ -105,7 +115,7 @@ def validation_figure(report: Any) -> Figure:
     ax2.set_title(f"error distribution: {len(errs)} converged solves of {len(solves)}\n"
                   f"({len(cases)} cases{why})"
                   + (f"\n+ {len(derrs)} converged disk rows of {len(disks)}" if disks else ""),
-                  fontsize=10)
-    ax2.legend(fontsize=8)
+                  fontsize=S.fs("note"))
+    ax2.legend(fontsize=S.fs("small"))
     fig.tight_layout()  # once, now: the axes stay where they are when the figure is saved
     return fig

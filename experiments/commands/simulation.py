@@ -101,7 +101,7 @@ def run_simulate(args) -> int:
     if args.plot:
         # heavy (matplotlib; tqdm in io), and needed only with --plot
         from experiments.io import save_figure
-        from paper_figures.plots import simulation_figure  # matplotlib, as above
+        from paper_figures.trajectory_plot import simulation_figure  # matplotlib, as above
 
         save_figure(simulation_figure(sim), args.plot)
     emit(sim, args.json)
@@ -193,7 +193,7 @@ def run_montecarlo(args) -> int:
     if args.plot:
         # heavy (matplotlib; tqdm in io), and needed only with --plot
         from experiments.io import save_figure
-        from paper_figures.plots import montecarlo_figure  # matplotlib, as above
+        from paper_figures.montecarlo_plot import montecarlo_figure  # matplotlib, as above
 
         save_figure(montecarlo_figure(mc), args.plot)
     emit(mc, args.json)

@@ -374,6 +374,7 @@ def run_bench(args) -> int:
 # ------------------------------------------------------------------------------ figures
 
 FIGURES_OUT = "paper_figures/out"  # as experiments.studies.figures.DEFAULT_OUT (heavy import)
+FIGURE_SIZES = ("column", "page", "slides")  # as paper_figures.style.SIZES (heavy import)
 
 
 def _figure_numbers(text: str) -> set[int]:
@@ -397,10 +398,12 @@ def add_figures(sub) -> None:
         :func:`run_figures`.
     """
     p = sub.add_parser(
-        "figures", help="regenerate the paper's figures (PDF and PNG)",
+        "figures", help="regenerate the paper's figures (PDF, SVG, PNG and a caption)",
         description="Compute and draw the paper's Figs. 1-9 on its simulation parameters "
-        "and write figNN_name.pdf and .png for each; each file's path is printed as it is "
-        "written. 'python -m paper_figures' runs this command.")
+        "and write figNN_name.pdf, .svg (fonts embedded) and .png for each, and beside them "
+        "figNN_name.txt, the caption: what the figure shows, under which reading and "
+        "parameters, and how it differs from the paper's. Each file's path is printed as "
+        "it is written. 'python -m paper_figures' runs this command.")
     p.add_argument("--out", metavar="DIR", default=None,
                    help="output folder, relative to the working folder, created if missing "
                    f"(default: {FIGURES_OUT})")
@@ -408,12 +411,16 @@ def add_figures(sub) -> None:
                    help="figure numbers to make, unknown ones refused (default: all)")
     p.add_argument("--quick", action="store_true",
                    help="reduced Monte Carlo and OCP sizes, for a preview (default: full)")
+    p.add_argument("--size", choices=FIGURE_SIZES, default=None,
+                   help="figure width: column (3.5 in), page (7.16 in) or slides (page "
+                   "width, fonts 1.4 times larger) (default: each figure's own, column or "
+                   "page as in a two-column paper)")
     add_quiet(p)
     p.set_defaults(run=run_figures)
 
 
 def run_figures(args) -> int:
-    """Run ``figures``: make the figures (PDF and PNG).
+    """Run ``figures``: make the figures (PDF, SVG, PNG) and their captions.
 
     Parameters
     ----------
@@ -427,7 +434,7 @@ def run_figures(args) -> int:
     """
     out = check_out_dir("--out", str(FIGURES_OUT if args.out is None else args.out))
     # heavy (matplotlib, CasADi, numba kernels): imported when the subcommand runs
-    from experiments.studies.figures import FIGURES, FORMATS, make_figures
+    from experiments.studies.figures import FIGURES, OUTPUTS, make_figures
 
     wanted = sorted(FIGURES if args.only is None else args.only)
     unknown = sorted(set(wanted) - set(FIGURES))
@@ -437,7 +444,8 @@ def run_figures(args) -> int:
     say = (lambda line: None) if args.quiet else (
         lambda line: print(line, file=sys.stderr, flush=True))
     say(f"dubins-defense figures: making {len(wanted)} figure(s) into {out}"
-        + (" (--quick: reduced sizes)" if args.quick else ""))
+        + (" (--quick: reduced sizes)" if args.quick else "")
+        + (f" at --size {args.size}" if args.size else ""))
     t0 = time.perf_counter()
     files: list[Path] = []
 
@@ -446,9 +454,9 @@ def run_figures(args) -> int:
         print(path, flush=True)
 
     try:
-        make_figures(out, wanted, args.quick, log=say, on_file=written)
+        make_figures(out, wanted, args.quick, size=args.size, log=say, on_file=written)
     except KeyboardInterrupt:
-        done = [n for n in wanted if sum(f.stem == FIGURES[n] for f in files) == len(FORMATS)]
+        done = [n for n in wanted if sum(f.stem == FIGURES[n] for f in files) == len(OUTPUTS)]
         rest = [n for n in wanted if n not in done]
         kept = (f"figure(s) {', '.join(map(str, done))} written to {out}" if done
                 else "no figure written")

@@ -1,37 +1,39 @@
-"""The paper's figures: compute each figure's inputs with the toolkit, draw, save.
+"""The paper's figures: draw each from its inputs, write its images and its caption.
 
-``make_figures(out, only=None, quick=False)`` writes ``figNN_name.pdf`` and ``.png`` for the
-figures :data:`FIGURES` (``dubins-defense figures`` wraps it). The mathematics runs here, with
-the public API: the analysis under the paper's two readings (:func:`reach.game.analyze`),
-reachable sets (:func:`reach.sets.reachable_boundary`) with the OCP ground truth
-(:class:`ocp.OCPTimeField`), the outcome examples (:func:`reach.game.outcome_examples`),
-Dubins paths (:mod:`reach.dubins`), the trajectory simulator and the Monte Carlo
-(:mod:`experiments.simulation`). :mod:`paper_figures` only draws the results
-(``figNN.draw(...) -> Figure``), and every file is written atomically
-(:func:`experiments.io.save_figure`).
-
-:class:`FigureInputs` computes each shared result once per run (the analysis serves
-Figs. 4-9). ``quick`` reduces the sizes for tests and previews: 3 OCP points per reachable
-set instead of 12, a coarser boundary of C for Fig. 4, 12 Monte Carlo trials of 40 arrivals
-instead of 100 of 200. The parameters are the paper's simulation values
-(:meth:`reach.params.GameParams.paper`); frames and units are those of the modules named.
+``make_figures(out, only=None, quick=False, size=None)`` writes ``figNN_name`` .pdf, .svg
+(fonts embedded), .png and .txt (the caption) for the figures :data:`FIGURES`
+(``dubins-defense figures`` wraps it). The inputs are computed by
+:class:`experiments.studies.figure_inputs.FigureInputs` with the public API of the toolkit;
+:mod:`paper_figures` only draws them (``figNN.draw(...) -> Figure``) and writes each
+figure's caption from the same results (``figNN.caption(...)``: what it shows, which
+reading, which parameters, how it differs from the paper's figure). Every file is written
+atomically (:func:`experiments.io.save_figure`). ``quick`` takes the reduced inputs and
+writes the PNGs at :data:`QUICK_DPI` instead of the style's 300 dots per inch (most of the
+time of the figures other than 3 and 9 is their drawing and writing); ``size`` one of
+:data:`paper_figures.style.SIZES` (default each figure's own).
 """
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Callable, Iterable
-from functools import cached_property
 from pathlib import Path
 
-import numpy as np
+from matplotlib import rc_context
 from matplotlib.figure import Figure
 
-from experiments.io import save_figure
-from experiments.simulation.montecarlo import MonteCarloResult, run_montecarlo
-from experiments.simulation.simulate import Simulation, simulate
-from ocp import OCPTimeField
+from experiments.io import atomic_write, save_figure
+from experiments.studies.figure_inputs import (
+    MONTE_CARLO,
+    PAPER_FIG8_TIMES,
+    PATH_RADIUS,
+    PATH_START,
+    POINT_CC,
+    POINT_CS,
+    POSE,
+    FigureInputs,
+    simulation_problems,
+)
 from paper_figures import (
     fig01_setting,
     fig02_dubins_paths,
@@ -43,23 +45,20 @@ from paper_figures import (
     fig08_trajectories,
     fig09_montecarlo,
 )
-from paper_figures.fig03_reachable_sets import OCPFrontCheck
-from paper_figures.fig05_critical import CriticalConfiguration
-from paper_figures.fig06_capture_and_arc import CapturePaths
+from paper_figures.style import size_named
 from reach.dubins import path_to_point, path_to_pose
-from reach.game import Analysis, OutcomeExamples, analyze, outcome_examples
 from reach.params import GameParams
-from reach.sets import DominanceBoundary, ReachableBoundary, head_on, reachable_boundary
 
 __all__ = [
+    "CAPTION",
     "DEFAULT_OUT",
     "FIGURES",
     "FORMATS",
-    "FigureInputs",
+    "OUTPUTS",
+    "QUICK_DPI",
     "draw_figure",
+    "figure_caption",
     "make_figures",
-    "ocp_front_check",
-    "simulation_problems",
 ]
 
 _MODULES = (fig01_setting, fig02_dubins_paths, fig03_reachable_sets, fig04_outcomes,
@@ -67,225 +66,37 @@ _MODULES = (fig01_setting, fig02_dubins_paths, fig03_reachable_sets, fig04_outco
             fig09_montecarlo)
 FIGURES: dict[int, str] = {n: mod.NAME for n, mod in enumerate(_MODULES, start=1)}
 """Figure number -> file stem (``figNN_name``)."""
-FORMATS = ("pdf", "png")
-"""The files written per figure, by suffix."""
+FORMATS = ("pdf", "svg", "png")
+"""The image files written per figure, by suffix (PDF and SVG with their fonts embedded)."""
+CAPTION = "txt"
+"""Suffix of the caption file written beside each figure's images."""
+OUTPUTS = (*FORMATS, CAPTION)
+"""Every file written per figure, by suffix, in order."""
 DEFAULT_OUT = Path("paper_figures/out")
 """Default output folder, relative to the working directory."""
-
-# Fig. 2: the start, the two free-heading ends and the pose (unit turning radius)
-PATH_RADIUS = 1.0
-PATH_START = (0.0, 0.0, math.pi / 2)
-POINT_CS = (3.4, 2.6)
-POINT_CC = (-1.35, 0.45)  # inside the left turning circle (centre (-1, 0))
-POSE = (3.2, 2.2, -math.pi / 3)
-# Fig. 3: the paper's reachable sets (nu_A, omega_A), horizon and start
-REACH_T = 5.0
-REACH_START = (0.0, 0.0, math.pi / 2)
-REACH_LEFT = tuple((0.9, w) for w in (1.0, 1.5, 2.0))
-REACH_RIGHT = tuple((nu, 1.0) for nu in (0.9, 0.6, 0.3))
-REACH_VERTICES = 800
-OCP_POINTS = {False: 12, True: 3}  # OCP solves per reachable set, by quick
-# Fig. 4: grid spacing of the boundary of C (None: the analysis's default), by quick
-OUTCOME_SPACING = {False: None, True: 0.12}
-# Fig. 5: the paper's first arrival and the defender's start
-CRITICAL_PHI = 1.1
-CRITICAL_START = (0.0, 0.0, 0.0)
-# Fig. 8: the paper's three arrivals
-ARRIVALS = (1.1, 0.2, -2.0)
-CENTRE_TOL = 1e-6  # a breach game's defender ends at the centre to this (length)
-# Fig. 9: (trials, arrivals) by quick; trials when p1* = 0 in full mode (no game can end in
-# a capture: all trials are alike, more would only cost time)
-MONTE_CARLO = {False: (100, 200), True: (12, 40)}
-DEGENERATE_TRIALS = 10
-SEED = 0
+QUICK_DPI = 150  # PNG resolution of a quick preview (dots per inch; full: the style's 300)
 
 
-def ocp_front_check(b: ReachableBoundary, n: int) -> OCPFrontCheck:
-    """The OCP ground truth at ``n`` vertices of the CS fronts of ``b``'s outer loop.
-
-    The vertices are spread over the LS and RS pieces where the boundary is the level set
-    t = T (pieces' ends skipped). At each, the minimum time t_OCP is solved by collocation
-    (:class:`ocp.OCPTimeField`, multi-start), and the point where the OCP puts the level
-    set t = T is the vertex moved along the outward normal by (T - t_OCP) nu (on a CS front
-    the time grows at 1 / nu along the normal). Global frame.
-
-    Parameters
-    ----------
-    b : ReachableBoundary
-        A closed-form reachable-set boundary (global frame).
-    n : int
-        Number of front vertices checked.
-
-    Returns
-    -------
-    OCPFrontCheck
-        The OCP's level-set points (length), their time errors |t_OCP - T| (time) and
-        the number of failed solves.
-    """
-    loop = b.loops[0]
-    idx = np.concatenate([np.arange(p.start, p.stop) for p in loop.pieces
-                          if p.word in ("LS", "RS")])
-    idx = idx[loop.level_set[idx]]
-    if len(idx):
-        idx = idx[np.linspace(0, len(idx) - 1, n + 2)[1:-1].round().astype(int)]
-    pts = loop.vertices[idx]
-    t, _ = OCPTimeField(b.speed, b.turn_rate)(np.asarray(b.start), pts)
-    ok = np.isfinite(t)
-    moved = pts + ((b.T - t) * b.speed)[:, None] * loop.normals[idx]
-    return OCPFrontCheck(points=moved[ok], abs_error=np.abs(t[ok] - b.T),
-                         n_failed=int((~ok).sum()))
+def _paths(x: FigureInputs) -> tuple:
+    return (path_to_point(PATH_START, POINT_CS, PATH_RADIUS),
+            path_to_point(PATH_START, POINT_CC, PATH_RADIUS),
+            path_to_pose(PATH_START, POSE, PATH_RADIUS))
 
 
-def simulation_problems(sim: Simulation) -> list[str]:
-    """What a simulation gets wrong by its own rules (empty when nothing).
-
-    The violations each game recorded, and a breach game whose defender does not end at
-    the target centre (to ``CENTRE_TOL`` = 1e-6, length). Identical messages of several games are
-    merged ("games 1, 2: ...").
-
-    Parameters
-    ----------
-    sim : Simulation
-        A played sequence of games.
-
-    Returns
-    -------
-    list of str
-        One message per distinct problem, naming its games (1-based).
-    """
-    found: dict[str, list[int]] = {}
-    for g in sim.games:
-        msgs = list(g.violations)
-        if g.outcome == "breach":
-            end = g.defender[-1].path.end
-            d = math.hypot(end[0], end[1])
-            if d > CENTRE_TOL:
-                msgs.append(f"the defender ends at |x| = {d:.2f}, not at the centre "
-                            f"({g.defender[-1].path.word})")
-        for m in msgs:
-            found.setdefault(m, []).append(g.index + 1)
-    out = []
-    for m, games in found.items():
-        which = ("game " if len(games) == 1 else "games ") + ", ".join(map(str, games))
-        out.append(f"{which}: {m}")
-    return out
-
-
-class FigureInputs:
-    """The results the figures draw, each computed on first use and kept for the run.
-
-    Parameters
-    ----------
-    params : GameParams
-        The game (the paper's simulation values for the paper's figures).
-    quick : bool
-        Reduced sizes (module docstring).
-    """
-
-    def __init__(self, params: GameParams, quick: bool = False) -> None:
-        self.params = params
-        self.quick = quick
-
-    def __repr__(self) -> str:
-        return f"FigureInputs(quick={self.quick}, params={self.params!r})"
-
-    @cached_property
-    def analysis(self) -> Analysis:
-        """:func:`reach.game.analyze` under the paper's two readings."""
-        return analyze(self.params, "both")
-
-    @cached_property
-    def base_boundary(self) -> DominanceBoundary:
-        """C at the head-on configuration with r = 0 (local frame), for Fig. 4."""
-        region = head_on(self.params, 0.0).region("local")
-        return region.boundary(spacing=OUTCOME_SPACING[self.quick])
-
-    @cached_property
-    def outcomes(self) -> list[OutcomeExamples]:
-        """One engagement per outcome under each reading of the analysis (Fig. 4)."""
-        return [outcome_examples(self.params, name, self.base_boundary)
-                for name in self.analysis.readings]
-
-    @cached_property
-    def reachable_sets(self) -> tuple[list, list]:
-        """Fig. 3's two panels of (boundary, OCP check) pairs."""
-        n = OCP_POINTS[self.quick]
-        panels = []
-        for sets in (REACH_LEFT, REACH_RIGHT):
-            panel = []
-            for nu, w in sets:
-                b = reachable_boundary(REACH_START, REACH_T, nu, w, n_vertices=REACH_VERTICES)
-                panel.append((b, ocp_front_check(b, n)))
-            panels.append(panel)
-        return panels[0], panels[1]
-
-    @cached_property
-    def critical(self) -> list[CriticalConfiguration]:
-        """Fig. 5's panels: each reading's engagement on the paper's first arrival."""
-        out = []
-        for res in self.analysis.readings.values():
-            path = closest = None
-            if res.r_D is not None:
-                xd = (res.r_D * math.cos(CRITICAL_PHI), res.r_D * math.sin(CRITICAL_PHI))
-                path = path_to_pose(CRITICAL_START, (*xd, CRITICAL_PHI), self.params.R_D)
-                closest = res.boundary.closest_to((0.0, 0.0))
-            out.append(CriticalConfiguration(result=res, phi=CRITICAL_PHI,
-                                             start=CRITICAL_START, path=path, closest=closest))
-        return out
-
-    @cached_property
-    def capture_paths(self) -> dict[str, CapturePaths | None]:
-        """Both agents' shortest paths to the unique capture point, by reading (Fig. 6)."""
-        p = self.params
-        out: dict[str, CapturePaths | None] = {}
-        for name, res in self.analysis.readings.items():
-            cap = res.capture
-            if cap is None or cap.point is None:
-                out[name] = None
-                continue
-            out[name] = CapturePaths(
-                path_to_point((res.r_D, 0.0, 0.0), cap.point, p.R_D),
-                path_to_point((res.r_D + p.rho_A, 0.0, math.pi), cap.point, p.R_A))
-        return out
-
-    @cached_property
-    def simulations(self) -> dict[str, Simulation]:
-        """The paper's three-arrival example under each reading (Fig. 8)."""
-        an = self.analysis
-        return {name: simulate(ARRIVALS, an.params, name, capture_side="ccw", result=res)
-                for name, res in an.readings.items()}
-
-    @cached_property
-    def montecarlo(self) -> dict[str, MonteCarloResult | None]:
-        """The Monte Carlo under each reading, trajectory mode (None: chain undefined)."""
-        an = self.analysis
-        trials, arrivals = MONTE_CARLO[self.quick]
-        out: dict[str, MonteCarloResult | None] = {}
-        for name, res in an.readings.items():
-            if res.chain is None:
-                out[name] = None
-                continue
-            n = min(trials, DEGENERATE_TRIALS) if res.p1 == 0 else trials
-            out[name] = run_montecarlo(an.params, name, n, arrivals, SEED, "trajectory",
-                                       result=res)
-        return out
-
-
-_DRAW: dict[int, Callable[[FigureInputs], Figure]] = {
-    1: lambda x: fig01_setting.draw(x.params),
-    2: lambda x: fig02_dubins_paths.draw(
-        path_to_point(PATH_START, POINT_CS, PATH_RADIUS),
-        path_to_point(PATH_START, POINT_CC, PATH_RADIUS),
-        path_to_pose(PATH_START, POSE, PATH_RADIUS)),
-    3: lambda x: fig03_reachable_sets.draw(*x.reachable_sets),
-    4: lambda x: fig04_outcomes.draw(x.outcomes, x.analysis),
-    5: lambda x: fig05_critical.draw(x.critical, x.params),
-    6: lambda x: fig06_capture_and_arc.draw(x.analysis, x.capture_paths),
-    7: lambda x: fig07_markov.draw(x.analysis),
-    8: lambda x: fig08_trajectories.draw(
-        x.simulations, {k: simulation_problems(s) for k, s in x.simulations.items()}),
-    9: lambda x: fig09_montecarlo.draw(x.montecarlo, x.analysis,
-                                       planned=MONTE_CARLO[x.quick], paper=MONTE_CARLO[False]),
+# figure number -> its inputs: (positional, keyword) arguments of the module's draw and caption
+_ARGS: dict[int, Callable[[FigureInputs], tuple[tuple, dict]]] = {
+    1: lambda x: ((x.params,), {}),
+    2: lambda x: (_paths(x), {}),
+    3: lambda x: (x.reachable_sets, {}),
+    4: lambda x: ((x.outcomes, x.analysis), {}),
+    5: lambda x: ((x.critical, x.params), {}),
+    6: lambda x: ((x.analysis, x.capture_paths), {}),
+    7: lambda x: ((x.analysis,), {}),
+    8: lambda x: ((x.simulations,
+                   {k: simulation_problems(s) for k, s in x.simulations.items()},
+                   PAPER_FIG8_TIMES), {}),
+    9: lambda x: ((x.montecarlo, x.analysis),
+                  {"planned": MONTE_CARLO[x.quick], "paper": MONTE_CARLO[False]}),
 }
 
 
@@ -301,8 +112,32 @@ def _select(only: Iterable[int] | None) -> list[int]:
     return sorted(set(nums))
 
 
-def draw_figure(number: int, inputs: FigureInputs) -> Figure:
+def draw_figure(number: int, inputs: FigureInputs, size: str | None = None) -> Figure:
     """Figure ``number`` of :data:`FIGURES`, drawn from ``inputs`` (computed as needed).
+
+    Parameters
+    ----------
+    number : int
+        A figure number of :data:`FIGURES`.
+    inputs : FigureInputs
+        The results the figures draw.
+    size : str, optional
+        ``column``, ``page`` or ``slides`` (:data:`paper_figures.style.SIZES`); default the
+        figure's own (its module's ``SIZE``).
+
+    Returns
+    -------
+    Figure
+        The matplotlib figure (not written).
+    """
+    n = _select([number])[0]
+    args, kwargs = _ARGS[n](inputs)
+    return _MODULES[n - 1].draw(*args, size=size, **kwargs)
+
+
+def figure_caption(number: int, inputs: FigureInputs) -> str:
+    """The caption of figure ``number``, written by its module from the results it draws:
+    what it shows, which reading, which parameters, and how it differs from the paper's.
 
     Parameters
     ----------
@@ -313,16 +148,22 @@ def draw_figure(number: int, inputs: FigureInputs) -> Figure:
 
     Returns
     -------
-    Figure
-        The matplotlib figure (not written).
+    str
+        Plain text, the difference from the paper's figure in its last paragraph.
     """
-    return _DRAW[_select([number])[0]](inputs)
+    n = _select([number])[0]
+    args, kwargs = _ARGS[n](inputs)
+    text = _MODULES[n - 1].caption(*args, **kwargs)
+    sizes = "quick preview sizes (figures --quick)" if inputs.quick else "full sizes"
+    return f"Fig. {n}. {text}\nComputed at {sizes}.\n"
 
 
 def make_figures(out: str | Path = DEFAULT_OUT, only: Iterable[int] | None = None,
-                 quick: bool = False, *, log: Callable[[str], object] | None = None,
+                 quick: bool = False, *, size: str | None = None,
+                 log: Callable[[str], object] | None = None,
                  on_file: Callable[[Path], object] | None = None) -> list[Path]:
-    """Compute, draw and write the paper's figures (``figNN_name.pdf`` and ``.png``).
+    """Compute, draw and write the paper's figures (``figNN_name`` .pdf, .svg, .png, and
+    the caption .txt).
 
     Parameters
     ----------
@@ -333,6 +174,9 @@ def make_figures(out: str | Path = DEFAULT_OUT, only: Iterable[int] | None = Non
         ``ValueError`` before anything is computed or written.
     quick : bool
         Reduced sizes (module docstring), for tests and previews.
+    size : str, optional
+        ``column``, ``page`` or ``slides`` (:data:`paper_figures.style.SIZES`); default each
+        figure's own. An unknown size raises ``ValueError`` before anything is computed.
     log : callable, optional
         Called with one line per figure (number, seconds, files).
     on_file : callable, optional
@@ -341,20 +185,29 @@ def make_figures(out: str | Path = DEFAULT_OUT, only: Iterable[int] | None = Non
     Returns
     -------
     list of Path
-        Every file written, in figure order, pdf before png.
+        Every file written, in figure order, in the order of :data:`OUTPUTS`.
     """
     nums = _select(only)
+    if size is not None:
+        size_named(size)  # a ValueError naming the sizes, before any work
     out = Path(out)
     inputs = FigureInputs(GameParams.paper(), quick)
     files: list[Path] = []
     for n in nums:
         t0 = time.perf_counter()
-        fig = _DRAW[n](inputs)
+        fig = draw_figure(n, inputs, size)
         written = []
-        for fmt in FORMATS:
-            written.append(save_figure(fig, out / f"{FIGURES[n]}.{fmt}"))
-            if on_file is not None:
-                on_file(written[-1])
+        with rc_context(size_named(size or _MODULES[n - 1].SIZE).rc()):
+            for fmt in FORMATS:
+                kw = {"dpi": QUICK_DPI} if quick and fmt == "png" else {}
+                written.append(save_figure(fig, out / f"{FIGURES[n]}.{fmt}", **kw))
+                if on_file is not None:
+                    on_file(written[-1])
+        text = figure_caption(n, inputs)
+        written.append(atomic_write(out / f"{FIGURES[n]}.{CAPTION}",
+                                    lambda tmp, text=text: Path(tmp).write_text(text)))
+        if on_file is not None:
+            on_file(written[-1])
         files.extend(written)
         if log is not None:
             log(f"fig {n}: {time.perf_counter() - t0:6.1f} s  "

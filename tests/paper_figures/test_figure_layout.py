@@ -22,7 +22,8 @@ from matplotlib.path import Path as MplPath
 from matplotlib.text import Annotation, Text
 from matplotlib.transforms import Bbox
 
-from experiments.studies.figures import FigureInputs, draw_figure
+from experiments.studies.figure_inputs import FigureInputs
+from experiments.studies.figures import draw_figure
 from paper_figures import style as S
 from reach.params import GameParams
 

@@ -1,6 +1,6 @@
 """Every paper figure drawn from precomputed results: a Figure, non-blank, in both formats.
 
-The inputs are computed once for the module (:class:`experiments.studies.figures.
+The inputs are computed once for the module (:class:`experiments.studies.figure_inputs.
 FigureInputs`, quick sizes, the paper's parameters); each ``figNN.draw`` is then given them,
 and a few edge cases (an undefined reading, a missing outcome, a failed simulator check)
 are drawn from results built here.
@@ -15,7 +15,8 @@ import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
-from experiments.studies.figures import FIGURES, FigureInputs, draw_figure
+from experiments.studies.figure_inputs import FigureInputs
+from experiments.studies.figures import FIGURES, draw_figure
 from paper_figures import (
     fig04_outcomes,
     fig05_critical,
@@ -23,7 +24,8 @@ from paper_figures import (
     fig08_trajectories,
     fig09_montecarlo,
 )
-from paper_figures.plots import montecarlo_figure, simulation_figure
+from paper_figures.montecarlo_plot import montecarlo_figure
+from paper_figures.trajectory_plot import simulation_figure
 from reach.game import BREACH_ONLY, HEAD_ON, OUTCOMES, POINTWISE, ReadingResult
 from reach.params import GameParams
 

@@ -4,7 +4,7 @@ After a full draw, the window extents (pixels) of the texts are compared: no two
 axes overlap, no label leaves its axes, every marker kind drawn is in a legend, the guarding
 arc's L / U labels stay off the circle the arc is drawn on, no panel holds only text, notes
 are short, and a reduced Monte Carlo run says so. The inputs are the quick figure inputs of
-the paper's parameters (:class:`experiments.studies.figures.FigureInputs`).
+the paper's parameters (:class:`experiments.studies.figure_inputs.FigureInputs`).
 """
 
 from __future__ import annotations
@@ -19,11 +19,12 @@ from matplotlib.text import Text
 from matplotlib.transforms import Bbox
 
 from experiments.simulation.simulate import simulate
-from experiments.studies.figures import FigureInputs, draw_figure
+from experiments.studies.figure_inputs import FigureInputs
+from experiments.studies.figures import draw_figure
 from paper_figures import fig06_capture_and_arc, fig08_trajectories
 from paper_figures.canvas import new_figure
 from paper_figures.label_placement import place_clear_labels
-from paper_figures.plots import simulation_figure
+from paper_figures.trajectory_plot import simulation_figure
 from reach.game import HEAD_ON, POINTWISE, ReadingResult
 from reach.params import GameParams
 
@@ -144,7 +145,7 @@ def test_a_long_sequence_keeps_its_axes_and_its_labels_apart(inputs):
     r = drawn(fig)
     ax = fig.axes[0]
     assert ax.get_window_extent(r).width > 0.6 * fig.bbox.width
-    assert ax.get_legend().get_window_extent(r).width <= fig.bbox.width
+    assert fig.legends[0].get_window_extent(r).width <= fig.bbox.width
     assert overlapping_pairs(fig) == []
 
 
@@ -223,7 +224,9 @@ def test_fig06_marks_the_tied_minimizers_of_a_non_unique_capture_point(inputs, f
     assert gap.max() < 1e-9  # boundary vertices of C
     n = len(cap.minimizers)
     assert any(len(ln.get_xdata()) == n for ax in fig06.axes for ln in ax.get_lines())
-    assert any(f"the {n} marked candidates" in ax.get_title() for ax in fig06.axes)
+    # said under the panel (under its x label, where it covers nothing)
+    assert any(f"the {n} marked candidates" in t.get_text() for ax in fig06.axes
+               for t in ax.texts)
 
 
 # ------------------------------------------------------------------------------ Fig. 9
@@ -238,7 +241,7 @@ def test_fig09_quick_is_marked_and_its_trial_counts_explained(inputs):
     mcs = inputs.montecarlo
     assert mcs[POINTWISE].trials == 10 and mcs[HEAD_ON].trials == 12
     notes = " ".join(t.get_text() for ax in fig.axes for t in ax.texts)
-    assert "10 trials are run, not 12" in notes
+    assert "10 run, not 12" in notes
     assert overlapping_pairs(fig) == []
 
 

@@ -10,14 +10,16 @@ import matplotlib.image as mpimg
 import numpy as np
 import pytest
 
-from experiments.studies.figures import FIGURES, FORMATS, make_figures, simulation_problems
+from experiments.studies.figure_inputs import simulation_problems
+from experiments.studies.figures import FIGURES, FORMATS, OUTPUTS, make_figures
 
 
 def test_only_the_figures_asked_for(tmp_path):
     lines = []
     files = make_figures(tmp_path, only={7, 2}, quick=True, log=lines.append)
-    assert [p.name for p in files] == ["fig02_dubins_paths.pdf", "fig02_dubins_paths.png",
-                                       "fig07_markov.pdf", "fig07_markov.png"]
+    assert [p.name for p in files] == [f"{stem}.{ext}" for stem in ("fig02_dubins_paths",
+                                                                    "fig07_markov")
+                                       for ext in ("pdf", "svg", "png", "txt")]
     # no temporary files left behind by the atomic writes
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(p.name for p in files)
     assert [line.split(":")[0] for line in lines] == ["fig 2", "fig 7"]
@@ -34,7 +36,8 @@ def test_unknown_figures_are_refused_before_anything_is_written(tmp_path, only):
 
 def test_every_figure_has_a_file_stem():
     assert sorted(FIGURES) == list(range(1, 10))
-    assert set(FORMATS) == {"pdf", "png"}
+    assert set(FORMATS) == {"pdf", "png", "svg"}
+    assert OUTPUTS == (*FORMATS, "txt")
 
 
 def test_python_m_paper_figures_runs_the_cli(tmp_path):
@@ -42,8 +45,8 @@ def test_python_m_paper_figures_runs_the_cli(tmp_path):
     proc = subprocess.run([*run, "--out", str(tmp_path), "--only", "1", "--quick"],
                           capture_output=True, text=True, cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig01_setting.pdf",
-                                                          "fig01_setting.png"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "fig01_setting.pdf", "fig01_setting.png", "fig01_setting.svg", "fig01_setting.txt"]
     bad = subprocess.run([*run, "--only", "0,3"], capture_output=True, text=True,
                          cwd=tmp_path)
     assert bad.returncode == 2 and "figure" in bad.stderr

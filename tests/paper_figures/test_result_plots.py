@@ -10,8 +10,9 @@ import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
+from paper_figures.style import DOUBLE
 from paper_figures.sweep_plot import HEATMAP_DPI, heatmap_figures
-from paper_figures.validate_plot import VALIDATION_DPI, validation_figure
+from paper_figures.validate_plot import FIGURE_HEIGHT, VALIDATION_DPI, validation_figure
 
 MIN_VARIANCE = 1e-3
 
@@ -94,4 +95,6 @@ def test_validation_figure(make, tmp_path):
     path = tmp_path / "validation.png"
     fig.savefig(path, dpi=VALIDATION_DPI)
     assert non_blank(path)
-    assert mpimg.imread(path).shape[:2] == (round(4.5 * VALIDATION_DPI), 11 * VALIDATION_DPI)
+    # page width, in the shared style
+    assert mpimg.imread(path).shape[:2] == (round(FIGURE_HEIGHT * DOUBLE * VALIDATION_DPI),
+                                            round(DOUBLE * VALIDATION_DPI))
