@@ -10,6 +10,9 @@ Build (warnings are errors; every executed page must run without an exception)::
 - The pages with code cells are MyST text notebooks executed by myst-nb on every build;
   a cell that raises fails the build. Their numbers are computed, not typed.
 - The CLI reference is generated from the parser (``_ext/cli_reference.py``).
+- Formulas are typeset by MathJax served from the built site (``_ext/offline_math.py``):
+  the site reads offline, and a page that loads a script from another host fails the build.
+- Every documented object links to its highlighted source (``sphinx.ext.viewcode``).
 """
 
 from __future__ import annotations
@@ -37,7 +40,8 @@ version = release
 extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.autosummary",
-    "sphinx.ext.mathjax",
+    "sphinx.ext.viewcode",  # a [source] link beside every documented object
+    "offline_math",  # MathJax from the built site, no CDN (``_ext/offline_math.py``)
     "numpydoc",
     "myst_nb",
     "cli_reference",

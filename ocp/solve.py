@@ -88,6 +88,16 @@ def default_time_bound(distance: float, speed: float, turn_rate: float) -> float
     -------
     float
         The bound (time units).
+
+    See Also
+    --------
+    ocp.solve_to_point : The solves it bounds.
+
+    Examples
+    --------
+    >>> from ocp import default_time_bound
+    >>> default_time_bound(5.0, 1.0, 0.5) > 5.0
+    True
     """
     R = speed / turn_rate
     return 1.01 * (distance + (4.0 * math.pi + 2.0) * R) / speed + 1e-3 / turn_rate
@@ -326,6 +336,22 @@ def solve_to_point(
     -------
     OCPResult
         The best converged seed; ``success`` False (time NaN) if none converged.
+
+    See Also
+    --------
+    reach.dubins.time_to_point : The closed form it checks.
+    ocp.solve_to_pose : The final heading fixed.
+    ocp.OCPTimeField : As a time field.
+
+    Examples
+    --------
+    >>> from ocp import solve_to_point
+    >>> from reach.dubins import time_to_point
+    >>> r = solve_to_point((0.0, 0.0, 0.0), (3.0, 4.0), 1.0, 0.5)
+    >>> r.success, round(r.time, 5)
+    (True, 5.35201)
+    >>> round(float(time_to_point((0.0, 0.0, 0.0), (3.0, 4.0), 1.0, 0.5)[0]), 5)  # closed form
+    5.35201
     """
     return _multistart("point", start, point, speed, turn_rate, mesh, seeds, t_max)
 
@@ -372,6 +398,17 @@ def solve_to_disk(
     ValueError
         For a start, point, speed or turn rate as :func:`solve_to_point`, or an eps not in
         (0, distance from the start to ``point``).
+
+    See Also
+    --------
+    reach.dubins.solve_to_disk : The closed form it checks.
+
+    Examples
+    --------
+    >>> from ocp import solve_to_disk
+    >>> r = solve_to_disk((0.0, 0.0, 0.0), (5.0, 0.0), 0.5, 1.0, 0.5)
+    >>> r.success, round(r.time, 4)
+    (True, 4.5)
     """
     p = np.asarray(point, float)
     if p.shape != (2,):
@@ -415,6 +452,18 @@ def solve_to_pose(
     -------
     OCPResult
         The best converged seed; ``success`` False (time NaN) if none converged.
+
+    See Also
+    --------
+    reach.dubins.time_to_pose : The closed form it checks.
+    ocp.solve_to_point : The final heading free.
+
+    Examples
+    --------
+    >>> from ocp import solve_to_pose
+    >>> r = solve_to_pose((0.0, 0.0, 0.0), (3.0, 4.0, 0.0), 1.0, 0.5)
+    >>> r.success, round(r.time, 4)
+    (True, 17.5664)
     """
     return _multistart("pose", start, goal, speed, turn_rate, mesh, seeds, t_max)
 

@@ -73,6 +73,17 @@ class OCPTimeField:
         Failed solves so far (``on_failure="nan"``).
     results : list of OCPResult
         Every solve of the last call, in C order of the broadcast targets.
+
+    See Also
+    --------
+    reach.dubins.DubinsTimeField : The closed-form field it is the ground truth of.
+
+    Examples
+    --------
+    >>> from ocp import OCPTimeField
+    >>> t, heading = OCPTimeField(1.0, 0.5)((0.0, 0.0, 0.0), [(3.0, 4.0)])
+    >>> t.round(4).tolist()
+    [5.352]
     """
 
     def __init__(self, speed: float, turn_rate: float, *, mesh: Mesh | None = None,

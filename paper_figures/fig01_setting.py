@@ -125,7 +125,7 @@ def draw(p: GameParams, *, size: S.FigureSize) -> Figure:
                markevery=[0], label="intruder's radial path"),
     ]
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.01),
-              ncol=2, columnspacing=0.8, handlelength=1.4)
+              ncol=size.columns(2), columnspacing=0.8, handlelength=1.4)
     lim = p.r_spawn + 2
     ax.set_xlim(-lim, lim)
     ax.set_ylim(-lim, lim)

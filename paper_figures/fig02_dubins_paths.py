@@ -126,7 +126,7 @@ def draw(free_cs: DubinsPath, free_cc: DubinsPath, fixed: DubinsPath, *,
         Line2D([], [], color="k", marker="o", ms=3.5, ls="none", label="start"),
         Line2D([], [], color="0.3", marker="s", ms=3.0, ls="none", label="end"),
     ]
-    fig.legend(handles=handles, loc="outside lower center", ncol=3, handlelength=1.5,
+    fig.legend(handles=handles, loc="outside lower center", ncol=size.columns(3), handlelength=1.5,
                columnspacing=0.8, handletextpad=0.5)
     return fit_height(fig)
 

@@ -156,7 +156,8 @@ def draw(left: Sets, right: Sets, *, size: S.FigureSize) -> Figure:
         for spine in zoom.spines.values():
             spine.set(ls=(0, (2, 1)), color="0.45")
         # under the panels: inside, it would cover the lower fronts
-        sub.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncol=2,
+        sub.legend(*ax.get_legend_handles_labels(), loc="outside lower center",
+                   ncol=size.columns(2),
                    handlelength=1.6, borderpad=0.25, labelspacing=0.2, columnspacing=0.6,
                    handletextpad=0.4)
     return fit_height(fig)

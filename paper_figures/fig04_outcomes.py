@@ -204,7 +204,7 @@ def draw(rows: Sequence[OutcomeExamples], analysis: Analysis, *,
     if stacked:
         head = "; ".join(_header(r, analysis) for r in rows)
         fig.suptitle(head, fontsize=S.rc_size("axes.titlesize"))
-    fig.legend(handles, labels, loc="outside lower center", ncol=2 if stacked else 4,
+    fig.legend(handles, labels, loc="outside lower center", ncol=size.columns(2 if stacked else 4),
                handler_map={tuple: HandlerTuple(ndivide=None, pad=0.4)},
                title=foot, title_fontsize=S.fs("note"))
     return fit_height(fig)

@@ -280,7 +280,8 @@ def draw(panels: Sequence[CriticalConfiguration], params: GameParams, *,
         Line2D([], [], marker="o", color=FARTHEST, ls="none", ms=3.2, mec="k", mew=0.4,
                label="farthest point of $\\mathcal{C}$"),
     ]
-    fig.legend(handles=handles, loc="outside lower center", ncol=2 if size.narrow else 3)
+    fig.legend(handles=handles, loc="outside lower center",
+               ncol=size.columns(1 if size.narrow else 3))
     return fit_height(fig)
 
 

@@ -266,18 +266,21 @@ def draw(analysis: Analysis, paths: Mapping[str, CapturePaths | None], *,
     n = len(analysis.readings)
     per_row = 2.9 if size.narrow else 2.6
     fig = new_figure(figsize=(size.width, per_row * n * (2 if size.narrow else 1) + 0.9))
-    rows = fig.subfigures(n, 1, squeeze=False)[:, 0]
+    paired = [res.capture is not None and res.capture.unique
+              for res in analysis.readings.values()]
+    heights = [1.0 if not size.narrow or two else 0.62 for two in paired]
+    rows = fig.subfigures(n, 1, squeeze=False, height_ratios=heights)[:, 0]
     ratios = [VIEW[0] / VIEW[1], 1.0]
-    for sub, (name, res) in zip(rows, analysis.readings.items(), strict=True):
+    for sub, two, (name, res) in zip(rows, paired, analysis.readings.items(), strict=True):
         if name not in paths:  # the same contract for every reading
             raise KeyError(name)
         sub.suptitle(S.READING_LABEL.get(res.reading, res.reading),
                      fontsize=S.rc_size("axes.titlesize"), fontweight="bold")
-        cells = (sub.subfigures(2, 1, height_ratios=[1.0, 0.9]) if size.narrow
-                 else sub.subfigures(1, 2, width_ratios=ratios))
+        cells = (sub.subfigures(2, 1, height_ratios=[1.0, 0.9 if two else 0.3])
+                 if size.narrow else sub.subfigures(1, 2, width_ratios=ratios))
         left = cells[0].subplots()
         draw_capture(left, res, p, paths[name])
-        if res.capture is not None and res.capture.unique:
+        if two:
             draw_arc(cells[1].subplots(), res, p)
         elif res.capture is not None:
             cells[1].text(0.5, 0.5, NO_ARC, ha="center", va="center", fontsize=S.fs("note"),
@@ -305,7 +308,8 @@ def draw(analysis: Analysis, paths: Mapping[str, CapturePaths | None], *,
         (Line2D([], [], color=S.ARC_L, lw=1.1), Line2D([], [], color=S.ARC_U, lw=1.1)),
     ]
     labels = [h.get_label() for h in handles[:-1]] + ["its end angles $L$, $U$"]
-    fig.legend(handles, labels, loc="outside lower center", ncol=2 if size.narrow else 4,
+    fig.legend(handles, labels, loc="outside lower center",
+               ncol=size.columns(2 if size.narrow else 4),
                handlelength=1.6, columnspacing=1.0,
                handler_map={tuple: HandlerTuple(ndivide=None, pad=0.3)})
     fit_height(fig)

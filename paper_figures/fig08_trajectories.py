@@ -119,12 +119,11 @@ def draw(simulations: Mapping[str, Any],
                     bbox=dict(boxstyle="square,pad=0.2", fc="white", ec=S.PREVIEW, lw=0.4,
                               alpha=0.9))
     drawn["games"] = [(hd, ha, t.split(":")[0]) for hd, ha, t in drawn["games"]]
-    head = HEAD + "\n" + LOOP_NOTE
-    note = _paper_note(flagged)
-    if note:
-        head += "\n" + note
+    head = "\n".join(x for x in (HEAD, LOOP_NOTE, _paper_note(flagged)) if x)
+    if size.narrow:
+        head = S.wrap(head, 64)
     games_legend(fig, drawn, key=simulation_key(outcomes, circles=drawn["circles"]),
-                 ncol=3 if size.narrow else 5, title=head, fontsize=S.fs("small"))
+                 ncol=size.columns(2 if size.narrow else 5), title=head, fontsize=S.fs("small"))
     fit_height(fig)
     settle(fig)
     return fig

@@ -114,7 +114,8 @@ def draw(results: Mapping[str, Any], analysis: Analysis, *,
         for ax in axes[1:]:
             ax.set_ylabel("")
     if handles is not None:
-        fig.legend(handles=handles, loc="outside lower center", ncol=3 if size.narrow else 5)
+        fig.legend(handles=handles, loc="outside lower center",
+                   ncol=size.columns(3 if size.narrow else 5))
     if planned is not None:
         title, colour = _title(results, planned, paper)
         fig.suptitle(title, color=colour)

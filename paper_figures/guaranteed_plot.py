@@ -90,5 +90,6 @@ def guaranteed_figure(report, *, size: S.FigureSize) -> Figure:
     ax.set_title(f"Guaranteed region at the head-on engagement $r$ = {r:.4g} "
                  f"({res.label()}): "
                  + ("$G$ meets the target" if report.meets_target else "$G$ misses the target"))
-    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncol=3)
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center",
+               ncol=size.columns(3))
     return fig

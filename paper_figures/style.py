@@ -6,8 +6,8 @@ afterwards (:func:`paper_figures.canvas.new_figure`) carries them. Three sizes
 
 - ``column``: one column of the IEEE two-column template, 3.5 in wide;
 - ``page``: the full text width, 7.16 in;
-- ``slides``: the page layout with every font 1.4 times larger, so that text projected on a
-  slide stays readable.
+- ``slides``: the page layout with every font 1.25 times larger (and legends in fewer
+  columns), so that text projected on a slide stays readable.
 
 Each paper figure has a natural size (its module's ``SIZE``); :func:`styled` draws it at
 that size or at the one asked for, inside the size's rcParams. Fonts: DejaVu Serif and its
@@ -29,6 +29,7 @@ from typing import Any
 
 import matplotlib
 import matplotlib.colors
+from cycler import cycler
 
 from reach.game.readings import HEAD_ON, POINTWISE
 
@@ -68,6 +69,7 @@ __all__ = [
     "size_named",
     "styled",
     "tint",
+    "wrap",
 ]
 
 #: Width of one IEEE column and of the full text (inches).
@@ -154,6 +156,8 @@ _RC = {
     "figure.dpi": 150,
     "figure.constrained_layout.use": True,
     "image.cmap": "viridis",
+    # series without a colour of their own: the Okabe-Ito hues, black last
+    "axes.prop_cycle": cycler(color=[*OKABE_ITO[5:], *OKABE_ITO[1:5], OKABE_ITO[0]]),
 }
 
 #: Relative sizes of the small texts (times ``font.size``): :func:`fs`.
@@ -186,6 +190,10 @@ class FigureSize:
         another."""
         return self.width < 0.75 * DOUBLE
 
+    def columns(self, n: int) -> int:
+        """How many legend columns take the room of ``n`` at the paper's font size."""
+        return max(1, round(n / self.font_scale))
+
     def rc(self) -> dict[str, Any]:
         """The rcParams of the style at this size."""
         return {**_RC, **{k: v * self.font_scale for k, v in _BASE.items()}}
@@ -195,7 +203,7 @@ class FigureSize:
 SIZES: dict[str, FigureSize] = {
     "column": FigureSize("column", SINGLE, 1.0),
     "page": FigureSize("page", DOUBLE, 1.0),
-    "slides": FigureSize("slides", DOUBLE, 1.4),
+    "slides": FigureSize("slides", DOUBLE, 1.25),
 }
 
 
@@ -239,6 +247,33 @@ def tint(colour: str, amount: float) -> tuple[float, float, float]:
     """``colour`` mixed with white: ``amount`` 0 is the colour, 1 is white."""
     r, g, b = matplotlib.colors.to_rgb(colour)
     return (r + (1 - r) * amount, g + (1 - g) * amount, b + (1 - b) * amount)
+
+
+def wrap(text: str, width: int) -> str:
+    """``text`` broken into lines of at most ``width`` characters (a longer word keeps its
+    line) at spaces outside mathtext (``$...$`` stays whole); existing line breaks kept."""
+    out = []
+    for para in text.split("\n"):
+        words, line, inside = [], "", False
+        for ch in para:  # split at spaces outside $...$
+            if ch == "$":
+                inside = not inside
+            if ch == " " and not inside:
+                words.append(line)
+                line = ""
+            else:
+                line += ch
+        words.append(line)
+        cur = ""
+        for w in words:
+            # a line's length as it reads: mathtext markup counts little
+            if cur and len((cur + " " + w).replace("\\", "")) > width:
+                out.append(cur)
+                cur = w
+            else:
+                cur = f"{cur} {w}" if cur else w
+        out.append(cur)
+    return "\n".join(out)
 
 
 def styled(natural: str) -> Callable:

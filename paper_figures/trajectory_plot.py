@@ -310,7 +310,7 @@ def simulation_figure(sim, *, size: S.FigureSize) -> Figure:
     head = "\n".join([HEAD.replace("; times", ";\ntimes")] + [x for x in notes if x])
     games_legend(fig, drawn, key=simulation_key(sim.outcomes, circles=drawn["circles"],
                                                 arcs=drawn["arcs"]), title=head,
-                 fontsize=S.fs("small"))
+                 ncol=size.columns(2), fontsize=S.fs("small"))
     fit_height(fig)
     settle(fig)
     return fig

@@ -55,6 +55,33 @@ def check_positive_finite(name: str, value: float) -> float:
     ------
     ValueError
         When ``value`` is not a real number with 0 < value < inf.
+
+    See Also
+    --------
+    reach.params.check_nonnegative_finite : Zero allowed.
+    reach.params.check_probability : A value in [0, 1].
+
+    Examples
+    --------
+    >>> from reach.params import check_positive_finite
+    >>> check_positive_finite('r_T', 10)
+    10.0
+    >>> try:
+    ...     check_positive_finite('r_T', -1.0)
+    ... except ValueError as e:
+    ...     print(e)
+    r_T must be > 0, got -1.0
+
+    Examples
+    --------
+    >>> from reach.params import check_positive_finite
+    >>> check_positive_finite('r_T', 10)
+    10.0
+    >>> try:
+    ...     check_positive_finite('r_T', -1.0)
+    ... except ValueError as e:
+    ...     print(e)
+    r_T must be > 0, got -1.0
     """
     v = _finite_real(name, value)
     if v <= 0.0:
@@ -84,6 +111,22 @@ def check_nonnegative_finite(name: str, value: float) -> float:
     ------
     ValueError
         When ``value`` is not a real number with 0 <= value < inf.
+
+    See Also
+    --------
+    reach.params.check_positive_finite : Zero refused.
+
+    Examples
+    --------
+    >>> from reach.params import check_nonnegative_finite
+    >>> check_nonnegative_finite('capture_radius', 0)
+    0.0
+
+    Examples
+    --------
+    >>> from reach.params import check_nonnegative_finite
+    >>> check_nonnegative_finite('capture_radius', 0)
+    0.0
     """
     v = _finite_real(name, value)
     if v < 0.0:
@@ -112,6 +155,32 @@ def check_probability(name: str, value: float) -> float:
     ------
     ValueError
         When ``value`` is not a finite real number in [0, 1].
+
+    See Also
+    --------
+    reach.params.check_positive_finite : A positive finite value.
+
+    Examples
+    --------
+    >>> from reach.params import check_probability
+    >>> check_probability('p1', 0.5)
+    0.5
+    >>> try:
+    ...     check_probability('p1', 1.5)
+    ... except ValueError as e:
+    ...     print(e)
+    p1 must be in [0, 1], got 1.5
+
+    Examples
+    --------
+    >>> from reach.params import check_probability
+    >>> check_probability('p1', 0.5)
+    0.5
+    >>> try:
+    ...     check_probability('p1', 1.5)
+    ... except ValueError as e:
+    ...     print(e)
+    p1 must be in [0, 1], got 1.5
     """
     if isinstance(value, bool | np.bool_):
         raise ValueError(f"{name} must be a real number in [0, 1], got {value!r}")
@@ -148,6 +217,38 @@ class GameParams:
     capture_radius : float, optional
         The defender's capture radius eps (length): it captures when its distance to the
         intruder reaches eps. ``0 <= eps < rho_A``; the default 0 is the paper's point capture.
+
+    See Also
+    --------
+    reach.analyze : The analysis of a parameter set under the readings of r_D*.
+
+    Examples
+    --------
+    >>> from reach.params import GameParams
+    >>> p = GameParams.paper()
+    >>> p.R_D, p.R_A, p.r_spawn
+    (2.0, 0.5333333333333333, 30.0)
+    >>> GameParams.paper().replace(nu=0.7).nu
+    0.7
+    >>> try:
+    ...     GameParams.paper().replace(nu=1.2)
+    ... except ValueError as e:
+    ...     print(e)
+    nu must be < 1 (the defender is faster), got 1.2
+
+    Examples
+    --------
+    >>> from reach.params import GameParams
+    >>> p = GameParams.paper()
+    >>> p.R_D, p.R_A, p.r_spawn
+    (2.0, 0.5333333333333333, 30.0)
+    >>> GameParams.paper().replace(nu=0.7).nu
+    0.7
+    >>> try:
+    ...     GameParams.paper().replace(nu=1.2)
+    ... except ValueError as e:
+    ...     print(e)
+    nu must be < 1 (the defender is faster), got 1.2
     """
 
     r_T: float

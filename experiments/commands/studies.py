@@ -413,7 +413,7 @@ def add_figures(sub) -> None:
                    help="reduced Monte Carlo and OCP sizes, for a preview (default: full)")
     p.add_argument("--size", choices=FIGURE_SIZES, default=None,
                    help="figure width: column (3.5 in), page (7.16 in) or slides (page "
-                   "width, fonts 1.4 times larger) (default: each figure's own, column or "
+                   "width, fonts 1.25 times larger) (default: each figure's own, column or "
                    "page as in a two-column paper)")
     add_quiet(p)
     p.set_defaults(run=run_figures)

@@ -68,7 +68,7 @@ OUTCOME_SPACING = {False: None, True: 0.12}
 CRITICAL_PHI = 1.1
 CRITICAL_START = (0.0, 0.0, 0.0)
 CHEAP_SEARCH = SearchOptions(n_shapes=1, n_refine=1, max_evals=1, n_verify=1)
-# Fig. 8: the paper's three arrivals
+#: Fig. 8: the paper's three arrival angles (rad).
 ARRIVALS = (1.1, 0.2, -2.0)
 #: The times the paper's Fig. 8 prints (its labels), by (game index, event), for the head-on
 #: reading (whose numbers the paper's are): t_0 = 0, t_A* = 23.33, t_cap = 30.45, then
@@ -79,9 +79,10 @@ PAPER_FIG8_TIMES = {HEAD_ON: {
     (2, "t_appear"): 60.90,
 }}
 CENTRE_TOL = 1e-6  # a breach game's defender ends at the centre to this (length)
-# Fig. 9: (trials, arrivals) by quick; trials when p1* = 0 in full mode (no game can end in
-# a capture: all trials are alike, more would only cost time)
+#: Fig. 9: (trials, arrivals) of the Monte Carlo, by ``quick`` (full: the paper's).
 MONTE_CARLO = {False: (100, 200), True: (12, 40)}
+# trials when p1* = 0 in full mode (no game can end in a capture: all trials are alike, more
+# would only cost time)
 DEGENERATE_TRIALS = 10
 SEED = 0
 

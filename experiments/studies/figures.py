@@ -74,7 +74,8 @@ OUTPUTS = (*FORMATS, CAPTION)
 """Every file written per figure, by suffix, in order."""
 DEFAULT_OUT = Path("paper_figures/out")
 """Default output folder, relative to the working directory."""
-QUICK_DPI = 150  # PNG resolution of a quick preview (dots per inch; full: the style's 300)
+QUICK_DPI = 150
+"""PNG resolution of a quick preview (dots per inch; full: the style's 300)."""
 
 
 def _paths(x: FigureInputs) -> tuple:

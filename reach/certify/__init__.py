@@ -14,6 +14,25 @@ radians. Point capture (the paper's model) throughout.
   candidates in :mod:`~reach.certify.breach_candidates`;
 - :mod:`~reach.certify.defender`: the defender as the kernels see it;
   :mod:`~reach.certify.lattice`: the compiled kernels of the lattice and the fields.
+
+Examples
+--------
+The certified breach at the paper's engagement (:mod:`~reach.certify.breach`; its module is
+at the length limit, so its entry points' examples are here), with a small search:
+
+>>> import math
+>>> from reach.certify import breach_search, head_on_breach
+>>> from reach.dubins import DubinsTimeField
+>>> from reach.params import GameParams
+>>> search = head_on_breach(GameParams.paper(), 25.0 / 3.0, n_angles=24, n_headings=8,
+...                         n_aims=6)
+>>> search.best.value > 0  # positive: no defender strategy meets this path
+True
+>>> search = breach_search((11.333, 0.0, math.pi), (8.333, 0.0, 0.0),
+...                        DubinsTimeField(0.8, 1.5), DubinsTimeField(1.0, 0.5), (0.0, 0.0),
+...                        10.0, n_angles=24, n_headings=8, n_aims=6)
+>>> search.best.value > 0
+True
 """
 
 from reach.exports import lazy_exports

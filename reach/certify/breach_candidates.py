@@ -97,6 +97,19 @@ def truncate_at_disk(
     -------
     DubinsPath or None
         The path up to its first entry, None when it never enters.
+
+    See Also
+    --------
+    reach.certify.breach_search : Breach paths, cut where they enter the target.
+
+    Examples
+    --------
+    >>> import math
+    >>> from reach.certify import truncate_at_disk
+    >>> from reach.dubins import path_to_point
+    >>> path = path_to_point((15.0, 0.0, math.pi), (0.0, 0.0), 1.0)
+    >>> round(truncate_at_disk(path, (0.0, 0.0), 10.0).length, 4)
+    5.0
     """
     c = np.asarray(centre, float)
     step = path.radius / 50 if step is None else step

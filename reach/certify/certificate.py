@@ -209,6 +209,20 @@ def margin_profile(
     -------
     ndarray
         The margin m(u) (time), shape of ``u``; > 0 where the intruder arrives first.
+
+    See Also
+    --------
+    reach.certify.path_margin : The smallest margin along the whole path.
+
+    Examples
+    --------
+    >>> import math
+    >>> from reach.certify import margin_profile
+    >>> from reach.dubins import DubinsTimeField, path_to_point
+    >>> path = path_to_point((11.0, 0.0, math.pi), (9.5, 3.0), 1.0 / 1.875)
+    >>> m = margin_profile(path, 0.8, DubinsTimeField(1.0, 0.5), (8.0, 0.0, 0.0), [0.0, 1.0])
+    >>> m.round(4).tolist()
+    [3.0, 1.2291]
     """
     u = np.asarray(u, dtype=float)
     pts = path.at(u)[..., :2]
@@ -249,6 +263,11 @@ def path_margin(
     -------
     Margin
 
+    See Also
+    --------
+    reach.certify.margin_profile : The margin at chosen arc lengths.
+    reach.certify.breach_search : The search for the path with the best margin.
+
     Notes
     -----
     m is Lipschitz with constant at most L = |grad t_D| + 1 / speed_A between the jumps of
@@ -259,6 +278,16 @@ def path_margin(
     one-sided values of a jump are kept. The result is the smallest of all values evaluated,
     so it is exact (to ``tol`` in u) whenever m is unimodal at the scale of ``step`` between
     jumps.
+
+    Examples
+    --------
+    >>> import math
+    >>> from reach.certify import path_margin
+    >>> from reach.dubins import DubinsTimeField, path_to_point
+    >>> path = path_to_point((11.0, 0.0, math.pi), (9.5, 3.0), 1.0 / 1.875)
+    >>> m = path_margin(path, 0.8, DubinsTimeField(1.0, 0.5), (8.0, 0.0, 0.0))
+    >>> m.value > 0  # positive: no defender strategy meets the intruder on this path
+    True
     """
     if not (math.isfinite(speed_A) and speed_A > 0):
         raise ValueError(f"speed_A must be > 0 and finite, got {speed_A}")

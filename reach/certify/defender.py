@@ -36,6 +36,17 @@ class DefenderModel:
         Speed v_D (length / time).
     capture_radius : float
         Capture radius eps (length); 0 for point capture.
+
+    See Also
+    --------
+    reach.certify.path_margin : The certificate of an intruder path.
+
+    Examples
+    --------
+    >>> from reach.certify import DefenderModel
+    >>> d = DefenderModel(x=8.0, y=0.0, heading=0.0, radius=2.0, speed=1.0)
+    >>> d.radius, d.speed
+    (2.0, 1.0)
     """
 
     x: float

@@ -310,6 +310,22 @@ def guaranteed_region(
     ------
     ResolutionError
         When the visited table would exceed :data:`MAX_LATTICE_BYTES`.
+
+    See Also
+    --------
+    reach.certify.head_on_guaranteed : At the head-on engagement.
+    reach.sets.dominance_region : The pointwise dominance region C, which holds G.
+
+    Examples
+    --------
+    >>> import math
+    >>> from reach.certify import LatticeResolution, guaranteed_region
+    >>> from reach.dubins import DubinsTimeField
+    >>> coarse = LatticeResolution(spacing=0.25, headings=16)  # fast, approximate
+    >>> G = guaranteed_region((11.0, 0.0, math.pi), (8.0, 0.0, 0.0), DubinsTimeField(0.8, 1.5),
+    ...                       DubinsTimeField(1.0, 0.5), coarse)
+    >>> bool(G.contains([(10.5, 0.0)])[0]), bool(G.contains([(4.0, 0.0)])[0])
+    (True, True)
     """
     t0 = time.perf_counter()
     xi_A = tuple(float(v) for v in np.asarray(xi_A, float))
@@ -360,6 +376,20 @@ def head_on_guaranteed(
     -------
     GuaranteedRegion
         G in the head-on local frame.
+
+    See Also
+    --------
+    reach.certify.guaranteed_region : G for any two configurations.
+    reach.certify.head_on_breach : The certified breach paths at the engagement.
+
+    Examples
+    --------
+    >>> from reach.certify import LatticeResolution, head_on_guaranteed
+    >>> from reach.params import GameParams
+    >>> coarse = LatticeResolution(spacing=0.25, headings=16)  # fast, approximate
+    >>> G = head_on_guaranteed(GameParams.paper(), 25.0 / 3.0, coarse)
+    >>> bool(G.contains([(9.0, 2.0)])[0])
+    True
     """
     e = head_on(params, r)
     reg = dominance_region(params, e.xi_A_local, e.xi_D_local)

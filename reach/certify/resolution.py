@@ -29,6 +29,18 @@ class LatticeResolution:
         Samples per primitive used to locate the events of the margin check (>= 1).
     neighbourhood : int
         Cells (each way) whose states are anchors of the field at a point (>= 0).
+
+    See Also
+    --------
+    reach.certify.head_on_guaranteed : The guaranteed region on a lattice.
+
+    Examples
+    --------
+    >>> from reach.certify import DEFAULT_RESOLUTION, LatticeResolution
+    >>> DEFAULT_RESOLUTION.label()
+    'h=0.05, K=32'
+    >>> LatticeResolution(spacing=0.25, headings=16).label()
+    'h=0.25, K=16'
     """
 
     spacing: float

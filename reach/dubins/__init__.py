@@ -14,6 +14,26 @@ counter-clockwise positive; ``radius`` is the minimum turning radius (length).
 - :mod:`~reach.dubins.angles`: :func:`wrap_angles`, angles of arrays to [-pi, pi);
 - :mod:`~reach.dubins.kernels`: the compiled kernels (one function per word);
   :mod:`~reach.dubins.jit`: the compiler plumbing (numba's cache, the first-run notice).
+
+Examples
+--------
+Capture within a radius (:mod:`~reach.dubins.disk`; its module is at the length limit, so
+its entry points' examples are here):
+
+>>> from reach.dubins import DiskTimeField, arrival_states, defender_field, solve_to_disk
+>>> from reach.params import GameParams
+>>> s = solve_to_disk((0.0, 0.0, 0.0), (5.0, 0.0), 1.0, 0.5)
+>>> float(s.length), s.hit.tolist()
+(4.5, [4.5, 0.0])
+>>> field = DiskTimeField(speed=1.0, turn_rate=0.5, capture_radius=0.5)
+>>> field((0.0, 0.0, 0.0), [(5.0, 0.0)])[0].round(4).tolist()
+[4.5]
+>>> arrival_states(field, (0.0, 0.0, 0.0), [(5.0, 0.0)]).round(4).tolist()
+[[4.5, 0.0, 0.0]]
+>>> defender_field(GameParams.paper())
+DubinsTimeField(speed=1.0, turn_rate=0.5)
+>>> type(defender_field(GameParams.paper().replace(capture_radius=0.5))).__name__
+'DiskTimeField'
 """
 
 from reach.exports import lazy_exports

@@ -27,5 +27,15 @@ def wrap_angles(a: ArrayLike) -> NDArray[np.float64]:
     -------
     ndarray
         The angles wrapped to [-pi, pi) (rad), same shape as ``a``.
+
+    Examples
+    --------
+    >>> import math
+    >>> import numpy as np
+    >>> from reach.dubins import wrap_angles
+    >>> round(float(wrap_angles(4.0)), 4)
+    -2.2832
+    >>> wrap_angles(np.array([math.pi, -math.pi, 7.0])).round(4).tolist()
+    [-3.1416, -3.1416, 0.7168]
     """
     return np.mod(a + math.pi, TWO_PI) - math.pi

@@ -65,6 +65,18 @@ def base_boundary(params: GameParams) -> DominanceBoundary:
     -------
     DominanceBoundary
         The boundary loops of C(0) in the head-on local frame (lengths).
+
+    See Also
+    --------
+    reach.sets.head_on : The head-on engagement at any radius.
+
+    Examples
+    --------
+    >>> from reach.game import base_boundary
+    >>> from reach.params import GameParams
+    >>> b = base_boundary(GameParams.paper())
+    >>> round(b.closest_to((0.0, 0.0)).distance, 4)  # C(0) holds the centre
+    0.0
     """
     return head_on(params, 0.0).region("local").boundary()
 
@@ -87,6 +99,18 @@ def analyze_reading(
     ReadingResult
         r_D*, t_A*, the capture point, guarding arcs, p1*, p2* and the chain for the
         reading (:meth:`ReadingResult.undefined` when r_D* is undefined).
+
+    See Also
+    --------
+    reach.game.analyze : Several readings at once.
+
+    Examples
+    --------
+    >>> from reach.game import analyze_reading
+    >>> from reach.params import GameParams
+    >>> res = analyze_reading(GameParams.paper(), 'head-on')
+    >>> round(res.r_D, 4), round(res.t_A, 4), round(res.percentage_inf, 2)
+    (8.3333, 23.3333, 66.62)
     """
     reading = normalize_reading(reading)
     notes = []
@@ -126,6 +150,21 @@ def analyze(params: GameParams | None = None, reading: str = "both", *,
     Returns
     -------
     Analysis
+
+    See Also
+    --------
+    reach.game.analyze_reading : One reading.
+    reach.game.analyze_guaranteed : The guaranteed reading.
+    reach.game.check_assumptions : The paper's assumptions on the analysis.
+
+    Examples
+    --------
+    >>> from reach.game import analyze
+    >>> a = analyze()  # the paper's parameters, both readings
+    >>> for name, res in a.readings.items():
+    ...     print(name, round(res.r_D, 4), round(res.p1, 3), round(res.p2, 3))
+    pointwise 22.643 0.0 0.0
+    head-on 8.3333 1.0 0.499
     """
     params = GameParams.paper() if params is None else params
     names = resolve_readings(reading)

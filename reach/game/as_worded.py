@@ -47,6 +47,16 @@ class SearchOptions:
     n_verify : int
         Best candidates verified on the exact boundary until one holds.
     seed : int
+
+    See Also
+    --------
+    reach.game.as_worded_check : The search it sets the effort of.
+
+    Examples
+    --------
+    >>> from reach.game import SearchOptions
+    >>> SearchOptions(n_shapes=8).n_refine
+    2
     """
 
     n_shapes: int = 48
@@ -235,6 +245,17 @@ def as_worded_check(params: GameParams, opts: SearchOptions) -> Check:
     Check
         lhs = the best worst margin found (length), rhs = 0; ``holds`` when a verified
         configuration meets both conditions (no witness is evidence, not proof, of none).
+
+    See Also
+    --------
+    reach.game.check_assumptions : Every check.
+
+    Examples
+    --------
+    >>> from reach.game import SearchOptions, as_worded_check
+    >>> from reach.params import GameParams
+    >>> as_worded_check(GameParams.paper(), SearchOptions(n_shapes=4)).holds
+    True
     """
     name = "assumption1_as_worded"
     # here, not at the top: importing scipy.stats costs about 0.6 s (it builds its

@@ -150,6 +150,17 @@ def assumption2_sides(params: GameParams) -> tuple[float | None, float, float | 
         rho_T / nu (time).
     m : float or None
         2 rho_hat omega_D / (rho_hat^2 - 1); None when rho_hat^2 = 1.
+
+    See Also
+    --------
+    reach.game.assumption2_check : As a check.
+
+    Examples
+    --------
+    >>> from reach.game import assumption2_sides
+    >>> from reach.params import GameParams
+    >>> [round(v, 4) for v in assumption2_sides(GameParams.paper())]
+    [33.3573, 25.0, 0.0371]
     """
     rh = rho_hat(params)
     denom = rh * rh - 1.0
@@ -175,6 +186,17 @@ def return_time(params: GameParams, xi_D) -> NDArray[np.float64]:
     -------
     ndarray, shape (...)
         Shortest Dubins time to reach the origin with a free final heading (time).
+
+    See Also
+    --------
+    reach.game.check_assumptions : The reset check built on it.
+
+    Examples
+    --------
+    >>> from reach.game import return_time
+    >>> from reach.params import GameParams
+    >>> round(float(return_time(GameParams.paper(), (15.0, 0.0, 0.0))), 4)
+    21.8134
     """
     t, _ = time_to_point(np.asarray(xi_D, float), (0.0, 0.0), 1.0, params.omega_D)
     return t
@@ -236,6 +258,19 @@ def assumption2_check(params: GameParams) -> Check:
     Check
         lhs, rhs of Assumption 2 as printed (time), ``holds = lhs <= rhs``; ``holds`` is None
         when rho_hat^2 = 1 makes m infinite. The note gives the dimensionally consistent form.
+
+    See Also
+    --------
+    reach.game.assumption2_sides : Its two sides and m.
+    reach.game.check_assumptions : Every check.
+
+    Examples
+    --------
+    >>> from reach.game import assumption2_check
+    >>> from reach.params import GameParams
+    >>> c = assumption2_check(GameParams.paper())
+    >>> c.holds, round(c.lhs, 4), round(c.rhs, 4)
+    (False, 33.3573, 25.0)
     """
     lhs, rhs, m = assumption2_sides(params)
     rh = rho_hat(params)
@@ -412,6 +447,19 @@ def check_assumptions(
         The checks in the order: Assumption 1 at the head-on engagement (per reading),
         Assumption 1 as worded, Assumption 2 as stated, then reset, capture inside the TSR
         and deadlock (per reading).
+
+    See Also
+    --------
+    reach.game.assumption2_check : Assumption 2 alone.
+    reach.game.as_worded_check : Assumption 1 as worded alone.
+
+    Examples
+    --------
+    >>> from reach.game import SearchOptions, check_assumptions
+    >>> from reach.params import GameParams
+    >>> report = check_assumptions(GameParams.paper(), search=SearchOptions(n_shapes=4))
+    >>> report['assumption2_as_stated'].holds, report['reset_head_on'].holds
+    (False, True)
     """
     if not isinstance(params, GameParams):
         raise TypeError(f"params must be a GameParams, got {type(params).__name__}")

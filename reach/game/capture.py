@@ -119,6 +119,18 @@ def capture_point(
     -------
     CapturePoint
         The capture point x_cap (local frame), its radius, angle and guarding measure.
+
+    See Also
+    --------
+    reach.game.guarding_arc : The guarding arc of the state it leaves the defender in.
+
+    Examples
+    --------
+    >>> from reach.game import capture_point
+    >>> from reach.params import GameParams
+    >>> cap = capture_point(GameParams.paper(), 25.0 / 3.0, 70.0 / 3.0)
+    >>> round(cap.radius, 4), round(cap.heading, 4), round(cap.capture_time, 4)
+    (15.7248, 0.3356, 7.6074)
     """
     if boundary is None:
         boundary = head_on(params, r_D).region("local").boundary()

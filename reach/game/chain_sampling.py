@@ -123,6 +123,17 @@ def outcomes_from_uniforms(u: NDArray[np.float64], p1: float, p2: float) -> NDAr
     -------
     ndarray of bool, shape (n_trials, n_games)
         ``True`` where the intruder of that game is captured.
+
+    See Also
+    --------
+    reach.game.sample_chain : With its own random numbers.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from reach.game import outcomes_from_uniforms
+    >>> outcomes_from_uniforms(np.array([[0.1, 0.9, 0.2]]), 1.0, 0.5).tolist()
+    [[True, False, True]]
     """
     u = np.atleast_2d(np.asarray(u, dtype=float))
     return run_chain(u, check_probability("p1", p1), check_probability("p2", p2))
@@ -165,10 +176,21 @@ def sample_chain(
     ValueError
         For probabilities outside [0, 1] or non-positive counts (the message names them).
 
+    See Also
+    --------
+    reach.game.TwoStateChain : The chain's expected percentages.
+
     Notes
     -----
     Vectorized over both trials and games (no Python loop over games): about 10^6 arrivals
     in a few tens of milliseconds.
+
+    Examples
+    --------
+    >>> from reach.game import sample_chain
+    >>> s = sample_chain(1.0, 0.5, n_games=200, n_trials=50, rng=0)
+    >>> s.captures.shape
+    (50, 200)
     """
     p1 = check_probability("p1", p1)
     p2 = check_probability("p2", p2)

@@ -131,5 +131,16 @@ def rho_hat(params: GameParams) -> float:
     -------
     float
         rho_hat (length).
+
+    See Also
+    --------
+    reach.sets.r_max : The same radius, as the largest engagement radius.
+
+    Examples
+    --------
+    >>> from reach.game import rho_hat
+    >>> from reach.params import GameParams
+    >>> rho_hat(GameParams.paper())
+    27.0
     """
     return params.r_T + params.rho_T - params.rho_A

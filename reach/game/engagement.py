@@ -89,6 +89,20 @@ def engagement_radius(
     ------
     ValueError
         For ``guaranteed`` or a name that is not a reading.
+
+    See Also
+    --------
+    reach.game.analyze : The whole analysis built on r_D*.
+    reach.game.guaranteed_engagement_radius : Under the guaranteed reading.
+
+    Examples
+    --------
+    >>> from reach.game import engagement_radius
+    >>> from reach.params import GameParams
+    >>> round(engagement_radius(GameParams.paper(), 'head-on').r_D, 4)
+    8.3333
+    >>> round(engagement_radius(GameParams.paper(), 'pointwise').r_D, 4)
+    22.643
     """
     reading = normalize_reading(reading)
     if reading == HEAD_ON:

@@ -70,6 +70,21 @@ def guaranteed_engagement_radius(
         Reading ``guaranteed``; ``closest_point`` is the touching point in the local frame
         at r_D*; ``feasible_set`` the radii whose G misses the target (ends other than r_D*
         to the boundary's accuracy).
+
+    See Also
+    --------
+    reach.game.analyze_guaranteed : The analysis under this reading.
+    reach.game.engagement_radius : The paper's readings.
+
+    Examples
+    --------
+    >>> from reach.certify import LatticeResolution
+    >>> from reach.game import guaranteed_engagement_radius
+    >>> from reach.params import GameParams
+    >>> coarse = LatticeResolution(spacing=0.25, headings=16)  # fast, approximate
+    >>> rad = guaranteed_engagement_radius(GameParams.paper(), coarse)
+    >>> rad.r_D > 25.0 / 3.0  # well beyond the head-on reading's
+    True
     """
     if region is None:
         region = head_on_guaranteed(params, 0.0, resolution)
@@ -145,6 +160,21 @@ def analyze_guaranteed(
     -------
     reach.game.analysis.ReadingResult
         Reading ``guaranteed``, ``boundary`` the boundary of C at r_D* (local frame).
+
+    See Also
+    --------
+    reach.game.guaranteed_engagement_radius : Its r_D*.
+    reach.game.analyze : The paper's readings.
+
+    Examples
+    --------
+    >>> from reach.certify import LatticeResolution
+    >>> from reach.game import analyze_guaranteed
+    >>> from reach.params import GameParams
+    >>> coarse = LatticeResolution(spacing=0.25, headings=16)  # fast, approximate
+    >>> res = analyze_guaranteed(GameParams.paper(), coarse)
+    >>> res.reading, res.p1
+    ('guaranteed', 0.0)
     """
     params = GameParams.paper() if params is None else params
     rad = guaranteed_engagement_radius(params, resolution, region)

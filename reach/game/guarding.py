@@ -53,6 +53,16 @@ def engagement_time(
     ndarray
         Shortest Dubins time to each engagement pose (time), broadcast over ``xi_D`` and
         ``phi``.
+
+    See Also
+    --------
+    reach.game.guarding_arc : The arrival angles met in time.
+
+    Examples
+    --------
+    >>> from reach.game import engagement_time
+    >>> engagement_time((0.0, 0.0, 0.0), [0.0, 1.1], 25.0 / 3.0, 0.5).round(4).tolist()
+    [8.3333, 8.8447]
     """
     phi = np.asarray(phi, dtype=float)
     goals = np.stack([r_D * np.cos(phi), r_D * np.sin(phi), phi], axis=-1)
@@ -154,6 +164,18 @@ def guarding_arc(
     GuardingArc
         The arrival angles whose engagement pose the defender reaches within t_A, as
         disjoint intervals (rad), and their fraction of the circle.
+
+    See Also
+    --------
+    reach.game.engagement_time : The time to each engagement pose.
+    reach.game.TwoStateChain : The chain p1*, p2* feed.
+
+    Examples
+    --------
+    >>> from reach.game import guarding_arc
+    >>> arc = guarding_arc((0.0, 0.0, 0.0), 25.0 / 3.0, 70.0 / 3.0, 0.5)
+    >>> arc.is_full, round(arc.fraction, 4)  # from the centre every arrival can be met
+    (True, 1.0)
     """
     xi = tuple(float(v) for v in np.asarray(xi_D, dtype=float))
     if len(xi) != 3 or not all(math.isfinite(v) for v in xi):

@@ -114,11 +114,25 @@ class TwoStateChain:
     ValueError
         If ``p1`` or ``p2`` is not a finite real number in [0, 1] (the message names it).
 
+    See Also
+    --------
+    reach.game.sample_chain : The same process, sampled.
+    reach.game.analyze : The analysis that gives p1* and p2*.
+
     Notes
     -----
     State index 0 is ``S1``, index 1 is ``S2``. The chain starts in ``S1`` before game 1.
     Game counts ``n`` may be scalars or arrays (integer-valued); results broadcast over them.
     See the module docstring for the indexing of the paper's Lemma.
+
+    Examples
+    --------
+    >>> from reach.game import TwoStateChain
+    >>> chain = TwoStateChain(1.0, 0.499)
+    >>> round(chain.percentage(1), 2), round(chain.percentage(10), 2)
+    (100.0, 68.84)
+    >>> round(chain.percentage_inf, 2)
+    66.62
     """
 
     p1: float

@@ -230,6 +230,19 @@ def classify_outcomes(params: GameParams, reading: str, base: DominanceBoundary,
     ------
     ValueError
         For a reading other than the paper's two.
+
+    See Also
+    --------
+    reach.game.outcome_examples : One example radius per outcome.
+
+    Examples
+    --------
+    >>> from reach.game import base_boundary, classify_outcomes
+    >>> from reach.params import GameParams
+    >>> p = GameParams.paper()
+    >>> scan = classify_outcomes(p, 'head-on', base_boundary(p), [4.0, 15.0, 25.0])
+    >>> scan.breach.tolist(), scan.escape.tolist()
+    ([True, False, False], [False, False, True])
     """
     reading = _paper_reading(reading)
     rs = np.asarray(radii, dtype=float)
@@ -282,6 +295,19 @@ def outcome_examples(params: GameParams, reading: str, base: DominanceBoundary, 
     Returns
     -------
     OutcomeExamples
+
+    See Also
+    --------
+    reach.game.classify_outcomes : The classification over a grid of radii.
+
+    Examples
+    --------
+    >>> from reach.game import base_boundary, outcome_examples
+    >>> from reach.params import GameParams
+    >>> p = GameParams.paper()
+    >>> ex = outcome_examples(p, 'head-on', base_boundary(p))
+    >>> sorted(ex.examples)
+    ['breach only', 'breach or escape', 'capture only', 'escape only']
     """
     reading = _paper_reading(reading)
     chosen: dict[str, OutcomeExample] = {}

@@ -46,6 +46,21 @@ def reading_from_radius(
     -------
     ReadingResult
         The reading's full result; p2* and the chain are None when no capture point exists.
+
+    See Also
+    --------
+    reach.game.analyze_reading : The whole pipeline, r_D* included.
+
+    Examples
+    --------
+    >>> from reach.game import engagement_radius, reading_from_radius
+    >>> from reach.params import GameParams
+    >>> from reach.sets import head_on
+    >>> p = GameParams.paper()
+    >>> rad = engagement_radius(p, 'head-on')
+    >>> C = head_on(p, rad.r_D).region('local').boundary()  # C at the engagement
+    >>> round(reading_from_radius(p, 'head-on', rad, C).p2, 3)
+    0.499
     """
     notes = list(notes or [])
     r_D, t_A = rad.r_D, rad.t_A

@@ -59,6 +59,17 @@ def normalize_reading(name: str) -> str:
     ------
     ValueError
         For a name that is not a reading; the message lists the valid ones.
+
+    See Also
+    --------
+    reach.game.resolve_readings : Readings and groups.
+    reach.game.reading_slug : A reading as an identifier.
+
+    Examples
+    --------
+    >>> from reach.game import normalize_reading
+    >>> normalize_reading('head_on')
+    'head-on'
     """
     name = _ALIASES.get(name, name)
     if name not in READINGS:
@@ -83,6 +94,16 @@ def resolve_readings(name: str) -> tuple[str, ...]:
     ------
     ValueError
         For an unknown name; the message lists the readings and the groups.
+
+    See Also
+    --------
+    reach.game.normalize_reading : One reading's spelling.
+
+    Examples
+    --------
+    >>> from reach.game import resolve_readings
+    >>> resolve_readings('both'), resolve_readings('pointwise')
+    (('pointwise', 'head-on'), ('pointwise',))
     """
     if name in READING_GROUPS:
         return READING_GROUPS[name]
@@ -107,5 +128,15 @@ def reading_slug(reading: str) -> str:
     -------
     str
         ``reading`` with ``-`` replaced by ``_``.
+
+    See Also
+    --------
+    reach.game.normalize_reading : The registry's spelling.
+
+    Examples
+    --------
+    >>> from reach.game import reading_slug
+    >>> reading_slug('head-on')
+    'head_on'
     """
     return reading.replace("-", "_")

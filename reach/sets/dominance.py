@@ -133,6 +133,20 @@ def dominance_region(
         C = {x : t_A(x) <= t_D(x)} with closed-form Dubins time fields, in the frame of
         ``xi_A`` and ``xi_D``. With a capture radius eps > 0, t_D is the defender's time to
         come within eps of x (:func:`reach.dubins.defender_field`): C_eps.
+
+    See Also
+    --------
+    reach.sets.head_on : C at the head-on engagement, by its radius.
+    reach.sets.apollonius_circle : The holonomic counterpart.
+
+    Examples
+    --------
+    >>> import math
+    >>> from reach.params import GameParams
+    >>> from reach.sets import dominance_region
+    >>> C = dominance_region(GameParams.paper(), (11.0, 0.0, math.pi), (8.0, 0.0, 0.0))
+    >>> C.contains([(12.0, 0.0), (0.0, 0.0)]).tolist()
+    [True, True]
     """
     return DominanceRegion(
         tuple(float(v) for v in np.asarray(xi_A, float)),

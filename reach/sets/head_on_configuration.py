@@ -33,6 +33,17 @@ def r_max(params: GameParams) -> float:
     -------
     float
         r_max (length).
+
+    See Also
+    --------
+    reach.sets.time_to_engagement : The intruder's time to an engagement radius.
+
+    Examples
+    --------
+    >>> from reach.params import GameParams
+    >>> from reach.sets import r_max
+    >>> r_max(GameParams.paper())
+    27.0
     """
     return params.r_T + params.rho_T - params.rho_A
 
@@ -52,6 +63,17 @@ def time_to_engagement(params: GameParams, r: float) -> float:
     -------
     float
         t_A (time, with the defender's speed 1).
+
+    See Also
+    --------
+    reach.sets.r_max : The largest engagement radius.
+
+    Examples
+    --------
+    >>> from reach.params import GameParams
+    >>> from reach.sets import time_to_engagement
+    >>> round(time_to_engagement(GameParams.paper(), 25.0 / 3.0), 4)
+    23.3333
     """
     return (params.r_T + params.rho_T - params.rho_A - r) / params.nu
 
@@ -128,5 +150,21 @@ def head_on(params: GameParams, r: float, phi: float = 0.0) -> HeadOnEngagement:
     HeadOnEngagement
         The configuration: defender at (r, 0) heading 0 and intruder at (r + rho_A, 0)
         heading pi in the local frame (target at the origin), rotated by ``phi`` globally.
+
+    See Also
+    --------
+    reach.sets.dominance_region : C for any two configurations.
+    reach.game.engagement_radius : The radius at which C misses the target.
+
+    Examples
+    --------
+    >>> from reach.params import GameParams
+    >>> from reach.sets import head_on
+    >>> eng = head_on(GameParams.paper(), 8.0)
+    >>> eng.xi_D, eng.xi_A
+    ((8.0, 0.0, 0.0), (11.0, 0.0, 3.141592653589793))
+    >>> b = eng.region('local').boundary()
+    >>> round(b.closest_to((0.0, 0.0)).distance, 4)
+    0.0
     """
     return HeadOnEngagement(params, float(r), float(phi))

@@ -112,6 +112,17 @@ def holonomic_disk(center: ArrayLike, T: ArrayLike, speed: ArrayLike) -> Disk:
     -------
     Disk
         Centre ``center`` and radius ``speed * T``, broadcast over the leading axes.
+
+    See Also
+    --------
+    reach.sets.reachable_boundary : The Dubins reachable set.
+    reach.sets.apollonius_circle : The holonomic dominance region.
+
+    Examples
+    --------
+    >>> from reach.sets import holonomic_disk
+    >>> holonomic_disk((0.0, 0.0), 5.0, 0.9)
+    Disk(center=(0, 0), radius=4.5)
     """
     c = _points("center", center)
     T = np.asarray(T, dtype=float)
@@ -140,6 +151,18 @@ def apollonius_circle(x_A: ArrayLike, x_D: ArrayLike, nu: ArrayLike) -> Apolloni
     ApolloniusCircle
         Centre alpha x_A - beta x_D and radius gamma |x_A - x_D|, alpha = 1 / (1 - nu^2),
         beta = nu^2 alpha, gamma = nu alpha (the paper's statement).
+
+    See Also
+    --------
+    reach.sets.dominance_region : The Dubins dominance region C.
+    reach.sets.holonomic_disk : The holonomic reachable set.
+
+    Examples
+    --------
+    >>> from reach.sets import apollonius_circle
+    >>> c = apollonius_circle((3.0, 0.0), (0.0, 0.0), 0.8)
+    >>> [round(float(v), 4) for v in c.center], round(float(c.radius), 4)
+    ([8.3333, 0.0], 6.6667)
     """
     a = _points("x_A", x_A)
     d = _points("x_D", x_D)

@@ -38,13 +38,8 @@ from reach.sets.reachable_pieces import (
     regime_loops,
 )
 
-__all__ = [
-    "BoundaryLoop",
-    "BoundaryPiece",
-    "ReachableBoundary",
-    "in_reachable_set",
-    "reachable_boundary",
-]
+__all__ = ["BoundaryLoop", "BoundaryPiece", "ReachableBoundary", "in_reachable_set",
+           "reachable_boundary"]
 
 TimeField = Callable[[ArrayLike, ArrayLike], tuple[NDArray[np.float64], NDArray[np.float64]]]
 
@@ -89,6 +84,12 @@ def in_reachable_set(
     -------
     ndarray of bool, shape (...)
         True where t(x) <= T + tol. A time field that reports failure by NaN gives False.
+
+    Examples
+    --------
+    >>> from reach.sets import in_reachable_set
+    >>> in_reachable_set((0.0, 0.0, 0.0), [(4.0, 0.0), (-4.0, 0.0)], 5.0, 0.9, 1.0).tolist()
+    [True, False]
     """
     speed = check_positive_finite("speed", speed)
     turn_rate = check_positive_finite("turn_rate", turn_rate)
@@ -361,6 +362,13 @@ def reachable_boundary(
     -----
     The outer boundary passes through the start itself when omega*T <= 1 + 3 pi / 2: there
     the set is the thin cusp between the two turning circles ahead of the vehicle.
+
+    Examples
+    --------
+    >>> from reach.sets import reachable_boundary
+    >>> b = reachable_boundary((0.0, 0.0, 0.0), 5.0, 0.9, 1.0, n_vertices=400)
+    >>> len(b.loops), round(b.area, 3)
+    (1, 35.465)
     """
     s = np.asarray(start, dtype=float)
     if s.shape != (3,) or not np.all(np.isfinite(s)):

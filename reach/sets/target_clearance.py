@@ -32,6 +32,17 @@ def true_runs(mask: NDArray[np.bool_]) -> list[NDArray[np.intp]]:
     -------
     list of ndarray of int
         One array of consecutive indices per run, in increasing order; empty when none.
+
+    See Also
+    --------
+    reach.sets.interval_complement : The gaps between intervals.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from reach.sets import true_runs
+    >>> [r.tolist() for r in true_runs(np.array([True, True, False, True]))]
+    [[0, 1], [3]]
     """
     idx = np.flatnonzero(mask)
     if idx.size == 0:
@@ -54,6 +65,16 @@ def interval_complement(intervals, lo: float, hi: float) -> list[tuple[float, fl
     -------
     list of (float, float)
         The sorted, disjoint pieces of the complement with b > a.
+
+    See Also
+    --------
+    reach.sets.true_runs : Runs of True in a mask.
+
+    Examples
+    --------
+    >>> from reach.sets import interval_complement
+    >>> interval_complement([(1.0, 2.0), (3.0, 4.0)], 0.0, 5.0)
+    [(0.0, 1.0), (2.0, 3.0), (4.0, 5.0)]
     """
     out = []
     cur = lo

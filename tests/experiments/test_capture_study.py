@@ -79,6 +79,6 @@ def test_study_json_and_figure(study, tmp_path):
     data = json.loads(json.dumps(capture_study_to_json(study), allow_nan=False))
     data["threshold"] = 0.04  # the figure draws what it is given
     fig = capture_figure(data)
-    assert len(fig.axes) == 4
+    assert len(fig.axes) == 6  # five quantities and the legends' panel
     fig.savefig(tmp_path / "c.png")
     assert (tmp_path / "c.png").stat().st_size > 10_000

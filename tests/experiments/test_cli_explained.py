@@ -78,11 +78,11 @@ def test_montecarlo_plot_shows_the_early_games_band_and_inputs(tmp_path):
     from matplotlib.collections import PolyCollection
 
     from experiments.simulation.montecarlo import run_montecarlo
-    from paper_figures.plots import montecarlo_figure
+    from paper_figures.montecarlo_plot import montecarlo_figure
 
     fig = montecarlo_figure(run_montecarlo(trials=30, arrivals=100, mode="chain"))
     ax = fig.axes[0]
-    assert ax.get_xscale() == "log"
+    assert ax.get_xscale() == "linear"  # as the paper's Fig. 9 (issue 33)
     bands = [c for c in ax.collections if isinstance(c, PolyCollection)]
     assert len(bands) == 1 and "standard error" in bands[0].get_label()
     assert "30 trials x 100 arrivals, seed 0" in fig.get_supxlabel()
@@ -136,6 +136,6 @@ def test_guaranteed_plot_tells_g_from_the_target(tmp_path):
     hue_g, hue_t = (colorsys.rgb_to_hsv(*to_rgb(c))[0] for c in (G_FILL, TARGET_FILL))
     gap = min(abs(hue_g - hue_t), 1 - abs(hue_g - hue_t))
     assert gap > 0.15, gap  # another hue (the old fill was a green like the target's)
-    ax = guaranteed_figure(run_guaranteed(with_radius=False)).axes[0]
-    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    fig = guaranteed_figure(run_guaranteed(with_radius=False))
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
     assert any("turning circles" in x for x in labels), labels

@@ -22,18 +22,11 @@ from matplotlib.path import Path as MplPath
 from matplotlib.text import Annotation, Text
 from matplotlib.transforms import Bbox
 
-from experiments.studies.figure_inputs import FigureInputs
 from experiments.studies.figures import draw_figure
 from paper_figures import style as S
-from reach.params import GameParams
 
 MINE = (1, 2, 3, 4, 5, 7)
 SLACK = 0.5  # pixels: extents that only touch do not overlap
-
-
-@pytest.fixture(scope="module")
-def inputs():
-    return FigureInputs(GameParams.paper(), quick=True)
 
 
 @pytest.fixture(scope="module")

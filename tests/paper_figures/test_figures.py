@@ -15,7 +15,6 @@ import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
-from experiments.studies.figure_inputs import FigureInputs
 from experiments.studies.figures import FIGURES, draw_figure
 from paper_figures import (
     fig04_outcomes,
@@ -27,15 +26,8 @@ from paper_figures import (
 from paper_figures.montecarlo_plot import montecarlo_figure
 from paper_figures.trajectory_plot import simulation_figure
 from reach.game import BREACH_ONLY, HEAD_ON, OUTCOMES, POINTWISE, ReadingResult
-from reach.params import GameParams
 
 MIN_VARIANCE = 1e-3  # pixel variance of a PNG with anything drawn on it (values in [0, 1])
-
-
-@pytest.fixture(scope="module")
-def inputs():
-    """The figures' inputs (quick), computed on first use and shared by the module."""
-    return FigureInputs(GameParams.paper(), quick=True)
 
 
 def assert_drawn(fig: Figure, tmp_path, stem: str = "fig") -> None:

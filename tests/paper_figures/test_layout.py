@@ -19,21 +19,14 @@ from matplotlib.text import Text
 from matplotlib.transforms import Bbox
 
 from experiments.simulation.simulate import simulate
-from experiments.studies.figure_inputs import FigureInputs
 from experiments.studies.figures import draw_figure
 from paper_figures import fig06_capture_and_arc, fig08_trajectories
 from paper_figures.canvas import new_figure
 from paper_figures.label_placement import place_clear_labels
 from paper_figures.trajectory_plot import simulation_figure
 from reach.game import HEAD_ON, POINTWISE, ReadingResult
-from reach.params import GameParams
 
 NO_MARKER = {"None", "none", "", " ", None}
-
-
-@pytest.fixture(scope="module")
-def inputs():
-    return FigureInputs(GameParams.paper(), quick=True)
 
 
 def drawn(fig):
