@@ -46,7 +46,7 @@ def capture_figure(data: dict, *, size: S.FigureSize) -> Figure:
     """
     rows = data["rows"]
     eps = _col(rows, "eps")
-    fig = new_figure(figsize=(size.width, 0.62 * size.width))
+    fig = new_figure(figsize=size.figsize(0.62 * size.width))
     axes = fig.subplots(2, 3, sharex=True)
     a_rd, a_p1, a_p2 = axes[0]
     a_pct, a_margin, spare = axes[1]

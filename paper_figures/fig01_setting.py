@@ -72,7 +72,7 @@ def draw(p: GameParams, *, size: S.FigureSize) -> Figure:
     Figure
         The figure.
     """
-    fig = new_figure(figsize=(size.width, size.width * 1.25))
+    fig = new_figure(figsize=size.figsize(size.width * 1.25))
     ax = fig.subplots()
     draw_arena(ax, p, tsr_fill=True, labels=False)
     xa = _polar(p.r_spawn - INTRUDER_IN, PHI)

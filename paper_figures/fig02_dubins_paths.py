@@ -86,7 +86,7 @@ def draw(free_cs: DubinsPath, free_cc: DubinsPath, fixed: DubinsPath, *,
     """
     R = free_cs.radius
     start = tuple(free_cs.start)
-    fig = new_figure(figsize=(size.width, size.width))
+    fig = new_figure(figsize=size.figsize(size.width))
     axes = fig.subplots(1, 2, sharey=True)
     handles = []
     ax = axes[0]

@@ -141,7 +141,7 @@ def draw(left: Sets, right: Sets, *, size: S.FigureSize) -> Figure:
     Figure
         The figure.
     """
-    fig = new_figure(figsize=(size.width, 1.3 * size.width))
+    fig = new_figure(figsize=size.figsize(1.3 * size.width))
     subs = fig.subfigures(1, 2, wspace=0.0)
     for sub, sets in zip(subs, (left, right), strict=True):
         ax, zoom = sub.subplots(2, 1, height_ratios=[VIEW[1][1] + 1.2 - VIEW[1][0],

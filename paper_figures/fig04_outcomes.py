@@ -159,11 +159,11 @@ def draw(rows: Sequence[OutcomeExamples], analysis: Analysis, *,
         else:
             cells += [(outcome, i) for i in range(n)]
     if stacked:
-        fig = new_figure(figsize=(size.width, 2.1 * len(cells)))
+        fig = new_figure(figsize=size.figsize(2.1 * len(cells)))
         gs = fig.add_gridspec(len(cells), 1)
         places = [gs[k, 0] for k in range(len(cells))]
     else:
-        fig = new_figure(figsize=(size.width, 2.05 * len(OUTCOMES) + 0.6))
+        fig = new_figure(figsize=size.figsize(2.05 * len(OUTCOMES) + 0.6))
         gs = fig.add_gridspec(len(OUTCOMES), 2 * n)
         places = []
         for outcome, i in cells:

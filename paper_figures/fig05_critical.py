@@ -177,7 +177,8 @@ def _verdicts(panel: CriticalConfiguration, params: GameParams) -> str:
     return "\n".join(lines)
 
 
-def draw_critical(ax, panel: CriticalConfiguration, params: GameParams, note_ax=None) -> None:
+def draw_critical(ax, panel: CriticalConfiguration, params: GameParams, note_ax=None,
+                  note_width: float | None = None) -> None:
     """Draw the critical configuration of one reading into ``ax``.
 
     Its numbers (r_D*, t_A*, the path length tau, C's distance from the target, Assumption
@@ -194,6 +195,8 @@ def draw_critical(ax, panel: CriticalConfiguration, params: GameParams, note_ax=
         The game's radii.
     note_ax : Axes, optional
         Where the numbers go.
+    note_width : float, optional
+        Width (inches) the numbers must fit; their lines are broken to it.
     """
     res = panel.result
     draw_arena(ax, params, labels=False)
@@ -208,6 +211,8 @@ def draw_critical(ax, panel: CriticalConfiguration, params: GameParams, note_ax=
     _scene(ax, panel, params)
     _inset(ax, panel, params)
     txt = _verdicts(panel, params)
+    if note_width is not None:
+        txt = S.wrap(txt, S.chars(note_width))
     ax.set_xlabel("$x$ (length units)")
     if note_ax is None:
         ax.annotate(txt, xy=(0.5, 0.0), xycoords=ax.xaxis.label, xytext=(0, -4),
@@ -242,16 +247,17 @@ def draw(panels: Sequence[CriticalConfiguration], params: GameParams, *,
     """
     n = len(panels)
     if size.narrow:
-        fig = new_figure(figsize=(size.width, 4.6 * n + 1.6))
+        fig = new_figure(figsize=size.figsize(4.6 * n + 1.6))
         axes = fig.subplots(2 * n, 1, height_ratios=[1.0, 0.22] * n)
         pairs = [(axes[2 * k], axes[2 * k + 1]) for k in range(n)]
     else:
-        fig = new_figure(figsize=(size.width, 5.6))
+        fig = new_figure(figsize=size.figsize(5.6))
         axes = fig.subplots(2, n, squeeze=False, height_ratios=[1.0, 0.18])
         pairs = list(zip(axes[0], axes[1], strict=True))
     for (ax, note), panel in zip(pairs, panels, strict=True):
         note.axis("off")
-        draw_critical(ax, panel, params, note_ax=note)
+        draw_critical(ax, panel, params, note_ax=note,
+                      note_width=0.95 * size.width / (1 if size.narrow else n))
         if size.narrow or ax is pairs[0][0]:
             ax.set_ylabel("$y$ (length units)")
     handles = [

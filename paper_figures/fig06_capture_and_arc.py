@@ -265,7 +265,7 @@ def draw(analysis: Analysis, paths: Mapping[str, CapturePaths | None], *,
     p = analysis.params
     n = len(analysis.readings)
     per_row = 2.9 if size.narrow else 2.6
-    fig = new_figure(figsize=(size.width, per_row * n * (2 if size.narrow else 1) + 0.9))
+    fig = new_figure(figsize=size.figsize(per_row * n * (2 if size.narrow else 1) + 0.9))
     paired = [res.capture is not None and res.capture.unique
               for res in analysis.readings.values()]
     heights = [1.0 if not size.narrow or two else 0.62 for two in paired]

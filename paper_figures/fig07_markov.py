@@ -86,7 +86,7 @@ def draw(analysis: Analysis, *, size: S.FigureSize) -> Figure:
     Figure
         The figure.
     """
-    fig = new_figure(figsize=(size.width, 0.7 * size.width))
+    fig = new_figure(figsize=size.figsize(0.7 * size.width))
     gs = fig.add_gridspec(3, 1, height_ratios=[3.2, 0.45, 1.0])
     draw_chain(fig.add_subplot(gs[0]))
     note = fig.add_subplot(gs[1])

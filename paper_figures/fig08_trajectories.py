@@ -97,10 +97,10 @@ def draw(simulations: Mapping[str, Any],
     paper = {} if paper is None else paper
     n = len(simulations)
     if size.narrow:
-        fig = new_figure(figsize=(size.width, (size.width + 0.6) * n + 1.8))
+        fig = new_figure(figsize=size.figsize((size.width + 0.6) * n + 1.8))
         axes = fig.subplots(n, 1, squeeze=False)[:, 0]
     else:
-        fig = new_figure(figsize=(size.width, 4.9))
+        fig = new_figure(figsize=size.figsize(4.9))
         axes = fig.subplots(1, n, squeeze=False)[0]
     drawn, flagged, outcomes = None, [], set()
     for ax, (name, sim) in zip(axes, simulations.items(), strict=True):
@@ -108,7 +108,8 @@ def draw(simulations: Mapping[str, Any],
         drawn = drawn or got
         flagged += got["flagged"]
         outcomes |= set(sim.outcomes)
-        ax.set_title(_title(sim), fontsize=S.fs("note"))
+        panel = size.width / (1 if size.narrow else n)
+        ax.set_title(S.wrap(_title(sim), S.chars(0.95 * panel)), fontsize=S.fs("note"))
         bad = problems.get(name, ())
         if bad:
             out = ["simulator check failed:"]
@@ -120,8 +121,7 @@ def draw(simulations: Mapping[str, Any],
                               alpha=0.9))
     drawn["games"] = [(hd, ha, t.split(":")[0]) for hd, ha, t in drawn["games"]]
     head = "\n".join(x for x in (HEAD, LOOP_NOTE, _paper_note(flagged)) if x)
-    if size.narrow:
-        head = S.wrap(head, 64)
+    head = S.wrap(head, S.chars(0.95 * size.width, "small"))
     games_legend(fig, drawn, key=simulation_key(outcomes, circles=drawn["circles"]),
                  ncol=size.columns(2 if size.narrow else 5), title=head, fontsize=S.fs("small"))
     fit_height(fig)

@@ -84,10 +84,10 @@ def draw(results: Mapping[str, Any], analysis: Analysis, *,
     n = len(results)
     ratios = [NARROW if _degenerate(mc) else 1.0 for mc in results.values()]
     if size.narrow:
-        fig = new_figure(figsize=(size.width, 2.3 * n + 1.0))
+        fig = new_figure(figsize=size.figsize(2.3 * n + 1.0))
         axes = fig.subplots(n, 1, squeeze=False, height_ratios=ratios)[:, 0]
     else:
-        fig = new_figure(figsize=(size.width, 3.0))
+        fig = new_figure(figsize=size.figsize(3.0))
         axes = fig.subplots(1, n, squeeze=False, width_ratios=ratios, sharey=True)[0]
     handles = None
     for ax, (name, mc) in zip(axes, results.items(), strict=True):

@@ -47,7 +47,7 @@ def guaranteed_figure(report, *, size: S.FigureSize) -> Figure:
     """
     p = report.params
     r = report.r
-    fig = new_figure(figsize=(size.width, 0.5 * size.width))
+    fig = new_figure(figsize=size.figsize(0.5 * size.width))
     ax = fig.subplots()
     ax.add_patch(Circle((0, 0), p.r_T, facecolor=S.TARGET_FILL, edgecolor=S.TARGET_EDGE,
                         lw=0.8, alpha=0.5, zorder=0, label="target"))

@@ -3,7 +3,7 @@
 :func:`queue_labels` records labels for an axes; :func:`settle` fixes the figure's layout
 once (the layout engine is run and switched off, so saving does not move the axes again) and
 then places every queued label with :func:`place_clear_labels`. Each label is tried on
-twelve sides of its point at seven distances (the farther ones with a leader line), and the
+twelve sides of its point at six distances (the farther ones with a leader line), and the
 position with the least cost is kept:
 
 - forbidden (cost 1000 each): overlapping a label placed before, any other text of the axes
@@ -34,7 +34,7 @@ from paper_figures.style import fs
 __all__ = ["place_clear_labels", "queue_labels", "settle", "text_extents"]
 
 SIDES = 12  # directions tried around a point
-RINGS = (1.0, 1.7, 2.5, 3.4, 4.5, 6.0, 7.5)  # multiples of the offset; beyond the first, a leader
+RINGS = (1.0, 1.7, 2.5, 3.4, 4.5, 6.0)  # multiples of the offset; beyond the first, a leader
 HARD = 1000.0  # cost of one forbidden overlap
 PAD_PT = 2.5  # clearance (points) kept between a label and other texts or labels
 MARK_PT = 3.0  # radius (points) of a marker's keep-out disk

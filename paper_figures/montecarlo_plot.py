@@ -98,7 +98,7 @@ def montecarlo_figure(mc, *, size: S.FigureSize) -> Figure:
     Figure
         The figure.
     """
-    fig = new_figure(figsize=(size.width, 0.86 * size.width))
+    fig = new_figure(figsize=size.figsize(0.86 * size.width))
     draw_montecarlo(fig.subplots(), mc)
     p = mc.params
     fig.supxlabel(f"{mc.trials} trials x {mc.arrivals} arrivals, seed {mc.seed}, {mc.mode} "

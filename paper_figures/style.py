@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import functools
 import logging
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -64,6 +65,7 @@ __all__ = [
     "TSR_FILL",
     "FigureSize",
     "apply",
+    "chars",
     "fs",
     "rc_size",
     "size_named",
@@ -190,6 +192,12 @@ class FigureSize:
         another."""
         return self.width < 0.75 * DOUBLE
 
+    def figsize(self, height: float) -> tuple[float, float]:
+        """(width, height) in inches of a figure ``height`` tall at the paper's font size:
+        taller by the font scale, room for the larger texts (a figure that fits its height
+        to the drawing, :func:`paper_figures.canvas.fit_height`, then drops what is left)."""
+        return (self.width, height * self.font_scale)
+
     def columns(self, n: int) -> int:
         """How many legend columns take the room of ``n`` at the paper's font size."""
         return max(1, round(n / self.font_scale))
@@ -249,6 +257,16 @@ def tint(colour: str, amount: float) -> tuple[float, float, float]:
     return (r + (1 - r) * amount, g + (1 - g) * amount, b + (1 - b) * amount)
 
 
+def chars(width: float, kind: str = "note") -> int:
+    """About how many characters of the text ``kind`` (:func:`fs`) fit ``width`` inches."""
+    return max(20, int(width * 72.0 / (0.58 * fs(kind))))  # DejaVu Serif: ~0.58 em a character
+
+
+def _visible(word: str) -> int:
+    """About how many characters ``word`` shows: mathtext commands and markup count little."""
+    return len(re.sub(r"\\[a-zA-Z]+|[{}$^_\\]", "", word)) + word.count("\\mathcal")
+
+
 def wrap(text: str, width: int) -> str:
     """``text`` broken into lines of at most ``width`` characters (a longer word keeps its
     line) at spaces outside mathtext (``$...$`` stays whole); existing line breaks kept."""
@@ -264,14 +282,14 @@ def wrap(text: str, width: int) -> str:
             else:
                 line += ch
         words.append(line)
-        cur = ""
+        cur, cur_len = "", 0
         for w in words:
-            # a line's length as it reads: mathtext markup counts little
-            if cur and len((cur + " " + w).replace("\\", "")) > width:
+            n = _visible(w)
+            if cur and cur_len + 1 + n > width:
                 out.append(cur)
-                cur = w
+                cur, cur_len = w, n
             else:
-                cur = f"{cur} {w}" if cur else w
+                cur, cur_len = (f"{cur} {w}", cur_len + 1 + n) if cur else (w, n)
         out.append(cur)
     return "\n".join(out)
 

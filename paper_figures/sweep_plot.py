@@ -67,7 +67,7 @@ def _heatmap(result, key: str, *, size: S.FigureSize) -> Figure:
             names = _failing(r)
             fail[i, j] = bool(names)
             failing.update(dict.fromkeys(names))
-    fig = new_figure(figsize=(size.width, 0.86 * size.width), layout="constrained")
+    fig = new_figure(figsize=size.figsize(0.86 * size.width), layout="constrained")
     ax = fig.subplots()
     dx = (xv[1] - xv[0]) / 2 if len(xv) > 1 else 0.5
     dy = (yv[1] - yv[0]) / 2 if len(yv) > 1 else 0.5

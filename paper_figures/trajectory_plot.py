@@ -300,7 +300,7 @@ def simulation_figure(sim, *, size: S.FigureSize) -> Figure:
     Figure
         The figure.
     """
-    fig = new_figure(figsize=(size.width, size.width + 1.6))
+    fig = new_figure(figsize=size.figsize(size.width + 1.6))
     ax = fig.subplots()
     drawn = draw_simulation(ax, sim, arcs=True)
     n = len(sim.games)

@@ -71,17 +71,6 @@ def check_positive_finite(name: str, value: float) -> float:
     ... except ValueError as e:
     ...     print(e)
     r_T must be > 0, got -1.0
-
-    Examples
-    --------
-    >>> from reach.params import check_positive_finite
-    >>> check_positive_finite('r_T', 10)
-    10.0
-    >>> try:
-    ...     check_positive_finite('r_T', -1.0)
-    ... except ValueError as e:
-    ...     print(e)
-    r_T must be > 0, got -1.0
     """
     v = _finite_real(name, value)
     if v <= 0.0:
@@ -121,12 +110,6 @@ def check_nonnegative_finite(name: str, value: float) -> float:
     >>> from reach.params import check_nonnegative_finite
     >>> check_nonnegative_finite('capture_radius', 0)
     0.0
-
-    Examples
-    --------
-    >>> from reach.params import check_nonnegative_finite
-    >>> check_nonnegative_finite('capture_radius', 0)
-    0.0
     """
     v = _finite_real(name, value)
     if v < 0.0:
@@ -159,17 +142,6 @@ def check_probability(name: str, value: float) -> float:
     See Also
     --------
     reach.params.check_positive_finite : A positive finite value.
-
-    Examples
-    --------
-    >>> from reach.params import check_probability
-    >>> check_probability('p1', 0.5)
-    0.5
-    >>> try:
-    ...     check_probability('p1', 1.5)
-    ... except ValueError as e:
-    ...     print(e)
-    p1 must be in [0, 1], got 1.5
 
     Examples
     --------
@@ -221,20 +193,6 @@ class GameParams:
     See Also
     --------
     reach.analyze : The analysis of a parameter set under the readings of r_D*.
-
-    Examples
-    --------
-    >>> from reach.params import GameParams
-    >>> p = GameParams.paper()
-    >>> p.R_D, p.R_A, p.r_spawn
-    (2.0, 0.5333333333333333, 30.0)
-    >>> GameParams.paper().replace(nu=0.7).nu
-    0.7
-    >>> try:
-    ...     GameParams.paper().replace(nu=1.2)
-    ... except ValueError as e:
-    ...     print(e)
-    nu must be < 1 (the defender is faster), got 1.2
 
     Examples
     --------

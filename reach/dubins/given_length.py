@@ -131,16 +131,6 @@ def path_of_length(
     >>> res = path_of_length((0.0, 0.0, 0.0), (4.0, 0.0, 0.0), 1.0, 8.0)
     >>> res.path.word, round(res.path.length, 9), res.family
     ('LRSL', 8.0, 'loiter-L')
-
-    Examples
-    --------
-    >>> from reach.dubins import path_of_length, path_to_pose
-    >>> shortest = path_to_pose((0.0, 0.0, 0.0), (4.0, 0.0, 0.0), 1.0)
-    >>> shortest.length
-    4.0
-    >>> res = path_of_length((0.0, 0.0, 0.0), (4.0, 0.0, 0.0), 1.0, 8.0)
-    >>> res.path.word, round(res.path.length, 9), res.family
-    ('LRSL', 8.0, 'loiter-L')
     """
     radius = check_positive_finite("radius", radius)
     if not math.isfinite(length):

@@ -129,13 +129,6 @@ def length_to_pose(start: ArrayLike, goal: ArrayLike, radius: ArrayLike) -> NDAr
     >>> from reach.dubins import length_to_pose
     >>> round(float(length_to_pose((0.0, 0.0, 0.0), (4.0, 4.0, math.pi / 2), 1.0)), 4)
     5.8134
-
-    Examples
-    --------
-    >>> import math
-    >>> from reach.dubins import length_to_pose
-    >>> round(float(length_to_pose((0.0, 0.0, 0.0), (4.0, 4.0, math.pi / 2), 1.0)), 4)
-    5.8134
     """
     out, shape = _solve(start, goal, radius, 3, rows=1)
     return out[0].reshape(shape)
@@ -194,14 +187,6 @@ def solve_to_pose(start: ArrayLike, goal: ArrayLike, radius: ArrayLike) -> PoseS
     >>> s = solve_to_pose((0.0, 0.0, 0.0), (4.0, 4.0, math.pi / 2), 1.0)
     >>> POSE_WORDS[int(s.word)], round(float(s.length), 4)
     ('LSL', 5.8134)
-
-    Examples
-    --------
-    >>> import math
-    >>> from reach.dubins import POSE_WORDS, solve_to_pose
-    >>> s = solve_to_pose((0.0, 0.0, 0.0), (4.0, 4.0, math.pi / 2), 1.0)
-    >>> POSE_WORDS[int(s.word)], round(float(s.length), 4)
-    ('LSL', 5.8134)
     """
     out, shape = _solve(start, goal, radius, 3)
     return PoseSolution(out[0].reshape(shape), out[1].astype(np.int64).reshape(shape),
@@ -227,13 +212,6 @@ def solve_to_point(start: ArrayLike, point: ArrayLike, radius: ArrayLike) -> Poi
     --------
     reach.dubins.length_to_point : The length and heading only.
     reach.dubins.solve_to_pose : The final heading fixed.
-
-    Examples
-    --------
-    >>> from reach.dubins import POINT_WORDS, solve_to_point
-    >>> s = solve_to_point((0.0, 0.0, 0.0), (3.0, 4.0), 1.0)
-    >>> POINT_WORDS[int(s.word)], s.segments.round(4).tolist()
-    ('LS', [1.0233, 4.1231])
 
     Examples
     --------
@@ -281,13 +259,6 @@ def length_to_point(
     >>> length, heading = length_to_point((0.0, 0.0, 0.0), [(3.0, 4.0), (5.0, 0.0)], 1.0)
     >>> length.round(4).tolist(), heading.round(4).tolist()
     ([5.1464, 5.0], [1.0233, 0.0])
-
-    Examples
-    --------
-    >>> from reach.dubins import length_to_point
-    >>> length, heading = length_to_point((0.0, 0.0, 0.0), [(3.0, 4.0), (5.0, 0.0)], 1.0)
-    >>> length.round(4).tolist(), heading.round(4).tolist()
-    ([5.1464, 5.0], [1.0233, 0.0])
     """
     out, shape = _solve(start, point, radius, 2, rows=2)
     return out[0].reshape(shape), out[1].reshape(shape)
@@ -325,12 +296,6 @@ def time_to_pose(
     >>> from reach.dubins import time_to_pose
     >>> round(float(time_to_pose((0.0, 0.0, 0.0), (3.0, 4.0, 0.0), 1.0, 0.5)), 4)
     17.5664
-
-    Examples
-    --------
-    >>> from reach.dubins import time_to_pose
-    >>> round(float(time_to_pose((0.0, 0.0, 0.0), (3.0, 4.0, 0.0), 1.0, 0.5)), 4)
-    17.5664
     """
     v, w = _speed_rate(speed, turn_rate)
     return length_to_pose(start, goal, v / w) / v
@@ -361,13 +326,6 @@ def time_to_point(
     --------
     reach.dubins.time_to_pose : The final heading fixed.
     reach.dubins.DubinsTimeField : The same times as a time field of one vehicle.
-
-    Examples
-    --------
-    >>> from reach.dubins import time_to_point
-    >>> t, heading = time_to_point((0.0, 0.0, 0.0), (3.0, 4.0), 0.8, 1.5)
-    >>> round(float(t), 4), round(float(heading), 4)
-    (6.3411, 0.974)
 
     Examples
     --------
@@ -533,14 +491,6 @@ def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath
     >>> path = path_to_pose((0.0, 0.0, 0.0), (4.0, 4.0, math.pi / 2), 1.0)
     >>> path.word, [round(s, 4) for s in path.segments]
     ('LSL', [0.7854, 4.2426, 0.7854])
-
-    Examples
-    --------
-    >>> import math
-    >>> from reach.dubins import path_to_pose
-    >>> path = path_to_pose((0.0, 0.0, 0.0), (4.0, 4.0, math.pi / 2), 1.0)
-    >>> path.word, [round(s, 4) for s in path.segments]
-    ('LSL', [0.7854, 4.2426, 0.7854])
     """
     start, goal = _one("start", start, 3), _one("goal", goal, 3)
     radius = _one_radius(radius)
@@ -572,16 +522,6 @@ def path_to_point(start: ArrayLike, point: ArrayLike, radius: float) -> DubinsPa
     reach.dubins.path_to_pose : The final heading fixed.
     reach.dubins.length_to_point : The length only, batched over many points.
     reach.dubins.time_to_point : The time for a speed and a turn-rate bound.
-
-    Examples
-    --------
-    >>> import math
-    >>> from reach.dubins import path_to_point
-    >>> path = path_to_point((0.0, 0.0, math.pi / 2), (3.4, 2.6), 1.0)
-    >>> path.word, round(path.length, 4)
-    ('RS', 4.4261)
-    >>> [round(float(v), 4) for v in path.end[:2]]
-    [3.4, 2.6]
 
     Examples
     --------

@@ -79,18 +79,6 @@ class DubinsTimeField:
     [6.3411, 6.25]
     >>> round(float(field.to_pose((0.0, 0.0, 0.0), (5.0, 0.0, 0.0))), 4)
     6.25
-
-    Examples
-    --------
-    >>> from reach.dubins import DubinsTimeField
-    >>> field = DubinsTimeField(speed=0.8, turn_rate=1.5)
-    >>> round(field.radius, 4)
-    0.5333
-    >>> t, heading = field((0.0, 0.0, 0.0), [(3.0, 4.0), (5.0, 0.0)])
-    >>> t.round(4).tolist()
-    [6.3411, 6.25]
-    >>> round(float(field.to_pose((0.0, 0.0, 0.0), (5.0, 0.0, 0.0))), 4)
-    6.25
     """
 
     speed: float

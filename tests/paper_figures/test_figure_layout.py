@@ -191,3 +191,39 @@ def test_fig03_a_curve_on_top_is_narrower(drawn):
                     < min(ln.get_zorder() for ln in upper))
             assert (min(ln.get_linewidth() for ln in lower)
                     > max(ln.get_linewidth() for ln in upper))
+
+
+def _path_samples(ax) -> np.ndarray:
+    """Display points (pixels), one per pixel of length, of every drawn line of ``ax`` with
+    a line style (paths, rays; not the marker-only lines)."""
+    out = []
+    for ln in ax.get_lines():
+        xy = np.asarray(ln.get_xydata(), float)
+        if ln.get_linestyle() in ("None", "none", "") or len(xy) < 2:
+            continue
+        d = ax.transData.transform(xy)
+        for a, b in itertools.pairwise(d):
+            n = max(2, int(np.hypot(*(b - a))) + 1)
+            out.append(a + np.linspace(0.0, 1.0, n)[:, None] * (b - a))
+    return np.concatenate(out) if out else np.empty((0, 2))
+
+
+@pytest.mark.parametrize("number", [1, 2])
+def test_no_label_sits_on_a_path(number, drawn):
+    """No text written in an axes (a point's label, a dimension) covers a drawn path: each
+    label has its place beside what it names (a planted label moved onto Fig. 2's RS path
+    fails here, and in the image comparison)."""
+    fig = drawn[number]
+    r = fig.canvas.get_renderer()
+    checked = 0
+    for ax in fig.axes:
+        pts = _path_samples(ax)
+        for t in ax.texts:
+            if not t.get_visible() or not t.get_text().strip():
+                continue
+            box = Text.get_window_extent(t, r)  # the text, not an annotation's leader
+            inside = ((pts[:, 0] > box.x0) & (pts[:, 0] < box.x1) & (pts[:, 1] > box.y0)
+                      & (pts[:, 1] < box.y1))
+            assert not inside.any(), f"fig {number}: {t.get_text()!r} covers a path"
+            checked += 1
+    assert checked >= 4
