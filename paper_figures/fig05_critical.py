@@ -302,9 +302,13 @@ def caption(panels: Sequence[CriticalConfiguration], params: GameParams) -> str:
         txt = (f"{res.reading} reading: r_D* = {res.r_D:.2f}, t_A* = {res.t_A:.2f}, the "
                f"shortest path {pn.path.word} of length {pn.path.length:.2f} "
                + ("<=" if pn.path.length <= res.t_A else ">") + f" t_A*, p1* = {res.p1:.3f}")
+        if pn.disjoint is not None:
+            txt += (f"; min |x| over C = {pn.disjoint.lhs:.2f} against r_T = "
+                    f"{pn.disjoint.rhs:.2f} (Assumption 1's C misses the target: "
+                    + ("holds" if pn.disjoint.holds else "fails") + ")")
         if pn.max_radius is not None:
             txt += (f"; max |x| over C = {pn.max_radius.lhs:.2f} against rho_hat = "
-                    f"{pn.max_radius.rhs:.2f} (Assumption 1 "
+                    f"{pn.max_radius.rhs:.2f} (Assumption 1's max |x| <= rho_hat: "
                     + ("holds" if pn.max_radius.holds else "fails") + ")")
         parts.append(txt)
     phi = panels[0].phi

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from experiments.studies.figure_inputs import simulation_problems
-from experiments.studies.figures import FIGURES, FORMATS, OUTPUTS, make_figures
+from experiments.studies.figures import FIGURES, FORMATS, OUTPUTS, QUICK_DPI, make_figures
 
 
 def test_only_the_figures_asked_for(tmp_path):
@@ -68,3 +68,43 @@ def test_simulation_problems_merge_games():
         "games 2, 3: separation lost",
         "game 2: the defender ends at |x| = 5.00, not at the centre (LSR)",
     ]
+
+
+def test_size_sets_the_width_and_an_unknown_size_is_refused(tmp_path):
+    from paper_figures.style import SIZES
+
+    files = make_figures(tmp_path, only={7}, quick=True, size="page")
+    png = next(p for p in files if p.suffix == ".png")
+    # fig 7 is a column figure; --size page draws it at the page's width
+    assert mpimg.imread(png).shape[1] == round(SIZES["page"].width * QUICK_DPI)
+    with pytest.raises(ValueError, match="size must be one of"):
+        make_figures(tmp_path / "none", only={7}, quick=True, size="poster")
+    assert not (tmp_path / "none").exists()
+
+
+def test_the_cli_offers_the_styles_sizes():
+    from experiments.commands.studies import FIGURE_SIZES
+    from paper_figures.style import SIZES
+
+    assert FIGURE_SIZES == tuple(SIZES)
+
+
+def test_pdf_and_svg_carry_their_fonts(tmp_path):
+    files = make_figures(tmp_path, only={2}, quick=True)
+    pdf = next(p for p in files if p.suffix == ".pdf").read_bytes()
+    assert b"/FontFile2" in pdf  # TrueType fonts embedded (pdf.fonttype 42)
+    svg = next(p for p in files if p.suffix == ".svg").read_text()
+    assert "<text" not in svg and "<path" in svg  # glyphs drawn as paths
+
+
+@pytest.mark.parametrize("number", sorted(FIGURES))
+def test_every_caption_says_what_differs_from_the_paper(number, inputs):
+    from experiments.studies.figures import figure_caption
+
+    text = figure_caption(number, inputs)
+    assert text.startswith(f"Fig. {number}. ")
+    assert "Differs from the paper's Fig." in text
+    if number == 7:
+        assert "contradicts its own text" in text
+    if number == 8:  # the paper's printed times beside the toolkit's
+        assert "30.94 (paper 30.45)" in text and "60.90" in text
