@@ -23,8 +23,9 @@ from paper_figures.canvas import new_figure
 
 __all__ = ["HEATMAP_DPI", "heatmap_figures"]
 
-HEATMAP_DPI = 150
-"""Resolution the heatmaps are saved at (dots per inch)."""
+HEATMAP_DPI = 200
+"""Resolution the heatmaps are saved at (dots per inch): a column-wide heatmap 700 pixels
+wide, readable on a screen."""
 
 _PARAM_LABELS = {"r_T": "$r_T$", "rho_T": r"$\rho_T$", "rho_A": r"$\rho_A$", "nu": r"$\nu$",
                  "omega_A": r"$\omega_A$", "omega_D": r"$\omega_D$"}

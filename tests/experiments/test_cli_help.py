@@ -150,7 +150,7 @@ def test_python_m_paper_figures_writes_into_the_working_folder(tmp_path):
                        cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     printed = r.stdout.split()
-    assert printed == ["paper_figures/out/fig01_setting.pdf",
-                       "paper_figures/out/fig01_setting.png"]
+    assert printed == [f"paper_figures/out/fig01_setting.{ext}"
+                       for ext in ("pdf", "svg", "png", "txt")]  # images, then the caption
     for p in printed:
         assert (tmp_path / p).is_file()

@@ -76,10 +76,10 @@ def test_bar_on_a_terminal():
 def test_figures_prints_files_as_written_and_notes(tmp_path):
     r = cli("figures", "--only", "1", "--quick", "--out", "f", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    assert r.stdout.split() == ["f/fig01_setting.pdf", "f/fig01_setting.png"]
+    assert r.stdout.split() == [f"f/fig01_setting.{ext}" for ext in ("pdf", "svg", "png", "txt")]
     lines = notes(r.stderr)
     assert lines[0].startswith("dubins-defense figures: making 1 figure(s) into f")
-    assert lines[-1].startswith("dubins-defense figures: 2 files in f")
+    assert lines[-1].startswith("dubins-defense figures: 4 files in f")
     q = cli("figures", "--only", "1", "--quick", "--out", "f", "--quiet", cwd=tmp_path)
     assert q.returncode == 0 and q.stderr == "", q.stderr
 

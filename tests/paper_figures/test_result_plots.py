@@ -95,6 +95,6 @@ def test_validation_figure(make, tmp_path):
     path = tmp_path / "validation.png"
     fig.savefig(path, dpi=VALIDATION_DPI)
     assert non_blank(path)
-    # page width, in the shared style
-    assert mpimg.imread(path).shape[:2] == (round(FIGURE_HEIGHT * DOUBLE * VALIDATION_DPI),
-                                            round(DOUBLE * VALIDATION_DPI))
+    # page width, in the shared style (Agg truncates a size to whole pixels)
+    assert mpimg.imread(path).shape[:2] == (int(FIGURE_HEIGHT * DOUBLE * VALIDATION_DPI),
+                                            int(DOUBLE * VALIDATION_DPI))
