@@ -79,6 +79,15 @@ def head_on_breach(engagement: HeadOnEngagement, lattice: GuaranteedRegion | Non
     -------
     BreachSearch
         As :func:`reach.certify.breach_search`, in the head-on local frame.
+
+    Examples
+    --------
+    >>> from reach.game import head_on, head_on_breach
+    >>> from reach.params import GameParams
+    >>> search = head_on_breach(head_on(GameParams.paper(), 25.0 / 3.0), n_angles=24,
+    ...                         n_headings=8, n_aims=6)
+    >>> search.best.value > 0  # positive: no defender strategy meets this path
+    True
     """
     e = check_engagement(engagement)
     return breach_search(e.xi_A_local, e.xi_D_local, e.field_A, e.field_D, (0.0, 0.0),

@@ -59,6 +59,15 @@ def defender_field(params: GameParams) -> DubinsTimeField | DiskTimeField:
     -------
     DubinsTimeField or DiskTimeField
         Times (defender speed 1) and arrival headings; ``capture_radius`` is eps.
+
+    Examples
+    --------
+    >>> from reach.game import defender_field
+    >>> from reach.params import GameParams
+    >>> defender_field(GameParams.paper())
+    DubinsTimeField(speed=1.0, turn_rate=0.5)
+    >>> type(defender_field(GameParams.paper().replace(capture_radius=0.5))).__name__
+    'DiskTimeField'
     """
     if params.capture_radius == 0.0:
         return DubinsTimeField(1.0, params.omega_D)

@@ -131,6 +131,23 @@ def dominance_region(
     -------
     DominanceRegion
         C in the frame of ``xi_A`` and ``xi_D``.
+
+    See Also
+    --------
+    reach.game.head_on : C at the head-on engagement, by its radius.
+    reach.sets.apollonius_circle : The holonomic counterpart.
+
+    Examples
+    --------
+    >>> import math
+    >>> from reach.game import defender_field, intruder_field
+    >>> from reach.params import GameParams
+    >>> from reach.sets import dominance_region
+    >>> p = GameParams.paper()
+    >>> C = dominance_region((11.0, 0.0, math.pi), (8.0, 0.0, 0.0), intruder_field(p),
+    ...                      defender_field(p))
+    >>> C.contains([(12.0, 0.0), (0.0, 0.0)]).tolist()
+    [True, True]
     """
     return DominanceRegion(
         tuple(float(v) for v in np.asarray(xi_A, float)),
