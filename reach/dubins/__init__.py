@@ -8,7 +8,8 @@ counter-clockwise positive; ``radius`` is the minimum turning radius (length).
 - :mod:`~reach.dubins.time_field`: the :class:`TimeField` contract and the closed-form
   :class:`DubinsTimeField`;
 - :mod:`~reach.dubins.disk`: the minimum time to come within a capture radius eps of a point
-  (:class:`DiskTimeField`, :func:`solve_to_disk`);
+  (:class:`DiskTimeField`, :func:`solve_to_disk`), computed exactly by the one kernel of
+  :mod:`~reach.dubins.disk_kernel`;
 - :mod:`~reach.dubins.given_length`: a path of exactly a given length to a pose;
 - :mod:`~reach.dubins.separation`: bounds on the distance between two moving vehicles;
 - :mod:`~reach.dubins.angles`: :func:`wrap_angles`, angles of arrays to [-pi, pi);

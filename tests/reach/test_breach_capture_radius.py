@@ -2,9 +2,9 @@
 engagement r = r_T - rho_A / (1 + nu) = 8.333 (the head-on r_D* of point capture).
 
 Oracles: the certified margin of a reported path against dense samples of t_D,eps along it
-(the batched numpy construction of reach.dubins.disk, not the compiled twin the certificate
-uses); a fixed path's margin cannot grow with eps; and the compiled and batched disk times
-agree."""
+(the batch of the disk kernel the certificate calls: this checks the certificate's events,
+the disk time itself is checked against brute force in tests/reach/test_disk_exact.py); a
+fixed path's margin cannot grow with eps; and the one-row and batched disk times agree."""
 
 from __future__ import annotations
 
