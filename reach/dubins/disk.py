@@ -77,7 +77,7 @@ def solve_to_disk(start: ArrayLike, point: ArrayLike, radius: float, eps: float)
     s = np.array(np.broadcast_to(s, shape + (3,)).reshape(-1, 3), order="C")  # C, writable:
     p = np.array(np.broadcast_to(p, shape + (2,)).reshape(-1, 2), order="C")  # one signature
     out = np.empty((4, len(s)))
-    in_threads(disk_rows, len(s), s, p, R, e, out)
+    in_threads(disk_rows, len(s), s, p, np.full(len(s), R), e, out)
     return DiskSolution(out[0].reshape(shape), out[1].reshape(shape),
                         out[2:].T.reshape(shape + (2,)))
 

@@ -1,5 +1,9 @@
 """The exact shortest Dubins path into a closed disk: one compiled kernel and its batch.
 
+:func:`disk_solve` is the kernel (its length and heading, :func:`disk_length`, is the
+capture-disk time of the certificate kernels); :func:`disk_rows` runs it over rows, with
+the far rows' point times from the vectorized loop of :mod:`reach.dubins.batches`.
+
 Frame: the kernels take and return the global frame (a configuration is (x, y, heading),
 heading in radians from +x, counter-clockwise positive; lengths in the paper's units, the
 turning radius R). The construction works in the start's frame in radii: start at the
@@ -47,6 +51,7 @@ their minimum is T(P).
    (q - P).v_T (Lagrange, v_T the arrival heading, J the rotation by +90 degrees), which
    reduces to cross(q - w, q - P) = 0: the collinear alphas.
    The optimal path is one of these (its arcs are < 2 pi), with that candidate's length.
+   (c) is evaluated only where a CC path can be the optimum (:func:`near_path`).
 3. *Far from the turning circles* (the closed disk misses both closed turning disks,
    |P - c| > 1 + e for both centres) it is the centre's time less e, t_point(P) - e, the
    fast path: every q on the circle lies outside both turning circles, where the shortest
@@ -70,8 +75,11 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
+from reach.dubins import batches as B
 from reach.dubins import kernels as K
-from reach.dubins.jit import compiled, inlined
+from reach.dubins.jit import compiled, inlined, vectorized
 from reach.dubins.vecmath import acos, atan2, reduced, sin_cos, sincos
 
 GRAZE_TOL = 1e-12
@@ -115,26 +123,96 @@ def left_then_right(x, y, e, a):
 
 
 @inlined
-def left_first(x, y, e):
-    """The shortest of the candidates (a), (b), (c) that turn left first (or go straight)
-    into the disk of radius e > 0 about (x, y), start frame in radii: (length, heading,
-    hit x, hit y); ``MISS`` if none."""
+def straight_or_arc(x, y, e):
+    """The shorter of the candidates (a) and (b) that turn left (or go straight) into the
+    disk of radius e > 0 about (x, y), start frame in radii: (length, heading, hit x, hit
+    y); ``MISS`` if neither applies."""
     La, _, s, h = K.ls(x, y)  # (a) LS(P) truncated by e
     sh, ch = sincos(h)
     best = (La - e, h, x - e * ch, y - e * sh) if s >= e else MISS
     b = arc_entry(0.0, 1.0, 0.0, 0.0, 1.0, x, y, e)  # (b) the left arc's first entry
     sb, cb = sincos(b) if b < math.inf else (0.0, 1.0)
-    best = K.shorter(best, (b, b, sb, 1.0 - cb))
-    m = x * x + y * (y - 2.0)  # (c) |Q|^2 - 1, without cancelling the 1s
+    return K.shorter(best, (b, b, sb, 1.0 - cb))
+
+
+@inlined
+def left_right(x, y, e):
+    """The shortest of the four candidates (c) that turn left, then right, into the disk of
+    radius e > 0 about (x, y), start frame in radii: (length, heading, hit x, hit y)."""
+    m = x * x + y * (y - 2.0)  # |Q|^2 - 1, without cancelling the 1s
     q = math.sqrt(m + 1.0)
     s = math.sqrt(max(e * e + 8.0 * m, 0.0))
     base = atan2(y - 1.0, x) + 0.5 * math.pi
+    best = MISS
     for z in (-0.25 * e * (e + s), 2.0 * e * m / (s + e)):  # the roots, without cancellation
         d = acos(min(max((z + m + 4.0) / (4.0 * q), -1.0), 1.0))
         for a in (base - d, base + d):
             best = K.shorter(best, left_then_right(x, y, e, a - K.TWO_PI * math.floor(
                 a / K.TWO_PI)))
     return best
+
+
+@inlined
+def mirrored(path):
+    """A path of the mirror frame y -> -y in the start's frame: heading and hit y negated."""
+    return path[0], -path[1], path[2], -path[3]
+
+
+@inlined
+def near_path(x, y, e):
+    """The shortest of all candidates into the disk of radius e > 0 about (x, y), start frame
+    in radii: (length, heading, hit x, hit y).
+
+    The CC candidates are evaluated only where one can be the optimum: an optimal CC path
+    to a point is longer than pi (its second arc is, Bui et al.), and ends in the closed
+    turning disk it does not start on (the second circle of LR touches the left circle
+    from outside, so every LR path ends outside it: LR reaches the disk only inside the
+    right circle, RL only inside the left one; ``kernels.CC_MARGIN`` widens the test).
+    """
+    best = K.shorter(straight_or_arc(x, y, e), mirrored(straight_or_arc(x, -y, e)))
+    if best[0] > math.pi:
+        reach = K.CC_MARGIN * (1.0 + e) ** 2
+        if x * x + (y + 1.0) ** 2 <= reach:
+            best = K.shorter(best, left_right(x, y, e))
+        if x * x + (y - 1.0) ** 2 <= reach:  # right, then left, by the mirror y -> -y
+            best = K.shorter(best, mirrored(left_right(x, -y, e)))
+    return best
+
+
+@inlined
+def regime(x0, y0, psi0, radius, eps, px, py):
+    """(code, lx, ly, e, sin psi0, cos psi0): P in the start's frame in radii and e = eps / R;
+    code 0 where the start is in the closed disk, 1 where the fast path applies (fact 3 of
+    the module doc, or e = 0: the point time), 2 near the turning circles."""
+    s0, c0 = sin_cos(psi0)
+    lx, ly = K.rotate_in(x0, y0, s0, c0, px, py, radius)
+    e = eps / radius
+    far = e == 0.0 or min(lx * lx + (ly - 1.0) ** 2, lx * lx + (ly + 1.0) ** 2) > (1.0 + e) ** 2
+    code = 0 if lx * lx + ly * ly <= e * e else (1 if far else 2)
+    return code, lx, ly, e, s0, c0
+
+
+@inlined
+def from_point_time(length, heading, eps, px, py):
+    """The fast path from the point time to P (``length``, global arrival ``heading``):
+    the same path less eps, ending eps before P."""
+    sh, ch = sincos(heading)
+    return length - eps, heading, px - eps * ch, py - eps * sh
+
+
+@inlined
+def disk_path(x0, y0, psi0, radius, eps, px, py):
+    """:func:`disk_solve`, inlined into its callers."""
+    code, lx, ly, e, s0, c0 = regime(x0, y0, psi0, radius, eps, px, py)
+    p0 = reduced(psi0)
+    if code == 0:
+        return 0.0, K.wrap_pi(p0), x0, y0
+    if code == 1:
+        L0, _, _, h0, _ = K.point_path(lx, ly)
+        return from_point_time(L0 * radius, K.wrap_pi(h0 + p0), eps, px, py)
+    L, h, qx, qy = near_path(lx, ly, e)
+    return (L * radius, K.wrap_pi(h + p0), x0 + radius * (c0 * qx - s0 * qy),
+            y0 + radius * (s0 * qx + c0 * qy))
 
 
 @compiled
@@ -158,22 +236,7 @@ def disk_solve(x0, y0, psi0, radius, eps, px, py):
         (length, arrival heading in [-pi, pi), arrival point x, y), global frame; 0, the
         start heading and the start where the start is in the disk.
     """
-    s0, c0 = sin_cos(psi0)
-    lx, ly = K.rotate_in(x0, y0, s0, c0, px, py, radius)
-    e, p0 = eps / radius, reduced(psi0)
-    if lx * lx + ly * ly <= e * e:
-        return 0.0, K.wrap_pi(p0), x0, y0
-    if e == 0.0 or min(lx * lx + (ly - 1.0) ** 2, lx * lx + (ly + 1.0) ** 2) > (1.0 + e) ** 2:
-        L0, _, _, _, h0 = K.point_word(lx, ly)  # fact 3, or the point time at e = 0
-        sh, ch = sincos(h0)
-        L, h, qx, qy = L0 - e, h0, lx - e * ch, ly - e * sh
-    else:
-        L, h, qx, qy = left_first(lx, ly, e)
-        Lr, hr, rx, ry = left_first(lx, -ly, e)  # right first, by the mirror y -> -y
-        if Lr < L:
-            L, h, qx, qy = Lr, -hr, rx, -ry
-    return (L * radius, K.wrap_pi(h + p0), x0 + radius * (c0 * qx - s0 * qy),
-            y0 + radius * (s0 * qx + c0 * qy))
+    return disk_path(x0, y0, psi0, radius, eps, px, py)
 
 
 @compiled
@@ -192,15 +255,33 @@ def disk_length(x0, y0, psi0, radius, eps, px, py):
     tuple of float
         (length, arrival heading in [-pi, pi)), global frame.
     """
-    L, h, _, _ = disk_solve(x0, y0, psi0, radius, eps, px, py)
+    L, h, _, _ = disk_path(x0, y0, psi0, radius, eps, px, py)
     return L, h
 
 
-@compiled
+@vectorized
 def disk_rows(start, point, radius, eps, out, lo, hi):
-    """:func:`disk_solve` for the rows ``lo`` to ``hi`` of ``start`` (n, 3) and ``point``
-    (n, 2): length, heading, hit x, hit y into the columns of ``out`` (4, n). Releases the
-    GIL (:func:`reach.dubins.jit.in_threads` runs it in threads)."""
-    for i in range(lo, hi):
-        out[0, i], out[1, i], out[2, i], out[3, i] = disk_solve(
-            start[i, 0], start[i, 1], start[i, 2], radius, eps, point[i, 0], point[i, 1])
+    """:func:`disk_solve` for the rows ``lo`` to ``hi`` of ``start`` (n, 3), ``point`` (n, 2)
+    and ``radius`` (n,): length, heading, hit x, hit y into the columns of ``out`` (4, n).
+
+    Block by block, the point times of every row first, by the vectorized loop of
+    :mod:`reach.dubins.batches` (the fast path's answer, the same words on the same
+    numbers as :func:`disk_solve`'s, so the rows are its results bit for bit); then each
+    row near the turning circles, in the disk, or marked by that loop (a heading beyond
+    ``vecmath.SINCOS_MAX``) by :func:`disk_solve`. Releases the GIL
+    (:func:`reach.dubins.jit.in_threads` runs it in threads).
+    """
+    cols, res = np.empty((6, B.BLOCK)), np.empty((5, B.BLOCK))
+    for first in range(lo, hi, B.BLOCK):
+        m = min(B.BLOCK, hi - first)
+        B.to_columns(cols, start, point, radius, first, m)
+        B.point_columns(cols, res, m)
+        for k in range(m):
+            i = first + k
+            x0, y0, psi0, R = start[i, 0], start[i, 1], start[i, 2], radius[i]
+            px, py = point[i, 0], point[i, 1]
+            if regime(x0, y0, psi0, R, eps, px, py)[0] == 1 and res[0, k] == res[0, k]:
+                path = from_point_time(res[0, k], res[1, k], eps, px, py)
+            else:
+                path = disk_solve(x0, y0, psi0, R, eps, px, py)
+            out[0, i], out[1, i], out[2, i], out[3, i] = path
