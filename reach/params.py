@@ -11,7 +11,13 @@ from dataclasses import asdict, dataclass, fields
 
 import numpy as np
 
-__all__ = ["GameParams", "check_nonnegative_finite", "check_positive_finite", "check_probability"]
+__all__ = ["DUBINS", "HOLONOMIC", "VEHICLE_MODELS", "GameParams", "check_nonnegative_finite",
+           "check_positive_finite", "check_probability", "check_turn_rate"]
+
+#: The vehicle models of either agent: ``dubins`` (a turn-rate bound omega) or ``holonomic``
+#: (no turn constraint: omega = inf, turning radius 0).
+VEHICLE_MODELS: tuple[str, ...] = ("dubins", "holonomic")
+DUBINS, HOLONOMIC = VEHICLE_MODELS  #: The model names: omega finite, and omega = inf.
 
 
 def _finite_real(name: str, value) -> float:
@@ -91,6 +97,37 @@ def check_nonnegative_finite(name: str, value: float) -> float:
     return v + 0.0  # -0.0 -> 0.0
 
 
+def check_turn_rate(name: str, value: float) -> float:
+    """Return a turn-rate bound as a float, or raise ``ValueError`` naming ``name``.
+
+    The condition is ``0 < value <= inf``: ``inf`` is a holonomic vehicle (no turn
+    constraint, turning radius 0); NaN, strings, bytes and booleans fail.
+
+    Parameters
+    ----------
+    name : str
+        The rate's name, for the error message.
+    value : float
+        The value to check (rad / time; any real number type).
+
+    Returns
+    -------
+    float
+        ``value`` as a float (``math.inf`` for a holonomic vehicle).
+
+    Raises
+    ------
+    ValueError
+        When ``value`` is not a real number with 0 < value <= inf.
+    """
+    if isinstance(value, float | np.floating) and value == math.inf:
+        return math.inf
+    try:
+        return check_positive_finite(name, value)
+    except ValueError as exc:
+        raise ValueError(f"{exc} (a turn rate is > 0; inf for a holonomic vehicle)") from None
+
+
 def check_probability(name: str, value: float) -> float:
     """Return ``value`` as a float in [0, 1], or raise ``ValueError`` naming ``name``.
 
@@ -142,9 +179,10 @@ class GameParams:
     nu : float
         Intruder speed as a fraction of the defender's (unit) speed, in (0, 1).
     omega_A : float
-        Intruder's maximum turn rate (rad / time).
+        Intruder's maximum turn rate (rad / time); ``inf``: a holonomic intruder (no turn
+        constraint, turning radius 0).
     omega_D : float
-        Defender's maximum turn rate (rad / time).
+        Defender's maximum turn rate (rad / time); ``inf``: a holonomic defender.
     capture_radius : float, optional
         The defender's capture radius eps (length): it captures when its distance to the
         intruder reaches eps. ``0 <= eps < rho_A``; the default 0 is the paper's point capture.
@@ -160,7 +198,9 @@ class GameParams:
 
     def __post_init__(self) -> None:
         for f in fields(self):
-            if f.name != "capture_radius":
+            if f.name in ("omega_A", "omega_D"):
+                object.__setattr__(self, f.name, check_turn_rate(f.name, getattr(self, f.name)))
+            elif f.name != "capture_radius":
                 v = check_positive_finite(f.name, getattr(self, f.name))
                 object.__setattr__(self, f.name, v)
         eps = check_nonnegative_finite("capture_radius", self.capture_radius)
@@ -208,13 +248,23 @@ class GameParams:
 
     @property
     def R_A(self) -> float:
-        """Intruder's minimum turning radius nu / omega_A (length)."""
+        """Intruder's minimum turning radius nu / omega_A (length; 0 when holonomic)."""
         return self.nu / self.omega_A
 
     @property
     def R_D(self) -> float:
-        """Defender's minimum turning radius 1 / omega_D (length)."""
+        """Defender's minimum turning radius 1 / omega_D (length; 0 when holonomic)."""
         return 1.0 / self.omega_D
+
+    @property
+    def intruder_model(self) -> str:
+        """``holonomic`` when omega_A = inf, else ``dubins`` (:data:`VEHICLE_MODELS`)."""
+        return HOLONOMIC if self.omega_A == math.inf else DUBINS
+
+    @property
+    def defender_model(self) -> str:
+        """``holonomic`` when omega_D = inf, else ``dubins`` (:data:`VEHICLE_MODELS`)."""
+        return HOLONOMIC if self.omega_D == math.inf else DUBINS
 
     @property
     def r_spawn(self) -> float:
@@ -226,6 +276,20 @@ class GameParams:
         """Largest engagement radius r_T + rho_T - rho_A (length), the paper's rho_hat_T: the
         intruder senses a defender there as soon as it appears on the TSR boundary circle."""
         return self.r_T + self.rho_T - self.rho_A
+
+    def require_dubins(self, stage: str) -> None:
+        """Raise ``ValueError`` naming omega_A or omega_D when that agent is holonomic
+        (omega = inf) and ``stage`` (e.g. "the certificates") is built for Dubins agents only.
+
+        Parameters
+        ----------
+        stage : str
+            What refuses a holonomic agent, and why, for the message.
+        """
+        for name, who in (("omega_A", "intruder"), ("omega_D", "defender")):
+            if getattr(self, name) == math.inf:
+                raise ValueError(f"{name} must be finite for {stage}, got a holonomic {who} "
+                                 f"({name} = inf)")
 
     def time_to_engagement(self, r: float) -> float:
         """The intruder's time from its appearance to the head-on engagement at radius ``r``,

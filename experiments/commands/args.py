@@ -17,7 +17,7 @@ import tomllib
 from collections.abc import Callable, Sequence
 
 from reach.game.readings import normalize_reading
-from reach.params import GameParams
+from reach.params import HOLONOMIC, VEHICLE_MODELS, GameParams
 
 __all__ = [
     "PARAM_FLAGS",
@@ -178,6 +178,10 @@ def add_param_args(p: argparse.ArgumentParser) -> None:
         shown = f"{paper[name]:g}" if name in paper else "the paper's"
         g.add_argument(flag, dest=name, type=finite_float(label), default=None,
                        help=f"{text} (default: {shown})")
+    for who, rate in (("intruder", "omega_A"), ("defender", "omega_D")):
+        g.add_argument(f"--{who}", choices=VEHICLE_MODELS, default=None,
+                       help=f"the {who}'s vehicle model: holonomic has no turn constraint "
+                       f"({rate} = inf, as in a params file) (default: dubins, or the file's)")
     g.add_argument("--params", metavar="FILE.toml", default=None,
                    help="TOML file with any of: " + ", ".join(PARAM_FLAGS)
                    + ", at the top level (default: none; flags win over the file)")
@@ -225,6 +229,17 @@ def params_from_args(args: argparse.Namespace) -> GameParams:
         v = getattr(args, name, None)
         if v is not None:
             values[name] = v
+    for who, rate in (("intruder", "omega_A"), ("defender", "omega_D")):
+        model = getattr(args, who, None)
+        flag = "--" + rate.replace("_", "-")
+        if model == HOLONOMIC:
+            if getattr(args, rate, None) is not None:
+                raise UsageError(f"--{who} holonomic and {flag}: a holonomic {who} has no "
+                                 f"turn-rate bound; give one of them")
+            values[rate] = math.inf
+        elif model is not None and values.get(rate) == math.inf:
+            raise UsageError(f"--{who} {model}: {args.params} sets {rate} = inf (holonomic); "
+                             f"give a finite {flag}")
     return GameParams.from_mapping(values)
 
 

@@ -77,6 +77,7 @@ def run_capture_study(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
+    params.require_dubins("capture-study (its certificates are for Dubins agents)")
     eps = _grid(args.eps)
     for e in eps:
         params.replace(capture_radius=e)  # validate every eps before any heavy work

@@ -122,6 +122,8 @@ def run_analyze(args) -> int:
     names = resolve_readings(args.reading)
     long = GUARANTEED in names  # lattice searches, tens of seconds; the others take ~2 s
     if long:
+        params.require_dubins("the guaranteed reading (its certificates are for Dubins agents)")
+    if long:
         note(args, f"started: readings {', '.join(names)}")
     bar = Stages(args, len(names), "analyze")
     try:

@@ -238,6 +238,7 @@ def run_guaranteed(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
+    params.require_dubins("guaranteed (its certificates are for Dubins agents)")
     if args.r is not None:
         lo, hi = max(params.r_T - params.rho_A, 0.0), params.r_max
         if not lo < args.r <= hi:

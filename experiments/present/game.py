@@ -11,7 +11,14 @@ import math
 import textwrap
 from dataclasses import asdict
 
-from experiments.present.layout import json_number, note_lines, params_line, table, text_width
+from experiments.present.layout import (
+    json_number,
+    note_lines,
+    params_json,
+    params_line,
+    table,
+    text_width,
+)
 from reach.dubins import DubinsPath
 from reach.game import Analysis, AssumptionReport, Check, ReadingResult
 from reach.game.readings import PAPER_READINGS, reading_slug
@@ -113,7 +120,7 @@ def analysis_to_json(a: Analysis) -> dict:
         The JSON-ready record.
     """
     return {
-        "params": a.params.as_dict(),
+        "params": params_json(a.params),
         "readings": {name: reading_to_json(r) for name, r in a.readings.items()},
         "percentage_indexing": "start-of-game (the paper's Lemma sums one game ahead)",
     }
@@ -233,7 +240,7 @@ def check_to_json(report: AssumptionReport) -> dict:
         The JSON-ready record.
     """
     return {
-        "params": report.params.as_dict(),
+        "params": params_json(report.params),
         "holds": report.holds,
         "failed": list(report.failed),
         "checks": {c.name: _check_json(c) for c in report.checks},

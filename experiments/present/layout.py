@@ -11,7 +11,8 @@ from numbers import Real
 
 from reach.params import GameParams
 
-__all__ = ["json_number", "json_numbers", "note_lines", "params_line", "table", "text_width"]
+__all__ = ["json_number", "json_numbers", "note_lines", "params_json", "params_line", "table",
+           "text_width"]
 
 
 def json_number(x: Real | None) -> float | None:
@@ -71,6 +72,23 @@ def table(rows: Sequence[Sequence[str]]) -> list[str]:
     return lines
 
 
+def params_json(p: GameParams) -> dict[str, float | str]:
+    """The parameters as a JSON-ready dict: an infinite turn rate (a holonomic agent) is the
+    string ``"inf"``, as a params file spells it; every other value its float.
+
+    Parameters
+    ----------
+    p : GameParams
+        The game's parameters.
+
+    Returns
+    -------
+    dict
+        ``GameParams.as_dict()`` with ``inf`` as ``"inf"``.
+    """
+    return {k: "inf" if v == math.inf else v for k, v in p.as_dict().items()}
+
+
 def params_line(p: GameParams, *, radii: bool = False) -> str:
     """``parameters: r_T=... omega_D=...`` (with the turning radii R_A, R_D if ``radii``).
 
@@ -86,8 +104,11 @@ def params_line(p: GameParams, *, radii: bool = False) -> str:
     str
         The line.
     """
+    def rate(w: float) -> str:
+        return "inf (holonomic)" if w == math.inf else f"{w:g}"
+
     line = (f"parameters: r_T={p.r_T:g} rho_T={p.rho_T:g} rho_A={p.rho_A:g} nu={p.nu:g} "
-            f"omega_A={p.omega_A:g} omega_D={p.omega_D:g}")
+            f"omega_A={rate(p.omega_A)} omega_D={rate(p.omega_D)}")
     return line + (f"  (R_A={p.R_A:.4g}, R_D={p.R_D:.4g})" if radii else "")
 
 

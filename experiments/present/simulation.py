@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from experiments.present.layout import json_number
+from experiments.present.layout import json_number, params_json
 from experiments.simulation.montecarlo import MonteCarloResult
 from reach.game.simulation_records import GameRecord, Simulation
 
@@ -66,7 +66,7 @@ def simulation_to_json(sim: Simulation) -> dict:
         The JSON-ready record.
     """
     return {
-        "params": sim.params.as_dict(),
+        "params": params_json(sim.params),
         "reading": sim.reading,
         "capture_side": sim.capture_side,
         "games": [game_to_json(g) for g in sim.games],
@@ -113,7 +113,7 @@ def montecarlo_to_json(mc: MonteCarloResult) -> dict:
         The JSON-ready record.
     """
     return {
-        "params": mc.params.as_dict(),
+        "params": params_json(mc.params),
         "reading": mc.reading,
         "mode": mc.mode,
         "seed": mc.seed,

@@ -7,6 +7,8 @@ counter-clockwise positive; ``radius`` is the minimum turning radius (length).
   point with free final heading (CS/CC), batched, and the :class:`DubinsPath` object;
 - :mod:`~reach.dubins.time_field`: the :class:`TimeField` contract and the closed-form
   :class:`DubinsTimeField`;
+- :mod:`~reach.dubins.holonomic`: the time field of a vehicle without a turn constraint
+  (:class:`HolonomicTimeField`: time = distance / speed);
 - :mod:`~reach.dubins.disk`: the minimum time to come within a capture radius eps of a point
   (:class:`DiskTimeField`, :func:`solve_to_disk`);
 - :mod:`~reach.dubins.given_length`: a path of exactly a given length to a pose;
@@ -24,6 +26,7 @@ from reach.exports import lazy_exports
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "reach.dubins.angles": ("wrap_angles",),
     "reach.dubins.disk": ("DiskSolution", "DiskTimeField", "solve_to_disk",),
+    "reach.dubins.holonomic": ("HolonomicTimeField",),
     "reach.dubins.given_length": ("LengthPathResult", "path_of_length",),
     "reach.dubins.events": ("first_crossing",),
     "reach.dubins.motion": ("Piece", "Separation",),

@@ -10,6 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from reach.game.certified import check_engagement
 from reach.game.engagement import head_on_radius, pointwise_radius
 from reach.game.guaranteed_reading import analyze_guaranteed
 from reach.game.pipeline import reading_from_radius
@@ -163,6 +164,8 @@ def analyze(game: GameParams | HeadOnEngagement | None = None, reading: str = "b
     """
     engagement = engagement_of(GameParams.paper() if game is None else game).at(0.0)
     names = resolve_readings(reading)
+    if GUARANTEED in names:
+        check_engagement(engagement)  # refuses holonomic agents before any work
     b0 = base_boundary(engagement)
     out = {}
     for name in names:

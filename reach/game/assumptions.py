@@ -65,13 +65,14 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from reach.dubins import time_to_point, wrap_angles
+from reach.dubins import wrap_angles
 from reach.game.analysis import Analysis, analyze_reading
 from reach.game.as_worded import SearchOptions, as_worded_check
 from reach.game.capture import LEVEL_TOL
 from reach.game.checks import DEPENDS, Check, undefined_check
 from reach.game.reading_result import ReadingResult
 from reach.game.readings import PAPER_READINGS, reading_slug
+from reach.game.setting import vehicle_field
 from reach.params import GameParams
 from reach.sets.dominance import ResolutionError
 
@@ -161,7 +162,8 @@ def assumption2_sides(params: GameParams) -> tuple[float | None, float, float | 
 
 
 def return_time(params: GameParams, xi_D) -> NDArray[np.float64]:
-    """Free-heading Dubins time from ``xi_D`` (..., 3) to the target centre (time).
+    """Free-heading time from ``xi_D`` (..., 3) to the target centre (time): Dubins, or the
+    distance for a holonomic defender.
 
     Parameters
     ----------
@@ -176,7 +178,7 @@ def return_time(params: GameParams, xi_D) -> NDArray[np.float64]:
     ndarray, shape (...)
         Shortest Dubins time to reach the origin with a free final heading (time).
     """
-    t, _ = time_to_point(np.asarray(xi_D, float), (0.0, 0.0), 1.0, params.omega_D)
+    t, _ = vehicle_field(1.0, params.omega_D)(np.asarray(xi_D, float), (0.0, 0.0))
     return t
 
 

@@ -20,8 +20,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from reach.dubins import length_to_pose, wrap_angles
-from reach.game.guarding import guarding_arc_unchecked
+from reach.dubins import wrap_angles
+from reach.game.guarding import engagement_time, guarding_arc_unchecked
 from reach.game.setting import HeadOnEngagement
 from reach.sets.dominance import DominanceBoundary, refine_along_boundary
 
@@ -90,8 +90,7 @@ class CapturePoint:
 def _coarse_measures(xi, r_D, t_A, omega_D):
     """|theta_G| on a grid of COARSE_ANGLES arrival angles for many defender states (K, 3)."""
     phi = -math.pi + 2 * math.pi * np.arange(COARSE_ANGLES) / COARSE_ANGLES
-    goals = np.stack([r_D * np.cos(phi), r_D * np.sin(phi), phi], axis=-1)
-    tau = length_to_pose(xi[:, None, :], goals[None], 1.0 / omega_D)
+    tau = engagement_time(xi[:, None, :], phi[None], r_D, omega_D)
     return (tau <= t_A).sum(axis=1) * (2 * math.pi / COARSE_ANGLES)
 
 

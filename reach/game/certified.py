@@ -14,11 +14,17 @@ from reach.certify.guaranteed import GuaranteedRegion, guaranteed_region
 from reach.certify.resolution import DEFAULT_RESOLUTION, LatticeResolution
 from reach.game.setting import HeadOnEngagement
 
-__all__ = ["check_engagement", "head_on_breach", "head_on_guaranteed"]
+__all__ = ["CERTIFICATES", "check_engagement", "head_on_breach", "head_on_guaranteed"]
+
+#: What refuses a holonomic agent here, and why (for the message).
+CERTIFICATES = ("the certificates (G, the breach search, the guaranteed reading): they are "
+                "built for Dubins agents, a lattice of a Dubins intruder's primitives (arcs of "
+                "radius R_A > 0) and a Dubins defender bounded by its turning circles")
 
 
 def check_engagement(engagement: HeadOnEngagement) -> HeadOnEngagement:
-    """``engagement``, or ``TypeError`` saying how to build one.
+    """``engagement``, or ``TypeError`` saying how to build one, or ``ValueError`` naming the
+    turn rate of a holonomic agent (:data:`CERTIFICATES`: for Dubins agents only).
 
     Parameters
     ----------
@@ -33,6 +39,7 @@ def check_engagement(engagement: HeadOnEngagement) -> HeadOnEngagement:
     if not isinstance(engagement, HeadOnEngagement):
         raise TypeError("engagement must be a HeadOnEngagement (reach.game.head_on(params, r)),"
                         f" got {type(engagement).__name__}")
+    engagement.params.require_dubins(CERTIFICATES)
     return engagement
 
 

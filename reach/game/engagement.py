@@ -26,7 +26,7 @@ from scipy.optimize import brentq
 
 from reach.game.readings import HEAD_ON, POINTWISE, normalize_reading
 from reach.game.setting import HeadOnEngagement, engagement_of
-from reach.params import GameParams
+from reach.params import DUBINS, GameParams
 from reach.sets.dominance import DominanceBoundary, ResolutionError
 from reach.sets.target_clearance import first_free_radius
 
@@ -154,7 +154,10 @@ def pointwise_radius(engagement: HeadOnEngagement,
     first = first_free_radius([lp.vertices for lp in boundary.loops], rT, h, reg.contains,
                               reg.margin_at, rmax, 3, 1e-12)
     free = first.free
-    note = "computed over all of C, exact Dubins times"
+    models = {params.intruder_model, params.defender_model}
+    note = "computed over all of C, exact " + (
+        "Dubins times" if models == {DUBINS} else
+        f"times (intruder {params.intruder_model}, defender {params.defender_model})")
     if not free:
         return EngagementRadius(
             reading=POINTWISE, r_D=None, t_A=None, closest_point=None,

@@ -6,7 +6,9 @@ xi_D to the engagement pose (r_D* cos phi, r_D* sin phi, heading phi) (paper, Se
 
 The fixed-heading Dubins time is discontinuous in the goal, so tau(phi) can jump: interval
 ends are found by bisection on the sign of tau - t_A* (which converges to a crossing or to a
-jump), never by assuming continuity.
+jump), never by assuming continuity. A holonomic defender (omega_D = inf) reaches the pose
+in the time to its point, |x_D - r_D e(phi)| / v: its arc is one interval about the
+defender's bearing, in closed form.
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 from reach.dubins import kernels as K
 from reach.dubins import length_to_pose, wrap_angles
 from reach.dubins.jit import compiled
-from reach.params import check_positive_finite
+from reach.params import check_positive_finite, check_turn_rate
 
 __all__ = ["GuardingArc", "engagement_time", "guarding_arc", "guarding_arc_unchecked"]
 
@@ -44,19 +46,21 @@ def engagement_time(
     r_D : float
         Engagement radius (length).
     omega_D : float
-        Defender's turn-rate bound (rad / time).
+        Defender's turn-rate bound (rad / time); inf: holonomic (the time to the point).
     speed : float
         Defender's speed (1 in the paper).
 
     Returns
     -------
     ndarray
-        Shortest Dubins time to each engagement pose (time), broadcast over ``xi_D`` and
-        ``phi``.
+        Shortest time to each engagement pose (time), broadcast over ``xi_D`` and ``phi``.
     """
     phi = np.asarray(phi, dtype=float)
     goals = np.stack([r_D * np.cos(phi), r_D * np.sin(phi), phi], axis=-1)
-    return length_to_pose(np.asarray(xi_D, float), goals, speed / omega_D) / speed
+    xi = np.asarray(xi_D, float)
+    if omega_D == math.inf:
+        return np.hypot(goals[..., 0] - xi[..., 0], goals[..., 1] - xi[..., 1]) / speed
+    return length_to_pose(xi, goals, speed / omega_D) / speed
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -140,7 +144,7 @@ def guarding_arc(
     t_A : float
         Time the intruder needs to reach its engagement point (time), >= 0.
     omega_D : float
-        Defender's turn-rate bound (rad / time).
+        Defender's turn-rate bound (rad / time); inf: a holonomic defender (closed form).
     speed : float
         Defender's speed (1 in the paper).
     n_grid : int
@@ -159,7 +163,7 @@ def guarding_arc(
     if len(xi) != 3 or not all(math.isfinite(v) for v in xi):
         raise ValueError(f"xi_D must be 3 finite numbers, got {xi_D!r}")
     r_D = check_positive_finite("r_D", r_D)
-    omega_D = check_positive_finite("omega_D", omega_D)
+    omega_D = check_turn_rate("omega_D", omega_D)
     if not (math.isfinite(t_A) and t_A >= 0):
         raise ValueError(f"t_A must be finite and >= 0, got {t_A}")
     return guarding_arc_unchecked(xi, r_D, t_A, omega_D, speed, n_grid, tol)
@@ -176,7 +180,8 @@ def guarding_arc_unchecked(xi_D: tuple[float, float, float], r_D: float, t_A: fl
         Defender (x, y, heading), global frame: three finite numbers.
     r_D, t_A, omega_D : float
         Engagement radius (> 0, length), the intruder's time (finite, >= 0) and the
-        defender's turn-rate bound (> 0, rad / time), as :func:`guarding_arc` checks them.
+        defender's turn-rate bound (> 0, rad / time; inf: holonomic), as
+        :func:`guarding_arc` checks them.
     speed, n_grid, tol
         As :func:`guarding_arc`.
 
@@ -186,6 +191,9 @@ def guarding_arc_unchecked(xi_D: tuple[float, float, float], r_D: float, t_A: fl
         As :func:`guarding_arc`.
     """
     xi = (float(xi_D[0]), float(xi_D[1]), float(xi_D[2]))
+    if omega_D == math.inf:
+        return GuardingArc(xi_D=xi, r_D=r_D, t_A=t_A, omega_D=omega_D, tol=tol,
+                           intervals=_holonomic_intervals(xi, r_D, speed * t_A))
     R = speed / omega_D
     step = TWO_PI / n_grid
     grid = _sample_angles(xi, r_D, speed * t_A, R, n_grid)
@@ -222,6 +230,22 @@ def guarding_arc_unchecked(xi_D: tuple[float, float, float], r_D: float, t_A: fl
     intervals.sort()
     return GuardingArc(xi_D=xi, r_D=r_D, t_A=t_A, omega_D=omega_D, intervals=tuple(intervals),
                        tol=tol)
+
+
+def _holonomic_intervals(xi, r_D, reach):
+    """The arc of a holonomic defender at ``xi`` that covers ``reach`` (length) in time:
+    |x_D - r_D e(phi)| <= reach, i.e. cos(phi - angle(x_D)) >= c (law of cosines)."""
+    d0 = math.hypot(xi[0], xi[1])
+    if d0 == 0.0:
+        return ((-math.pi, math.pi),) if r_D <= reach else ()
+    c = (d0 * d0 + r_D * r_D - reach * reach) / (2.0 * d0 * r_D)
+    if c <= -1.0:
+        return ((-math.pi, math.pi),)
+    if c > 1.0:
+        return ()
+    half = math.acos(c)
+    lo = float(wrap_angles(math.atan2(xi[1], xi[0]) - half))
+    return ((lo, lo + 2.0 * half),)
 
 
 @compiled

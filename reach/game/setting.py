@@ -21,15 +21,38 @@ import math
 from dataclasses import dataclass
 from functools import cached_property
 
-from reach.dubins import DiskTimeField, DubinsTimeField, TimeField
-from reach.params import GameParams
+from reach.dubins import DiskTimeField, DubinsTimeField, HolonomicTimeField, TimeField
+from reach.params import HOLONOMIC, GameParams
 from reach.sets.dominance import DominanceRegion, dominance_region
 
-__all__ = ["HeadOnEngagement", "defender_field", "engagement_of", "head_on", "intruder_field"]
+__all__ = ["HeadOnEngagement", "defender_field", "engagement_of", "head_on", "intruder_field",
+           "vehicle_field"]
 
 
-def intruder_field(params: GameParams) -> DubinsTimeField:
-    """The game's intruder (speed nu, rate omega_A) as a closed-form time field.
+def vehicle_field(speed: float, turn_rate: float) -> DubinsTimeField | HolonomicTimeField:
+    """The point-capture time field of a vehicle with ``speed`` (length / time) and
+    ``turn_rate`` (rad / time): Dubins, or holonomic when ``turn_rate`` is inf.
+
+    Parameters
+    ----------
+    speed : float
+        The vehicle's speed (length / time), > 0.
+    turn_rate : float
+        Its turn-rate bound (rad / time), > 0; inf for a holonomic vehicle.
+
+    Returns
+    -------
+    DubinsTimeField or HolonomicTimeField
+        Free-heading times to points (time) and arrival headings (rad).
+    """
+    if turn_rate == math.inf:
+        return HolonomicTimeField(speed)
+    return DubinsTimeField(speed, turn_rate)
+
+
+def intruder_field(params: GameParams) -> DubinsTimeField | HolonomicTimeField:
+    """The game's intruder (speed nu, rate omega_A) as a closed-form time field: a
+    :class:`~reach.dubins.HolonomicTimeField` when omega_A = inf.
 
     Parameters
     ----------
@@ -38,17 +61,18 @@ def intruder_field(params: GameParams) -> DubinsTimeField:
 
     Returns
     -------
-    DubinsTimeField
+    DubinsTimeField or HolonomicTimeField
         Free-heading times (time) and arrival headings (rad) of the intruder.
     """
-    return DubinsTimeField(params.nu, params.omega_A)
+    return vehicle_field(params.nu, params.omega_A)
 
 
-def defender_field(params: GameParams) -> DubinsTimeField | DiskTimeField:
+def defender_field(params: GameParams) -> DubinsTimeField | DiskTimeField | HolonomicTimeField:
     """The game's defender (speed 1, rate omega_D) as a time field of its capture: the
     free-heading :class:`~reach.dubins.DubinsTimeField` itself at eps = 0 (point capture:
     the paper's model, the same code as before eps existed), else a
-    :class:`~reach.dubins.DiskTimeField`.
+    :class:`~reach.dubins.DiskTimeField`; a :class:`~reach.dubins.HolonomicTimeField` (with
+    the capture radius) when omega_D = inf.
 
     Parameters
     ----------
@@ -57,9 +81,11 @@ def defender_field(params: GameParams) -> DubinsTimeField | DiskTimeField:
 
     Returns
     -------
-    DubinsTimeField or DiskTimeField
+    DubinsTimeField or DiskTimeField or HolonomicTimeField
         Times (defender speed 1) and arrival headings; ``capture_radius`` is eps.
     """
+    if params.defender_model == HOLONOMIC:
+        return HolonomicTimeField(1.0, params.capture_radius)
     if params.capture_radius == 0.0:
         return DubinsTimeField(1.0, params.omega_D)
     return DiskTimeField(1.0, params.omega_D, params.capture_radius)

@@ -107,7 +107,8 @@ class DominanceRegion:
         ----------
         spacing : float, optional
             Grid spacing (length) used to locate the boundary; components thinner than
-            about this can be missed. Default: min(R_A, R_D, extent) / 12.
+            about this can be missed. Default: min(R_A, R_D, extent) / 12, the turning radii
+            of holonomic vehicles (0) left out.
         """
         return _boundary(self, spacing)
 
@@ -244,14 +245,15 @@ def _boundary(region: DominanceRegion, spacing: float | None) -> DominanceBounda
     ins = region.contains(np.stack([X, Y], -1))
     if not ins.any():
         # C can be smaller than the coarse cells near x_A; fall back to a local window
-        lo = xA - 2 * (rA + rD)
-        hi = xA + 2 * (rA + rD)
+        lo = xA - 2 * max(rA + rD, coarse_h)
+        hi = xA + 2 * max(rA + rD, coarse_h)
     else:
         pad = 2 * coarse_h
         lo = np.array([X[ins].min(), Y[ins].min()]) - pad
         hi = np.array([X[ins].max(), Y[ins].max()]) + pad
     extent = float(np.max(hi - lo))
-    h = spacing if spacing is not None else min(rA, rD, extent) / 12.0
+    # a holonomic vehicle (radius 0) has no features of its own size: the extent rules
+    h = spacing if spacing is not None else min(r for r in (rA, rD, extent) if r > 0) / 12.0
     if not (np.isfinite(h) and h > 0):
         raise ValueError(f"spacing must be > 0, got {spacing}")
     nx = int(math.ceil((hi[0] - lo[0]) / h)) + 3

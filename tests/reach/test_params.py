@@ -1,7 +1,8 @@
 """GameParams validation, driven by hypothesis with random and adversarial values.
 
 Every invalid value must raise ``ValueError`` at construction with a message that names the
-parameter (and, for the coupled conditions, both parameters and the condition).
+parameter (and, for the coupled conditions, both parameters and the condition). A turn rate
+may be +inf (a holonomic agent, issue 34); every other value must be finite.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ ADVERSARIAL = [
     "0.5", b"1", "", None, True, False, np.True_, [1.0], (1.0,), {"v": 1.0}, 1 + 2j, object(),
     np.nan, np.float64("inf"), np.float32("nan"),
 ]
+RATES = ("omega_A", "omega_D")  # +inf is valid here: a holonomic agent
 # ids by position and type: a repr names object()'s address, which differs between
 # pytest-xdist's workers (they must collect the same ids)
 ADVERSARIAL_IDS = [f"{i}:{type(v).__name__}" for i, v in enumerate(ADVERSARIAL)]
@@ -45,6 +47,8 @@ def _oracle(values: dict) -> str | None:
             f = float(v)
         except OverflowError:
             return k
+        if k in RATES and isinstance(v, float) and f == math.inf:
+            continue
         if not (math.isfinite(f) and f > 0):
             return k
     if not float(values["nu"]) < 1:
@@ -67,9 +71,27 @@ def test_paper_values():
     assert p.R_A == pytest.approx(0.8 / 1.5) and p.R_D == 2.0 and p.r_spawn == 30.0
 
 
+@pytest.mark.parametrize("name, model", [("omega_A", "intruder_model"),
+                                         ("omega_D", "defender_model")])
+def test_an_infinite_turn_rate_is_a_holonomic_agent(name, model):
+    p = GameParams.paper().replace(**{name: math.inf})
+    assert getattr(p, model) == "holonomic" and getattr(GameParams.paper(), model) == "dubins"
+    assert (p.R_A if name == "omega_A" else p.R_D) == 0.0
+    with pytest.raises(ValueError, match=name):
+        p.require_dubins("the certificates")
+    GameParams.paper().require_dubins("the certificates")  # Dubins agents pass
+    for bad in (-math.inf, math.nan, 0.0, "inf"):
+        with pytest.raises(ValueError, match=name):
+            GameParams.paper().replace(**{name: bad})
+
+
 @pytest.mark.parametrize("name", FIELDS)
 @pytest.mark.parametrize("bad", ADVERSARIAL, ids=ADVERSARIAL_IDS)
 def test_each_adversarial_value_is_rejected_naming_the_parameter(name, bad):
+    if name in RATES and isinstance(bad, float) and bad == math.inf:
+        p = GameParams(**{**PAPER, name: bad})
+        assert getattr(p, name) == math.inf and type(getattr(p, name)) is float
+        return
     with pytest.raises(ValueError) as exc:
         GameParams(**{**PAPER, name: bad})
     assert _names(str(exc.value), name), str(exc.value)
