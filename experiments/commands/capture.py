@@ -103,6 +103,7 @@ def run_capture_study(args) -> int:
         rows are kept and reused by the same command).
     """
     params = params_from_args(args)
+    params.require_dubins("capture-study (its certificates are for Dubins agents)")
     if params.capture_radius != 0.0:
         raise UsageError("--capture-radius: capture-study sets the capture radius itself, to "
                          "each value of --eps; give the values there (and none in --params)")

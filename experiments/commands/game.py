@@ -126,6 +126,7 @@ def run_analyze(args) -> int:
     if not long:
         emit(analyze(params, args.reading), args.json, provenance=run_provenance(args, params))
         return 0
+    params.require_dubins("the guaranteed reading (its certificates are for Dubins agents)")
     # one unit per reading, kept as it finishes: a rerun after Ctrl-C reuses them
     store = open_checkpoint("analyze", {"params": params.as_dict(), "readings": list(names)})
     say_resumed(args, store, len(names), "readings")

@@ -70,6 +70,7 @@ def run_guaranteed(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
+    params.require_dubins("guaranteed (its certificates are for Dubins agents)")
     check_engagement_radius("--r", args.r, params)
     if args.plot is not None:
         check_plot_file("--plot", args.plot)
