@@ -42,6 +42,12 @@ def capture_condition(eps: float) -> str:
     str
         ``"point capture"`` (eps = 0, the paper's model), or ``"capture radius eps = <eps>"``
         (``%g``).
+
+    Examples
+    --------
+    >>> from reach.params import capture_condition
+    >>> capture_condition(0.0), capture_condition(0.1)
+    ('point capture', 'capture radius eps = 0.1')
     """
     eps = check_nonnegative_finite("capture_radius", eps)
     return "point capture" if eps == 0.0 else f"capture radius eps = {eps:g}"
@@ -62,6 +68,12 @@ def certified_claim(eps: float) -> str:
         E.g. ``"no defender strategy ever comes within eps = 0.1 of the intruder along the
         path"``; at eps = 0 ``"... is ever at the intruder's position at the same time (point
         capture)"``.
+
+    Examples
+    --------
+    >>> from reach.params import certified_claim
+    >>> certified_claim(0.1)
+    'no defender strategy ever comes within eps = 0.1 of the intruder along the path'
     """
     eps = check_nonnegative_finite("capture_radius", eps)
     if eps == 0.0:
@@ -195,6 +207,16 @@ def check_turn_rate(name: str, value: float) -> float:
     ------
     ValueError
         When ``value`` is not a real number with 0 < value <= inf.
+
+    Examples
+    --------
+    >>> from reach.params import check_turn_rate
+    >>> check_turn_rate("omega_D", 0.5), check_turn_rate("omega_D", float("inf"))
+    (0.5, inf)
+    >>> check_turn_rate("omega_D", 0.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: omega_D must be ...
     """
     if isinstance(value, float | np.floating) and value == math.inf:
         return math.inf

@@ -45,6 +45,13 @@ def first_crossing(f, t0, t1, lipschitz, n=256, tol=1e-10, depth=0):
     -------
     float or None
         The first time with f <= 0, None when there is none.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from reach.dubins import first_crossing
+    >>> round(first_crossing(lambda t: 2.0 - np.asarray(t), 0.0, 5.0, 1.0), 6)  # 2 - t <= 0
+    2.0
     """
     if t1 <= t0:
         return None

@@ -77,6 +77,13 @@ def point_arrival_states(field: TimeField, start: ArrayLike,
     -------
     ndarray, shape (..., 3)
         (x, y, heading) on arrival: the point and the arrival heading (rad).
+
+    Examples
+    --------
+    >>> from reach.dubins import DubinsTimeField, point_arrival_states
+    >>> field = DubinsTimeField(speed=1.0, turn_rate=0.5)
+    >>> point_arrival_states(field, (0.0, 0.0, 0.0), [(5.0, 0.0)]).round(4).tolist()
+    [[5.0, 0.0, 0.0]]
     """
     pts = np.asarray(points, float)
     _, h = field(start, pts)

@@ -122,10 +122,10 @@ def capture_point(
 
     Examples
     --------
-    >>> from reach.game import capture_point
+    >>> from reach.game import capture_point, head_on
     >>> from reach.params import GameParams
-    >>> cap = capture_point(GameParams.paper(), 25.0 / 3.0, 70.0 / 3.0)
-    >>> round(cap.radius, 4), round(cap.heading, 4), round(cap.capture_time, 4)
+    >>> cap = capture_point(head_on(GameParams.paper(), 25.0 / 3.0))
+    >>> round(cap.capture_circle_radius, 4), round(cap.heading, 4), round(cap.capture_time, 4)
     (15.7248, 0.3356, 7.6074)
     """
     params = engagement.params

@@ -35,6 +35,19 @@ def check_engagement(engagement: HeadOnEngagement) -> HeadOnEngagement:
     -------
     HeadOnEngagement
         ``engagement`` itself.
+
+    Examples
+    --------
+    >>> import math
+    >>> from reach.game import check_engagement, head_on
+    >>> from reach.params import GameParams
+    >>> eng = head_on(GameParams.paper(), 25.0 / 3.0)
+    >>> check_engagement(eng) is eng
+    True
+    >>> check_engagement(head_on(GameParams.paper().replace(omega_A=math.inf), 8.0))
+    Traceback (most recent call last):
+    ...
+    ValueError: omega_A must be finite for the certificates ...
     """
     if not isinstance(engagement, HeadOnEngagement):
         raise TypeError("engagement must be a HeadOnEngagement (reach.game.head_on(params, r)),"
@@ -62,6 +75,16 @@ def head_on_guaranteed(
     -------
     GuaranteedRegion
         G in the head-on local frame.
+
+    Examples
+    --------
+    >>> from reach.certify import LatticeResolution
+    >>> from reach.game import head_on, head_on_guaranteed
+    >>> from reach.params import GameParams
+    >>> coarse = LatticeResolution(spacing=0.25, headings=16)  # fast, approximate
+    >>> G = head_on_guaranteed(head_on(GameParams.paper(), 25.0 / 3.0), coarse)
+    >>> bool(G.contains([(9.0, 2.0)])[0])
+    True
     """
     e = check_engagement(engagement)
     return guaranteed_region(e.xi_A_local, e.xi_D_local, e.field_A, e.field_D, resolution,

@@ -128,6 +128,14 @@ def head_on_radius(engagement: HeadOnEngagement) -> EngagementRadius:
     EngagementRadius
         Reading ``head-on``: r_D* = r_T - s with s the meeting point's distance ahead of the
         defender (rho_A / (1 + nu) for straight runs); None outside [0, r_max].
+
+    Examples
+    --------
+    >>> from reach.game import head_on
+    >>> from reach.game.engagement import head_on_radius
+    >>> from reach.params import GameParams
+    >>> round(head_on_radius(head_on(GameParams.paper())).r_D, 4)  # r_T - rho_A / (1 + nu)
+    8.3333
     """
     # the straight head-on meeting point, from the Dubins times along the axis (both agents
     # go straight there); it lies rho_A / (1 + nu) ahead of the defender
@@ -158,6 +166,14 @@ def pointwise_radius(engagement: HeadOnEngagement,
     -------
     EngagementRadius
         Reading ``pointwise``, with the touching point and the feasible radii.
+
+    Examples
+    --------
+    >>> from reach.game import head_on
+    >>> from reach.game.engagement import pointwise_radius
+    >>> from reach.params import GameParams
+    >>> round(pointwise_radius(head_on(GameParams.paper())).r_D, 2)  # over all of C
+    22.64
     """
     params = engagement.params
     if boundary is None:

@@ -55,6 +55,13 @@ def wrap_to_pi(angle: float) -> float:
     -------
     float
         The same direction in [-pi, pi] (rad).
+
+    Examples
+    --------
+    >>> import math
+    >>> from reach.game.game_play import wrap_to_pi
+    >>> round(wrap_to_pi(1.5 * math.pi), 6)
+    -1.570796
     """
     return math.remainder(angle, 2 * math.pi)
 

@@ -212,6 +212,13 @@ def guarding_arc_unchecked(xi_D: tuple[float, float, float], r_D: float, t_A: fl
     -------
     GuardingArc
         As :func:`guarding_arc`.
+
+    Examples
+    --------
+    >>> from reach.game.guarding import guarding_arc_unchecked
+    >>> arc = guarding_arc_unchecked((0.0, 0.0, 0.0), 25.0 / 3.0, 70.0 / 3.0, 0.5)
+    >>> round(arc.measure, 4)  # from the centre every arrival angle is met in time
+    6.2832
     """
     xi = (float(xi_D[0]), float(xi_D[1]), float(xi_D[2]))
     if omega_D == math.inf:

@@ -63,6 +63,13 @@ def intruder_field(params: GameParams) -> DubinsTimeField | HolonomicTimeField:
     -------
     DubinsTimeField or HolonomicTimeField
         Free-heading times (time) and arrival headings (rad) of the intruder.
+
+    Examples
+    --------
+    >>> from reach.game import intruder_field
+    >>> from reach.params import GameParams
+    >>> intruder_field(GameParams.paper())
+    DubinsTimeField(speed=0.8, turn_rate=1.5)
     """
     return vehicle_field(params.nu, params.omega_A)
 
@@ -213,6 +220,16 @@ def head_on(params: GameParams, r: float = 0.0, phi: float = 0.0) -> HeadOnEngag
         The configuration: defender at (r, 0) heading 0 and intruder at (r + rho_A, 0)
         heading pi in the local frame (target at the origin), rotated by ``phi`` globally;
         the fields :func:`intruder_field` and :func:`defender_field` of ``params``.
+
+    Examples
+    --------
+    >>> from reach.game import head_on
+    >>> from reach.params import GameParams
+    >>> eng = head_on(GameParams.paper(), 8.0)
+    >>> eng.xi_D_local, eng.xi_A_local
+    ((8.0, 0.0, 0.0), (11.0, 0.0, 3.141592653589793))
+    >>> round(eng.t_A, 4)  # the intruder's time from the TSR's edge to the engagement
+    23.75
     """
     if not isinstance(params, GameParams):
         raise TypeError(f"params must be a GameParams, got {type(params).__name__}")
@@ -233,6 +250,16 @@ def engagement_of(game: GameParams | HeadOnEngagement) -> HeadOnEngagement:
     -------
     HeadOnEngagement
         ``game``, or :func:`head_on` ``(game, 0.0)``.
+
+    Examples
+    --------
+    >>> from reach.game import engagement_of, head_on
+    >>> from reach.params import GameParams
+    >>> engagement_of(GameParams.paper()).r  # the parameters alone: the engagement at r = 0
+    0.0
+    >>> eng = head_on(GameParams.paper(), 8.0)
+    >>> engagement_of(eng) is eng
+    True
     """
     if isinstance(game, HeadOnEngagement):
         return game

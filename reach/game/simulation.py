@@ -51,6 +51,14 @@ def simulate(
     -------
     Simulation
         The games (global frame; times with the defender's speed 1).
+
+    Examples
+    --------
+    >>> from reach.game import simulate
+    >>> from reach.params import GameParams
+    >>> sim = simulate([1.1, 0.2, -2.0], GameParams.paper(), "head-on")  # the paper's Fig. 8
+    >>> [g.outcome for g in sim.games]
+    ['capture', 'capture', 'breach']
     """
     params = GameParams.paper() if params is None else params
     phis = np.asarray(arrivals, dtype=float).ravel()

@@ -31,6 +31,8 @@ NO_EXAMPLE = {
     "disk_reach": "a step of free_radii",
     "get_transcription": "the CasADi problem behind ocp.solve_to_*, shown there",
     "Indexing": "a type alias (the chain's two indexings of percentage(n))",
+    "play_game": "one game of simulate, on the simulator's running state; shown there",
+    "paper_reading": "analyze_reading's step for a checked name and a base boundary, shown there",
 }
 #: Entry points whose examples are in their package's docstring: their modules are at the
 #: length limit (400 lines) and being changed by other tasks.
