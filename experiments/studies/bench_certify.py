@@ -14,8 +14,7 @@ that a change in machine load hits both sides of each printed ratio (baseline / 
 
 The kept optimizations that can be switched off inside one version are measured directly:
 one lattice for every engagement radius (:meth:`reach.certify.guaranteed.GuaranteedRegion.
-translated`) against a second lattice; the breach search and the reading side by side
-against one after the other; the scalar Dubins words with branches
+translated`) against a second lattice; the scalar Dubins words with branches
 (:func:`reach.dubins.kernels.point_word`) against the branch-free choice the vectorized
 batches make (:func:`reach.dubins.kernels.point_path`). The others (the defender record, the
 end of a piece first, the distance pre-test, the segments' starts) live in the kernels'
@@ -36,7 +35,6 @@ __all__ = ["CertifyBench", "WORKLOAD", "format_certify_bench", "run_certify_benc
 
 WORKLOAD = r'''
 import json, sys, time
-from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 from reach.params import GameParams
 try:  # the engagement's entry points moved to reach.game and take an engagement
@@ -74,14 +72,6 @@ for eps in eps_list:
               lambda: (G(p, 0.0), G(p, r)), n)
         timed("[lattice] G at r = 0, moved to r" + tag,
               lambda: G(p, 0.0).translated(r, 0.0), n)
-        def serial():
-            B(p, r, lattice=g); guaranteed_engagement_radius(p, region=g0)
-        def side_by_side():
-            with ThreadPoolExecutor(2) as pool:
-                job = pool.submit(guaranteed_engagement_radius, p, region=g0)
-                B(p, r, lattice=g); job.result()
-        timed("[side by side] breach, then reading" + tag, serial, n)
-        timed("[side by side] breach beside reading" + tag, side_by_side, n)
 if own:
     from numba import njit
     from reach.dubins import kernels as K
@@ -107,7 +97,6 @@ print(json.dumps(out))
 points both sides of a change have)."""
 
 PAIRS = (("[lattice] G at r = 0 and at r", "[lattice] G at r = 0, moved to r"),
-         ("[side by side] breach, then reading", "[side by side] breach beside reading"),
          ("[words] point time, branch-free choice, 2e5 points",
           "[words] point time, scalar with branches, 2e5 points"))
 """(without, with) for each optimization measured inside one version (the eps tag is

@@ -13,7 +13,6 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 from experiments.io.checkpoint import Checkpoint, kept_or_computed
@@ -168,19 +167,9 @@ def run_guaranteed(
     region = region0.translated(r, 0.0)
     dominance = run(1, lambda: at_r.region("local").boundary())
     point, dist = region.closest_to((0.0, 0.0))
-
-    if with_radius:  # the breach search and the reading are independent: one core each
-        stage(STAGES[2])
-        stage(STAGES[3])
-        with ThreadPoolExecutor(max_workers=2) as pool:
-            job = pool.submit(kept_or_computed, store, STAGE_KEYS[3],
-                              lambda: guaranteed_engagement_radius(base, resolution,
-                                                                   region=region0))
-            breach = kept_or_computed(store, STAGE_KEYS[2],
-                                      lambda: head_on_breach(at_r, lattice=region))
-            radius = job.result()
-    else:
-        breach, radius = run(2, lambda: head_on_breach(at_r, lattice=region)), None
+    breach = run(2, lambda: head_on_breach(at_r, lattice=region))
+    radius = (run(3, lambda: guaranteed_engagement_radius(base, resolution, region=region0))
+              if with_radius else None)
     return GuaranteedReport(params=params, r=r, r_source=source, region=region,
                             dominance=dominance, closest_point=point, closest_distance=dist,
                             meets_target=bool(dist < params.r_T), breach=breach, radius=radius,
