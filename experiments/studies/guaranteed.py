@@ -29,9 +29,10 @@ __all__ = ["STAGES", "STAGE_KEYS", "TIE_TOL", "GuaranteedReport", "run_guarantee
 
 STAGES = ("lattice of G", "dominance region C", "breach search", "guaranteed r_D*")
 """The stages of :func:`run_guaranteed`, in order (the last only ``with_radius``)."""
-STAGE_KEYS = ("G", "C", "breach", "radius")
-"""The key of each stage's unit in a :class:`~experiments.io.checkpoint.Checkpoint` (``G``
-keeps the lattice built at r = 0)."""
+STAGE_KEYS = ("G0", "C", "breach", "radius")
+"""The key of each stage's unit in a :class:`~experiments.io.checkpoint.Checkpoint`: ``G0``
+keeps G of the engagement at r = 0 (the lattice built once; G at r is it moved by (r, 0)),
+under its own name so that no store holding G at r is read as it."""
 TIE_TOL = 1e-9
 """Breach paths whose margins are within this of the best (time units) tie with it: the
 best path is then not unique (at the paper's engagement the pose, gate and field families'

@@ -133,7 +133,7 @@ def test_capture_study_refuses_what_it_would_ignore_or_misread(capsys):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("argv, unit, total", [
-    (["guaranteed", "--json"], "G", 4),
+    (["guaranteed", "--json"], "G0", 4),
     (["analyze", "--reading", "all", "--json"], "pointwise", 3),
 ], ids=["guaranteed", "analyze-all"])
 def test_a_kept_stage_is_reused_and_the_output_is_unchanged(argv, unit, total, state, capsys):
@@ -143,14 +143,13 @@ def test_a_kept_stage_is_reused_and_the_output_is_unchanged(argv, unit, total, s
     assert main(argv) == 0
     fresh = json.loads(capsys.readouterr().out)
     from experiments.commands.resume import open_checkpoint
-    from experiments.studies.guaranteed import run_guaranteed
-    from reach.game import analyze
+    from reach.game import analyze, head_on, head_on_guaranteed
 
     params = GameParams.paper()
-    if unit == "G":
+    if unit == "G0":  # G at r = 0, which the run moves to the engagement's r
         inputs = {"params": params.as_dict(), "r": None, "with_radius": True}
         store = open_checkpoint("guaranteed", inputs)
-        store.save("G", run_guaranteed(params, with_radius=False).region)
+        store.save("G0", head_on_guaranteed(head_on(params, 0.0)))
     else:
         inputs = {"params": params.as_dict(),
                   "readings": ["pointwise", "head-on", "guaranteed"]}

@@ -67,10 +67,10 @@ def test_the_readings_coincide_at_the_closed_form():
     # the capture point: the disk's farthest point from the target, on the axis behind the
     # intruder, r_D + rho_A / (1 - nu); the defender gets there in a straight line
     centre, radius = closed_form(BOTH, ho.r_D)
-    assert ho.capture.radius == pytest.approx(centre[0] + radius, abs=1e-9)
+    assert ho.capture.capture_circle_radius == pytest.approx(centre[0] + radius, abs=1e-9)
     assert ho.capture.capture_time == pytest.approx(centre[0] + radius - ho.r_D, abs=1e-9)
     # p2*: the arc of a holonomic defender at that radius, by the law of cosines
-    d0, rD, reach = ho.capture.radius, ho.r_D, ho.t_A
+    d0, rD, reach = ho.capture.capture_circle_radius, ho.r_D, ho.t_A
     assert ho.p2 == pytest.approx(math.acos((d0**2 + rD**2 - reach**2) / (2 * d0 * rD)) / math.pi,
                                   abs=1e-9)
 
