@@ -4,7 +4,8 @@ Frame: global; a configuration is (x, y, heading), heading in radians from +x,
 counter-clockwise positive; ``radius`` is the minimum turning radius (length).
 
 - :mod:`~reach.dubins.shortest`: shortest lengths and paths to a pose (CSC/CCC) and to a
-  point with free final heading (CS/CC), batched, and the :class:`DubinsPath` object;
+  point with free final heading (CS/CC), batched and one at a time, their input checks in
+  :mod:`~reach.dubins.inputs`; :mod:`~reach.dubins.path`: the :class:`DubinsPath` object;
 - :mod:`~reach.dubins.time_field`: the :class:`TimeField` contract and the closed-form
   :class:`DubinsTimeField`;
 - :mod:`~reach.dubins.holonomic`: the time field of a vehicle without a turn constraint
@@ -45,10 +46,11 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "reach.dubins.events": ("first_crossing",),
     "reach.dubins.motion": ("Piece", "Separation",),
     "reach.dubins.separation": ("separation_bounds",),
+    "reach.dubins.path": ("DubinsPath", "TURN_CODES",),
     "reach.dubins.shortest": (
-        "ANGLE_SNAP", "CLIP_TOL", "DubinsPath", "POINT_WORDS", "POSE_WORDS", "TURN_CODES",
-        "length_to_point", "length_to_pose", "path_to_point", "path_to_pose", "solve_to_point",
-        "solve_to_pose", "time_to_point", "time_to_pose",
+        "ANGLE_SNAP", "CLIP_TOL", "POINT_WORDS", "POSE_WORDS", "length_to_point",
+        "length_to_pose", "path_to_point", "path_to_pose", "solve_to_point", "solve_to_pose",
+        "time_to_point", "time_to_pose",
     ),
     "reach.dubins.time_field": ("DubinsTimeField", "TimeField", "point_arrival_states",),
 })

@@ -18,7 +18,8 @@ from numpy.typing import ArrayLike
 
 from reach.dubins import kernels as K
 from reach.dubins.jit import compiled
-from reach.dubins.shortest import DubinsPath, path_to_pose
+from reach.dubins.path import DubinsPath
+from reach.dubins.shortest import path_to_pose
 from reach.params import check_positive_finite
 
 __all__ = ["LengthPathResult", "path_of_length"]

@@ -15,8 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
+from reach.dubins.path import DubinsPath
 from reach.dubins.separation import separation_bounds
-from reach.dubins.shortest import DubinsPath
 
 __all__ = ["Piece", "Separation"]
 

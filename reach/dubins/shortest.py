@@ -15,68 +15,29 @@ distance) the answer is decided by that tolerance, not by the geometry. At the o
 squares overflow for targets ~1e154 R away: the batched forms raise there, the single-path
 forms beyond ``MAX_RADII`` (1e150).
 
-Why this module is long: the batched and the single-path entry points share their input
-checks here, and each public function carries its numpydoc Parameters and Returns.
+The input checks live in :mod:`reach.dubins.inputs`, the path object
+(:class:`~reach.dubins.path.DubinsPath`) in :mod:`reach.dubins.path`.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
-from functools import cached_property
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reach.dubins import batches as B
 from reach.dubins import kernels as K
+from reach.dubins.inputs import broadcast_inputs, check_scale, one_config, one_radius
 from reach.dubins.kernels import ANGLE_SNAP, CLIP_TOL, POINT_WORDS, POSE_WORDS
-from reach.dubins.vecmath import reduced
+from reach.dubins.path import DubinsPath
 from reach.params import check_positive_finite
 
 __all__ = [
-    "ANGLE_SNAP", "CLIP_TOL", "POINT_WORDS", "POSE_WORDS", "TURN_CODES", "DubinsPath",
-    "length_to_point", "length_to_pose", "path_to_point", "path_to_pose", "solve_to_point",
-    "solve_to_pose", "time_to_point", "time_to_pose",
+    "ANGLE_SNAP", "CLIP_TOL", "POINT_WORDS", "POSE_WORDS", "length_to_point", "length_to_pose",
+    "path_to_point", "path_to_pose", "solve_to_point", "solve_to_pose", "time_to_point",
+    "time_to_pose",
 ]
-
-
-def _radius_array(radius: ArrayLike) -> NDArray[np.float64]:
-    r = np.asarray(radius, dtype=float)
-    if not np.all(np.isfinite(r)):
-        raise ValueError(f"radius must be finite, got {radius!r}")
-    if not np.all(r > 0):
-        raise ValueError(f"radius must be > 0, got {radius!r}")
-    return r
-
-
-def _configs(name: str, a: ArrayLike, width: int) -> NDArray[np.float64]:
-    arr = np.asarray(a, dtype=float)
-    if arr.ndim == 0 or arr.shape[-1] != width:
-        raise ValueError(f"{name} must have shape (..., {width}), got shape {arr.shape}")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite")
-    return arr
-
-
-def _inputs(start, target, radius, width):
-    """start (n, 3), target (n, width) and radius (n,), broadcast, C-ordered and read-only
-    (the kernels' one signature), and the broadcast shape."""
-    start = _configs("start", start, 3)
-    target = _configs("goal" if width == 3 else "point", target, width)
-    r = _radius_array(radius)
-    try:
-        shape = np.broadcast_shapes(start.shape[:-1], target.shape[:-1], r.shape)
-    except ValueError:
-        raise ValueError(
-            f"start {start.shape}, {'goal' if width == 3 else 'point'} {target.shape} and "
-            f"radius {r.shape} do not broadcast over their leading axes"
-        ) from None
-    n = math.prod(shape)
-    s = np.ascontiguousarray(np.broadcast_to(start, shape + (3,)).reshape(n, 3))
-    g = np.ascontiguousarray(np.broadcast_to(target, shape + (width,)).reshape(n, width))
-    rr = np.ascontiguousarray(np.broadcast_to(r, shape).reshape(n))
-    return B.read_only(s), B.read_only(g), B.read_only(rr), shape
 
 
 def _solve(start, target, radius, width, rows=5):
@@ -85,7 +46,7 @@ def _solve(start, target, radius, width, rows=5):
     a square overflowed in the kernels, the target being ~1e154 turning radii away or more
     (the single-path functions refuse beyond ``MAX_RADII`` (1e150)). One pass over the
     lengths when all is well."""
-    s, g, r, shape = _inputs(start, target, radius, width)
+    s, g, r, shape = broadcast_inputs(start, target, radius, width)
     out = np.empty((rows, len(r)))
     B.solve(s, g, r, out)
     if np.isfinite(np.sum(out[0])):
@@ -339,134 +300,6 @@ def time_to_point(
     return L / v, h
 
 
-# --------------------------------------------------------------------------- path objects
-
-
-TURN_CODES = {"L": 1, "R": -1, "S": 0}  #: A segment's turn as the kernels code it.
-
-
-@dataclass(frozen=True)
-class DubinsPath:
-    """One Dubins path: a word over {L, S, R} and its segment lengths.
-
-    Attributes
-    ----------
-    start : tuple of float
-        Start configuration (x, y, heading), global frame.
-    radius : float
-        Turning radius (length).
-    word : str
-        E.g. "LSR" or "RL"; one letter per segment.
-    segments : tuple of float
-        Segment lengths (length units), same order as ``word``.
-    """
-
-    start: tuple[float, float, float]
-    radius: float
-    word: str
-    segments: tuple[float, ...]
-
-    @property
-    def length(self) -> float:
-        return float(sum(self.segments))
-
-    def time(self, speed: float) -> float:
-        return self.length / speed
-
-    @cached_property
-    def end(self) -> tuple[float, float, float]:
-        """End configuration (heading wrapped to [-pi, pi)), by exact segment integration."""
-        x, y, psi = self._start
-        for kind, seg in zip(self.word, self.segments, strict=True):
-            x, y, psi = K.advance(x, y, psi, TURN_CODES[kind], seg, self.radius)
-        return (x, y, float(K.wrap_pi(psi)))  # psi starts reduced (_start)
-
-    def at(self, s: ArrayLike) -> NDArray[np.float64]:
-        """Configurations at arc lengths ``s`` (clipped to [0, length]); shape s.shape + (3,).
-
-        Headings are unwrapped (continuous along the path), not reduced mod 2*pi. Each
-        point is integrated exactly from the start through the segments it passes.
-        """
-        s = np.asarray(s, dtype=float)
-        flat = np.ascontiguousarray(s.reshape(-1))
-        out = np.empty((flat.size, 3))
-        K.sample_path(*self._start, self.radius, self._kinds, self._segs, flat, out)
-        return out.reshape(s.shape + (3,))
-
-    @cached_property
-    def _start(self) -> tuple[float, float, float]:
-        """``start`` with its heading reduced where it is beyond ``vecmath.SINCOS_MAX`` (the
-        arcs added to a heading of 1e15 rad would be lost to rounding)."""
-        return self.start[0], self.start[1], float(reduced(self.start[2]))
-
-    @property
-    def turn_codes(self) -> tuple[int, ...]:
-        """Each segment's turn as the kernels code it (:data:`TURN_CODES`)."""
-        return tuple(TURN_CODES[c] for c in self.word)
-
-    @cached_property
-    def _kinds(self) -> NDArray[np.int64]:
-        return np.array(self.turn_codes, dtype=np.int64)
-
-    @cached_property
-    def _segs(self) -> NDArray[np.float64]:
-        return np.array(self.segments, dtype=float)
-
-    def sample(self, step: float) -> NDArray[np.float64]:
-        """Configurations every ``step`` (length) plus each segment end; (n, 3).
-
-        The last row is the end configuration, computed by exact segment integration.
-        """
-        if not (np.isfinite(step) and step > 0):
-            raise ValueError(f"step must be > 0 and finite, got {step}")
-        n = max(int(math.ceil(self.length / step)), 1)
-        ends = np.cumsum(self.segments)
-        s = np.unique(np.concatenate([np.linspace(0.0, self.length, n + 1), ends]))
-        return self.at(s)
-
-
-MAX_RADII = 1e150  # farthest goal, in turning radii, the closed forms represent
-
-
-def _one(name: str, a: ArrayLike, width: int) -> tuple[float, ...]:
-    """One configuration of shape (width,) as floats, or ValueError (the path functions
-    take one). Tuples and lists of numbers skip numpy (the simulator's per-game calls)."""
-    if isinstance(a, tuple | list) and len(a) == width:
-        try:
-            vals = tuple(float(v) for v in a)
-        except (TypeError, ValueError):
-            vals = None
-        if vals is not None and all(math.isfinite(v) for v in vals):
-            return vals
-    arr = np.asarray(a, dtype=float)
-    if arr.shape != (width,):
-        raise ValueError(f"{name} must be one configuration of shape ({width},), got shape "
-                         f"{arr.shape}; use the batched functions for many")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite, got {arr.tolist()}")
-    return tuple(float(v) for v in arr)
-
-
-def _one_radius(radius) -> float:
-    if isinstance(radius, float | int) and not isinstance(radius, bool):
-        if math.isfinite(radius) and radius > 0:
-            return float(radius)
-    r = np.asarray(radius, dtype=float)
-    if r.shape != ():
-        raise ValueError(f"radius must be a scalar for a single path, got shape {r.shape}")
-    return float(_radius_array(r))
-
-
-def _check_scale(start: tuple, target: tuple, radius: float) -> None:
-    """Refuse a target too many turning radii away (squares of it overflow in the kernels)."""
-    ratio = math.hypot(target[0] - start[0], target[1] - start[1]) / radius
-    if not ratio < MAX_RADII:  # also inf
-        raise ValueError(
-            f"the goal is {ratio:.3g} turning radii from the start (radius {radius:.3g}); "
-            f"the closed forms represent at most {MAX_RADII:.0e}: rescale the problem"
-        )
-
-
 def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath:
     """The shortest path from ``start`` to the pose ``goal`` (one case, global frame).
 
@@ -497,9 +330,9 @@ def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath
     >>> path.word, [round(s, 4) for s in path.segments]
     ('LSL', [0.7854, 4.2426, 0.7854])
     """
-    start, goal = _one("start", start, 3), _one("goal", goal, 3)
-    radius = _one_radius(radius)
-    _check_scale(start, goal, radius)
+    start, goal = one_config("start", start, 3), one_config("goal", goal, 3)
+    radius = one_radius(radius)
+    check_scale(start, goal, radius)
     _, w, t, p, q = K.pose_solve(*start, radius, *goal)
     return DubinsPath(start, radius, POSE_WORDS[w], (t, p, q))
 
@@ -538,8 +371,8 @@ def path_to_point(start: ArrayLike, point: ArrayLike, radius: float) -> DubinsPa
     >>> [round(float(v), 4) for v in path.end[:2]]
     [3.4, 2.6]
     """
-    start, point = _one("start", start, 3), _one("point", point, 2)
-    radius = _one_radius(radius)
-    _check_scale(start, point, radius)
+    start, point = one_config("start", start, 3), one_config("point", point, 2)
+    radius = one_radius(radius)
+    check_scale(start, point, radius)
     _, w, t, u, _ = K.point_solve(*start, radius, *point)
     return DubinsPath(start, radius, POINT_WORDS[w], (t, u))
