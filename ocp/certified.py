@@ -16,7 +16,7 @@ collocation, piecewise-constant control, free phase durations.
 
 Events and phases. t_D is discontinuous only across the defender's two turning circles
 (it jumps up entering one), and outside them the margin strictly decreases along any
-intruder path (:mod:`reach.certify.lattice`), so the path's structure is set by its circle
+intruder path (:mod:`reach.certify.piece_events`), so the path's structure is set by its circle
 crossings. Each seed fixes one of three structures, and the phases follow it: ``direct``
 (three phases outside), ``via c`` (outside up to a point *on* circle c, inside c, outside
 again from a point on c) or ``into c`` (ending inside c). Phase ends at a crossing are

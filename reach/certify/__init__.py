@@ -15,8 +15,13 @@ with the free-heading field, point capture (the paper's model).
   refinement) and :mod:`~reach.certify.field_boundary` (the loops of {f >= 0});
 - :mod:`~reach.certify.breach`: a search for a certified breach of the target, its
   candidates in :mod:`~reach.certify.breach_candidates`;
-- :mod:`~reach.certify.defender`: the defender as the kernels see it;
-  :mod:`~reach.certify.lattice`: the compiled kernels of the lattice and the fields.
+- :mod:`~reach.certify.defender`: the defender as the kernels see it, and
+  :mod:`~reach.certify.kernel_records`: the intruder, the lattice and the field as records;
+- the compiled kernels: :mod:`~reach.certify.defender_kernels` (t_D and the turning
+  circles), :mod:`~reach.certify.piece_events` (the certified margin of a path piece),
+  :mod:`~reach.certify.lattice` (the sweep), :mod:`~reach.certify.legs` and
+  :mod:`~reach.certify.gates` (an anchor's leg, a gate pose), :mod:`~reach.certify.fields`
+  (the two batched fields).
 
 Examples
 --------

@@ -2,14 +2,14 @@
 
 f(p) is the certified margin of the best path made of a path to an anchor followed by the
 intruder's exact shortest leg to p, f(p) = max_a min(margin of the path to a, certified
-margin of the leg a -> p) (``reach.certify.lattice.anchor_field``: the compiled kernel,
+margin of the leg a -> p) (:func:`reach.certify.fields.anchor_field`: the compiled kernel,
 dispatched by batch size). The anchors are the start and every state that has just entered
 a defender turning circle (the "gates" of the paths behind the defender; each gate's
 lattice path is replaced by the intruder's exact shortest path to the same pose when that
 one is certified too, :func:`global_anchors`), and the states in the cells around p. Where
 the best anchor of a turning circle is a gate, :meth:`AnchorField.refine` optimizes the
 gate pose continuously (Nelder-Mead over the angle on the circle and the heading,
-:func:`reach.certify.lattice.refine_gate`): the two-leg path start -> gate pose -> p, both
+:func:`reach.certify.gates.refine_gate`): the two-leg path start -> gate pose -> p, both
 legs exact shortest paths. f > 0 certifies p in G (up to the sampled checks inside the
 circles). Frame: that of the lattice; lengths, times, radians.
 """
@@ -23,9 +23,10 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from reach.certify import lattice as KL
-from reach.certify.defender import DefenderRecord
+from reach.certify.fields import anchor_field, gate_field
+from reach.certify.kernel_records import FieldRecord, GateSearch
 from reach.certify.lattice_states import LatticeStates
+from reach.certify.legs import leg, polish
 from reach.dubins import POSE_WORDS, DubinsPath, path_to_pose
 
 __all__ = ["Anchors", "AnchorField", "global_anchors"]
@@ -36,6 +37,7 @@ GATE_EVALS = 300  # Nelder-Mead evaluations of one gate-pose refinement
 GATE_DTHETA = 0.05  # its initial simplex: gate angle on the circle (rad) ...
 GATE_DPSI = 0.2  # ... and heading (rad)
 POLISH_SAMPLES = 64  # inside samples per piece when an anchor's shortest path is certified
+GATE_SEARCH = GateSearch(INSIDE_SAMPLES, GATE_DTHETA, GATE_DPSI, GATE_EVALS)
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)
@@ -85,7 +87,7 @@ class Anchors:
 
 def global_anchors(states: LatticeStates) -> Anchors:
     """The start and every state that has just entered a defender turning circle, their
-    paths polished (:func:`reach.certify.lattice.polish`), by decreasing margin.
+    paths polished (:func:`reach.certify.legs.polish`), by decreasing margin.
 
     Parameters
     ----------
@@ -103,10 +105,8 @@ def global_anchors(states: LatticeStates) -> Anchors:
     entry[0] = True
     idx = np.flatnonzero(entry).astype(np.int64)
     ax, ay, ap = states.x[idx], states.y[idx], states.headings[idx]
-    x0, y0, p0 = states.xi_A
-    t, m, w, segs = KL.polish(x0, y0, p0, states.radius_A, states.field_A.speed,
-                              defender.record(), ax, ay, ap, states.times[idx],
-                              states.margin[idx], POLISH_SAMPLES)
+    t, m, w, segs = polish(states.intruder_record, defender.record(), ax, ay, ap,
+                           states.times[idx], states.margin[idx], POLISH_SAMPLES)
     order = np.argsort(-m, kind="stable")
     circle = defender.circle_of(ax, ay)
     return Anchors(state=idx[order], circle=circle[order], x=ax[order].copy(),
@@ -149,8 +149,19 @@ class AnchorField:
         return 8.0 * (1.0 / s.field_D.speed + 1.0 / s.field_A.speed) * s.spacing
 
     @cached_property
-    def _defender_record(self) -> DefenderRecord:
-        return self.states.defender.record()
+    def record(self) -> FieldRecord:
+        """The anchors and the lattice states as the kernels read them."""
+        s, g = self.states, self.anchors
+        start, order = s.cell_groups
+        return FieldRecord(
+            anchor_x=g.x, anchor_y=g.y, anchor_heading=g.heading, anchor_time=g.time,
+            anchor_margin=g.margin, anchor_circle=g.circle, state_x=s.x, state_y=s.y,
+            state_heading=np.ascontiguousarray(s.headings),
+            state_time=np.ascontiguousarray(s.times), state_margin=s.margin,
+            cell_start=start, cell_order=order, lattice=s.lattice_record,
+            neighbourhood=s.resolution.neighbourhood, samples=INSIDE_SAMPLES,
+            intruder=s.intruder_record, defender=s.defender.record(),
+        )
 
     def evaluate(
         self, points: ArrayLike, floor: float | None = None
@@ -161,16 +172,7 @@ class AnchorField:
         anchor in it ((n, 2), -1: none)."""
         floor = -self.floor if floor is None else float(floor)
         flat = np.ascontiguousarray(np.asarray(points, float).reshape(-1, 2))
-        s, g = self.states, self.anchors
-        start, order = s.cell_groups
-        nx, ny = s.shape
-        return KL.anchor_field(
-            flat[:, 0].copy(), flat[:, 1].copy(), g.x, g.y, g.heading, g.time, g.margin,
-            g.circle, s.x, s.y, np.ascontiguousarray(s.headings),
-            np.ascontiguousarray(s.times), s.margin, start, order, nx, ny, s.origin[0],
-            s.origin[1], s.spacing, s.resolution.neighbourhood, s.radius_A, s.field_A.speed,
-            self._defender_record, INSIDE_SAMPLES, floor,
-        )
+        return anchor_field((flat[:, 0].copy(), flat[:, 1].copy()), self.record, floor)
 
     def refine(
         self, points: ArrayLike, f: ArrayLike, best_in_circle: ArrayLike
@@ -198,11 +200,10 @@ class AnchorField:
             a = best_in_circle[sel, c]
             cx, cy = defender.centre(c)
             th0 = np.arctan2(g.y[a] - cy, g.x[a] - cx)
-            v, t1, p1 = KL.gate_field(
-                np.ascontiguousarray(flat[sel, 0]), np.ascontiguousarray(flat[sel, 1]),
-                np.full(sel.size, c, np.int64), th0, g.heading[a].copy(), s.xi_A[0],
-                s.xi_A[1], s.xi_A[2], s.radius_A, s.field_A.speed, self._defender_record,
-                INSIDE_SAMPLES, GATE_DTHETA, GATE_DPSI, GATE_EVALS,
+            v, t1, p1 = gate_field(
+                (np.ascontiguousarray(flat[sel, 0]), np.ascontiguousarray(flat[sel, 1])),
+                (np.full(sel.size, c, np.int64), th0, g.heading[a].copy()),
+                s.intruder_record, self.record.defender, GATE_SEARCH,
             )
             better = v > f[sel]
             idx = sel[better]
@@ -265,7 +266,7 @@ class AnchorField:
             base = path_to_pose(s.xi_A, pose, s.radius_A)
         else:
             base, pose = self.path_to_anchor(int(arg[0]))
-        k1, l1, k2, l2, _ = KL.leg(pose[0], pose[1], pose[2], s.radius_A, p[0], p[1])
+        k1, l1, k2, l2, _ = leg(pose[0], pose[1], pose[2], s.radius_A, p[0], p[1])
         letter = {1: "L", -1: "R", 0: "S"}
         word = base.word + letter[k1] + letter[k2]
         segs = base.segments + (float(l1), float(l2))

@@ -8,7 +8,7 @@ defender whatever it does. Frame: that of the configurations and the target cent
 callers use the head-on local frame, target at the origin).
 
 The search (:func:`breach_search`) scores candidate families with the compiled event
-checks of :mod:`reach.certify.lattice` (exact outside the defender's turning circles, where the
+checks of :mod:`reach.certify.piece_events` (exact outside the defender's turning circles, where the
 margin decreases, and at every circle entry; sampled inside), refines the best of each
 family by Nelder-Mead over its continuous parameters, and re-certifies every reported
 path with :func:`reach.certify.certificate.path_margin` (exact along the path):
@@ -35,7 +35,6 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import minimize
 
-from reach.certify import lattice as KL
 from reach.certify.breach_candidates import (
     BreachCandidate,
     certified_candidate,
@@ -45,7 +44,11 @@ from reach.certify.breach_candidates import (
     polished_candidate,
 )
 from reach.certify.defender import DefenderModel
+from reach.certify.defender_kernels import gate_point
 from reach.certify.guaranteed import GuaranteedRegion
+from reach.certify.kernel_records import IntruderRecord
+from reach.certify.legs import POSE_KINDS, leg
+from reach.certify.piece_events import circle_entries, piece_margin
 from reach.dubins import TimeField, path_to_point, path_to_pose
 from reach.dubins import kernels as K
 from reach.dubins.jit import compiled, in_threads
@@ -109,19 +112,21 @@ class BreachSearch:
 
 
 @compiled
-def _first_entry(x, y, psi, R, k1, l1, k2, l2, k3, l3, tc):
-    """Arc length of the first entry into the target disk tc = (cx, cy, r), or -1."""
+def _first_entry(pose, R, segs, tc):
+    """Arc length of the first entry of the segments ``segs`` from ``pose`` into the target
+    disk tc = (cx, cy, r), or -1."""
+    x, y, psi = pose
     cx_, cy_, cp_ = x, y, psi
     off = 0.0
     best = -1.0
     if (x - tc[0]) ** 2 + (y - tc[1]) ** 2 < tc[2] ** 2:
         return 0.0
     for seg in range(3):
-        k = k1 if seg == 0 else (k2 if seg == 1 else k3)
-        ln = l1 if seg == 0 else (l2 if seg == 1 else l3)
+        k = segs[0] if seg == 0 else (segs[2] if seg == 1 else segs[4])
+        ln = segs[1] if seg == 0 else (segs[3] if seg == 1 else segs[5])
         if ln <= 0.0:
             continue
-        nh, e1, e2 = KL.circle_entries(cx_, cy_, cp_, R, k, ln, tc[0], tc[1], tc[2])
+        nh, e1, e2 = circle_entries(cx_, cy_, cp_, R, k, ln, tc[0], tc[1], tc[2])
         for q in range(nh):
             e = e1 if q == 0 else e2
             if best < 0.0 or off + e < best:
@@ -134,7 +139,8 @@ def _first_entry(x, y, psi, R, k1, l1, k2, l2, k3, l3, tc):
 
 
 @compiled
-def _truncated(k1, l1, k2, l2, k3, l3, s):
+def _truncated(segs, s):
+    k1, l1, k2, l2, k3, l3 = segs
     a1 = min(l1, s)
     a2 = min(l2, max(s - l1, 0.0))
     a3 = min(l3, max(s - l1 - l2, 0.0))
@@ -142,51 +148,48 @@ def _truncated(k1, l1, k2, l2, k3, l3, s):
 
 
 @compiled
-def _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, gpsi):
+def _pose_score(ia, dfd, tc, goal):
     """(margin up to the target entry or -inf if none, entered?, end state, time) of the
-    shortest path to the pose (gx, gy, gpsi)."""
+    intruder's shortest path to the pose ``goal`` = (gx, gy, gpsi)."""
+    xA, yA, psiA, RA, nu = ia
+    gx, gy, gpsi = goal
     lx, ly = K.to_local(xA, yA, psiA, gx, gy, RA)
     L, w, t, p, q = K.pose_word(lx, ly, gpsi - psiA)
-    kk = KL.POSE_KINDS[w]
-    l1, l2, l3 = t * RA, p * RA, q * RA
-    s = _first_entry(xA, yA, psiA, RA, kk[0], l1, kk[1], l2, kk[2], l3, tc)
+    kk = POSE_KINDS[w]
+    segs = (kk[0], t * RA, kk[1], p * RA, kk[2], q * RA)
+    s = _first_entry((xA, yA, psiA), RA, segs, tc)
     n = max(2, int(math.ceil(L * RA / dfd.radius * INSIDE_SAMPLES)))
     if s >= 0.0:
-        a = _truncated(kk[0], l1, kk[1], l2, kk[2], l3, s)
-        lo, _ = KL.piece_margin(xA, yA, psiA, RA, a[0], a[1], a[2], a[3], a[4], a[5], 0.0, nu,
-                                dfd, n, -1e300)
+        lo, _ = piece_margin((xA, yA, psiA), _truncated(segs, s), 0.0, ia, dfd, n, -1e300)
         return lo, True, s / nu
-    lo, _ = KL.piece_margin(xA, yA, psiA, RA, kk[0], l1, kk[1], l2, kk[2], l3, 0.0, nu, dfd, n,
-                            -1e300)
+    lo, _ = piece_margin((xA, yA, psiA), segs, 0.0, ia, dfd, n, -1e300)
     return lo, False, L * RA / nu
 
 
 @compiled
-def _point_leg_score(ax, ay, apsi, t0, RA, nu, dfd, tc, px, py):
-    """Margin of the shortest leg from (ax, ay, apsi) at time t0 towards (px, py), up to its
-    first entry into the target disk (-1e300 when it does not enter)."""
-    k1, l1, k2, l2, L = KL.leg(ax, ay, apsi, RA, px, py)
-    s = _first_entry(ax, ay, apsi, RA, k1, l1, k2, l2, 0, 0.0, tc)
+def _point_leg_score(pose, t0, ia, dfd, tc, point):
+    """Margin of the intruder's shortest leg from ``pose`` at time t0 towards ``point``, up
+    to its first entry into the target disk (-1e300 when it does not enter)."""
+    ax, ay, apsi = pose
+    RA = ia.radius
+    k1, l1, k2, l2, L = leg(ax, ay, apsi, RA, point[0], point[1])
+    segs = (k1, l1, k2, l2, 0, 0.0)
+    s = _first_entry(pose, RA, segs, tc)
     if s < 0.0:
         return -1e300
-    a = _truncated(k1, l1, k2, l2, 0, 0.0, s)
     n = max(2, int(math.ceil(s / dfd.radius * INSIDE_SAMPLES)))
-    lo, _ = KL.piece_margin(ax, ay, apsi, RA, a[0], a[1], a[2], a[3], 0, 0.0, t0, nu, dfd, n,
-                            -1e300)
+    lo, _ = piece_margin(pose, _truncated(segs, s), t0, ia, dfd, n, -1e300)
     return lo
 
 
 @compiled
-def _gate_score(xA, yA, psiA, RA, nu, dfd, tc, c, theta, psi, phi):
-    RD = dfd.radius
-    cx, cy = KL.centre(dfd, c)
-    gx = cx + RD * (1.0 + KL.GATE_OFFSET) * math.cos(theta)
-    gy = cy + RD * (1.0 + KL.GATE_OFFSET) * math.sin(theta)
-    a, entered, T = _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, psi)
+def _gate_score(ia, dfd, tc, c, theta, psi, phi):
+    gx, gy = gate_point(dfd, c, theta)
+    a, entered, T = _pose_score(ia, dfd, tc, (gx, gy, psi))
     if entered:
         return a
-    b = _point_leg_score(gx, gy, psi, T, RA, nu, dfd, tc, tc[0] + tc[2] * math.cos(phi),
-                         tc[1] + tc[2] * math.sin(phi))
+    b = _point_leg_score((gx, gy, psi), T, ia, dfd, tc, (tc[0] + tc[2] * math.cos(phi),
+                                                       tc[1] + tc[2] * math.sin(phi)))
     return min(a, b)
 
 
@@ -201,28 +204,28 @@ def _into_new(body):
 
 @_into_new
 @compiled
-def _score_poses(xA, yA, psiA, RA, nu, dfd, tc, phi, psi, out, lo, hi):
+def _score_poses(ia, dfd, tc, phi, psi, out, lo, hi):
     for i in range(lo, hi):
         gx = tc[0] + tc[2] * math.cos(phi[i])
         gy = tc[1] + tc[2] * math.sin(phi[i])
-        v, entered, _ = _pose_score(xA, yA, psiA, RA, nu, dfd, tc, gx, gy, psi[i])
+        v, entered, _ = _pose_score(ia, dfd, tc, (gx, gy, psi[i]))
         out[i] = v if entered else -1e300
 
 
 @_into_new
 @compiled
-def _score_points(xA, yA, psiA, RA, nu, dfd, tc, phi, out, lo, hi):
+def _score_points(ia, dfd, tc, phi, out, lo, hi):
     for i in range(lo, hi):
-        out[i] = _point_leg_score(xA, yA, psiA, 0.0, RA, nu, dfd, tc,
-                                  tc[0] + tc[2] * math.cos(phi[i]),
-                                  tc[1] + tc[2] * math.sin(phi[i]))
+        out[i] = _point_leg_score((ia.x, ia.y, ia.heading), 0.0, ia, dfd, tc,
+                                  (tc[0] + tc[2] * math.cos(phi[i]),
+                                   tc[1] + tc[2] * math.sin(phi[i])))
 
 
 @_into_new
 @compiled
-def _score_gates(xA, yA, psiA, RA, nu, dfd, tc, circ, theta, psi, phi, out, lo, hi):
+def _score_gates(ia, dfd, tc, circ, theta, psi, phi, out, lo, hi):
     for i in range(lo, hi):
-        out[i] = _gate_score(xA, yA, psiA, RA, nu, dfd, tc, circ[i], theta[i], psi[i], phi[i])
+        out[i] = _gate_score(ia, dfd, tc, circ[i], theta[i], psi[i], phi[i])
 
 
 # ----------------------------------------------------------------------- search
@@ -278,6 +281,7 @@ def breach_search(
     defender = DefenderModel.from_field(xi_D, field_D)
     dfd = defender.record()
     RA, nu = field_A.radius, field_A.speed
+    ia = IntruderRecord.of(xi_A, field_A)
     phi = -math.pi + 2 * math.pi * np.arange(n_angles) / n_angles
     psi = -math.pi + 2 * math.pi * np.arange(n_headings) / n_headings
 
@@ -304,7 +308,7 @@ def breach_search(
     if defender.capture_radius > 0.0:
         packings.append(dataclasses.replace(defender, capture_radius=0.0).record())
     for dfd in packings:
-        args = (xi_A[0], xi_A[1], xi_A[2], RA, nu, dfd, tc)
+        args = (ia, dfd, tc)
         families = {}
         # point
         s_pt = _score_points(*args, phi)
@@ -329,10 +333,10 @@ def breach_search(
             # scores, no parallel launch
             if family == "point":
                 q = centre_pt(prm[0])
-                return float(_point_leg_score(*args[:3], 0.0, RA, nu, dfd, tc, q[0], q[1]))
+                return float(_point_leg_score(xi_A, 0.0, ia, dfd, tc, q))
             if family == "pose":
                 q = centre_pt(prm[0])
-                v, entered, _ = _pose_score(*args, q[0], q[1], prm[1])
+                v, entered, _ = _pose_score(*args, (q[0], q[1], prm[1]))
                 return float(v) if entered else -1e300
             return float(_gate_score(*args, int(prm[0]), prm[1], prm[2], prm[3]))
 

@@ -1,7 +1,7 @@
 """The defender as the certificate kernels see it: configuration, turning circles, speed.
 
 Frame: that of the region (e.g. the head-on local frame); lengths, times, radians. The
-kernels of :mod:`reach.certify.lattice` and :mod:`reach.certify.breach` take the defender
+kernels of :mod:`reach.certify` (lattice, legs, gates, fields, breach) take the defender
 as a :class:`DefenderRecord` (a named tuple of floats, passed by value: no reference
 counting on each call), built by :meth:`DefenderModel.record`; everything reads it by name.
 """
@@ -15,7 +15,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from reach.certify.lattice import GATE_OFFSET
+from reach.certify.defender_kernels import GATE_OFFSET
 from reach.dubins import TimeField
 from reach.dubins.kernels import sin_cos
 
@@ -139,7 +139,7 @@ class DefenderModel:
 
     def gate_point(self, circle: int, theta: float) -> tuple[float, float]:
         """The point at angle ``theta`` (rad) on turning circle ``circle``, pushed out by
-        :data:`reach.certify.lattice.GATE_OFFSET` R_D, as the kernels place a gate pose."""
+        :data:`reach.certify.defender_kernels.GATE_OFFSET` R_D, as the kernels place a gate pose."""
         cx, cy = self.centre(circle)
         return (cx + self.radius * (1 + GATE_OFFSET) * math.cos(theta),
                 cy + self.radius * (1 + GATE_OFFSET) * math.sin(theta))

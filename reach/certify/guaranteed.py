@@ -47,10 +47,11 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from reach.certify import lattice as KL
 from reach.certify.anchor_field import AnchorField
 from reach.certify.defender import DefenderModel
 from reach.certify.field_boundary import cell_loops, field_loops
+from reach.certify.kernel_records import IntruderRecord, LatticeRecord
+from reach.certify.lattice import lattice_search
 from reach.certify.lattice_states import LatticeStates
 from reach.certify.resolution import DEFAULT_RESOLUTION, LatticeResolution
 from reach.dubins import DubinsPath, TimeField
@@ -268,11 +269,9 @@ def _sweep(xi_A, xi_D, field_A, field_D, resolution, lo, hi, max_states) -> Latt
             f"{MAX_LATTICE_BYTES} bytes of visited table; coarsen the resolution"
         )
     dfd = DefenderModel.from_field(xi_D, field_D).record()
-    x, y, k, s, par, marg, nmarg, trunc = KL.lattice_search(
-        xi_A[0], xi_A[1], xi_A[2], field_A.radius, field_A.speed, dfd, float(lo[0]),
-        float(lo[1]), h, nx, ny, K, resolution.bins(field_A.radius), resolution.substeps, 0.0,
-        int(max_states),
-    )
+    lattice = LatticeRecord.on(lo, (nx, ny), resolution, field_A.radius)
+    x, y, k, s, par, marg, nmarg, trunc = lattice_search(
+        IntruderRecord.of(xi_A, field_A), dfd, lattice, 0.0, int(max_states))
     if x.size == 0:
         raise ValueError("guaranteed region: the intruder's start is not in G (t_D(x_A) <= 0) "
                          "or lies outside the window")

@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reach.certify.defender import DefenderModel
+from reach.certify.kernel_records import IntruderRecord, LatticeRecord
 from reach.certify.resolution import LatticeResolution
 from reach.dubins import DubinsPath, TimeField
 
@@ -120,6 +121,16 @@ class LatticeStates:
     def defender(self) -> DefenderModel:
         """The defender as the kernels see it."""
         return DefenderModel.from_field(self.xi_D, self.field_D)
+
+    @cached_property
+    def intruder_record(self) -> IntruderRecord:
+        """The intruder at time 0 as the kernels read it."""
+        return IntruderRecord.of(self.xi_A, self.field_A)
+
+    @cached_property
+    def lattice_record(self) -> LatticeRecord:
+        """The lattice as the kernels read it."""
+        return LatticeRecord.on(self.origin, self.shape, self.resolution, self.radius_A)
 
     def node_positions(self) -> NDArray[np.float64]:
         """Exact positions of all settled states, shape (n, 2)."""

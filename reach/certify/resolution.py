@@ -80,5 +80,5 @@ class LatticeResolution:
 
 
 DEFAULT_RESOLUTION = LatticeResolution(spacing=0.05, headings=32)
-"""The default: on the paper's engagement ~5 s, boundary within 0.0014 of the OCP's at 90 %
-of the probed points (``experiments.studies.guaranteed_study``)."""
+"""The default resolution; ``dubins-defense guaranteed-study`` reports its time and its
+boundary's distance to the OCP's on the paper's engagement."""

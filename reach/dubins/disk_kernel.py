@@ -243,7 +243,7 @@ def disk_solve(x0, y0, psi0, radius, eps, px, py):
 def disk_length(x0, y0, psi0, radius, eps, px, py):
     """(length, arrival heading) of :func:`disk_solve`, for :meth:`DiskTimeField.at_point
     <reach.dubins.disk.DiskTimeField.at_point>` and the certificate kernels
-    (:mod:`reach.certify.lattice`).
+    (:mod:`reach.certify.defender_kernels`).
 
     Parameters
     ----------

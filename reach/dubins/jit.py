@@ -28,7 +28,9 @@ ROOT = Path(__file__).resolve().parents[2]
 KERNEL_SOURCES = (
     "reach/dubins/kernels.py", "reach/dubins/separation.py", "reach/dubins/given_length.py",
     "reach/dubins/disk_kernel.py", "reach/dubins/vecmath.py", "reach/dubins/batches.py",
-    "reach/certify/lattice.py", "reach/certify/breach.py", "reach/game/guarding.py",
+    "reach/certify/defender_kernels.py", "reach/certify/piece_events.py",
+    "reach/certify/lattice.py", "reach/certify/legs.py", "reach/certify/gates.py",
+    "reach/certify/fields.py", "reach/certify/breach.py", "reach/game/guarding.py",
 )
 """Files (relative to the project root) that define cached kernels (a test checks it)."""
 
@@ -116,7 +118,7 @@ compiled = nb.njit(cache=True, fastmath=False, nogil=True)
 
 inlined = nb.njit(cache=True, nogil=True, forceinline=True, error_model="numpy")
 """The decorator of the functions that vectorized loops call: inlined by LLVM (numba's
-``forceinline``; numba-IR inlining, ``inline="always"``, made each batch compile for 15-50 s),
+``forceinline``; numba-IR inlining, ``inline="always"``, compiles each batch far slower),
 with numpy's error model, so that a division cannot raise (a raise keeps a branch in a loop)."""
 
 vectorized = nb.njit(cache=True, nogil=True, error_model="numpy")

@@ -15,7 +15,7 @@ import math
 import numpy as np
 import pytest
 
-from reach.certify import lattice as KL
+from reach.certify import defender_kernels as KL
 from reach.certify.breach_candidates import truncate_at_disk
 from reach.certify.certificate import CurvaturePath, path_margin
 from reach.certify.defender import DefenderModel
