@@ -10,10 +10,9 @@ generic straight-line guess. A word seed is solved in two stages on the same NLP
 1. ``word``: the control of each phase fixed to the word's letter (L: +omega, R: -omega,
    S: 0); the durations and states then solve a square system (one duration per phase, as
    many terminal equations), which Newton solves from the sampled path
-   (:meth:`ocp.transcription.Transcription.project_word`, ~0.6 ms), giving the word's
-   discrete geometry with the switches exactly on phase boundaries, and the multipliers
-   there. Where Newton fails, IPOPT solves this fixed-control problem instead (~2.4 ms,
-   mostly solver setup).
+   (:meth:`ocp.transcription.Transcription.project_word`), giving the word's discrete
+   geometry with the switches exactly on phase boundaries, and the multipliers there.
+   Where Newton fails, IPOPT solves this fixed-control problem instead.
 2. ``free``: warm-started from stage 1, every interval's control is released to
    [-omega, omega]. The NLP is then the full minimum-time problem (any piecewise-constant
    control) and IPOPT either certifies the word's path as a local minimum or descends to a
@@ -26,15 +25,12 @@ inequality of :mod:`ocp.transcription`) is seeded by every point word's path to 
 and to the closed form's arrival point, each cut at its first entry into the disk
 (:func:`ocp.words.disk_seeds`), and solved by stage 2 alone, from the cut path sampled
 (cold, the control free). There is no square system for a Newton stage 1, and IPOPT on the
-fixed word was seen to wander: from an arc seeded as LR with a zero-length L, its interior
-point left the bound T_L = 0 and converged to a looping R arc of 15 rad on 4 intervals, a
-collocation artifact (rejected by the replay, but the seed lost); from the same path cold
-and free it converged to the optimum in 5 iterations (``validate --n 1000 --seed 0``,
-case 514).
+fixed word can leave a zero-length segment's bound and converge to a collocation artifact
+(a looping arc the exact replay rejects), losing the seed; solved cold with the control
+free, the same path converges.
 
-Why this module is long: the three public solves (point, pose, disk) share one multi-start
-(seeds, the two stages, the exact replay of the control), and each documents its own
-parameters and failure semantics.
+The seed guesses are in :mod:`ocp.seed_guess`, the exact replay of the control in
+:mod:`ocp.replay`.
 """
 
 from __future__ import annotations
@@ -49,7 +45,9 @@ from numpy.typing import ArrayLike
 from reach.dubins.angles import wrap_angles
 
 from .mesh import Mesh
+from .replay import endpoint_miss, replay_control, to_global
 from .result import OCPResult, SeedAttempt
+from .seed_guess import generic_guess, seed_guess
 from .transcription import Transcription, get_transcription
 from .words import Seed, disk_seeds, point_seeds, pose_seeds
 
@@ -65,7 +63,6 @@ _TIE_RTOL = 1e-9
 """A later seed replaces the best only if shorter by more than this (relative): ties within
 collocation noise keep the earlier seed, so word seeds win over the generic guess and the
 reported trajectory has its switches on phase boundaries."""
-_LETTER_U = {"L": 1.0, "R": -1.0, "S": 0.0}
 
 
 def default_time_bound(distance: float, speed: float, turn_rate: float) -> float:
@@ -118,65 +115,6 @@ def _check_inputs(start, target, width, speed, turn_rate):
     return s, g
 
 
-def _replay(tr: Transcription, durations, controls, psi0):
-    """End state of the piecewise-constant control integrated exactly (nondimensional)."""
-    n = tr.mesh.intervals
-    h = np.repeat(np.maximum(durations, 0.0) / n, n)
-    u = controls.ravel()
-    dpsi = u * h
-    psi_start = psi0 + np.concatenate([[0.0], np.cumsum(dpsi)[:-1]])
-    mid = psi_start + 0.5 * dpsi
-    chord = h * np.sinc(0.5 * dpsi / np.pi)
-    return np.array([np.sum(chord * np.cos(mid)), np.sum(chord * np.sin(mid)),
-                     psi0 + np.sum(dpsi)])
-
-
-def _miss(kind, end, tgt_local) -> float:
-    miss = math.hypot(end[0] - tgt_local[0], end[1] - tgt_local[1])
-    if kind == "disk":  # how far outside the disk
-        return max(miss - tgt_local[2], 0.0)
-    if kind == "pose":
-        miss += abs(2.0 * math.sin(0.5 * (end[2] - tgt_local[2])))
-    return miss
-
-
-def _seed_guess(tr: Transcription, seed: Seed, s0, R):
-    """Durations, controls, states (nondimensional) sampled from the seed's path."""
-    P, n = tr.n_phase, tr.mesh.intervals
-    segs = np.array(seed.path.segments) / R
-    node = tr.mesh.node_tau()
-    states = np.empty((P, len(node), 3))
-    acc = 0.0
-    for p in range(P):
-        cfg = seed.path.at(R * (acc + node * segs[p]))
-        states[p, :, 0] = (cfg[:, 0] - s0[0]) / R
-        states[p, :, 1] = (cfg[:, 1] - s0[1]) / R
-        states[p, :, 2] = cfg[:, 2]
-        acc += segs[p]
-    controls = np.array([[_LETTER_U[c]] * n for c in seed.path.word])
-    return segs, controls, states
-
-
-def _generic_guess(tr: Transcription, psi0: float, tgt_local):
-    """Straight line to the target, heading turning evenly to the bearing, equal phases.
-
-    The time guess is the distance plus the bearing change plus a full turn (2 pi), which
-    converges far more often than the bare distance for targets behind or inside a turning
-    circle.
-    """
-    P, n = tr.n_phase, tr.mesh.intervals
-    dist = math.hypot(tgt_local[0], tgt_local[1])
-    bearing = math.atan2(tgt_local[1], tgt_local[0]) if dist > 0 else psi0
-    bearing = psi0 + math.remainder(bearing - psi0, 2.0 * math.pi)
-    total = dist + abs(bearing - psi0) + 2.0 * math.pi
-    node = tr.mesh.node_tau()
-    frac = (np.arange(P)[:, None] + node[None, :]) / P  # (P, pts) in [0, 1]
-    states = np.stack([frac * tgt_local[0], frac * tgt_local[1],
-                       psi0 + frac * (bearing - psi0)], axis=-1)
-    controls = np.full((P, n), np.clip((bearing - psi0) / total, -1.0, 1.0))
-    return np.full(P, total / P), controls, states
-
-
 def _run(tr: Transcription, solver, x0, par, ubound, lam=None):
     if ubound is None:
         args = dict(x0=x0, p=par, **tr.default_bounds)
@@ -227,7 +165,7 @@ def _multistart(kind, start, target, speed, turn_rate, mesh, seeds, t_max) -> OC
         iters = 0
         out = None
         if sd is not None:
-            dur, ctl, sts = _seed_guess(tr, sd, s0, R)
+            dur, ctl, sts = seed_guess(tr, sd, s0, R)
             x0 = tr.pack(dur, ctl, sts)
             projected = tr.project_word(x0, par, ctl)
             status = "Solve_Succeeded"
@@ -244,14 +182,14 @@ def _multistart(kind, start, target, speed, turn_rate, mesh, seeds, t_max) -> OC
                 out, status, it = _run(tr, tr.cold, x0, par, None)
             iters += it
         else:
-            dur, ctl, sts = _generic_guess(tr, psi0, tgt_local)
+            dur, ctl, sts = generic_guess(tr, psi0, tgt_local)
             out, status, iters = _run(tr, tr.cold, tr.pack(dur, ctl, sts), par, None)
         ok = status == "Solve_Succeeded"
         T = math.nan
         if ok:
             w = np.asarray(out["x"]).ravel()
             dur, ctl, sts = tr.unpack(w, psi0)
-            miss = _miss(kind, _replay(tr, dur, ctl, psi0), tgt_local)
+            miss = endpoint_miss(kind, replay_control(tr, dur, ctl, psi0), tgt_local)
             ok = miss <= ENDPOINT_TOL * max(1.0, dist)
             if not ok:
                 status = "endpoint_miss"
@@ -277,7 +215,7 @@ def _multistart(kind, start, target, speed, turn_rate, mesh, seeds, t_max) -> OC
                          wall_time=_time.perf_counter() - wall0, seed="",
                          endpoint_error=math.nan)
     T, label, iters, dur, ctl, sts, miss = best
-    t, states, ct = _to_global(tr, dur, sts, s0, R, turn_rate)
+    t, states, ct = to_global(tr, dur, sts, s0, R, turn_rate)
     n_ok = sum(a.success for a in attempts)
     return OCPResult(
         **base, success=True, status="ok",
@@ -287,19 +225,6 @@ def _multistart(kind, start, target, speed, turn_rate, mesh, seeds, t_max) -> OC
         phase_durations=dur / turn_rate, iterations=iters,
         wall_time=_time.perf_counter() - wall0, seed=label, endpoint_error=miss * R,
     )
-
-
-def _to_global(tr, dur, sts, s0, R, turn_rate):
-    node = tr.mesh.node_tau()
-    n = tr.mesh.intervals
-    offsets = np.concatenate([[0.0], np.cumsum(dur)[:-1]])
-    t = np.concatenate([off + node[: None if p == tr.n_phase - 1 else -1] * d
-                        for p, (off, d) in enumerate(zip(offsets, dur, strict=True))])
-    pts = np.concatenate([sts[p, : None if p == tr.n_phase - 1 else -1]
-                          for p in range(tr.n_phase)])
-    states = np.column_stack([s0[0] + R * pts[:, 0], s0[1] + R * pts[:, 1], pts[:, 2]])
-    ct = (offsets[:, None] + np.arange(n)[None, :] / n * dur[:, None]).ravel()
-    return t / turn_rate, states, ct / turn_rate
 
 
 def solve_to_point(

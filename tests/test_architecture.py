@@ -10,7 +10,7 @@
   included);
 - no function-local import, except of an optional or heavy dependency with a comment on the
   line saying so;
-- no module over 400 lines unless its docstring says why ("Why this module is long:");
+- no module over 400 lines (no exception: a long module is split);
 - frozen dataclasses with six or more fields are keyword-only; ``object.__setattr__`` only
   in ``__post_init__``;
 - the readings' names are spelled only in ``reach/game/readings.py``.
@@ -31,7 +31,6 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("reach", "ocp", "experiments", "paper_figures", "explorer")
 MAX_LINES = 400
-LONG_MARK = "Why this module is long:"
 READING_NAMES = {"pointwise", "head-on", "head_on", "guaranteed"}
 
 
@@ -303,14 +302,23 @@ def test_function_local_imports_say_why():
 # ------------------------------------------------------------------------------ sizes
 
 
-def test_modules_are_short_or_say_why():
-    long = []
-    for p in sources():
-        n = len(p.read_text().splitlines())
-        doc = ast.get_docstring(tree(p)) or ""
-        if n > MAX_LINES and LONG_MARK not in doc:
-            long.append(f"{rel(p)}: {n} lines")
+def long_modules(paths) -> list[str]:
+    """The modules among ``paths`` over ``MAX_LINES`` lines, with their line counts."""
+    return [f"{rel(p)}: {n} lines" for p in paths
+            if (n := len(p.read_text().splitlines())) > MAX_LINES]
+
+
+def test_no_module_is_long():
+    long = long_modules(sources())
     assert not long, "\n".join(long)
+
+
+def test_a_long_module_is_caught_whatever_its_docstring_says(tmp_path):
+    planted = tmp_path / "long.py"
+    planted.write_text('"""Why this module is long: it says so."""\n' + "x = 1\n" * MAX_LINES)
+    short = tmp_path / "short.py"
+    short.write_text("x = 1\n" * MAX_LINES)
+    assert long_modules([planted, short]) == [f"{planted}: {MAX_LINES + 1} lines"]
 
 
 # -------------------------------------------------------------------------- dataclasses

@@ -22,6 +22,19 @@ __all__ = [
 
 
 def radius_array(radius: ArrayLike) -> NDArray[np.float64]:
+    """Turning radii as an array, each finite and > 0.
+
+    Parameters
+    ----------
+    radius : array_like
+        Minimum turning radii (length).
+
+    Returns
+    -------
+    ndarray
+        ``radius`` as floats; ``ValueError`` naming ``radius`` when one is not finite or
+        not > 0.
+    """
     r = np.asarray(radius, dtype=float)
     if not np.all(np.isfinite(r)):
         raise ValueError(f"radius must be finite, got {radius!r}")
@@ -31,6 +44,22 @@ def radius_array(radius: ArrayLike) -> NDArray[np.float64]:
 
 
 def config_array(name: str, a: ArrayLike, width: int) -> NDArray[np.float64]:
+    """Configurations (width 3) or points (width 2) as an array of shape (..., width).
+
+    Parameters
+    ----------
+    name : str
+        The argument's name, for the error message.
+    a : array_like, shape (..., width)
+        (x, y, heading) or (x, y), global frame.
+    width : int
+        3 or 2.
+
+    Returns
+    -------
+    ndarray, shape (..., width)
+        ``a`` as finite floats, or ``ValueError`` naming ``name``.
+    """
     arr = np.asarray(a, dtype=float)
     if arr.ndim == 0 or arr.shape[-1] != width:
         raise ValueError(f"{name} must have shape (..., {width}), got shape {arr.shape}")
@@ -39,9 +68,29 @@ def config_array(name: str, a: ArrayLike, width: int) -> NDArray[np.float64]:
     return arr
 
 
-def broadcast_inputs(start, target, radius, width):
-    """start (n, 3), target (n, width) and radius (n,), broadcast, C-ordered and read-only
-    (the kernels' one signature), and the broadcast shape."""
+def broadcast_inputs(
+    start: ArrayLike, target: ArrayLike, radius: ArrayLike, width: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], tuple[int, ...]]:
+    """The batched functions' arguments broadcast and flattened to the kernels' signature.
+
+    Parameters
+    ----------
+    start : array_like, shape (..., 3)
+        Start configurations (x, y, heading), global frame.
+    target : array_like, shape (..., width)
+        Goal poses (width 3) or points (width 2), global frame.
+    radius : array_like
+        Minimum turning radii (length), > 0.
+    width : int
+        3 (to a pose) or 2 (to a point).
+
+    Returns
+    -------
+    start, target, radius : ndarray
+        Shapes (n, 3), (n, width), (n,): broadcast, C-ordered and read-only.
+    shape : tuple of int
+        The broadcast shape of the leading axes (n its product).
+    """
     start = config_array("start", start, 3)
     target = config_array("goal" if width == 3 else "point", target, width)
     r = radius_array(radius)
@@ -59,12 +108,28 @@ def broadcast_inputs(start, target, radius, width):
     return B.read_only(s), B.read_only(g), B.read_only(rr), shape
 
 
-MAX_RADII = 1e150  # farthest goal, in turning radii, the closed forms represent
+MAX_RADII = 1e150  #: Farthest goal, in turning radii, the closed forms represent.
 
 
 def one_config(name: str, a: ArrayLike, width: int) -> tuple[float, ...]:
-    """One configuration of shape (width,) as floats, or ValueError (the path functions
-    take one). Tuples and lists of numbers skip numpy (the simulator's per-game calls)."""
+    """One configuration or point as floats (the path functions take one).
+
+    Tuples and lists of numbers skip numpy (the simulator's per-game calls).
+
+    Parameters
+    ----------
+    name : str
+        The argument's name, for the error message.
+    a : array_like, shape (width,)
+        (x, y, heading) or (x, y), global frame.
+    width : int
+        3 or 2.
+
+    Returns
+    -------
+    tuple of float
+        ``a``; ``ValueError`` naming ``name`` for another shape or a value not finite.
+    """
     if isinstance(a, tuple | list) and len(a) == width:
         try:
             vals = tuple(float(v) for v in a)
@@ -81,7 +146,19 @@ def one_config(name: str, a: ArrayLike, width: int) -> tuple[float, ...]:
     return tuple(float(v) for v in arr)
 
 
-def one_radius(radius) -> float:
+def one_radius(radius: float) -> float:
+    """One turning radius as a float.
+
+    Parameters
+    ----------
+    radius : float
+        Minimum turning radius (length), finite and > 0; a scalar.
+
+    Returns
+    -------
+    float
+        ``radius``; ``ValueError`` naming ``radius`` otherwise.
+    """
     if isinstance(radius, float | int) and not isinstance(radius, bool):
         if math.isfinite(radius) and radius > 0:
             return float(radius)
@@ -92,7 +169,20 @@ def one_radius(radius) -> float:
 
 
 def check_scale(start: tuple, target: tuple, radius: float) -> None:
-    """Refuse a target too many turning radii away (squares of it overflow in the kernels)."""
+    """Refuse a target too many turning radii away (squares of it overflow in the kernels).
+
+    Parameters
+    ----------
+    start, target : tuple of float
+        Their positions (x, y) come first, global frame.
+    radius : float
+        Turning radius (length).
+
+    Raises
+    ------
+    ValueError
+        When the target is :data:`MAX_RADII` turning radii or more from the start.
+    """
     ratio = math.hypot(target[0] - start[0], target[1] - start[1]) / radius
     if not ratio < MAX_RADII:  # also inf
         raise ValueError(

@@ -21,7 +21,8 @@ lengths in the paper's units, times with the defender's speed 1, angles in radia
   :mod:`~reach.game.simulation_records`);
 - :mod:`~reach.game.assumptions`: the paper's assumptions and the exact conditions
   (:mod:`~reach.game.checks` one check; :mod:`~reach.game.as_worded` the search behind
-  Assumption 1 as worded); angle wrapping for arrays is :func:`reach.dubins.wrap_angles`.
+  Assumption 1 as worded; :mod:`~reach.game.capture_checks` the checks at the capture
+  point); angle wrapping for arrays is :func:`reach.dubins.wrap_angles`.
 """
 
 from reach.exports import lazy_exports
@@ -32,8 +33,9 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "reach.game.as_worded": ("SearchOptions", "as_worded_check",),
     "reach.game.assumptions": (
         "AssumptionReport", "TOUCH_TOL", "assumption2_check", "assumption2_sides",
-        "check_assumptions", "return_time",
+        "check_assumptions",
     ),
+    "reach.game.capture_checks": ("return_time",),
     "reach.game.capture": ("CapturePoint", "capture_point",),
     "reach.game.certified": ("check_engagement", "head_on_breach", "head_on_guaranteed",),
     "reach.game.chain_sampling": ("ChainSample", "outcomes_from_uniforms", "sample_chain",),

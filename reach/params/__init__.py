@@ -2,6 +2,12 @@
 
 Units: lengths in the paper's units, the defender's speed is 1, time in the same units
 (time = length / speed), angular rates in rad per time unit.
+
+- :mod:`~reach.params.checks`: the checks of one number (positive, nonnegative, a turn rate,
+  a probability), each a ``ValueError`` naming the quantity;
+- :mod:`~reach.params.claims`: what a certificate proves and the capture condition, in the
+  words every output uses;
+- here: :class:`GameParams` and the vehicle models.
 """
 
 from __future__ import annotations
@@ -9,7 +15,13 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass, fields
 
-import numpy as np
+from reach.params.checks import (
+    check_nonnegative_finite,
+    check_positive_finite,
+    check_probability,
+    check_turn_rate,
+)
+from reach.params.claims import CERTIFICATE_STATEMENT, capture_condition, certified_claim
 
 __all__ = ["CERTIFICATE_STATEMENT", "DUBINS", "HOLONOMIC", "VEHICLE_MODELS", "GameParams",
            "capture_condition", "certified_claim", "check_nonnegative_finite",
@@ -19,240 +31,6 @@ __all__ = ["CERTIFICATE_STATEMENT", "DUBINS", "HOLONOMIC", "VEHICLE_MODELS", "Ga
 #: (no turn constraint: omega = inf, turning radius 0).
 VEHICLE_MODELS: tuple[str, ...] = ("dubins", "holonomic")
 DUBINS, HOLONOMIC = VEHICLE_MODELS  #: The model names: omega finite, and omega = inf.
-
-CERTIFICATE_STATEMENT = (
-    "a certificate is for the capture radius eps it was computed with: a positive margin "
-    "proves that no defender strategy ever comes within eps of the intruder along the path "
-    "(eps = 0, point capture, the paper's model: never at the intruder's position at the "
-    "same time)")
-"""What every certificate of the toolkit proves, in the words the docs and the commands use
-(breach certificates, the guaranteed region G and the ``guaranteed`` reading)."""
-
-
-def capture_condition(eps: float) -> str:
-    """The capture condition a result was computed with, as every output names it.
-
-    Parameters
-    ----------
-    eps : float
-        The defender's capture radius (length), >= 0.
-
-    Returns
-    -------
-    str
-        ``"point capture"`` (eps = 0, the paper's model), or ``"capture radius eps = <eps>"``
-        (``%g``).
-    """
-    eps = check_nonnegative_finite("capture_radius", eps)
-    return "point capture" if eps == 0.0 else f"capture radius eps = {eps:g}"
-
-
-def certified_claim(eps: float) -> str:
-    """What a positive certificate margin computed with capture radius ``eps`` proves, as
-    the commands print it (:data:`CERTIFICATE_STATEMENT` for one eps).
-
-    Parameters
-    ----------
-    eps : float
-        The capture radius the certificate was computed with (length), >= 0.
-
-    Returns
-    -------
-    str
-        E.g. ``"no defender strategy ever comes within eps = 0.1 of the intruder along the
-        path"``; at eps = 0 ``"... is ever at the intruder's position at the same time (point
-        capture)"``.
-    """
-    eps = check_nonnegative_finite("capture_radius", eps)
-    if eps == 0.0:
-        return ("no defender strategy is ever at the intruder's position at the same time "
-                "along the path (point capture)")
-    return f"no defender strategy ever comes within eps = {eps:g} of the intruder along the path"
-
-
-def _finite_real(name: str, value) -> float:
-    """``value`` as a finite float, or ``ValueError`` naming ``name`` (strings, bytes and
-    booleans are not numbers here)."""
-    t = type(value)
-    if isinstance(value, str | bytes | bool) or (
-        t.__module__ == "numpy" and t.__name__ in ("bool", "bool_")
-    ):
-        raise ValueError(f"{name} must be a real number, got {value!r}")
-    try:
-        v = float(value)
-    except OverflowError:
-        raise ValueError(f"{name} must be finite, got an integer too large for a float") from None
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise ValueError(f"{name} must be finite, got {v}")
-    return v
-
-
-def check_positive_finite(name: str, value: float) -> float:
-    """Return ``value`` as a float, or raise ``ValueError`` naming ``name``.
-
-    The condition is ``0 < value < inf`` (NaN fails it). Strings, bytes and booleans are not
-    numbers here; an integer too large for a float is not finite.
-
-    Parameters
-    ----------
-    name : str
-        The quantity's name, for the error message.
-    value : float
-        The value to check (any real number type).
-
-    Returns
-    -------
-    float
-        ``value`` as a float.
-
-    Raises
-    ------
-    ValueError
-        When ``value`` is not a real number with 0 < value < inf.
-
-    See Also
-    --------
-    reach.params.check_nonnegative_finite : Zero allowed.
-    reach.params.check_probability : A value in [0, 1].
-
-    Examples
-    --------
-    >>> from reach.params import check_positive_finite
-    >>> check_positive_finite('r_T', 10)
-    10.0
-    >>> try:
-    ...     check_positive_finite('r_T', -1.0)
-    ... except ValueError as e:
-    ...     print(e)
-    r_T must be > 0, got -1.0
-    """
-    v = _finite_real(name, value)
-    if v <= 0.0:
-        raise ValueError(f"{name} must be > 0, got {v}")
-    return v
-
-
-def check_nonnegative_finite(name: str, value: float) -> float:
-    """Return ``value`` as a float, or raise ``ValueError`` naming ``name``.
-
-    The condition is ``0 <= value < inf`` (NaN fails it); otherwise as
-    :func:`check_positive_finite`.
-
-    Parameters
-    ----------
-    name : str
-        The quantity's name, for the error message.
-    value : float
-        The value to check (any real number type).
-
-    Returns
-    -------
-    float
-        ``value`` as a float (``-0.0`` becomes ``0.0``).
-
-    Raises
-    ------
-    ValueError
-        When ``value`` is not a real number with 0 <= value < inf.
-
-    See Also
-    --------
-    reach.params.check_positive_finite : Zero refused.
-
-    Examples
-    --------
-    >>> from reach.params import check_nonnegative_finite
-    >>> check_nonnegative_finite('capture_radius', 0)
-    0.0
-    """
-    v = _finite_real(name, value)
-    if v < 0.0:
-        raise ValueError(f"{name} must be >= 0, got {v}")
-    return v + 0.0  # -0.0 -> 0.0
-
-
-def check_turn_rate(name: str, value: float) -> float:
-    """Return a turn-rate bound as a float, or raise ``ValueError`` naming ``name``.
-
-    The condition is ``0 < value <= inf``: ``inf`` is a holonomic vehicle (no turn
-    constraint, turning radius 0); NaN, strings, bytes and booleans fail.
-
-    Parameters
-    ----------
-    name : str
-        The rate's name, for the error message.
-    value : float
-        The value to check (rad / time; any real number type).
-
-    Returns
-    -------
-    float
-        ``value`` as a float (``math.inf`` for a holonomic vehicle).
-
-    Raises
-    ------
-    ValueError
-        When ``value`` is not a real number with 0 < value <= inf.
-    """
-    if isinstance(value, float | np.floating) and value == math.inf:
-        return math.inf
-    try:
-        return check_positive_finite(name, value)
-    except ValueError as exc:
-        raise ValueError(f"{exc} (a turn rate is > 0; inf for a holonomic vehicle)") from None
-
-
-def check_probability(name: str, value: float) -> float:
-    """Return ``value`` as a float in [0, 1], or raise ``ValueError`` naming ``name``.
-
-    Booleans are not numbers here.
-
-    Parameters
-    ----------
-    name : str
-        The probability's name, for the error message.
-    value : float
-        The value to check (any real number type).
-
-    Returns
-    -------
-    float
-        ``value`` as a float in [0, 1].
-
-    Raises
-    ------
-    ValueError
-        When ``value`` is not a finite real number in [0, 1].
-
-    See Also
-    --------
-    reach.params.check_positive_finite : A positive finite value.
-
-    Examples
-    --------
-    >>> from reach.params import check_probability
-    >>> check_probability('p1', 0.5)
-    0.5
-    >>> try:
-    ...     check_probability('p1', 1.5)
-    ... except ValueError as e:
-    ...     print(e)
-    p1 must be in [0, 1], got 1.5
-    """
-    if isinstance(value, bool | np.bool_):
-        raise ValueError(f"{name} must be a real number in [0, 1], got {value!r}")
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number in [0, 1], got {value!r}") from None
-    if not math.isfinite(v):
-        raise ValueError(f"{name} must be finite, got {v}")
-    if not 0.0 <= v <= 1.0:
-        raise ValueError(f"{name} must be in [0, 1], got {v}")
-    return v
-
 
 @dataclass(frozen=True, kw_only=True)
 class GameParams:

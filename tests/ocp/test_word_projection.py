@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import ocp.solve as S
+from ocp.seed_guess import seed_guess
 from ocp.transcription import get_transcription
 from ocp.words import point_seeds, pose_seeds
 
@@ -26,7 +27,7 @@ def _cases(kind, n, seed):
         dist = math.hypot(g[0], g[1])
         par = np.r_[0.0, g, dist, S.default_time_bound(dist, 1.0, 1.0)]
         for sd in seeds:
-            dur, ctl, sts = S._seed_guess(tr, sd, s0, 1.0)
+            dur, ctl, sts = seed_guess(tr, sd, s0, 1.0)
             yield tr, sd, tr.pack(dur, ctl, sts), par, ctl
 
 
