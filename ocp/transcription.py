@@ -97,8 +97,8 @@ class Transcription:
 
     @cached_property
     def default_bounds(self) -> dict[str, ca.DM]:
-        """lbx, ubx, lbg, ubg as CasADi matrices, converted once (a conversion from numpy
-        costs ~60 us per argument per solve)."""
+        """lbx, ubx, lbg, ubg as CasADi matrices, converted once (not per solve: a
+        conversion from numpy costs time on every argument of every solve)."""
         return {k: ca.DM(getattr(self, k)) for k in ("lbx", "ubx", "lbg", "ubg")}
 
     @property
@@ -143,8 +143,8 @@ class Transcription:
         Newton from ``x0`` finds them, and the multipliers of the minimum-time NLP at that
         point follow from the stationarity condition grad f + J^T lam_g + lam_x = 0 with
         ``lam_x`` zero on the durations and states (their bounds inactive). This replaces an
-        IPOPT solve of the fixed-control problem, which spends ~2 ms of setup on a problem
-        that has a single feasible point.
+        IPOPT solve of the fixed-control problem, whose setup dominates on a problem that has
+        a single feasible point.
 
         Returns
         -------

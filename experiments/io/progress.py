@@ -47,7 +47,8 @@ def progress_bar(total: int, desc: str, unit: str, enabled: bool = True) -> tqdm
 
 
 class StageSpinner:
-    """Stages of unknown length on one stderr line: ``DESC: stage k of n, NAME | 12 s``.
+    """Stages of unknown length on one stderr line: ``DESC: stage k of n, NAME | T s``
+    (T the seconds elapsed).
 
     Call :meth:`start` as each stage begins and :meth:`close` at the end (the line is
     erased). With ``enabled`` False both do nothing.

@@ -124,7 +124,7 @@ class CertifyBench:
     baseline : dict of str to list of float, or None
     baseline_dir : str or None
     load_before, load_after : tuple of float
-        The load average (1, 5, 15 min) around the run.
+        The load average (1-, 5- and 15-minute) around the run.
     """
 
     ours: dict[str, list[float]]

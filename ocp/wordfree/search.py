@@ -1,18 +1,18 @@
 """The word-free multi-start: the coarse search, the refinement and the polish of one case.
 
 Every start is solved on a coarse mesh of N_c intervals, a divisor of N near 20
-(``coarse_count`` of :mod:`ocp.wordfree.starts`). There the solves are cheap and, measured,
-fall into the optimal basin more often than on the fine mesh. If the best two coarse times
+(``coarse_count`` of :mod:`ocp.wordfree.starts`). There the solves are cheap and fall into the
+optimal basin more often than on the fine mesh. If the best two coarse times
 disagree (relative ``agree_rtol``), ``n_extra`` more random starts are run. The distinct
 coarse minima within 3 % of the best (at most ``n_refine`` of them) are then refined on the
 N-interval mesh. Each is upsampled exactly (every coarse interval becomes N / N_c fine ones
 with the same curvature, so the path is the same), and the refinement starts from a
 feasible path of the coarse time. The random starts and one of the two straight-line starts
 first solve a fixed-length feasibility problem with slack (a path through the target of
-twice the guess's length plus pi) and only then release L. Measured, this rescues many
-starts that would otherwise end "locally infeasible" on short poses (CCC with a middle arc
-> pi). For a capture disk, the straight line and the two loops are also aimed at
-``n_aims`` points of its rim and every random start at a random point of it
+twice the guess's length plus pi) and only then release L: this rescues starts that
+would otherwise end "locally infeasible" on short poses (CCC with a middle arc > pi). For
+a capture disk, the straight line and the two loops are also aimed at ``n_aims`` points of
+its rim and every random start at a random point of it
 (:mod:`~ocp.wordfree.starts` says why). Last, an isolated kink of the best path's control
 is removed and the result re-solved (``polish``).
 

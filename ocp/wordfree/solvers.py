@@ -264,7 +264,8 @@ def solve_disk_wordfree(
     -------
     WordFreeResult
         ``kind`` "disk", ``target`` (x, y, eps); the time is at least the true minimum (to
-        IPOPT's tolerance) and, measured, within the discretisation bound above it.
+        IPOPT's tolerance) and, in the validation runs, within the discretisation bound
+        above it.
 
     Raises
     ------

@@ -6,10 +6,9 @@ random smooth curves and random smooth curvature profiles, each aimed at a point
 target. For a capture disk the target is every point of the disk, so the starts aim at its
 centre and at points of its rim (``rim_point``): a start aimed only at the centre
 ends eps inside the disk, and IPOPT's first steps, pulled by the objective alone, cut the
-length to its lower bound max(dist - eps, 0), where most such starts ended "locally
-infeasible" (measured: 8 of the 10 starts of ``validate --n 100 --seed 7``, disk row 16,
-whose best converged path was then 51 % above the optimum). Also the exact upsampling of a
-coarse solution and the search's mesh and length bounds.
+length to its lower bound max(dist - eps, 0), where such starts end "locally infeasible"
+(``validate`` pins such a case). Also the exact upsampling of a coarse solution and the
+search's mesh and length bounds.
 """
 
 from __future__ import annotations
@@ -113,9 +112,8 @@ def upsample(L: float, k: NDArray, n: int, tgt: NDArray | None):
     coarse interval that holds its midpoint, which gives the same path exactly when ``n`` is
     a multiple of the coarse count. The states are replayed exactly, then blended onto the
     target; ``tgt`` None (a disk) keeps them as replayed: the path already ends in the disk,
-    and blending it onto the centre moved it by up to eps, out of its basin (measured: a
-    coarse minimum at the optimum refined to a path 59 % longer, ``validate --n 1000 --seed
-    0``, case 139)."""
+    and blending it onto the centre moves it by up to eps, which can push a coarse minimum
+    at the optimum out of its basin."""
     kf = k[np.minimum(((np.arange(n) + 0.5) * len(k) / n).astype(int), len(k) - 1)]
     states = replay(L, kf)
     return L, kf, states if tgt is None else blend(states, tgt)

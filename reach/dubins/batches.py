@@ -8,19 +8,17 @@ branch and no call, and LLVM runs 8 columns per AVX-512 instruction (4 with AVX2
 it cannot do (a heading beyond ``vecmath.SINCOS_MAX``) gets a nan length, and :func:`redo`
 then does it with the C library's sine and cosine.
 
-Kept optimizations (``dubins-defense bench`` prints each gain, measured in the same run;
-figures of 2026-12-24 on the 2-core machine, near / far pairs):
+The optimizations (``dubins-defense bench`` measures the gain of each against the plain
+form, in the same run):
 
-- the vectorized loop, against the same words one row at a time: 9.6x / 8.5x on poses,
-  8.2x / 7.6x on points (one thread; 19.7 against 189 ns per pose pair, near);
-- threads (:func:`reach.dubins.jit.in_threads`): 2.0x on 2 cores;
-- the block copy into columns, against a copy of all the inputs into a (7, n) array first:
-  20 -> 13 ns per pose pair through ``length_to_pose`` (2 threads); the loop over the rows
-  themselves, (n, 3) with interleaved coordinates, does not vectorize (115 ns).
+- the vectorized loop, against the same words one row at a time (:func:`redo`);
+- threads (:func:`reach.dubins.jit.in_threads`), against one;
+- the block copy into columns, against a copy of all the inputs into a (7, n) array first
+  (cache misses); a loop over the rows themselves, (n, 3) with interleaved coordinates,
+  does not vectorize.
 
-Tried and not kept: numba-IR inlining of the words (``inline="always"``) instead of LLVM's:
-as fast, but a batch took 15-50 s to compile; numba's ``parallel=True`` instead of threads:
-a second compilation of each batch, slower to compile than the first.
+Threads rather than numba's ``parallel=True``, which compiles a second variant of each
+batch.
 """
 
 from __future__ import annotations

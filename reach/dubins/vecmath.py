@@ -12,12 +12,10 @@ within 5e-16 for :func:`atan2` and :func:`acos`, and for :func:`sincos` on
 :func:`sin_cos` falls back on the C library there, and a vectorized loop must send such
 rows elsewhere.
 
-Why hand-written (ns per value in a numba loop, one thread, the "function" lines of
-``dubins-defense bench``, 2026-12-24, an AMD EPYC with AVX-512): atan2 0.8, acos 0.7,
-sincos 0.8, against the C library's 16.1, 13.1 and 14.2 (sin and cos). NumPy's own SIMD
-ufuncs reach 1.27 (arctan2) and 0.70 (arccos) but cannot be called from a numba loop, and
-its sin and cos took 29.5 (a one-off measurement); Intel SVML is unusable with PyPI's
-llvmlite (numba reports "Using SVML Patched LLVM: False").
+Why hand-written: the C library's functions keep a numba loop scalar, NumPy's SIMD ufuncs
+cannot be called from a numba loop, and Intel SVML is unusable with PyPI's llvmlite (numba
+reports "Using SVML Patched LLVM: False"). The "function" lines of ``dubins-defense bench``
+measure each against the C library's, per value in the same numba loop.
 """
 
 from __future__ import annotations

@@ -70,7 +70,7 @@ def intruder_field(params: GameParams) -> DubinsTimeField | HolonomicTimeField:
 def defender_field(params: GameParams) -> DubinsTimeField | DiskTimeField | HolonomicTimeField:
     """The game's defender (speed 1, rate omega_D) as a time field of its capture: the
     free-heading :class:`~reach.dubins.DubinsTimeField` itself at eps = 0 (point capture:
-    the paper's model, the same code as before eps existed), else a
+    the paper's model), else a
     :class:`~reach.dubins.DiskTimeField`; a :class:`~reach.dubins.HolonomicTimeField` (with
     the capture radius) when omega_D = inf.
 
