@@ -92,7 +92,7 @@ class GateSearch(NamedTuple):
 
     Attributes
     ----------
-    samples : float
+    samples : int
         Inside samples per defender radius of path length.
     d_theta, d_psi : float
         The initial simplex's steps in the gate angle and the gate heading (rad).
@@ -100,7 +100,7 @@ class GateSearch(NamedTuple):
         Evaluations of the gate value at most.
     """
 
-    samples: float
+    samples: int
     d_theta: float
     d_psi: float
     max_eval: int
@@ -124,7 +124,7 @@ class FieldRecord(NamedTuple):
         The lattice the states were settled on.
     neighbourhood : int
         Cells w about a point's cell whose states are its anchors.
-    samples : float
+    samples : int
         Inside samples per defender radius of leg length.
     intruder : IntruderRecord
     defender : DefenderRecord
@@ -145,6 +145,6 @@ class FieldRecord(NamedTuple):
     cell_order: NDArray[np.int64]
     lattice: LatticeRecord
     neighbourhood: int
-    samples: float
+    samples: int
     intruder: IntruderRecord
     defender: DefenderRecord
