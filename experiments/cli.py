@@ -33,7 +33,7 @@ from experiments.commands.args import UsageError, params_from_args
 from experiments.commands.limits import SizeError
 from experiments.commands.runtime import INTERRUPTED, Interrupted, release_output
 from experiments.io.files import WriteError
-from experiments.io.provenance import utc_now
+from experiments.io.provenance import toolkit_version, utc_now
 
 __all__ = ["EXIT_STATUSES", "SUBCOMMANDS", "UsageError", "build_parser", "main",
            "params_from_args"]
@@ -108,12 +108,15 @@ def build_parser() -> argparse.ArgumentParser:
     Returns
     -------
     argparse.ArgumentParser
-        Its errors raise :class:`UsageError` instead of exiting.
+        Its errors raise :class:`UsageError` instead of exiting; ``--help`` and
+        ``--version`` print and exit (``SystemExit(0)``).
     """
     parser = _Parser(
         prog="dubins-defense",
         description="Target defense against sequentially arriving Dubins intruders.",
     )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {toolkit_version()}",
+                        help="print the installed version of the toolkit and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for add in SUBCOMMANDS:

@@ -89,7 +89,7 @@ def allowed_origins(host: str, port: int, extra: Sequence[str] = ()) -> list[str
 
 
 def serve(host: str = LOCAL_HOST, port: int = 5006, show: bool = True,
-          origins: Sequence[str] = ()) -> None:
+          origins: Sequence[str] = (), quiet: bool = False) -> None:
     """Serve the explorer until interrupted (then return).
 
     Parameters
@@ -102,6 +102,9 @@ def serve(host: str = LOCAL_HOST, port: int = 5006, show: bool = True,
         Open the page in the default browser.
     origins : sequence of str
         More origins allowed to open the websocket (:func:`allowed_origins`).
+    quiet : bool
+        Leave out the start-up lines on stderr (``explore --quiet``); the warning of a
+        non-loopback address is printed all the same.
     """
     allowed = allowed_origins(host, port, origins)
     if not is_loopback(host):
@@ -109,11 +112,13 @@ def serve(host: str = LOCAL_HOST, port: int = 5006, show: bool = True,
               f"reach port {port} there can open the page and start computations; the page "
               f"works only when served as {', '.join(allowed)} (--allow-origin adds hosts)",
               file=sys.stderr)
-    print("dubins-defense explore: loading the kernels (the first page is drawn now)",
-          file=sys.stderr, flush=True)
+    if not quiet:
+        print("dubins-defense explore: loading the kernels (the first page is drawn now)",
+              file=sys.stderr, flush=True)
     warm_up()
-    print(f"dubins-defense explore: serving http://{host}:{port}/ (Ctrl-C stops)",
-          file=sys.stderr, flush=True)
+    if not quiet:
+        print(f"dubins-defense explore: serving http://{host}:{port}/ (Ctrl-C stops)",
+              file=sys.stderr, flush=True)
     pn.serve({"/": build_page}, show=show, **server_options(host, port, allowed))
 
 

@@ -34,6 +34,7 @@ __all__ = [
     "positive_int",
     "print_json",
     "reading_arg",
+    "result_json",
     "run_provenance",
     "seed_arg",
 ]
@@ -302,8 +303,31 @@ def print_json(obj: object) -> None:
     sys.stdout.write("\n")
 
 
+def result_json(result: object, provenance: dict | None = None) -> dict:
+    """``result`` as JSON-ready data (:func:`experiments.present.to_json`), with
+    ``provenance`` first when given: what ``--json`` prints and what a command writes to a
+    JSON file.
+
+    Parameters
+    ----------
+    result : object
+        A result object :mod:`experiments.present` knows.
+    provenance : dict, optional
+        :func:`run_provenance`, put first under ``provenance``.
+
+    Returns
+    -------
+    dict
+    """
+    from experiments.present import to_json  # the result types: loaded with the result
+
+    data = to_json(result)
+    return data if provenance is None else {"provenance": provenance, **data}
+
+
 def emit(result: object, as_json: bool, provenance: dict | None = None) -> None:
-    """Print ``result`` as JSON or as text (:mod:`experiments.present`).
+    """Print ``result`` as JSON (:func:`result_json`) or as text
+    (:func:`experiments.present.to_text`): the one way every subcommand prints its result.
 
     Parameters
     ----------
@@ -314,12 +338,10 @@ def emit(result: object, as_json: bool, provenance: dict | None = None) -> None:
     provenance : dict, optional
         :func:`run_provenance`, put first in the JSON under ``provenance``.
     """
-    # heavy (the result types: numba kernels, scipy): loaded when a subcommand prints
-    from experiments.present import to_json, to_text
+    from experiments.present import to_text  # the result types: loaded with the result
 
     output_begins()
     if as_json:
-        data = to_json(result)
-        print_json(data if provenance is None else {"provenance": provenance, **data})
+        print_json(result_json(result, provenance))
     else:
         print(to_text(result))

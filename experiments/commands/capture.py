@@ -4,22 +4,26 @@
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 
 from experiments.commands.args import (
     UsageError,
     add_param_args,
     check_engagement_radius,
+    emit,
     finite_float,
     params_from_args,
+    result_json,
     run_provenance,
 )
 from experiments.commands.limits import SizeError
-from experiments.commands.outputs import check_out_file, check_plot_file
+from experiments.commands.outputs import check_out_dir, check_plot_file
 from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
-from experiments.commands.runtime import Interrupted, add_quiet, output_begins
+from experiments.commands.runtime import Interrupted, add_output_flags, output_begins
 
-__all__ = ["add_capture_study", "run_capture_study"]
+__all__ = ["STUDY_JSON", "add_capture_study", "run_capture_study"]
+
+STUDY_JSON = "capture_study.json"
+"""The file ``capture-study --out DIR`` writes in DIR."""
 
 
 MAX_EPS = 200
@@ -79,12 +83,13 @@ def add_capture_study(sub) -> None:
     p.add_argument("--r-other", type=finite_float("--r-other"), default=None,
                    help="a second radius of margins, e.g. the guaranteed r_D*, in the same "
                    "range (default: none)")
-    p.add_argument("--json", metavar="FILE", default=None,
-                   help="also write the study as JSON to FILE (default: none)")
+    p.add_argument("--out", metavar="DIR", default=None,
+                   help=f"also write the study as JSON to DIR/{STUDY_JSON} (DIR created if "
+                   "missing) (default: none)")
     p.add_argument("--plot", metavar="FILE", default=None,
                    help="also draw the curves to FILE, format from its extension (its folder "
                    "must exist) (default: no figure)")
-    add_quiet(p)
+    add_output_flags(p)
     p.set_defaults(run=run_capture_study)
 
 
@@ -112,8 +117,7 @@ def run_capture_study(args) -> int:
         params.replace(capture_radius=e)  # validate every eps before any heavy work
     check_engagement_radius("--r", args.r_engage, params)
     check_engagement_radius("--r-other", args.r_other, params)
-    if args.json is not None:
-        check_out_file("--json", args.json)
+    out = None if args.out is None else check_out_dir("--out", args.out)
     if args.plot is not None:
         check_plot_file("--plot", args.plot)
     # heavy (numba kernels, scipy, matplotlib): imported once the input is known to be valid
@@ -132,14 +136,14 @@ def run_capture_study(args) -> int:
     except KeyboardInterrupt:
         rows = sum(k.startswith("row-") for k in store.keys())
         raise Interrupted(interrupted_line(rows, len(eps), "eps rows", store)) from None
-    data = cs.capture_study_to_json(study)
+    data = result_json(study, run_provenance(args, params))
     output_begins()
-    print(cs.format_capture_study(study))
-    if args.json is not None:
-        write_json(Path(args.json), {"provenance": run_provenance(args, params), **data})
+    if out is not None:
+        write_json(out / STUDY_JSON, data)
     if args.plot is not None:
         from paper_figures.capture_plot import capture_figure  # heavy (matplotlib), as above
 
         save_figure(capture_figure(data), args.plot, dpi=150)
+    emit(study, args.json, data["provenance"])
     store.discard()
     return 0

@@ -7,9 +7,10 @@ subcommand runs, so ``dubins-defense --help`` stays fast and no other command ne
 from __future__ import annotations
 
 import importlib.util
+import sys
 
-from experiments.commands.args import UsageError
-from experiments.commands.runtime import Interrupted
+from experiments.commands.args import UsageError, print_json, run_provenance
+from experiments.commands.runtime import Interrupted, add_output_flags
 
 __all__ = ["EXTRA_HINT", "add_explore", "run_explore"]
 
@@ -43,11 +44,15 @@ def add_explore(sub) -> None:
                    "the name the machine is reached by; repeatable, never * (default: the "
                    "--host given, and on 127.0.0.1 also localhost)")
     p.add_argument("--no-browser", action="store_true", help="do not open a browser")
+    add_output_flags(p)
     p.set_defaults(run=run_explore)
 
 
 def run_explore(args) -> int:
-    """Run ``explore``: serve until interrupted.
+    """Run ``explore``: serve until interrupted. With ``--json``, first print the address
+    served and the origins allowed as JSON on stdout (a script starting the explorer reads
+    where it is); ``--quiet`` leaves out the start-up lines on stderr (not the warning of an
+    address other than this machine's).
 
     Parameters
     ----------
@@ -69,10 +74,16 @@ def run_explore(args) -> int:
         raise UsageError(EXTRA_HINT)
     # lazy on purpose: the explorer loads Panel (the explore extra), which no other
     # subcommand needs, and --help must stay fast
-    from explorer.server import serve
+    from explorer.server import allowed_origins, serve
 
+    if args.json:
+        print_json({"provenance": run_provenance(args), "url": f"http://{args.host}:{args.port}/",
+                    "host": args.host, "port": args.port,
+                    "origins": allowed_origins(args.host, args.port, args.allow_origin)})
+        sys.stdout.flush()
     try:
-        serve(args.host, args.port, show=not args.no_browser, origins=args.allow_origin)
+        serve(args.host, args.port, show=not args.no_browser, origins=args.allow_origin,
+              quiet=args.quiet)
     except KeyboardInterrupt:
         pass  # Ctrl-C during the start-up; Panel's own handler stops a running server
     except OSError as exc:  # the address is taken or cannot be bound

@@ -19,7 +19,7 @@ from experiments.commands.args import (
     run_provenance,
 )
 from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
-from experiments.commands.runtime import Interrupted, Stages, add_quiet, note
+from experiments.commands.runtime import Interrupted, Stages, add_output_flags, note
 from reach.game.readings import GUARANTEED, READING_GROUPS, READINGS, resolve_readings
 
 __all__ = ["add_analyze", "add_check", "add_path", "run_analyze", "run_check", "run_path"]
@@ -39,7 +39,7 @@ def add_path(sub) -> None:
         help="shortest Dubins path to a point (5 numbers) or a pose (6 numbers)",
         description="Shortest Dubins path from (X0, Y0, PSI0) to (X1, Y1) with free final "
         "heading, or to the pose (X1, Y1, PSI1). Angles in radians, global frame.",
-        usage="dubins-defense path [-h] --radius R [--json] X0 Y0 PSI0 X1 Y1 [PSI1]",
+        usage="dubins-defense path [-h] --radius R [--json] [--quiet] X0 Y0 PSI0 X1 Y1 [PSI1]",
     )
     p.add_argument("coords", nargs="+", type=finite_float("coordinate"),
                    metavar="X0 Y0 PSI0 X1 Y1 [PSI1]",
@@ -47,7 +47,7 @@ def add_path(sub) -> None:
                    "(x, y, heading): 5 or 6 numbers, lengths and radians")
     p.add_argument("--radius", type=finite_float("--radius"), required=True, metavar="R",
                    help="minimum turning radius (> 0; required)")
-    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
+    add_output_flags(p)
     p.set_defaults(run=run_path)
 
 
@@ -99,8 +99,7 @@ def add_analyze(sub) -> None:
                    help="which readings of r_D*: both = pointwise and head-on; all adds "
                    "'guaranteed' (certified breaches only; lattice searches, tens of seconds) "
                    "(default: both)")
-    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
-    add_quiet(p)
+    add_output_flags(p)
     p.set_defaults(run=run_analyze)
 
 
@@ -168,8 +167,7 @@ def add_check(sub) -> None:
         "which), 2 on invalid input.",
     )
     add_param_args(p)
-    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
-    add_quiet(p)
+    add_output_flags(p)
     p.set_defaults(run=run_check)
 
 

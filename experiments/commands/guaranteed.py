@@ -8,21 +8,24 @@ numba kernels and CasADi, so ``run_*`` import them once the input is known to be
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from experiments.commands.args import (
     add_param_args,
     check_engagement_radius,
     emit,
     finite_float,
     params_from_args,
+    result_json,
     run_provenance,
 )
-from experiments.commands.outputs import check_out_file, check_plot_file
+from experiments.commands.outputs import check_out_dir, check_plot_file
 from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
-from experiments.commands.runtime import Interrupted, Stages, add_quiet, note
+from experiments.commands.runtime import Interrupted, Stages, add_output_flags, note, output_begins
 
-__all__ = ["add_guaranteed", "add_guaranteed_study", "run_guaranteed", "run_guaranteed_study"]
+__all__ = ["STUDY_JSON", "add_guaranteed", "add_guaranteed_study", "run_guaranteed",
+           "run_guaranteed_study"]
+
+STUDY_JSON = "guaranteed_study.json"
+"""The file ``guaranteed-study --out DIR`` writes in DIR."""
 
 
 def add_guaranteed(sub) -> None:
@@ -51,8 +54,7 @@ def add_guaranteed(sub) -> None:
     p.add_argument("--plot", metavar="FILE",
                    help="also draw G, C and the best breach path to FILE, format from its "
                    "extension (its folder must exist) (default: no figure)")
-    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
-    add_quiet(p)
+    add_output_flags(p)
     p.set_defaults(run=run_guaranteed)
 
 
@@ -124,15 +126,16 @@ def add_guaranteed_study(sub) -> None:
     )
     p.add_argument("--quick", action="store_true",
                    help="two coarse resolutions, 6 probes (default: the full study)")
-    p.add_argument("--json", metavar="FILE", default=None,
-                   help="also write the study as JSON to FILE (its folder must exist) "
-                   "(default: print only)")
-    add_quiet(p)
+    p.add_argument("--out", metavar="DIR", default=None,
+                   help=f"also write the study as JSON to DIR/{STUDY_JSON} (DIR created if "
+                   "missing) (default: print only)")
+    add_output_flags(p)
     p.set_defaults(run=run_guaranteed_study)
 
 
 def run_guaranteed_study(args) -> int:
-    """Run ``guaranteed-study``: run the convergence study, print it, optionally write its JSON.
+    """Run ``guaranteed-study``: run the convergence study, print it, optionally write its JSON
+    (``--out``).
 
     Parameters
     ----------
@@ -144,20 +147,17 @@ def run_guaranteed_study(args) -> int:
     int
         Exit status: 0.
     """
-    if args.json is not None:
-        check_out_file("--json", args.json)
+    out = None if args.out is None else check_out_dir("--out", args.out)
     # heavy (CasADi, numba kernels): imported when the subcommand runs
     from experiments.io import write_json
-    from experiments.studies.guaranteed_study import (  # heavy, as above
-        format_study,
-        run_study,
-        study_to_json,
-    )
+    from experiments.studies.guaranteed_study import run_study  # heavy, as above
 
     note(args, "started" + (" (--quick)" if args.quick else ""))
     study = run_study(args.quick, progress=not args.quiet)
     note(args, "done")
-    print(format_study(study))
-    if args.json is not None:
-        write_json(Path(args.json), {"provenance": run_provenance(args), **study_to_json(study)})
+    provenance = run_provenance(args)
+    output_begins()
+    if out is not None:
+        write_json(out / STUDY_JSON, result_json(study, provenance))
+    emit(study, args.json, provenance)
     return 0

@@ -1,6 +1,7 @@
 """How a long command behaves while it runs: progress on stderr, ``--quiet``, Ctrl-C.
 
-- :func:`add_quiet`: the ``--quiet`` flag of every command that can run past a few seconds;
+- :func:`add_output_flags`: ``--json`` and ``--quiet``, the two flags every subcommand has,
+  with the same meaning in each (a test walks the parser for this);
 - :func:`show_bar`: a progress bar is wanted (stderr is a terminal, no ``--quiet``);
 - :func:`note`: a one-line start or end note on stderr when no bar is shown (stderr is not a
   terminal), unless ``--quiet``;
@@ -20,8 +21,8 @@ import signal
 import sys
 import threading
 
-__all__ = ["INTERRUPTED", "Interrupted", "Stages", "add_quiet", "note", "output_begins",
-           "output_held", "release_output", "show_bar"]
+__all__ = ["INTERRUPTED", "JSON_HELP", "QUIET_HELP", "Interrupted", "Stages", "add_output_flags",
+           "note", "output_begins", "output_held", "release_output", "show_bar"]
 
 INTERRUPTED = 130
 """Exit status after Ctrl-C (128 + SIGINT, as the shells use)."""
@@ -79,17 +80,25 @@ def release_output() -> bool:
     return pending
 
 
-def add_quiet(p: argparse.ArgumentParser) -> None:
-    """Add ``--quiet``: no progress bar and no start/end note on stderr.
+JSON_HELP = "print the result as JSON on stdout instead of the text (default: the text)"
+"""The help of ``--json``, the same in every subcommand."""
+QUIET_HELP = ("no progress bar (on a terminal), no start/end note (otherwise) and no "
+              "first-use compile notice on stderr (default: show them)")
+"""The help of ``--quiet``, the same in every subcommand."""
+
+
+def add_output_flags(p: argparse.ArgumentParser) -> None:
+    """Add ``--json`` (the result as JSON on stdout instead of the text; a file is written
+    only through an option that names it, such as ``--out``) and ``--quiet`` (nothing on
+    stderr but errors and warnings).
 
     Parameters
     ----------
     p : argparse.ArgumentParser
         The subcommand's parser.
     """
-    p.add_argument("--quiet", action="store_true",
-                   help="no progress bar (on a terminal) and no start/end note (otherwise) "
-                   "on stderr (default: show them)")
+    p.add_argument("--json", action="store_true", help=JSON_HELP)
+    p.add_argument("--quiet", action="store_true", help=QUIET_HELP)
 
 
 def show_bar(args: argparse.Namespace) -> bool:

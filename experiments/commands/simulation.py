@@ -25,7 +25,7 @@ from experiments.commands.args import (
 )
 from experiments.commands.limits import COSTS, SizeError, check_need, check_size, check_workers
 from experiments.commands.outputs import check_plot_file, check_table_file
-from experiments.commands.runtime import Interrupted, add_quiet, note, show_bar
+from experiments.commands.runtime import Interrupted, add_output_flags, note, show_bar
 from reach.game.readings import HEAD_ON, PAPER_READINGS
 from reach.game.simulation_records import CAPTURE_SIDES  # light: the records only
 
@@ -79,7 +79,7 @@ def add_simulate(sub) -> None:
     p.add_argument("--out-step", type=finite_float("--out-step"), default=OUT_STEP,
                    metavar="DT", help="sampling step of --out in time units, each piece's "
                    f"ends included (default: {OUT_STEP:g})")
-    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
+    add_output_flags(p)
     p.set_defaults(run=run_simulate)
 
 
@@ -178,8 +178,7 @@ def add_montecarlo(sub) -> None:
                    help="also write every game's outcome to FILE, a table (.csv, or .parquet "
                    "with pyarrow) of trial, game, capture (1/0) and the trial's running "
                    "capture percentage (default: none)")
-    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
-    add_quiet(p)
+    add_output_flags(p)
     p.set_defaults(run=run_montecarlo)
 
 

@@ -16,9 +16,9 @@ import sys
 import time
 from pathlib import Path
 
-from experiments.commands.args import UsageError
+from experiments.commands.args import UsageError, emit, print_json, run_provenance
 from experiments.commands.outputs import check_out_dir
-from experiments.commands.runtime import Interrupted, add_quiet, note
+from experiments.commands.runtime import Interrupted, add_output_flags, note
 
 __all__ = ["add_bench", "add_figures", "run_bench", "run_figures"]
 
@@ -47,7 +47,7 @@ def add_bench(sub) -> None:
                    help="with --certify: a checkout of another version (e.g. a git worktree "
                    "of the commit before a change), timed beside this one; prints the ratios "
                    "(default: none, this version alone)")
-    add_quiet(p)
+    add_output_flags(p)
     p.set_defaults(run=run_bench)
 
 
@@ -78,21 +78,19 @@ def run_bench(args) -> int:
         raise ValueError("--baseline needs --certify")
     if args.certify:
         # the workloads run in subprocesses; this module only times them
-        from experiments.studies.bench_certify import format_certify_bench, run_certify_bench
+        from experiments.studies.bench_certify import run_certify_bench
 
         note(args, "started: certified answers" + (f", beside {args.baseline}"
                                                    if args.baseline else ""))
-        text = format_certify_bench(run_certify_bench(args.baseline, quick=args.quick))
-        note(args, "done")
-        print(text)
-        return 0
-    # heavy (numba kernels, OMPL): imported when the subcommand runs
-    from experiments.studies.bench import QUICK_SIZES, format_bench, run_benchmarks
+        report = run_certify_bench(args.baseline, quick=args.quick)
+    else:
+        # heavy (numba kernels, OMPL): imported when the subcommand runs
+        from experiments.studies.bench import QUICK_SIZES, run_benchmarks
 
-    note(args, "started" + (" (--quick: 10^5 sizes)" if args.quick else " (10^6 sizes)"))
-    text = format_bench(run_benchmarks(**(QUICK_SIZES if args.quick else {})))
+        note(args, "started" + (" (--quick: 10^5 sizes)" if args.quick else " (10^6 sizes)"))
+        report = run_benchmarks(**(QUICK_SIZES if args.quick else {}))
     note(args, "done")
-    print(text)
+    emit(report, args.json, provenance=run_provenance(args))
     return 0
 
 
@@ -140,12 +138,13 @@ def add_figures(sub) -> None:
                    help="figure width: column (3.5 in), page (7.16 in) or slides (page "
                    "width, fonts 1.25 times larger) (default: each figure's own, column or "
                    "page as in a two-column paper)")
-    add_quiet(p)
+    add_output_flags(p)
     p.set_defaults(run=run_figures)
 
 
 def run_figures(args) -> int:
-    """Run ``figures``: make the figures (PDF, SVG, PNG) and their captions.
+    """Run ``figures``: make the figures (PDF, SVG, PNG) and their captions; print each
+    file's path as it is written, or with ``--json`` the list of them at the end.
 
     Parameters
     ----------
@@ -176,7 +175,8 @@ def run_figures(args) -> int:
 
     def written(path: Path) -> None:
         files.append(path)
-        print(path, flush=True)
+        if not args.json:
+            print(path, flush=True)
 
     try:
         make_figures(out, wanted, args.quick, size=args.size, log=say, on_file=written)
@@ -189,4 +189,7 @@ def run_figures(args) -> int:
                           "to make the rest") from None
     say(f"dubins-defense figures: {len(files)} files in {out} "
         f"({time.perf_counter() - t0:.1f} s)")
+    if args.json:
+        print_json({"provenance": run_provenance(args), "out": str(out), "figures": wanted,
+                    "files": [str(f) for f in files]})
     return 0

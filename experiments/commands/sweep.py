@@ -34,7 +34,7 @@ from experiments.commands.outputs import check_out_dir
 from experiments.commands.resume import warn_line
 from experiments.commands.runtime import (
     Interrupted,
-    add_quiet,
+    add_output_flags,
     note,
     output_begins,
     show_bar,
@@ -153,9 +153,7 @@ def add_sweep(sub) -> None:
     p.add_argument("--no-checks", action="store_true",
                    help="skip the assumption checks per point (they cost most of a point) "
                    "(default: run them)")
-    p.add_argument("--json", action="store_true", help="print a JSON summary instead of the "
-                   "table")
-    add_quiet(p)
+    add_output_flags(p)
     p.set_defaults(run=run_sweep)
 
 

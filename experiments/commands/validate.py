@@ -14,15 +14,22 @@ import os
 
 from experiments.commands.args import (
     UsageError,
+    emit,
     positive_int,
-    print_json,
+    result_json,
     run_provenance,
     seed_arg,
 )
 from experiments.commands.limits import check_size, check_workers
 from experiments.commands.outputs import check_out_dir
 from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
-from experiments.commands.runtime import Interrupted, add_quiet, note, output_begins, show_bar
+from experiments.commands.runtime import (
+    Interrupted,
+    add_output_flags,
+    note,
+    output_begins,
+    show_bar,
+)
 from experiments.io.files import FolderBusy, FolderLock
 
 __all__ = ["PARTIAL_CSV", "PARTIAL_DIR", "add_validate", "run_validate"]
@@ -112,8 +119,7 @@ def add_validate(sub) -> None:
                    f"into DIR (created if missing); the finished cases are kept in "
                    f"DIR/{PARTIAL_DIR} until the run is whole, and a rerun of the same "
                    "command reuses them (default: kept under the user's state folder)")
-    p.add_argument("--json", action="store_true", help="print JSON instead of the report")
-    add_quiet(p)
+    add_output_flags(p)
     p.set_defaults(run=run_validate)
 
 
@@ -158,11 +164,7 @@ def _run(args, out, store) -> int:
         ValidationInterrupted,
         run_validation,
     )
-    from experiments.studies.validate_report import (  # heavy, as above
-        format_report,
-        report_to_json,
-        write_csv,
-    )
+    from experiments.studies.validate_report import write_csv  # heavy, as above
 
     say_resumed(args, store, args.n, "cases")
     note(args, f"started: {args.n} cases")
@@ -187,7 +189,7 @@ def _run(args, out, store) -> int:
         from experiments.studies.validate_sets import trace_sets_on_ocp  # heavy, as above
 
         report = dataclasses.replace(report, sets=trace_sets_on_ocp())
-    data = {"provenance": run_provenance(args, seed=args.seed), **report_to_json(report)}
+    provenance = run_provenance(args, seed=args.seed)
     output_begins()
     if out is not None:
         # heavy (matplotlib), and needed only with --out
@@ -195,11 +197,8 @@ def _run(args, out, store) -> int:
 
         atomic_write(out / "validation_cases.csv", lambda tmp: write_csv(report, tmp))
         save_figure(validation_figure(report), out / "validation.png", dpi=VALIDATION_DPI)
-        write_json(out / "validation.json", data)
+        write_json(out / "validation.json", result_json(report, provenance))
         (out / PARTIAL_CSV).unlink(missing_ok=True)
-    if args.json:
-        print_json(data)
-    else:
-        print(format_report(report))
+    emit(report, args.json, provenance)
     store.discard()
     return 1 if report.bad else 0

@@ -13,17 +13,34 @@ to JSON through :func:`json_number` (finite float or ``null``).
   :class:`~experiments.simulation.montecarlo.MonteCarloResult`;
 - :mod:`~experiments.present.studies`: :class:`~experiments.studies.sweep_grid.SweepSpec`,
   :class:`~experiments.studies.sweep_grid.SweepResult`,
-  :class:`~experiments.studies.guaranteed.GuaranteedReport`.
+  :class:`~experiments.studies.guaranteed.GuaranteedReport`;
+- :mod:`~experiments.present.parameter_studies`:
+  :class:`~experiments.studies.capture_study.CaptureStudy`,
+  :class:`~experiments.studies.guaranteed_study.GuaranteedStudy`;
+- :mod:`~experiments.present.bench`: :class:`~experiments.studies.bench.BenchReport`,
+  :class:`~experiments.studies.bench_certify.CertifyBench`;
+- :mod:`~experiments.present.validation`:
+  :class:`~experiments.studies.validate_records.ValidationReport`, registered when a report
+  is first presented (:data:`DEFERRED`: its records load CasADi, which no other output
+  needs).
 
-The validation, the guaranteed-region convergence study and the benchmark present their own
-reports (``report_to_json``/``format_report``, ``study_to_json``/``format_study``,
-``format_bench`` in their modules).
+A module of presenters lists what it presents in ``PRESENTS``: (result type, JSON function,
+text function) triples. Files a command keeps while it runs or resumes from (sweep points,
+checkpoints) are stored by :mod:`experiments.io`, not through these functions.
 """
 
 from __future__ import annotations
 
+import importlib
 from functools import singledispatch
 
+from experiments.present import bench, parameter_studies
+from experiments.present.bench import (
+    bench_to_json,
+    certify_bench_to_json,
+    format_bench,
+    format_certify_bench,
+)
 from experiments.present.game import (
     PAPER_VALUES,
     analysis_to_json,
@@ -35,6 +52,12 @@ from experiments.present.game import (
     reading_to_json,
 )
 from experiments.present.layout import json_number
+from experiments.present.parameter_studies import (
+    capture_study_to_json,
+    format_capture_study,
+    format_study,
+    study_to_json,
+)
 from experiments.present.simulation import (
     format_montecarlo,
     format_simulation,
@@ -57,15 +80,23 @@ from reach.game import Analysis, AssumptionReport, ReadingResult
 from reach.game.simulation_records import GameRecord, Simulation
 
 __all__ = [
+    "DEFERRED",
     "PAPER_VALUES",
     "analysis_to_json",
+    "bench_to_json",
+    "capture_study_to_json",
+    "certify_bench_to_json",
     "check_to_json",
     "format_analysis",
+    "format_bench",
+    "format_capture_study",
+    "format_certify_bench",
     "format_check",
     "format_guaranteed",
     "format_montecarlo",
     "format_path",
     "format_simulation",
+    "format_study",
     "format_sweep",
     "game_to_json",
     "guaranteed_to_json",
@@ -74,6 +105,7 @@ __all__ = [
     "path_to_json",
     "reading_to_json",
     "simulation_to_json",
+    "study_to_json",
     "sweep_spec_to_json",
     "sweep_to_json",
     "to_json",
@@ -96,6 +128,8 @@ def to_json(result) -> dict:
     dict
         The JSON-ready record.
     """
+    if _register_deferred(result):
+        return to_json(result)
     raise TypeError(f"no JSON presentation for {type(result).__name__}")
 
 
@@ -113,6 +147,8 @@ def to_text(result) -> str:
     str
         The text, several lines.
     """
+    if _register_deferred(result):
+        return to_text(result)
     raise TypeError(f"no text presentation for {type(result).__name__}")
 
 
@@ -120,6 +156,26 @@ def _register(kind: type, json_fn, text_fn=None) -> None:
     to_json.register(kind, json_fn)
     if text_fn is not None:
         to_text.register(kind, text_fn)
+
+
+DEFERRED = {"experiments.studies.validate_records": "experiments.present.validation"}
+"""Result modules whose presenters are imported when one of their results is first presented
+(module of the result type: module of its presenters, with ``PRESENTS``)."""
+
+
+_REGISTERED: set[str] = set()  # the deferred presenter modules registered so far
+
+
+def _register_deferred(result) -> bool:
+    """Register the deferred presenters of ``result``'s module, if any (once); whether any
+    were registered. Its module is loaded already, since ``result`` exists."""
+    presenter = DEFERRED.get(type(result).__module__)
+    if presenter is None or presenter in _REGISTERED:
+        return False
+    for kind, json_fn, text_fn in importlib.import_module(presenter).PRESENTS:
+        _register(kind, json_fn, text_fn)
+    _REGISTERED.add(presenter)
+    return True
 
 
 _register(Analysis, analysis_to_json, format_analysis)
@@ -132,3 +188,5 @@ _register(MonteCarloResult, montecarlo_to_json, format_montecarlo)
 _register(SweepSpec, sweep_spec_to_json)
 _register(SweepResult, sweep_to_json, format_sweep)
 _register(GuaranteedReport, guaranteed_to_json, format_guaranteed)
+for _kind, _json_fn, _text_fn in (*bench.PRESENTS, *parameter_studies.PRESENTS):
+    _register(_kind, _json_fn, _text_fn)

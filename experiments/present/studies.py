@@ -10,7 +10,8 @@ from __future__ import annotations
 from experiments.present.game import path_to_json
 from experiments.present.layout import json_number, params_line
 from experiments.studies.guaranteed import TIE_TOL, GuaranteedReport
-from experiments.studies.sweep_grid import SWEEP_SEARCH, SweepResult, SweepSpec
+from experiments.studies.sweep_grid import SweepResult, SweepSpec
+from experiments.studies.sweep_store import spec_record
 from reach.params import CERTIFICATE_STATEMENT, certified_claim
 
 __all__ = [
@@ -25,25 +26,20 @@ __all__ = [
 
 
 def sweep_spec_to_json(spec: SweepSpec) -> dict:
-    """The grid as the manifest records it (with the as-worded search options when checked).
+    """The grid as the manifest records it: the storage format
+    (:func:`experiments.studies.sweep_store.spec_record`) shown as it is.
 
     Parameters
     ----------
     spec : SweepSpec
-        The sweep's grid and options.
+        A sweep's grid, readings and checks.
 
     Returns
     -------
     dict
-        The JSON-ready record.
+        JSON-ready: axes, fixed, readings, checks, as_worded_search.
     """
-    return {
-        "axes": {n: list(v) for n, v in spec.axes},
-        "fixed": dict(spec.fixed),
-        "readings": list(spec.readings),
-        "checks": spec.checks,
-        "as_worded_search": SWEEP_SEARCH if spec.checks else None,
-    }
+    return spec_record(spec)
 
 
 def sweep_to_json(res: SweepResult) -> dict:

@@ -36,7 +36,6 @@ the definitions a reader of the table needs.
 
 from __future__ import annotations
 
-import dataclasses
 import gc
 import inspect
 import math
@@ -59,8 +58,6 @@ __all__ = [
     "QUICK_SIZES",
     "BenchReport",
     "Timing",
-    "bench_to_json",
-    "format_bench",
     "point_targets",
     "pose_pairs",
     "run_benchmarks",
@@ -526,103 +523,3 @@ def run_benchmarks(
         boundary=boundary, boundary_status=status,
         kernels_sha1=sources_digest()[:12],
     )
-
-
-# ------------------------------------------------------------------------------ output
-
-
-def _ns(t: Timing | None) -> str:
-    return f"{'n/a':>8}" if t is None else f"{t.median_ns:8.1f}"
-
-
-def _x(v: float | None) -> str:
-    return f"{'n/a':>8}" if v is None else f"{v:7.1f}x"
-
-
-def format_bench(report: BenchReport) -> str:
-    """The report as a plain-text table (median times per item over the repeats, ns).
-
-    Parameters
-    ----------
-    report : BenchReport
-        From :func:`run_benchmarks`.
-
-    Returns
-    -------
-    str
-        Several lines, no trailing newline.
-    """
-    r = report
-    n = r.threads
-    load = ", ".join(f"{v:.2f}" for v in r.load_before)
-    load2 = ", ".join(f"{v:.2f}" for v in r.load_after)
-    lines = [
-        f"dubins-defense benchmark (one run; median ns per item over {r.repeats} repeats)",
-        f"machine: {r.cpu_count} CPUs, numba threads {n}; load average (1/5/15 min) "
-        f"before {load}, after {load2}; kernels sha1 {r.kernels_sha1}",
-        f"R = {r.radius:g}; starts uniform in a {START_SIDE:g}R square, headings uniform; "
-        f"goals/points uniform in a square of side {NEAR_SIDE:g}R (near) or "
-        f"{FAR_SIDE:g}R (far) around the start",
-        "",
-        f"fixed heading: length_to_pose, {r.n_pose} pairs; OMPL per pair on {r.n_ompl}",
-        f"  {'':28}{f'{n} threads':>10}{'1 thread':>10}",
-    ]
-    for case in CASES:
-        lines += [
-            f"  {case + ' ours':28}  {_ns(r.ours[f'pose_{case}_{n}'])}  "
-            f"{_ns(r.ours[f'pose_{case}_1'])}",
-            f"  {case + ' OMPL (a) distance':28}  {_ns(r.ompl.get(f'distance_{case}'))}",
-            f"  {case + ' OMPL (b) set + distance':28}  "
-            f"{_ns(r.ompl.get(f'set_distance_{case}'))}",
-            f"  {case + ' ours vs (a)':28}  {_x(r.speedup('distance', case))}  "
-            f"{_x(r.speedup('distance', case, 1))}",
-            f"  {case + ' ours vs (b)':28}  {_x(r.speedup('set_distance', case))}  "
-            f"{_x(r.speedup('set_distance', case, 1))}",
-        ]
-    if r.ompl_max_abs_diff is not None:
-        lines.append(f"  max |ours - OMPL| on the subsamples: {r.ompl_max_abs_diff:.3g}")
-    lines += [
-        f"  {'near, goal heading = start':28}  {_ns(r.ours['pose_near_equal_heading'])}",
-        "",
-        f"free heading: length_to_point, {r.n_point} points",
-        f"  {'':28}{f'{n} threads':>10}{'1 thread':>10}",
-    ]
-    for case in CASES:
-        lines.append(f"  {case:28}  {_ns(r.ours[f'point_{case}_{n}'])}  "
-                     f"{_ns(r.ours[f'point_{case}_1'])}")
-    lines += ["", "kept optimizations (kernel calls; vectorized loop: 1 thread; threads: 1 "
-              f"against {n}; function: the C library's against reach.dubins.vecmath's, per "
-              "value, 1 thread): plain, optimized, gain"]
-    for key in r.optimizations:
-        plain, optimized = r.optimizations[key]
-        lines.append(f"  {key:28}  {_ns(plain)}  {_ns(optimized)}  {_x(r.gain(key))}")
-    lines += [
-        "",
-        f"reachable-set boundary, {r.n_vertices} vertices requested: "
-        f"start {BOUNDARY_CASE['start']}, T {BOUNDARY_CASE['T']:g}, "
-        f"speed {BOUNDARY_CASE['speed']:g}, turn rate {BOUNDARY_CASE['turn_rate']:g}",
-        f"  {r.boundary_status}" if r.boundary is None else
-        f"  per call: median {r.boundary.median_ns * 1e-6:.3f} ms",
-    ]
-    return "\n".join(lines)
-
-
-def bench_to_json(report: BenchReport) -> dict:
-    """The report as JSON-ready nested dicts (timings as {min_ns, median_ns, n, repeats}).
-
-    Parameters
-    ----------
-    report : BenchReport
-        A finished run (:func:`run_benchmarks`).
-
-    Returns
-    -------
-    dict
-        Every field of the report, and per kept optimization its plain and optimized
-        timings and the gain (plain time / optimized time).
-    """
-    out = dataclasses.asdict(report)
-    out["optimizations"] = {k: {"plain": dataclasses.asdict(p), "optimized": dataclasses.asdict(o),
-                                "gain": report.gain(k)}
-                            for k, (p, o) in report.optimizations.items()}
-    return out

@@ -26,13 +26,12 @@ from __future__ import annotations
 
 import json
 import os
-import statistics
 import subprocess
 import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["CertifyBench", "WORKLOAD", "format_certify_bench", "run_certify_bench"]
+__all__ = ["PAIRS", "CertifyBench", "WORKLOAD", "run_certify_bench"]
 
 WORKLOAD = r'''
 import json, sys, time
@@ -177,44 +176,3 @@ def run_certify_bench(baseline: str | Path | None = None, quick: bool = False,
     return CertifyBench(ours=ours, baseline=base,
                         baseline_dir=None if baseline is None else str(baseline),
                         load_before=before, load_after=os.getloadavg())
-
-
-def format_certify_bench(bench: CertifyBench) -> str:
-    """The timings as a table: median seconds, the baseline's and the ratio.
-
-    Parameters
-    ----------
-    bench : CertifyBench
-
-    Returns
-    -------
-    str
-    """
-    def med(v):
-        return statistics.median(v)
-
-    lo = ", ".join(f"{v:.2f}" for v in bench.load_before)
-    hi = ", ".join(f"{v:.2f}" for v in bench.load_after)
-    lines = [f"certified answers: median wall seconds per call; load average before {lo}, "
-             f"after {hi}"]
-    if bench.baseline is not None:
-        lines.append(f"baseline: {bench.baseline_dir} (same workloads, interleaved)")
-    lines.append(f"  {'workload':52}{'ours':>9}" + (f"{'baseline':>10}{'ratio':>8}"
-                                                    if bench.baseline is not None else ""))
-    for name, ts in bench.ours.items():
-        if name.startswith("["):
-            continue
-        row = f"  {name:52}{med(ts):9.3f}"
-        if bench.baseline is not None and name in bench.baseline:
-            b = med(bench.baseline[name])
-            row += f"{b:10.3f}{b / med(ts):7.2f}x"
-        lines.append(row)
-    lines.append("kept optimizations, each against itself switched off (same run):")
-    tags = sorted({n[n.index(" (eps"):] for n in bench.ours if " (eps" in n}) or [""]
-    for without, with_ in PAIRS:
-        for tag in (tags if "[words]" not in without else [""]):
-            a, b = bench.ours.get(without + tag), bench.ours.get(with_ + tag)
-            if a and b:
-                lines.append(f"  {with_[1:with_.index(']')] + tag:26} {med(a):8.3f} s -> "
-                             f"{med(b):8.3f} s  {med(a) / med(b):5.2f}x")
-    return "\n".join(lines)

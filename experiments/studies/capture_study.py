@@ -22,11 +22,12 @@ from dataclasses import dataclass
 from experiments.io.checkpoint import Checkpoint, kept_or_computed
 from reach.game import HEAD_ON, analyze, engagement_radius, head_on, head_on_breach
 from reach.game.readings import PAPER_READINGS
-from reach.params import CERTIFICATE_STATEMENT, GameParams
+from reach.params import GameParams
 
-__all__ = ["CaptureStudy", "capture_study_to_json", "format_capture_study", "run_capture_study"]
+__all__ = ["READING_FIELDS", "CaptureStudy", "run_capture_study"]
 
 READING_FIELDS = ("r_D", "t_A", "p1", "p2", "percentage_inf")
+"""The fields of each paper reading in a row, as ``<reading>.<field>``."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -143,66 +144,3 @@ def run_capture_study(
             break
     return CaptureStudy(params=params, r_engage=float(r_engage), r_other=r_other,
                         rows=tuple(rows), threshold=threshold, threshold_bracket=bracket)
-
-
-def capture_study_to_json(study: CaptureStudy) -> dict:
-    """The study as JSON-ready data (infinite margins, no path at all, as None).
-
-    Parameters
-    ----------
-    study : CaptureStudy
-        The study.
-
-    Returns
-    -------
-    dict
-        ``params``, ``r_engage``, ``r_other``, ``rows``, ``threshold``,
-        ``threshold_bracket``.
-    """
-    def num(v):
-        return v if not isinstance(v, float) or math.isfinite(v) else None
-
-    return {
-        "params": study.params.as_dict(), "r_engage": study.r_engage, "r_other": study.r_other,
-        "rows": [{k: num(v) for k, v in r.items()} for r in study.rows],
-        "threshold": study.threshold,
-        "threshold_bracket": None if study.threshold_bracket is None else list(
-            study.threshold_bracket),
-    }
-
-
-def format_capture_study(study: CaptureStudy) -> str:
-    """A text table of the study, one line per eps, then the threshold.
-
-    Parameters
-    ----------
-    study : CaptureStudy
-        The study.
-
-    Returns
-    -------
-    str
-        The table.
-    """
-    def f(v, w=8, d=4):
-        return f"{'-':>{w}}" if v is None else f"{v:{w}.{d}f}"
-
-    head = (f"{'eps':>6} " + " ".join(f"{n[:8]:>8} {'p2*':>6} {'%inf':>6}" for n in PAPER_READINGS)
-            + f" {'margin':>9} {'family':>6}" + (" margin@r2" if study.r_other else ""))
-    lines = [f"capture radius study: breach margins at r = {study.r_engage:.4f}", head]
-    for r in study.rows:
-        s = f"{r['eps']:6.3f} "
-        s += " ".join(f"{f(r[f'{n}.r_D'])} {f(r[f'{n}.p2'], 6, 3)} "
-                      f"{f(r[f'{n}.percentage_inf'], 6, 2)}" for n in PAPER_READINGS)
-        s += f" {r['margin']:+9.5f} {r['family']:>6}"
-        if study.r_other:
-            s += f" {r['margin_other']:+9.5f}"
-        lines.append(s)
-    if study.threshold is None:
-        lines.append("threshold: the best margin does not change sign on the grid")
-    else:
-        a, b = study.threshold_bracket
-        lines.append(f"threshold: certified breaches at the engagement up to eps = {a:.4f}, "
-                     f"none found from {b:.4f} (threshold ~ {study.threshold:.4f})")
-    lines.append(f"margins (time; > 0 proves a breach): {CERTIFICATE_STATEMENT}")
-    return "\n".join(lines)

@@ -20,8 +20,8 @@ indicator's contour; timing without the boundary step) and ``field`` (with the a
 field and its traced boundary, :mod:`reach.certify.guaranteed`).
 
 ``run_study`` returns a :class:`GuaranteedStudy` (``quick``: :data:`QUICK_RESOLUTIONS` and
-:data:`QUICK_BOUNDARY` probes); ``format_study`` prints the tables, ``study_to_json`` is the
-JSON. ``dubins-defense guaranteed-study [--quick]`` runs the paper's engagement.
+:data:`QUICK_BOUNDARY` probes), which :mod:`experiments.present` presents as tables and JSON.
+``dubins-defense guaranteed-study [--quick]`` runs the paper's engagement.
 
 Why this module is long: one job (a run and its tables), and its three records carry the
 numpydoc Attributes a reader of the JSON needs.
@@ -38,7 +38,6 @@ import numpy as np
 from scipy.optimize import brentq
 from scipy.spatial import cKDTree
 
-from experiments.present import json_number
 from reach.certify.certificate import CurvaturePath, path_margin
 from reach.certify.guaranteed import GuaranteedRegion, LatticeResolution
 from reach.dubins import DubinsTimeField
@@ -52,9 +51,7 @@ __all__ = [
     "BoundaryProbe",
     "GuaranteedStudy",
     "ResolutionRow",
-    "format_study",
     "run_study",
-    "study_to_json",
 ]
 
 DEFAULT_RESOLUTIONS = (
@@ -362,65 +359,3 @@ def run_study(
     return GuaranteedStudy(params=params, r=float(r), rows=tuple(rows), probes=tuple(probes),
                            ocp_solves=n_solve[0], ocp_seconds=time.perf_counter() - t0,
                            seed=seed)
-
-
-def study_to_json(st: GuaranteedStudy) -> dict:
-    """JSON-safe dict (non-finite numbers -> None): params, r, seed, OCP cost, rows, probes.
-
-    Parameters
-    ----------
-    st : GuaranteedStudy
-
-    Returns
-    -------
-    dict
-        Each row with its ``agreement``; each probe with its fields as lists.
-    """
-    f = json_number
-    return {
-        "params": st.params.as_dict(),
-        "r": st.r,
-        "seed": st.seed,
-        "ocp_solves": st.ocp_solves,
-        "ocp_seconds": st.ocp_seconds,
-        "rows": [{**{k: (f(v) if isinstance(v, float) else v) for k, v in vars(row).items()},
-                  "agreement": f(row.agreement)} for row in st.rows],
-        "probes": [{"base": list(p.base), "normal": list(p.normal), "kind": p.kind,
-                    "offsets": list(p.offsets), "ocp_margin": [f(m) for m in p.ocp_margin],
-                    "ocp_offset": f(p.ocp_offset),
-                    "lattice_in": {k: list(v) for k, v in p.lattice_in.items()},
-                    "distance": p.distance} for p in st.probes],
-    }
-
-
-def format_study(st: GuaranteedStudy) -> str:
-    """The study as a text table, one line per row, and a note on the probes and OCP cost.
-
-    Parameters
-    ----------
-    st : GuaranteedStudy
-
-    Returns
-    -------
-    str
-        Seconds (s), area (length^2), tip x and distances (length), local frame.
-    """
-    head = ("resolution", "states", "search s", "boundary s", "total s", "area G", "tip x",
-            "agree", "dist med", "dist p90", "dist max")
-    lines = [head]
-    for r in st.rows:
-        lines.append((r.label, str(r.n_states), f"{r.search_seconds:.2f}",
-                      f"{r.boundary_seconds:.2f}", f"{r.total_seconds:.2f}", f"{r.area:.4f}",
-                      f"{r.tip_x:.4f}", f"{r.n_agree}/{r.n_points}", f"{r.distance_median:.4f}",
-                      f"{r.distance_p90:.4f}", f"{r.distance_max:.4f}"))
-    w = [max(len(x[i]) for x in lines) for i in range(len(head))]
-    out = ["  ".join(c.ljust(k) for c, k in zip(row, w, strict=True)) for row in lines]
-    out.insert(1, "  ".join("-" * k for k in w))
-    n_root = sum(p.ocp_offset is not None for p in st.probes)
-    out.append("")
-    out.append(f"engagement r = {st.r:.6g}; {len(st.probes)} boundary probes ({n_root} with an "
-               f"OCP boundary point), {st.ocp_solves} OCP solves in {st.ocp_seconds:.0f} s")
-    out.append("agree: lattice and OCP classifications equal at the probe offsets; dist: "
-               "distance from the OCP boundary point to the lattice boundary polygon")
-    return "\n".join(out)
-

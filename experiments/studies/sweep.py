@@ -20,8 +20,6 @@ from pathlib import Path
 from experiments.io.files import FolderLock, write_json
 from experiments.io.progress import progress_bar
 from experiments.io.workers import default_workers, run_jobs
-from experiments.present import reading_to_json, sweep_spec_to_json
-from experiments.present.layout import json_number
 from experiments.studies.sweep_grid import (
     PARAM_NAMES,
     SWEEP_SEARCH,
@@ -31,10 +29,13 @@ from experiments.studies.sweep_grid import (
 )
 from experiments.studies.sweep_store import (
     STATUSES,
+    check_fields,
     columns,
     kept_point,
     point_problem,
     points_store,
+    reading_fields,
+    spec_record,
     write_table,
 )
 from reach.game import Analysis, SearchOptions, analyze_reading, check_assumptions
@@ -94,7 +95,7 @@ def evaluate_point(
         for reading in readings:
             res = analyze_reading(params, reading)
             results[reading] = res
-            rec = reading_to_json(res)
+            rec = reading_fields(res)
             for f in READING_FIELDS:
                 row[f"{reading}.{f}"] = rec[f]
             blank = [f for f in READING_FIELDS if rec[f] is None]
@@ -102,9 +103,7 @@ def evaluate_point(
         if checks:
             report = check_assumptions(params, Analysis(params, results),
                                        SearchOptions(**SWEEP_SEARCH))
-            for c in report.checks:
-                row[f"check.{c.name}.holds"] = bool(c.holds)
-                row[f"check.{c.name}.margin"] = json_number(c.margin)
+            row.update(check_fields(report))
     except Exception as exc:  # noqa: BLE001 - a sweep records every failure, never crashes
         row.update(status="error", reason=f"{type(exc).__name__}: {exc}")
         return row
@@ -145,7 +144,7 @@ def _check_manifest(out: Path, spec: SweepSpec) -> None:
         old = json.loads((out / "manifest.json").read_text())["spec"]
     except (OSError, ValueError, KeyError, TypeError):
         return  # no (readable) manifest: nothing to replace by mistake
-    new = json.loads(json.dumps(sweep_spec_to_json(spec)))
+    new = json.loads(json.dumps(spec_record(spec)))
     if old != new:
         def axes(s):
             return " ".join(f"{k}={','.join(f'{v:g}' for v in vals)}"
@@ -266,7 +265,7 @@ def _run(spec, out, store, workers, client, progress, provenance, warn) -> Sweep
     manifest = out / "manifest.json"
     write_json(manifest, {
         "provenance": provenance,
-        "spec": sweep_spec_to_json(spec),
+        "spec": spec_record(spec),
         "n_points": len(points),
         "table": table.name,
         "keys": keys,

@@ -1,6 +1,11 @@
 """A sweep's points kept on disk and its table: which kept record may be reused for a point
 (:func:`point_problem`), the points' store (:func:`points_store`), and the table with its
-columns in a fixed order (:func:`columns`, :func:`write_table`).
+columns in a fixed order (:func:`columns`, :func:`write_table`); the stored form of a
+reading and of the checks at a point (:func:`reading_fields`, :func:`check_fields`) and of
+the grid in the manifest
+(:func:`spec_record`). These are the storage format, defined here and not by
+:mod:`experiments.present`, so that a change of what the commands print never changes what a
+resumed sweep reads back.
 
 The runner is :mod:`experiments.studies.sweep`; the record's reading fields are its
 ``READING_FIELDS``, passed in.
@@ -15,10 +20,11 @@ from pathlib import Path
 
 from experiments.io.checkpoint import MISSING, Checkpoint
 from experiments.io.files import atomic_write
-from experiments.studies.sweep_grid import PARAM_NAMES, SweepSpec
+from experiments.studies.sweep_grid import PARAM_NAMES, SWEEP_SEARCH, SweepSpec
+from reach.game import AssumptionReport, ReadingResult
 
-__all__ = ["STATUSES", "columns", "kept_point", "point_problem", "points_store",
-           "write_table"]
+__all__ = ["STATUSES", "check_fields", "columns", "kept_point", "point_problem", "points_store",
+           "reading_fields", "spec_record", "write_table"]
 
 STATUSES = ("ok", "invalid", "error")
 """A point's ``status``: computed, parameters refused (``reason`` says why), or failed."""
@@ -173,3 +179,82 @@ def write_table(out: Path, rows: Sequence[dict], cols: list[str]) -> Path:
         pq.write_table(pa.table({k: [r.get(k) for r in rows] for k in cols}), tmp)
 
     return atomic_write(out / "results.parquet", wp)
+
+
+def _finite(x) -> float | None:
+    """``float(x)`` when finite, else None (a blank cell of the table, ``null`` in a record)."""
+    return None if x is None or not math.isfinite(float(x)) else float(x)
+
+
+def reading_fields(r: ReadingResult) -> dict[str, float | str | None]:
+    """One reading's values as a point's record keeps them: r_D_star, t_A_star, p1, p2,
+    percentage_inf, capture_circle_radius, theta_cap, capture_time (None where undefined),
+    and ``note``, the reading's notes joined by "; " (why a value is undefined).
+
+    Parameters
+    ----------
+    r : ReadingResult
+        One reading's result at the point.
+
+    Returns
+    -------
+    dict
+        Lengths and times in the paper's units, theta_cap in radians (local frame).
+    """
+    cap = r.capture
+    notes = [r.radius.note, *r.notes]
+    if cap is not None and cap.note:
+        notes.append(f"capture point: {cap.note}")
+    return {
+        "r_D_star": _finite(r.r_D), "t_A_star": _finite(r.t_A),
+        "p1": _finite(r.p1), "p2": _finite(r.p2),
+        "percentage_inf": _finite(r.percentage_inf),
+        "capture_circle_radius": _finite(cap.capture_circle_radius) if cap else None,
+        "theta_cap": _finite(cap.theta_cap) if cap else None,
+        "capture_time": _finite(cap.capture_time) if cap else None,
+        "note": "; ".join(n for n in notes if n),
+    }
+
+
+def check_fields(report: AssumptionReport) -> dict[str, bool | float | None]:
+    """The assumption checks at a point as its record keeps them: ``check.<name>.holds`` and
+    ``check.<name>.margin`` (None where not finite) for each check.
+
+    Parameters
+    ----------
+    report : AssumptionReport
+        The checks at the point.
+
+    Returns
+    -------
+    dict
+        The margins in each check's own units.
+    """
+    out: dict[str, bool | float | None] = {}
+    for c in report.checks:
+        out[f"check.{c.name}.holds"] = bool(c.holds)
+        out[f"check.{c.name}.margin"] = _finite(c.margin)
+    return out
+
+
+def spec_record(spec: SweepSpec) -> dict:
+    """The grid as the manifest stores it (and a rerun compares): the axes, the fixed
+    parameters, the readings, the checks and, when checked, the as-worded search options.
+
+    Parameters
+    ----------
+    spec : SweepSpec
+        The sweep's grid and options.
+
+    Returns
+    -------
+    dict
+        JSON-ready.
+    """
+    return {
+        "axes": {n: list(v) for n, v in spec.axes},
+        "fixed": dict(spec.fixed),
+        "readings": list(spec.readings),
+        "checks": spec.checks,
+        "as_worded_search": SWEEP_SEARCH if spec.checks else None,
+    }

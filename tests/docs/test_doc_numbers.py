@@ -169,14 +169,13 @@ def test_point_capture_is_said_only_where_it_is_true():
 
 
 @pytest.fixture(scope="module")
-def capture_study(tmp_path_factory) -> dict:
+def capture_study() -> dict:
     """``capture-study`` on the eps the README's capture-radius paragraph cites."""
-    out = tmp_path_factory.mktemp("capture") / "study.json"
     proc = subprocess.run([sys.executable, "-m", "experiments.cli", "capture-study", "--eps",
                            "0,0.1,0.175,0.1789,0.1797,0.2,1", "--r-other", "21.0263", "--json",
-                           str(out), "--quiet"], capture_output=True, text=True, timeout=7200)
+                           "--quiet"], capture_output=True, text=True, timeout=7200)
     assert proc.returncode == 0, proc.stderr
-    return json.loads(out.read_text())
+    return json.loads(proc.stdout)
 
 
 @pytest.mark.slow

@@ -8,13 +8,12 @@ import math
 import numpy as np
 import pytest
 
+from experiments.present import bench_to_json, format_bench, to_json, to_text
 from experiments.studies.bench import (
     FAR_SIDE,
     NEAR_SIDE,
     BenchReport,
     Timing,
-    bench_to_json,
-    format_bench,
     point_targets,
     pose_pairs,
     run_benchmarks,
@@ -94,6 +93,7 @@ def test_json_round_trips(report):
 
 def test_format_mentions_every_section(report):
     text = format_bench(report)
+    assert to_text(report) == text and to_json(report) == bench_to_json(report)
     for needle in ("length_to_pose", "length_to_point", "boundary", "load average",
                    "numba threads", "1 thread", "kept optimizations", "vectorized loop, pose near",
                    "threads, point far"):

@@ -11,11 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from experiments.studies.capture_study import (
-    capture_study_to_json,
-    format_capture_study,
-    run_capture_study,
-)
+from experiments.present import capture_study_to_json, format_capture_study, to_json, to_text
+from experiments.studies.capture_study import run_capture_study
 from experiments.studies.sweep import SweepSpec, evaluate_point, point_key
 from paper_figures.capture_plot import capture_figure
 from reach.params import GameParams
@@ -75,6 +72,7 @@ def test_study_rows(study):
     assert study.threshold is None  # no sign change on this grid
     text = format_capture_study(study)
     assert "0.050" in text and "threshold" in text
+    assert to_text(study) == text and to_json(study) == capture_study_to_json(study)
 
 
 @pytest.mark.slow

@@ -156,8 +156,8 @@ def test_readings_outside_a_subcommand_are_refused(capsys):
 
 
 def test_study_subcommands_parse():
-    args = build_parser().parse_args(["guaranteed-study", "--quick", "--json", "s.json"])
-    assert args.quick and args.json == "s.json"
+    args = build_parser().parse_args(["guaranteed-study", "--quick", "--out", "s", "--json"])
+    assert args.quick and args.out == "s" and args.json is True
     assert build_parser().parse_args(["figures", "--only", "3,5"]).only == {3, 5}
     assert build_parser().parse_args(["bench", "--quick"]).quick
 

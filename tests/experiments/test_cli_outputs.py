@@ -1,5 +1,5 @@
 """Output paths are checked before any work (issue 18, item 2): every ``--out`` and
-``--plot`` (and ``guaranteed-study --json``) that cannot be written gives one line naming the
+``--plot`` (the studies' ``--out`` too) that cannot be written gives one line naming the
 option, exit status 2, before any heavy import, and creates nothing.
 
 Each case runs the real command as a subprocess; the old code ran the whole computation first
@@ -31,13 +31,14 @@ CASES = [
     (["simulate", "--plot", "adir"], "--plot"),
     (["guaranteed", "--plot", "g.xyz"], "--plot"),
     (["guaranteed", "--plot", "/proc/g.png"], "--plot"),
-    (["guaranteed-study", "--json", "/proc/s.json"], "--json"),
-    (["guaranteed-study", "--json", "adir"], "--json"),
+    (["guaranteed-study", "--out", "/proc/s"], "--out"),
+    (["guaranteed-study", "--out", "afile"], "--out"),
     # issue 31, item 12: empty or blank output paths were accepted (the working folder)
     (["validate", "--out", ""], "--out"),
     (["sweep", "nu=0.5", "--out", "  "], "--out"),
     (["simulate", "--plot", ""], "--plot"),
-    (["capture-study", "--json", ""], "--json"),
+    (["capture-study", "--out", ""], "--out"),
+    (["capture-study", "--out", "afile"], "--out"),
     (["simulate", "--out", "t.txt"], "--out"),
     (["montecarlo", "--out", "adir"], "--out"),
 ]

@@ -85,10 +85,10 @@ def case(rng: random.Random) -> list[str]:
         "guaranteed": [["--r", rng.choice(NUMBERS)], ["--plot", rng.choice(PATHS)]],
         "capture-study": [["--eps", rng.choice(["0:0.2:3", "0:1:100000000", "a:b:c", "",
                                                 "0.1", "0:0.1:1", "-1,2"])],
-                          ["--r", rng.choice(NUMBERS)], ["--json", rng.choice(PATHS)]],
+                          ["--r", rng.choice(NUMBERS)], ["--out", rng.choice(PATHS)]],
         "figures": [["--only", rng.choice(["1", "99", "", "a", "1,,2"])],
                     ["--out", rng.choice(PATHS)]],
-        "guaranteed-study": [["--json", rng.choice(PATHS)]],
+        "guaranteed-study": [["--out", rng.choice(PATHS)]],
         "explore": [["--port", rng.choice(INTS)], ["--allow-origin", "*"]],
     }.get(cmd, [["--nonsense"]])
     for extra in rng.sample(pick, k=min(len(pick), rng.randint(1, 3))):

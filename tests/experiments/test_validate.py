@@ -15,6 +15,8 @@ from testkit.cli import run_cli
 pytest.importorskip("casadi")
 
 from experiments.cli import build_parser  # noqa: E402
+from experiments.present import to_json, to_text  # noqa: E402
+from experiments.present.validation import format_report, report_to_json  # noqa: E402
 from experiments.studies.validate import (  # noqa: E402
     DEFAULT_INDEPENDENT,
     KINDS,
@@ -27,11 +29,7 @@ from experiments.studies.validate_disk import (  # noqa: E402
     DISK_KINDS,
     disk_closed_form,
 )
-from experiments.studies.validate_report import (  # noqa: E402
-    format_report,
-    report_to_json,
-    write_csv,
-)
+from experiments.studies.validate_report import write_csv  # noqa: E402
 from experiments.studies.validate_sets import SETS_CHECK, trace_sets_on_ocp  # noqa: E402
 from ocp.words import point_seeds, pose_seeds  # noqa: E402
 
@@ -60,6 +58,8 @@ def test_small_validation_run(tmp_path):
             "per_kind"} <= set(d)
     json.dumps(d, allow_nan=False)
     assert "dominance_boundary" in format_report(rep)
+    # the dispatch presents the report (its presenters are loaded on first use)
+    assert to_json(rep) == d and to_text(rep) == format_report(rep)
     path = write_csv(rep, tmp_path / "cases.csv")
     assert len(path.read_text().splitlines()) == len(KINDS) + 1
     dom = next(c for c in rep.cases if c.kind == "dominance_boundary")

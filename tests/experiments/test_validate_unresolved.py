@@ -11,6 +11,7 @@ import pytest
 
 pytest.importorskip("casadi")
 
+from experiments.present.validation import format_report, report_to_json  # noqa: E402
 from experiments.studies.validate import BEATEN_TOL, run_validation  # noqa: E402
 from experiments.studies.validate_checks import (  # noqa: E402
     BEATEN_GAP,
@@ -24,7 +25,6 @@ from experiments.studies.validate_disk import (  # noqa: E402
     disk_row,
     regime_of,
 )
-from experiments.studies.validate_report import format_report, report_to_json  # noqa: E402
 from ocp.solve import DEFAULT_MESH  # noqa: E402
 from ocp.wordfree import DISCRETISATION_BOUND  # noqa: E402
 from reach.dubins import solve_to_disk  # noqa: E402
