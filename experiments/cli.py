@@ -24,6 +24,7 @@ from experiments.commands import (
     explore,
     game,
     guaranteed,
+    heavy,
     simulation,
     studies,
     sweep,
@@ -187,10 +188,7 @@ def _main(argv: list[str], started: str) -> int:
         args.argv, args.started = argv, started  # for the outputs' provenance
         return _run_quietly(args) if getattr(args, "quiet", False) else args.run(args)
     except RuntimeError as exc:  # valid parameters, out of the method's reach?
-        # heavy (numba kernels) at first import; here the subcommand has loaded it already
-        from reach.sets import ResolutionError
-
-        if not isinstance(exc, ResolutionError):
+        if not isinstance(exc, heavy.sets.ResolutionError):  # (loaded by the command)
             raise
         print(f"dubins-defense: cannot compute: {_one_line(exc)}", file=sys.stderr)
         return 3
@@ -242,10 +240,7 @@ def _interrupted(exc: KeyboardInterrupt) -> int:
     main_thread = threading.current_thread() is threading.main_thread()
     old = signal.signal(signal.SIGINT, signal.SIG_IGN) if main_thread else None
     try:
-        # light (tqdm), and needed only here: a command may not have loaded it
-        from experiments.io import stop_workers
-
-        stop_workers()
+        heavy.workers.stop_workers()  # a command may not have loaded them
         what = str(exc) if isinstance(exc, Interrupted) and str(exc) else (
             "nothing was written")
         print(f"dubins-defense: interrupted: {what}", file=sys.stderr, flush=True)

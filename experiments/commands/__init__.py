@@ -13,5 +13,8 @@ the parser from them and dispatches.
 - :mod:`~experiments.commands.capture`: ``capture-study`` (the capture radius);
 - :mod:`~experiments.commands.outputs`, :mod:`~experiments.commands.limits`,
   :mod:`~experiments.commands.resume`, :mod:`~experiments.commands.runtime`: output paths,
-  sizes, kept work and the behaviour of a long command (progress, Ctrl-C).
+  sizes, kept work and the behaviour of a long command (progress, Ctrl-C, ``--json`` and
+  ``--quiet``);
+- :mod:`~experiments.commands.heavy`: the modules a command needs once its input is checked,
+  each imported on first use (the parser imports none of them).
 """

@@ -16,8 +16,10 @@ import math
 import sys
 from collections.abc import Callable, Sequence
 
+from experiments.commands import heavy
 from experiments.commands.runtime import output_begins
 from experiments.io.files import read_regular_file
+from experiments.io.provenance import provenance as provenance_record
 from reach.game.readings import normalize_reading
 from reach.params import HOLONOMIC, VEHICLE_MODELS, GameParams
 from reach.params_toml import MAX_BYTES as MAX_PARAMS_BYTES
@@ -283,11 +285,10 @@ def run_provenance(args: argparse.Namespace, params: GameParams | None = None,
     dict
         JSON-ready.
     """
-    # light (no numpy): the provenance module imports only the standard library
-    from experiments.io.provenance import provenance
-
-    return provenance(getattr(args, "argv", None), None if params is None else params.as_dict(),
-                      getattr(args, "params_source", None), seed, getattr(args, "started", None))
+    return provenance_record(getattr(args, "argv", None),
+                             None if params is None else params.as_dict(),
+                             getattr(args, "params_source", None), seed,
+                             getattr(args, "started", None))
 
 
 def print_json(obj: object) -> None:
@@ -319,9 +320,7 @@ def result_json(result: object, provenance: dict | None = None) -> dict:
     -------
     dict
     """
-    from experiments.present import to_json  # the result types: loaded with the result
-
-    data = to_json(result)
+    data = heavy.present.to_json(result)
     return data if provenance is None else {"provenance": provenance, **data}
 
 
@@ -338,10 +337,8 @@ def emit(result: object, as_json: bool, provenance: dict | None = None) -> None:
     provenance : dict, optional
         :func:`run_provenance`, put first in the JSON under ``provenance``.
     """
-    from experiments.present import to_text  # the result types: loaded with the result
-
     output_begins()
     if as_json:
         print_json(result_json(result, provenance))
     else:
-        print(to_text(result))
+        print(heavy.present.to_text(result))

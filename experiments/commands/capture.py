@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import sys
 
+from experiments.commands import heavy
 from experiments.commands.args import (
     UsageError,
     add_param_args,
@@ -19,6 +20,7 @@ from experiments.commands.limits import SizeError
 from experiments.commands.outputs import check_out_dir, check_plot_file
 from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
 from experiments.commands.runtime import Interrupted, add_output_flags, output_begins
+from experiments.io.files import save_figure, write_json
 
 __all__ = ["STUDY_JSON", "add_capture_study", "run_capture_study"]
 
@@ -120,9 +122,6 @@ def run_capture_study(args) -> int:
     out = None if args.out is None else check_out_dir("--out", args.out)
     if args.plot is not None:
         check_plot_file("--plot", args.plot)
-    # heavy (numba kernels, scipy, matplotlib): imported once the input is known to be valid
-    from experiments.io import save_figure, write_json
-    from experiments.studies import capture_study as cs  # heavy, as above
 
     def say(msg: str) -> None:  # a line per stage, on a terminal too (the study has no bar)
         print(f"dubins-defense capture-study: {msg}", file=sys.stderr, flush=True)
@@ -131,8 +130,9 @@ def run_capture_study(args) -> int:
                                               "r": args.r_engage, "r_other": args.r_other})
     say_resumed(args, store, len(eps), "eps rows and bisection steps")
     try:
-        study = cs.run_capture_study(eps, params, args.r_engage, args.r_other,
-                                     progress=None if args.quiet else say, store=store)
+        study = heavy.capture_study.run_capture_study(
+            eps, params, args.r_engage, args.r_other,
+            progress=None if args.quiet else say, store=store)
     except KeyboardInterrupt:
         rows = sum(k.startswith("row-") for k in store.keys())
         raise Interrupted(interrupted_line(rows, len(eps), "eps rows", store)) from None
@@ -141,9 +141,7 @@ def run_capture_study(args) -> int:
     if out is not None:
         write_json(out / STUDY_JSON, data)
     if args.plot is not None:
-        from paper_figures.capture_plot import capture_figure  # heavy (matplotlib), as above
-
-        save_figure(capture_figure(data), args.plot, dpi=150)
+        save_figure(heavy.capture_plot.capture_figure(data), args.plot, dpi=150)
     emit(study, args.json, data["provenance"])
     store.discard()
     return 0

@@ -1,7 +1,8 @@
 """The ``explore`` subcommand: the live explorer in the browser (the package ``explorer``).
 
 The web framework (Panel) is the ``explore`` extra: the explorer is imported only when the
-subcommand runs, so ``dubins-defense --help`` stays fast and no other command needs it.
+subcommand runs (:mod:`experiments.commands.heavy`), so ``dubins-defense --help`` stays fast
+and no other command needs it.
 """
 
 from __future__ import annotations
@@ -9,6 +10,7 @@ from __future__ import annotations
 import importlib.util
 import sys
 
+from experiments.commands import heavy
 from experiments.commands.args import UsageError, print_json, run_provenance
 from experiments.commands.runtime import Interrupted, add_output_flags
 
@@ -72,17 +74,14 @@ def run_explore(args) -> int:
                          "explorer from a visitor's browser; name the hosts")
     if importlib.util.find_spec("panel") is None:
         raise UsageError(EXTRA_HINT)
-    # lazy on purpose: the explorer loads Panel (the explore extra), which no other
-    # subcommand needs, and --help must stay fast
-    from explorer.server import allowed_origins, serve
-
+    server = heavy.explorer  # Panel (the explore extra), which no other subcommand needs
     if args.json:
         print_json({"provenance": run_provenance(args), "url": f"http://{args.host}:{args.port}/",
                     "host": args.host, "port": args.port,
-                    "origins": allowed_origins(args.host, args.port, args.allow_origin)})
+                    "origins": server.allowed_origins(args.host, args.port, args.allow_origin)})
         sys.stdout.flush()
     try:
-        serve(args.host, args.port, show=not args.no_browser, origins=args.allow_origin,
+        server.serve(args.host, args.port, show=not args.no_browser, origins=args.allow_origin,
               quiet=args.quiet)
     except KeyboardInterrupt:
         pass  # Ctrl-C during the start-up; Panel's own handler stops a running server

@@ -4,11 +4,12 @@ point, p1*, p2*, percentages under each reading) and ``check`` (the paper's assu
 Each subcommand is a pair: ``add_<name>(sub)`` declares its arguments and sets
 ``run=run_<name>``; ``run_<name>(args)`` computes, prints and returns the exit status. The
 computing modules load numba kernels, so ``run_*`` import them once the input is known to be
-valid: ``--help`` and an input error stay fast.
+valid (:mod:`experiments.commands.heavy`): ``--help`` and an input error stay fast.
 """
 
 from __future__ import annotations
 
+from experiments.commands import heavy
 from experiments.commands.args import (
     UsageError,
     add_param_args,
@@ -69,10 +70,9 @@ def run_path(args) -> int:
     if not args.radius > 0:
         raise UsageError(f"--radius must be > 0, got {args.radius}")
     start, target = args.coords[:3], args.coords[3:]
-    # heavy (numba kernels): imported once the input is known to be valid
-    from reach.dubins import path_to_point, path_to_pose
-
-    path = (path_to_pose if len(target) == 3 else path_to_point)(start, target, args.radius)
+    dubins = heavy.dubins
+    path = (dubins.path_to_pose if len(target) == 3 else dubins.path_to_point)(
+        start, target, args.radius)
     emit(path, args.json, provenance=run_provenance(args))
     return 0
 
@@ -117,9 +117,7 @@ def run_analyze(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
-    # heavy (numba kernels, scipy): imported once the input is known to be valid
-    from reach.game import Analysis, analyze
-
+    analyze = heavy.game.analyze
     names = resolve_readings(args.reading)
     long = GUARANTEED in names  # lattice searches, tens of seconds; the others take ~2 s
     if not long:
@@ -143,7 +141,7 @@ def run_analyze(args) -> int:
     finally:
         bar.close()
     note(args, "done")
-    emit(Analysis(params, results), args.json, provenance=run_provenance(args, params))
+    emit(heavy.game.Analysis(params, results), args.json, provenance=run_provenance(args, params))
     store.discard()
     return 0
 
@@ -185,11 +183,8 @@ def run_check(args) -> int:
         Exit status: 0 when every check holds, 1 when one does not.
     """
     params = params_from_args(args)
-    # heavy (numba kernels, scipy): imported once the input is known to be valid
-    from reach.game import check_assumptions
-
     note(args, "started")
-    report = check_assumptions(params)
+    report = heavy.game.check_assumptions(params)
     note(args, "done")
     emit(report, args.json, provenance=run_provenance(args, params))
     return 0 if report.holds else 1

@@ -3,11 +3,13 @@ engagement, resumable by stage) and ``guaranteed-study`` (G's convergence agains
 
 ``add_<name>(sub)`` declares the arguments and sets ``run=run_<name>``; ``run_<name>(args)``
 computes, prints, writes its files atomically and returns the exit status. The studies load
-numba kernels and CasADi, so ``run_*`` import them once the input is known to be valid.
+numba kernels and CasADi, so ``run_*`` import them once the input is known to be valid
+(:mod:`experiments.commands.heavy`).
 """
 
 from __future__ import annotations
 
+from experiments.commands import heavy
 from experiments.commands.args import (
     add_param_args,
     check_engagement_radius,
@@ -20,6 +22,7 @@ from experiments.commands.args import (
 from experiments.commands.outputs import check_out_dir, check_plot_file
 from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
 from experiments.commands.runtime import Interrupted, Stages, add_output_flags, note, output_begins
+from experiments.io.files import save_figure, write_json
 
 __all__ = ["STUDY_JSON", "add_guaranteed", "add_guaranteed_study", "run_guaranteed",
            "run_guaranteed_study"]
@@ -76,11 +79,8 @@ def run_guaranteed(args) -> int:
     check_engagement_radius("--r", args.r, params)
     if args.plot is not None:
         check_plot_file("--plot", args.plot)
-    # heavy (numba kernels): imported once the input is known to be valid
-    from experiments.io import save_figure
-    from experiments.studies.guaranteed import STAGES, run_guaranteed  # heavy, as above
-
-    n_stages = len(STAGES) - (1 if args.no_radius else 0)
+    study = heavy.guaranteed_region
+    n_stages = len(study.STAGES) - (1 if args.no_radius else 0)
     store = open_checkpoint("guaranteed", {"params": params.as_dict(), "r": args.r,
                                            "with_radius": not args.no_radius})
     say_resumed(args, store, n_stages, "stages")
@@ -89,9 +89,10 @@ def run_guaranteed(args) -> int:
     bar = Stages(args, n_stages, "guaranteed")
     started: list[str] = []
     try:
-        rep = run_guaranteed(params, args.r, with_radius=not args.no_radius,
-                             on_stage=lambda name: (started.append(name), bar.start(name)),
-                             store=store)
+        rep = study.run_guaranteed(params, args.r, with_radius=not args.no_radius,
+                                   on_stage=lambda name: (started.append(name),
+                                                          bar.start(name)),
+                                   store=store)
     except KeyboardInterrupt:
         bar.close()
         done = max(len(started) - 1, 0)
@@ -100,10 +101,7 @@ def run_guaranteed(args) -> int:
         bar.close()
     note(args, f"done in {rep.wall_time:.1f} s")
     if args.plot is not None:
-        # heavy (matplotlib), and needed only with --plot
-        from paper_figures.guaranteed_plot import guaranteed_figure
-
-        save_figure(guaranteed_figure(rep), args.plot)
+        save_figure(heavy.guaranteed_plot.guaranteed_figure(rep), args.plot)
     emit(rep, args.json, provenance=run_provenance(args, params))
     store.discard()
     return 0
@@ -148,12 +146,8 @@ def run_guaranteed_study(args) -> int:
         Exit status: 0.
     """
     out = None if args.out is None else check_out_dir("--out", args.out)
-    # heavy (CasADi, numba kernels): imported when the subcommand runs
-    from experiments.io import write_json
-    from experiments.studies.guaranteed_study import run_study  # heavy, as above
-
     note(args, "started" + (" (--quick)" if args.quick else ""))
-    study = run_study(args.quick, progress=not args.quiet)
+    study = heavy.guaranteed_study.run_study(args.quick, progress=not args.quiet)
     note(args, "done")
     provenance = run_provenance(args)
     output_begins()

@@ -15,6 +15,7 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
+from experiments.commands import heavy
 from experiments.commands.args import UsageError
 
 __all__ = ["check_out_dir", "check_out_file", "check_plot_file", "check_table_file",
@@ -83,10 +84,7 @@ def image_formats() -> dict[str, str]:
     dict of str to str
         ``FigureCanvasBase.get_supported_filetypes()``.
     """
-    # heavy (matplotlib, ~0.4 s): needed only when a command is given a --plot file
-    from matplotlib.backend_bases import FigureCanvasBase
-
-    return dict(FigureCanvasBase.get_supported_filetypes())
+    return dict(heavy.backend_bases.FigureCanvasBase.get_supported_filetypes())
 
 
 def check_out_file(option: str, text: str) -> Path:
@@ -159,12 +157,9 @@ def check_table_file(option: str, text: str) -> Path:
     Path
         The file.
     """
-    # light (the standard library and numpy, which the parameters loaded already)
-    from experiments.io.tables import table_format
-
     _not_blank(option, text)
     try:
-        table_format(text)
+        heavy.tables.table_format(text)
     except ValueError as exc:
         raise UsageError(f"{option} {exc}") from None
     return check_out_file(option, text)

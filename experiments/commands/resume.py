@@ -17,6 +17,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from experiments.commands import heavy
 from experiments.commands.args import UsageError
 
 __all__ = ["interrupted_line", "open_checkpoint", "say_resumed", "warn_line"]
@@ -67,14 +68,12 @@ def open_checkpoint(command: str, inputs: Mapping[str, Any], folder: Path | None
     UsageError
         The folder holds the unfinished run of other inputs.
     """
-    # numpy (the records): loaded only by the commands that keep work, once input is valid
-    from experiments.io.checkpoint import Checkpoint, CheckpointMismatch, partial_folder
-
-    where = partial_folder(command, inputs) if folder is None else folder
-    store = Checkpoint(where, command, inputs, warn_line(command))
+    kept = heavy.checkpoint  # the records (numpy): only the commands that keep work need them
+    where = kept.partial_folder(command, inputs) if folder is None else folder
+    store = kept.Checkpoint(where, command, inputs, warn_line(command))
     try:
         store.check_inputs()
-    except CheckpointMismatch as exc:
+    except kept.CheckpointMismatch as exc:
         prefix = f"{option} {given}: " if option else ""
         raise UsageError(f"{prefix}{exc}; rerun that command to finish it, or remove "
                          f"{where}") from None

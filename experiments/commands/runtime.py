@@ -21,6 +21,8 @@ import signal
 import sys
 import threading
 
+from experiments.commands import heavy
+
 __all__ = ["INTERRUPTED", "JSON_HELP", "QUIET_HELP", "Interrupted", "Stages", "add_output_flags",
            "note", "output_begins", "output_held", "release_output", "show_bar"]
 
@@ -152,11 +154,8 @@ class Stages:
 
     def __init__(self, args: argparse.Namespace, total: int, desc: str) -> None:
         self._spinner = None
-        if show_bar(args):
-            # tqdm (~0.2 s to import, in io): only when a spinner is shown
-            from experiments.io.progress import StageSpinner
-
-            self._spinner = StageSpinner(desc, total)
+        if show_bar(args):  # tqdm, imported only when a spinner is shown
+            self._spinner = heavy.progress.StageSpinner(desc, total)
 
     def start(self, name: str) -> None:
         """Stage ``name`` begins (the one before it is done).

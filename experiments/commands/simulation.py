@@ -3,7 +3,8 @@ the paper's Algorithm 1) and ``montecarlo`` (capture percentage against the chai
 
 ``add_<name>(sub)`` declares the arguments and sets ``run=run_<name>``; ``run_<name>(args)``
 computes, prints, optionally draws (``--plot FILE``, written atomically) and returns the exit
-status. The computing and drawing modules are imported once the input is known to be valid.
+status. The computing and drawing modules are imported once the input is known to be valid
+(:mod:`experiments.commands.heavy`).
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ import os
 
 import numpy as np
 
+from experiments.commands import heavy
 from experiments.commands.args import (
     UsageError,
     add_param_args,
@@ -26,6 +28,7 @@ from experiments.commands.args import (
 from experiments.commands.limits import COSTS, SizeError, check_need, check_size, check_workers
 from experiments.commands.outputs import check_plot_file, check_table_file
 from experiments.commands.runtime import Interrupted, add_output_flags, note, show_bar
+from experiments.io.files import save_figure
 from reach.game.readings import HEAD_ON, PAPER_READINGS
 from reach.game.simulation_records import CAPTURE_SIDES  # light: the records only
 
@@ -105,20 +108,14 @@ def run_simulate(args) -> int:
         check_table_file("--out", args.out)
         if not args.out_step > 0:
             raise UsageError(f"--out-step must be > 0, got {args.out_step:g}")
-    # heavy (numba kernels, scipy): imported once the input is known to be valid
-    from reach.game import simulate
-
     if args.n is not None:
         arrivals = np.random.default_rng(args.seed).uniform(-np.pi, np.pi, args.n)
     else:
         arrivals = args.arrivals if args.arrivals is not None else list(PAPER_ARRIVALS)
-    sim = simulate(arrivals, params, args.reading, capture_side=args.side, seed=args.seed)
+    sim = heavy.game.simulate(arrivals, params, args.reading, capture_side=args.side,
+                              seed=args.seed)
     if args.plot is not None:
-        # heavy (matplotlib; tqdm in io), and needed only with --plot
-        from experiments.io import save_figure
-        from paper_figures.trajectory_plot import simulation_figure  # matplotlib, as above
-
-        save_figure(simulation_figure(sim), args.plot)
+        save_figure(heavy.trajectory_plot.simulation_figure(sim), args.plot)
     if args.out is not None:
         _write_trajectories(sim, args.out, args.out_step)
     emit(sim, args.json, provenance=run_provenance(args, params, seed=args.seed))
@@ -127,15 +124,12 @@ def run_simulate(args) -> int:
 
 def _write_trajectories(sim, path: str, step: float) -> None:
     """``simulate --out``: the sampled trajectories as a table, its size checked first."""
-    # numpy and the table writers: needed only with --out
-    from experiments.io.tables import write_columns
-    from experiments.present.tables import trajectory_columns, trajectory_rows  # as above
-
-    rows = trajectory_rows(sim, step)
+    present = heavy.present_tables
+    rows = present.trajectory_rows(sim, step)
     if rows > MAX_TABLE_ROWS:
         raise SizeError(f"--out-step {step:g}: {rows:.4g} rows of trajectories; at most "
                         f"{MAX_TABLE_ROWS:.4g} are written (a larger --out-step)")
-    write_columns(path, trajectory_columns(sim, step))
+    heavy.tables.write_columns(path, present.trajectory_columns(sim, step))
 
 
 def add_montecarlo(sub) -> None:
@@ -216,36 +210,22 @@ def run_montecarlo(args) -> int:
         if games > MAX_TABLE_ROWS:
             raise SizeError(f"--out: {games:.4g} rows (trials x arrivals); at most "
                             f"{MAX_TABLE_ROWS:.4g} are written")
-    # heavy (numba kernels, scipy): imported once the input is known to be valid
-    from experiments.simulation.montecarlo import (  # heavy, as above
-        MonteCarloInterrupted,
-    )
-    from experiments.simulation.montecarlo import (  # heavy, as above
-        run_montecarlo as montecarlo,
-    )
-    from reach.game import analyze  # heavy, as above
-
-    reading = analyze(params, args.reading)[args.reading]  # may refuse (exit 3): no note yet
+    # the reading may be refused (exit 3): before the start note
+    reading = heavy.game.analyze(params, args.reading)[args.reading]
     note(args, f"started: {args.trials} trials x {args.arrivals} arrivals, {args.mode} mode")
+    study = heavy.montecarlo
     try:
-        mc = montecarlo(params, args.reading, args.trials, args.arrivals, args.seed,
-                        args.mode, args.workers, progress=show_bar(args), result=reading)
-    except MonteCarloInterrupted as stop:
+        mc = study.run_montecarlo(params, args.reading, args.trials, args.arrivals, args.seed,
+                                  args.mode, args.workers, progress=show_bar(args),
+                                  result=reading)
+    except study.MonteCarloInterrupted as stop:
         emit(stop.result, args.json)  # the finished trials are a Monte Carlo of their own
         raise Interrupted(f"{stop.result.trials} of {stop.total} trials played; the "
                           "output above is of those (nothing written)") from None
     note(args, f"done: {mc.trials} trials x {mc.arrivals} arrivals")
     if args.plot is not None:
-        # heavy (matplotlib; tqdm in io), and needed only with --plot
-        from experiments.io import save_figure
-        from paper_figures.montecarlo_plot import montecarlo_figure  # matplotlib, as above
-
-        save_figure(montecarlo_figure(mc), args.plot)
+        save_figure(heavy.montecarlo_plot.montecarlo_figure(mc), args.plot)
     if args.out is not None:
-        # the table writers: needed only with --out
-        from experiments.io.tables import write_columns
-        from experiments.present.tables import montecarlo_columns  # as above
-
-        write_columns(args.out, montecarlo_columns(mc))
+        heavy.tables.write_columns(args.out, heavy.present_tables.montecarlo_columns(mc))
     emit(mc, args.json, provenance=run_provenance(args, params, seed=args.seed))
     return 0

@@ -6,7 +6,7 @@ is in :mod:`experiments.commands.validate`, ``guaranteed`` and ``guaranteed-stud
 ``add_<name>(sub)`` declares the arguments and sets ``run=run_<name>``; ``run_<name>(args)``
 computes, prints, writes its files atomically and returns the exit status. The studies load
 numba kernels, OMPL or matplotlib, so ``run_*`` import them once the input is known to be
-valid.
+valid (:mod:`experiments.commands.heavy`).
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ import sys
 import time
 from pathlib import Path
 
+from experiments.commands import heavy
 from experiments.commands.args import UsageError, emit, print_json, run_provenance
 from experiments.commands.outputs import check_out_dir
 from experiments.commands.runtime import Interrupted, add_output_flags, note
@@ -76,19 +77,14 @@ def run_bench(args) -> int:
     """
     if args.baseline is not None and not args.certify:
         raise ValueError("--baseline needs --certify")
-    if args.certify:
-        # the workloads run in subprocesses; this module only times them
-        from experiments.studies.bench_certify import run_certify_bench
-
+    if args.certify:  # the workloads run in subprocesses; this process only times them
         note(args, "started: certified answers" + (f", beside {args.baseline}"
                                                    if args.baseline else ""))
-        report = run_certify_bench(args.baseline, quick=args.quick)
+        report = heavy.bench_certify.run_certify_bench(args.baseline, quick=args.quick)
     else:
-        # heavy (numba kernels, OMPL): imported when the subcommand runs
-        from experiments.studies.bench import QUICK_SIZES, run_benchmarks
-
         note(args, "started" + (" (--quick: 10^5 sizes)" if args.quick else " (10^6 sizes)"))
-        report = run_benchmarks(**(QUICK_SIZES if args.quick else {}))
+        bench = heavy.bench
+        report = bench.run_benchmarks(**(bench.QUICK_SIZES if args.quick else {}))
     note(args, "done")
     emit(report, args.json, provenance=run_provenance(args))
     return 0
@@ -157,14 +153,14 @@ def run_figures(args) -> int:
         Exit status: 0.
     """
     out = check_out_dir("--out", str(FIGURES_OUT if args.out is None else args.out))
-    # heavy (matplotlib, CasADi, numba kernels): imported when the subcommand runs
-    from experiments.studies.figures import FIGURES, OUTPUTS, make_figures
+    figures = heavy.figures  # matplotlib, CasADi, numba kernels
+    names, outputs = figures.FIGURES, figures.OUTPUTS  # figure number -> file stem; suffixes
 
-    wanted = sorted(FIGURES if args.only is None else args.only)
-    unknown = sorted(set(wanted) - set(FIGURES))
+    wanted = sorted(names if args.only is None else args.only)
+    unknown = sorted(set(wanted) - set(names))
     if unknown:
         raise UsageError(f"--only: unknown figure(s) {', '.join(map(str, unknown))}; the "
-                         f"figures are {', '.join(map(str, sorted(FIGURES)))}")
+                         f"figures are {', '.join(map(str, sorted(names)))}")
     say = (lambda line: None) if args.quiet else (
         lambda line: print(line, file=sys.stderr, flush=True))
     say(f"dubins-defense figures: making {len(wanted)} figure(s) into {out}"
@@ -179,9 +175,9 @@ def run_figures(args) -> int:
             print(path, flush=True)
 
     try:
-        make_figures(out, wanted, args.quick, size=args.size, log=say, on_file=written)
+        figures.make_figures(out, wanted, args.quick, size=args.size, log=say, on_file=written)
     except KeyboardInterrupt:
-        done = [n for n in wanted if sum(f.stem == FIGURES[n] for f in files) == len(OUTPUTS)]
+        done = [n for n in wanted if sum(f.stem == names[n] for f in files) == len(outputs)]
         rest = [n for n in wanted if n not in done]
         kept = (f"figure(s) {', '.join(map(str, done))} written to {out}" if done
                 else "no figure written")

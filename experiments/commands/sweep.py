@@ -18,6 +18,7 @@ import os
 import sys
 from pathlib import Path
 
+from experiments.commands import heavy
 from experiments.commands.args import (
     PARAM_FLAGS,
     UsageError,
@@ -39,6 +40,7 @@ from experiments.commands.runtime import (
     output_begins,
     show_bar,
 )
+from experiments.io.files import FolderBusy, save_figure
 from reach.game.readings import PAPER_READINGS, READING_GROUPS, resolve_readings
 from reach.params import GameParams
 
@@ -183,17 +185,8 @@ def run_sweep(args) -> int:
     out = check_out_dir("--out", args.out)
     if args.scheduler is None:
         check_workers("--workers", args.workers)
-    # heavy (numba kernels, scipy): imported once the input is known to be valid
-    from experiments.io import FolderBusy, save_figure
-    from experiments.studies.sweep import (  # heavy, as above
-        GridMismatch,
-        SchedulerUnreachable,
-        SweepSpec,
-        finished_points,
-        run_sweep,
-    )
-
-    spec = SweepSpec(swept, fixed, resolve_readings(args.reading), checks=not args.no_checks)
+    study = heavy.sweep
+    spec = study.SweepSpec(swept, fixed, resolve_readings(args.reading), checks=not args.no_checks)
     points = spec.points()
     n = len(points)
     _refuse_all_invalid(points)
@@ -202,30 +195,28 @@ def run_sweep(args) -> int:
         check_size("sweep", n, "sweep point" if spec.checks else "sweep point (no checks)",
                    workers=cores)
     try:
-        res = run_sweep(spec, out, workers=args.workers, scheduler=args.scheduler,
+        res = study.run_sweep(spec, out, workers=args.workers, scheduler=args.scheduler,
                         progress=show_bar(args), overwrite=args.overwrite,
                         scheduler_timeout=SCHEDULER_TIMEOUT,
                         on_start=lambda: note(args, f"started: {n} points into {out}" + (
                             f" on {args.scheduler}" if args.scheduler else "")),
                         provenance=run_provenance(args, given), warn=warn_line("sweep"))
-    except (GridMismatch, FolderBusy) as exc:
+    except (study.GridMismatch, FolderBusy) as exc:
         hint = ("; give --overwrite to replace it, or another --out"
-                if isinstance(exc, GridMismatch) else "")
+                if isinstance(exc, study.GridMismatch) else "")
         raise UsageError(f"--out {args.out}: {exc}{hint}") from None
-    except SchedulerUnreachable as exc:
+    except study.SchedulerUnreachable as exc:
         raise UsageError(f"--scheduler {args.scheduler}: {exc}") from None
     except KeyboardInterrupt:
-        done = finished_points(spec, out)
+        done = study.finished_points(spec, out)
         where = f"kept in {out / 'points'}" if done else "nothing written"
         raise Interrupted(f"{done} of {n} points finished, {where}; run the same command "
                           "again to resume") from None
     output_begins()  # the table and manifest are written: the rest is drawing and printing
-    if len(spec.axes) == 2:
-        # heavy (matplotlib), and needed only for a two-axis sweep
-        from paper_figures.sweep_plot import HEATMAP_DPI, heatmap_figures
-
-        for name, fig in heatmap_figures(res).items():
-            save_figure(fig, Path(out) / "heatmaps" / name, dpi=HEATMAP_DPI)
+    if len(spec.axes) == 2:  # the heatmaps (matplotlib)
+        plot = heavy.sweep_plot
+        for name, fig in plot.heatmap_figures(res).items():
+            save_figure(fig, Path(out) / "heatmaps" / name, dpi=plot.HEATMAP_DPI)
     note(args, f"done: {res.n_computed} computed, {res.n_reused} reused")
     emit(res, args.json, provenance=run_provenance(args, given))
     return _say_failed(res)

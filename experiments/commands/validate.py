@@ -12,6 +12,7 @@ import argparse
 import dataclasses
 import os
 
+from experiments.commands import heavy
 from experiments.commands.args import (
     UsageError,
     emit,
@@ -30,7 +31,7 @@ from experiments.commands.runtime import (
     output_begins,
     show_bar,
 )
-from experiments.io.files import FolderBusy, FolderLock
+from experiments.io.files import FolderBusy, FolderLock, atomic_write, save_figure, write_json
 
 __all__ = ["PARTIAL_CSV", "PARTIAL_DIR", "add_validate", "run_validate"]
 
@@ -158,21 +159,14 @@ def run_validate(args) -> int:
 
 def _run(args, out, store) -> int:
     """:func:`run_validate` once the inputs, ``--out`` and its lock are in hand."""
-    # heavy (CasADi, numba kernels): imported once the input is known to be valid
-    from experiments.io import atomic_write, save_figure, write_json
-    from experiments.studies.validate import (  # heavy, as above
-        ValidationInterrupted,
-        run_validation,
-    )
-    from experiments.studies.validate_report import write_csv  # heavy, as above
-
+    study, write_csv = heavy.validate, heavy.validate_report.write_csv  # CasADi, numba kernels
     say_resumed(args, store, args.n, "cases")
     note(args, f"started: {args.n} cases")
     try:
-        report = run_validation(args.n, args.seed, progress=show_bar(args),
-                                independent=args.independent, knockout=args.knockout,
-                                workers=args.workers, disk=args.disk, store=store)
-    except ValidationInterrupted as stop:
+        report = study.run_validation(args.n, args.seed, progress=show_bar(args),
+                                      independent=args.independent, knockout=args.knockout,
+                                      workers=args.workers, disk=args.disk, store=store)
+    except study.ValidationInterrupted as stop:
         part = stop.report
         bad = (len(part.closed_form_beaten) + len(part.ocp_failures) + len(part.disk_beaten)
                + len(part.disk_failures))
@@ -186,17 +180,14 @@ def _run(args, out, store) -> int:
         raise Interrupted(interrupted_line(0, args.n, "cases", store)) from None
     note(args, f"done: {report.n} cases in {report.wall_time:.1f} s")
     if args.sets:
-        from experiments.studies.validate_sets import trace_sets_on_ocp  # heavy, as above
-
-        report = dataclasses.replace(report, sets=trace_sets_on_ocp())
+        report = dataclasses.replace(report, sets=heavy.validate_sets.trace_sets_on_ocp())
     provenance = run_provenance(args, seed=args.seed)
     output_begins()
     if out is not None:
-        # heavy (matplotlib), and needed only with --out
-        from paper_figures.validate_plot import VALIDATION_DPI, validation_figure
-
+        plot = heavy.validate_plot  # matplotlib
         atomic_write(out / "validation_cases.csv", lambda tmp: write_csv(report, tmp))
-        save_figure(validation_figure(report), out / "validation.png", dpi=VALIDATION_DPI)
+        save_figure(plot.validation_figure(report), out / "validation.png",
+                    dpi=plot.VALIDATION_DPI)
         write_json(out / "validation.json", result_json(report, provenance))
         (out / PARTIAL_CSV).unlink(missing_ok=True)
     emit(report, args.json, provenance)
