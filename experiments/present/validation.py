@@ -135,21 +135,31 @@ def report_to_json(report) -> dict:
     return d
 
 
+def _stats_row(label: str, n: int, fails: int, beaten: int, max_err: float, median_err: float,
+               solve: float | None = None, seed: float | None = None) -> str:
+    """One line of the word-seeded or disk table (times per target and per seed in ms)."""
+    row = f"{label:<20}{n:>6}{fails:>6}{beaten:>8}{max_err:>14.3e}{median_err:>12.3e}"
+    return row if solve is None else row + f"{1e3 * solve:>11.2f}{1e3 * seed:>9.2f}"
+
+
+def _kind_row(kind: str, s) -> str:
+    """The line of one kind's KindStats."""
+    return _stats_row(kind, s.n, s.n_failures, s.n_beaten, s.max_rel_err, s.median_rel_err,
+                      s.median_solve_time, s.median_seed_time)
+
+
 def _word_seeded_table(report) -> list[str]:
     head = (f"{'kind':<20}{'n':>6}{'fail':>6}{'beaten':>8}{'max rel err':>14}"
             f"{'median':>12}{'ms/target':>11}{'ms/seed':>9}")
     rows = [f"word-seeded check: {report.n} cases, seed {report.seed}, mesh "
             f"{report.mesh.intervals}x{report.mesh.degree} {report.mesh.scheme}",
             head, "-" * len(head)]
-    for k, s in report.per_kind.items():
-        rows.append(f"{k:<20}{s.n:>6}{s.n_failures:>6}{s.n_beaten:>8}{s.max_rel_err:>14.3e}"
-                    f"{s.median_rel_err:>12.3e}{1e3 * s.median_solve_time:>11.2f}"
-                    f"{1e3 * s.median_seed_time:>9.2f}")
+    rows += [_kind_row(k, s) for k, s in report.per_kind.items()]
     rows.append("-" * len(head))
-    rows.append(f"{'all':<20}{report.n:>6}{len(report.ocp_failures):>6}"
-                f"{len(report.closed_form_beaten):>8}{report.max_rel_err:>14.3e}"
-                f"{report.median_rel_err:>12.3e}{1e3 * report.median_solve_time:>11.2f}"
-                f"{1e3 * report.median_seed_time:>9.2f}")
+    rows.append(_stats_row("all", report.n, len(report.ocp_failures),
+                           len(report.closed_form_beaten), report.max_rel_err,
+                           report.median_rel_err, report.median_solve_time,
+                           report.median_seed_time))
     for c in report.closed_form_beaten:
         rows.append(f"BEATEN case {c.index} ({c.kind}): " + "; ".join(
             f"{x.role} closed {x.t_closed:.10g} ({x.word_closed}) ocp {x.t_ocp:.10g} "
@@ -161,14 +171,11 @@ def _word_seeded_table(report) -> list[str]:
         n = sum(s.n for s in report.disk_per_kind.values())
         rows += ["", f"disk rows (within eps of each point-target case's point; word-seeded "
                  f"OCP with the terminal disk constraint): {n} rows", head, "-" * len(head)]
-        for k, s in report.disk_per_kind.items():
-            rows.append(f"{k:<20}{s.n:>6}{s.n_failures:>6}{s.n_beaten:>8}"
-                        f"{s.max_rel_err:>14.3e}{s.median_rel_err:>12.3e}"
-                        f"{1e3 * s.median_solve_time:>11.2f}{1e3 * s.median_seed_time:>9.2f}")
+        rows += [_kind_row(k, s) for k, s in report.disk_per_kind.items()]
         rows.append("-" * len(head))
-        rows.append(f"{'all disk':<20}{n:>6}{len(report.disk_failures):>6}"
-                    f"{len(report.disk_beaten):>8}{report.disk_max_rel_err:>14.3e}"
-                    f"{report.disk_median_rel_err:>12.3e}")
+        rows.append(_stats_row("all disk", n, len(report.disk_failures),
+                               len(report.disk_beaten), report.disk_max_rel_err,
+                               report.disk_median_rel_err))
         for c in report.disk_beaten:
             r = c.disk
             rows.append(f"BEATEN disk case {c.index} ({r.spec.kind}, {r.spec.draw}): closed "
