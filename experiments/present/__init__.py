@@ -20,7 +20,8 @@ to JSON through :func:`json_number` (finite float or ``null``).
 - :mod:`~experiments.present.bench`: :class:`~experiments.studies.bench.BenchReport`,
   :class:`~experiments.studies.bench_certify.CertifyBench`;
 - :mod:`~experiments.present.validation`:
-  :class:`~experiments.studies.validate_records.ValidationReport`, registered when a report
+  :class:`~experiments.studies.validate_records.ValidationReport` and its
+  :class:`~experiments.studies.validate_sets.SetsReport`, registered when a report
   is first presented (:data:`DEFERRED`: its records load CasADi, which no other output
   needs).
 
@@ -158,7 +159,8 @@ def _register(kind: type, json_fn, text_fn=None) -> None:
         to_text.register(kind, text_fn)
 
 
-DEFERRED = {"experiments.studies.validate_records": "experiments.present.validation"}
+DEFERRED = {"experiments.studies.validate_records": "experiments.present.validation",
+            "experiments.studies.validate_sets": "experiments.present.validation"}
 """Result modules whose presenters are imported when one of their results is first presented
 (module of the result type: module of its presenters, with ``PRESENTS``)."""
 

@@ -1,5 +1,6 @@
 """The validation report as JSON-ready data and as text
-(:class:`~experiments.studies.validate_records.ValidationReport`).
+(:class:`~experiments.studies.validate_records.ValidationReport`, with its consistency check
+of the sets, :class:`~experiments.studies.validate_sets.SetsReport`).
 
 Reads the report only; recomputes nothing. Non-finite numbers are written as JSON ``null``
 (:func:`~experiments.present.layout.json_number`). The text ends with
@@ -12,8 +13,9 @@ from __future__ import annotations
 from experiments.present.layout import json_number
 from experiments.studies.validate_records import ValidationReport
 from experiments.studies.validate_report import CHECKS_PROVE
+from experiments.studies.validate_sets import SETS_CHECK, SetsReport
 
-__all__ = ["PRESENTS", "format_report", "report_to_json"]
+__all__ = ["PRESENTS", "format_report", "format_sets", "report_to_json", "sets_to_json"]
 
 _num = json_number
 
@@ -80,6 +82,48 @@ def _knockout_json(s) -> dict:
             "max_gap": _num(s.max_gap)}
 
 
+def sets_to_json(sets: SetsReport) -> dict:
+    """``validate --sets``: each set's boundary on the OCP field against the closed form's.
+
+    Parameters
+    ----------
+    sets : SetsReport
+        From :func:`~experiments.studies.validate_sets.trace_sets_on_ocp`.
+
+    Returns
+    -------
+    dict
+        ``check`` (what it is), ``max_distance`` and per set its name, points, bracketed
+        points and distances (length; null where no point was bracketed).
+    """
+    return {"check": SETS_CHECK, "max_distance": _num(sets.max_distance),
+            "sets": [{"name": s.name, "points": s.points, "bracketed": s.bracketed,
+                      "max_distance": _num(s.max_distance),
+                      "median_distance": _num(s.median_distance)} for s in sets.sets]}
+
+
+def _sets_lines(sets: SetsReport) -> list[str]:
+    out = [f"{SETS_CHECK}: max distance from the closed form's {sets.max_distance:.2e}"]
+    return out + [f"  {s.name}: {s.bracketed}/{s.points} points traced, max distance "
+                  f"{s.max_distance:.2e}, median {s.median_distance:.2e}" for s in sets.sets]
+
+
+def format_sets(sets: SetsReport) -> str:
+    """``validate --sets`` as text: the largest distance, then a line per set.
+
+    Parameters
+    ----------
+    sets : SetsReport
+        The traced boundaries (the report's ``sets``).
+
+    Returns
+    -------
+    str
+        Distances in length units; the last lines of the validation's text.
+    """
+    return "\n".join(_sets_lines(sets))
+
+
 def report_to_json(report) -> dict:
     """JSON-safe dict with keys cases, max_rel_err, median_rel_err, closed_form_beaten,
     ocp_failures, per_kind, n, seed, timings and the mesh (the word-seeded check), plus
@@ -131,7 +175,7 @@ def report_to_json(report) -> dict:
     if report.knockout is not None:
         d["knockout"] = _knockout_json(report.knockout)
     if report.sets is not None:
-        d["sets"] = report.sets.to_json()
+        d["sets"] = sets_to_json(report.sets)
     return d
 
 
@@ -256,7 +300,7 @@ def format_report(report) -> str:
         if k.not_recovered:
             rows.append(f"  not recovered: {list(k.not_recovered)[:20]}")
     if report.sets is not None:
-        rows += ["", *report.sets.format_lines()]
+        rows += ["", *_sets_lines(report.sets)]
     rows += ["", f"{report.workers} worker process(es); NLP build {report.build_time:.3f} s "
              f"(once per process); total {report.wall_time:.1f} s wall, "
              f"{report.cpu_time:.1f} s CPU", "", "what each check proves:",
@@ -264,6 +308,7 @@ def format_report(report) -> str:
     return "\n".join(rows)
 
 
-PRESENTS = ((ValidationReport, report_to_json, format_report),)
-"""The result type this module presents, with its JSON and text functions (registered by
+PRESENTS = ((ValidationReport, report_to_json, format_report),
+            (SetsReport, sets_to_json, format_sets))
+"""The result types this module presents, with their JSON and text functions (registered by
 :mod:`experiments.present` when a report is first presented)."""

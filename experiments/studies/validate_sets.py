@@ -39,7 +39,6 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from experiments.present import json_number
 from ocp.timefield import OCPTimeField
 from reach.game import head_on, head_on_radius
 from reach.params import GameParams
@@ -97,20 +96,6 @@ class SetsReport:
     def max_distance(self) -> float:
         d = [s.max_distance for s in self.sets if math.isfinite(s.max_distance)]
         return max(d) if d else math.nan
-
-    def to_json(self) -> dict:
-        return {"check": SETS_CHECK, "max_distance": json_number(self.max_distance),
-                "sets": [{"name": s.name, "points": s.points, "bracketed": s.bracketed,
-                          "max_distance": json_number(s.max_distance),
-                          "median_distance": json_number(s.median_distance)}
-                         for s in self.sets]}
-
-    def format_lines(self) -> list[str]:
-        out = [f"{SETS_CHECK}: max distance from the closed form's {self.max_distance:.2e}"]
-        out += [f"  {s.name}: {s.bracketed}/{s.points} points traced, max distance "
-                f"{s.max_distance:.2e}, median {s.median_distance:.2e}" for s in self.sets]
-        return out
-
 
 def _normals(v: np.ndarray) -> np.ndarray:
     """Unit normals of a closed polygon's vertices (central differences, rotated -90 deg:

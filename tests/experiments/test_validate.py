@@ -165,6 +165,7 @@ def test_sets_consistency_check_on_a_few_boundary_points():
     assert [s["name"] for s in d["sets"]][-1].startswith("dominance region")
     assert SETS_CHECK in format_report(rep) and "not ground truth" in SETS_CHECK
     assert report_to_json(rep)["sets"]["check"] == SETS_CHECK
+    assert to_json(sets) == d and to_text(sets) in format_report(rep)  # the dispatch too
 
 
 def cs_only_disk(start, centre, radius, eps):
