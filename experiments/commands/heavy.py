@@ -38,9 +38,8 @@ MODULES = {
     "validate": "experiments.studies.validate",
     "validate_report": "experiments.studies.validate_report",
     "validate_sets": "experiments.studies.validate_sets",
-    # the outputs: files, kept work, progress, presentation
+    # the outputs: kept work, progress, presentation, tables, worker processes
     "checkpoint": "experiments.io.checkpoint",
-    "io": "experiments.io",
     "progress": "experiments.io.progress",
     "present": "experiments.present",
     "present_tables": "experiments.present.tables",
@@ -69,6 +68,3 @@ def __getattr__(name: str) -> ModuleType:
     globals()[name] = module  # later reads skip this function
     return module
 
-
-def __dir__() -> list[str]:
-    return sorted({*globals(), *MODULES})

@@ -63,6 +63,12 @@ def test_every_lazy_name_resolves(name):
     assert importlib.util.find_spec(heavy.MODULES[name]) is not None, heavy.MODULES[name]
 
 
+def test_every_lazy_name_is_read():
+    """No stale entry: each name of the table is read as ``heavy.<name>`` by a command."""
+    text = "".join(p.read_text() for p in COMMAND_MODULES)
+    assert [n for n in heavy.MODULES if f"heavy.{n}" not in text] == []
+
+
 def test_an_unknown_name_says_where_to_add_it():
     with pytest.raises(AttributeError, match="MODULES"):
         heavy.no_such_module  # noqa: B018
