@@ -95,3 +95,21 @@ def test_path_json_and_quiet(capsys):
     assert rc == 0 and err == ""
     data = json.loads(out)
     assert data["provenance"]["argv"][-1] == "--quiet" and data["length"] > 5.0
+
+
+def test_explore_json_and_quiet(monkeypatch):
+    """``explore --json`` prints where it serves before serving; ``--quiet`` reaches the
+    server (its start-up lines are left out)."""
+    pytest.importorskip("panel")
+    from explorer import server
+
+    seen = {}
+
+    def fake_serve(host, port, show, origins, quiet):
+        seen.update(host=host, port=port, quiet=quiet)
+
+    monkeypatch.setattr(server, "serve", fake_serve)
+    rc, out, err = _run(["explore", "--no-browser", "--port", "5123", "--json", "--quiet"])
+    assert rc == 130 and seen == {"host": "127.0.0.1", "port": 5123, "quiet": True}
+    data = json.loads(out)
+    assert data["url"] == "http://127.0.0.1:5123/" and "localhost:5123" in data["origins"]
