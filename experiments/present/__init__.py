@@ -26,8 +26,9 @@ to JSON through :func:`json_number` (finite float or ``null``).
   needs).
 
 A module of presenters lists what it presents in ``PRESENTS``: (result type, JSON function,
-text function) triples. Files a command keeps while it runs or resumes from (sweep points,
-checkpoints) are stored by :mod:`experiments.io`, not through these functions.
+text function) triples. What a command keeps to resume from is stored, not presented: the
+kept units by :mod:`experiments.io.checkpoint`, a sweep point's fields and the manifest's
+grid by :mod:`experiments.studies.sweep_store`; none goes through these functions.
 """
 
 from __future__ import annotations
