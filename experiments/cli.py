@@ -24,6 +24,7 @@ from experiments.commands import (
     explore,
     game,
     guaranteed,
+    heavy,
     simulation,
     studies,
     sweep,
@@ -33,7 +34,7 @@ from experiments.commands.args import UsageError, params_from_args
 from experiments.commands.limits import SizeError
 from experiments.commands.runtime import INTERRUPTED, Interrupted, release_output
 from experiments.io.files import WriteError
-from experiments.io.provenance import utc_now
+from experiments.io.provenance import toolkit_version, utc_now
 
 __all__ = ["EXIT_STATUSES", "SUBCOMMANDS", "UsageError", "build_parser", "main",
            "params_from_args"]
@@ -108,12 +109,15 @@ def build_parser() -> argparse.ArgumentParser:
     Returns
     -------
     argparse.ArgumentParser
-        Its errors raise :class:`UsageError` instead of exiting.
+        Its errors raise :class:`UsageError` instead of exiting; ``--help`` and
+        ``--version`` print and exit (``SystemExit(0)``).
     """
     parser = _Parser(
         prog="dubins-defense",
         description="Target defense against sequentially arriving Dubins intruders.",
     )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {toolkit_version()}",
+                        help="print the installed version of the toolkit and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for add in SUBCOMMANDS:
@@ -184,10 +188,7 @@ def _main(argv: list[str], started: str) -> int:
         args.argv, args.started = argv, started  # for the outputs' provenance
         return _run_quietly(args) if getattr(args, "quiet", False) else args.run(args)
     except RuntimeError as exc:  # valid parameters, out of the method's reach?
-        # heavy (numba kernels) at first import; here the subcommand has loaded it already
-        from reach.sets import ResolutionError
-
-        if not isinstance(exc, ResolutionError):
+        if not isinstance(exc, heavy.sets.ResolutionError):  # (loaded by the command)
             raise
         print(f"dubins-defense: cannot compute: {_one_line(exc)}", file=sys.stderr)
         return 3
@@ -239,10 +240,7 @@ def _interrupted(exc: KeyboardInterrupt) -> int:
     main_thread = threading.current_thread() is threading.main_thread()
     old = signal.signal(signal.SIGINT, signal.SIG_IGN) if main_thread else None
     try:
-        # light (tqdm), and needed only here: a command may not have loaded it
-        from experiments.io import stop_workers
-
-        stop_workers()
+        heavy.workers.stop_workers()  # a command may not have loaded them
         what = str(exc) if isinstance(exc, Interrupted) and str(exc) else (
             "nothing was written")
         print(f"dubins-defense: interrupted: {what}", file=sys.stderr, flush=True)

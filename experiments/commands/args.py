@@ -16,8 +16,10 @@ import math
 import sys
 from collections.abc import Callable, Sequence
 
+from experiments.commands import heavy
 from experiments.commands.runtime import output_begins
 from experiments.io.files import read_regular_file
+from experiments.io.provenance import provenance as provenance_record
 from reach.game.readings import normalize_reading
 from reach.params import HOLONOMIC, VEHICLE_MODELS, GameParams
 from reach.params_toml import MAX_BYTES as MAX_PARAMS_BYTES
@@ -34,6 +36,7 @@ __all__ = [
     "positive_int",
     "print_json",
     "reading_arg",
+    "result_json",
     "run_provenance",
     "seed_arg",
 ]
@@ -282,11 +285,10 @@ def run_provenance(args: argparse.Namespace, params: GameParams | None = None,
     dict
         JSON-ready.
     """
-    # light (no numpy): the provenance module imports only the standard library
-    from experiments.io.provenance import provenance
-
-    return provenance(getattr(args, "argv", None), None if params is None else params.as_dict(),
-                      getattr(args, "params_source", None), seed, getattr(args, "started", None))
+    return provenance_record(getattr(args, "argv", None),
+                             None if params is None else params.as_dict(),
+                             getattr(args, "params_source", None), seed,
+                             getattr(args, "started", None))
 
 
 def print_json(obj: object) -> None:
@@ -302,8 +304,29 @@ def print_json(obj: object) -> None:
     sys.stdout.write("\n")
 
 
+def result_json(result: object, provenance: dict | None = None) -> dict:
+    """``result`` as JSON-ready data (:func:`experiments.present.to_json`), with
+    ``provenance`` first when given: what ``--json`` prints and what a command writes to a
+    JSON file.
+
+    Parameters
+    ----------
+    result : object
+        A result object :mod:`experiments.present` knows.
+    provenance : dict, optional
+        :func:`run_provenance`, put first under ``provenance``.
+
+    Returns
+    -------
+    dict
+    """
+    data = heavy.present.to_json(result)
+    return data if provenance is None else {"provenance": provenance, **data}
+
+
 def emit(result: object, as_json: bool, provenance: dict | None = None) -> None:
-    """Print ``result`` as JSON or as text (:mod:`experiments.present`).
+    """Print ``result`` as JSON (:func:`result_json`) or as text
+    (:func:`experiments.present.to_text`): the one way every subcommand prints its result.
 
     Parameters
     ----------
@@ -314,12 +337,8 @@ def emit(result: object, as_json: bool, provenance: dict | None = None) -> None:
     provenance : dict, optional
         :func:`run_provenance`, put first in the JSON under ``provenance``.
     """
-    # heavy (the result types: numba kernels, scipy): loaded when a subcommand prints
-    from experiments.present import to_json, to_text
-
     output_begins()
     if as_json:
-        data = to_json(result)
-        print_json(data if provenance is None else {"provenance": provenance, **data})
+        print_json(result_json(result, provenance))
     else:
-        print(to_text(result))
+        print(heavy.present.to_text(result))

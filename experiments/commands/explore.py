@@ -1,15 +1,18 @@
 """The ``explore`` subcommand: the live explorer in the browser (the package ``explorer``).
 
 The web framework (Panel) is the ``explore`` extra: the explorer is imported only when the
-subcommand runs, so ``dubins-defense --help`` stays fast and no other command needs it.
+subcommand runs (:mod:`experiments.commands.heavy`), so ``dubins-defense --help`` stays fast
+and no other command needs it.
 """
 
 from __future__ import annotations
 
 import importlib.util
+import sys
 
-from experiments.commands.args import UsageError
-from experiments.commands.runtime import Interrupted
+from experiments.commands import heavy
+from experiments.commands.args import UsageError, print_json, run_provenance
+from experiments.commands.runtime import Interrupted, add_output_flags
 
 __all__ = ["EXTRA_HINT", "add_explore", "run_explore"]
 
@@ -43,11 +46,15 @@ def add_explore(sub) -> None:
                    "the name the machine is reached by; repeatable, never * (default: the "
                    "--host given, and on 127.0.0.1 also localhost)")
     p.add_argument("--no-browser", action="store_true", help="do not open a browser")
+    add_output_flags(p)
     p.set_defaults(run=run_explore)
 
 
 def run_explore(args) -> int:
-    """Run ``explore``: serve until interrupted.
+    """Run ``explore``: serve until interrupted. With ``--json``, first print the address
+    served and the origins allowed as JSON on stdout (a script starting the explorer reads
+    where it is); ``--quiet`` leaves out the start-up lines on stderr (not the warning of an
+    address other than this machine's).
 
     Parameters
     ----------
@@ -67,12 +74,15 @@ def run_explore(args) -> int:
                          "explorer from a visitor's browser; name the hosts")
     if importlib.util.find_spec("panel") is None:
         raise UsageError(EXTRA_HINT)
-    # lazy on purpose: the explorer loads Panel (the explore extra), which no other
-    # subcommand needs, and --help must stay fast
-    from explorer.server import serve
-
+    server = heavy.explorer  # Panel (the explore extra), which no other subcommand needs
+    if args.json:
+        print_json({"provenance": run_provenance(args), "url": f"http://{args.host}:{args.port}/",
+                    "host": args.host, "port": args.port,
+                    "origins": server.allowed_origins(args.host, args.port, args.allow_origin)})
+        sys.stdout.flush()
     try:
-        serve(args.host, args.port, show=not args.no_browser, origins=args.allow_origin)
+        server.serve(args.host, args.port, show=not args.no_browser, origins=args.allow_origin,
+              quiet=args.quiet)
     except KeyboardInterrupt:
         pass  # Ctrl-C during the start-up; Panel's own handler stops a running server
     except OSError as exc:  # the address is taken or cannot be bound

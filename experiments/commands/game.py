@@ -4,11 +4,12 @@ point, p1*, p2*, percentages under each reading) and ``check`` (the paper's assu
 Each subcommand is a pair: ``add_<name>(sub)`` declares its arguments and sets
 ``run=run_<name>``; ``run_<name>(args)`` computes, prints and returns the exit status. The
 computing modules load numba kernels, so ``run_*`` import them once the input is known to be
-valid: ``--help`` and an input error stay fast.
+valid (:mod:`experiments.commands.heavy`): ``--help`` and an input error stay fast.
 """
 
 from __future__ import annotations
 
+from experiments.commands import heavy
 from experiments.commands.args import (
     UsageError,
     add_param_args,
@@ -19,7 +20,7 @@ from experiments.commands.args import (
     run_provenance,
 )
 from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
-from experiments.commands.runtime import Interrupted, Stages, add_quiet, note
+from experiments.commands.runtime import Interrupted, Stages, add_output_flags, note
 from reach.game.readings import GUARANTEED, READING_GROUPS, READINGS, resolve_readings
 
 __all__ = ["add_analyze", "add_check", "add_path", "run_analyze", "run_check", "run_path"]
@@ -39,7 +40,7 @@ def add_path(sub) -> None:
         help="shortest Dubins path to a point (5 numbers) or a pose (6 numbers)",
         description="Shortest Dubins path from (X0, Y0, PSI0) to (X1, Y1) with free final "
         "heading, or to the pose (X1, Y1, PSI1). Angles in radians, global frame.",
-        usage="dubins-defense path [-h] --radius R [--json] X0 Y0 PSI0 X1 Y1 [PSI1]",
+        usage="dubins-defense path [-h] --radius R [--json] [--quiet] X0 Y0 PSI0 X1 Y1 [PSI1]",
     )
     p.add_argument("coords", nargs="+", type=finite_float("coordinate"),
                    metavar="X0 Y0 PSI0 X1 Y1 [PSI1]",
@@ -47,7 +48,7 @@ def add_path(sub) -> None:
                    "(x, y, heading): 5 or 6 numbers, lengths and radians")
     p.add_argument("--radius", type=finite_float("--radius"), required=True, metavar="R",
                    help="minimum turning radius (> 0; required)")
-    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
+    add_output_flags(p)
     p.set_defaults(run=run_path)
 
 
@@ -69,10 +70,9 @@ def run_path(args) -> int:
     if not args.radius > 0:
         raise UsageError(f"--radius must be > 0, got {args.radius}")
     start, target = args.coords[:3], args.coords[3:]
-    # heavy (numba kernels): imported once the input is known to be valid
-    from reach.dubins import path_to_point, path_to_pose
-
-    path = (path_to_pose if len(target) == 3 else path_to_point)(start, target, args.radius)
+    dubins = heavy.dubins
+    path = (dubins.path_to_pose if len(target) == 3 else dubins.path_to_point)(
+        start, target, args.radius)
     emit(path, args.json, provenance=run_provenance(args))
     return 0
 
@@ -99,8 +99,7 @@ def add_analyze(sub) -> None:
                    help="which readings of r_D*: both = pointwise and head-on; all adds "
                    "'guaranteed' (certified breaches only; lattice searches, tens of seconds) "
                    "(default: both)")
-    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
-    add_quiet(p)
+    add_output_flags(p)
     p.set_defaults(run=run_analyze)
 
 
@@ -118,9 +117,7 @@ def run_analyze(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
-    # heavy (numba kernels, scipy): imported once the input is known to be valid
-    from reach.game import Analysis, analyze
-
+    analyze = heavy.game.analyze
     names = resolve_readings(args.reading)
     long = GUARANTEED in names  # lattice searches, tens of seconds; the others take ~2 s
     if not long:
@@ -144,7 +141,7 @@ def run_analyze(args) -> int:
     finally:
         bar.close()
     note(args, "done")
-    emit(Analysis(params, results), args.json, provenance=run_provenance(args, params))
+    emit(heavy.game.Analysis(params, results), args.json, provenance=run_provenance(args, params))
     store.discard()
     return 0
 
@@ -168,8 +165,7 @@ def add_check(sub) -> None:
         "which), 2 on invalid input.",
     )
     add_param_args(p)
-    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
-    add_quiet(p)
+    add_output_flags(p)
     p.set_defaults(run=run_check)
 
 
@@ -187,11 +183,8 @@ def run_check(args) -> int:
         Exit status: 0 when every check holds, 1 when one does not.
     """
     params = params_from_args(args)
-    # heavy (numba kernels, scipy): imported once the input is known to be valid
-    from reach.game import check_assumptions
-
     note(args, "started")
-    report = check_assumptions(params)
+    report = heavy.game.check_assumptions(params)
     note(args, "done")
     emit(report, args.json, provenance=run_provenance(args, params))
     return 0 if report.holds else 1

@@ -6,7 +6,7 @@ is in :mod:`experiments.commands.validate`, ``guaranteed`` and ``guaranteed-stud
 ``add_<name>(sub)`` declares the arguments and sets ``run=run_<name>``; ``run_<name>(args)``
 computes, prints, writes its files atomically and returns the exit status. The studies load
 numba kernels, OMPL or matplotlib, so ``run_*`` import them once the input is known to be
-valid.
+valid (:mod:`experiments.commands.heavy`).
 """
 
 from __future__ import annotations
@@ -16,9 +16,10 @@ import sys
 import time
 from pathlib import Path
 
-from experiments.commands.args import UsageError
+from experiments.commands import heavy
+from experiments.commands.args import UsageError, emit, print_json, run_provenance
 from experiments.commands.outputs import check_out_dir
-from experiments.commands.runtime import Interrupted, add_quiet, note
+from experiments.commands.runtime import Interrupted, add_output_flags, note
 
 __all__ = ["add_bench", "add_figures", "run_bench", "run_figures"]
 
@@ -47,7 +48,7 @@ def add_bench(sub) -> None:
                    help="with --certify: a checkout of another version (e.g. a git worktree "
                    "of the commit before a change), timed beside this one; prints the ratios "
                    "(default: none, this version alone)")
-    add_quiet(p)
+    add_output_flags(p)
     p.set_defaults(run=run_bench)
 
 
@@ -76,23 +77,16 @@ def run_bench(args) -> int:
     """
     if args.baseline is not None and not args.certify:
         raise ValueError("--baseline needs --certify")
-    if args.certify:
-        # the workloads run in subprocesses; this module only times them
-        from experiments.studies.bench_certify import format_certify_bench, run_certify_bench
-
+    if args.certify:  # the workloads run in subprocesses; this process only times them
         note(args, "started: certified answers" + (f", beside {args.baseline}"
                                                    if args.baseline else ""))
-        text = format_certify_bench(run_certify_bench(args.baseline, quick=args.quick))
-        note(args, "done")
-        print(text)
-        return 0
-    # heavy (numba kernels, OMPL): imported when the subcommand runs
-    from experiments.studies.bench import QUICK_SIZES, format_bench, run_benchmarks
-
-    note(args, "started" + (" (--quick: 10^5 sizes)" if args.quick else " (10^6 sizes)"))
-    text = format_bench(run_benchmarks(**(QUICK_SIZES if args.quick else {})))
+        report = heavy.bench_certify.run_certify_bench(args.baseline, quick=args.quick)
+    else:
+        note(args, "started" + (" (--quick: 10^5 sizes)" if args.quick else " (10^6 sizes)"))
+        bench = heavy.bench
+        report = bench.run_benchmarks(**(bench.QUICK_SIZES if args.quick else {}))
     note(args, "done")
-    print(text)
+    emit(report, args.json, provenance=run_provenance(args))
     return 0
 
 
@@ -140,12 +134,13 @@ def add_figures(sub) -> None:
                    help="figure width: column (3.5 in), page (7.16 in) or slides (page "
                    "width, fonts 1.25 times larger) (default: each figure's own, column or "
                    "page as in a two-column paper)")
-    add_quiet(p)
+    add_output_flags(p)
     p.set_defaults(run=run_figures)
 
 
 def run_figures(args) -> int:
-    """Run ``figures``: make the figures (PDF, SVG, PNG) and their captions.
+    """Run ``figures``: make the figures (PDF, SVG, PNG) and their captions; print each
+    file's path as it is written, or with ``--json`` the list of them at the end.
 
     Parameters
     ----------
@@ -158,14 +153,14 @@ def run_figures(args) -> int:
         Exit status: 0.
     """
     out = check_out_dir("--out", str(FIGURES_OUT if args.out is None else args.out))
-    # heavy (matplotlib, CasADi, numba kernels): imported when the subcommand runs
-    from experiments.studies.figures import FIGURES, OUTPUTS, make_figures
+    figures = heavy.figures  # matplotlib, CasADi, numba kernels
+    names, outputs = figures.FIGURES, figures.OUTPUTS  # figure number -> file stem; suffixes
 
-    wanted = sorted(FIGURES if args.only is None else args.only)
-    unknown = sorted(set(wanted) - set(FIGURES))
+    wanted = sorted(names if args.only is None else args.only)
+    unknown = sorted(set(wanted) - set(names))
     if unknown:
         raise UsageError(f"--only: unknown figure(s) {', '.join(map(str, unknown))}; the "
-                         f"figures are {', '.join(map(str, sorted(FIGURES)))}")
+                         f"figures are {', '.join(map(str, sorted(names)))}")
     say = (lambda line: None) if args.quiet else (
         lambda line: print(line, file=sys.stderr, flush=True))
     say(f"dubins-defense figures: making {len(wanted)} figure(s) into {out}"
@@ -176,12 +171,13 @@ def run_figures(args) -> int:
 
     def written(path: Path) -> None:
         files.append(path)
-        print(path, flush=True)
+        if not args.json:
+            print(path, flush=True)
 
     try:
-        make_figures(out, wanted, args.quick, size=args.size, log=say, on_file=written)
+        figures.make_figures(out, wanted, args.quick, size=args.size, log=say, on_file=written)
     except KeyboardInterrupt:
-        done = [n for n in wanted if sum(f.stem == FIGURES[n] for f in files) == len(OUTPUTS)]
+        done = [n for n in wanted if sum(f.stem == names[n] for f in files) == len(outputs)]
         rest = [n for n in wanted if n not in done]
         kept = (f"figure(s) {', '.join(map(str, done))} written to {out}" if done
                 else "no figure written")
@@ -189,4 +185,7 @@ def run_figures(args) -> int:
                           "to make the rest") from None
     say(f"dubins-defense figures: {len(files)} files in {out} "
         f"({time.perf_counter() - t0:.1f} s)")
+    if args.json:
+        print_json({"provenance": run_provenance(args), "out": str(out), "figures": wanted,
+                    "files": [str(f) for f in files]})
     return 0

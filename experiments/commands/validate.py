@@ -12,18 +12,26 @@ import argparse
 import dataclasses
 import os
 
+from experiments.commands import heavy
 from experiments.commands.args import (
     UsageError,
+    emit,
     positive_int,
-    print_json,
+    result_json,
     run_provenance,
     seed_arg,
 )
 from experiments.commands.limits import check_size, check_workers
 from experiments.commands.outputs import check_out_dir
 from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
-from experiments.commands.runtime import Interrupted, add_quiet, note, output_begins, show_bar
-from experiments.io.files import FolderBusy, FolderLock
+from experiments.commands.runtime import (
+    Interrupted,
+    add_output_flags,
+    note,
+    output_begins,
+    show_bar,
+)
+from experiments.io.files import FolderBusy, FolderLock, atomic_write, save_figure, write_json
 
 __all__ = ["PARTIAL_CSV", "PARTIAL_DIR", "add_validate", "run_validate"]
 
@@ -112,8 +120,7 @@ def add_validate(sub) -> None:
                    f"into DIR (created if missing); the finished cases are kept in "
                    f"DIR/{PARTIAL_DIR} until the run is whole, and a rerun of the same "
                    "command reuses them (default: kept under the user's state folder)")
-    p.add_argument("--json", action="store_true", help="print JSON instead of the report")
-    add_quiet(p)
+    add_output_flags(p)
     p.set_defaults(run=run_validate)
 
 
@@ -152,25 +159,14 @@ def run_validate(args) -> int:
 
 def _run(args, out, store) -> int:
     """:func:`run_validate` once the inputs, ``--out`` and its lock are in hand."""
-    # heavy (CasADi, numba kernels): imported once the input is known to be valid
-    from experiments.io import atomic_write, save_figure, write_json
-    from experiments.studies.validate import (  # heavy, as above
-        ValidationInterrupted,
-        run_validation,
-    )
-    from experiments.studies.validate_report import (  # heavy, as above
-        format_report,
-        report_to_json,
-        write_csv,
-    )
-
+    study, write_csv = heavy.validate, heavy.validate_report.write_csv  # CasADi, numba kernels
     say_resumed(args, store, args.n, "cases")
     note(args, f"started: {args.n} cases")
     try:
-        report = run_validation(args.n, args.seed, progress=show_bar(args),
-                                independent=args.independent, knockout=args.knockout,
-                                workers=args.workers, disk=args.disk, store=store)
-    except ValidationInterrupted as stop:
+        report = study.run_validation(args.n, args.seed, progress=show_bar(args),
+                                      independent=args.independent, knockout=args.knockout,
+                                      workers=args.workers, disk=args.disk, store=store)
+    except study.ValidationInterrupted as stop:
         part = stop.report
         bad = (len(part.closed_form_beaten) + len(part.ocp_failures) + len(part.disk_beaten)
                + len(part.disk_failures))
@@ -184,22 +180,16 @@ def _run(args, out, store) -> int:
         raise Interrupted(interrupted_line(0, args.n, "cases", store)) from None
     note(args, f"done: {report.n} cases in {report.wall_time:.1f} s")
     if args.sets:
-        from experiments.studies.validate_sets import trace_sets_on_ocp  # heavy, as above
-
-        report = dataclasses.replace(report, sets=trace_sets_on_ocp())
-    data = {"provenance": run_provenance(args, seed=args.seed), **report_to_json(report)}
+        report = dataclasses.replace(report, sets=heavy.validate_sets.trace_sets_on_ocp())
+    provenance = run_provenance(args, seed=args.seed)
     output_begins()
     if out is not None:
-        # heavy (matplotlib), and needed only with --out
-        from paper_figures.validate_plot import VALIDATION_DPI, validation_figure
-
+        plot = heavy.validate_plot  # matplotlib
         atomic_write(out / "validation_cases.csv", lambda tmp: write_csv(report, tmp))
-        save_figure(validation_figure(report), out / "validation.png", dpi=VALIDATION_DPI)
-        write_json(out / "validation.json", data)
+        save_figure(plot.validation_figure(report), out / "validation.png",
+                    dpi=plot.VALIDATION_DPI)
+        write_json(out / "validation.json", result_json(report, provenance))
         (out / PARTIAL_CSV).unlink(missing_ok=True)
-    if args.json:
-        print_json(data)
-    else:
-        print(format_report(report))
+    emit(report, args.json, provenance)
     store.discard()
     return 1 if report.bad else 0

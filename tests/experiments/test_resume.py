@@ -82,7 +82,7 @@ def test_validate_resumes_and_never_shrinks_its_partial(tmp_path, monkeypatch, c
 
 def _results(report: dict) -> dict:
     timings = {"wall_time", "cpu_time", "build_time", "median_solve_time", "median_seed_time",
-               "provenance"}
+               "provenance", "timings"}
 
     def strip(x):
         if isinstance(x, dict):
