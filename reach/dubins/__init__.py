@@ -17,6 +17,8 @@ counter-clockwise positive; ``radius`` is the minimum turning radius (length).
   the distance between two of them with interval bounds (:class:`Separation`, its compiled
   kernel :mod:`~reach.dubins.separation`); :mod:`~reach.dubins.events`: the first time such
   a function reaches 0 (:func:`first_crossing`, the simulator's event search);
+- :mod:`~reach.dubins.words`: every candidate word of the closed forms with its own path
+  (:func:`pose_words`, :func:`point_words`), optimal or not;
 - :mod:`~reach.dubins.angles`: :func:`wrap_angles`, angles of arrays to [-pi, pi);
 - :mod:`~reach.dubins.kernels`: the compiled kernels (one function per word);
   :mod:`~reach.dubins.jit`: the compiler plumbing (numba's cache, the first-run notice).
@@ -51,4 +53,6 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
         "solve_to_pose", "time_to_point", "time_to_pose",
     ),
     "reach.dubins.time_field": ("DubinsTimeField", "TimeField", "point_arrival_states",),
+    "reach.dubins.words": ("POINT_CANDIDATES", "POSE_CANDIDATES", "WordCandidate",
+                           "point_words", "pose_words",),
 })

@@ -28,6 +28,7 @@ ROOT = Path(__file__).resolve().parents[2]
 KERNEL_SOURCES = (
     "reach/dubins/kernels.py", "reach/dubins/separation.py", "reach/dubins/given_length.py",
     "reach/dubins/disk_kernel.py", "reach/dubins/vecmath.py", "reach/dubins/batches.py",
+    "reach/dubins/words.py",
     "reach/certify/lattice.py", "reach/certify/breach.py", "reach/game/guarding.py",
 )
 """Files (relative to the project root) that define cached kernels (a test checks it)."""

@@ -138,25 +138,31 @@ def middle_circle(vx, vy):
 
 
 @inlined
-def rlr(x, y, sb, cb, b):
-    """RLR: a left middle circle touching both right circles (the shorter root);
-    t + q = p - b (mod 2 pi). a: the direction to the middle centre."""
+def best_root(roots):
+    """The shorter of a CC or CCC word's roots ``(feasible, root, root)``, else ``NONE``."""
+    return feasible(roots[0], shorter(roots[1], roots[2]))
+
+
+@inlined
+def rlr_roots(x, y, sb, cb, b):
+    """RLR: a left middle circle (its centre in direction a) touching both right circles;
+    (feasible, root a = base - delta, root a = base + delta); t + q = p - b (mod 2 pi)."""
     base, delta = middle_circle(x + sb, y - cb + 1.0)
     a1, p1, a2, p2 = base - delta, math.pi + 2.0 * delta, base + delta, math.pi - 2.0 * delta
     t1, t2 = mod2pi(HALF_PI - a1), mod2pi(HALF_PI - a2)
     q1, q2 = mod2pi(p1 - b - t1), mod2pi(p2 - b - t2)
-    return feasible(delta == delta, shorter((t1 + p1 + q1, t1, p1, q1), (t2 + p2 + q2, t2, p2, q2)))
+    return delta == delta, (t1 + p1 + q1, t1, p1, q1), (t2 + p2 + q2, t2, p2, q2)
 
 
 @inlined
-def lrl(x, y, sb, cb, b):
-    """LRL: a right middle circle touching both left circles (the shorter root);
-    t + q = b + p (mod 2 pi)."""
+def lrl_roots(x, y, sb, cb, b):
+    """LRL: a right middle circle touching both left circles; (feasible, root a =
+    base + delta, root a = base - delta); t + q = b + p (mod 2 pi)."""
     base, delta = middle_circle(x - sb, y + cb - 1.0)
     a1, p1, a2, p2 = base + delta, math.pi + 2.0 * delta, base - delta, math.pi - 2.0 * delta
     t1, t2 = mod2pi(a1 + HALF_PI), mod2pi(a2 + HALF_PI)
     q1, q2 = mod2pi(b - t1 + p1), mod2pi(b - t2 + p2)
-    return feasible(delta == delta, shorter((t1 + p1 + q1, t1, p1, q1), (t2 + p2 + q2, t2, p2, q2)))
+    return delta == delta, (t1 + p1 + q1, t1, p1, q1), (t2 + p2 + q2, t2, p2, q2)
 
 
 @inlined
@@ -172,7 +178,8 @@ def csc_word(x, y, sb, cb, b):
 @inlined
 def ccc_word(x, y, sb, cb, b):
     """The shortest CCC path: (length, t, p, q, word); RLR on a tie."""
-    return shorter(rlr(x, y, sb, cb, b) + (4.0,), lrl(x, y, sb, cb, b) + (5.0,))
+    return shorter(best_root(rlr_roots(x, y, sb, cb, b)) + (4.0,),
+                   best_root(lrl_roots(x, y, sb, cb, b)) + (5.0,))
 
 
 @inlined
@@ -239,25 +246,36 @@ def second_circles(x, y, cy):
 
 
 @inlined
-def lr(x, y):
-    """LR: left arc on (0, 1), then a right arc to the point (the shorter root)."""
+def lr_roots(x, y):
+    """LR: left arc on (0, 1), then a right arc to the point; (feasible, root at a =
+    base - delta, root at base + delta), each root (length, t, u, heading)."""
     (a1, cx1, cy1), (a2, cx2, cy2) = second_circles(x, y, 1.0)
     g1, g2 = atan2(y - cy1, x - cx1), atan2(y - cy2, x - cx2)  # the point from the centre
     t1, u1 = mod2pi(a1 + HALF_PI), mod2pi(a1 + math.pi - g1)
     t2, u2 = mod2pi(a2 + HALF_PI), mod2pi(a2 + math.pi - g2)
-    return feasible(a1 == a1, shorter((t1 + u1, t1, u1, g1 - HALF_PI),
-                                      (t2 + u2, t2, u2, g2 - HALF_PI)))
+    return a1 == a1, (t1 + u1, t1, u1, g1 - HALF_PI), (t2 + u2, t2, u2, g2 - HALF_PI)
 
 
 @inlined
-def rl(x, y):
-    """RL: right arc on (0, -1), then a left arc to the point (the shorter root)."""
+def rl_roots(x, y):
+    """RL: right arc on (0, -1), then a left arc to the point; roots as :func:`lr_roots`."""
     (a1, cx1, cy1), (a2, cx2, cy2) = second_circles(x, y, -1.0)
     g1, g2 = atan2(y - cy1, x - cx1), atan2(y - cy2, x - cx2)
     t1, u1 = mod2pi(HALF_PI - a1), mod2pi(g1 - a1 - math.pi)
     t2, u2 = mod2pi(HALF_PI - a2), mod2pi(g2 - a2 - math.pi)
-    return feasible(a1 == a1, shorter((t1 + u1, t1, u1, g1 + HALF_PI),
-                                      (t2 + u2, t2, u2, g2 + HALF_PI)))
+    return a1 == a1, (t1 + u1, t1, u1, g1 + HALF_PI), (t2 + u2, t2, u2, g2 + HALF_PI)
+
+
+@inlined
+def lr(x, y):
+    """LR, the shorter root: (length, t, u, heading), or ``NONE``."""
+    return best_root(lr_roots(x, y))
+
+
+@inlined
+def rl(x, y):
+    """RL, the shorter root: (length, t, u, heading), or ``NONE``."""
+    return best_root(rl_roots(x, y))
 
 
 @inlined

@@ -467,6 +467,18 @@ def _check_scale(start: tuple, target: tuple, radius: float) -> None:
         )
 
 
+def one_case(start: ArrayLike, target: ArrayLike, radius: float, width: int
+             ) -> tuple[tuple[float, ...], tuple[float, ...], float]:
+    """One path's ``start`` (3,), ``target`` (``width``: 3 a goal pose, 2 a point) and
+    ``radius`` as floats, or ``ValueError`` naming the bad one (also a target more than
+    ``MAX_RADII`` turning radii away)."""
+    start = _one("start", start, 3)
+    target = _one("goal" if width == 3 else "point", target, width)
+    radius = _one_radius(radius)
+    _check_scale(start, target, radius)
+    return start, target, radius
+
+
 def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath:
     """The shortest path from ``start`` to the pose ``goal`` (one case, global frame).
 
@@ -497,9 +509,7 @@ def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath
     >>> path.word, [round(s, 4) for s in path.segments]
     ('LSL', [0.7854, 4.2426, 0.7854])
     """
-    start, goal = _one("start", start, 3), _one("goal", goal, 3)
-    radius = _one_radius(radius)
-    _check_scale(start, goal, radius)
+    start, goal, radius = one_case(start, goal, radius, 3)
     _, w, t, p, q = K.pose_solve(*start, radius, *goal)
     return DubinsPath(start, radius, POSE_WORDS[w], (t, p, q))
 
@@ -538,8 +548,6 @@ def path_to_point(start: ArrayLike, point: ArrayLike, radius: float) -> DubinsPa
     >>> [round(float(v), 4) for v in path.end[:2]]
     [3.4, 2.6]
     """
-    start, point = _one("start", start, 3), _one("point", point, 2)
-    radius = _one_radius(radius)
-    _check_scale(start, point, radius)
+    start, point, radius = one_case(start, point, radius, 2)
     _, w, t, u, _ = K.point_solve(*start, radius, *point)
     return DubinsPath(start, radius, POINT_WORDS[w], (t, u))
