@@ -58,6 +58,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from reach.dubins import DubinsPath, DubinsTimeField, path_to_point, path_to_pose
+from reach.dubins.angles import wrap_to_pi
 
 from .certified_nlp import CertifiedNLP, build_certified_nlp
 from .mesh import Mesh
@@ -214,7 +215,7 @@ def _straight(xi_A, target):
     the heading turns evenly from the start heading to the bearing."""
     dx, dy = target[0] - xi_A[0], target[1] - xi_A[1]
     dist = math.hypot(dx, dy)
-    bearing = xi_A[2] + math.remainder(math.atan2(dy, dx) - xi_A[2], 2 * math.pi)
+    bearing = xi_A[2] + wrap_to_pi(math.atan2(dy, dx) - xi_A[2])
 
     def cfg(sv):
         f = np.asarray(sv, float) / max(dist, 1e-12)

@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 
 from .mesh import Mesh
 from .surrogate import TDSurrogate
+from .transcription import phase_blocks
 
 __all__ = ["STRUCTURES", "TIE_BREAK", "CertifiedNLP", "build_certified_nlp"]
 
@@ -71,14 +72,8 @@ class CertifiedNLP:
         return 1 + 3 * self.mesh.degree + 3
 
     def pack(self, m, durations, controls, states):
-        d, n = self.mesh.degree, self.mesh.intervals
-        parts = [np.atleast_1d(float(m)), np.asarray(durations, float)]
-        for p in range(self.n_phase):
-            for k in range(n):
-                col = states[p, k * (d + 1) + 1 : (k + 1) * (d + 1)]
-                end = states[p, (k + 1) * (d + 1)]
-                parts += [np.atleast_1d(controls[p, k]), col.ravel(), end]
-        return np.concatenate(parts)
+        return np.concatenate([np.atleast_1d(float(m)), np.asarray(durations, float),
+                               *phase_blocks(self.mesh, self.n_phase, controls, states)])
 
     def unpack(self, w):
         P, n = self.n_phase, self.mesh.intervals

@@ -46,7 +46,8 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from reach.dubins.angles import wrap_angles
+from reach.dubins.angles import wrap_angles, wrap_to_pi
+from reach.params import check_positive_finite
 
 from .mesh import Mesh
 from .result import OCPResult, SeedAttempt
@@ -112,9 +113,8 @@ def _check_inputs(start, target, width, speed, turn_rate):
         raise ValueError(f"target must have shape ({width},), got {g.shape}")
     if not (np.all(np.isfinite(s)) and np.all(np.isfinite(g))):
         raise ValueError("start and target must be finite")
-    for name, v in (("speed", speed), ("turn_rate", turn_rate)):
-        if not (math.isfinite(v) and v > 0):
-            raise ValueError(f"{name} must be > 0 and finite, got {v}")
+    check_positive_finite("speed", speed)
+    check_positive_finite("turn_rate", turn_rate)
     return s, g
 
 
@@ -167,7 +167,7 @@ def _generic_guess(tr: Transcription, psi0: float, tgt_local):
     P, n = tr.n_phase, tr.mesh.intervals
     dist = math.hypot(tgt_local[0], tgt_local[1])
     bearing = math.atan2(tgt_local[1], tgt_local[0]) if dist > 0 else psi0
-    bearing = psi0 + math.remainder(bearing - psi0, 2.0 * math.pi)
+    bearing = psi0 + wrap_to_pi(bearing - psi0)
     total = dist + abs(bearing - psi0) + 2.0 * math.pi
     node = tr.mesh.node_tau()
     frac = (np.arange(P)[:, None] + node[None, :]) / P  # (P, pts) in [0, 1]

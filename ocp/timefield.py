@@ -11,13 +11,13 @@ whose solve failed and appends its :class:`~ocp.result.OCPResult` to ``failures`
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from reach.dubins import point_arrival_states
+from reach.params import check_positive_finite
 
 from .mesh import Mesh
 from .result import OCPResult
@@ -44,13 +44,6 @@ class OCPSolveError(RuntimeError):
         super().__init__(f"OCP {result.kind} solve failed from {result.start} to "
                          f"{result.target}: {result.status}: {result.message}")
         self.result = result
-
-
-def _check_rate(name: str, v: float) -> float:
-    v = float(v)
-    if not (math.isfinite(v) and v > 0):
-        raise ValueError(f"{name} must be > 0 and finite, got {v}")
-    return v
 
 
 class OCPTimeField:
@@ -90,8 +83,8 @@ class OCPTimeField:
 
     def __init__(self, speed: float, turn_rate: float, *, mesh: Mesh | None = None,
                  seeds: Sequence[str] | None = None, on_failure: str = "nan") -> None:
-        self.speed = _check_rate("speed", speed)
-        self.turn_rate = _check_rate("turn_rate", turn_rate)
+        self.speed = check_positive_finite("speed", speed)
+        self.turn_rate = check_positive_finite("turn_rate", turn_rate)
         if on_failure not in ("nan", "raise"):
             raise ValueError(f"on_failure must be 'nan' or 'raise', got {on_failure!r}")
         self.mesh = DEFAULT_MESH if mesh is None else mesh

@@ -32,7 +32,7 @@ from numpy.typing import NDArray
 
 from .mesh import Mesh
 
-__all__ = ["Transcription", "get_transcription"]
+__all__ = ["Transcription", "get_transcription", "phase_blocks"]
 
 _BASE_OPTS = {
     "expand": True,
@@ -120,14 +120,8 @@ class Transcription:
     ) -> NDArray[np.float64]:
         """Decision vector from phase durations (P,), controls (P, N) and states at every
         point of :meth:`Mesh.node_tau` per phase, shape (P, N * (d + 1) + 1, 3)."""
-        d, n = self.mesh.degree, self.mesh.intervals
-        parts = [np.asarray(durations, float)]
-        for p in range(self.n_phase):
-            for k in range(n):
-                col = states[p, k * (d + 1) + 1 : (k + 1) * (d + 1)]
-                end = states[p, (k + 1) * (d + 1)]
-                parts += [np.atleast_1d(controls[p, k]), col.ravel(), end]
-        return np.concatenate(parts)
+        return np.concatenate([np.asarray(durations, float),
+                               *phase_blocks(self.mesh, self.n_phase, controls, states)])
 
     def z_index(self) -> NDArray[np.int64]:
         """Indices of the non-control variables (durations and states), increasing."""
@@ -189,6 +183,38 @@ class Transcription:
                 prev = blocks[p, k, 1 + 3 * d :]
             states[p, n * (d + 1)] = prev
         return durations, controls, states
+
+
+def phase_blocks(mesh: Mesh, n_phase: int, controls: NDArray, states: NDArray
+                 ) -> list[NDArray[np.float64]]:
+    """The per-interval blocks of a decision vector, in order: per phase and interval the
+    control, the collocation states and the end state (the layout of
+    :attr:`Transcription.block`; the certified NLP's too).
+
+    Parameters
+    ----------
+    mesh : Mesh
+        The collocation mesh of every phase.
+    n_phase : int
+        Phases P.
+    controls : ndarray, shape (P, N)
+        Control per phase and interval.
+    states : ndarray, shape (P, N * (d + 1) + 1, 3)
+        States at every point of :meth:`Mesh.node_tau` per phase.
+
+    Returns
+    -------
+    list of ndarray
+        The blocks, to concatenate after the vector's leading variables.
+    """
+    d, n = mesh.degree, mesh.intervals
+    parts = []
+    for p in range(n_phase):
+        for k in range(n):
+            col = states[p, k * (d + 1) + 1 : (k + 1) * (d + 1)]
+            end = states[p, (k + 1) * (d + 1)]
+            parts += [np.atleast_1d(controls[p, k]), col.ravel(), end]
+    return parts
 
 
 def _build(kind: str, mesh: Mesh) -> Transcription:

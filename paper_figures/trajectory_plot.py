@@ -29,6 +29,7 @@ from paper_figures import style as S
 from paper_figures.canvas import fit_height, new_figure
 from paper_figures.label_placement import queue_labels, settle
 from paper_figures.plots import draw_agent, draw_arena, guarding_wedges
+from reach.dubins import wrap_angles
 
 __all__ = ["HEAD", "OTHER_GAMES", "draw_simulation", "game_colour", "games_legend",
            "simulation_figure", "simulation_key"]
@@ -52,10 +53,6 @@ def _pieces_xy(pieces, step):
     return np.concatenate(pts) if pts else np.empty((0, 2))
 
 
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2 * math.pi) - math.pi
-
-
 def _arc_in_frame(arc, state) -> list[tuple[float, float]] | None:
     """The intervals of ``arc`` (a GuardingArc of the state ``arc.xi_D``) for the defender
     state ``state`` (x, y, heading), which must be that state turned about the target centre,
@@ -66,7 +63,7 @@ def _arc_in_frame(arc, state) -> list[tuple[float, float]] | None:
         return None
     for sign in (1.0, -1.0):  # turned, or mirrored then turned
         turn = math.atan2(y, x) - math.atan2(sign * ya, xa)
-        if abs(_wrap(h - sign * ha - turn)) <= SAME_STATE:
+        if abs(float(wrap_angles(h - sign * ha - turn))) <= SAME_STATE:
             ivs = [(lo, hi) if sign > 0 else (-hi, -lo) for lo, hi in arc.intervals]
             return [(a + turn, b + turn) for a, b in ivs]
     return None

@@ -44,6 +44,7 @@ from reach.certify.guaranteed import GuaranteedRegion, LatticeResolution
 from reach.dubins import DubinsTimeField
 from reach.game import HEAD_ON, engagement_radius, head_on, head_on_guaranteed
 from reach.params import GameParams
+from reach.sets.contour import vertex_normals
 
 __all__ = [
     "DEFAULT_RESOLUTIONS",
@@ -180,12 +181,6 @@ class GuaranteedStudy:
     seed: int
 
 
-def _normals(v: np.ndarray) -> np.ndarray:
-    t = np.roll(v, -1, axis=0) - np.roll(v, 1, axis=0)
-    n = np.column_stack([t[:, 1], -t[:, 0]])
-    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
-
-
 def _dense(loops, step):
     pts = []
     for lp in loops:
@@ -199,7 +194,7 @@ def _dense(loops, step):
 def _pick(region: GuaranteedRegion, c_loops, n, rng):
     """(base, normal, kind) of n boundary points: half where G's boundary is not C's."""
     V = np.concatenate([lp.vertices for lp in region.loops])
-    N = np.concatenate([_normals(lp.vertices) for lp in region.loops])
+    N = np.concatenate([vertex_normals(lp.vertices) for lp in region.loops])
     dC, _ = cKDTree(_dense(c_loops, region.spacing / 10)).query(V)
     constrained = np.flatnonzero(dC > 2 * region.spacing)
     out = []

@@ -44,6 +44,7 @@ from ocp.timefield import OCPTimeField
 from reach.game import head_on, head_on_radius
 from reach.params import GameParams
 from reach.sets import DominanceRegion, reachable_boundary
+from reach.sets.contour import vertex_normals
 
 __all__ = ["SETS_CHECK", "SetComparison", "SetsReport", "trace_sets_on_ocp"]
 
@@ -112,18 +113,10 @@ class SetsReport:
         return out
 
 
-def _normals(v: np.ndarray) -> np.ndarray:
-    """Unit normals of a closed polygon's vertices (central differences, rotated -90 deg:
-    outward for a counter-clockwise loop)."""
-    t = np.roll(v, -1, axis=0) - np.roll(v, 1, axis=0)
-    n = np.column_stack([t[:, 1], -t[:, 0]])
-    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
-
-
 def _picks(loops_vertices, n_points: int) -> list[tuple[np.ndarray, np.ndarray]]:
     """(vertex, normal) at ``n_points`` vertices spread evenly over all loops."""
     V = np.concatenate(loops_vertices)
-    N = np.concatenate([_normals(v) for v in loops_vertices])
+    N = np.concatenate([vertex_normals(v) for v in loops_vertices])
     idx = np.linspace(0, len(V), n_points, endpoint=False).astype(int)
     return [(V[i], N[i]) for i in idx]
 

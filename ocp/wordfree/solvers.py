@@ -169,39 +169,12 @@ def solve_pose_wordfree(
 
     Parameters
     ----------
-    start : array_like, shape (3,)
-        Start configuration (x, y, heading), global frame; heading in rad from +x,
-        counter-clockwise.
     goal : array_like, shape (3,)
         Target pose (x, y, heading), global frame.
-    radius : float
-        Minimum turning radius R (length), > 0.
-    speed : float, optional
-        Forward speed v (length / time), > 0; default 1 (times are lengths).
-    n_intervals : int, optional
-        Mesh intervals N of the path (default :data:`DEFAULT_N`); the gap to the true
-        minimum is bounded by :func:`discretisation_bound` ``(N)``.
-    seed : int, optional
-        Seed of the random starts (``numpy.random.default_rng``).
-    n_random, n_curves : int, optional
-        Random curvature profiles and random Hermite curves among the starts (besides the
-        straight line, the straight line with a feasibility phase, and the left and right
-        loops).
-    n_extra : int, optional
-        Extra random starts when the best two coarse times differ by more than
-        ``agree_rtol`` (relative).
-    coarse_intervals : int, optional
-        Intervals of the search mesh (default: a divisor of N near 20; N itself disables
-        the coarse stage).
-    n_refine : int, optional
-        Distinct coarse minima (within 3 % of the best) refined on the N-interval mesh.
-    agree_rtol : float, optional
-        Agreement tolerance of the extra-start rule.
-    t_max : float, optional
-        Upper bound on the time (time units); default: a bound above every shortest path.
-        A bound below the minimum yields ``success`` False.
-    max_iter : int, optional
-        IPOPT iteration limit per solve.
+    start, radius, speed, n_intervals, seed, n_random, n_curves, n_extra
+        As :func:`solve_point_wordfree`.
+    coarse_intervals, n_refine, agree_rtol, t_max, max_iter
+        As :func:`solve_point_wordfree`.
     heading_form : {"half", "sincos"}, optional
         Terminal heading constraint (:data:`~ocp.wordfree.HEADING_FORMS`).
 

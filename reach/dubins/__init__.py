@@ -19,7 +19,8 @@ counter-clockwise positive; ``radius`` is the minimum turning radius (length).
   a function reaches 0 (:func:`first_crossing`, the simulator's event search);
 - :mod:`~reach.dubins.words`: every candidate word of the closed forms with its own path
   (:func:`pose_words`, :func:`point_words`), optimal or not;
-- :mod:`~reach.dubins.angles`: :func:`wrap_angles`, angles of arrays to [-pi, pi);
+- :mod:`~reach.dubins.angles`: :func:`wrap_angles`, angles of arrays to [-pi, pi), and
+  :func:`wrap_to_pi`, one angle to [-pi, pi] exactly;
 - :mod:`~reach.dubins.kernels`: the compiled kernels (one function per word);
   :mod:`~reach.dubins.jit`: the compiler plumbing (numba's cache, the first-run notice).
 
@@ -40,7 +41,7 @@ its entry points' examples are here):
 from reach.exports import lazy_exports
 
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
-    "reach.dubins.angles": ("wrap_angles",),
+    "reach.dubins.angles": ("wrap_angles", "wrap_to_pi",),
     "reach.dubins.disk": ("DiskSolution", "DiskTimeField", "solve_to_disk",),
     "reach.dubins.holonomic": ("HolonomicTimeField",),
     "reach.dubins.given_length": ("LengthPathResult", "path_of_length",),

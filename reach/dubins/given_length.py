@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from reach.dubins import kernels as K
+from reach.dubins.angles import wrap_to_pi
 from reach.dubins.jit import compiled
 from reach.dubins.shortest import DubinsPath, path_to_pose
 from reach.params import check_positive_finite
@@ -90,7 +91,7 @@ def _ends_on(path: DubinsPath, goal, tol: float) -> bool:
     x, y, psi = path.end
     scale = max(1.0, path.length, abs(goal[0]), abs(goal[1]))
     return (math.hypot(x - goal[0], y - goal[1]) <= tol * scale
-            and abs(math.remainder(psi - goal[2], TWO_PI)) <= tol * scale / path.radius)
+            and abs(wrap_to_pi(psi - goal[2])) <= tol * scale / path.radius)
 
 
 def path_of_length(

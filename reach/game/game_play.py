@@ -28,6 +28,7 @@ import math
 import numpy as np
 
 from reach.dubins import DubinsPath, path_to_point, path_to_pose, solve_to_disk
+from reach.dubins.angles import wrap_to_pi
 from reach.dubins.events import first_crossing
 from reach.dubins.given_length import path_of_length
 from reach.dubins.motion import Piece, Separation
@@ -35,28 +36,12 @@ from reach.game.reading_result import ReadingResult
 from reach.game.simulation_records import GameRecord
 from reach.params import GameParams
 
-__all__ = ["MEET_TOL", "SENSE_TOL", "play_game", "wrap_to_pi"]
+__all__ = ["MEET_TOL", "SENSE_TOL", "play_game"]
 
 SENSE_TOL = 1e-9  #: Distance slack in the sensing check (length).
 MEET_TOL = 1e-6  #: The two agents coincide at capture to this (length).
 
 State = tuple[float, float, float]
-
-
-def wrap_to_pi(angle: float) -> float:
-    """An angle reduced to [-pi, pi] (``math.remainder``; pi and -pi both stay).
-
-    Parameters
-    ----------
-    angle : float
-        The angle (rad).
-
-    Returns
-    -------
-    float
-        The same direction in [-pi, pi] (rad).
-    """
-    return math.remainder(angle, 2 * math.pi)
 
 
 def _rot(p, phi):

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from functools import cached_property
 
 from reach.dubins import DiskTimeField, DubinsTimeField, HolonomicTimeField, TimeField
+from reach.dubins.angles import wrap_to_pi
 from reach.params import HOLONOMIC, GameParams
 from reach.sets.dominance import DominanceRegion, dominance_region
 
@@ -168,7 +169,7 @@ class HeadOnEngagement:
         """Intruder configuration, global frame."""
         c, s = math.cos(self.phi), math.sin(self.phi)
         ra = self.r + self.params.rho_A
-        return (ra * c, ra * s, math.remainder(self.phi + math.pi, 2 * math.pi))
+        return (ra * c, ra * s, wrap_to_pi(self.phi + math.pi))
 
     @property
     def t_A(self) -> float:

@@ -11,8 +11,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from reach.dubins.angles import wrap_to_pi
 from reach.game.analysis import analyze
-from reach.game.game_play import play_game, wrap_to_pi
+from reach.game.game_play import play_game
 from reach.game.reading_result import ReadingResult
 from reach.game.readings import HEAD_ON
 from reach.game.simulation_records import CAPTURE_SIDES, Simulation

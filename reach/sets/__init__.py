@@ -19,7 +19,7 @@ parameters: :mod:`reach.game.setting` builds those.
 from reach.exports import lazy_exports
 
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
-    "reach.sets.contour": ("Loop", "bisect_segments", "grid_loops",),
+    "reach.sets.contour": ("Loop", "bisect_segments", "grid_loops", "vertex_normals",),
     "reach.sets.dominance": (
         "DominanceBoundary", "DominanceRegion", "ExtremePoint", "MAX_GRID_POINTS",
         "ResolutionError", "dominance_region",

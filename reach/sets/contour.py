@@ -15,13 +15,32 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["Loop", "bisect_segments", "grid_loops"]
+__all__ = ["Loop", "bisect_segments", "grid_loops", "vertex_normals"]
 
 Field = Callable[[NDArray[np.float64]], NDArray[np.float64]]  # (..., 2) -> (...)
 
 # CCW edge order around a cell: bottom, right, top, left; corner order a b c d
 # (a bottom-left, b bottom-right, c top-right, d top-left).
 _EDGE_CORNERS = ((0, 1), (1, 2), (2, 3), (3, 0))
+
+
+def vertex_normals(vertices: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Unit normals at the vertices of a closed polygon: central differences rotated by
+    -90 deg, so outward for a counter-clockwise loop (a :class:`Loop`'s outer boundary).
+
+    Parameters
+    ----------
+    vertices : ndarray, shape (n, 2)
+        The polygon's vertices in order, not repeated at the end (length).
+
+    Returns
+    -------
+    ndarray, shape (n, 2)
+        One unit normal per vertex (zero where a vertex's neighbours coincide).
+    """
+    t = np.roll(vertices, -1, axis=0) - np.roll(vertices, 1, axis=0)
+    n = np.column_stack([t[:, 1], -t[:, 0]])
+    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
 
 
 @dataclass(frozen=True)
