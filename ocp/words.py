@@ -65,17 +65,15 @@ def point_seeds(start: ArrayLike, point: ArrayLike, radius: float) -> list[Seed]
 
     Parameters
     ----------
-    start : array_like, shape (3,)
-        Start configuration (x, y, heading), global frame.
-    point : array_like, shape (2,)
-        Target point, global frame.
-    radius : float
-        Turning radius (length).
+    start, point, radius
+        As :func:`reach.dubins.point_words`.
 
     Returns
     -------
     list of Seed
-        One per feasible word and root (a word whose geometry degenerates is left out).
+        One per feasible word and root, in the order of
+        :data:`reach.dubins.POINT_CANDIDATES` (a word whose geometry degenerates is left
+        out).
     """
     return _seeds(point, point_words(start, point, radius))
 
@@ -85,17 +83,14 @@ def pose_seeds(start: ArrayLike, goal: ArrayLike, radius: float) -> list[Seed]:
 
     Parameters
     ----------
-    start : array_like, shape (3,)
-        Start configuration (x, y, heading), global frame.
-    goal : array_like, shape (3,)
-        Target pose (x, y, heading), global frame.
-    radius : float
-        Turning radius (length).
+    start, goal, radius
+        As :func:`reach.dubins.pose_words`.
 
     Returns
     -------
     list of Seed
-        One per feasible word and root (a word whose geometry degenerates is left out).
+        One per feasible word and root, in the order of :data:`reach.dubins.POSE_CANDIDATES`
+        (a word whose geometry degenerates is left out).
     """
     return _seeds(goal, pose_words(start, goal, radius))
 
