@@ -37,6 +37,14 @@ def vertex_normals(vertices: NDArray[np.float64]) -> NDArray[np.float64]:
     -------
     ndarray, shape (n, 2)
         One unit normal per vertex (zero where a vertex's neighbours coincide).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from reach.sets import vertex_normals
+    >>> square = np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]])  # CCW
+    >>> (vertex_normals(square) + 0.0).round(4).tolist()
+    [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]]
     """
     t = np.roll(vertices, -1, axis=0) - np.roll(vertices, 1, axis=0)
     n = np.column_stack([t[:, 1], -t[:, 0]])
