@@ -11,6 +11,8 @@ import math
 
 import numpy as np
 
+from reach.dubins.angles import wrap_to_pi
+
 from .transcription import Transcription
 from .words import Seed
 
@@ -82,7 +84,7 @@ def generic_guess(tr: Transcription, psi0: float, tgt_local):
     P, n = tr.n_phase, tr.mesh.intervals
     dist = math.hypot(tgt_local[0], tgt_local[1])
     bearing = math.atan2(tgt_local[1], tgt_local[0]) if dist > 0 else psi0
-    bearing = psi0 + math.remainder(bearing - psi0, 2.0 * math.pi)
+    bearing = psi0 + wrap_to_pi(bearing - psi0)
     total = dist + abs(bearing - psi0) + 2.0 * math.pi
     node = tr.mesh.node_tau()
     frac = (np.arange(P)[:, None] + node[None, :]) / P  # (P, pts) in [0, 1]

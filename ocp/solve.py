@@ -43,6 +43,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from reach.dubins.angles import wrap_angles
+from reach.params import check_positive_finite
 
 from .mesh import Mesh
 from .replay import endpoint_miss, replay_control, to_global
@@ -109,9 +110,8 @@ def _check_inputs(start, target, width, speed, turn_rate):
         raise ValueError(f"target must have shape ({width},), got {g.shape}")
     if not (np.all(np.isfinite(s)) and np.all(np.isfinite(g))):
         raise ValueError("start and target must be finite")
-    for name, v in (("speed", speed), ("turn_rate", turn_rate)):
-        if not (math.isfinite(v) and v > 0):
-            raise ValueError(f"{name} must be > 0 and finite, got {v}")
+    check_positive_finite("speed", speed)
+    check_positive_finite("turn_rate", turn_rate)
     return s, g
 
 

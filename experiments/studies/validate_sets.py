@@ -43,6 +43,7 @@ from ocp.timefield import OCPTimeField
 from reach.game import head_on, head_on_radius
 from reach.params import GameParams
 from reach.sets import DominanceRegion, reachable_boundary
+from reach.sets.contour import vertex_normals
 
 __all__ = ["SETS_CHECK", "SetComparison", "SetsReport", "trace_sets_on_ocp"]
 
@@ -97,18 +98,12 @@ class SetsReport:
         d = [s.max_distance for s in self.sets if math.isfinite(s.max_distance)]
         return max(d) if d else math.nan
 
-def _normals(v: np.ndarray) -> np.ndarray:
-    """Unit normals of a closed polygon's vertices (central differences, rotated -90 deg:
-    outward for a counter-clockwise loop)."""
-    t = np.roll(v, -1, axis=0) - np.roll(v, 1, axis=0)
-    n = np.column_stack([t[:, 1], -t[:, 0]])
-    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
 
 
 def _picks(loops_vertices, n_points: int) -> list[tuple[np.ndarray, np.ndarray]]:
     """(vertex, normal) at ``n_points`` vertices spread evenly over all loops."""
     V = np.concatenate(loops_vertices)
-    N = np.concatenate([_normals(v) for v in loops_vertices])
+    N = np.concatenate([vertex_normals(v) for v in loops_vertices])
     idx = np.linspace(0, len(V), n_points, endpoint=False).astype(int)
     return [(V[i], N[i]) for i in idx]
 

@@ -16,8 +16,8 @@ from numpy.typing import ArrayLike, NDArray
 from reach.dubins import batches as B
 
 __all__ = [
-    "MAX_RADII", "broadcast_inputs", "check_scale", "config_array", "one_config", "one_radius",
-    "radius_array",
+    "MAX_RADII", "broadcast_inputs", "check_scale", "config_array", "one_case", "one_config",
+    "one_radius", "radius_array",
 ]
 
 
@@ -189,3 +189,15 @@ def check_scale(start: tuple, target: tuple, radius: float) -> None:
             f"the goal is {ratio:.3g} turning radii from the start (radius {radius:.3g}); "
             f"the closed forms represent at most {MAX_RADII:.0e}: rescale the problem"
         )
+
+
+def one_case(start: ArrayLike, target: ArrayLike, radius: float, width: int
+             ) -> tuple[tuple[float, ...], tuple[float, ...], float]:
+    """One path's ``start`` (3,), ``target`` (``width``: 3 a goal pose, 2 a point) and
+    ``radius`` as floats, or ``ValueError`` naming the bad one (also a target
+    :data:`MAX_RADII` turning radii or more away)."""
+    start = one_config("start", start, 3)
+    target = one_config("goal" if width == 3 else "point", target, width)
+    radius = one_radius(radius)
+    check_scale(start, target, radius)
+    return start, target, radius

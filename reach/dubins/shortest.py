@@ -28,7 +28,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from reach.dubins import batches as B
 from reach.dubins import kernels as K
-from reach.dubins.inputs import broadcast_inputs, check_scale, one_config, one_radius
+from reach.dubins.inputs import broadcast_inputs, one_case
 from reach.dubins.kernels import ANGLE_SNAP, CLIP_TOL, POINT_WORDS, POSE_WORDS
 from reach.dubins.path import DubinsPath
 from reach.params import check_positive_finite
@@ -330,9 +330,7 @@ def path_to_pose(start: ArrayLike, goal: ArrayLike, radius: float) -> DubinsPath
     >>> path.word, [round(s, 4) for s in path.segments]
     ('LSL', [0.7854, 4.2426, 0.7854])
     """
-    start, goal = one_config("start", start, 3), one_config("goal", goal, 3)
-    radius = one_radius(radius)
-    check_scale(start, goal, radius)
+    start, goal, radius = one_case(start, goal, radius, 3)
     _, w, t, p, q = K.pose_solve(*start, radius, *goal)
     return DubinsPath(start, radius, POSE_WORDS[w], (t, p, q))
 
@@ -371,8 +369,6 @@ def path_to_point(start: ArrayLike, point: ArrayLike, radius: float) -> DubinsPa
     >>> [round(float(v), 4) for v in path.end[:2]]
     [3.4, 2.6]
     """
-    start, point = one_config("start", start, 3), one_config("point", point, 2)
-    radius = one_radius(radius)
-    check_scale(start, point, radius)
+    start, point, radius = one_case(start, point, radius, 2)
     _, w, t, u, _ = K.point_solve(*start, radius, *point)
     return DubinsPath(start, radius, POINT_WORDS[w], (t, u))
