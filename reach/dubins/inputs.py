@@ -193,9 +193,30 @@ def check_scale(start: tuple, target: tuple, radius: float) -> None:
 
 def one_case(start: ArrayLike, target: ArrayLike, radius: float, width: int
              ) -> tuple[tuple[float, ...], tuple[float, ...], float]:
-    """One path's ``start`` (3,), ``target`` (``width``: 3 a goal pose, 2 a point) and
-    ``radius`` as floats, or ``ValueError`` naming the bad one (also a target
-    :data:`MAX_RADII` turning radii or more away)."""
+    """One path's inputs as floats, checked.
+
+    Parameters
+    ----------
+    start : array_like, shape (3,)
+        Start configuration (x, y, heading), global frame.
+    target : array_like, shape (width,)
+        A goal pose (x, y, heading) for ``width`` 3, a point (x, y) for 2.
+    radius : float
+        Turning radius (length), > 0.
+    width : int
+        3 or 2, as ``target``.
+
+    Returns
+    -------
+    tuple
+        ``(start, target, radius)`` as tuples of floats and a float.
+
+    Raises
+    ------
+    ValueError
+        Naming the bad input, also for a target :data:`MAX_RADII` turning radii or more
+        away.
+    """
     start = one_config("start", start, 3)
     target = one_config("goal" if width == 3 else "point", target, width)
     radius = one_radius(radius)
