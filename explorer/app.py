@@ -24,7 +24,7 @@ import numpy as np
 import panel as pn
 from bokeh.events import Tap
 
-from explorer import figures, text
+from explorer import connection, figures, text
 from explorer.game_tab import GameTab
 from explorer.guaranteed_tab import OnDemand
 from explorer.scene import (
@@ -109,6 +109,8 @@ class Explorer:
         self.watch(self.heat, lambda _e: self.draw_heat(), "value")
         self.watch(self.upload, self.on_upload, "upload")
         pn.state.on_session_destroyed(self.close)
+        connection.watch_connection(self.doc)
+        connection.register_page(self.doc, self)
         self.redraw()
 
     def watch(self, widget, callback, *names, onlychanged: bool = True) -> None:
@@ -391,4 +393,5 @@ def build_page() -> pn.viewable.Viewable:
     panel.viewable.Viewable
         The page of a new :class:`Explorer`.
     """
+    pn.config.exception_handler = connection.report_exception
     return Explorer().layout()

@@ -56,13 +56,15 @@ def env() -> dict[str, str]:
     return e
 
 
-@pytest.fixture(scope="module")
-def server():
+def start_explorer(*argv: str) -> tuple[subprocess.Popen, str]:
+    """``dubins-defense explore --no-browser`` on a free port, once it answers a request."""
     port = free_port()
     proc = subprocess.Popen(
         [sys.executable, "-m", "experiments.cli", "explore", "--no-browser", "--port",
-         str(port)], cwd=ROOT, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+         str(port), *argv], cwd=ROOT, env=env(), stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}/"
+
     def listening() -> bool:
         try:
             with socket.create_connection(("127.0.0.1", port), timeout=1):
@@ -73,29 +75,46 @@ def server():
     try:  # wait for the port (a fresh clone compiles the kernels first), then one request
         wait_until(listening, f"the explorer listening on {url}", poll=0.3,
                    while_alive=lambda: proc.poll() is None)
+        with urllib.request.urlopen(url, timeout=120) as r:
+            assert r.status == 200
     except BaseException:
         proc.kill()
         print(proc.stdout.read().decode(errors="replace")[-2000:])
         raise
-    with urllib.request.urlopen(url, timeout=60) as r:
-        assert r.status == 200
-    yield url
+    return proc, url
+
+
+def stop(proc: subprocess.Popen) -> None:
     proc.terminate()
     try:
         proc.wait(timeout=10)
     except subprocess.TimeoutExpired:
         proc.kill()
+        proc.wait(timeout=10)
 
 
 @pytest.fixture(scope="module")
-def page(server):
+def browser():
     with sync_api.sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
-        pg = browser.new_page(viewport={"width": 1300, "height": 1100})
-        pg.goto(server)
-        pg.wait_for_selector("td.rd", timeout=60_000)
-        yield pg
-        browser.close()
+        b = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+        yield b
+        b.close()
+
+
+@pytest.fixture(scope="module")
+def server():
+    proc, url = start_explorer()
+    yield url
+    stop(proc)
+
+
+@pytest.fixture(scope="module")
+def page(server, browser):
+    pg = browser.new_page(viewport={"width": 1300, "height": 1100})
+    pg.goto(server)
+    pg.wait_for_selector("td.rd", timeout=60_000)
+    yield pg
+    pg.close()
 
 
 def rd_text(page, reading: str) -> str:
@@ -291,3 +310,25 @@ def test_a_25_mb_upload_is_refused_in_one_line_and_the_page_lives(page, tmp_path
     set_param(page, "nu", "0.78")  # the connection is alive: the page still answers
     wait_for_rd(page, "head-on", expected_rd(nu=0.78)["head-on"])
     set_param(page, "nu", "0.8")
+
+
+@pytest.mark.slow
+def test_the_page_says_when_its_server_is_gone(browser):
+    """Issue 32: a closed websocket left a page that looked alive and ignored every input.
+    The server is stopped under a loaded page; the page says so and how to get back."""
+    proc, url = start_explorer()
+    pg = browser.new_page(viewport={"width": 1280, "height": 720})
+    try:
+        pg.goto(url)
+        pg.wait_for_selector("td.rd", timeout=60_000)
+        assert pg.locator(".connection-lost").count() == 0  # the check below can fail
+        stop(proc)
+        banner = pg.locator(".connection-lost")
+        banner.wait_for(timeout=TIMEOUT_MS)
+        assert "Connection to the explorer server lost" in banner.inner_text()
+        assert "reload" in banner.inner_text().lower()
+        assert pg.get_by_role("button", name="Reload").count() == 1
+    finally:
+        pg.close()
+        if proc.poll() is None:
+            stop(proc)

@@ -220,3 +220,36 @@ def test_a_session_runs_at_most_one_g_process():
     finally:
         page.on_demand.cancel("test over")
     assert not [c for c in multiprocessing.active_children() if c.name == "explorer-G"]
+
+
+def test_a_callbacks_exception_is_logged_and_shown_on_its_page(caplog):
+    """Issue 32: a server-side failure was silent. Panel's exception handler logs the
+    traceback and shows one line on the page of the session that raised it, none on
+    another's."""
+    import logging
+
+    from bokeh.document import Document
+    from panel.io.state import set_curdoc
+
+    from explorer import connection
+
+    class Page:
+        def __init__(self):
+            self.lines = []
+
+        def show_error(self, line):
+            self.lines.append(line)
+
+    mine, other = Page(), Page()
+    doc, other_doc = Document(), Document()
+    connection.register_page(doc, mine)
+    connection.register_page(other_doc, other)
+    try:
+        raise RuntimeError("boom <b>")
+    except RuntimeError as exc:
+        with caplog.at_level(logging.ERROR, logger="explorer"), set_curdoc(doc):
+            connection.report_exception(exc)
+    assert mine.lines == ["dubins-defense: internal error: boom <b> (the traceback is in the "
+                          "server's log)"]
+    assert other.lines == []
+    assert any(r.exc_info and "boom" in str(r.exc_info[1]) for r in caplog.records)
