@@ -14,6 +14,7 @@ from __future__ import annotations
 import logging
 import weakref
 
+import panel as pn
 from bokeh.models import CustomJS
 
 from explorer import text
@@ -83,8 +84,6 @@ def report_exception(exc: BaseException) -> None:
     exc : BaseException
         What a callback raised.
     """
-    import panel as pn
-
     LOG.error("a callback of the page failed", exc_info=exc)
     ref = _PAGES.get(pn.state.curdoc) if pn.state.curdoc is not None else None
     page = ref() if ref is not None else None

@@ -18,11 +18,13 @@ from bokeh.models import (
     Range1d,
     TapTool,
 )
+from bokeh.palettes import RdBu11, Viridis256
 from bokeh.plotting import figure
 
 from explorer.scene import QuickScene, c_polygons
+from reach.game.engagement import EngagementRadius
 from reach.game.reading_result import ReadingResult
-from reach.game.readings import PAPER_READINGS
+from reach.game.readings import READINGS
 
 __all__ = [
     "READING_COLOURS",
@@ -34,8 +36,18 @@ __all__ = [
     "game_figure",
 ]
 
-READING_COLOURS = dict(zip(PAPER_READINGS, ("#d62728", "#1f77b4"), strict=True))
+READING_COLOURS = dict(zip(READINGS, ("#d62728", "#1f77b4", "#2ca02c"), strict=True))
 """One colour per reading, in the engagement view and the chain plot."""
+
+HEAT_TITLES = {"defender": "t_D (time)", "intruder": "t_A (time)",
+               "margin": "t_D - t_A (time; 0 on C's edge)"}
+"""The colour bar's title of each heatmap."""
+
+
+def heat_palette(agent: str) -> tuple[str, ...]:
+    """The heatmap's palette: sequential for a time, diverging (centred by the caller on 0)
+    for the margin t_D - t_A."""
+    return tuple(reversed(RdBu11)) if agent == "margin" else Viridis256
 
 AGENT_COLOURS = {"defender": "#1f4fbf", "intruder": "#c0392b"}
 ARC_COLOURS = ("#6a3d9a", "#17becf")  #: guarding arcs from the centre, from x_cap
@@ -197,7 +209,7 @@ def chain_figure() -> tuple[figure, dict[str, ColumnDataSource]]:
                  tools="pan,wheel_zoom,reset,save")
     fig.y_range = Range1d(-2.0, 102.0)
     src = {}
-    for name in PAPER_READINGS:
+    for name in READINGS:
         colour = READING_COLOURS[name]
         src[f"curve-{name}"] = ColumnDataSource({"n": [], "pct": []})
         src[f"limit-{name}"] = ColumnDataSource({"n": [], "pct": []})
@@ -276,14 +288,17 @@ def arena_columns(r_T: float, r_spawn: float, faint: bool = False) -> dict[str, 
             "label": ["TSR (sensing region)", "target"]}
 
 
-def engagement_columns(scene: QuickScene, r: float) -> dict[str, dict]:
+def engagement_columns(scene: QuickScene, radii: dict[str, EngagementRadius],
+                       r: float) -> dict[str, dict]:
     """The engagement view's data for C, the r_D* circles and labels, the agents and the
     intruder's sensing disk, at the engagement radius ``r`` (local frame, lengths).
 
     Parameters
     ----------
     scene : QuickScene
-        C at r = 0 and each reading's r_D*.
+        C at r = 0.
+    radii : dict of str to EngagementRadius
+        The r_D* drawn, per reading (those known).
     r : float
         The drawn engagement radius (length).
 
@@ -299,7 +314,7 @@ def engagement_columns(scene: QuickScene, r: float) -> dict[str, dict]:
                  "ys": [[[g[:, 1] for g in poly]] for poly in polys]}}
     rings = {"x": [], "y": [], "colour": [], "label": []}
     labels = {"x": [], "y": [], "text": [], "colour": []}
-    for k, (name, rad) in enumerate(scene.radii.items()):
+    for k, (name, rad) in enumerate(radii.items()):
         if rad.r_D is None:
             continue
         colour = READING_COLOURS[name]

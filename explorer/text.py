@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import html
 import math
+from collections.abc import Sequence
 
 from reach.game.engagement import EngagementRadius
 from reach.game.reading_result import ReadingResult
@@ -55,6 +56,9 @@ MESSAGE_STYLES = {
     "error": "color:#b00020;font-weight:bold",
     "ok": "color:#2a6b2a",
     "status": "font-size:12px",
+    "rejected": "color:#b00020;font-size:12px",
+    "stale": "color:#8a5a00;font-weight:bold",
+    "fallback": "color:#8a5a00",
 }
 """The CSS of each kind of message line."""
 
@@ -122,18 +126,21 @@ def _num(v: float | None, digits: int = 4) -> str:
 
 
 def readings_table(radii: dict[str, EngagementRadius],
-                   details: dict[str, ReadingResult], colours: dict[str, str]) -> str:
+                   details: dict[str, ReadingResult], colours: dict[str, str],
+                   pending: Sequence[str] = ()) -> str:
     """HTML table per reading: r_D*, t_A*, the capture circle's radius, p1*, p2* and
     percentage(inf).
 
     Parameters
     ----------
     radii : dict of str to EngagementRadius
-        r_D* (length) and t_A* (time) per reading (the quick part of a redraw).
+        r_D* (length) and t_A* (time) per reading, where known.
     details : dict of str to ReadingResult
         The rest per reading, where computed already (else the cells show "...").
     colours : dict of str to str
         A CSS colour per reading (that of its circle in the figure).
+    pending : sequence of str
+        Readings being computed in the background (their row says so, class ``stale``).
 
     Returns
     -------
@@ -141,26 +148,34 @@ def readings_table(radii: dict[str, EngagementRadius],
         An HTML fragment; each r_D* cell has the class ``rd`` and ``data-reading``.
     """
     rows = []
-    for name, rad in radii.items():
+    for name in [*radii, *(p for p in pending if p not in radii)]:
+        style = f"color:{colours.get(name, '#000')};font-weight:bold"
+        if name not in radii:
+            rows.append(f"<tr class='stale'><td style='{style}'>{name}</td>"
+                        f"<td class='rd' data-reading='{name}'>computing&hellip;</td>"
+                        "<td colspan='6' style='text-align:left;font-size:85%'>in the "
+                        "background (a lattice search: seconds)</td></tr>")
+            continue
+        rad = radii[name]
         d = details.get(name)
         cap = None if d is None or d.capture is None else d.capture.capture_circle_radius
-        pending = "&hellip;" if d is None else None
+        pending_cell = "&hellip;" if d is None else None
 
-        def cell(v, digits=4, pending=pending):
+        def cell(v, digits=4, pending=pending_cell):
             return pending or _num(v, digits)
 
         pct = None if d is None else d.percentage_inf
         note = "" if rad.r_D is not None else html.escape(rad.note)
         rows.append(
-            f"<tr><td style='color:{colours.get(name, '#000')};font-weight:bold'>{name}</td>"
+            f"<tr><td style='{style}'>{name}</td>"
             f"<td class='rd' data-reading='{name}'>{_num(rad.r_D)}</td>"
             f"<td>{_num(rad.t_A)}</td><td>{cell(cap)}</td>"
             f"<td>{cell(None if d is None else d.p1)}</td>"
             f"<td>{cell(None if d is None else d.p2)}</td><td>{cell(pct, 2)}</td>"
-            f"<td style='font-size:85%'>{note}</td></tr>")
+            f"<td style='font-size:85%;text-align:left'>{note}</td></tr>")
     head = ("<tr><th>reading</th><th>r_D*</th><th>t_A*</th><th>|x_cap|</th><th>p1*</th>"
             "<th>p2*</th><th>% (n&rarr;&infin;)</th><th></th></tr>")
-    return ("<style>table.readings td, table.readings th {padding: 2px 9px; text-align: right}"
+    return ("<style>table.readings td, table.readings th {padding: 2px 6px; text-align: right}"
             "</style><table class='readings' style='border-collapse:collapse;font-size:13px'>"
             f"{head}{''.join(rows)}</table>")
 

@@ -62,7 +62,7 @@ def measure(repeat: int = 10) -> dict[str, list[float]]:
 
     def redraw(params):
         scene = quick_scene(params)
-        engagement_columns(scene, engagement_r(scene, HEAD_ON))
+        engagement_columns(scene, scene.radii, engagement_r(scene, HEAD_ON))
         return scene
 
     for k in range(repeat):

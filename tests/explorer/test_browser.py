@@ -332,3 +332,66 @@ def test_the_page_says_when_its_server_is_gone(browser):
         pg.close()
         if proc.poll() is None:
             stop(proc)
+
+
+def reading_button(page, name: str):
+    return page.locator(".reading button", has_text=name).first
+
+
+@pytest.mark.slow
+def test_capture_radius_and_the_guaranteed_reading(page, tmp_path):
+    """Issue 32: no capture-radius control, and the guaranteed reading (the README's
+    headline) absent. eps = 0.1 moves the head-on r_D* to 8.2889, as ``analyze
+    --capture-radius 0.1`` prints; the guaranteed r_D* arrives from the background and is
+    the API's; the downloaded params file carries eps."""
+    from reach.game import guaranteed_engagement_radius
+
+    set_param(page, "nu", "0.8")
+    set_param(page, "capture_radius", "0.1")
+    shown = expected_rd(capture_radius=0.1)
+    assert shown["head-on"] == "8.2889" and shown != expected_rd()  # the check can fail
+    for reading, value in shown.items():
+        wait_for_rd(page, reading, value)
+    reading_button(page, "guaranteed").click()
+    params = GameParams.paper().replace(capture_radius=0.1)
+    wait_for_rd(page, "guaranteed", f"{guaranteed_engagement_radius(params).r_D:.4f}")
+    assert page.locator(".explorer-message .stale").count() == 0
+    with page.expect_download(timeout=TIMEOUT_MS) as dl:
+        page.get_by_role("button", name="Download params.toml").click()
+    path = tmp_path / "params.toml"
+    dl.value.save_as(path)
+    cli = subprocess.run([sys.executable, "-m", "experiments.cli", "analyze", "--params",
+                          str(path), "--reading", "head-on", "--json"], cwd=ROOT, env=env(),
+                         capture_output=True, text=True, timeout=300)
+    assert cli.returncode == 0, cli.stderr
+    assert "capture_radius = 0.1" in path.read_text()
+    assert '"capture_radius": 0.1' in cli.stdout.replace(" ", "").replace(":", ": ")
+    reading_button(page, "head-on").click()
+    set_param(page, "capture_radius", "0")
+    wait_for_rd(page, "head-on", expected_rd()["head-on"])
+
+
+def slider_range(page, name: str) -> tuple[str, str]:
+    handle = page.locator(f".param-{name} .noUi-handle").first
+    return handle.get_attribute("aria-valuemin"), handle.get_attribute("aria-valuemax")
+
+
+@pytest.mark.slow
+def test_a_rejected_value_is_put_back_and_the_range_stays(page):
+    """Issue 32: after r_T = -5 the slider ran -5..30 for the rest of the session and showed
+    the invalid value while the picture showed the last valid one."""
+    set_param(page, "nu", "0.8")
+    wait_for_rd(page, "head-on", expected_rd()["head-on"])
+    before = slider_range(page, "r_T")
+    set_param(page, "r_T", "-5")
+    page.locator(".explorer-message .rejected").wait_for(timeout=TIMEOUT_MS)
+    assert "r_T = -5" in page.locator(".explorer-message .rejected").inner_text()
+    box = page.locator(".param-r_T input").first
+    wait_until(lambda: float(box.input_value()) == 10.0, "r_T shown as drawn (10)",
+               TIMEOUT_MS / 1000, poll=0.1)
+    assert slider_range(page, "r_T") == before
+    set_param(page, "r_T", "35")  # valid, past the slider's end: drawn, range unchanged
+    wait_for_rd(page, "head-on", expected_rd(r_T=35.0)["head-on"])
+    assert slider_range(page, "r_T") == before
+    set_param(page, "r_T", "10")
+    wait_for_rd(page, "head-on", expected_rd()["head-on"])

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import importlib.util
 import json
 import math
@@ -192,3 +193,56 @@ def test_explore_refuses_a_bad_port(capsys):
 def test_the_pages_parameters_are_the_clis():
     """The page's params files and command lines carry every parameter the CLI takes."""
     assert text.PARAM_ORDER == tuple(PARAM_FLAGS)
+
+
+# ------------------------------------------------------------------------------ page
+
+
+class QueuedDoc:
+    """A document whose timeout callbacks wait until :meth:`run` (the server's loop)."""
+
+    def __init__(self):
+        self.queued = []
+
+    def add_timeout_callback(self, callback, _ms):
+        self.queued.append(callback)
+
+    def add_next_tick_callback(self, callback):
+        self.queued.append(callback)
+
+    def run(self):
+        while self.queued:
+            self.queued.pop(0)()
+
+
+def test_a_drag_computes_only_its_latest_value(monkeypatch):
+    """Issue 32: a slider's drag queued 20 moves that were each computed (18.6 s). Changes
+    that arrive before the redraw runs are coalesced: one redraw, at the last value."""
+    from explorer import app
+
+    page = app.Explorer()
+    computed = []
+    real = app.recent_scene
+    monkeypatch.setattr(app, "recent_scene", lambda p: computed.append(p.nu) or real(p))
+    monkeypatch.setattr(page, "start_details", lambda *a: None)  # the cheap layers only
+    monkeypatch.setattr(app.pn.io, "hold", lambda doc: contextlib.nullcontext())
+    page.doc = QueuedDoc()
+    for nu in (0.70, 0.71, 0.72, 0.73):
+        page.sliders["nu"].value = nu
+    page.doc.run()
+    assert computed == [0.73]
+    assert page.drawn.nu == 0.73
+
+
+def test_a_rejected_value_is_put_back_and_said():
+    from explorer import app
+
+    page = app.Explorer()
+    start, end = page.sliders["r_T"].start, page.sliders["r_T"].end
+    page.sliders["r_T"].value = -5.0
+    assert page.sliders["r_T"].value == 10.0 == page.drawn.r_T
+    assert "r_T must be" in page.message.object and "rejected: r_T = -5.0" in page.message.object
+    assert (page.sliders["r_T"].start, page.sliders["r_T"].end) == (start, end)
+    page.sliders["capture_radius"].value = 0.1  # every parameter reaches the picture
+    assert page.drawn.capture_radius == 0.1
+    assert "capture_radius = 0.1" in page.params_file().getvalue()
