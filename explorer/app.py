@@ -26,11 +26,12 @@ from io import StringIO
 import panel as pn
 from bokeh.events import Tap
 
-from explorer import connection, figures, text
+from explorer import connection, figures, share, text
 from explorer.background import GuaranteedReading, remembered
 from explorer.controls import SLIDERS, Controls
 from explorer.game_tab import GameTab
 from explorer.guaranteed_tab import OnDemand
+from explorer.layout import page_layout
 from explorer.scene import engagement_r, kernel_guard, quick_scene, reading_details
 from explorer.upload import ParamsUpload, decode_upload
 from explorer.views import EngagementView
@@ -68,21 +69,21 @@ class Explorer:
         self.controls = Controls()
         self.sliders, self.reading, self.heat = (self.controls.sliders, self.controls.reading,
                                                  self.controls.heat)
-        self.upload = ParamsUpload(css_classes=["upload"], width=280)
-        self.download = pn.widgets.FileDownload(callback=self.params_file,
-                                                filename="params.toml",
-                                                label="Download params.toml", width=280)
-        self.message = pn.pane.HTML("", css_classes=["explorer-message"], width=460)
-        self.readings = pn.pane.HTML("", css_classes=["readings-pane"], width=460)
+        self.upload = ParamsUpload(css_classes=["upload"], width=260)
+        self.exports = share.export_buttons(self)
+        self.clicked = share.ClickedPoint()
+        self.agents: list = []
+        self.message = pn.pane.HTML("", css_classes=["explorer-message"], width=350)
+        self.readings = pn.pane.HTML("", css_classes=["readings-pane"], width=350)
         self.paths = pn.pane.HTML("<i>Click a point in the figure to see both agents' "
                                   "shortest paths to it.</i>", css_classes=["paths-pane"],
-                                  width=460)
-        self.command = pn.pane.HTML("", css_classes=["command"], width=280)
+                                  width=350)
+        self.command = pn.pane.HTML("", css_classes=["command"], width=260)
         self.view = EngagementView()
         self.fig, self.src, self.renderers = self.view.fig, self.view.src, self.view.renderers
         self.watchers: list = []  # (widget, watcher): undone when the session ends
         self.fig.on_event(Tap, self.on_tap)
-        self.guaranteed = GuaranteedReading(lambda: self.generation)
+        self.guaranteed = GuaranteedReading(self)
         self.game = GameTab(self)
         self.on_demand = OnDemand(self)
         for w in self.sliders.values():
@@ -90,9 +91,13 @@ class Explorer:
         self.watch(self.reading, self.on_reading, "value")
         self.watch(self.heat, lambda _e: self.draw_heat(), "value")
         self.watch(self.upload, self.on_upload, "upload")
+        self.watch(self.clicked, self.on_point, "px", "py")
         pn.state.on_session_destroyed(self.close)
         connection.watch_connection(self.doc)
         connection.register_page(self.doc, self)
+        share.sync_url(pn.state.location if self.doc is not None else None, self,
+                       self.clicked)
+        self.on_point()  # a shared URL's point (the sync sets it without an event)
         self.redraw()
 
     def watch(self, widget, callback, *names, onlychanged: bool = True) -> None:
@@ -134,6 +139,10 @@ class Explorer:
     def params_file(self) -> StringIO:
         """The parameters drawn as a ``--params`` TOML file (the download)."""
         return StringIO(text.params_toml(self.drawn or GameParams(**self.values())))
+
+    def command_text(self) -> str:
+        """The ``analyze`` command line of the view drawn."""
+        return text.command_line(self.drawn, self.reading.value)
 
     def on_change(self, _event=None) -> None:
         """A parameter changed: redraw soon, once, with the latest values."""
@@ -214,7 +223,7 @@ class Explorer:
             self.on_demand.clear()
         self.timings["redraw total"] = time.perf_counter() - t0
         self.show_status()
-        self.command.object = text.code_html(text.command_line(params, self.reading.value))
+        self.command.object = text.code_html(self.command_text())
         if self.doc is not None:  # after a pause in the changes: a drag is not slowed by it
             self.doc.add_timeout_callback(partial(self.start_details, scene, gen), DETAILS_DELAY)
 
@@ -223,7 +232,7 @@ class Explorer:
             return
         self.worker.submit(self.compute_details, scene, gen)
         if GUARANTEED not in self.details:
-            self.guaranteed.request(scene, gen, self.deliver_guaranteed)
+            self.guaranteed.request(scene, gen)
 
     def compute_details(self, scene, gen: int) -> None:
         """On the worker: each paper reading's pipeline, the selected reading first."""
@@ -255,16 +264,18 @@ class Explorer:
             return
         self.details[name] = res
         with pn.io.hold(self.doc):
-            if name == GUARANTEED and self.reading.value == GUARANTEED:
-                self.draw_quick()  # the engagement moves to the guaranteed r_D*
-                self.draw_heat()
-                self.draw_paths()
-                self.show_status()
+            if name == GUARANTEED:  # its r_D* circle; the engagement moves if drawn
+                self.draw_quick()
+                if self.reading.value == GUARANTEED:
+                    self.draw_heat()
+                    self.draw_paths()
+                    self.show_status()
             else:
                 self.draw_readings()
                 if name == self.reading.value:
                     self.view.draw_capture(res, self.scene.params.r_spawn)
             self.view.draw_chain(self.details)
+            self.view.update_legend()
 
     # ------------------------------------------------------------------ drawing
 
@@ -299,21 +310,23 @@ class Explorer:
             f"(compute {1000 * self.timings['compute C and r_D*']:.0f} ms); capture point, "
             "guarding arcs and chain follow.", "ok") + self.fallback_note()
 
-    def fallback_note(self) -> str:
-        """The line that says which engagement radius is drawn when it is not the selected
-        reading's r_D* (undefined, or still computing)."""
+    def fallback_text(self) -> str:
+        """Which engagement radius is drawn when it is not the selected reading's r_D*
+        (undefined, or still computing), and why; empty otherwise."""
         name = self.reading.value
         if self.stale():
-            return text.message_html(
-                f"stale: the guaranteed r_D* is computing; the engagement is drawn at the "
-                f"head-on r_D* = {self.r():.4f} meanwhile", "stale")
+            return (f"stale: the guaranteed r_D* is computing; the engagement is drawn at "
+                    f"the head-on r_D* = {self.r():.4f} meanwhile")
         rad = self.radii().get(name)
         if rad is not None and rad.r_D is None:
-            return text.message_html(
-                f"{name} r_D* is undefined ({rad.note}); the engagement is drawn at the "
-                f"intruder's first sensing, r_max = r_T + rho_T - rho_A = {self.r():.4f}",
-                "fallback")
+            return (f"{name} r_D* is undefined ({rad.note}); the engagement is drawn at the "
+                    f"intruder's first sensing, r_max = r_T + rho_T - rho_A = {self.r():.4f}")
         return ""
+
+    def fallback_note(self) -> str:
+        """:meth:`fallback_text` as a message line (class ``stale`` or ``fallback``)."""
+        line = self.fallback_text()
+        return text.message_html(line, "stale" if self.stale() else "fallback") if line else ""
 
     def draw_quick(self) -> None:
         r = self.r()
@@ -326,6 +339,7 @@ class Explorer:
         if res is not None:
             self.view.draw_capture(res, self.scene.params.r_spawn)
         self.view.draw_chain(self.details)
+        self.view.update_legend()
 
     def draw_readings(self) -> None:
         self.readings.object = text.readings_table(
@@ -338,7 +352,12 @@ class Explorer:
             self.timings.update(self.view.timings)
 
     def on_tap(self, event) -> None:
-        self.point = (float(event.x), float(event.y))
+        """A click: the point goes to the URL too (rounded as the page shows it)."""
+        self.clicked.param.update(px=round(float(event.x), 3), py=round(float(event.y), 3))
+
+    def on_point(self, *_events) -> None:
+        c = self.clicked
+        self.point = None if c.px is None or c.py is None else (float(c.px), float(c.py))
         self.draw_paths()
 
     def draw_paths(self) -> None:
@@ -349,27 +368,13 @@ class Explorer:
         except ValueError as exc:
             self.show_error(text.error_line(exc))
             return
+        self.agents = agents
         self.paths.object = text.paths_table(self.point, agents)
-
-    # ------------------------------------------------------------------ layout
+        self.view.update_legend()
 
     def layout(self) -> pn.viewable.Viewable:
-        """The page: inputs on the left, the views in tabs."""
-        inputs = pn.Column(
-            pn.pane.HTML("<h3 style='margin:4px 0'>dubins-defense explorer</h3>"),
-            *self.controls.widgets(),
-            pn.pane.HTML("<b>params file</b> (TOML, as <code>--params</code>)"), self.upload,
-            self.download,
-            pn.pane.HTML("<b>command line</b>"), self.command,
-            self.on_demand.controls(),
-            width=300)
-        engagement = pn.Row(self.fig, pn.Column(self.message, self.readings, self.paths))
-        tabs = pn.Tabs(("Engagement", engagement),
-                       ("Chain", pn.Column(self.view.chain_fig, pn.pane.HTML(
-                           "percentage(n): the expected capture percentage after n games "
-                           "(start-of-game indexing); dashed: the limit n &rarr; &infin;."))),
-                       ("Game", self.game.layout()), dynamic=False)
-        return pn.Row(inputs, tabs)
+        """The page (:func:`explorer.layout.page_layout`)."""
+        return page_layout(self)
 
 
 def build_page() -> pn.viewable.Viewable:

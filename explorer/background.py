@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import logging
 import threading
+import weakref
 from collections import OrderedDict
-from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 
 from explorer.scene import QuickScene, kernel_guard
@@ -62,18 +62,19 @@ class GuaranteedReading:
 
     Parameters
     ----------
-    current : callable
-        Returns the page's generation (a counter of parameter changes): a request whose
-        generation is no longer current is dropped before it starts.
+    page : explorer.app.Explorer
+        The session's page, held weakly (a closed page is freed while a search still runs):
+        its ``generation`` (a counter of parameter changes; a request no longer current is
+        dropped before it starts) and its ``deliver_guaranteed(gen, result, line)``, called
+        on the worker thread with the result or a one-line failure (logged in full).
     """
 
-    def __init__(self, current: Callable[[], int]) -> None:
-        self.current = current
+    def __init__(self, page) -> None:
+        self.page = weakref.ref(page)
         self.worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="explorer-guaranteed")
 
-    def request(self, scene: QuickScene, gen: int,
-                deliver: Callable[[int, ReadingResult | None, str | None], None]) -> None:
-        """Compute the reading at ``scene``'s parameters, then call ``deliver``.
+    def request(self, scene: QuickScene, gen: int) -> None:
+        """Compute the reading at ``scene``'s parameters, then hand it to the page.
 
         Parameters
         ----------
@@ -81,26 +82,29 @@ class GuaranteedReading:
             The parameters and their head-on engagement at r = 0 (its time fields reused).
         gen : int
             The page's generation at the request.
-        deliver : callable
-            Called on the worker thread as ``deliver(gen, result, None)``, or
-            ``deliver(gen, None, line)`` with a one-line failure (logged in full).
         """
-        self.worker.submit(self._run, scene, gen, deliver)
+        self.worker.submit(self._run, scene, gen)
 
-    def _run(self, scene: QuickScene, gen: int, deliver) -> None:
-        if gen != self.current():
-            return  # superseded before it started
+    def _current(self, gen: int):
+        page = self.page()
+        return page if page is not None and page.generation == gen else None
+
+    def _run(self, scene: QuickScene, gen: int) -> None:
+        if self._current(gen) is None:
+            return  # superseded (or the page closed) before it started
         res = remembered(scene.params)
+        line = None
         if res is None:
             try:
                 with kernel_guard():
                     res = analyze_guaranteed(scene.engagement)
+                _remember(scene.params, res)
             except Exception as exc:  # one line on the page, the traceback in the log
                 LOG.exception("the guaranteed reading failed")
-                deliver(gen, None, " ".join(f"{type(exc).__name__}: {exc}".split()))
-                return
-            _remember(scene.params, res)
-        deliver(gen, res, None)
+                res, line = None, " ".join(f"{type(exc).__name__}: {exc}".split())
+        page = self._current(gen)
+        if page is not None:
+            page.deliver_guaranteed(gen, res, line)
 
     def close(self) -> None:
         """Stop taking requests (one running finishes; its result is discarded)."""

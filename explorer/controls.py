@@ -49,7 +49,7 @@ def fixed_range_slider(name: str, value: float) -> pn.widgets.EditableFloatSlide
     label, lo, hi, step = SLIDERS[name]
     w = pn.widgets.EditableFloatSlider(name=label, start=lo, end=hi, step=step, value=value,
                                        format="0[.]000", css_classes=[f"param-{name}"],
-                                       width=280)
+                                       width=260)
     # Panel links the typed box to the slider in the browser: a value past an end becomes
     # the new end. That link is the only Callback on the box; its code is made a no-op.
     for box in w.select(pn.widgets.FloatInput):
@@ -80,7 +80,7 @@ class Controls:
                                                    value=HEAD_ON, css_classes=["reading"])
         self.heat = pn.widgets.Select(name="time field (heatmap)", value="none",
                                       options=list(HEAT_CHOICES), css_classes=["heat"],
-                                      width=280)
+                                      width=260)
         self.batch = False
 
     def values(self) -> dict[str, float]:

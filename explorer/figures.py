@@ -36,6 +36,8 @@ __all__ = [
     "game_figure",
 ]
 
+FRAME = 440  #: px of the engagement figure's (square) frame: equal scales on both axes
+
 READING_COLOURS = dict(zip(READINGS, ("#d62728", "#1f77b4", "#2ca02c"), strict=True))
 """One colour per reading, in the engagement view and the chain plot."""
 
@@ -50,6 +52,32 @@ def heat_palette(agent: str) -> tuple[str, ...]:
     return tuple(reversed(RdBu11)) if agent == "margin" else Viridis256
 
 AGENT_COLOURS = {"defender": "#1f4fbf", "intruder": "#c0392b"}
+
+LAYER_LEGEND = (  # (the sources that draw it, label, CSS of its swatch)
+    (("arena",), "target (red disk), TSR (yellow annulus)",
+     "background:#f4b6b6;border:1px solid #b03030"),
+    (("C",), "C: points the intruder reaches first (t_A <= t_D)",
+     "background:#ffc999;border:1px solid #b35900"),
+    (("G",), "G: certified breach region", "background:#bfe5bf;border:1px solid #2ca02c"),
+    (("rings",), "r_D* circle of each reading (dashed, labelled)",
+     "border-top:2px dashed #555;height:0"),
+    (("capture",), "capture point x_cap and its mirror (stars)", "color:black;content:'*'"),
+    (("capture_circle",), "capture circle |x_cap| (dotted)", "border-top:2px dotted #444;height:0"),
+    (("arcs",), "guarding arc, defender at the centre", "border-top:5px solid #6a3d9a;height:0"),
+    (("arcs2",), "guarding arc, defender at x_cap", "border-top:5px solid #17becf;height:0"),
+    (("agents",), "defender (blue), intruder (red), headings",
+     "background:linear-gradient(90deg,#1f4fbf 50%,#c0392b 50%);border-radius:50%"),
+    (("sensing",), "intruder sensing disk rho_A (dash-dot)",
+     "border-top:2px dashed #c0392b;height:0"),
+    (("paths",), "shortest paths to the clicked point (x)",
+     "border-top:3px solid #1f4fbf;height:0"),
+    (("candidates",), "other words to the point (dotted)",
+     "border-top:2px dotted #1f4fbf;height:0"),
+    (("breach",), "best breach path (o: its entry)", "border-top:3px solid black;height:0"),
+    (("heat",), "heatmap: see the colour bar", "background:linear-gradient(90deg,#b2182b,"
+     "#f7f7f7,#2166ac)"),
+)
+"""The engagement view's legend: each layer listed while its sources hold data."""
 ARC_COLOURS = ("#6a3d9a", "#17becf")  #: guarding arcs from the centre, from x_cap
 
 
@@ -114,7 +142,7 @@ def engagement_figure() -> tuple[figure, dict[str, ColumnDataSource], dict[str, 
     dict of str to object
         Glyph renderers and annotations the app toggles or edits (``heat``, ``ring_labels``).
     """
-    fig = figure(frame_width=640, frame_height=640, tools="pan,wheel_zoom,reset,save",
+    fig = figure(frame_width=FRAME, frame_height=FRAME, tools="pan,wheel_zoom,reset,save",
                  active_scroll="wheel_zoom", title="Engagement (head-on local frame)",
                  x_axis_label="x", y_axis_label="y", output_backend="canvas")
     fig.x_range = Range1d(-34.0, 34.0)
@@ -143,54 +171,50 @@ def engagement_figure() -> tuple[figure, dict[str, ColumnDataSource], dict[str, 
     mapper = LinearColorMapper(palette="Viridis256")
     heat = fig.image(image="image", x="x", y="y", dw="dw", dh="dh", source=src["heat"],
                      color_mapper=mapper, alpha=0.85, level="underlay")
-    bar = ColorBar(color_mapper=mapper, title="time", width=12, visible=False)
-    fig.add_layout(bar, "right")
+    bar = ColorBar(color_mapper=mapper, title="time", height=8, visible=False,
+                   orientation="horizontal", title_text_font_size="9pt")
+    fig.add_layout(bar, "above")
     fig.patches("x", "y", fill_color="fill", line_color="line", fill_alpha="alpha",
-                source=src["arena"], legend_label="target and TSR")
+                source=src["arena"], legend_label="target (red), TSR (yellow)")
     fig.multi_polygons("xs", "ys", source=src["G"], fill_color="#2ca02c", fill_alpha=0.25,
                        line_color="#2ca02c", line_width=1.5, legend_label="G (guaranteed)")
     c = fig.multi_polygons("xs", "ys", source=src["C"], fill_color="#ff7f0e", fill_alpha=0.35,
                            line_color="#b35900", line_width=1.5, legend_label="C (t_A <= t_D)")
     fig.multi_line("x", "y", source=src["rings"], line_color="colour", line_dash="dashed",
-                   line_width=2)
+                   line_width=2, legend_label="r_D* circle of each reading (labelled)")
     fig.text("x", "y", "text", source=src["ring_text"], text_color="colour",
              text_font_size="11pt", text_font_style="bold")
     fig.line("x", "y", source=src["capture_circle"], line_color="#444", line_dash="dotted",
              line_width=1.5, legend_label="capture circle")
-    for key, colour, label in (("arcs", ARC_COLOURS[0], "guarding arc, defender at the centre"),
-                               ("arcs2", ARC_COLOURS[1], "guarding arc, defender at x_cap")):
+    for key, colour, label in (("arcs", ARC_COLOURS[0], "guarding arc, D at the centre"),
+                               ("arcs2", ARC_COLOURS[1], "guarding arc, D at x_cap")):
         fig.multi_line("x", "y", source=src[key], line_color=colour, line_width=5, alpha=0.8,
                        legend_label=label)
     fig.line("x", "y", source=src["sensing"], line_color=AGENT_COLOURS["intruder"],
              line_dash="dashdot", legend_label="intruder sensing disk")
     fig.multi_line("x", "y", source=src["candidates"], line_color="colour", line_dash="dotted",
-                   line_width=1.2, alpha=0.7)
+                   line_width=1.2, alpha=0.7, legend_label="other words to the point")
     fig.line("x", "y", source=src["breach"], line_color="black", line_width=3,
-             legend_label="best breach path (o: its entry)")
+             legend_label="best breach path (o: entry)")
     fig.scatter("x", "y", source=src["breach_end"], marker="circle", size=9,
                 fill_color="white", line_color="black", line_width=2)
     fig.scatter("x", "y", source=src["capture"], marker="star", size=16, color="black",
                 legend_label="capture point")
-    fig.scatter("x", "y", source=src["goal"], marker="x", size=14, color="black", line_width=3)
+    fig.scatter("x", "y", source=src["goal"], marker="x", size=14, color="black", line_width=3,
+                legend_label="clicked point")
     fig.ray("x", "y", length=26, length_units="screen", angle="heading", source=src["agents"],
             line_color="colour", line_width=3)
     agents = fig.scatter("x", "y", source=src["agents"], marker="circle", size=11,
                          color="colour", line_color="black",
-                         legend_label="defender (blue), intruder (red), with headings")
+                         legend_label="defender (blue), intruder (red)")
     fig.multi_line("x", "y", source=src["paths"], line_color="colour", line_width=3,
-                   legend_label="shortest paths to the clicked point")
+                   legend_label="shortest paths to the point")
     fig.add_tools(HoverTool(renderers=[agents], tooltips=[("", "@label")]))
     tap = TapTool(behavior="inspect")  # a click picks a point: it selects no glyph (which
     fig.add_tools(tap)  # would fade the others)
     fig.toolbar.active_tap = tap
-    legend = fig.legend[0]
-    fig.legend.click_policy = "hide"
-    fig.legend.label_text_font_size = "9pt"
-    fig.legend.spacing = 0
-    fig.center.remove(legend)
-    fig.add_layout(legend, "below")
-    legend.orientation = "horizontal"
-    legend.ncols = 3
+    fig.legend[0].visible = False  # the page lists the drawn layers beside the figure
+    # (LAYER_LEGEND): a legend under the frame would push the numbers below the fold
     return fig, src, {"heat": heat, "C": c, "colour_bar": bar, "mapper": mapper}
 
 
@@ -254,27 +278,34 @@ def game_figure() -> tuple[figure, dict[str, ColumnDataSource]]:
         Equal axes, global frame.
     dict of str to ColumnDataSource
         ``arena``, ``tracks`` (multi-line), ``agents`` (markers and headings), ``capture``
-        (capture points), ``rings`` (the r_D* and capture circles).
+        (capture points), ``rd_ring`` and ``capture_ring`` (the r_D* and capture circles).
     """
-    fig = figure(width=700, height=640, match_aspect=True, title="The game (global frame)",
+    fig = figure(width=560, height=560, match_aspect=True, title="The game (global frame)",
                  tools="pan,wheel_zoom,reset,save", x_axis_label="x", y_axis_label="y")
     fig.x_range = Range1d(-34.0, 34.0)
     fig.y_range = Range1d(-34.0, 34.0)
-    src = _sources(("arena", "tracks", "agents", "capture", "rings"),
+    src = _sources(("arena", "tracks", "agents", "capture", "rd_ring", "capture_ring"),
                    arena=("x", "y", "fill", "line", "alpha", "label"),
-                   rings=("x", "y", "dash", "label"),
                    tracks=("x", "y", "colour"),
                    agents=("x", "y", "heading", "colour", "label"),
                    capture=("x", "y"))
     fig.patches("x", "y", fill_color="fill", line_color="line", fill_alpha="alpha",
-                source=src["arena"])
-    fig.multi_line("x", "y", source=src["rings"], line_color="#555", line_dash="dash")
-    fig.multi_line("x", "y", source=src["tracks"], line_color="colour", line_width=2)
-    fig.scatter("x", "y", source=src["capture"], marker="star", size=14, color="black")
+                source=src["arena"], legend_label="target (red), TSR (yellow)")
+    fig.line("x", "y", source=src["rd_ring"], line_color="#1f77b4", line_dash="dashed",
+             line_width=2, legend_label="r_D* circle (engagement)")
+    fig.line("x", "y", source=src["capture_ring"], line_color="#444", line_dash="dotted",
+             line_width=2, legend_label="capture circle |x_cap|")
+    fig.multi_line("x", "y", source=src["tracks"], line_color="colour", line_width=2,
+                   legend_label="tracks: defender (blue), intruders (red)")
+    fig.scatter("x", "y", source=src["capture"], marker="star", size=14, color="black",
+                legend_label="captures")
     fig.ray("x", "y", length=24, length_units="screen", angle="heading", source=src["agents"],
             line_color="colour", line_width=3)
     fig.scatter("x", "y", source=src["agents"], marker="circle", size=10, color="colour",
-                line_color="black")
+                line_color="black", legend_label="agents now, with headings")
+    fig.legend.location = "top_left"
+    fig.legend.label_text_font_size = "9pt"
+    fig.legend.background_fill_alpha = 0.7
     return fig, src
 
 
@@ -323,7 +354,7 @@ def engagement_columns(scene: QuickScene, radii: dict[str, EngagementRadius],
         rings["y"].append(y)
         rings["colour"].append(colour)
         rings["label"].append(name)
-        a = math.radians(125 + 20 * k)
+        a = math.radians(100 + 40 * k)  # one angle per reading: labels apart
         labels["x"].append(rad.r_D * math.cos(a) - 1.0)
         labels["y"].append(rad.r_D * math.sin(a) + 0.6)
         labels["text"].append(f"{name} r_D* = {rad.r_D:.3f}")

@@ -167,23 +167,16 @@ class GameTab:
         self.fig.x_range.update(start=-ext, end=ext)
         self.fig.y_range.update(start=-ext, end=ext)
         self.src["arena"].data = figures.arena_columns(p.r_T, p.r_spawn)
-        rings = {"x": [], "y": [], "dash": [], "label": []}
         res = sim.analysis
-        for radius, label in ((res.r_D, "r_D*"),
-                              (None if res.capture is None else res.capture.capture_circle_radius,
-                               "capture circle")):
-            if radius is not None:
-                x, y = figures.circle_xy(radius)
-                rings["x"].append(x)
-                rings["y"].append(y)
-                rings["dash"].append("dashed")
-                rings["label"].append(label)
-        self.src["rings"].data = rings
+        cap_r = None if res.capture is None else res.capture.capture_circle_radius
+        for key, radius in (("rd_ring", res.r_D), ("capture_ring", cap_r)):
+            x, y = figures.circle_xy(radius) if radius is not None else ([], [])
+            self.src[key].data = {"x": x, "y": y}
         n_cap = sim.outcomes.count("capture")
         self.status.object = text.message_html(
             f"{len(sim.games)} game(s) under the {sim.reading} reading: {n_cap} capture(s), "
             f"{len(sim.games) - n_cap} breach(es). Pause, step or replay with the player; "
-            "dashed: the r_D* and capture circles.")
+            "dashed: the r_D* circle; dotted: the capture circle.")
         rows = "".join(
             f"<tr><td>{g.index + 1}</td><td>{g.phi:.4f}</td><td><b>{g.outcome}</b></td>"
             f"<td>{g.t_appear:.3f}</td><td>{'' if g.t_engage is None else f'{g.t_engage:.3f}'}"

@@ -72,6 +72,7 @@ class OnDemand:
         src["breach"].data = {"x": [], "y": [], "label": []}
         src["breach_end"].data = {"x": [], "y": []}
         src["G"].data = {"xs": [], "ys": []}
+        self.explorer.view.update_legend()
 
     # ----------------------------------------------------------------- breach
 
@@ -105,6 +106,7 @@ class OnDemand:
         self.explorer.src["breach"].data = {"x": xy[:, 0], "y": xy[:, 1],
                                             "label": [""] * len(xy)}
         self.explorer.src["breach_end"].data = {"x": [xy[-1, 0]], "y": [xy[-1, 1]]}
+        self.explorer.view.update_legend()
         verdict = "certified breach" if found.breached else "no certified breach"
         self.say(f"{verdict} for {html.escape(capture)}: best margin {found.margin:+.4f} "
                  f"({found.best.family} family, {path.word}, {found.n_candidates} candidates, "
@@ -147,6 +149,7 @@ class OnDemand:
                 self.explorer.src["G"].data = {
                     "xs": [[[g[:, 0] for g in poly]] for poly in polys],
                     "ys": [[[g[:, 1] for g in poly]] for poly in polys]}
+                self.explorer.view.update_legend()
                 self.say(f"G: {len(loops)} loop(s), area {area:.3f}, {seconds:.1f} s")
             elif reply[0] == "error":
                 self.say(f"dubins-defense: cannot compute G: {reply[1]}")

@@ -13,6 +13,7 @@ G process (:class:`explorer.guaranteed_tab.OnDemand`).
 from __future__ import annotations
 
 import ipaddress
+import socket
 import sys
 from collections.abc import Sequence
 
@@ -23,8 +24,8 @@ from explorer.scene import agent_paths, engagement_r, quick_scene, reading_detai
 from reach.game.readings import PAPER_READINGS
 from reach.params import GameParams
 
-__all__ = ["IDLE_CONNECTION_TIMEOUT", "LOCAL_HOST", "allowed_origins", "is_loopback", "serve",
-           "server_options", "warm_up"]
+__all__ = ["IDLE_CONNECTION_TIMEOUT", "LOCAL_HOST", "allowed_origins", "free_port",
+           "is_loopback", "serve", "server_options", "warm_up"]
 
 LOCAL_HOST = "127.0.0.1"  #: the default address: this machine only
 IDLE_CONNECTION_TIMEOUT = 10
@@ -92,6 +93,9 @@ def serve(host: str = LOCAL_HOST, port: int = 5006, show: bool = True,
           origins: Sequence[str] = ()) -> None:
     """Serve the explorer until interrupted (then return).
 
+    The address is bound first: a port in use fails at once (``OSError``), before the
+    kernels load; ``port`` 0 is resolved to a free port, and the port bound is printed.
+
     Parameters
     ----------
     host : str
@@ -102,19 +106,54 @@ def serve(host: str = LOCAL_HOST, port: int = 5006, show: bool = True,
         Open the page in the default browser.
     origins : sequence of str
         More origins allowed to open the websocket (:func:`allowed_origins`).
+
+    Raises
+    ------
+    OSError
+        When the address cannot be bound.
     """
+    if port == 0:
+        port = free_port(host)
     allowed = allowed_origins(host, port, origins)
+    server = pn.serve({"/": build_page}, show=False, start=False,
+                      **server_options(host, port, allowed))  # binds now
     if not is_loopback(host):
         print(f"dubins-defense explore: binding {host}, not {LOCAL_HOST}: anyone who can "
               f"reach port {port} there can open the page and start computations; the page "
               f"works only when served as {', '.join(allowed)} (--allow-origin adds hosts)",
               file=sys.stderr)
-    print("dubins-defense explore: loading the kernels (the first page is drawn now)",
-          file=sys.stderr, flush=True)
+    print(f"dubins-defense explore: listening on {host}:{server.port}; loading the kernels "
+          "(the first page is drawn now)", file=sys.stderr, flush=True)
     warm_up()
-    print(f"dubins-defense explore: serving http://{host}:{port}/ (Ctrl-C stops)",
+    print(f"dubins-defense explore: serving http://{host}:{server.port}/ (Ctrl-C stops)",
           file=sys.stderr, flush=True)
-    pn.serve({"/": build_page}, show=show, **server_options(host, port, allowed))
+    server.start()
+    if show:
+        server.io_loop.add_callback(server.show, "/")
+    try:
+        server.io_loop.start()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        server.stop()
+
+
+def free_port(host: str) -> int:
+    """A TCP port free on ``host`` now (the system's choice for port 0).
+
+    Parameters
+    ----------
+    host : str
+        The address.
+
+    Returns
+    -------
+    int
+    """
+    family = socket.AF_INET6 if ":" in host else socket.AF_INET
+    with socket.socket(family, socket.SOCK_STREAM) as s:
+        s.bind((host, 0))
+        return s.getsockname()[1]
 
 
 def server_options(host: str, port: int, origins: Sequence[str]) -> dict:

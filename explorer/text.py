@@ -147,13 +147,13 @@ def readings_table(radii: dict[str, EngagementRadius],
     str
         An HTML fragment; each r_D* cell has the class ``rd`` and ``data-reading``.
     """
-    rows = []
+    rows, notes = [], []
     for name in [*radii, *(p for p in pending if p not in radii)]:
         style = f"color:{colours.get(name, '#000')};font-weight:bold"
         if name not in radii:
             rows.append(f"<tr class='stale'><td style='{style}'>{name}</td>"
                         f"<td class='rd' data-reading='{name}'>computing&hellip;</td>"
-                        "<td colspan='6' style='text-align:left;font-size:85%'>in the "
+                        "<td colspan='5' style='text-align:left;font-size:85%'>in the "
                         "background (a lattice search: seconds)</td></tr>")
             continue
         rad = radii[name]
@@ -165,19 +165,20 @@ def readings_table(radii: dict[str, EngagementRadius],
             return pending or _num(v, digits)
 
         pct = None if d is None else d.percentage_inf
-        note = "" if rad.r_D is not None else html.escape(rad.note)
+        if rad.r_D is None:
+            notes.append(f"<div style='font-size:11px'><b>{name}</b>: r_D* undefined: "
+                         f"{html.escape(rad.note)}</div>")
         rows.append(
             f"<tr><td style='{style}'>{name}</td>"
             f"<td class='rd' data-reading='{name}'>{_num(rad.r_D)}</td>"
             f"<td>{_num(rad.t_A)}</td><td>{cell(cap)}</td>"
             f"<td>{cell(None if d is None else d.p1)}</td>"
-            f"<td>{cell(None if d is None else d.p2)}</td><td>{cell(pct, 2)}</td>"
-            f"<td style='font-size:85%;text-align:left'>{note}</td></tr>")
+            f"<td>{cell(None if d is None else d.p2)}</td><td>{cell(pct, 2)}</td></tr>")
     head = ("<tr><th>reading</th><th>r_D*</th><th>t_A*</th><th>|x_cap|</th><th>p1*</th>"
-            "<th>p2*</th><th>% (n&rarr;&infin;)</th><th></th></tr>")
-    return ("<style>table.readings td, table.readings th {padding: 2px 6px; text-align: right}"
-            "</style><table class='readings' style='border-collapse:collapse;font-size:13px'>"
-            f"{head}{''.join(rows)}</table>")
+            "<th>p2*</th><th>%(&infin;)</th></tr>")
+    return ("<style>table.readings td, table.readings th {padding: 2px 3px; text-align: right}"
+            "</style><table class='readings' style='border-collapse:collapse;font-size:12px'>"
+            f"{head}{''.join(rows)}</table>{''.join(notes)}")
 
 
 def paths_table(point: tuple[float, float], agents: list) -> str:
@@ -212,10 +213,10 @@ def paths_table(point: tuple[float, float], agents: list) -> str:
         side = "in C: the intruder gets there first" if d >= 0 else (
             "outside C: the defender gets there first")
         gap = f"<div>t_D - t_A = {d:.4f} ({side})</div>"
-    return ("<style>table.paths td, table.paths th {padding: 2px 9px; text-align: right}"
+    return ("<style>table.paths td, table.paths th {padding: 1px 4px; text-align: right}"
             f"</style><div><b>Shortest Dubins paths to ({point[0]:.3f}, {point[1]:.3f})</b> "
             "(free final heading; lengths of every candidate word, the shortest in bold)</div>"
-            f"<table class='paths' style='font-size:13px'><tr><th>agent</th>{head}"
+            f"<table class='paths' style='font-size:11px'><tr><th>agent</th>{head}"
             f"<th>shortest</th><th>min time</th></tr>{''.join(rows)}</table>{gap}")
 
 

@@ -7,9 +7,11 @@ times with the defender's speed 1.
 
 from __future__ import annotations
 
+import html
 import time
 
 import numpy as np
+import panel as pn
 
 from explorer import figures
 from explorer.scene import QuickScene, agent_paths, kernel_guard, time_field_grid
@@ -33,6 +35,7 @@ class EngagementView:
         self.fig, self.src, self.renderers = figures.engagement_figure()
         self.chain_fig, self.chain_src = figures.chain_figure()
         self.timings: dict[str, float] = {}
+        self.legend = pn.pane.HTML("", css_classes=["legend-pane"], width=350)
 
     def extent(self, scene: QuickScene, r: float) -> float:
         """Half the side of the square drawn (length): the TSR, and C wherever it reaches."""
@@ -133,6 +136,21 @@ class EngagementView:
         self.src["candidates"].data = cands
         self.src["goal"].data = {"x": [point[0]], "y": [point[1]]}
         return agents
+
+    def drawn_layers(self) -> list[str]:
+        """The labels of :data:`explorer.figures.LAYER_LEGEND` whose layers hold data."""
+        return [label for keys, label, _ in figures.LAYER_LEGEND
+                if any(len(next(iter(self.src[k].data.values()), ())) for k in keys)]
+
+    def update_legend(self) -> None:
+        """The legend beside the figure: only the layers drawn."""
+        drawn = set(self.drawn_layers())
+        items = "".join(
+            f"<li><span style='display:inline-block;width:14px;height:10px;margin-right:5px;"
+            f"vertical-align:middle;{css}'></span>{html.escape(label)}</li>"
+            for _, label, css in figures.LAYER_LEGEND if label in drawn)
+        self.legend.object = (f"<ul class='layer-legend' style='list-style:none;padding:0;"
+                              f"margin:2px 0;columns:2;font-size:11px'>{items}</ul>")
 
     def draw_chain(self, details: dict[str, ReadingResult]) -> None:
         """percentage(n) of each reading whose chain is known."""

@@ -357,7 +357,7 @@ def test_capture_radius_and_the_guaranteed_reading(page, tmp_path):
     wait_for_rd(page, "guaranteed", f"{guaranteed_engagement_radius(params).r_D:.4f}")
     assert page.locator(".explorer-message .stale").count() == 0
     with page.expect_download(timeout=TIMEOUT_MS) as dl:
-        page.get_by_role("button", name="Download params.toml").click()
+        page.locator(".export-toml button").click()
     path = tmp_path / "params.toml"
     dl.value.save_as(path)
     cli = subprocess.run([sys.executable, "-m", "experiments.cli", "analyze", "--params",
@@ -395,3 +395,98 @@ def test_a_rejected_value_is_put_back_and_the_range_stays(page):
     assert slider_range(page, "r_T") == before
     set_param(page, "r_T", "10")
     wait_for_rd(page, "head-on", expected_rd()["head-on"])
+
+
+def download(page, fmt: str, tmp_path) -> Path:
+    with page.expect_download(timeout=TIMEOUT_MS) as dl:
+        page.locator(f".export-{fmt} button").click()
+    path = tmp_path / f"view.{fmt}"
+    dl.value.save_as(path)
+    return path
+
+
+@pytest.mark.slow
+def test_a_shared_url_reproduces_the_view_and_its_exports(page, browser, tmp_path):
+    """Issue 32: no URL state (a view could not be shared) and no export but the canvas's
+    PNG. The URL of a view (parameters, reading, heatmap, clicked point) opened in another
+    page shows the same numbers; that page exports SVG, PNG and a JSON of its numbers,
+    which are the API's."""
+    import json
+
+    set_param(page, "nu", "0.75")
+    set_param(page, "capture_radius", "0.05")
+    reading_button(page, "pointwise").click()
+    page.locator(".heat select").select_option("margin")
+    expected = expected_rd(nu=0.75, capture_radius=0.05)
+    for reading, value in expected.items():
+        wait_for_rd(page, reading, value)
+    box = page.locator(".bk-Canvas").first.bounding_box()
+    page.mouse.click(box["x"] + box["width"] * 0.65, box["y"] + box["height"] * 0.35)
+    page.locator("table.paths").wait_for(timeout=TIMEOUT_MS)
+    wait_until(lambda: "px=" in page.url and "nu=0.75" in page.url, "the view in the URL",
+               TIMEOUT_MS / 1000, poll=0.1)
+    rows = page.locator("table.paths tr").all_inner_texts()
+    other = browser.new_page(viewport={"width": 1280, "height": 720})
+    try:
+        other.goto(page.url)
+        for reading, value in expected.items():
+            wait_for_rd(other, reading, value)
+        other.locator("table.paths").wait_for(timeout=TIMEOUT_MS)
+        assert other.locator("table.paths tr").all_inner_texts() == rows
+        assert other.locator(".heat select").input_value() == "margin"
+        numbers = json.loads(download(other, "json", tmp_path).read_text())
+        assert numbers["params"]["capture_radius"] == 0.05 and numbers["reading"] == "pointwise"
+        for reading, value in expected.items():
+            assert f"{numbers['readings'][reading]['r_D']:.4f}" == value
+        assert numbers["clicked"]["point"] == [float(v) for v in rows[0].split("(")[1]
+                                               .split(")")[0].split(",")] if "(" in rows[0] \
+            else numbers["clicked"] is not None
+        svg = download(other, "svg", tmp_path).read_text()
+        assert "<svg" in svg and "pointwise r_D*" in svg
+        assert download(other, "png", tmp_path).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    finally:
+        other.close()
+    reading_button(page, "head-on").click()
+    page.locator(".heat select").select_option("none")
+    set_param(page, "capture_radius", "0")
+    set_param(page, "nu", "0.8")
+    wait_for_rd(page, "head-on", expected_rd()["head-on"])
+
+
+SHOTS = ROOT / "docs" / "images"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("width, height", [(1280, 720), (390, 844)])
+def test_the_main_view_fits_the_screen(server, browser, width, height):
+    """Issue 32: a fixed width laid the page out 1,080 px wide on a phone, and at 1280x720
+    the numbers and the breach/G buttons were below the fold. At 1280x720 the page does not
+    scroll and every number of the main view is on screen; at 390x844 the blocks stack and
+    every number is within the screen's width. The screenshots are the docs page's
+    (docs/guide/explorer.md)."""
+    pg = browser.new_page(viewport={"width": width, "height": height})
+    try:
+        pg.goto(server + "?px=12&py=6")
+        for reading, value in expected_rd().items():
+            wait_for_rd(pg, reading, value)
+        wait_until(lambda: "computing" not in rd_text(pg, "guaranteed"),
+                   "the guaranteed r_D*", 300, poll=0.2)
+        pg.locator("table.paths").wait_for(timeout=TIMEOUT_MS)
+        pg.wait_for_timeout(500)  # the last patch drawn
+        SHOTS.mkdir(exist_ok=True)
+        pg.screenshot(path=SHOTS / f"explorer-{width}x{height}.png",
+                      full_page=width < 1000)
+        numbers = [pg.locator(sel).first for sel in (
+            "table.readings", "table.paths", ".breach-button", ".g-button")]
+        boxes = [n.bounding_box() for n in numbers]
+        assert all(b["x"] >= 0 and b["x"] + b["width"] <= width + 0.5 for b in boxes), boxes
+        if width >= 1000:
+            size = pg.evaluate("[document.documentElement.scrollWidth, "
+                               "document.documentElement.scrollHeight]")
+            assert size == [width, height], size  # no scrolling at all
+            assert all(b["y"] + b["height"] <= height for b in boxes), boxes
+        else:  # stacked: the numbers below the figure, the figure below the inputs
+            fig = pg.locator(".bk-Figure").first.bounding_box()
+            assert boxes[0]["y"] > fig["y"] + 0.5 * fig["height"]
+    finally:
+        pg.close()

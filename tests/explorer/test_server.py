@@ -253,3 +253,46 @@ def test_a_callbacks_exception_is_logged_and_shown_on_its_page(caplog):
                           "server's log)"]
     assert other.lines == []
     assert any(r.exc_info and "boom" in str(r.exc_info[1]) for r in caplog.records)
+
+
+def test_a_busy_port_fails_before_any_work_in_one_line():
+    """Issue 32: a busy port printed "serving" and failed about 12 s later. The address is
+    bound first: one line on stderr, exit 2, and the kernels were never loaded."""
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        proc = subprocess.run([sys.executable, "-m", "experiments.cli", "explore",
+                               "--no-browser", "--port", str(port)], cwd=ROOT,
+                              env={**os.environ, "PYTHONPATH": str(ROOT)},
+                              capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1, lines
+    assert lines[0].startswith(f"dubins-defense: error: --host/--port: cannot listen on "
+                               f"127.0.0.1:{port}")
+
+
+@pytest.mark.slow
+def test_port_0_prints_the_port_bound():
+    """Issue 32: ``--port 0`` printed http://127.0.0.1:0/, never the port bound."""
+    import re
+
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "PYTHONWARNINGS": "ignore"}
+    proc = subprocess.Popen([sys.executable, "-m", "experiments.cli", "explore",
+                             "--no-browser", "--port", "0"], cwd=ROOT, env=env,
+                            stderr=subprocess.PIPE, text=True, start_new_session=True,
+                            preexec_fn=sigint_default)
+    lines: list[str] = []
+    threading.Thread(target=lambda: lines.extend(line.rstrip() for line in proc.stderr),
+                     daemon=True).start()
+    try:
+        wait_until(lambda: any("serving http" in x for x in lines), "the server",
+                   while_alive=lambda: proc.poll() is None)
+        port = int(re.search(r"serving http://127\.0\.0\.1:(\d+)/", " ".join(lines))[1])
+        assert port != 0
+        with socket.create_connection(("127.0.0.1", port), timeout=30):
+            pass  # the port printed is the one listening
+    finally:
+        rc = interrupt_group(proc)
+    assert rc == 130

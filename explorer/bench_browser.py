@@ -1,0 +1,139 @@
+"""Input to redraw as the user sees it: ``python -m explorer.bench_browser [--changes N]``.
+
+Serves the explorer (``dubins-defense explore --no-browser`` on a free port), opens it in
+headless Chromium (the system's, through Playwright) and types N values of nu (each new, so
+that nothing is remembered from before), timing from the key press to what the page shows:
+
+- ``r_D*``: the head-on r_D* cell shows a new number (C, the circles and the agents are in
+  the same message from the server, so the figure is redrawn with it);
+- ``details``: the capture point, p1*, p2* and the chain of both paper readings shown;
+- ``guaranteed``: the guaranteed reading's r_D* shown (computed in the background).
+
+Each figure is wall-clock time in the browser's process as Playwright observes it (polling
+every animation frame), after one untimed warm-up change; the machine's load is printed
+beside them. Not a test: nothing is compared with a bound.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import socket
+import statistics
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+__all__ = ["main", "measure"]
+
+ROOT = Path(__file__).resolve().parents[1]
+CHROMIUM = "/usr/bin/chromium"
+
+def _text(page, reading: str) -> str:
+    return page.locator(f"td.rd[data-reading='{reading}']").inner_text().strip()
+
+
+def _details_shown(page) -> bool:
+    rows = page.locator("table.readings tr").all_inner_texts()[1:]
+    return bool(rows) and all("\u2026" not in r for r in rows[:2])
+
+
+def _wait(check, timeout: float = 300.0, poll: float = 0.005) -> float:
+    end = time.monotonic() + timeout
+    while not check():
+        if time.monotonic() > end:
+            raise TimeoutError("the page did not update")
+        time.sleep(poll)
+    return time.perf_counter()
+
+
+def measure(url: str, changes: int = 10) -> dict[str, list[float]]:
+    """Seconds from the key press to each stage, over ``changes`` new values of nu.
+
+    Parameters
+    ----------
+    url : str
+        The explorer's page.
+    changes : int
+        Values of nu typed (0.70, 0.703, ...; each new).
+
+    Returns
+    -------
+    dict of str to list of float
+        ``r_D*``, ``details``, ``guaranteed``: one figure per change (s).
+    """
+    # lazy: playwright is the test extra's; importing this module must not need it
+    from playwright.sync_api import sync_playwright
+
+    out: dict[str, list[float]] = {"r_D*": [], "details": [], "guaranteed": []}
+    exe = CHROMIUM if Path(CHROMIUM).exists() else shutil.which("chromium")
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=exe, args=["--headless=new",
+                                                                "--no-sandbox"])
+        page = browser.new_page(viewport={"width": 1280, "height": 720})
+        page.goto(url)
+        page.wait_for_selector("td.rd", timeout=120_000)
+        box = page.locator(".param-nu input").first
+        for i in range(changes + 1):  # the first: an untimed warm-up
+            before = _text(page, "head-on")
+            box.fill(f"{0.70 + 0.003 * i:.3f}")
+            t0 = time.perf_counter()
+            box.press("Enter")
+            t_rd = _wait(lambda b=before: _text(page, "head-on") not in (b, ""))
+            t_det = _wait(lambda: _details_shown(page))
+            t_g = _wait(lambda: "computing" not in _text(page, "guaranteed"))
+            if i:
+                out["r_D*"].append(t_rd - t0)
+                out["details"].append(t_det - t0)
+                out["guaranteed"].append(t_g - t0)
+        browser.close()
+    return out
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def main(argv=None) -> int:
+    """Serve, measure, print the median and max of each stage (ms) and the load."""
+    ap = argparse.ArgumentParser(prog="python -m explorer.bench_browser",
+                                 description=__doc__.split("\n\n")[0])
+    ap.add_argument("--changes", type=int, default=10, help="values typed (default 10)")
+    args = ap.parse_args(argv)
+    if args.changes < 1:
+        print("--changes must be >= 1", file=sys.stderr)
+        return 2
+    port = _free_port()
+    env = {**os.environ, "PYTHONPATH": str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH",
+                                                                                "")}
+    server = subprocess.Popen([sys.executable, "-m", "experiments.cli", "explore",
+                               "--no-browser", "--port", str(port)], cwd=ROOT, env=env,
+                              stderr=subprocess.PIPE, text=True)
+    try:
+        for line in server.stderr:
+            if "serving http" in line:
+                break
+        # keep reading the server's log: a full pipe would stall it
+        threading.Thread(target=server.stderr.read, daemon=True).start()
+        times = measure(f"http://127.0.0.1:{port}/", args.changes)
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
+    print(f"input to redraw in headless Chromium, {args.changes} changes of nu (ms)")
+    print(f"{'stage':<12}{'median':>10}{'max':>10}")
+    for stage, values in times.items():
+        print(f"{stage:<12}{1000 * statistics.median(values):>10.0f}"
+              f"{1000 * max(values):>10.0f}")
+    load = os.getloadavg()
+    print(f"load average (1, 5, 15 min): {load[0]:.2f}, {load[1]:.2f}, {load[2]:.2f} on "
+          f"{os.cpu_count()} cores")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
