@@ -27,6 +27,8 @@ import threading
 import time
 from pathlib import Path
 
+from reach.game.readings import GUARANTEED, HEAD_ON
+
 __all__ = ["main", "measure"]
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -68,7 +70,7 @@ def measure(url: str, changes: int = 10) -> dict[str, list[float]]:
     # lazy: playwright is the test extra's; importing this module must not need it
     from playwright.sync_api import sync_playwright
 
-    out: dict[str, list[float]] = {"r_D*": [], "details": [], "guaranteed": []}
+    out: dict[str, list[float]] = {"r_D*": [], "details": [], GUARANTEED: []}
     exe = CHROMIUM if Path(CHROMIUM).exists() else shutil.which("chromium")
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=exe, args=["--headless=new",
@@ -78,17 +80,17 @@ def measure(url: str, changes: int = 10) -> dict[str, list[float]]:
         page.wait_for_selector("td.rd", timeout=120_000)
         box = page.locator(".param-nu input").first
         for i in range(changes + 1):  # the first: an untimed warm-up
-            before = _text(page, "head-on")
+            before = _text(page, HEAD_ON)
             box.fill(f"{0.70 + 0.003 * i:.3f}")
             t0 = time.perf_counter()
             box.press("Enter")
-            t_rd = _wait(lambda b=before: _text(page, "head-on") not in (b, ""))
+            t_rd = _wait(lambda b=before: _text(page, HEAD_ON) not in (b, ""))
             t_det = _wait(lambda: _details_shown(page))
-            t_g = _wait(lambda: "computing" not in _text(page, "guaranteed"))
+            t_g = _wait(lambda: "computing" not in _text(page, GUARANTEED))
             if i:
                 out["r_D*"].append(t_rd - t0)
                 out["details"].append(t_det - t0)
-                out["guaranteed"].append(t_g - t0)
+                out[GUARANTEED].append(t_g - t0)
         browser.close()
     return out
 
