@@ -334,6 +334,12 @@ def test_the_page_says_when_its_server_is_gone(browser):
             stop(proc)
 
 
+def fresh(page) -> None:
+    """A new session at the paper's values (the tests sharing the page leave theirs)."""
+    page.goto(page.url.split("?")[0])
+    page.wait_for_selector("td.rd", timeout=60_000)
+
+
 def reading_button(page, name: str):
     return page.locator(".reading button", has_text=name).first
 
@@ -346,7 +352,7 @@ def test_capture_radius_and_the_guaranteed_reading(page, tmp_path):
     the API's; the downloaded params file carries eps."""
     from reach.game import guaranteed_engagement_radius
 
-    set_param(page, "nu", "0.8")
+    fresh(page)
     set_param(page, "capture_radius", "0.1")
     shown = expected_rd(capture_radius=0.1)
     assert shown["head-on"] == "8.2889" and shown != expected_rd()  # the check can fail
@@ -380,7 +386,7 @@ def slider_range(page, name: str) -> tuple[str, str]:
 def test_a_rejected_value_is_put_back_and_the_range_stays(page):
     """Issue 32: after r_T = -5 the slider ran -5..30 for the rest of the session and showed
     the invalid value while the picture showed the last valid one."""
-    set_param(page, "nu", "0.8")
+    fresh(page)
     wait_for_rd(page, "head-on", expected_rd()["head-on"])
     before = slider_range(page, "r_T")
     set_param(page, "r_T", "-5")
@@ -413,6 +419,7 @@ def test_a_shared_url_reproduces_the_view_and_its_exports(page, browser, tmp_pat
     which are the API's."""
     import json
 
+    fresh(page)
     set_param(page, "nu", "0.75")
     set_param(page, "capture_radius", "0.05")
     reading_button(page, "pointwise").click()
