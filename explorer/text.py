@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import html
 import math
+from collections.abc import Sequence
 
 from reach.game.engagement import EngagementRadius
 from reach.game.reading_result import ReadingResult
@@ -55,6 +56,9 @@ MESSAGE_STYLES = {
     "error": "color:#b00020;font-weight:bold",
     "ok": "color:#2a6b2a",
     "status": "font-size:12px",
+    "rejected": "color:#b00020;font-size:12px",
+    "stale": "color:#8a5a00;font-weight:bold",
+    "fallback": "color:#8a5a00",
 }
 """The CSS of each kind of message line."""
 
@@ -122,47 +126,59 @@ def _num(v: float | None, digits: int = 4) -> str:
 
 
 def readings_table(radii: dict[str, EngagementRadius],
-                   details: dict[str, ReadingResult], colours: dict[str, str]) -> str:
+                   details: dict[str, ReadingResult], colours: dict[str, str],
+                   pending: Sequence[str] = ()) -> str:
     """HTML table per reading: r_D*, t_A*, the capture circle's radius, p1*, p2* and
     percentage(inf).
 
     Parameters
     ----------
     radii : dict of str to EngagementRadius
-        r_D* (length) and t_A* (time) per reading (the quick part of a redraw).
+        r_D* (length) and t_A* (time) per reading, where known.
     details : dict of str to ReadingResult
         The rest per reading, where computed already (else the cells show "...").
     colours : dict of str to str
         A CSS colour per reading (that of its circle in the figure).
+    pending : sequence of str
+        Readings being computed in the background (their row says so, class ``stale``).
 
     Returns
     -------
     str
         An HTML fragment; each r_D* cell has the class ``rd`` and ``data-reading``.
     """
-    rows = []
-    for name, rad in radii.items():
+    rows, notes = [], []
+    for name in [*radii, *(p for p in pending if p not in radii)]:
+        style = f"color:{colours.get(name, '#000')};font-weight:bold"
+        if name not in radii:
+            rows.append(f"<tr class='stale'><td style='{style}'>{name}</td>"
+                        f"<td class='rd' data-reading='{name}'>computing&hellip;</td>"
+                        "<td colspan='5' style='text-align:left;font-size:85%'>in the "
+                        "background (a lattice search: seconds)</td></tr>")
+            continue
+        rad = radii[name]
         d = details.get(name)
         cap = None if d is None or d.capture is None else d.capture.capture_circle_radius
-        pending = "&hellip;" if d is None else None
+        pending_cell = "&hellip;" if d is None else None
 
-        def cell(v, digits=4, pending=pending):
+        def cell(v, digits=4, pending=pending_cell):
             return pending or _num(v, digits)
 
         pct = None if d is None else d.percentage_inf
-        note = "" if rad.r_D is not None else html.escape(rad.note)
+        if rad.r_D is None:
+            notes.append(f"<div style='font-size:11px'><b>{name}</b>: r_D* undefined: "
+                         f"{html.escape(rad.note)}</div>")
         rows.append(
-            f"<tr><td style='color:{colours.get(name, '#000')};font-weight:bold'>{name}</td>"
+            f"<tr><td style='{style}'>{name}</td>"
             f"<td class='rd' data-reading='{name}'>{_num(rad.r_D)}</td>"
             f"<td>{_num(rad.t_A)}</td><td>{cell(cap)}</td>"
             f"<td>{cell(None if d is None else d.p1)}</td>"
-            f"<td>{cell(None if d is None else d.p2)}</td><td>{cell(pct, 2)}</td>"
-            f"<td style='font-size:85%'>{note}</td></tr>")
+            f"<td>{cell(None if d is None else d.p2)}</td><td>{cell(pct, 2)}</td></tr>")
     head = ("<tr><th>reading</th><th>r_D*</th><th>t_A*</th><th>|x_cap|</th><th>p1*</th>"
-            "<th>p2*</th><th>% (n&rarr;&infin;)</th><th></th></tr>")
-    return ("<style>table.readings td, table.readings th {padding: 2px 9px; text-align: right}"
-            "</style><table class='readings' style='border-collapse:collapse;font-size:13px'>"
-            f"{head}{''.join(rows)}</table>")
+            "<th>p2*</th><th>%(&infin;)</th></tr>")
+    return ("<style>table.readings td, table.readings th {padding: 2px 3px; text-align: right}"
+            "</style><table class='readings' style='border-collapse:collapse;font-size:12px'>"
+            f"{head}{''.join(rows)}</table>{''.join(notes)}")
 
 
 def paths_table(point: tuple[float, float], agents: list) -> str:
@@ -197,10 +213,10 @@ def paths_table(point: tuple[float, float], agents: list) -> str:
         side = "in C: the intruder gets there first" if d >= 0 else (
             "outside C: the defender gets there first")
         gap = f"<div>t_D - t_A = {d:.4f} ({side})</div>"
-    return ("<style>table.paths td, table.paths th {padding: 2px 9px; text-align: right}"
+    return ("<style>table.paths td, table.paths th {padding: 1px 4px; text-align: right}"
             f"</style><div><b>Shortest Dubins paths to ({point[0]:.3f}, {point[1]:.3f})</b> "
             "(free final heading; lengths of every candidate word, the shortest in bold)</div>"
-            f"<table class='paths' style='font-size:13px'><tr><th>agent</th>{head}"
+            f"<table class='paths' style='font-size:11px'><tr><th>agent</th>{head}"
             f"<th>shortest</th><th>min time</th></tr>{''.join(rows)}</table>{gap}")
 
 

@@ -56,13 +56,15 @@ def env() -> dict[str, str]:
     return e
 
 
-@pytest.fixture(scope="module")
-def server():
+def start_explorer(*argv: str) -> tuple[subprocess.Popen, str]:
+    """``dubins-defense explore --no-browser`` on a free port, once it answers a request."""
     port = free_port()
     proc = subprocess.Popen(
         [sys.executable, "-m", "experiments.cli", "explore", "--no-browser", "--port",
-         str(port)], cwd=ROOT, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+         str(port), *argv], cwd=ROOT, env=env(), stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}/"
+
     def listening() -> bool:
         try:
             with socket.create_connection(("127.0.0.1", port), timeout=1):
@@ -73,29 +75,46 @@ def server():
     try:  # wait for the port (a fresh clone compiles the kernels first), then one request
         wait_until(listening, f"the explorer listening on {url}", poll=0.3,
                    while_alive=lambda: proc.poll() is None)
+        with urllib.request.urlopen(url, timeout=120) as r:
+            assert r.status == 200
     except BaseException:
         proc.kill()
         print(proc.stdout.read().decode(errors="replace")[-2000:])
         raise
-    with urllib.request.urlopen(url, timeout=60) as r:
-        assert r.status == 200
-    yield url
+    return proc, url
+
+
+def stop(proc: subprocess.Popen) -> None:
     proc.terminate()
     try:
         proc.wait(timeout=10)
     except subprocess.TimeoutExpired:
         proc.kill()
+        proc.wait(timeout=10)
 
 
 @pytest.fixture(scope="module")
-def page(server):
+def browser():
     with sync_api.sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
-        pg = browser.new_page(viewport={"width": 1300, "height": 1100})
-        pg.goto(server)
-        pg.wait_for_selector("td.rd", timeout=60_000)
-        yield pg
-        browser.close()
+        b = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+        yield b
+        b.close()
+
+
+@pytest.fixture(scope="module")
+def server():
+    proc, url = start_explorer()
+    yield url
+    stop(proc)
+
+
+@pytest.fixture(scope="module")
+def page(server, browser):
+    pg = browser.new_page(viewport={"width": 1300, "height": 1100})
+    pg.goto(server)
+    pg.wait_for_selector("td.rd", timeout=60_000)
+    yield pg
+    pg.close()
 
 
 def rd_text(page, reading: str) -> str:
@@ -291,3 +310,190 @@ def test_a_25_mb_upload_is_refused_in_one_line_and_the_page_lives(page, tmp_path
     set_param(page, "nu", "0.78")  # the connection is alive: the page still answers
     wait_for_rd(page, "head-on", expected_rd(nu=0.78)["head-on"])
     set_param(page, "nu", "0.8")
+
+
+@pytest.mark.slow
+def test_the_page_says_when_its_server_is_gone(browser):
+    """Issue 32: a closed websocket left a page that looked alive and ignored every input.
+    The server is stopped under a loaded page; the page says so and how to get back."""
+    proc, url = start_explorer()
+    pg = browser.new_page(viewport={"width": 1280, "height": 720})
+    try:
+        pg.goto(url)
+        pg.wait_for_selector("td.rd", timeout=60_000)
+        assert pg.locator(".connection-lost").count() == 0  # the check below can fail
+        stop(proc)
+        banner = pg.locator(".connection-lost")
+        banner.wait_for(timeout=TIMEOUT_MS)
+        assert "Connection to the explorer server lost" in banner.inner_text()
+        assert "reload" in banner.inner_text().lower()
+        assert pg.get_by_role("button", name="Reload").count() == 1
+    finally:
+        pg.close()
+        if proc.poll() is None:
+            stop(proc)
+
+
+def fresh(page) -> None:
+    """A new session at the paper's values (the tests sharing the page leave theirs)."""
+    page.goto(page.url.split("?")[0])
+    page.wait_for_selector("td.rd", timeout=60_000)
+
+
+def reading_button(page, name: str):
+    return page.locator(".reading button", has_text=name).first
+
+
+@pytest.mark.slow
+def test_capture_radius_and_the_guaranteed_reading(page, tmp_path):
+    """Issue 32: no capture-radius control, and the guaranteed reading (the README's
+    headline) absent. eps = 0.1 moves the head-on r_D* to 8.2889, as ``analyze
+    --capture-radius 0.1`` prints; the guaranteed r_D* arrives from the background and is
+    the API's; the downloaded params file carries eps."""
+    from reach.game import guaranteed_engagement_radius
+
+    fresh(page)
+    set_param(page, "capture_radius", "0.1")
+    shown = expected_rd(capture_radius=0.1)
+    assert shown["head-on"] == "8.2889" and shown != expected_rd()  # the check can fail
+    for reading, value in shown.items():
+        wait_for_rd(page, reading, value)
+    reading_button(page, "guaranteed").click()
+    params = GameParams.paper().replace(capture_radius=0.1)
+    wait_for_rd(page, "guaranteed", f"{guaranteed_engagement_radius(params).r_D:.4f}")
+    assert page.locator(".explorer-message .stale").count() == 0
+    with page.expect_download(timeout=TIMEOUT_MS) as dl:
+        page.locator(".export-toml button").click()
+    path = tmp_path / "params.toml"
+    dl.value.save_as(path)
+    cli = subprocess.run([sys.executable, "-m", "experiments.cli", "analyze", "--params",
+                          str(path), "--reading", "head-on", "--json"], cwd=ROOT, env=env(),
+                         capture_output=True, text=True, timeout=300)
+    assert cli.returncode == 0, cli.stderr
+    assert "capture_radius = 0.1" in path.read_text()
+    assert '"capture_radius": 0.1' in cli.stdout.replace(" ", "").replace(":", ": ")
+    reading_button(page, "head-on").click()
+    set_param(page, "capture_radius", "0")
+    wait_for_rd(page, "head-on", expected_rd()["head-on"])
+
+
+def slider_range(page, name: str) -> tuple[str, str]:
+    handle = page.locator(f".param-{name} .noUi-handle").first
+    return handle.get_attribute("aria-valuemin"), handle.get_attribute("aria-valuemax")
+
+
+@pytest.mark.slow
+def test_a_rejected_value_is_put_back_and_the_range_stays(page):
+    """Issue 32: after r_T = -5 the slider ran -5..30 for the rest of the session and showed
+    the invalid value while the picture showed the last valid one."""
+    fresh(page)
+    wait_for_rd(page, "head-on", expected_rd()["head-on"])
+    before = slider_range(page, "r_T")
+    set_param(page, "r_T", "-5")
+    page.locator(".explorer-message .rejected").wait_for(timeout=TIMEOUT_MS)
+    assert "r_T = -5" in page.locator(".explorer-message .rejected").inner_text()
+    box = page.locator(".param-r_T input").first
+    wait_until(lambda: float(box.input_value()) == 10.0, "r_T shown as drawn (10)",
+               TIMEOUT_MS / 1000, poll=0.1)
+    assert slider_range(page, "r_T") == before
+    set_param(page, "r_T", "35")  # valid, past the slider's end: drawn, range unchanged
+    wait_for_rd(page, "head-on", expected_rd(r_T=35.0)["head-on"])
+    assert slider_range(page, "r_T") == before
+    set_param(page, "r_T", "10")
+    wait_for_rd(page, "head-on", expected_rd()["head-on"])
+
+
+def download(page, fmt: str, tmp_path) -> Path:
+    with page.expect_download(timeout=TIMEOUT_MS) as dl:
+        page.locator(f".export-{fmt} button").click()
+    path = tmp_path / f"view.{fmt}"
+    dl.value.save_as(path)
+    return path
+
+
+@pytest.mark.slow
+def test_a_shared_url_reproduces_the_view_and_its_exports(page, browser, tmp_path):
+    """Issue 32: no URL state (a view could not be shared) and no export but the canvas's
+    PNG. The URL of a view (parameters, reading, heatmap, clicked point) opened in another
+    page shows the same numbers; that page exports SVG, PNG and a JSON of its numbers,
+    which are the API's."""
+    import json
+
+    fresh(page)
+    set_param(page, "nu", "0.75")
+    set_param(page, "capture_radius", "0.05")
+    reading_button(page, "pointwise").click()
+    page.locator(".heat select").select_option("margin")
+    expected = expected_rd(nu=0.75, capture_radius=0.05)
+    for reading, value in expected.items():
+        wait_for_rd(page, reading, value)
+    box = page.locator(".bk-Canvas").first.bounding_box()
+    page.mouse.click(box["x"] + box["width"] * 0.65, box["y"] + box["height"] * 0.35)
+    page.locator("table.paths").wait_for(timeout=TIMEOUT_MS)
+    wait_until(lambda: "px=" in page.url and "nu=0.75" in page.url, "the view in the URL",
+               TIMEOUT_MS / 1000, poll=0.1)
+    rows = page.locator("table.paths tr").all_inner_texts()
+    other = browser.new_page(viewport={"width": 1280, "height": 720})
+    try:
+        other.goto(page.url)
+        for reading, value in expected.items():
+            wait_for_rd(other, reading, value)
+        other.locator("table.paths").wait_for(timeout=TIMEOUT_MS)
+        assert other.locator("table.paths tr").all_inner_texts() == rows
+        assert other.locator(".heat select").input_value() == "margin"
+        numbers = json.loads(download(other, "json", tmp_path).read_text())
+        assert numbers["params"]["capture_radius"] == 0.05 and numbers["reading"] == "pointwise"
+        for reading, value in expected.items():
+            assert f"{numbers['readings'][reading]['r_D']:.4f}" == value
+        assert numbers["clicked"]["point"] == [float(v) for v in rows[0].split("(")[1]
+                                               .split(")")[0].split(",")] if "(" in rows[0] \
+            else numbers["clicked"] is not None
+        svg = download(other, "svg", tmp_path).read_text()
+        assert "<svg" in svg and "pointwise r_D*" in svg
+        assert download(other, "png", tmp_path).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    finally:
+        other.close()
+    reading_button(page, "head-on").click()
+    page.locator(".heat select").select_option("none")
+    set_param(page, "capture_radius", "0")
+    set_param(page, "nu", "0.8")
+    wait_for_rd(page, "head-on", expected_rd()["head-on"])
+
+
+SHOTS = ROOT / "docs" / "images"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("width, height", [(1280, 720), (390, 844)])
+def test_the_main_view_fits_the_screen(server, browser, width, height):
+    """Issue 32: a fixed width laid the page out 1,080 px wide on a phone, and at 1280x720
+    the numbers and the breach/G buttons were below the fold. At 1280x720 the page does not
+    scroll and every number of the main view is on screen; at 390x844 the blocks stack and
+    every number is within the screen's width. The screenshots are the docs page's
+    (docs/guide/explorer.md)."""
+    pg = browser.new_page(viewport={"width": width, "height": height})
+    try:
+        pg.goto(server + "?px=12&py=6")
+        for reading, value in expected_rd().items():
+            wait_for_rd(pg, reading, value)
+        wait_until(lambda: "computing" not in rd_text(pg, "guaranteed"),
+                   "the guaranteed r_D*", 300, poll=0.2)
+        pg.locator("table.paths").wait_for(timeout=TIMEOUT_MS)
+        pg.wait_for_timeout(500)  # the last patch drawn
+        SHOTS.mkdir(exist_ok=True)
+        pg.screenshot(path=SHOTS / f"explorer-{width}x{height}.png",
+                      full_page=width < 1000)
+        numbers = [pg.locator(sel).first for sel in (
+            "table.readings", "table.paths", ".breach-button", ".g-button")]
+        boxes = [n.bounding_box() for n in numbers]
+        assert all(b["x"] >= 0 and b["x"] + b["width"] <= width + 0.5 for b in boxes), boxes
+        if width >= 1000:
+            size = pg.evaluate("[document.documentElement.scrollWidth, "
+                               "document.documentElement.scrollHeight]")
+            assert size == [width, height], size  # no scrolling at all
+            assert all(b["y"] + b["height"] <= height for b in boxes), boxes
+        else:  # stacked: the numbers below the figure, the figure below the inputs
+            fig = pg.locator(".bk-Figure").first.bounding_box()
+            assert boxes[0]["y"] > fig["y"] + 0.5 * fig["height"]
+    finally:
+        pg.close()
