@@ -102,7 +102,18 @@ def _free_port() -> int:
 
 
 def main(argv=None) -> int:
-    """Serve, measure, print the median and max of each stage (ms) and the load."""
+    """Serve, measure, print the median and max of each stage (ms) and the load.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The command line (default: ``sys.argv[1:]``): ``--changes N``, values typed.
+
+    Returns
+    -------
+    int
+        Exit status: 0, or 2 for a bad ``--changes``.
+    """
     ap = argparse.ArgumentParser(prog="python -m explorer.bench_browser",
                                  description=__doc__.split("\n\n")[0])
     ap.add_argument("--changes", type=int, default=10, help="values typed (default 10)")

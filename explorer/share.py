@@ -28,7 +28,13 @@ __all__ = ["ClickedPoint", "export_buttons", "sync_url", "view_numbers"]
 
 
 class ClickedPoint(param.Parameterized):
-    """The clicked point (local frame, length), None before a click."""
+    """The clicked point of the page, as the URL carries it.
+
+    Attributes
+    ----------
+    px, py : float or None
+        The point (head-on local frame, length units); None before a click.
+    """
 
     px = param.Number(default=None, allow_None=True)
     py = param.Number(default=None, allow_None=True)
