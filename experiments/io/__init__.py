@@ -23,7 +23,8 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "experiments.io.files": ("FolderBusy", "FolderLock", "WriteError", "atomic_write",
                              "read_regular_file", "save_figure", "write_json", "write_text"),
     "experiments.io.progress": ("StageSpinner", "progress_bar"),
-    "experiments.io.provenance": ("provenance", "toolkit_version", "utc_now"),
+    # not provenance(): the package attribute of that name is the submodule
+    "experiments.io.provenance": ("toolkit_version", "utc_now"),
     "experiments.io.tables": ("table_format", "write_columns"),
     "experiments.io.workers": ("default_workers", "end_with_parent", "process_pool",
                                "run_jobs", "stop_workers"),

@@ -237,7 +237,7 @@ class FolderBusy(ValueError):
 
 
 class FolderLock:
-    """An exclusive lock on an output folder, held from :meth:`acquire` to :meth:`release`
+    """An exclusive lock on an output folder, held from ``acquire()`` to ``release()``
     (or the end of a ``with`` block, or of the process).
 
     Parameters

@@ -13,12 +13,12 @@ reported.
 that a change in machine load hits both sides of each printed ratio (baseline / ours).
 
 The kept optimizations that can be switched off inside one version are measured directly:
-one lattice for every engagement radius (:meth:`reach.certify.guaranteed.GuaranteedRegion.
-translated`) against a second lattice; the scalar Dubins words with branches
-(:func:`reach.dubins.kernels.point_word`) against the branch-free choice the vectorized
-batches make (:func:`reach.dubins.kernels.point_path`). The others (the defender record, the
-end of a piece first, the distance pre-test, the segments' starts) live in the kernels'
-code and are measured by ``--baseline`` as a whole.
+one lattice for every engagement radius
+(:meth:`reach.certify.GuaranteedRegion.translated`) against a second lattice; the scalar
+Dubins words with branches (``reach.dubins.kernels.point_word``) against the branch-free
+choice the vectorized batches make (:func:`reach.dubins.kernels.point_path`). The others
+(the defender record, the end of a piece first, the distance pre-test, the segments'
+starts) live in the kernels' code and are measured by ``--baseline`` as a whole.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """The benchmark's timing harness: interleaved rounds, time per item.
 
-Times are wall-clock (:func:`time.perf_counter`), reported in ns per item; garbage
+Times are wall-clock (``time.perf_counter``), reported in ns per item; garbage
 collection is off while timing, as in :mod:`timeit`.
 """
 

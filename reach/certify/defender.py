@@ -40,7 +40,7 @@ class DefenderRecord(NamedTuple):
     eps : float
         Capture radius, length units (0: point capture).
     sin, cos : float
-        Sine and cosine of the heading, as :func:`reach.dubins.kernels.sin_cos` gives
+        Sine and cosine of the heading, as ``reach.dubins.kernels.sin_cos`` gives
         them (the kernels' own values).
     """
 
