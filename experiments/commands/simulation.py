@@ -37,9 +37,9 @@ __all__ = ["add_montecarlo", "add_simulate", "run_montecarlo", "run_simulate"]
 PAPER_ARRIVALS = (1.1, 0.2, -2.0)  # the paper's three-intruder example (rad)
 MONTECARLO_MODES = ("trajectory", "chain")  # as experiments.simulation.montecarlo.MODES
 MAX_TABLE_ROWS = 10_000_000
-"""Most rows an ``--out`` table takes (a few hundred MB of CSV)."""
-OUT_STEP = 0.1
-"""Default sampling step of ``simulate --out`` (time)."""
+"""Most rows a ``--table`` table takes (a few hundred MB of CSV)."""
+TABLE_STEP = 0.1
+"""Default sampling step of ``simulate --table`` (time)."""
 
 
 def add_simulate(sub) -> None:
@@ -75,13 +75,13 @@ def add_simulate(sub) -> None:
     p.add_argument("--plot", metavar="FILE",
                    help="also draw the trajectories to FILE, format from its extension "
                    "(.png, .pdf, ...; its folder must exist) (default: no figure)")
-    p.add_argument("--out", metavar="FILE", default=None,
+    p.add_argument("--table", metavar="FILE", default=None,
                    help="also write both agents' trajectories to FILE, a table (.csv, or "
                    ".parquet with pyarrow) of game, agent, piece, t, x, y, heading, global "
                    "frame (default: none)")
-    p.add_argument("--out-step", type=finite_float("--out-step"), default=OUT_STEP,
-                   metavar="DT", help="sampling step of --out in time units, each piece's "
-                   f"ends included (default: {OUT_STEP:g})")
+    p.add_argument("--table-step", type=finite_float("--table-step"), default=TABLE_STEP,
+                   metavar="DT", help="sampling step of --table in time units, each piece's "
+                   f"ends included (default: {TABLE_STEP:g})")
     add_output_flags(p)
     p.set_defaults(run=run_simulate)
 
@@ -104,10 +104,10 @@ def run_simulate(args) -> int:
         check_size("--n", args.n, "simulated game")
     if args.plot is not None:
         check_plot_file("--plot", args.plot)
-    if args.out is not None:
-        check_table_file("--out", args.out)
-        if not args.out_step > 0:
-            raise UsageError(f"--out-step must be > 0, got {args.out_step:g}")
+    if args.table is not None:
+        check_table_file("--table", args.table)
+        if not args.table_step > 0:
+            raise UsageError(f"--table-step must be > 0, got {args.table_step:g}")
     if args.n is not None:
         arrivals = np.random.default_rng(args.seed).uniform(-np.pi, np.pi, args.n)
     else:
@@ -116,19 +116,19 @@ def run_simulate(args) -> int:
                               seed=args.seed)
     if args.plot is not None:
         save_figure(heavy.trajectory_plot.simulation_figure(sim), args.plot)
-    if args.out is not None:
-        _write_trajectories(sim, args.out, args.out_step)
+    if args.table is not None:
+        _write_trajectories(sim, args.table, args.table_step)
     emit(sim, args.json, provenance=run_provenance(args, params, seed=args.seed))
     return 0
 
 
 def _write_trajectories(sim, path: str, step: float) -> None:
-    """``simulate --out``: the sampled trajectories as a table, its size checked first."""
+    """``simulate --table``: the sampled trajectories as a table, its size checked first."""
     present = heavy.present_tables
     rows = present.trajectory_rows(sim, step)
     if rows > MAX_TABLE_ROWS:
-        raise SizeError(f"--out-step {step:g}: {rows:.4g} rows of trajectories; at most "
-                        f"{MAX_TABLE_ROWS:.4g} are written (a larger --out-step)")
+        raise SizeError(f"--table-step {step:g}: {rows:.4g} rows of trajectories; at most "
+                        f"{MAX_TABLE_ROWS:.4g} are written (a larger --table-step)")
     heavy.tables.write_columns(path, present.trajectory_columns(sim, step))
 
 
@@ -168,7 +168,7 @@ def add_montecarlo(sub) -> None:
     p.add_argument("--plot", metavar="FILE",
                    help="also draw the curves to FILE, format from its extension (.png, "
                    ".pdf, ...; its folder must exist) (default: no figure)")
-    p.add_argument("--out", metavar="FILE", default=None,
+    p.add_argument("--table", metavar="FILE", default=None,
                    help="also write every game's outcome to FILE, a table (.csv, or .parquet "
                    "with pyarrow) of trial, game, capture (1/0) and the trial's running "
                    "capture percentage (default: none)")
@@ -205,10 +205,10 @@ def run_montecarlo(args) -> int:
                games * COSTS[game].seconds_each, workers)
     if args.plot is not None:
         check_plot_file("--plot", args.plot)
-    if args.out is not None:
-        check_table_file("--out", args.out)
+    if args.table is not None:
+        check_table_file("--table", args.table)
         if games > MAX_TABLE_ROWS:
-            raise SizeError(f"--out: {games:.4g} rows (trials x arrivals); at most "
+            raise SizeError(f"--table: {games:.4g} rows (trials x arrivals); at most "
                             f"{MAX_TABLE_ROWS:.4g} are written")
     # the reading may be refused (exit 3): before the start note
     reading = heavy.game.analyze(params, args.reading)[args.reading]
@@ -225,7 +225,7 @@ def run_montecarlo(args) -> int:
     note(args, f"done: {mc.trials} trials x {mc.arrivals} arrivals")
     if args.plot is not None:
         save_figure(heavy.montecarlo_plot.montecarlo_figure(mc), args.plot)
-    if args.out is not None:
-        heavy.tables.write_columns(args.out, heavy.present_tables.montecarlo_columns(mc))
+    if args.table is not None:
+        heavy.tables.write_columns(args.table, heavy.present_tables.montecarlo_columns(mc))
     emit(mc, args.json, provenance=run_provenance(args, params, seed=args.seed))
     return 0

@@ -39,8 +39,8 @@ CASES = [
     (["simulate", "--plot", ""], "--plot"),
     (["capture-study", "--out", ""], "--out"),
     (["capture-study", "--out", "afile"], "--out"),
-    (["simulate", "--out", "t.txt"], "--out"),
-    (["montecarlo", "--out", "adir"], "--out"),
+    (["simulate", "--table", "t.txt"], "--table"),
+    (["montecarlo", "--table", "adir"], "--table"),
 ]
 
 

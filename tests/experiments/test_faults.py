@@ -25,11 +25,14 @@ ENOSPC_LINE = "[ENOSPC] No space left on device"
 
 
 @pytest.fixture
-def full_disk(monkeypatch):
+def full_disk(monkeypatch, tmp_path):
     real = os.replace
+    disk = str(tmp_path.resolve())
 
     def replace(src, dst, *a, **kw):
-        if ".lock" in str(dst):
+        # only the test's own folder is full: the kernel cache (numba writes its index by
+        # os.replace on a first compilation) and lock files are elsewhere
+        if ".lock" in str(dst) or not os.path.abspath(dst).startswith(disk):
             return real(src, dst, *a, **kw)
         raise OSError(errno.ENOSPC, "No space left on device")
 
@@ -45,9 +48,9 @@ def full_disk(monkeypatch):
     (["simulate", "--plot", "sim.png"], "sim.png"),
     (["montecarlo", "--mode", "chain", "--trials", "5", "--arrivals", "5", "--plot",
       "mc.png"], "mc.png"),
-    (["simulate", "--out", "traj.csv"], "traj.csv"),
+    (["simulate", "--table", "traj.csv"], "traj.csv"),
 ], ids=["sweep", "validate", "figures", "simulate --plot", "montecarlo --plot",
-        "simulate --out"])
+        "simulate --table"])
 def test_a_full_disk_is_one_line_and_exit_3(tmp_path, monkeypatch, capsys, full_disk, argv,
                                            written):
     """Item 14: an OSError [Errno 28] traceback and exit 1 (which README reserves for a

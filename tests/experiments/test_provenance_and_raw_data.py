@@ -1,6 +1,6 @@
 """Provenance and raw data (issue 30): every JSON output says where it came from (version,
-command line, parameters and their file, seed, UTC time); ``simulate --out`` writes the
-trajectories and ``montecarlo --out`` every game's outcome, checked against the command's
+command line, parameters and their file, seed, UTC time); ``simulate --table`` writes the
+trajectories and ``montecarlo --table`` every game's outcome, checked against the command's
 own JSON.
 """
 
@@ -48,9 +48,9 @@ def test_every_json_output_carries_its_provenance(tmp_path, capsys, argv, seed):
             "path": str(params), "sha256": hashlib.sha256(params.read_bytes()).hexdigest()}
 
 
-def test_simulate_out_writes_the_trajectories(tmp_path, capsys):
+def test_simulate_table_writes_the_trajectories(tmp_path, capsys):
     out = tmp_path / "traj.csv"
-    data = run_json(capsys, "simulate", "--out", str(out), "--out-step", "0.25")
+    data = run_json(capsys, "simulate", "--table", str(out), "--table-step", "0.25")
     with open(out, newline="") as fh:
         rows = list(csv.DictReader(fh))
     assert list(rows[0]) == ["game", "agent", "piece", "t", "x", "y", "heading"]
@@ -66,10 +66,10 @@ def test_simulate_out_writes_the_trajectories(tmp_path, capsys):
     assert {r["agent"] for r in rows} == {"defender", "intruder"}
 
 
-def test_montecarlo_out_writes_every_games_outcome(tmp_path, capsys):
+def test_montecarlo_table_writes_every_games_outcome(tmp_path, capsys):
     out = tmp_path / "mc.csv"
     data = run_json(capsys, "montecarlo", "--mode", "chain", "--trials", "7", "--arrivals",
-                    "30", "--out", str(out))
+                    "30", "--table", str(out))
     with open(out, newline="") as fh:
         rows = list(csv.DictReader(fh))
     assert len(rows) == 7 * 30 and list(rows[0]) == ["trial", "game", "capture", "percentage"]
@@ -78,3 +78,15 @@ def test_montecarlo_out_writes_every_games_outcome(tmp_path, capsys):
     assert np.allclose(pct.mean(axis=0), data["empirical_mean"], rtol=0, atol=1e-9)
     assert np.allclose(pct, 100 * np.cumsum(caps, axis=1) / np.arange(1, 31), atol=1e-9)
     assert math.isfinite(data["percentage_inf"])  # once, not one per n
+
+
+@pytest.mark.parametrize("cmd", ["simulate", "montecarlo"])
+def test_out_means_a_folder_everywhere_so_the_tables_are_table(tmp_path, capsys, cmd):
+    """``--out`` names a folder in every command; these two write one table file, by
+    ``--table FILE``, and an ``--out`` is refused before any work (one line, exit 2)."""
+    from experiments.cli import main
+
+    assert main([cmd, "--out", str(tmp_path / "x.csv")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--out" in err[0]
+    assert not (tmp_path / "x.csv").exists()
