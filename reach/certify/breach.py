@@ -48,7 +48,7 @@ from reach.certify.defender_kernels import gate_point
 from reach.certify.guaranteed import GuaranteedRegion
 from reach.certify.kernel_records import IntruderRecord
 from reach.certify.legs import POSE_KINDS, leg
-from reach.certify.piece_events import circle_entries, piece_margin
+from reach.certify.piece_events import NO_SEGMENT, circle_entries, piece_margin
 from reach.dubins import TimeField, path_to_point, path_to_pose
 from reach.dubins import kernels as K
 from reach.dubins.jit import compiled, in_threads
@@ -173,7 +173,7 @@ def _point_leg_score(pose, t0, ia, dfd, tc, point):
     ax, ay, apsi = pose
     RA = ia.radius
     k1, l1, k2, l2, L = leg(ax, ay, apsi, RA, point[0], point[1])
-    segs = (k1, l1, k2, l2, 0, 0.0)
+    segs = (k1, l1, k2, l2, NO_SEGMENT, 0.0)
     s = _first_entry(pose, RA, segs, tc)
     if s < 0.0:
         return -1e300

@@ -13,14 +13,17 @@ import math
 import numpy as np
 
 from reach.certify.defender_kernels import t_D
-from reach.certify.piece_events import piece_margin
+from reach.certify.piece_events import NO_SEGMENT, piece_margin
 from reach.dubins.jit import compiled
 
 
 @compiled
 def _grow(a, n):
     b = np.empty(n, a.dtype)
-    b[: a.shape[0]] = a
+    # a loop, not b[:len(a)] = a: the slice assignment's shape-error message alone took
+    # numba longer to compile than the whole sweep
+    for i in range(a.shape[0]):
+        b[i] = a[i]
     return b
 
 
@@ -97,8 +100,8 @@ def lattice_search(ia, dfd, lat, eps, max_states):
             sid = (j * nx + i) * nk + k2
             if visited[sid]:
                 continue
-            lower, m_end = piece_margin((x, y, psi), (c, ell, 0, 0.0, 0, 0.0), t0, ia, dfd,
-                                        n_sub, eps)
+            arc = (c, ell, NO_SEGMENT, 0.0, NO_SEGMENT, 0.0)
+            lower, m_end = piece_margin((x, y, psi), arc, t0, ia, dfd, n_sub, eps)
             if lower <= eps:
                 continue
             if n >= max_states:

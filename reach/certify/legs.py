@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from reach.certify.piece_events import piece_margin
+from reach.certify.piece_events import NO_SEGMENT, piece_margin
 from reach.dubins import kernels as K
 from reach.dubins.jit import compiled
 
@@ -93,7 +93,8 @@ def leg_margin(anchor, ia, target, dfd, n_per_RD, floor):
     if min(am, tdp - (t0 + L / nu)) <= floor:
         return -1e300
     n = max(2, int(math.ceil(L / dfd.radius * n_per_RD)))
-    lower, _ = piece_margin((ax, ay, apsi), (k1, l1, k2, l2, 0, 0.0), t0, ia, dfd, n, floor)
+    segs = (k1, l1, k2, l2, NO_SEGMENT, 0.0)
+    lower, _ = piece_margin((ax, ay, apsi), segs, t0, ia, dfd, n, floor)
     return min(am, lower)
 
 

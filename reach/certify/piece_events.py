@@ -44,9 +44,15 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from reach.certify.defender_kernels import centre, deep_inside_bound, inside, t_D
 from reach.dubins import kernels as K
 from reach.dubins.jit import compiled
+
+NO_SEGMENT = np.int64(0)
+"""The kind of an absent segment of a piece (with length 0.0): a typed integer, where a
+literal ``0`` in the tuple would make numba compile every piece kernel once more for it."""
 
 
 @compiled
