@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-__all__ = ["check_nonnegative_finite", "check_positive_finite", "check_probability",
+__all__ = ["check_finite", "check_nonnegative_finite", "check_positive_finite", "check_probability",
            "check_turn_rate"]
 
 
@@ -75,6 +75,35 @@ def check_positive_finite(name: str, value: float) -> float:
     if v <= 0.0:
         raise ValueError(f"{name} must be > 0, got {v}")
     return v
+
+
+def check_finite(name: str, value: float) -> float:
+    """Return ``value`` as a finite float, or raise ``ValueError`` naming ``name``.
+
+    Parameters
+    ----------
+    name : str
+        The quantity's name, for the error message.
+    value : float
+        The value to check (any real number type; strings and booleans are refused).
+
+    Returns
+    -------
+    float
+        ``value`` as a float.
+
+    Raises
+    ------
+    ValueError
+        When ``value`` is not a finite real number.
+
+    Examples
+    --------
+    >>> from reach.params.checks import check_finite
+    >>> check_finite('MEAN', -1)
+    -1.0
+    """
+    return _finite_real(name, value)
 
 
 def check_nonnegative_finite(name: str, value: float) -> float:
