@@ -19,6 +19,7 @@ from experiments.commands.args import (
     reading_arg,
     run_provenance,
 )
+from experiments.commands.arrivals_args import add_arrivals_arg, arrivals_from_args
 from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
 from experiments.commands.runtime import Interrupted, Stages, add_output_flags, note
 from reach.game.readings import GUARANTEED, READING_GROUPS, READINGS, resolve_readings
@@ -99,6 +100,7 @@ def add_analyze(sub) -> None:
                    help="which readings of r_D*: both = pointwise and head-on; all adds "
                    "'guaranteed' (certified breaches only; lattice searches, tens of seconds) "
                    "(default: both)")
+    add_arrivals_arg(p)
     add_output_flags(p)
     p.set_defaults(run=run_analyze)
 
@@ -117,11 +119,12 @@ def run_analyze(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
+    arrivals = arrivals_from_args(args)
     analyze = heavy.game.analyze
     names = resolve_readings(args.reading)
     long = GUARANTEED in names  # lattice searches, tens of seconds; the others take ~2 s
     if not long:
-        emit(analyze(params, args.reading), args.json, provenance=run_provenance(args, params))
+        _emit_analysis(args, params, arrivals, analyze(params, args.reading))
         return 0
     params.require_dubins("the guaranteed reading (its certificates are for Dubins agents)")
     # one unit per reading, kept as it finishes: a rerun after Ctrl-C reuses them
@@ -141,9 +144,17 @@ def run_analyze(args) -> int:
     finally:
         bar.close()
     note(args, "done")
-    emit(heavy.game.Analysis(params, results), args.json, provenance=run_provenance(args, params))
+    _emit_analysis(args, params, arrivals, heavy.game.Analysis(params, results))
     store.discard()
     return 0
+
+
+def _emit_analysis(args, params, arrivals, analysis) -> None:
+    """Print the analysis; under a non-uniform arrival model, with each reading's chain on
+    the defender's configuration (the uniform model prints the analysis alone, as before
+    the models existed)."""
+    result = analysis if arrivals.is_uniform else heavy.game.with_arrivals(analysis, arrivals)
+    emit(result, args.json, provenance=run_provenance(args, params))
 
 
 def add_check(sub) -> None:

@@ -25,6 +25,7 @@ from experiments.commands.args import (
     run_provenance,
     seed_arg,
 )
+from experiments.commands.arrivals_args import DENSITY_FLAG, add_arrivals_arg, arrivals_from_args
 from experiments.commands.limits import COSTS, SizeError, check_need, check_size, check_workers
 from experiments.commands.outputs import check_plot_file, check_table_file
 from experiments.commands.runtime import Interrupted, add_output_flags, note, show_bar
@@ -62,8 +63,8 @@ def add_simulate(sub) -> None:
     g.add_argument("--arrivals", nargs="+", type=finite_float("--arrivals"), metavar="PHI",
                    help="arrival angles in radians (default: the paper's 1.1 0.2 -2)")
     g.add_argument("--n", type=positive_int("--n"),
-                   help="number of arrivals drawn uniformly from --seed (default: off, "
-                   "the paper's arrivals)")
+                   help=f"number of arrivals drawn from --seed, by {DENSITY_FLAG} (default: "
+                   "off, the paper's arrivals)")
     p.add_argument("--seed", type=seed_arg("--seed"), default=0,
                    help="seed (>= 0) for --n and for --side random (default: 0)")
     p.add_argument("--reading", type=reading_arg(PAPER_READINGS), choices=PAPER_READINGS,
@@ -82,6 +83,7 @@ def add_simulate(sub) -> None:
     p.add_argument("--out-step", type=finite_float("--out-step"), default=OUT_STEP,
                    metavar="DT", help="sampling step of --out in time units, each piece's "
                    f"ends included (default: {OUT_STEP:g})")
+    add_arrivals_arg(p)
     add_output_flags(p)
     p.set_defaults(run=run_simulate)
 
@@ -100,6 +102,10 @@ def run_simulate(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
+    density = arrivals_from_args(args)
+    if args.n is None and not density.is_uniform:
+        raise UsageError(f"{DENSITY_FLAG} is the law --n draws from; with --arrivals (or the "
+                         "paper's) the angles are given")
     if args.n is not None:
         check_size("--n", args.n, "simulated game")
     if args.plot is not None:
@@ -108,12 +114,14 @@ def run_simulate(args) -> int:
         check_table_file("--out", args.out)
         if not args.out_step > 0:
             raise UsageError(f"--out-step must be > 0, got {args.out_step:g}")
+    drawn_from = None
     if args.n is not None:
-        arrivals = np.random.default_rng(args.seed).uniform(-np.pi, np.pi, args.n)
+        drawn_from = density
+        arrivals = density.sample(args.n, np.random.default_rng(args.seed))
     else:
         arrivals = args.arrivals if args.arrivals is not None else list(PAPER_ARRIVALS)
     sim = heavy.game.simulate(arrivals, params, args.reading, capture_side=args.side,
-                              seed=args.seed)
+                              seed=args.seed, drawn_from=drawn_from)
     if args.plot is not None:
         save_figure(heavy.trajectory_plot.simulation_figure(sim), args.plot)
     if args.out is not None:
@@ -144,11 +152,11 @@ def add_montecarlo(sub) -> None:
     p = sub.add_parser(
         "montecarlo",
         help="the paper's Monte Carlo: capture percentage vs arrivals, against theory",
-        description="Play --trials independent sequences of --arrivals games each (uniform "
-        "arrival angles, one seed stream per trial) and compare the mean capture "
-        "percentage after n games with the Markov chain's percentage(n). 'trajectory' "
-        "plays every game with exact Dubins trajectories on --workers processes; 'chain' "
-        "samples the two-state chain directly (fast).",
+        description="Play --trials independent sequences of --arrivals games each (arrival "
+        "angles drawn from --arrivals-density, uniform by default; one seed stream per "
+        "trial) and compare the mean capture percentage after n games with the Markov "
+        "chain's percentage(n). 'trajectory' plays every game with exact Dubins trajectories "
+        "on --workers processes; 'chain' samples the chain directly (fast).",
     )
     add_param_args(p)
     p.add_argument("--trials", type=positive_int("--trials"), default=100,
@@ -172,6 +180,7 @@ def add_montecarlo(sub) -> None:
                    help="also write every game's outcome to FILE, a table (.csv, or .parquet "
                    "with pyarrow) of trial, game, capture (1/0) and the trial's running "
                    "capture percentage (default: none)")
+    add_arrivals_arg(p)
     add_output_flags(p)
     p.set_defaults(run=run_montecarlo)
 
@@ -190,6 +199,7 @@ def run_montecarlo(args) -> int:
         Exit status: 0.
     """
     params = params_from_args(args)
+    density = arrivals_from_args(args)
     games = args.trials * args.arrivals
     if args.mode == "trajectory":
         check_workers("--workers", args.workers)
@@ -217,7 +227,7 @@ def run_montecarlo(args) -> int:
     try:
         mc = study.run_montecarlo(params, args.reading, args.trials, args.arrivals, args.seed,
                                   args.mode, args.workers, progress=show_bar(args),
-                                  result=reading)
+                                  result=reading, density=density)
     except study.MonteCarloInterrupted as stop:
         emit(stop.result, args.json)  # the finished trials are a Monte Carlo of their own
         raise Interrupted(f"{stop.result.trials} of {stop.total} trials played; the "

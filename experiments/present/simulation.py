@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from experiments.present.arrivals import arrivals_json
 from experiments.present.layout import json_number, params_json
 from experiments.simulation.montecarlo import MonteCarloResult
 from reach.game.simulation_records import GameRecord, Simulation
@@ -65,12 +66,27 @@ def simulation_to_json(sim: Simulation) -> dict:
     dict
         The JSON-ready record.
     """
-    return {
+    out = {
         "params": params_json(sim.params),
         "reading": sim.reading,
         "capture_side": sim.capture_side,
         "games": [game_to_json(g) for g in sim.games],
     }
+    return _with_arrivals(out, sim.drawn_from)
+
+
+def _with_arrivals(record: dict, model) -> dict:
+    """``record`` with ``arrivals`` (the law drawn from) when it is not the uniform law (the
+    uniform law's records are as before arrival models existed)."""
+    if model is None or model.is_uniform:
+        return record
+    return {**record, "arrivals": arrivals_json(model)}
+
+
+def _arrivals_line(model) -> list[str]:
+    """The line saying which law the arrivals were drawn from (none for the uniform law)."""
+    return [] if model is None or model.is_uniform else [f"arrivals drawn from "
+                                                         f"{model.describe()}"]
 
 
 def format_simulation(sim: Simulation) -> str:
@@ -86,7 +102,8 @@ def format_simulation(sim: Simulation) -> str:
     str
         The header line and the table of games.
     """
-    out = [f"reading {sim.reading}: r_D* = {sim.analysis.r_D}, t_A* = {sim.analysis.t_A}",
+    out = [*_arrivals_line(sim.drawn_from),
+           f"reading {sim.reading}: r_D* = {sim.analysis.r_D}, t_A* = {sim.analysis.t_A}",
            f"{'#':>3} {'phi':>8} {'outcome':8} {'appear':>10} {'engage':>10} {'end':>10} "
            f"{'end point':>22} {'heading':>8}  violations"]
     for g in sim.games:
@@ -112,7 +129,7 @@ def montecarlo_to_json(mc: MonteCarloResult) -> dict:
     dict
         The JSON-ready record.
     """
-    return {
+    return _with_arrivals({
         "params": params_json(mc.params),
         "reading": mc.reading,
         "mode": mc.mode,
@@ -126,7 +143,7 @@ def montecarlo_to_json(mc: MonteCarloResult) -> dict:
         "stderr": mc.stderr.tolist(),
         "theory": mc.theory.tolist(),
         "percentage_inf": mc.percentage_inf,
-    }
+    }, mc.density)
 
 
 def format_montecarlo(mc: MonteCarloResult) -> str:
@@ -145,7 +162,8 @@ def format_montecarlo(mc: MonteCarloResult) -> str:
     z = mc.z_scores()
     finite = np.isfinite(z)
     max_z = json_number(np.max(np.abs(z[finite]))) if finite.any() else None
-    out = [f"{mc.mode} mode, reading {mc.reading}: {mc.trials} trials x {mc.arrivals} "
+    out = [*_arrivals_line(mc.density),
+           f"{mc.mode} mode, reading {mc.reading}: {mc.trials} trials x {mc.arrivals} "
            f"arrivals, seed {mc.seed}; p1* = {mc.p1:.6f}, p2* = {mc.p2:.6f}",
            f"{'n':>5} {'mean %':>9} {'stderr':>8} {'theory %':>9} {'z':>6}"]
     marks = set()

@@ -15,7 +15,8 @@ lengths in the paper's units, times with the defender's speed 1, angles in radia
 - :mod:`~reach.game.markov`: the two-state Markov chain of consecutive games, and
   :mod:`~reach.game.chain_sampling` the game process simulated directly;
   :mod:`~reach.game.defender_chain`: the chain on the defender's configuration under
-  any arrival model (:mod:`reach.params.arrivals`);
+  any arrival model (:mod:`reach.params.arrivals`), and
+  :mod:`~reach.game.density_analysis` the analysis under one;
 - :mod:`~reach.game.pipeline`, :mod:`~reach.game.analysis`: everything for one reading,
   and :func:`analyze` for all;
 - :mod:`~reach.game.simulation`: :func:`simulate`, the paper's Algorithm 1 with exact
@@ -43,6 +44,7 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "reach.game.chain_sampling": ("ChainSample", "outcomes_from_uniforms", "sample_chain",),
     "reach.game.checks": ("Check", "Witness",),
     "reach.game.defender_chain": ("ConfigurationChain", "configuration_chain",),
+    "reach.game.density_analysis": ("DensityAnalysis", "analyze_arrivals", "with_arrivals",),
     "reach.game.engagement": ("EngagementRadius", "engagement_radius", "head_on_radius",
                               "pointwise_radius",),
     "reach.game.guaranteed_reading": ("analyze_guaranteed", "guaranteed_engagement_radius",),

@@ -18,6 +18,7 @@ from reach.game.reading_result import ReadingResult
 from reach.game.readings import HEAD_ON
 from reach.game.simulation_records import CAPTURE_SIDES, Simulation
 from reach.params import GameParams
+from reach.params.arrivals import ArrivalModel
 
 __all__ = ["simulate"]
 
@@ -29,6 +30,7 @@ def simulate(
     capture_side: str = "ccw",
     seed: int | np.random.Generator | None = 0,
     result: ReadingResult | None = None,
+    drawn_from: ArrivalModel | None = None,
 ) -> Simulation:
     """Play the sequence of games for the given arrival angles (rad).
 
@@ -47,6 +49,9 @@ def simulate(
     result : ReadingResult, optional
         A precomputed analysis for ``reading`` (saves recomputing it per call); a
         ``ValueError`` when it was computed for other parameters than ``params``.
+    drawn_from : ArrivalModel, optional
+        The law ``arrivals`` were drawn from (:meth:`ArrivalModel.sample`), recorded in the
+        result for its outputs; None when the angles were given.
 
     Returns
     -------
@@ -80,4 +85,5 @@ def simulate(
         rec, xi_D = play_game(params, res, i, phi, t, xi_D, capture_side, rng)
         games.append(rec)
         t = rec.t_end
-    return Simulation(params, reading, res, tuple(games), capture_side)
+    return Simulation(params=params, reading=reading, analysis=res, games=tuple(games),
+                      capture_side=capture_side, drawn_from=drawn_from)

@@ -14,6 +14,7 @@ if TYPE_CHECKING:  # annotations only: the records import nothing heavy
     from reach.dubins.motion import Piece
     from reach.game.reading_result import ReadingResult
     from reach.params import GameParams
+    from reach.params.arrivals import ArrivalModel
 
 __all__ = ["CAPTURE_SIDES", "GameRecord", "Simulation"]
 
@@ -69,7 +70,7 @@ class GameRecord:
     intruder: tuple[Piece, ...] = field(repr=False)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Simulation:
     """A played sequence of games under one reading of r_D*.
 
@@ -85,6 +86,8 @@ class Simulation:
         The games, in order.
     capture_side : str
         One of :data:`CAPTURE_SIDES`.
+    drawn_from : ArrivalModel or None
+        The law the arrival angles were drawn from; None when they were given.
     """
 
     params: GameParams
@@ -92,6 +95,7 @@ class Simulation:
     analysis: ReadingResult = field(repr=False)
     games: tuple[GameRecord, ...]
     capture_side: str
+    drawn_from: ArrivalModel | None = None
 
     @property
     def outcomes(self) -> tuple[str, ...]:
