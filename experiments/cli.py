@@ -21,6 +21,7 @@ from collections.abc import Callable, Sequence
 
 from experiments.commands import (
     capture,
+    density,
     explore,
     game,
     guaranteed,
@@ -96,6 +97,7 @@ SUBCOMMANDS: tuple[Callable[..., None], ...] = (
     guaranteed.add_guaranteed,
     guaranteed.add_guaranteed_study,
     capture.add_capture_study,
+    density.add_density_study,
     game.add_path,
     explore.add_explore,
 )

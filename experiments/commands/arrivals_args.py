@@ -17,7 +17,7 @@ from reach.params.arrivals import UNIFORM, ArrivalModel, histogram_weights_from_
 
 __all__ = ["DENSITY_FLAG", "MAX_DENSITY_BYTES", "add_arrivals_arg", "arrivals_from_args"]
 
-DENSITY_FLAG = "--arrivals-density"
+DENSITY_FLAG = "--arrivals-density"  #: The flag's name, as the messages spell it.
 MAX_DENSITY_BYTES = 4 << 20
 """Largest histogram file read (bytes): 100 000 bins of 40 characters each."""
 _FORMS = "uniform, von-mises MEAN KAPPA, or file PATH"

@@ -31,6 +31,7 @@ MODULES = {
     "guaranteed_region": "experiments.studies.guaranteed",
     "guaranteed_study": "experiments.studies.guaranteed_study",
     "capture_study": "experiments.studies.capture_study",
+    "density_study": "experiments.studies.density_study",
     "bench": "experiments.studies.bench",
     "bench_certify": "experiments.studies.bench_certify",
     "figures": "experiments.studies.figures",
@@ -48,6 +49,7 @@ MODULES = {
     # the figures (matplotlib)
     "backend_bases": "matplotlib.backend_bases",
     "capture_plot": "paper_figures.capture_plot",
+    "density_plot": "paper_figures.density_plot",
     "guaranteed_plot": "paper_figures.guaranteed_plot",
     "montecarlo_plot": "paper_figures.montecarlo_plot",
     "sweep_plot": "paper_figures.sweep_plot",

@@ -10,6 +10,8 @@ to JSON through :func:`json_number` (finite float or ``null``).
   :class:`~reach.dubins.DubinsPath`;
 - :mod:`~experiments.present.arrivals`: :class:`~reach.game.DensityAnalysis` (the analysis
   under an arrival model);
+- :mod:`~experiments.present.density_study`:
+  :class:`~experiments.studies.density_study.DensityStudy`;
 - :mod:`~experiments.present.simulation`: :class:`~reach.game.Simulation`,
   :class:`~reach.game.GameRecord`,
   :class:`~experiments.simulation.montecarlo.MonteCarloResult`;
@@ -38,7 +40,7 @@ from __future__ import annotations
 import importlib
 from functools import singledispatch
 
-from experiments.present import arrivals, bench, parameter_studies
+from experiments.present import arrivals, bench, density_study, parameter_studies
 from experiments.present.bench import (
     bench_to_json,
     certify_bench_to_json,
@@ -194,5 +196,5 @@ _register(SweepSpec, sweep_spec_to_json)
 _register(SweepResult, sweep_to_json, format_sweep)
 _register(GuaranteedReport, guaranteed_to_json, format_guaranteed)
 for _kind, _json_fn, _text_fn in (*arrivals.PRESENTS, *bench.PRESENTS,
-                                  *parameter_studies.PRESENTS):
+                                  *density_study.PRESENTS, *parameter_studies.PRESENTS):
     _register(_kind, _json_fn, _text_fn)

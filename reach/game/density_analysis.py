@@ -82,6 +82,14 @@ def with_arrivals(analysis: Analysis, arrivals: ArrivalModel, n_grid: int = DEFA
     Returns
     -------
     DensityAnalysis
+
+    Examples
+    --------
+    >>> from reach.game import analyze, with_arrivals
+    >>> from reach.params.arrivals import ArrivalModel
+    >>> a = with_arrivals(analyze(reading="head-on"), ArrivalModel.von_mises(0.0, 2.0), 1024)
+    >>> round(float(a.percentages["head-on"][1]), 2)  # percentage(2)
+    89.86
     """
     chains: dict[str, ConfigurationChain | None] = {}
     notes: dict[str, str] = {}
