@@ -48,6 +48,7 @@ def test_rotating_the_mean_rotates_arc_probabilities(mean, kappa, a, length, shi
                - m0.arc_probability(a, a + length)) < 1e-12
 
 
+@pytest.mark.filterwarnings("ignore::scipy.integrate.IntegrationWarning")  # err bounds it
 @pytest.mark.parametrize("model", [ArrivalModel.von_mises(0.7, k) for k in (0.0, 0.5, 2, 20, 100)]
                          + [ArrivalModel.histogram([1, 0, 3, 2, 0.5])])
 @pytest.mark.parametrize("a,b", [(-1.0, 1.0), (0.3, 2.0), (2.5, 7.0), (-4.0, -3.9)])
