@@ -7,6 +7,7 @@ under the key ``provenance``; :func:`toolkit_version` is the version checkpoints
 
 from __future__ import annotations
 
+import math
 import shlex
 from collections.abc import Mapping, Sequence
 from datetime import UTC, datetime
@@ -41,6 +42,11 @@ def utc_now() -> str:
     return datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
+def _number(v: float) -> float | str:
+    v = float(v)
+    return "inf" if v == math.inf else v
+
+
 def provenance(
     argv: Sequence[str] | None,
     params: Mapping[str, float] | None = None,
@@ -55,7 +61,9 @@ def provenance(
     argv : sequence of str or None
         The arguments after the program name (None: not run from the command line).
     params : mapping of str to float, optional
-        The game parameters used (after the file and the flags).
+        The game parameters used (after the file and the flags); an infinite turn rate (a
+        holonomic agent) is recorded as the string ``"inf"``, as a params file spells it
+        (JSON has no infinity).
     params_file : mapping, optional
         The ``--params`` file they were read from: ``{"path": as given, "sha256": of the
         bytes read}``.
@@ -77,7 +85,7 @@ def provenance(
         "version": toolkit_version(),
         "command_line": None if args is None else shlex.join([DISTRIBUTION, *args]),
         "argv": args,
-        "params": None if params is None else {k: float(v) for k, v in params.items()},
+        "params": None if params is None else {k: _number(v) for k, v in params.items()},
         "params_file": None if params_file is None else dict(params_file),
         "seed": None if seed is None else int(seed),
         "time_utc": started or utc_now(),

@@ -44,7 +44,7 @@ from reach.exports import lazy_exports
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "reach.dubins.angles": ("wrap_angles", "wrap_to_pi",),
     "reach.dubins.disk": ("DiskSolution", "DiskTimeField", "solve_to_disk",),
-    "reach.dubins.holonomic": ("HolonomicTimeField",),
+    "reach.dubins.holonomic": ("HolonomicTimeField", "straight_path",),
     "reach.dubins.given_length": ("LengthPathResult", "path_of_length",),
     "reach.dubins.events": ("first_crossing",),
     "reach.dubins.motion": ("Piece", "Separation",),

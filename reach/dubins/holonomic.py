@@ -7,7 +7,8 @@ travelled (the start's heading when it is already there). With a capture radius 
 is that of coming within eps, (distance - eps)^+ / speed, and it arrives on the eps-circle
 on the segment towards the point. :class:`HolonomicTimeField` meets the
 :class:`~reach.dubins.TimeField` contract with ``turn_rate`` = inf and ``radius`` = 0, so the
-sets and the game run on it unchanged. Frame: global; lengths, times, radians.
+sets and the game run on it unchanged; :func:`straight_path` is the motion the simulator
+plays (one straight segment). Frame: global; lengths, times, radians.
 """
 
 from __future__ import annotations
@@ -18,9 +19,43 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from reach.dubins.path import DubinsPath
 from reach.params import check_nonnegative_finite, check_positive_finite
 
-__all__ = ["HolonomicTimeField"]
+__all__ = ["HolonomicTimeField", "straight_path"]
+
+
+def straight_path(start: ArrayLike, point: ArrayLike) -> DubinsPath:
+    """A holonomic vehicle's shortest path from ``start`` (x, y, heading) to ``point``
+    (x, y): one straight segment, the heading turned at once onto it (kept when the vehicle
+    is there already). Global frame; lengths, radians.
+
+    Parameters
+    ----------
+    start : array_like, shape (3,)
+        The start configuration.
+    point : array_like, shape (2,)
+        The goal point.
+
+    Returns
+    -------
+    DubinsPath
+        Word ``S`` of length |point - start|, radius inf (no turn: the motion's acceleration
+        bound speed^2 / radius is 0), starting at the start's point with the heading of
+        travel.
+
+    Examples
+    --------
+    >>> from reach.dubins import straight_path
+    >>> p = straight_path((0.0, 0.0, 2.0), (3.0, 4.0))
+    >>> p.word, p.length, [round(v, 6) for v in p.end]
+    ('S', 5.0, [3.0, 4.0, 0.927295])
+    """
+    x0, y0, h0 = (float(v) for v in np.asarray(start, float))
+    x1, y1 = (float(v) for v in np.asarray(point, float)[:2])
+    d = math.hypot(x1 - x0, y1 - y0)
+    h = math.atan2(y1 - y0, x1 - x0) if d > 0.0 else h0
+    return DubinsPath((x0, y0, h), math.inf, "S", (d,))
 
 
 @dataclass(frozen=True)

@@ -19,6 +19,15 @@ For an intruder appearing at angle phi at time t0:
   capture is when their distance reaches eps (checked the same way);
 - otherwise the defender returns to the target centre, arriving exactly when the intruder
   breaches, and the next intruder appears then.
+
+A holonomic agent (omega = inf) moves on straight segments at its speed, its heading free
+(:func:`reach.dubins.straight_path`): a holonomic defender engages when the distance to the
+engagement point is at most t_A* (its time field's closed form, the guarding arc's test),
+goes straight there and waits; after a breach it goes straight to the centre and waits.
+When the capture point is one of a plateau of minimizers (``CapturePoint.unique`` False,
+e.g. a holonomic intruder against a Dubins defender) the intruder plays the first of the
+exactly evaluated minimizers, on the counter-clockwise side: each leaves the same
+|theta_G| (to :data:`reach.game.capture.FLAT_TOL`), the p2* the chain uses.
 """
 
 from __future__ import annotations
@@ -27,7 +36,14 @@ import math
 
 import numpy as np
 
-from reach.dubins import DubinsPath, path_to_point, path_to_pose, solve_to_disk
+from reach.dubins import (
+    DubinsPath,
+    HolonomicTimeField,
+    path_to_point,
+    path_to_pose,
+    solve_to_disk,
+    straight_path,
+)
 from reach.dubins.angles import wrap_to_pi
 from reach.dubins.events import first_crossing
 from reach.dubins.given_length import path_of_length
@@ -51,7 +67,32 @@ def _rot(p, phi):
 
 def _radial_piece(params: GameParams, phi: float, t0: float, r0: float, r1: float) -> Piece:
     start = (r0 * math.cos(phi), r0 * math.sin(phi), wrap_to_pi(phi + math.pi))
-    return Piece(t0, params.nu, DubinsPath(start, params.R_A, "S", (r0 - r1,)))
+    radius = params.R_A if params.R_A > 0.0 else math.inf  # holonomic: no turn at all
+    return Piece(t0, params.nu, DubinsPath(start, radius, "S", (r0 - r1,)))
+
+
+def _to_point(start: State, point, radius: float) -> DubinsPath:
+    """The free-heading shortest path of a vehicle of turning radius ``radius`` (length; 0:
+    holonomic, a straight segment) from ``start`` to ``point``, global frame."""
+    if radius == 0.0:
+        return straight_path(start, point)
+    return path_to_point(start, point, radius)
+
+
+def _played_capture(res: ReadingResult) -> tuple[tuple[float, float], float] | None:
+    """The capture point the intruder plays (local frame, y >= 0) and the defender's time
+    to it from the engagement (time), or None when there is none (module docstring)."""
+    cap = res.capture
+    if cap is None:
+        return None
+    if cap.unique:
+        return cap.point, float(cap.capture_time)
+    if not cap.minimizers or res.engagement is None:
+        return None
+    x, y = cap.minimizers[0]
+    point = (float(x), abs(float(y)))
+    t_D = res.engagement.region("local").times(np.array([point]))[1]
+    return point, float(t_D[0])
 
 
 def play_game(params: GameParams, res: ReadingResult, index: int, phi: float, t0: float,
@@ -86,25 +127,32 @@ def play_game(params: GameParams, res: ReadingResult, index: int, phi: float, t0
     r_D, t_A = res.r_D, res.t_A
     violations: list[str] = []
     # the decision at appearance: can the defender reach the engagement pose in time?
-    engage = r_D is not None and res.capture is not None and res.capture.unique
+    played = _played_capture(res) if r_D is not None else None
+    engage = played is not None
     if engage:
         goal = (r_D * math.cos(phi), r_D * math.sin(phi), phi)
-        tau = path_to_pose(xi_D, goal, params.R_D).length  # speed 1: length = time
-        engage = tau <= t_A
-    if engage:
+        if params.R_D == 0.0:  # holonomic: straight to the point (time = distance), waits
+            path = straight_path(xi_D, goal[:2])
+            engage = path.length <= t_A
+        else:
+            tau = path_to_pose(xi_D, goal, params.R_D).length  # speed 1: length = time
+            engage = tau <= t_A
+    if engage and params.R_D > 0.0:
         lp = path_of_length(xi_D, goal, params.R_D, t_A)
+        path = lp.path
         if not lp.success:
             violations.append(f"no defender path of length t_A* to the engagement pose: "
                               f"{lp.message}")
             engage = False
     if engage:
-        return _captured(params, res, index, phi, t0, goal, lp.path, side, rng, violations)
+        return _captured(params, res, played, index, phi, t0, goal, path, side, rng, violations)
     return _breached(params, index, phi, t0, xi_D, violations)
 
 
-def _captured(params, res, index, phi, t0, goal, path, side, rng, violations):
-    """The engaged game: the defender on ``path`` (length t_A*) to the engagement pose
-    ``goal``, then both agents to the capture point."""
+def _captured(params, res, played, index, phi, t0, goal, path, side, rng, violations):
+    """The engaged game: the defender on ``path`` (length t_A*; a holonomic one's straight
+    segment, at most t_A*, then it waits) to the engagement pose ``goal``, then both agents
+    to the capture point ``played`` (:func:`_played_capture`)."""
     r_s = params.r_spawn
     r_D, t_A = res.r_D, res.t_A
     te = t0 + t_A
@@ -112,28 +160,33 @@ def _captured(params, res, index, phi, t0, goal, path, side, rng, violations):
     a_piece = _radial_piece(params, phi, t0, r_s, r_D + params.rho_A)
 
     gap = Separation(d_piece, a_piece, params.rho_A + SENSE_TOL)
-    t_sense = first_crossing(gap, t0, te - 1e-9, gap.lipschitz)
+    # up to where the distance, closing at nu at least (the intruder's own speed: a waiting
+    # defender does not close it), comes within the slack of rho_A by itself
+    t_sense = first_crossing(gap, t0, te - 2.0 * SENSE_TOL / params.nu, gap.lipschitz)
     if t_sense is not None:
         violations.append(f"defender sensed by the intruder at t={t_sense:.6f} "
                           f"before the engagement at t={te:.6f}")
     # full information: both to the capture point
-    cap = res.capture
+    point, capture_time = played
     pick = side if side != "random" else ("ccw" if rng.random() < 0.5 else "cw")
-    x_loc = cap.point if pick == "ccw" else cap.mirror
+    x_loc = point if pick == "ccw" else (point[0], -point[1])
     x_cap = _rot(x_loc, phi)
     xi_A_e = tuple(float(v) for v in a_piece.at(te))
     xi_D_e = tuple(float(v) for v in d_piece.at(te))
     eps = params.capture_radius
-    pa = path_to_point(xi_A_e, x_cap, params.R_A)
+    pa = _to_point(xi_A_e, x_cap, params.R_A)
     if eps == 0.0:
-        pd = path_to_point(xi_D_e, x_cap, params.R_D)
+        pd = _to_point(xi_D_e, x_cap, params.R_D)
     else:  # to where its shortest path enters the eps-disk about x_cap
-        q = solve_to_disk(xi_D_e, x_cap, params.R_D, eps).hit
-        pd = path_to_point(xi_D_e, (float(q[0]), float(q[1])), params.R_D)
+        if params.R_D == 0.0:
+            q = HolonomicTimeField(1.0, eps).arrival_states(xi_D_e, x_cap)
+        else:
+            q = solve_to_disk(xi_D_e, x_cap, params.R_D, eps).hit
+        pd = _to_point(xi_D_e, (float(q[0]), float(q[1])), params.R_D)
     ta_piece = Piece(te, params.nu, pa)
     td_piece = Piece(te, 1.0, pd)
     t_cap = td_piece.t1
-    pred = te + cap.capture_time
+    pred = te + capture_time
     if abs(ta_piece.t1 - td_piece.t1) > 1e-6:
         violations.append(f"arrival times differ: intruder {ta_piece.t1:.9f}, "
                           f"defender {td_piece.t1:.9f}")
@@ -173,12 +226,13 @@ def _breached(params, index, phi, t0, xi_D, violations):
     r_s = params.r_spawn
     t_breach = t0 + params.rho_T / params.nu
     a_piece = _radial_piece(params, phi, t0, r_s, params.r_T)
-    back = path_to_point(xi_D, (0.0, 0.0), params.R_D)
+    back = _to_point(xi_D, (0.0, 0.0), params.R_D)
     need = params.rho_T / params.nu
     pieces = []
-    if back.length > need + 1e-9:
-        violations.append(f"defender reaches the centre at t={t0 + back.length:.6f}, after the "
-                          f"breach at t={t_breach:.6f} (reset fails)")
+    if back.length > need + 1e-9 or params.R_D == 0.0:  # (holonomic: it waits there)
+        if back.length > need + 1e-9:
+            violations.append(f"defender reaches the centre at t={t0 + back.length:.6f}, "
+                              f"after the breach at t={t_breach:.6f} (reset fails)")
         pieces.append(Piece(t0, 1.0, back))
         end_state = back.end
     else:
