@@ -25,6 +25,7 @@ from experiments.commands import (
     game,
     guaranteed,
     heavy,
+    holonomic,
     simulation,
     studies,
     sweep,
@@ -96,6 +97,7 @@ SUBCOMMANDS: tuple[Callable[..., None], ...] = (
     guaranteed.add_guaranteed,
     guaranteed.add_guaranteed_study,
     capture.add_capture_study,
+    holonomic.add_holonomic_study,
     game.add_path,
     explore.add_explore,
 )

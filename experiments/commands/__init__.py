@@ -11,6 +11,8 @@ the parser from them and dispatches.
 - :mod:`~experiments.commands.studies`: ``bench``, ``figures``;
 - :mod:`~experiments.commands.explore`: ``explore`` (the live explorer, the package ``explorer``);
 - :mod:`~experiments.commands.capture`: ``capture-study`` (the capture radius);
+- :mod:`~experiments.commands.holonomic`: ``holonomic-study`` (what the turning constraints
+  cost);
 - :mod:`~experiments.commands.outputs`, :mod:`~experiments.commands.limits`,
   :mod:`~experiments.commands.resume`, :mod:`~experiments.commands.runtime`: output paths,
   sizes, kept work and the behaviour of a long command (progress, Ctrl-C, ``--json`` and

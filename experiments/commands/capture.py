@@ -17,7 +17,7 @@ from experiments.commands.args import (
     run_provenance,
 )
 from experiments.commands.limits import SizeError
-from experiments.commands.outputs import check_out_dir, check_plot_file
+from experiments.commands.outputs import add_study_files, check_out_dir, check_plot_file
 from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
 from experiments.commands.runtime import Interrupted, add_output_flags, output_begins
 from experiments.io.files import save_figure, write_json
@@ -85,12 +85,7 @@ def add_capture_study(sub) -> None:
     p.add_argument("--r-other", type=finite_float("--r-other"), default=None,
                    help="a second radius of margins, e.g. the guaranteed r_D*, in the same "
                    "range (default: none)")
-    p.add_argument("--out", metavar="DIR", default=None,
-                   help=f"also write the study as JSON to DIR/{STUDY_JSON} (DIR created if "
-                   "missing) (default: none)")
-    p.add_argument("--plot", metavar="FILE", default=None,
-                   help="also draw the curves to FILE, format from its extension (its folder "
-                   "must exist) (default: no figure)")
+    add_study_files(p, STUDY_JSON, "the curves")
     add_output_flags(p)
     p.set_defaults(run=run_capture_study)
 

@@ -18,8 +18,8 @@ from pathlib import Path
 from experiments.commands import heavy
 from experiments.commands.args import UsageError
 
-__all__ = ["check_out_dir", "check_out_file", "check_plot_file", "check_table_file",
-           "image_formats"]
+__all__ = ["add_study_files", "check_out_dir", "check_out_file", "check_plot_file",
+           "check_table_file", "image_formats"]
 
 
 def _nearest_existing(path: Path) -> Path:
@@ -163,3 +163,23 @@ def check_table_file(option: str, text: str) -> Path:
     except ValueError as exc:
         raise UsageError(f"{option} {exc}") from None
     return check_out_file(option, text)
+
+
+def add_study_files(p, json_name: str, drawn: str) -> None:
+    """Declare a study's ``--out DIR`` (its JSON as ``DIR/json_name``) and ``--plot FILE``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The study's parser.
+    json_name : str
+        The file ``--out DIR`` writes in DIR.
+    drawn : str
+        What ``--plot`` draws, for the help (e.g. ``"the curves"``).
+    """
+    p.add_argument("--out", metavar="DIR", default=None,
+                   help=f"also write the study as JSON to DIR/{json_name} (DIR created if "
+                   "missing) (default: none)")
+    p.add_argument("--plot", metavar="FILE", default=None,
+                   help=f"also draw {drawn} to FILE, format from its extension (its folder "
+                   "must exist) (default: no figure)")

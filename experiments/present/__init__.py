@@ -17,6 +17,8 @@ to JSON through :func:`json_number` (finite float or ``null``).
 - :mod:`~experiments.present.parameter_studies`:
   :class:`~experiments.studies.capture_study.CaptureStudy`,
   :class:`~experiments.studies.guaranteed_study.GuaranteedStudy`;
+- :mod:`~experiments.present.holonomic`:
+  :class:`~experiments.studies.holonomic_study.HolonomicStudy`;
 - :mod:`~experiments.present.bench`: :class:`~experiments.studies.bench.BenchReport`,
   :class:`~experiments.studies.bench_certify.CertifyBench`;
 - :mod:`~experiments.present.validation`:
@@ -36,7 +38,7 @@ from __future__ import annotations
 import importlib
 from functools import singledispatch
 
-from experiments.present import bench, parameter_studies
+from experiments.present import bench, holonomic, parameter_studies
 from experiments.present.bench import (
     bench_to_json,
     certify_bench_to_json,
@@ -191,5 +193,6 @@ _register(MonteCarloResult, montecarlo_to_json, format_montecarlo)
 _register(SweepSpec, sweep_spec_to_json)
 _register(SweepResult, sweep_to_json, format_sweep)
 _register(GuaranteedReport, guaranteed_to_json, format_guaranteed)
-for _kind, _json_fn, _text_fn in (*bench.PRESENTS, *parameter_studies.PRESENTS):
+for _kind, _json_fn, _text_fn in (*bench.PRESENTS, *parameter_studies.PRESENTS,
+                                  *holonomic.PRESENTS):
     _register(_kind, _json_fn, _text_fn)

@@ -34,7 +34,7 @@ def test_simulate_and_montecarlo_play_every_pairing(capsys, models):
     assert mc["params"] == sim["params"]
 
 
-@pytest.mark.parametrize("cmd", ["analyze", "simulate", "montecarlo"])
+@pytest.mark.parametrize("cmd", ["analyze", "simulate", "montecarlo", "holonomic-study"])
 @pytest.mark.parametrize("flag", ["--intruder", "--defender"])
 def test_an_unknown_model_name_is_one_line_and_exit_2(capsys, tmp_path, cmd, flag):
     out_flag = [] if cmd == "analyze" else ["--out", str(tmp_path / "o")]

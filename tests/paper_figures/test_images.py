@@ -16,7 +16,8 @@ Regenerate the baselines after an intended change of a figure, and look at every
 
 The inputs: the paper's figures from the quick figure inputs (:mod:`conftest`); the CLI's
 figures from small results built here, seeded (a three-arrival simulation, a chain-mode Monte
-Carlo, a coarse guaranteed region, a capture study's data, a sweep, a validation report).
+Carlo, a coarse guaranteed region, a capture study's data, a sweep, a validation report, the
+holonomic study of the paper's parameters).
 """
 
 from __future__ import annotations
@@ -26,12 +27,15 @@ from types import SimpleNamespace
 
 import pytest
 
+from experiments.present import to_json
 from experiments.simulation.montecarlo import run_montecarlo
 from experiments.studies.figures import FIGURES, draw_figure
 from experiments.studies.guaranteed import run_guaranteed
+from experiments.studies.holonomic_study import run_holonomic_study
 from paper_figures import style as S
 from paper_figures.capture_plot import capture_figure
 from paper_figures.guaranteed_plot import guaranteed_figure
+from paper_figures.holonomic_plot import holonomic_figure
 from paper_figures.montecarlo_plot import montecarlo_figure
 from paper_figures.sweep_plot import heatmap_figures
 from paper_figures.trajectory_plot import simulation_figure
@@ -114,3 +118,8 @@ def test_validate_plot():
              for k in range(16)]
     cases[3]["solves"].append(_solve(3.1, 0.0, ok=False))
     return validation_figure({"cases": cases, "per_kind": dict.fromkeys(kinds, {})})
+
+
+@pytest.mark.mpl_image_compare(**COMPARE)
+def test_holonomic_study_plot():
+    return holonomic_figure(to_json(run_holonomic_study()))
