@@ -27,7 +27,7 @@ goes straight there and waits; after a breach it goes straight to the centre and
 When the capture point is one of a plateau of minimizers (``CapturePoint.unique`` False,
 e.g. a holonomic intruder against a Dubins defender) the intruder plays the first of the
 exactly evaluated minimizers, on the counter-clockwise side: each leaves the same
-|theta_G| (to :data:`reach.game.capture.FLAT_TOL`), the p2* the chain uses.
+|theta_G| (to ``reach.game.capture.FLAT_TOL``), the p2* the chain uses.
 """
 
 from __future__ import annotations

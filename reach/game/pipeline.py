@@ -13,9 +13,36 @@ from reach.game.guarding import guarding_arc
 from reach.game.markov import TwoStateChain
 from reach.game.reading_result import ReadingResult
 from reach.game.setting import HeadOnEngagement
+from reach.params import HOLONOMIC
 from reach.sets.dominance import DominanceBoundary
+from reach.sets.holonomic import apollonius_circle
 
-__all__ = ["reading_from_radius"]
+__all__ = ["apollonius_note", "reading_from_radius"]
+
+
+def apollonius_note(engagement: HeadOnEngagement) -> str:
+    """What C is when both agents are holonomic (point capture): the Apollonius disk of the
+    engagement, its centre and radius in the head-on local frame
+    (:func:`reach.sets.apollonius_circle`), and its far point on the axis, where the
+    intruder is captured when that point is the capture point.
+
+    Parameters
+    ----------
+    engagement : HeadOnEngagement
+        The engagement at r (both agents holonomic, point capture).
+
+    Returns
+    -------
+    str
+        The note (lengths).
+    """
+    reg = engagement.region("local")
+    disk = apollonius_circle(reg.xi_A[:2], reg.xi_D[:2], engagement.params.nu)
+    cx, cy = (float(v) for v in disk.center)
+    radius = float(disk.radius)
+    return (f"both agents holonomic: C is the Apollonius disk, centre ({cx:.6f}, {cy:.6f}), "
+            f"radius {radius:.6f} (local frame); its far point on the axis is at "
+            f"{cx + radius:.6f}")
 
 
 def reading_from_radius(
@@ -85,6 +112,9 @@ def reading_from_radius(
                      "(the capture point is not unique)")
     else:
         notes.append(f"no capture point: {cap.note}")
+    holonomic = params.intruder_model == params.defender_model == HOLONOMIC
+    if holonomic and engagement.capture_radius == 0.0:
+        notes.append(apollonius_note(engagement))
     chain = None
     if p2 is not None:
         chain = TwoStateChain(p1, p2)

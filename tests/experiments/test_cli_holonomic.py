@@ -4,6 +4,8 @@ every pairing; an unknown model name is one line on stderr and exit 2, writing n
 from __future__ import annotations
 
 import json
+import math
+import re
 
 import pytest
 
@@ -42,3 +44,38 @@ def test_an_unknown_model_name_is_one_line_and_exit_2(capsys, tmp_path, cmd, fla
     assert code == 2 and out == ""
     assert len(err.strip().splitlines()) == 1 and "unicycle" in err and flag in err
     assert list(tmp_path.iterdir()) == []
+
+
+def test_analyze_prints_the_apollonius_disks_numbers(capsys):
+    """Both agents holonomic: every printed number against the closed form of the
+    Apollonius disk at the head-on engagement (the paper's alpha, beta, gamma)."""
+    code, out, _ = _run(capsys, ["analyze", "--intruder", "holonomic", "--defender",
+                                 "holonomic"])
+    assert code == 0
+    nu, rho, r_T, r_max = 0.8, 3.0, 10.0, 27.0
+    r_D = r_T - rho / (1 + nu)
+    alpha = 1 / (1 - nu**2)
+    centre = alpha * (r_D + rho) - nu**2 * alpha * r_D
+    radius = nu * alpha * rho
+    t_A = (r_max - r_D) / nu
+    far = centre + radius
+    p2 = math.acos((far**2 + r_D**2 - t_A**2) / (2 * far * r_D)) / math.pi
+    rows = {line[:23].strip(): line[23:].split() for line in out.splitlines()[2:17]}
+    want = {"r_D*": r_D, "t_A*": t_A, "capture circle radius": far, "capture time": far - r_D,
+            "p1*": 1.0, "p2*": p2, "percentage(inf) %": 100 / (2 - p2)}
+    for label, v in want.items():
+        got = [float(x) for x in rows[label]]
+        assert got == pytest.approx([v, v], abs=5e-5), label  # printed to 4 decimals
+    text = " ".join(out.split())
+    num = r"(-?\d+\.\d+)"
+    m = re.search(rf"Apollonius disk, centre \({num}, {num}\), radius {num} \(local frame\); "
+                  rf"its far point on the axis is at {num}", text)
+    assert m is not None, text
+    got = [float(g) for g in m.groups()]
+    assert got == pytest.approx([centre, 0.0, radius, far], abs=1e-6)  # printed to 6
+    # the JSON carries the same note for each reading
+    code, out, _ = _run(capsys, ["analyze", "--intruder", "holonomic", "--defender",
+                                 "holonomic", "--json"])
+    data = json.loads(out)
+    for res in data["readings"].values():
+        assert "Apollonius disk" in res["note"]
