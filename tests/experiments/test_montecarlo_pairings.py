@@ -58,3 +58,14 @@ def test_trajectory_monte_carlo_meets_the_chain(pairing):
 @pytest.mark.parametrize("pairing", PAIRINGS)
 def test_trajectory_monte_carlo_meets_the_chain_at_the_papers_size(pairing):
     check_pairing(pairing, run(pairing, 100, 200))
+
+
+@pytest.mark.parametrize("pairing", ["dubins-holonomic", "holonomic-holonomic"])
+def test_a_holonomic_defender_with_a_capture_radius_meets_the_chain(pairing):
+    # it stops eps short of the capture point on its straight segment (the field's
+    # arrival state); the analysis's p2* is of the defender there
+    oa, od = PAIRINGS[pairing]
+    p = GameParams.paper().replace(omega_A=oa, omega_D=od, capture_radius=0.1)
+    mc = run_montecarlo(p, "head-on", trials=30, arrivals=40, seed=5, workers=1)
+    assert_within_three_standard_errors(mc)
+    assert mc.violations == 0 and 0.0 < mc.p2 < 1.0
