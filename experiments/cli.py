@@ -26,6 +26,7 @@ from experiments.commands import (
     game,
     guaranteed,
     heavy,
+    holonomic,
     simulation,
     studies,
     sweep,
@@ -98,6 +99,7 @@ SUBCOMMANDS: tuple[Callable[..., None], ...] = (
     guaranteed.add_guaranteed_study,
     capture.add_capture_study,
     density.add_density_study,
+    holonomic.add_holonomic_study,
     game.add_path,
     explore.add_explore,
 )
