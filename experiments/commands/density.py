@@ -19,7 +19,7 @@ from experiments.commands.args import (
     run_provenance,
 )
 from experiments.commands.limits import SizeError
-from experiments.commands.outputs import check_out_dir, check_plot_file
+from experiments.commands.outputs import add_study_files, check_out_dir, check_plot_file
 from experiments.commands.runtime import add_output_flags, output_begins
 from experiments.io.files import save_figure, write_json
 from reach.game.readings import HEAD_ON, PAPER_READINGS
@@ -96,12 +96,7 @@ def add_density_study(sub) -> None:
     p.add_argument("--grid", type=positive_int("--grid"), default=None,
                    help="cells of the chain on the capture circle, 8 to "
                    f"{MAX_GRID} (default: 16384)")
-    p.add_argument("--out", metavar="DIR", default=None,
-                   help=f"also write the study as JSON to DIR/{DENSITY_JSON} (DIR created if "
-                   "missing) (default: none)")
-    p.add_argument("--plot", metavar="FILE", default=None,
-                   help="also draw the curve to FILE, format from its extension (its folder "
-                   "must exist) (default: no figure)")
+    add_study_files(p, DENSITY_JSON, "the curve")
     add_output_flags(p)
     p.set_defaults(run=run_density_study)
 
