@@ -20,6 +20,7 @@ from pathlib import Path
 
 from experiments.io.checkpoint import MISSING, Checkpoint
 from experiments.io.files import atomic_write
+from experiments.io.provenance import json_number
 from experiments.studies.sweep_grid import PARAM_NAMES, SWEEP_SEARCH, SweepSpec
 from reach.game import AssumptionReport, ReadingResult
 
@@ -61,6 +62,8 @@ def point_problem(rec: object, values: dict[str, float], readings: Sequence[str]
     if rec.get("status") not in STATUSES or not isinstance(rec.get("reason"), str):
         return "no valid status and reason"
     for k, v in rec.items():
+        if k in PARAM_NAMES:  # equal to the point's own (an infinite turn rate: holonomic)
+            continue
         if isinstance(v, float) and not math.isfinite(v):
             return f"{k} is not finite"
         if not (v is None or isinstance(v, bool | int | float | str)):
@@ -252,8 +255,8 @@ def spec_record(spec: SweepSpec) -> dict:
         JSON-ready.
     """
     return {
-        "axes": {n: list(v) for n, v in spec.axes},
-        "fixed": dict(spec.fixed),
+        "axes": {n: [json_number(x) for x in v] for n, v in spec.axes},
+        "fixed": {n: json_number(x) for n, x in spec.fixed},
         "readings": list(spec.readings),
         "checks": spec.checks,
         "as_worded_search": SWEEP_SEARCH if spec.checks else None,

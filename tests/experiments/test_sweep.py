@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import os
 import shutil
 import signal
@@ -149,3 +150,21 @@ def test_process_workers_survive_a_parent_that_used_the_parallel_kernels(tmp_pat
     spec = SweepSpec((("nu", (0.7, 0.8)),), (), ("head-on",), checks=False)
     res = run_sweep(spec, tmp_path / "sweep_spawn", workers=2)
     assert res.n_computed == 2 and all(r["status"] == "ok" for r in res.rows)
+
+
+def test_a_holonomic_sweep_stores_its_infinite_turn_rates_and_resumes(tmp_path):
+    """omega = inf (a holonomic agent) is a fixed value JSON cannot hold as a number: the
+    manifest spells it "inf" (as a params file does), and a rerun reuses every point."""
+    from reach.game.analysis import analyze
+    from reach.params import GameParams
+
+    spec = SweepSpec((("nu", (0.7, 0.8)),), (("omega_A", math.inf), ("omega_D", math.inf)),
+                     ("head-on",), checks=False)
+    first = run_sweep(spec, tmp_path, workers=1)
+    manifest = json.loads(first.manifest.read_text())
+    assert manifest["spec"]["fixed"] == {"omega_A": "inf", "omega_D": "inf"}
+    again = run_sweep(spec, tmp_path, workers=1)
+    assert (again.n_computed, again.n_reused) == (0, 2) and _table(again) == _table(first)
+    p = spec.points()[1]
+    assert first.rows[1]["head-on.r_D_star"] == analyze(GameParams(**p), "head-on")[
+        "head-on"].r_D
