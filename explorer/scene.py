@@ -16,7 +16,6 @@ The redraw on a parameter change is split in two so that the picture follows a s
 from __future__ import annotations
 
 import contextlib
-import math
 import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -26,8 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from reach.certify import BreachSearch
-from reach.dubins import DubinsPath, path_to_point
-from reach.dubins import kernels as dubins_kernels
+from reach.dubins import DubinsPath, WordCandidate, path_to_point, point_words
 from reach.game import (
     HeadOnEngagement,
     analyze_reading,
@@ -47,7 +45,6 @@ from reach.sets.dominance import DominanceBoundary
 __all__ = [
     "AgentPaths",
     "QuickScene",
-    "WordCandidate",
     "agent_paths",
     "kernel_guard",
     "breach",
@@ -244,27 +241,6 @@ def time_field_grid(params: GameParams, r: float, agent: str, extent: float,
 
 
 @dataclass(frozen=True)
-class WordCandidate:
-    """One free-heading word from a start to a point.
-
-    Attributes
-    ----------
-    word : str
-        One of ``POINT_WORDS`` (LS, RS, LR, RL).
-    path : DubinsPath or None
-        The path of that word (None when the word has no path to the point).
-    """
-
-    word: str
-    path: DubinsPath | None
-
-    @property
-    def length(self) -> float:
-        """Its length (inf when infeasible)."""
-        return math.inf if self.path is None else self.path.length
-
-
-@dataclass(frozen=True)
 class AgentPaths:
     """An agent's shortest free-heading Dubins path to a point and every candidate word.
 
@@ -276,8 +252,9 @@ class AgentPaths:
         Its speed (length / time).
     shortest : DubinsPath
         The shortest path (:func:`reach.dubins.path_to_point`).
-    candidates : tuple of WordCandidate
-        LS, RS, LR, RL with their lengths (CC words: the shorter of the two roots).
+    candidates : tuple of reach.dubins.WordCandidate
+        Every candidate word of the closed form with its path, as
+        :func:`reach.dubins.point_words` lists them (LS, RS and both roots of LR and RL).
     """
 
     agent: str
@@ -290,9 +267,12 @@ class AgentPaths:
         """Minimum time to the point (time)."""
         return self.shortest.time(self.speed)
 
-
-_WORD_KERNELS = (("LS", dubins_kernels.ls), ("RS", dubins_kernels.rs),
-                 ("LR", dubins_kernels.lr), ("RL", dubins_kernels.rl))
+    @property
+    def shortest_label(self) -> str:
+        """The label of the candidate that is the shortest path (its word, and of a CC
+        word the root whose length is the shortest's)."""
+        same = [c for c in self.candidates if c.word == self.shortest.word]
+        return min(same, key=lambda c: abs(c.length - self.shortest.length)).label
 
 
 def agent_paths(params: GameParams, r: float, point: tuple[float, float]) -> list[AgentPaths]:
@@ -321,15 +301,8 @@ def agent_paths(params: GameParams, r: float, point: tuple[float, float]) -> lis
     out = []
     for agent, xi, speed, radius in (("defender", e.xi_D_local, 1.0, params.R_D),
                                      ("intruder", e.xi_A_local, params.nu, params.R_A)):
-        shortest = path_to_point(xi, point, radius)
-        lx, ly = dubins_kernels.to_local(*xi, point[0], point[1], radius)
-        cands = []
-        for word, kernel in _WORD_KERNELS:
-            length, t, u, _ = kernel(lx, ly)
-            path = (DubinsPath(tuple(xi), radius, word, (t * radius, u * radius))
-                    if math.isfinite(length) else None)
-            cands.append(WordCandidate(word, path))
-        out.append(AgentPaths(agent, speed, shortest, tuple(cands)))
+        out.append(AgentPaths(agent, speed, path_to_point(xi, point, radius),
+                              point_words(xi, point, radius)))
     return out
 
 

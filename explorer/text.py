@@ -196,7 +196,7 @@ def paths_table(point: tuple[float, float], agents: list) -> str:
     str
         An HTML fragment (the shortest word of each agent in bold).
     """
-    words = [c.word for c in agents[0].candidates] if agents else []
+    words = [c.label for c in agents[0].candidates] if agents else []
     head = "".join(f"<th>{w}</th>" for w in words)
     rows, times = [], {}
     for a in agents:
@@ -204,7 +204,8 @@ def paths_table(point: tuple[float, float], agents: list) -> str:
         cells = []
         for c in a.candidates:
             v = "infeasible" if c.path is None else f"{c.length:.4f}"
-            cells.append(f"<td><b>{v}</b></td>" if c.word == a.shortest.word else f"<td>{v}</td>")
+            cells.append(f"<td><b>{v}</b></td>" if c.label == a.shortest_label
+                         else f"<td>{v}</td>")
         rows.append(f"<tr><td><b>{a.agent}</b></td>{''.join(cells)}<td>{a.shortest.word}</td>"
                     f"<td>{a.time:.4f}</td></tr>")
     gap = ""

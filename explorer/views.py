@@ -120,18 +120,18 @@ class EngagementView:
         for a in agents:
             colour = figures.AGENT_COLOURS[a.agent]
             for c in a.candidates:
-                if c.path is None or c.word == a.shortest.word:
+                if c.path is None or c.label == a.shortest_label:
                     continue
                 xy = c.path.at(np.linspace(0.0, c.length, 200))
                 cands["x"].append(xy[:, 0])
                 cands["y"].append(xy[:, 1])
                 cands["colour"].append(colour)
-                cands["label"].append(c.word)
+                cands["label"].append(c.label)
             xy = a.shortest.at(np.linspace(0.0, a.shortest.length, 300))
             paths["x"].append(xy[:, 0])
             paths["y"].append(xy[:, 1])
             paths["colour"].append(colour)
-            paths["label"].append(a.shortest.word)
+            paths["label"].append(a.shortest_label)
         self.src["paths"].data = paths
         self.src["candidates"].data = cands
         self.src["goal"].data = {"x": [point[0]], "y": [point[1]]}

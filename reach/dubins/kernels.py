@@ -267,21 +267,16 @@ def rl_roots(x, y):
 
 
 @inlined
-def lr(x, y):
-    """LR, the shorter root: (length, t, u, heading), or ``NONE``."""
-    return best_root(lr_roots(x, y))
-
-
-@inlined
-def rl(x, y):
-    """RL, the shorter root: (length, t, u, heading), or ``NONE``."""
-    return best_root(rl_roots(x, y))
-
-
-@inlined
 def cs_word(x, y):
     """The shortest CS path to the point: (length, t, u, heading, word); LS on a tie."""
     return shorter(ls(x, y) + (0.0,), rs(x, y) + (1.0,))
+
+
+@inlined
+def cc_word(x, y):
+    """The shortest CC path to the point (of LR and RL, each its shorter root): (length, t,
+    u, heading, word), length inf where neither reaches the point; LR on a tie."""
+    return shorter(best_root(lr_roots(x, y)) + (2.0,), best_root(rl_roots(x, y)) + (3.0,))
 
 
 @inlined
@@ -294,8 +289,7 @@ def cc_needed(x, y, cs_length):
 def point_path(x, y):
     """Shortest path to the point (x, y), heading free: (length, t, u, heading, word)."""
     cs = cs_word(x, y)
-    cc = shorter(lr(x, y) + (2.0,), rl(x, y) + (3.0,))
-    return shorter(cs, cc) if cc_needed(x, y, cs[0]) else cs
+    return shorter(cs, cc_word(x, y)) if cc_needed(x, y, cs[0]) else cs
 
 
 @compiled
@@ -306,7 +300,7 @@ def point_word(x: float, y: float):
     # win (the vectorized batches compute every word, branch-free)
     L, t, u, h, w = cs_word(x, y)
     if cc_needed(x, y, L):
-        L, t, u, h, w = shorter((L, t, u, h, w), shorter(lr(x, y) + (2.0,), rl(x, y) + (3.0,)))
+        L, t, u, h, w = shorter((L, t, u, h, w), cc_word(x, y))
     return L, int(w), t, u, h
 
 

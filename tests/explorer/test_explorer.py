@@ -15,7 +15,13 @@ import pytest
 from experiments.cli import build_parser, main
 from experiments.commands import explore as explore_command
 from experiments.commands.args import PARAM_FLAGS, params_from_args
-from reach.dubins import DubinsTimeField, length_to_point, path_to_point
+from reach.dubins import (
+    POINT_CANDIDATES,
+    DubinsTimeField,
+    length_to_point,
+    path_to_point,
+    point_words,
+)
 from reach.game.readings import HEAD_ON
 from reach.params import GameParams
 from reach.sets.contour import Loop
@@ -116,6 +122,43 @@ def test_every_candidate_word_reaches_the_point_and_the_shortest_is_the_minimum(
             start = a.shortest.start
             radius = params.R_D if a.agent == "defender" else params.R_A
             assert a.shortest.length == pytest.approx(
+                float(length_to_point(start, point, radius)[0]), abs=1e-9)
+
+
+def test_the_listed_candidates_are_point_words_and_the_bold_one_is_the_shortest():
+    """The explorer lists the toolkit's own enumeration of the words (it once kept its
+    own list of kernels, with one root per CC word): every label of POINT_CANDIDATES, in
+    order, with point_words' lengths from each agent's start; the table's bold cell is the
+    shortest feasible one."""
+    params = GameParams.paper()
+    rng = np.random.default_rng(32)
+    r = 8.0
+    starts = {"defender": ((r, 0.0, 0.0), params.R_D),
+              "intruder": ((r + params.rho_A, 0.0, math.pi), params.R_A)}
+    far = [rng.uniform(-15.0, 25.0, 2) for _ in range(8)]
+    near = [np.array(start[:2]) + rng.uniform(-2.0, 2.0, 2) * radius  # CC words win here
+            for start, radius in starts.values() for _ in range(12)]
+    for xy in far + near:
+        point = (float(xy[0]), float(xy[1]))
+        agents = scene.agent_paths(params, r, point)
+        table = text.paths_table(point, agents)
+        head = table.split("<th>agent</th>")[1].split("<th>shortest</th>")[0]
+        assert head == "".join(f"<th>{lb}</th>" for lb in POINT_CANDIDATES)
+        for a in agents:
+            start, radius = starts[a.agent]
+            oracle = point_words(start, point, radius)
+            assert [c.label for c in a.candidates] == [c.label for c in oracle]
+            for c, o in zip(a.candidates, oracle, strict=True):
+                assert (c.path is None) == (o.path is None), c.label
+                if o.path is not None:
+                    assert c.length == pytest.approx(o.length, abs=1e-12), c.label
+            best = min(oracle, key=lambda c: c.length)
+            row = table.split(f"<td><b>{a.agent}</b></td>")[1].split("</tr>")[0]
+            cells = row.split("<td>")[1:len(oracle) + 1]
+            bold = [lb for lb, cell in zip(POINT_CANDIDATES, cells, strict=True)
+                    if cell.startswith("<b>")]
+            assert bold == [best.label], (bold, best.label)
+            assert best.length == pytest.approx(
                 float(length_to_point(start, point, radius)[0]), abs=1e-9)
 
 
