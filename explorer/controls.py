@@ -23,7 +23,7 @@ SLIDERS = {  # name: (label, start, end, step): ranges fixed; typed entry goes b
     "nu": ("nu (intruder speed)", 0.05, 0.99, 0.01),
     "omega_A": ("omega_A (intruder turn rate)", 0.1, 5.0, 0.05),
     "omega_D": ("omega_D (defender turn rate)", 0.05, 3.0, 0.05),
-    "capture_radius": ("eps (capture radius; 0: point capture)", 0.0, 2.0, 0.01),
+    "capture_radius": ("eps (capture radius; 0: point)", 0.0, 2.0, 0.01),
 }
 """The parameters' sliders, in the CLI's order (the fields of :class:`GameParams`)."""
 

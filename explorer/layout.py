@@ -35,7 +35,7 @@ def page_layout(ex) -> pn.viewable.Viewable:
         pn.pane.HTML("<b>export this view</b> (its URL reproduces it too)"),
         pn.Row(*ex.exports),
         pn.pane.HTML("<b>command line</b>"), ex.command,
-        width=275, styles={"max-height": "100vh", "overflow-y": "auto"}, css_classes=["inputs"])
+        width=280, styles={"max-height": "100vh", "overflow-y": "auto"}, css_classes=["inputs"])
     numbers = pn.Column(ex.message, ex.readings, ex.view.legend, ex.on_demand.controls(),
                         ex.paths,
                         width=350, css_classes=["numbers"])

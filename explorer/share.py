@@ -150,7 +150,8 @@ def export_buttons(explorer) -> list[pn.widgets.FileDownload]:
     files = (("png", "view.png", picture("png")), ("svg", "view.svg", picture("svg")),
              ("json", "numbers.json", numbers),
              ("toml", "params.toml", params_file))
-    return [pn.widgets.FileDownload(callback=cb, filename=name, label=label, width=66,
+    return [pn.widgets.FileDownload(callback=cb, filename=name, label=label, width=56,
+                                    margin=(5, 4),
                                     css_classes=[f"export-{fmt}"], button_type="light")
             for (fmt, name, cb), label in zip(files, ("PNG", "SVG", "JSON", "TOML"),
                                               strict=True)]

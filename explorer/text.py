@@ -184,6 +184,9 @@ def readings_table(radii: dict[str, EngagementRadius],
 def paths_table(point: tuple[float, float], agents: list) -> str:
     """HTML table of both agents' candidate words, lengths and minimum times to ``point``.
 
+    One row per word, one column per agent (narrow: it fits beside its caption at 350 px
+    and alone on a phone).
+
     Parameters
     ----------
     point : tuple of float
@@ -194,31 +197,39 @@ def paths_table(point: tuple[float, float], agents: list) -> str:
     Returns
     -------
     str
-        An HTML fragment (the shortest word of each agent in bold).
+        An HTML fragment: rows ``tr.word`` (every candidate's length, the shortest of each
+        agent in bold, a dash where the word has no path), ``tr.shortest`` (its word) and
+        ``tr.time`` (its time); cells carry ``data-agent``.
     """
-    words = [c.label for c in agents[0].candidates] if agents else []
-    head = "".join(f"<th>{w}</th>" for w in words)
-    rows, times = [], {}
-    for a in agents:
-        times[a.agent] = a.time
-        cells = []
-        for c in a.candidates:
-            v = "infeasible" if c.path is None else f"{c.length:.4f}"
-            cells.append(f"<td><b>{v}</b></td>" if c.label == a.shortest_label
-                         else f"<td>{v}</td>")
-        rows.append(f"<tr><td><b>{a.agent}</b></td>{''.join(cells)}<td>{a.shortest.word}</td>"
-                    f"<td>{a.time:.4f}</td></tr>")
+    labels = [c.label for c in agents[0].candidates] if agents else []
+
+    def row(cls: str, head: str, cells: list[str]) -> str:
+        return (f"<tr class='{cls}'><th>{head}</th>"
+                + "".join(f"<td data-agent='{a.agent}'>{c}</td>"
+                          for a, c in zip(agents, cells, strict=True)) + "</tr>")
+
+    rows = [row("word", label, [
+        "&ndash;" if c.path is None else
+        (f"<b>{c.length:.4f}</b>" if c.label == a.shortest_label else f"{c.length:.4f}")
+        for a in agents for c in a.candidates if c.label == label]) for label in labels]
+    rows.append(row("shortest", "shortest", [a.shortest.word for a in agents]))
+    rows.append(row("time", "min time", [f"{a.time:.4f}" for a in agents]))
+    times = {a.agent: a.time for a in agents}
     gap = ""
     if {"defender", "intruder"} <= times.keys():
         d = times["defender"] - times["intruder"]
         side = "in C: the intruder gets there first" if d >= 0 else (
             "outside C: the defender gets there first")
-        gap = f"<div>t_D - t_A = {d:.4f} ({side})</div>"
-    return ("<style>table.paths td, table.paths th {padding: 1px 4px; text-align: right}"
-            f"</style><div><b>Shortest Dubins paths to ({point[0]:.3f}, {point[1]:.3f})</b> "
-            "(free final heading; lengths of every candidate word, the shortest in bold)</div>"
-            f"<table class='paths' style='font-size:11px'><tr><th>agent</th>{head}"
-            f"<th>shortest</th><th>min time</th></tr>{''.join(rows)}</table>{gap}")
+        gap = f"<div style='margin-top:4px'>t_D - t_A = {d:.4f} ({side})</div>"
+    head = "".join(f"<th>{a.agent}</th>" for a in agents)
+    return ("<style>table.paths td, table.paths th {padding: 0 4px; text-align: right}"
+            "</style><div style='display:flex;flex-wrap:wrap;gap:4px 10px;"
+            "align-items:flex-start'>"
+            f"<table class='paths' style='font-size:11px'><tr><th>word</th>{head}</tr>"
+            f"{''.join(rows)}</table><div style='flex:1 1 150px'><b>Shortest Dubins paths "
+            f"to ({point[0]:.3f}, {point[1]:.3f})</b> (free final heading; the length of "
+            "every candidate word, the shortest in bold, &ndash; where the word has no "
+            f"path){gap}</div></div>")
 
 
 def params_toml(params: GameParams) -> str:

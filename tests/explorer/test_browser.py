@@ -195,15 +195,15 @@ def test_a_click_shows_both_agents_paths_with_the_solvers_times(page):
     x, y = (float(v) for v in title.split("(")[1].split(")")[0].split(","))
     params = GameParams.paper()
     r = engagement_radius(params, "head-on").r_D
-    rows = page.locator("table.paths tr").all_inner_texts()[1:]
-    for row, start, radius, speed in ((rows[0], (r, 0.0, 0.0), params.R_D, 1.0),
-                                      (rows[1], (r + params.rho_A, 0.0, np.pi), params.R_A,
-                                       params.nu)):
-        cells = row.split("\t")
+    for agent, start, radius, speed in (("defender", (r, 0.0, 0.0), params.R_D, 1.0),
+                                        ("intruder", (r + params.rho_A, 0.0, np.pi),
+                                         params.R_A, params.nu)):
+        def cell(row: str, agent=agent) -> str:
+            return page.locator(f"table.paths tr.{row} td[data-agent='{agent}']").inner_text()
         best = path_to_point(start, (x, y), radius)
-        assert cells[-2].strip() == best.word
+        assert cell("shortest").strip() == best.word
         # the page rounds the point to 3 decimals: the time moves by at most that
-        assert float(cells[-1]) == pytest.approx(best.length / speed, abs=2e-3 / speed)
+        assert float(cell("time")) == pytest.approx(best.length / speed, abs=2e-3 / speed)
 
 
 @pytest.mark.slow
@@ -470,7 +470,7 @@ def test_the_main_view_fits_the_screen(server, browser, width, height):
     the numbers and the breach/G buttons were below the fold. At 1280x720 the page does not
     scroll and every number of the main view is on screen; at 390x844 the blocks stack and
     every number is within the screen's width. The screenshots are the docs page's
-    (docs/guide/explorer.md)."""
+    (docs/guide/explorer.md): look at them after a change of the layout."""
     pg = browser.new_page(viewport={"width": width, "height": height})
     try:
         pg.goto(server + "?px=12&py=6")
@@ -487,6 +487,13 @@ def test_the_main_view_fits_the_screen(server, browser, width, height):
             "table.readings", "table.paths", ".breach-button", ".g-button")]
         boxes = [n.bounding_box() for n in numbers]
         assert all(b["x"] >= 0 and b["x"] + b["width"] <= width + 0.5 for b in boxes), boxes
+        # no horizontal scrolling: of the document (a 6-word paths table once widened it
+        # by 95 px at 390), nor of the inputs' own box (the fourth export button was cut)
+        scroll, client = pg.evaluate("[document.documentElement.scrollWidth, "
+                                     "document.documentElement.clientWidth]")
+        assert scroll <= client == width, (scroll, client)
+        inputs = pg.locator(".inputs").first.evaluate("e => [e.scrollWidth, e.clientWidth]")
+        assert inputs[0] <= inputs[1], inputs
         if width >= 1000:
             size = pg.evaluate("[document.documentElement.scrollWidth, "
                                "document.documentElement.scrollHeight]")

@@ -7,6 +7,7 @@ import contextlib
 import importlib.util
 import json
 import math
+import re
 import shlex
 
 import numpy as np
@@ -142,8 +143,8 @@ def test_the_listed_candidates_are_point_words_and_the_bold_one_is_the_shortest(
         point = (float(xy[0]), float(xy[1]))
         agents = scene.agent_paths(params, r, point)
         table = text.paths_table(point, agents)
-        head = table.split("<th>agent</th>")[1].split("<th>shortest</th>")[0]
-        assert head == "".join(f"<th>{lb}</th>" for lb in POINT_CANDIDATES)
+        words = re.findall(r"<tr class='word'><th>([^<]*)</th>(.*?)</tr>", table)
+        assert [w for w, _ in words] == list(POINT_CANDIDATES)
         for a in agents:
             start, radius = starts[a.agent]
             oracle = point_words(start, point, radius)
@@ -153,11 +154,14 @@ def test_the_listed_candidates_are_point_words_and_the_bold_one_is_the_shortest(
                 if o.path is not None:
                     assert c.length == pytest.approx(o.length, abs=1e-12), c.label
             best = min(oracle, key=lambda c: c.length)
-            row = table.split(f"<td><b>{a.agent}</b></td>")[1].split("</tr>")[0]
-            cells = row.split("<td>")[1:len(oracle) + 1]
+            cells = [re.search(f"<td data-agent='{a.agent}'>(.*?)</td>", row).group(1)
+                     for _, row in words]
             bold = [lb for lb, cell in zip(POINT_CANDIDATES, cells, strict=True)
                     if cell.startswith("<b>")]
             assert bold == [best.label], (bold, best.label)
+            shown = [math.inf if cell == "&ndash;" else float(re.sub("<.*?>", "", cell))
+                     for cell in cells]
+            assert shown == pytest.approx([o.length for o in oracle], abs=1e-4)
             assert best.length == pytest.approx(
                 float(length_to_point(start, point, radius)[0]), abs=1e-9)
 
