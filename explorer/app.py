@@ -123,6 +123,7 @@ class Explorer:
         (its registry of JavaScript callbacks holds them); without their watchers they no
         longer hold this page, its figures and their data, which are freed."""
         self.on_demand.cancel("session closed")
+        self.on_demand.live_worker.close()
         self.generation += 1  # queued work sees it is stale
         self.worker.shutdown(wait=False, cancel_futures=True)
         self.guaranteed.close()
@@ -270,6 +271,7 @@ class Explorer:
                     self.draw_heat()
                     self.draw_paths()
                     self.show_status()
+                    self.on_demand.follow_r()
             else:
                 self.draw_readings()
                 if name == self.reading.value:

@@ -4,7 +4,8 @@ so it never runs on the interaction path nor on the worker of the cheap details.
 Each session has one thread for it (:class:`GuaranteedReading`); a request superseded by a
 newer parameter change before it starts is dropped, one that finishes late is discarded by
 the page. The results are remembered for the last parameter sets of every session
-(:data:`CACHE_SIZE`): a shared link, an undo or a slide back shows them at once.
+(:data:`CACHE_SIZE`): a shared link, an undo or a slide back shows them at once. Its lattice
+G(0) is the live layers' (:func:`explorer.live.base_region`): computed once for both.
 Frame: the head-on local frame (:func:`reach.game.analyze_guaranteed`).
 """
 
@@ -16,6 +17,7 @@ import weakref
 from collections import OrderedDict
 from concurrent.futures import ThreadPoolExecutor
 
+from explorer.live import FULL, base_region
 from explorer.scene import QuickScene, kernel_guard
 from reach.game import analyze_guaranteed
 from reach.game.reading_result import ReadingResult
@@ -96,8 +98,9 @@ class GuaranteedReading:
         line = None
         if res is None:
             try:
+                region = base_region(scene.params, FULL)  # takes the kernel guard itself
                 with kernel_guard():
-                    res = analyze_guaranteed(scene.engagement)
+                    res = analyze_guaranteed(scene.engagement, FULL, region)
                 _remember(scene.params, res)
             except Exception as exc:  # one line on the page, the traceback in the log
                 LOG.exception("the guaranteed reading failed")

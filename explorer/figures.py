@@ -176,8 +176,8 @@ def engagement_figure() -> tuple[figure, dict[str, ColumnDataSource], dict[str, 
     fig.add_layout(bar, "above")
     fig.patches("x", "y", fill_color="fill", line_color="line", fill_alpha="alpha",
                 source=src["arena"], legend_label="target (red), TSR (yellow)")
-    fig.multi_polygons("xs", "ys", source=src["G"], fill_color="#2ca02c", fill_alpha=0.25,
-                       line_color="#2ca02c", line_width=1.5, legend_label="G (guaranteed)")
+    g = fig.multi_polygons("xs", "ys", source=src["G"], fill_color="#2ca02c", fill_alpha=0.25,
+                           line_color="#2ca02c", line_width=1.5, legend_label="G (guaranteed)")
     c = fig.multi_polygons("xs", "ys", source=src["C"], fill_color="#ff7f0e", fill_alpha=0.35,
                            line_color="#b35900", line_width=1.5, legend_label="C (t_A <= t_D)")
     fig.multi_line("x", "y", source=src["rings"], line_color="colour", line_dash="dashed",
@@ -215,7 +215,7 @@ def engagement_figure() -> tuple[figure, dict[str, ColumnDataSource], dict[str, 
     fig.toolbar.active_tap = tap
     fig.legend[0].visible = False  # the page lists the drawn layers beside the figure
     # (LAYER_LEGEND): a legend under the frame would push the numbers below the fold
-    return fig, src, {"heat": heat, "C": c, "colour_bar": bar, "mapper": mapper}
+    return fig, src, {"heat": heat, "C": c, "G": g, "colour_bar": bar, "mapper": mapper}
 
 
 def chain_figure() -> tuple[figure, dict[str, ColumnDataSource]]:

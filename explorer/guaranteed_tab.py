@@ -20,11 +20,17 @@ import numpy as np
 import panel as pn
 
 from explorer import text
+from explorer.live import FULL, STAGES, LiveWorker
 from explorer.scene import breach, c_polygons, guaranteed_job, kernel_guard
 
-__all__ = ["OnDemand"]
+__all__ = ["G_TOOLTIP", "OnDemand"]
 
 LOG = logging.getLogger("explorer")
+
+G_TOOLTIP = ("G is certified at the resolution drawn: every point shown is one the intruder "
+             "reaches first against every defender strategy. A coarser lattice certifies "
+             "fewer points, so a coarse G is smaller than the full one, never wrong.")
+"""The tooltip of G's legend entry."""
 
 
 class OnDemand:
@@ -53,6 +59,12 @@ class OnDemand:
         self.started = 0.0
         self.poller = None
         self.generation = -1
+        self.live = pn.widgets.Checkbox(name="live G + breach", value=False, width=130,
+                                        css_classes=["live-toggle"])
+        self.live_worker = LiveWorker(self.deliver_live)
+        self.live_r: float | None = None  # the radius of the live request in progress
+        self.live_shown = None  # the LiveLayers drawn (explorer.live), if any
+        explorer.watch(self.live, self.on_live, "value")
         explorer.watch(self.breach_button, self.start_breach, "clicks", onlychanged=False)
         explorer.watch(self.g_button, self.start_g, "clicks", onlychanged=False)
         explorer.watch(self.cancel_button, lambda _e: self.cancel("G cancelled."), "clicks",
@@ -61,18 +73,108 @@ class OnDemand:
     def controls(self) -> pn.viewable.Viewable:
         return pn.Column(pn.pane.HTML("<b>beyond the paper</b> (certificates for the capture "
                                       "radius set above; 0: point capture)"),
-                         pn.Row(self.breach_button, self.g_button), self.cancel_button,
-                         self.progress, self.status)
+                         pn.Row(self.breach_button, self.g_button),
+                         pn.Row(self.cancel_button, self.live), self.progress, self.status)
 
     def clear(self) -> None:
-        """Parameters changed: cancel G, clear the breach path and G."""
+        """Parameters changed: cancel G; clear the breach path and G, or, when live, mark
+        them stale and compute them again."""
         if self.process is not None:
             self.cancel("G cancelled: the parameters changed.")
+        if self.live.value:
+            self.request_live()
+            return
+        self.erase()
+
+    def erase(self) -> None:
+        """Remove the breach path and G from the figure."""
+        self.live_shown = None
+        self.explorer.view.notes.clear()
         src = self.explorer.src
         src["breach"].data = {"x": [], "y": [], "label": []}
         src["breach_end"].data = {"x": [], "y": []}
         src["G"].data = {"xs": [], "ys": []}
         self.explorer.view.update_legend()
+
+    # ----------------------------------------------------------------- live
+
+    def on_live(self, _event=None) -> None:
+        """The live toggle: on, G and the breach path follow every change (the buttons are
+        off meanwhile); off, they are removed."""
+        on = self.live.value
+        if on and self.process is not None:
+            self.cancel("G cancelled: live G is on.")
+        self.breach_button.disabled = self.g_button.disabled = on
+        if on:
+            self.request_live()
+        else:
+            self.live_worker.cancel()
+            self.live_r = None
+            self.progress.param.update(active=False, value=0)
+            self.erase()
+            self.say("")
+
+    def follow_r(self) -> None:
+        """The drawn radius may have moved (the guaranteed r_D* arrived): live layers
+        follow it (the lattice is reused: only the breach search runs again)."""
+        if self.live.value and self.explorer.scene is not None and self.live_r != self.explorer.r():
+            self.request_live()
+
+    def request_live(self) -> None:
+        """Mark the live layers stale and compute them for the parameters drawn."""
+        ex = self.explorer
+        if ex.scene is None:
+            return
+        self.live_r = ex.r()
+        self.live_worker.request(ex.scene.params, self.live_r)
+        ex.renderers["G"].glyph.line_dash = "dashed"
+        for key in ("G", "breach"):
+            suffix, tip = ex.view.notes.get(key, ("", ""))
+            ex.view.notes[key] = (suffix.split(" — ")[0] + " — stale, computing", tip)
+        ex.view.update_legend()
+        self.progress.param.update(active=True, value=-1)
+        self.live_say("stale", f"live: computing G and the best breach path (first "
+                      f"{STAGES[0][1].label()}, then {FULL.label()})…")
+
+    def deliver_live(self, rid: int, layers, line: str | None) -> None:
+        """From the live worker: hand a stage's result to the page's loop."""
+        self.explorer.doc.add_next_tick_callback(partial(self.show_live, rid, layers, line))
+
+    def show_live(self, rid: int, layers, line: str | None) -> None:
+        ex = self.explorer
+        if rid != self.live_worker.request_id or not self.live.value:
+            return  # superseded
+        if line is not None:
+            self.progress.param.update(active=False, value=0)
+            self.live_say("error", f"dubins-defense: cannot compute live G: {line}")
+            return
+        self.live_shown = layers
+        final = layers.stage == STAGES[-1][0]
+        label = layers.resolution.label() + ("" if final else ", coarse")
+        polys = c_polygons(layers.region.loops)
+        ex.src["G"].data = {"xs": [[[g[:, 0] for g in poly]] for poly in polys],
+                            "ys": [[[g[:, 1] for g in poly]] for poly in polys]}
+        ex.renderers["G"].glyph.line_dash = "solid" if final else "dashed"
+        ex.view.notes["G"] = (f" ({label})", G_TOOLTIP)
+        ex.view.notes["breach"] = (f" (with G's lattice, {label})", "")
+        found = layers.search
+        self.draw_breach(found)
+        if final:
+            self.progress.param.update(active=False, value=0)
+        verdict = ("no candidate enters the target" if found.best is None else
+                   f"{'certified breach' if found.breached else 'no certified breach'}: "
+                   f"best margin {found.margin:+.4f} ({found.best.family} family)")
+        more = "" if final else f"; {FULL.label()} computing…"
+        self.live_say(layers.stage, f"live G at {label}: area {layers.region.area:.3f}; "
+                      f"{verdict}; {layers.seconds:.1f} s{more}", layers)
+
+    def live_say(self, stage: str, line: str, layers=None) -> None:
+        """The live status line, with the stage and the parameters drawn as attributes
+        (what the browser tests and the benchmark wait for)."""
+        key = "" if layers is None else html.escape(repr(layers.params.as_dict()), quote=True)
+        kind = "error" if stage == "error" else "status"
+        self.status.object = (f"<div class='live' data-stage='{stage}' data-params='{key}'>"
+                              f"{text.message_html(line, kind)}</div>")
 
     # ----------------------------------------------------------------- breach
 
@@ -101,16 +203,21 @@ class OnDemand:
         if found.best is None:
             self.say("no candidate path enters the target")
             return
+        self.draw_breach(found)
         path = found.best.path
-        xy = path.at(np.linspace(0.0, path.length, 300))
-        self.explorer.src["breach"].data = {"x": xy[:, 0], "y": xy[:, 1],
-                                            "label": [""] * len(xy)}
-        self.explorer.src["breach_end"].data = {"x": [xy[-1, 0]], "y": [xy[-1, 1]]}
-        self.explorer.view.update_legend()
         verdict = "certified breach" if found.breached else "no certified breach"
         self.say(f"{verdict} for {html.escape(capture)}: best margin {found.margin:+.4f} "
                  f"({found.best.family} family, {path.word}, {found.n_candidates} candidates, "
                  f"{found.wall_time:.2f} s)")
+
+    def draw_breach(self, found) -> None:
+        """The best breach path of ``found`` (none: removed), and the legend."""
+        xy = (np.empty((0, 2)) if found.best is None else
+              found.best.path.at(np.linspace(0.0, found.best.path.length, 300)))
+        self.explorer.src["breach"].data = {"x": xy[:, 0], "y": xy[:, 1],
+                                            "label": [""] * len(xy)}
+        self.explorer.src["breach_end"].data = {"x": list(xy[-1:, 0]), "y": list(xy[-1:, 1])}
+        self.explorer.view.update_legend()
 
     # ----------------------------------------------------------------- G
 
@@ -149,8 +256,10 @@ class OnDemand:
                 self.explorer.src["G"].data = {
                     "xs": [[[g[:, 0] for g in poly]] for poly in polys],
                     "ys": [[[g[:, 1] for g in poly]] for poly in polys]}
+                self.explorer.view.notes["G"] = (f" ({FULL.label()})", G_TOOLTIP)
                 self.explorer.view.update_legend()
-                self.say(f"G: {len(loops)} loop(s), area {area:.3f}, {seconds:.1f} s")
+                self.say(f"G at {FULL.label()}: {len(loops)} loop(s), area {area:.3f}, "
+                         f"{seconds:.1f} s")
             elif reply[0] == "error":
                 self.say(f"dubins-defense: cannot compute G: {reply[1]}")
         elif not self.process.is_alive():

@@ -1,9 +1,9 @@
 """A view that can be shared: its URL and its numbers.
 
 - :func:`sync_url`: the page's address carries the parameters, the reading drawn, the
-  heatmap and the clicked point (``?nu=0.75&capture_radius=0.1&reading=guaranteed&heat=
-  margin&px=12.5&py=-3``); loading such an address shows that view. A value the toolkit
-  rejects is treated as typed (the CLI's line, the value drawn put back).
+  heatmap, live G and the clicked point (``?nu=0.75&capture_radius=0.1&reading=guaranteed&
+  heat=margin&live=true&px=12.5&py=-3``); loading such an address shows that view. A
+  value the toolkit rejects is treated as typed (the CLI's line, the value drawn put back).
 - :func:`view_numbers`: every number the page shows, as one JSON document (the export).
 
 Units as in the toolkit: lengths in the paper's units, times with the defender's speed 1,
@@ -61,6 +61,7 @@ def sync_url(location, explorer, point: ClickedPoint) -> None:
             location.sync(w, {"value": name})
         location.sync(controls.reading, {"value": "reading"})
         location.sync(controls.heat, {"value": "heat"})
+        location.sync(explorer.on_demand.live, {"value": "live"})
         location.sync(point, {"px": "px", "py": "py"})
     finally:
         controls.batch = False
@@ -88,8 +89,9 @@ def view_numbers(explorer) -> str:
         why when it is not the reading's r_D*), ``readings`` (per reading: r_D, t_A,
         capture_circle_radius, capture_point, p1, p2, percentage_inf, notes; null where
         not computed yet, ``computing`` true while in the background), ``clicked`` (the
-        point and each agent's shortest word and time), ``command``; non-finite numbers
-        are null.
+        point and each agent's shortest word and time), ``live_G`` (null unless live G is
+        on and drawn: its stage, resolution, whether stale, area, the best breach margin,
+        whether certified and its family), ``command``; non-finite numbers are null.
     """
     ex = explorer
     radii = ex.radii()
@@ -115,10 +117,18 @@ def view_numbers(explorer) -> str:
         clicked = {"point": list(ex.point),
                    "agents": {a.agent: {"word": a.shortest.word, "length": a.shortest.length,
                                         "time": a.time} for a in ex.agents}}
+    shown, live = ex.on_demand.live_shown, None
+    if ex.on_demand.live.value and shown is not None:
+        found = shown.search
+        live = {"stage": shown.stage, "resolution": shown.resolution.label(),
+                "stale": shown.params != ex.drawn or shown.r != ex.r(),
+                "G_area": _finite(shown.region.area), "breach_margin": _finite(found.margin),
+                "breached": bool(found.breached),
+                "breach_family": None if found.best is None else found.best.family}
     doc = {"params": ex.drawn.as_dict(), "reading": ex.reading.value,
            "engagement_radius": {"r": ex.r(), "why": ex.fallback_text() or "the reading's r_D*"},
            "heatmap": ex.heat.value, "readings": readings, "clicked": clicked,
-           "command": ex.command_text()}
+           "live_G": live, "command": ex.command_text()}
     return json.dumps(doc, indent=2, allow_nan=False)
 
 

@@ -36,6 +36,9 @@ class EngagementView:
         self.chain_fig, self.chain_src = figures.chain_figure()
         self.timings: dict[str, float] = {}
         self.legend = pn.pane.HTML("", css_classes=["legend-pane"], width=350)
+        self.notes: dict[str, tuple[str, str]] = {}
+        """Per layer (its first source's key): text appended to its legend label, and its
+        tooltip (which resolution G is drawn at, and what that certifies)."""
 
     def extent(self, scene: QuickScene, r: float) -> float:
         """Half the side of the square drawn (length): the TSR, and C wherever it reaches."""
@@ -143,12 +146,19 @@ class EngagementView:
                 if any(len(next(iter(self.src[k].data.values()), ())) for k in keys)]
 
     def update_legend(self) -> None:
-        """The legend beside the figure: only the layers drawn."""
+        """The legend beside the figure: only the layers drawn, each with its note
+        (:attr:`notes`: what is appended to a layer's label, and its tooltip)."""
         drawn = set(self.drawn_layers())
-        items = "".join(
-            f"<li><span style='display:inline-block;width:14px;height:10px;margin-right:5px;"
-            f"vertical-align:middle;{css}'></span>{html.escape(label)}</li>"
-            for _, label, css in figures.LAYER_LEGEND if label in drawn)
+
+        def item(keys, label, css) -> str:
+            suffix, tip = self.notes.get(keys[0], ("", ""))
+            title = f" title='{html.escape(tip, quote=True)}'" if tip else ""
+            return (f"<li{title}><span style='display:inline-block;width:14px;height:10px;"
+                    f"margin-right:5px;vertical-align:middle;{css}'></span>"
+                    f"{html.escape(label + suffix)}</li>")
+
+        items = "".join(item(keys, label, css) for keys, label, css in figures.LAYER_LEGEND
+                        if label in drawn)
         self.legend.object = (f"<ul class='layer-legend' style='list-style:none;padding:0;"
                               f"margin:2px 0;columns:2;font-size:11px'>{items}</ul>")
 

@@ -504,3 +504,51 @@ def test_the_main_view_fits_the_screen(server, browser, width, height):
             assert boxes[0]["y"] > fig["y"] + 0.5 * fig["height"]
     finally:
         pg.close()
+
+
+def live_status(page) -> tuple[str | None, str, str]:
+    """(stage, parameters drawn, text) of the live G status line."""
+    loc = page.locator(".on-demand-status div.live")
+    if loc.count() == 0:
+        return None, "", ""
+    el = loc.first
+    return el.get_attribute("data-stage"), el.get_attribute("data-params") or "", el.inner_text()
+
+
+@pytest.mark.slow
+def test_live_g_follows_a_parameter_change(server, browser):
+    """Issue 32: with live G on, a change of nu redraws G and the best breach path for the
+    new parameters (coarse first, then full), labelled with the resolution drawn. The
+    oracle: G's area computed here by reach.game.head_on_guaranteed. No time bound: the
+    wait is only long enough for a loaded machine."""
+    from explorer.live import FULL  # noqa: PLC0415  (the explorer needs panel: skipped above)
+    from reach.game import head_on, head_on_guaranteed  # noqa: PLC0415
+
+    pg = browser.new_page(viewport={"width": 1280, "height": 720})
+    try:
+        pg.goto(server)
+        pg.wait_for_selector("td.rd", timeout=60_000)
+        pg.locator(".live-toggle input").first.check()
+        wait_until(lambda: live_status(pg)[0] == "full", "live G at full resolution", 600,
+                   poll=0.2)
+        before = live_status(pg)[2]
+        set_param(pg, "nu", "0.76")
+        wait_for_rd(pg, "head-on", expected_rd(nu=0.76)["head-on"])
+        wait_until(lambda: live_status(pg)[0] == "full" and "'nu': 0.76," in live_status(pg)[1],
+                   f"live G redrawn for nu = 0.76 (status {live_status(pg)})", 600, poll=0.2)
+        after = live_status(pg)[2]
+        area = float(after.split("area ")[1].split(";")[0])
+        params = GameParams.paper().replace(nu=0.76)
+        assert area == pytest.approx(head_on_guaranteed(head_on(params, 0.0), FULL).area,
+                                     abs=6e-4)
+        assert after != before and FULL.label() in after
+        legend = " ".join(pg.locator(".layer-legend li").all_inner_texts())
+        assert f"G: certified breach region ({FULL.label()})" in legend
+        assert f"best breach path (o: its entry) (with G's lattice, {FULL.label()})" in legend
+        assert "certified at the resolution drawn" in pg.locator(
+            ".layer-legend li[title]").first.get_attribute("title")
+        pg.locator(".live-toggle input").first.uncheck()
+        wait_until(lambda: "G: certified" not in " ".join(
+            pg.locator(".layer-legend li").all_inner_texts()), "G removed", 60, poll=0.2)
+    finally:
+        pg.close()
