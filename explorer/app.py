@@ -232,6 +232,7 @@ class Explorer:
         if gen != self.generation:
             return
         self.worker.submit(self.compute_details, scene, gen)
+        self.on_demand.start_pending()  # live G: queued behind the details
         if GUARANTEED not in self.details:
             self.guaranteed.request(scene, gen)
 

@@ -186,7 +186,8 @@ def main(argv=None) -> int:
     print(f"input to redraw in headless Chromium, {args.changes} changes of nu (ms)"
           + (", live G on" if args.live else ""))
     print(f"{'stage':<16}{'median':>10}{'max':>10}")
-    for stage, values in times.items():
+    order = ["r_D*", "details", GUARANTEED, "live G coarse", "live G full"]
+    for stage, values in sorted(times.items(), key=lambda kv: order.index(kv[0])):
         print(f"{stage:<16}{1000 * statistics.median(values):>10.0f}"
               f"{1000 * max(values):>10.0f}")
     load = os.getloadavg()

@@ -61,7 +61,8 @@ class OnDemand:
         self.generation = -1
         self.live = pn.widgets.Checkbox(name="live G + breach", value=False, width=130,
                                         css_classes=["live-toggle"])
-        self.live_worker = LiveWorker(self.deliver_live)
+        self.live_worker = LiveWorker(self.deliver_live, explorer.worker)
+        self.live_pending = None  # (params, r): requested once the change's details start
         self.live_r: float | None = None  # the radius of the live request in progress
         self.live_shown = None  # the LiveLayers drawn (explorer.live), if any
         explorer.watch(self.live, self.on_live, "value")
@@ -82,7 +83,7 @@ class OnDemand:
         if self.process is not None:
             self.cancel("G cancelled: the parameters changed.")
         if self.live.value:
-            self.request_live()
+            self.request_live(defer=True)
             return
         self.erase()
 
@@ -120,13 +121,20 @@ class OnDemand:
         if self.live.value and self.explorer.scene is not None and self.live_r != self.explorer.r():
             self.request_live()
 
-    def request_live(self) -> None:
-        """Mark the live layers stale and compute them for the parameters drawn."""
+    def request_live(self, defer: bool = False) -> None:
+        """Mark the live layers stale and compute them for the parameters drawn; ``defer``:
+        once :meth:`start_pending` is called (after the change's details are queued, so
+        that a drag computes none and the details come first)."""
         ex = self.explorer
         if ex.scene is None:
             return
         self.live_r = ex.r()
-        self.live_worker.request(ex.scene.params, self.live_r)
+        if defer:
+            self.live_worker.cancel()
+            self.live_pending = (ex.scene.params, self.live_r)
+        else:
+            self.live_pending = None
+            self.live_worker.request(ex.scene.params, self.live_r)
         ex.renderers["G"].glyph.line_dash = "dashed"
         for key in ("G", "breach"):
             suffix, tip = ex.view.notes.get(key, ("", ""))
@@ -135,6 +143,12 @@ class OnDemand:
         self.progress.param.update(active=True, value=-1)
         self.live_say("stale", f"live: computing G and the best breach path (first "
                       f"{STAGES[0][1].label()}, then {FULL.label()})…")
+
+    def start_pending(self) -> None:
+        """Start the deferred live request, if any (:meth:`request_live`)."""
+        if self.live_pending is not None and self.live.value:
+            self.live_worker.request(*self.live_pending)
+        self.live_pending = None
 
     def deliver_live(self, rid: int, layers, line: str | None) -> None:
         """From the live worker: hand a stage's result to the page's loop."""

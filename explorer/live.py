@@ -8,7 +8,8 @@ G(0) is remembered per those parameters and resolution (:func:`base_region`, the
 :data:`CACHE_SIZE`, shared by every session and by the guaranteed reading), and a change of
 r alone, or of the reading, only moves it and searches the breach paths again.
 
-On a change, one persistent thread per session (:class:`LiveWorker`) draws a coarse G
+On a change, the session's persistent worker thread (:class:`LiveWorker`), once the cheap
+details of the change are computed, draws a coarse G
 (:data:`COARSE`) and the best breach path searched with its lattice, then the same at
 :data:`FULL`; a stage whose request has been superseded is skipped, and a result arriving
 late is ignored by the page. Every stage is sound: a point drawn in G is certified at the
@@ -185,12 +186,17 @@ class LiveWorker:
         ``deliver(request, layers, line)``, called on the worker thread after each stage with
         the :class:`LiveLayers` or a one-line failure (logged in full), held weakly through
         its object (a closed page is freed while a search runs).
+    executor : concurrent.futures.Executor, optional
+        Where the stages run: the session's worker, so that they queue behind the cheaper
+        details of the same change (default: a thread of its own).
     """
 
-    def __init__(self, deliver) -> None:
+    def __init__(self, deliver, executor=None) -> None:
         self.deliver = weakref.WeakMethod(deliver)
         self.request_id = 0
-        self.worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="explorer-live")
+        self.owned = executor is None
+        self.worker = executor or ThreadPoolExecutor(max_workers=1,
+                                                     thread_name_prefix="explorer-live")
 
     def request(self, params: GameParams, r: float) -> int:
         """Compute the stages for ``params`` at radius ``r``; supersedes every earlier
@@ -234,6 +240,7 @@ class LiveWorker:
         self.request_id += 1
 
     def close(self) -> None:
-        """Stop taking requests."""
+        """Stop taking requests (and the thread, if its own)."""
         self.cancel()
-        self.worker.shutdown(wait=False, cancel_futures=True)
+        if self.owned:
+            self.worker.shutdown(wait=False, cancel_futures=True)
