@@ -520,7 +520,7 @@ def test_live_g_follows_a_parameter_change(server, browser):
     """Issue 32: with live G on, a change of nu redraws G and the best breach path for the
     new parameters (coarse first, then full), labelled with the resolution drawn. The
     oracle: G's area computed here by reach.game.head_on_guaranteed. No time bound: the
-    wait is only long enough for a loaded machine."""
+    wait is only long enough for a loaded machine. Its screenshot is the docs page's."""
     from explorer.live import FULL  # noqa: PLC0415  (the explorer needs panel: skipped above)
     from reach.game import head_on, head_on_guaranteed  # noqa: PLC0415
 
@@ -547,6 +547,8 @@ def test_live_g_follows_a_parameter_change(server, browser):
         assert f"best breach path (o: its entry) (with G's lattice, {FULL.label()})" in legend
         assert "certified at the resolution drawn" in pg.locator(
             ".layer-legend li[title]").first.get_attribute("title")
+        pg.wait_for_timeout(500)  # the last patch drawn
+        pg.screenshot(path=SHOTS / "explorer-live-G.png")  # the docs page's
         pg.locator(".live-toggle input").first.uncheck()
         wait_until(lambda: "G: certified" not in " ".join(
             pg.locator(".layer-legend li").all_inner_texts()), "G removed", 60, poll=0.2)
