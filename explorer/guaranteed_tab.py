@@ -5,6 +5,8 @@ session's worker thread. G (:func:`reach.game.head_on_guaranteed`, tens of secon
 in a child process started fresh ("spawn"), so that it can be cancelled (the process is
 terminated) and the page stays responsive; a progress indicator shows the elapsed time. A
 parameter change cancels a running G and clears both, which belong to the old parameters.
+With the live toggle on, both follow every change instead (:mod:`explorer.live`: coarse,
+then full resolution, marked stale while computing) and the buttons are off.
 Frame: the head-on local frame at the drawn engagement; margins in time units.
 """
 
