@@ -195,15 +195,15 @@ def test_a_click_shows_both_agents_paths_with_the_solvers_times(page):
     x, y = (float(v) for v in title.split("(")[1].split(")")[0].split(","))
     params = GameParams.paper()
     r = engagement_radius(params, "head-on").r_D
-    rows = page.locator("table.paths tr").all_inner_texts()[1:]
-    for row, start, radius, speed in ((rows[0], (r, 0.0, 0.0), params.R_D, 1.0),
-                                      (rows[1], (r + params.rho_A, 0.0, np.pi), params.R_A,
-                                       params.nu)):
-        cells = row.split("\t")
+    for agent, start, radius, speed in (("defender", (r, 0.0, 0.0), params.R_D, 1.0),
+                                        ("intruder", (r + params.rho_A, 0.0, np.pi),
+                                         params.R_A, params.nu)):
+        def cell(row: str, agent=agent) -> str:
+            return page.locator(f"table.paths tr.{row} td[data-agent='{agent}']").inner_text()
         best = path_to_point(start, (x, y), radius)
-        assert cells[-2].strip() == best.word
+        assert cell("shortest").strip() == best.word
         # the page rounds the point to 3 decimals: the time moves by at most that
-        assert float(cells[-1]) == pytest.approx(best.length / speed, abs=2e-3 / speed)
+        assert float(cell("time")) == pytest.approx(best.length / speed, abs=2e-3 / speed)
 
 
 @pytest.mark.slow
@@ -470,7 +470,7 @@ def test_the_main_view_fits_the_screen(server, browser, width, height):
     the numbers and the breach/G buttons were below the fold. At 1280x720 the page does not
     scroll and every number of the main view is on screen; at 390x844 the blocks stack and
     every number is within the screen's width. The screenshots are the docs page's
-    (docs/guide/explorer.md)."""
+    (docs/guide/explorer.md): look at them after a change of the layout."""
     pg = browser.new_page(viewport={"width": width, "height": height})
     try:
         pg.goto(server + "?px=12&py=6")
@@ -487,6 +487,13 @@ def test_the_main_view_fits_the_screen(server, browser, width, height):
             "table.readings", "table.paths", ".breach-button", ".g-button")]
         boxes = [n.bounding_box() for n in numbers]
         assert all(b["x"] >= 0 and b["x"] + b["width"] <= width + 0.5 for b in boxes), boxes
+        # no horizontal scrolling: of the document (a 6-word paths table once widened it
+        # by 95 px at 390), nor of the inputs' own box (the fourth export button was cut)
+        scroll, client = pg.evaluate("[document.documentElement.scrollWidth, "
+                                     "document.documentElement.clientWidth]")
+        assert scroll <= client == width, (scroll, client)
+        inputs = pg.locator(".inputs").first.evaluate("e => [e.scrollWidth, e.clientWidth]")
+        assert inputs[0] <= inputs[1], inputs
         if width >= 1000:
             size = pg.evaluate("[document.documentElement.scrollWidth, "
                                "document.documentElement.scrollHeight]")
@@ -495,5 +502,55 @@ def test_the_main_view_fits_the_screen(server, browser, width, height):
         else:  # stacked: the numbers below the figure, the figure below the inputs
             fig = pg.locator(".bk-Figure").first.bounding_box()
             assert boxes[0]["y"] > fig["y"] + 0.5 * fig["height"]
+    finally:
+        pg.close()
+
+
+def live_status(page) -> tuple[str | None, str, str]:
+    """(stage, parameters drawn, text) of the live G status line."""
+    loc = page.locator(".on-demand-status div.live")
+    if loc.count() == 0:
+        return None, "", ""
+    el = loc.first
+    return el.get_attribute("data-stage"), el.get_attribute("data-params") or "", el.inner_text()
+
+
+@pytest.mark.slow
+def test_live_g_follows_a_parameter_change(server, browser):
+    """Issue 32: with live G on, a change of nu redraws G and the best breach path for the
+    new parameters (coarse first, then full), labelled with the resolution drawn. The
+    oracle: G's area computed here by reach.game.head_on_guaranteed. No time bound: the
+    wait is only long enough for a loaded machine. Its screenshot is the docs page's."""
+    from explorer.live import FULL  # noqa: PLC0415  (the explorer needs panel: skipped above)
+    from reach.game import head_on, head_on_guaranteed  # noqa: PLC0415
+
+    pg = browser.new_page(viewport={"width": 1280, "height": 720})
+    try:
+        pg.goto(server)
+        pg.wait_for_selector("td.rd", timeout=60_000)
+        pg.locator(".live-toggle input").first.check()
+        wait_until(lambda: live_status(pg)[0] == "full", "live G at full resolution", 600,
+                   poll=0.2)
+        before = live_status(pg)[2]
+        set_param(pg, "nu", "0.76")
+        wait_for_rd(pg, "head-on", expected_rd(nu=0.76)["head-on"])
+        wait_until(lambda: live_status(pg)[0] == "full" and "'nu': 0.76," in live_status(pg)[1],
+                   f"live G redrawn for nu = 0.76 (status {live_status(pg)})", 600, poll=0.2)
+        after = live_status(pg)[2]
+        area = float(after.split("area ")[1].split(";")[0])
+        params = GameParams.paper().replace(nu=0.76)
+        assert area == pytest.approx(head_on_guaranteed(head_on(params, 0.0), FULL).area,
+                                     abs=6e-4)
+        assert after != before and FULL.label() in after
+        legend = " ".join(pg.locator(".layer-legend li").all_inner_texts())
+        assert f"G: certified breach region ({FULL.label()})" in legend
+        assert f"best breach path (o: its entry) (with G's lattice, {FULL.label()})" in legend
+        assert "certified at the resolution drawn" in pg.locator(
+            ".layer-legend li[title]").first.get_attribute("title")
+        pg.wait_for_timeout(500)  # the last patch drawn
+        pg.screenshot(path=SHOTS / "explorer-live-G.png")  # the docs page's
+        pg.locator(".live-toggle input").first.uncheck()
+        wait_until(lambda: "G: certified" not in " ".join(
+            pg.locator(".layer-legend li").all_inner_texts()), "G removed", 60, poll=0.2)
     finally:
         pg.close()
