@@ -54,16 +54,18 @@ from reach.dubins import path_to_point
 from reach.game.reading_result import ReadingResult
 from reach.params.arrivals import ArrivalModel
 
-__all__ = ["CHAIN_SIDES", "DEFAULT_GRID", "ConfigurationChain", "configuration_chain",
-           "mirrored"]
+__all__ = ["CHAIN_SIDES", "DEFAULT_GRID", "MAX_STEPS", "STATIONARY_TOL", "ConfigurationChain",
+           "configuration_chain", "mirrored"]
 
 TWO_PI = 2.0 * math.pi
 DEFAULT_GRID = 16384
 """Cells on the capture circle: at the paper's parameters (head-on, von Mises KAPPA = 2)
 halving the spacing from here changes percentage(inf) by less than 1e-6."""
 CHAIN_SIDES = ("ccw", "cw")  #: Capture points the chain follows (not ``random``).
-STATIONARY_TOL = 1e-15  #: Power iteration stops when the L1 change is below this.
-MAX_STEPS = 20_000  #: Power iteration gives up after this many steps.
+STATIONARY_TOL = 1e-15
+"""The power iteration stops when the L1 change of the distribution is below this."""
+MAX_STEPS = 20_000
+"""The power iteration gives up after this many steps (the result then says so)."""
 
 
 def mirrored(model: ArrivalModel) -> ArrivalModel:
