@@ -99,7 +99,8 @@ def test_figures_prints_files_as_written_and_notes(tmp_path):
 def test_quiet_silences_the_first_use_compile_notice(tmp_path):
     """With an empty kernel cache the first command compiles and says so; with --quiet it
     says nothing at all."""
-    argv = ["analyze", "--reading", "head-on", "--json"]
+    # `path` compiles a handful of kernels (an empty cache costs it about 6 s, analyze 12 s)
+    argv = ["path", "0", "0", "0", "3", "4", "--radius", "1", "--json"]
     loud = subprocess.run([sys.executable, "-m", "experiments.cli", *argv], capture_output=True,
                           text=True, timeout=600, cwd=ROOT,
                           env={**ENV, "NUMBA_CACHE_DIR": str(tmp_path / "a")})
