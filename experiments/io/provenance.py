@@ -13,7 +13,7 @@ from collections.abc import Mapping, Sequence
 from datetime import UTC, datetime
 from importlib import metadata
 
-__all__ = ["DISTRIBUTION", "json_number", "provenance", "toolkit_version", "utc_now"]
+__all__ = ["DISTRIBUTION", "param_json_value", "provenance", "toolkit_version", "utc_now"]
 
 DISTRIBUTION = "dubins-defense"
 """The distribution's name (its version is the toolkit's)."""
@@ -42,7 +42,7 @@ def utc_now() -> str:
     return datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
-def json_number(v: float) -> float | str:
+def param_json_value(v: float) -> float | str:
     """A parameter's value as JSON stores it: the float, or the string ``"inf"`` for an
     infinite turn rate (a holonomic agent), as a params file spells it (JSON has no
     infinity).
@@ -97,7 +97,7 @@ def provenance(
         "version": toolkit_version(),
         "command_line": None if args is None else shlex.join([DISTRIBUTION, *args]),
         "argv": args,
-        "params": None if params is None else {k: json_number(v) for k, v in params.items()},
+        "params": None if params is None else {k: param_json_value(v) for k, v in params.items()},
         "params_file": None if params_file is None else dict(params_file),
         "seed": None if seed is None else int(seed),
         "time_utc": started or utc_now(),

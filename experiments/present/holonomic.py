@@ -9,17 +9,12 @@ spells it. Lengths in the paper's units, turn rates in rad per time unit.
 
 from __future__ import annotations
 
-import math
-
+from experiments.io.provenance import param_json_value
 from experiments.present.layout import json_number, params_json, table
 from experiments.studies.holonomic_study import HolonomicStudy
 from reach.game.readings import HEAD_ON, POINTWISE
 
 __all__ = ["PRESENTS", "format_holonomic_study", "holonomic_study_to_json"]
-
-
-def _rate(w: float) -> float | str:
-    return "inf" if w == math.inf else w
 
 
 def _numbers(row: dict) -> dict:
@@ -49,8 +44,8 @@ def holonomic_study_to_json(study: HolonomicStudy) -> dict:
         "limit": _numbers(study.limit),
         "convergence": [_numbers(r) for r in study.convergence],
         "slopes": {k: json_number(v) for k, v in study.slopes.items()},
-        "pairings": [{**_numbers(r), "omega_A": _rate(r["omega_A"]),
-                      "omega_D": _rate(r["omega_D"])} for r in study.pairings],
+        "pairings": [{**_numbers(r), "omega_A": param_json_value(r["omega_A"]),
+                      "omega_D": param_json_value(r["omega_D"])} for r in study.pairings],
     }
 
 

@@ -9,6 +9,7 @@ import textwrap
 from collections.abc import Iterable, Sequence
 from numbers import Real
 
+from experiments.io.provenance import param_json_value
 from reach.params import GameParams
 
 __all__ = ["json_number", "json_numbers", "note_lines", "params_json", "params_line", "table",
@@ -86,7 +87,7 @@ def params_json(p: GameParams) -> dict[str, float | str]:
     dict
         ``GameParams.as_dict()`` with ``inf`` as ``"inf"``.
     """
-    return {k: "inf" if v == math.inf else v for k, v in p.as_dict().items()}
+    return {k: param_json_value(v) for k, v in p.as_dict().items()}
 
 
 def params_line(p: GameParams, *, radii: bool = False) -> str:

@@ -20,7 +20,7 @@ from pathlib import Path
 
 from experiments.io.checkpoint import MISSING, Checkpoint
 from experiments.io.files import atomic_write
-from experiments.io.provenance import json_number
+from experiments.io.provenance import param_json_value
 from experiments.studies.sweep_grid import PARAM_NAMES, SWEEP_SEARCH, SweepSpec
 from reach.game import AssumptionReport, ReadingResult
 
@@ -255,8 +255,8 @@ def spec_record(spec: SweepSpec) -> dict:
         JSON-ready.
     """
     return {
-        "axes": {n: [json_number(x) for x in v] for n, v in spec.axes},
-        "fixed": {n: json_number(x) for n, x in spec.fixed},
+        "axes": {n: [param_json_value(x) for x in v] for n, v in spec.axes},
+        "fixed": {n: param_json_value(x) for n, x in spec.fixed},
         "readings": list(spec.readings),
         "checks": spec.checks,
         "as_worded_search": SWEEP_SEARCH if spec.checks else None,
