@@ -31,7 +31,7 @@ circle. The splines interpolate t_D at the nodes (spacing ``spacing``) and round
 (word switches, e.g. behind the defender along its axis) by O(spacing).
 
 The answer is never the surrogate's: the optimal control (piecewise constant) is replayed
-exactly as a :class:`ReplayedPath` (start, curvatures, piece lengths) and its margin is
+exactly as a :class:`CurvaturePath` (start, curvatures, piece lengths) and its margin is
 computed by the caller's exact margin function ``margin`` (e.g. the closed-form
 :func:`reach.certify.certificate.path_margin` on the same pieces; ``ocp`` imports nothing of
 ``reach.certify``, the layers forbid it). ``in_G`` is True only when that exact
@@ -57,7 +57,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from reach.dubins import DubinsPath, DubinsTimeField, path_to_point, path_to_pose
+from reach.dubins import CurvaturePath, DubinsPath, DubinsTimeField, path_to_point, path_to_pose
 from reach.dubins.angles import wrap_to_pi
 
 from .certified_nlp import CertifiedNLP, build_certified_nlp
@@ -70,7 +70,6 @@ __all__ = [
     "ENDPOINT_TOL",
     "CertifiedResult",
     "MarginFunction",
-    "ReplayedPath",
     "TDSurrogate",
     "solve_certified",
     "td_surrogate",
@@ -82,47 +81,7 @@ ENDPOINT_TOL = 1e-6
 """Largest accepted endpoint miss of the exactly replayed control, in intruder radii."""
 
 
-@dataclass(frozen=True)
-class ReplayedPath:
-    """The exact replay of a piecewise-constant turn-rate control: constant-curvature pieces.
-
-    Attributes
-    ----------
-    start : tuple of float
-        Start configuration (x, y, heading), frame of the problem.
-    curvatures : tuple of float
-        Signed curvature of each piece (1 / length; > 0 turns left, 0 straight).
-    segments : tuple of float
-        Piece lengths (length units), >= 0.
-    """
-
-    start: tuple[float, float, float]
-    curvatures: tuple[float, ...]
-    segments: tuple[float, ...]
-
-    def __repr__(self) -> str:
-        return f"ReplayedPath({len(self.segments)} pieces, length {self.length:.6g})"
-
-    @property
-    def length(self) -> float:
-        return float(sum(self.segments))
-
-    @property
-    def end(self) -> tuple[float, float, float]:
-        """End configuration, each piece integrated exactly (arc or straight)."""
-        x, y, psi = self.start
-        for k, s in zip(self.curvatures, self.segments, strict=True):
-            a = k * s
-            if abs(a) < 1e-12:
-                x, y = x + s * math.cos(psi + 0.5 * a), y + s * math.sin(psi + 0.5 * a)
-            else:
-                x += (math.sin(psi + a) - math.sin(psi)) / k
-                y -= (math.cos(psi + a) - math.cos(psi)) / k
-            psi += a
-        return (float(x), float(y), float(psi))
-
-
-MarginFunction = Callable[[DubinsPath | ReplayedPath, float | None], float]
+MarginFunction = Callable[[DubinsPath | CurvaturePath, float | None], float]
 """``margin(path, step) -> float``: the exact certificate margin (time units) of an intruder
 path against the surrogate's defender; ``step`` a sampling step (length) for a coarse
 ranking, None for the exact value."""
@@ -161,7 +120,7 @@ class CertifiedResult:
         The NLP's own (surrogate) margin for that path.
     time : float
         Its arrival time (time units).
-    path : ReplayedPath or None
+    path : CurvaturePath or None
         The replayed path (exact integration of the piecewise-constant control).
     endpoint_error : float
         Distance between the replayed end and the target (length).
@@ -178,7 +137,7 @@ class CertifiedResult:
     margin: float
     nlp_margin: float
     time: float
-    path: ReplayedPath | None
+    path: CurvaturePath | None
     endpoint_error: float
     seed: str
     runs: tuple[SeedRun, ...]
@@ -265,11 +224,11 @@ def _guess(nlp: CertifiedNLP, cfg, bounds, xi_A, radius):
     return durations, controls, states
 
 
-def _replay(nlp: CertifiedNLP, durations, controls, xi_A, radius) -> ReplayedPath:
+def _replay(nlp: CertifiedNLP, durations, controls, xi_A, radius) -> CurvaturePath:
     n = nlp.mesh.intervals
     seg = np.repeat(np.maximum(durations, 0.0) / n, n) * radius
     kap = controls.ravel() / radius
-    return ReplayedPath(tuple(float(v) for v in xi_A), tuple(float(k) for k in kap),
+    return CurvaturePath(tuple(float(v) for v in xi_A), tuple(float(k) for k in kap),
                          tuple(float(s) for s in seg))
 
 

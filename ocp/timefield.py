@@ -16,7 +16,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from reach.dubins import point_arrival_states
+from reach.dubins import PointCaptureField
 from reach.params import check_positive_finite
 
 from .mesh import Mesh
@@ -46,7 +46,7 @@ class OCPSolveError(RuntimeError):
         self.result = result
 
 
-class OCPTimeField:
+class OCPTimeField(PointCaptureField):
     """Minimum-time field of one vehicle computed by the multi-start OCP.
 
     Parameters
@@ -92,22 +92,6 @@ class OCPTimeField:
         self.on_failure = on_failure
         self.failures: list[OCPResult] = []
         self.results: list[OCPResult] = []
-
-    @property
-    def radius(self) -> float:
-        """Turning radius speed / turn_rate (length)."""
-        return self.speed / self.turn_rate
-
-    @property
-    def capture_radius(self) -> float:
-        """0: point capture (the times are to the points themselves)."""
-        return 0.0
-
-    def arrival_states(self, start: ArrayLike, points: ArrayLike) -> NDArray[np.float64]:
-        """(x, y, heading) on arrival at ``points`` (..., 2): each point and the solved
-        arrival heading, (..., 3) (:func:`reach.dubins.point_arrival_states`); NaN headings
-        where a solve failed."""
-        return point_arrival_states(self, start, points)
 
     def _solve_all(self, start, targets, width, solve):
         s = np.asarray(start, float)

@@ -3,8 +3,6 @@
 
 from __future__ import annotations
 
-import sys
-
 from experiments.commands import heavy
 from experiments.commands.args import (
     UsageError,
@@ -17,10 +15,14 @@ from experiments.commands.args import (
     run_provenance,
 )
 from experiments.commands.limits import SizeError
-from experiments.commands.outputs import add_study_files, check_out_dir, check_plot_file
 from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
-from experiments.commands.runtime import Interrupted, add_output_flags, output_begins
-from experiments.io.files import save_figure, write_json
+from experiments.commands.runtime import Interrupted, add_output_flags
+from experiments.commands.study_files import (
+    add_study_files,
+    check_study_files,
+    study_progress,
+    write_study_files,
+)
 
 __all__ = ["STUDY_JSON", "add_capture_study", "run_capture_study"]
 
@@ -114,29 +116,20 @@ def run_capture_study(args) -> int:
         params.replace(capture_radius=e)  # validate every eps before any heavy work
     check_engagement_radius("--r", args.r_engage, params)
     check_engagement_radius("--r-other", args.r_other, params)
-    out = None if args.out is None else check_out_dir("--out", args.out)
-    if args.plot is not None:
-        check_plot_file("--plot", args.plot)
-
-    def say(msg: str) -> None:  # a line per stage, on a terminal too (the study has no bar)
-        print(f"dubins-defense capture-study: {msg}", file=sys.stderr, flush=True)
-
+    out = check_study_files(args)
     store = open_checkpoint("capture-study", {"params": params.as_dict(), "eps": eps,
                                               "r": args.r_engage, "r_other": args.r_other})
     say_resumed(args, store, len(eps), "eps rows and bisection steps")
     try:
         study = heavy.capture_study.run_capture_study(
             eps, params, args.r_engage, args.r_other,
-            progress=None if args.quiet else say, store=store)
+            progress=study_progress(args, "capture-study"), store=store)
     except KeyboardInterrupt:
         rows = sum(k.startswith("row-") for k in store.keys())
         raise Interrupted(interrupted_line(rows, len(eps), "eps rows", store)) from None
     data = result_json(study, run_provenance(args, params))
-    output_begins()
-    if out is not None:
-        write_json(out / STUDY_JSON, data)
-    if args.plot is not None:
-        save_figure(heavy.capture_plot.capture_figure(data), args.plot, dpi=150)
+    write_study_files(out, STUDY_JSON, data, args.plot,
+                      lambda d: heavy.capture_plot.capture_figure(d))
     emit(study, args.json, data["provenance"])
     store.discard()
     return 0

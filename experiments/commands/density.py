@@ -4,8 +4,6 @@ figure."""
 
 from __future__ import annotations
 
-import sys
-
 from experiments.commands import heavy
 from experiments.commands.args import (
     UsageError,
@@ -19,9 +17,13 @@ from experiments.commands.args import (
     run_provenance,
 )
 from experiments.commands.limits import SizeError
-from experiments.commands.outputs import add_study_files, check_out_dir, check_plot_file
-from experiments.commands.runtime import add_output_flags, output_begins
-from experiments.io.files import save_figure, write_json
+from experiments.commands.runtime import add_output_flags
+from experiments.commands.study_files import (
+    add_study_files,
+    check_study_files,
+    study_progress,
+    write_study_files,
+)
 from reach.game.readings import HEAD_ON, PAPER_READINGS
 
 __all__ = ["DENSITY_JSON", "MAX_KAPPAS", "add_density_study", "run_density_study"]
@@ -122,22 +124,13 @@ def run_density_study(args) -> int:
     grid = args.grid
     if grid is not None and not 8 <= grid <= MAX_GRID:
         raise UsageError(f"--grid must be in [8, {MAX_GRID}], got {grid}")
-    out = None if args.out is None else check_out_dir("--out", args.out)
-    if args.plot is not None:
-        check_plot_file("--plot", args.plot)
-
-    def say(msg: str) -> None:  # a line per KAPPA (the study has no bar)
-        print(f"dubins-defense density-study: {msg}", file=sys.stderr, flush=True)
-
+    out = check_study_files(args)
     study_mod = heavy.density_study
     extra = {} if grid is None else {"n_grid": grid}
     study = study_mod.run_density_study(kappas, params, args.mean, args.reading,
-                                        progress=None if args.quiet else say, **extra)
+                                        progress=study_progress(args, "density-study"), **extra)
     data = result_json(study, run_provenance(args, params))
-    output_begins()
-    if out is not None:
-        write_json(out / DENSITY_JSON, data)
-    if args.plot is not None:
-        save_figure(heavy.density_plot.density_figure(data), args.plot, dpi=150)
+    write_study_files(out, DENSITY_JSON, data, args.plot,
+                      lambda d: heavy.density_plot.density_figure(d))
     emit(study, args.json, data["provenance"])
     return 0

@@ -19,7 +19,7 @@ from experiments.commands.args import (
     result_json,
     run_provenance,
 )
-from experiments.commands.outputs import check_out_dir, check_plot_file
+from experiments.commands.outputs import add_plot_option, check_out_dir, check_plot_file
 from experiments.commands.resume import interrupted_line, open_checkpoint, say_resumed
 from experiments.commands.runtime import Interrupted, Stages, add_output_flags, note, output_begins
 from experiments.io.files import save_figure, write_json
@@ -54,9 +54,7 @@ def add_guaranteed(sub) -> None:
     p.add_argument("--no-radius", action="store_true",
                    help="skip the guaranteed reading of r_D* (one more lattice) "
                    "(default: compute it)")
-    p.add_argument("--plot", metavar="FILE",
-                   help="also draw G, C and the best breach path to FILE, format from its "
-                   "extension (its folder must exist) (default: no figure)")
+    add_plot_option(p, "G, C and the best breach path")
     add_output_flags(p)
     p.set_defaults(run=run_guaranteed)
 

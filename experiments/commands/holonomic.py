@@ -6,7 +6,6 @@ figure."""
 from __future__ import annotations
 
 import math
-import sys
 
 from experiments.commands import heavy
 from experiments.commands.args import (
@@ -18,9 +17,13 @@ from experiments.commands.args import (
     run_provenance,
 )
 from experiments.commands.limits import SizeError
-from experiments.commands.outputs import add_study_files, check_out_dir, check_plot_file
-from experiments.commands.runtime import add_output_flags, output_begins
-from experiments.io.files import save_figure, write_json
+from experiments.commands.runtime import add_output_flags
+from experiments.commands.study_files import (
+    add_study_files,
+    check_study_files,
+    study_progress,
+    write_study_files,
+)
 
 __all__ = ["MAX_OMEGAS", "STUDY_JSON", "add_holonomic_study", "run_holonomic_study"]
 
@@ -94,20 +97,11 @@ def run_holonomic_study(args) -> int:
         raise UsageError("--intruder/--defender holonomic: holonomic-study sets the vehicle "
                          "models itself (the four pairings); give finite --omega-a/--omega-d")
     omegas = _omegas(args.omegas)
-    out = None if args.out is None else check_out_dir("--out", args.out)
-    if args.plot is not None:
-        check_plot_file("--plot", args.plot)
-
-    def say(msg: str) -> None:  # a line per analysis (the study has no bar)
-        print(f"dubins-defense holonomic-study: {msg}", file=sys.stderr, flush=True)
-
-    study = heavy.holonomic_study.run_holonomic_study(omegas, params,
-                                                      progress=None if args.quiet else say)
+    out = check_study_files(args)
+    study = heavy.holonomic_study.run_holonomic_study(
+        omegas, params, progress=study_progress(args, "holonomic-study"))
     data = result_json(study, run_provenance(args, params))
-    output_begins()
-    if out is not None:
-        write_json(out / STUDY_JSON, data)
-    if args.plot is not None:
-        save_figure(heavy.holonomic_plot.holonomic_figure(data), args.plot, dpi=150)
+    write_study_files(out, STUDY_JSON, data, args.plot,
+                      lambda d: heavy.holonomic_plot.holonomic_figure(d))
     emit(study, args.json, data["provenance"])
     return 0

@@ -18,7 +18,7 @@ from pathlib import Path
 from experiments.commands import heavy
 from experiments.commands.args import UsageError
 
-__all__ = ["add_study_files", "check_out_dir", "check_out_file", "check_plot_file",
+__all__ = ["add_plot_option", "check_out_dir", "check_out_file", "check_plot_file",
            "check_table_file", "image_formats"]
 
 
@@ -165,21 +165,17 @@ def check_table_file(option: str, text: str) -> Path:
     return check_out_file(option, text)
 
 
-def add_study_files(p, json_name: str, drawn: str) -> None:
-    """Declare a study's ``--out DIR`` (its JSON as ``DIR/json_name``) and ``--plot FILE``.
+def add_plot_option(p, drawn: str) -> None:
+    """Declare ``--plot FILE``: also draw ``drawn`` to FILE (checked by
+    :func:`check_plot_file`).
 
     Parameters
     ----------
     p : argparse.ArgumentParser
-        The study's parser.
-    json_name : str
-        The file ``--out DIR`` writes in DIR.
+        The command's parser.
     drawn : str
-        What ``--plot`` draws, for the help (e.g. ``"the curves"``).
+        What ``--plot`` draws, for the help (e.g. ``"the trajectories"``).
     """
-    p.add_argument("--out", metavar="DIR", default=None,
-                   help=f"also write the study as JSON to DIR/{json_name} (DIR created if "
-                   "missing) (default: none)")
     p.add_argument("--plot", metavar="FILE", default=None,
-                   help=f"also draw {drawn} to FILE, format from its extension (its folder "
-                   "must exist) (default: no figure)")
+                   help=f"also draw {drawn} to FILE, format from its extension (.png, .pdf, "
+                   "...; its folder must exist) (default: no figure)")

@@ -27,7 +27,7 @@ from experiments.commands.args import (
 )
 from experiments.commands.arrivals_args import DENSITY_FLAG, add_arrivals_arg, arrivals_from_args
 from experiments.commands.limits import COSTS, SizeError, check_need, check_size, check_workers
-from experiments.commands.outputs import check_plot_file, check_table_file
+from experiments.commands.outputs import add_plot_option, check_plot_file, check_table_file
 from experiments.commands.runtime import Interrupted, add_output_flags, note, show_bar
 from experiments.io.files import save_figure
 from reach.game.readings import HEAD_ON, PAPER_READINGS
@@ -73,9 +73,7 @@ def add_simulate(sub) -> None:
     p.add_argument("--side", choices=CAPTURE_SIDES, default="ccw",
                    help="which mirror capture point the intruder takes (default: ccw, "
                    "the paper's)")
-    p.add_argument("--plot", metavar="FILE",
-                   help="also draw the trajectories to FILE, format from its extension "
-                   "(.png, .pdf, ...; its folder must exist) (default: no figure)")
+    add_plot_option(p, "the trajectories")
     p.add_argument("--table", metavar="FILE", default=None,
                    help="also write both agents' trajectories to FILE, a table (.csv, or "
                    ".parquet with pyarrow) of game, agent, piece, t, x, y, heading, global "
@@ -173,9 +171,7 @@ def add_montecarlo(sub) -> None:
                    f"(default: {HEAD_ON})")
     p.add_argument("--workers", type=positive_int("--workers"), default=None,
                    help="processes of the trajectory mode (default: every core)")
-    p.add_argument("--plot", metavar="FILE",
-                   help="also draw the curves to FILE, format from its extension (.png, "
-                   ".pdf, ...; its folder must exist) (default: no figure)")
+    add_plot_option(p, "the curves")
     p.add_argument("--table", metavar="FILE", default=None,
                    help="also write every game's outcome to FILE, a table (.csv, or .parquet "
                    "with pyarrow) of trial, game, capture (1/0) and the trial's running "

@@ -38,7 +38,7 @@ from scipy.optimize import brentq
 from scipy.spatial import cKDTree
 
 from experiments.studies.guaranteed_records import BoundaryProbe, GuaranteedStudy, ResolutionRow
-from reach.certify.certificate import CurvaturePath, path_margin
+from reach.certify.certificate import path_margin
 from reach.certify.guaranteed import GuaranteedRegion, LatticeResolution
 from reach.dubins import DubinsTimeField
 from reach.game import HEAD_ON, engagement_radius, head_on, head_on_guaranteed
@@ -170,8 +170,6 @@ def run_study(
 
     def exact_margin(path, step):
         """The closed-form certificate margin of an OCP seed or replayed path."""
-        if not hasattr(path, "at"):  # the OCP's raw replay: start, curvatures, segments
-            path = CurvaturePath(path.start, path.curvatures, path.segments)
         return path_margin(path, params.nu, fD, e.xi_D_local, step=step).value
 
     def M(p):

@@ -45,7 +45,7 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "reach.certify.breach": ("BreachSearch", "breach_search",),
     "reach.certify.breach_candidates": ("BreachCandidate", "truncate_at_disk",),
     "reach.certify.certificate": (
-        "CurvaturePath", "Margin", "PathLike", "margin_profile", "path_margin",
+        "Margin", "PathLike", "margin_profile", "path_margin",
     ),
     "reach.certify.defender": ("DefenderModel",),
     "reach.certify.guaranteed": (

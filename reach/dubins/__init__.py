@@ -14,6 +14,8 @@ counter-clockwise positive; ``radius`` is the minimum turning radius (length).
   (:class:`DiskTimeField`, :func:`solve_to_disk`), computed exactly by the one kernel of
   :mod:`~reach.dubins.disk_kernel`;
 - :mod:`~reach.dubins.given_length`: a path of exactly a given length to a pose;
+- :mod:`~reach.dubins.curvature_path`: a path of constant-curvature pieces of any radius
+  (:class:`CurvaturePath`; the exact replay of a piecewise-constant turn rate);
 - :mod:`~reach.dubins.motion`: a vehicle moving along a path in time (:class:`Piece`) and
   the distance between two of them with interval bounds (:class:`Separation`, its compiled
   kernel :mod:`~reach.dubins.separation`); :mod:`~reach.dubins.events`: the first time such
@@ -43,6 +45,7 @@ from reach.exports import lazy_exports
 
 __all__, __getattr__, __dir__ = lazy_exports(__name__, {
     "reach.dubins.angles": ("wrap_angles", "wrap_to_pi",),
+    "reach.dubins.curvature_path": ("CurvaturePath",),
     "reach.dubins.disk": ("DiskSolution", "DiskTimeField", "solve_to_disk",),
     "reach.dubins.holonomic": ("HolonomicTimeField", "straight_path",),
     "reach.dubins.given_length": ("LengthPathResult", "path_of_length",),
@@ -55,7 +58,8 @@ __all__, __getattr__, __dir__ = lazy_exports(__name__, {
         "length_to_pose", "path_to_point", "path_to_pose", "solve_to_point", "solve_to_pose",
         "time_to_point", "time_to_pose",
     ),
-    "reach.dubins.time_field": ("DubinsTimeField", "TimeField", "point_arrival_states",),
+    "reach.dubins.time_field": ("DubinsTimeField", "PointCaptureField", "TimeField",
+                                 "point_arrival_states",),
     "reach.dubins.words": ("POINT_CANDIDATES", "POSE_CANDIDATES", "WordCandidate",
                            "point_words", "pose_words",),
 })

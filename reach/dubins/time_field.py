@@ -19,7 +19,7 @@ from reach.dubins.kernels import point_length
 from reach.dubins.shortest import length_to_point, length_to_pose
 from reach.params import check_positive_finite
 
-__all__ = ["DubinsTimeField", "TimeField", "point_arrival_states"]
+__all__ = ["DubinsTimeField", "PointCaptureField", "TimeField", "point_arrival_states"]
 
 
 @runtime_checkable
@@ -90,8 +90,36 @@ def point_arrival_states(field: TimeField, start: ArrayLike,
     return np.concatenate([pts, np.asarray(h)[..., None]], axis=-1)
 
 
+class PointCaptureField:
+    """What every point-capture field of a speed and a turn-rate bound shares: its turning
+    radius, capture radius 0 and arrival states (:func:`point_arrival_states`).
+
+    A subclass sets ``speed`` (length / time) and ``turn_rate`` (rad / time) and is called
+    as a :class:`TimeField`; :class:`DubinsTimeField` and :class:`ocp.OCPTimeField` are two.
+    """
+
+    speed: float
+    turn_rate: float
+
+    @property
+    def radius(self) -> float:
+        """Minimum turning radius speed / turn_rate (length)."""
+        return self.speed / self.turn_rate
+
+    @property
+    def capture_radius(self) -> float:
+        """0: point capture (the free-heading time is to the point itself)."""
+        return 0.0
+
+    def arrival_states(self, start: ArrayLike, points: ArrayLike) -> NDArray[np.float64]:
+        """(x, y, heading) on arrival at ``points`` (..., 2): each point and its arrival
+        heading, (..., 3) (:func:`point_arrival_states`; NaN headings where the field's
+        time is NaN)."""
+        return point_arrival_states(self, start, points)
+
+
 @dataclass(frozen=True)
-class DubinsTimeField:
+class DubinsTimeField(PointCaptureField):
     """Closed-form time field of one vehicle: start + targets -> times, arrival headings.
 
     The OCP adapter in :mod:`ocp` has the same call shape, so reachable sets and dominance
@@ -129,21 +157,6 @@ class DubinsTimeField:
     def __post_init__(self) -> None:
         object.__setattr__(self, "speed", check_positive_finite("speed", self.speed))
         object.__setattr__(self, "turn_rate", check_positive_finite("turn_rate", self.turn_rate))
-
-    @property
-    def radius(self) -> float:
-        """Minimum turning radius speed / turn_rate (length)."""
-        return self.speed / self.turn_rate
-
-    @property
-    def capture_radius(self) -> float:
-        """0: point capture (the free-heading time is to the point itself)."""
-        return 0.0
-
-    def arrival_states(self, start: ArrayLike, points: ArrayLike) -> NDArray[np.float64]:
-        """(x, y, heading) on arrival at ``points`` (..., 2): each point and its arrival
-        heading, (..., 3) (:func:`point_arrival_states`)."""
-        return point_arrival_states(self, start, points)
 
     def __call__(
         self, start: ArrayLike, points: ArrayLike

@@ -19,9 +19,11 @@ which has checked it already, calls :func:`pointwise_radius` and :func:`head_on_
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.optimize import brentq
 
 from reach.game.readings import HEAD_ON, POINTWISE, normalize_reading
@@ -30,7 +32,8 @@ from reach.params import DUBINS, GameParams
 from reach.sets.dominance import DominanceBoundary, ResolutionError
 from reach.sets.target_clearance import first_free_radius
 
-__all__ = ["EngagementRadius", "engagement_radius", "head_on_radius", "pointwise_radius"]
+__all__ = ["EngagementRadius", "engagement_radius", "head_on_radius", "pointwise_radius",
+           "radius_from_free_radii"]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -183,32 +186,73 @@ def pointwise_radius(engagement: HeadOnEngagement,
     h = boundary.spacing
     first = first_free_radius([lp.vertices for lp in boundary.loops], rT, h, reg.contains,
                               reg.margin_at, rmax, 3, 1e-12)
-    free = first.free
     models = {params.intruder_model, params.defender_model}
     note = "computed over all of C, exact " + (
         "Dubins times" if models == {DUBINS} else
         f"times (intruder {params.intruder_model}, defender {params.defender_model})")
+
+    def touching(r0: float):
+        if first.point is None:
+            # no boundary vertex near the end of the blocked interval lies within r_T of the
+            # axis (r_T below the grid spacing): bracket where the gap closes instead
+            p, r = _touching_by_distance(boundary, rT, r0, h, rmax)
+        else:
+            p, r = first.point, first.radius
+        if abs(r - r0) > 2 * h:
+            raise RuntimeError(f"pointwise r_D*: refinement moved {r0} to {r}; boundary too "
+                               "coarse")
+        return p, r
+
+    return radius_from_free_radii(
+        POINTWISE, params, first.free, touching, note,
+        note + "; no head-on engagement radius in [0, r_max] keeps C off the target")
+
+
+def radius_from_free_radii(
+    reading: str,
+    params: GameParams,
+    free: Sequence[tuple[float, float]],
+    touching: Callable[[float], tuple[ArrayLike, float]],
+    note: str,
+    note_if_none: str,
+) -> EngagementRadius:
+    """A region reading's r_D* from the radii at which its region misses the target.
+
+    Parameters
+    ----------
+    reading : str
+        The reading's name (``pointwise``, ``guaranteed``).
+    params : GameParams
+        The game.
+    free : sequence of (float, float)
+        The intervals of head-on radii (length) at which the region (local frame, r = 0)
+        moved to r misses the target, increasing; empty when none does.
+    touching : callable
+        ``touching(r0) -> (p, r)``: the refined first free radius r near the first
+        interval's start r0 > 0 and the point p of the region (local frame at r = 0) that
+        touches the target there.
+    note, note_if_none : str
+        The result's note when a radius is found, and when none is.
+
+    Returns
+    -------
+    EngagementRadius
+        r_D* = r (0 when the region misses the target at r = 0, None when no radius in
+        [0, r_max] does); ``closest_point`` p moved to r; ``feasible_set`` ``free`` with
+        its first start replaced by r.
+    """
     if not free:
-        return EngagementRadius(
-            reading=POINTWISE, r_D=None, t_A=None, closest_point=None,
-            note=note + "; no head-on engagement radius in [0, r_max] keeps C off the target",
-        )
+        return EngagementRadius(reading=reading, r_D=None, t_A=None, closest_point=None,
+                                note=note_if_none)
     r0 = free[0][0]
     if r0 == 0.0:
-        return EngagementRadius(reading=POINTWISE, r_D=0.0,
+        return EngagementRadius(reading=reading, r_D=0.0,
                                 t_A=params.time_to_engagement(0.0), closest_point=None,
                                 feasible_set=tuple(free), note=note)
-    if first.point is None:
-        # no boundary vertex near the end of the blocked interval lies within r_T of the
-        # axis (r_T below the grid spacing): bracket where the gap closes instead
-        p, r = _touching_by_distance(boundary, rT, r0, h, rmax)
-    else:
-        p, r = first.point, first.radius
-    if abs(r - r0) > 2 * h:
-        raise RuntimeError(f"pointwise r_D*: refinement moved {r0} to {r}; boundary too coarse")
+    p, r = touching(r0)
     free = ((r, free[0][1]),) + tuple(free[1:])
     closest = (float(p[0] + r), float(p[1]))
-    return EngagementRadius(reading=POINTWISE, r_D=r, t_A=params.time_to_engagement(r),
+    return EngagementRadius(reading=reading, r_D=float(r), t_A=float(params.time_to_engagement(r)),
                             closest_point=closest, feasible_set=free, note=note)
 
 

@@ -16,7 +16,7 @@ import numpy as np
 
 from reach.certify.guaranteed import DEFAULT_RESOLUTION, GuaranteedRegion, LatticeResolution
 from reach.game.certified import head_on_guaranteed
-from reach.game.engagement import EngagementRadius
+from reach.game.engagement import EngagementRadius, radius_from_free_radii
 from reach.game.pipeline import reading_from_radius
 from reach.game.reading_result import ReadingResult
 from reach.game.readings import GUARANTEED
@@ -95,28 +95,18 @@ def guaranteed_engagement_radius(
 
     first = first_free_radius([lp.vertices for lp in region.loops if not lp.is_hole], rT, h,
                               region.contains, margin, rmax, 1, tol)
-    free = first.free
     note = ("G from the lattice search with the anchor field "
             f"({resolution.label()})"
             + NOTE_LOWER_BOUND.format(capture=params.capture_condition))
-    if not free:
-        return EngagementRadius(reading=GUARANTEED, r_D=None, t_A=None, closest_point=None,
-                                note=note + "; no head-on radius in [0, r_max] keeps G off "
-                                "the target")
-    r0 = free[0][0]
-    if r0 == 0.0:
-        return EngagementRadius(reading=GUARANTEED, r_D=0.0,
-                                t_A=params.time_to_engagement(0.0), closest_point=None,
-                                feasible_set=tuple(free), note=note)
-    if first.point is None:
-        p, r = np.array([-r0 + rT, 0.0]), r0
-    else:
-        p, r = first.point, max(first.radius, r0)
-    t_A = params.time_to_engagement(r)
-    free = ((r, free[0][1]),) + tuple(free[1:])
-    closest = (float(p[0] + r), float(p[1]))
-    return EngagementRadius(reading=GUARANTEED, r_D=float(r), t_A=float(t_A),
-                            closest_point=closest, feasible_set=free, note=note)
+
+    def touching(r0: float):
+        if first.point is None:
+            return np.array([-r0 + rT, 0.0]), r0
+        return first.point, max(first.radius, r0)
+
+    return radius_from_free_radii(
+        GUARANTEED, params, first.free, touching, note,
+        note + "; no head-on radius in [0, r_max] keeps G off the target")
 
 
 def analyze_guaranteed(

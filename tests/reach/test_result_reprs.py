@@ -14,12 +14,11 @@ import numpy as np
 import pytest
 
 from reach.certify import (
-    CurvaturePath,
     DefenderModel,
     LatticeResolution,
     path_margin,
 )
-from reach.dubins import DubinsTimeField, path_to_point
+from reach.dubins import CurvaturePath, DubinsTimeField, path_to_point
 from reach.game import (
     GUARANTEED,
     HEAD_ON,

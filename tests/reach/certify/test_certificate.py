@@ -14,8 +14,14 @@ import math
 import numpy as np
 import pytest
 
-from reach.certify.certificate import CurvaturePath, margin_profile, path_margin
-from reach.dubins import DubinsTimeField, length_to_point, path_to_point, path_to_pose
+from reach.certify.certificate import margin_profile, path_margin
+from reach.dubins import (
+    CurvaturePath,
+    DubinsTimeField,
+    length_to_point,
+    path_to_point,
+    path_to_pose,
+)
 from reach.game import head_on
 from reach.params import GameParams
 

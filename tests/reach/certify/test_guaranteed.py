@@ -17,10 +17,16 @@ import pytest
 
 from reach.certify import defender_kernels as KL
 from reach.certify.breach_candidates import truncate_at_disk
-from reach.certify.certificate import CurvaturePath, path_margin
+from reach.certify.certificate import path_margin
 from reach.certify.defender import DefenderModel
 from reach.certify.guaranteed import LatticeResolution
-from reach.dubins import DubinsTimeField, length_to_point, path_to_point, time_to_point
+from reach.dubins import (
+    CurvaturePath,
+    DubinsTimeField,
+    length_to_point,
+    path_to_point,
+    time_to_point,
+)
 from reach.game import analyze_guaranteed, head_on, head_on_breach, head_on_guaranteed
 from reach.game.engagement import engagement_radius
 from reach.params import GameParams
