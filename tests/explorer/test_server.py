@@ -176,7 +176,8 @@ def test_a_closed_page_is_freed():
     opts = server.server_options("127.0.0.1", port,
                                  server.allowed_origins("127.0.0.1", port))
     srv = pn.serve({"/": app.build_page}, show=False, threaded=True, start=True,
-                   unused_session_lifetime=500, check_unused_sessions=250, **opts)
+                   unused_session_lifetime_milliseconds=500,
+                   check_unused_sessions_milliseconds=250, **opts)
     try:
         wait_until(lambda: _answers(port), "the server")
         for _ in range(3):
