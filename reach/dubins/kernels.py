@@ -288,8 +288,8 @@ def cc_needed(x, y, cs_length):
 @inlined
 def point_path(x, y):
     """Shortest path to the point (x, y), heading free: (length, t, u, heading, word)."""
-    cs = cs_word(x, y)
-    return shorter(cs, cc_word(x, y)) if cc_needed(x, y, cs[0]) else cs
+    cs, cc = cs_word(x, y), cc_word(x, y)  # both, then a select: the batches' loop vectorizes
+    return shorter(cs, cc) if cc_needed(x, y, cs[0]) else cs
 
 
 @compiled
