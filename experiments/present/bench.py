@@ -12,7 +12,7 @@ import dataclasses
 import statistics
 
 from experiments.studies.bench import BenchReport
-from experiments.studies.bench_certify import PAIRS, CertifyBench
+from experiments.studies.bench_certify import KEEP_GAIN, CertifyBench
 from experiments.studies.bench_inputs import CASES, FAR_SIDE, NEAR_SIDE, START_SIDE
 from experiments.studies.bench_peers import BOUNDARY_CASE
 from experiments.studies.bench_timing import Timing
@@ -85,7 +85,8 @@ def format_bench(report: BenchReport) -> str:
               "value, 1 thread): plain, optimized, gain"]
     for key in r.optimizations:
         plain, optimized = r.optimizations[key]
-        lines.append(f"  {key:28}  {_ns(plain)}  {_ns(optimized)}  {_x(r.gain(key))}")
+        lines.append(f"  {key:28}  {_ns(plain)}  {_ns(optimized)}  {_x(r.gain(key))}"
+                     + _under_keep_gain(r.gain(key)))
     lines += [
         "",
         f"reachable-set boundary, {r.n_vertices} vertices requested: "
@@ -109,11 +110,13 @@ def bench_to_json(report: BenchReport) -> dict:
     -------
     dict
         Every field of the report, and per kept optimization its plain and optimized
-        timings and the gain (plain time / optimized time).
+        timings, the gain (plain time / optimized time) and ``under_keep_gain`` (the gain is
+        below :data:`~experiments.studies.bench_certify.KEEP_GAIN`).
     """
     out = dataclasses.asdict(report)
     out["optimizations"] = {k: {"plain": dataclasses.asdict(p), "optimized": dataclasses.asdict(o),
-                                "gain": report.gain(k)}
+                                "gain": report.gain(k),
+                                "under_keep_gain": report.gain(k) < KEEP_GAIN}
                             for k, (p, o) in report.optimizations.items()}
     return out
 
@@ -149,14 +152,15 @@ def format_certify_bench(bench: CertifyBench) -> str:
             row += f"{b:10.3f}{b / med(ts):7.2f}x"
         lines.append(row)
     lines.append("kept optimizations, each against itself switched off (same run):")
-    tags = sorted({n[n.index(" (eps"):] for n in bench.ours if " (eps" in n}) or [""]
-    for without, with_ in PAIRS:
-        for tag in (tags if "[words]" not in without else [""]):
-            a, b = bench.ours.get(without + tag), bench.ours.get(with_ + tag)
-            if a and b:
-                lines.append(f"  {with_[1:with_.index(']')] + tag:26} {med(a):8.3f} s -> "
-                             f"{med(b):8.3f} s  {med(a) / med(b):5.2f}x")
+    for name, a, b in bench.kept_pairs():
+        lines.append(f"  {name:26} {a:8.3f} s -> {b:8.3f} s  {a / b:5.2f}x"
+                     + _under_keep_gain(a / b))
     return "\n".join(lines)
+
+
+def _under_keep_gain(gain: float) -> str:
+    """The mark of a kept optimization measured below :data:`KEEP_GAIN` (house rule)."""
+    return f"  UNDER {KEEP_GAIN:g}x: does not earn its keep in this run" if gain < KEEP_GAIN else ""
 
 
 def certify_bench_to_json(bench: CertifyBench) -> dict:
@@ -171,10 +175,15 @@ def certify_bench_to_json(bench: CertifyBench) -> dict:
     -------
     dict
         ``ours`` and ``baseline`` (seconds per repeat, by workload), ``baseline_dir``, the
-        load averages, and ``median`` / ``baseline_median`` (seconds, by workload).
+        load averages, ``median`` / ``baseline_median`` (seconds, by workload), ``gains``
+        (:meth:`~experiments.studies.bench_certify.CertifyBench.gains`) and
+        ``under_keep_gain``, the kept optimizations measured below
+        :data:`~experiments.studies.bench_certify.KEEP_GAIN`.
     """
     out = dataclasses.asdict(bench)
     out["median"] = {k: statistics.median(v) for k, v in bench.ours.items()}
+    out["gains"] = bench.gains()
+    out["under_keep_gain"] = sorted(k for k, g in out["gains"].items() if g < KEEP_GAIN)
     out["baseline_median"] = (None if bench.baseline is None else
                               {k: statistics.median(v) for k, v in bench.baseline.items()})
     return out

@@ -29,8 +29,9 @@ import subprocess
 import sys
 from dataclasses import dataclass
 from pathlib import Path
+from statistics import median
 
-__all__ = ["PAIRS", "CertifyBench", "WORKLOAD", "run_certify_bench"]
+__all__ = ["KEEP_GAIN", "PAIRS", "CertifyBench", "WORKLOAD", "run_certify_bench"]
 
 WORKLOAD = r'''
 import json, sys, time
@@ -100,6 +101,10 @@ PAIRS = (("[lattice] G at r = 0 and at r", "[lattice] G at r = 0, moved to r"),
           "[words] point time, scalar with branches, 2e5 points"))
 """(without, with) for each optimization measured inside one version (the eps tag is
 appended where the workload has one)."""
+KEEP_GAIN = 1.3
+"""The least gain (time without / time with, medians of one run) that keeps an optimization
+in the code, the project's rule: the bench marks every kept optimization measured below it
+(the kernel bench's too)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -120,6 +125,22 @@ class CertifyBench:
     baseline_dir: str | None
     load_before: tuple[float, ...]
     load_after: tuple[float, ...]
+
+    def kept_pairs(self) -> list[tuple[str, float, float]]:
+        """(name, median seconds without, median seconds with) of each kept optimization
+        timed in this run (:data:`PAIRS`, the name with its eps tag)."""
+        tags = sorted({n[n.index(" (eps"):] for n in self.ours if " (eps" in n}) or [""]
+        out = []
+        for without, with_ in PAIRS:
+            for tag in (tags if "[words]" not in without else [""]):
+                a, b = self.ours.get(without + tag), self.ours.get(with_ + tag)
+                if a and b:
+                    out.append((with_[1:with_.index("]")] + tag, median(a), median(b)))
+        return out
+
+    def gains(self) -> dict[str, float]:
+        """Per kept optimization timed (:meth:`kept_pairs`): time without / time with."""
+        return {name: a / b for name, a, b in self.kept_pairs()}
 
 
 def _run(root: Path, eps: list[float], repeats: int, own: bool) -> dict[str, list[float]]:

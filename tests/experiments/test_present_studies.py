@@ -22,7 +22,7 @@ from experiments.present import (
     to_json,
     to_text,
 )
-from experiments.studies.bench_certify import CertifyBench
+from experiments.studies.bench_certify import PAIRS, CertifyBench
 from experiments.studies.guaranteed_study import BoundaryProbe, GuaranteedStudy, ResolutionRow
 from experiments.studies.sweep import READING_FIELDS
 from experiments.studies.sweep_store import reading_fields, spec_record
@@ -94,3 +94,19 @@ def test_spec_record_is_the_printed_spec():
     spec = SweepSpec((("nu", (0.5, 0.6)),), (("r_T", 10.0),), ("head-on",), checks=True)
     assert spec_record(spec) == sweep_spec_to_json(spec)
     assert spec_record(spec)["as_worded_search"] is not None
+
+
+def test_a_kept_optimization_under_the_keep_gain_is_marked():
+    """The house rule (an optimization stays only for >= 1.3x in the same run) is checked by
+    the bench's output, not by whoever reads it: a planted pair at 1.1x is marked, one at
+    2x is not."""
+    lattice, words = PAIRS
+    b = CertifyBench(ours={lattice[0] + " (eps 0)": [2.2], lattice[1] + " (eps 0)": [2.0],
+                           words[0]: [4.0], words[1]: [2.0]},
+                     baseline=None, baseline_dir=None, load_before=(0.0,) * 3,
+                     load_after=(0.0,) * 3)
+    assert b.gains() == pytest.approx({"lattice (eps 0)": 1.1, "words": 2.0})
+    lines = format_certify_bench(b).splitlines()
+    marked = [ln for ln in lines if "UNDER 1.3x" in ln]
+    assert len(marked) == 1 and marked[0].lstrip().startswith("lattice (eps 0)")
+    assert certify_bench_to_json(b)["under_keep_gain"] == ["lattice (eps 0)"]
