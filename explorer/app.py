@@ -20,7 +20,7 @@ from __future__ import annotations
 import logging
 import time
 from concurrent.futures import ThreadPoolExecutor
-from functools import lru_cache, partial
+from functools import lru_cache
 from io import StringIO
 
 import panel as pn
@@ -28,6 +28,7 @@ from bokeh.events import Tap
 
 from explorer import connection, figures, share, text
 from explorer.background import GuaranteedReading, remembered
+from explorer.callbacks import weakly
 from explorer.controls import SLIDERS, Controls
 from explorer.game_tab import GameTab
 from explorer.guaranteed_tab import OnDemand
@@ -153,7 +154,7 @@ class Explorer:
             self.redraw()
         elif not self.scheduled:
             self.scheduled = True
-            self.doc.add_timeout_callback(self.scheduled_redraw, COALESCE_MS)
+            self.doc.add_timeout_callback(weakly(self.scheduled_redraw), COALESCE_MS)
 
     def scheduled_redraw(self) -> None:
         self.scheduled = False
@@ -226,7 +227,8 @@ class Explorer:
         self.show_status()
         self.command.object = text.code_html(self.command_text())
         if self.doc is not None:  # after a pause in the changes: a drag is not slowed by it
-            self.doc.add_timeout_callback(partial(self.start_details, scene, gen), DETAILS_DELAY)
+            self.doc.add_timeout_callback(weakly(self.start_details, scene, gen),
+                                          DETAILS_DELAY)
 
     def start_details(self, scene, gen: int) -> None:
         if gen != self.generation:
@@ -247,19 +249,19 @@ class Explorer:
                     res = reading_details(scene, name)
             except Exception as exc:  # reported on the page as one line, logged in full
                 LOG.exception("details failed")
-                self.doc.add_next_tick_callback(partial(
+                self.doc.add_next_tick_callback(weakly(
                     self.show_error, f"dubins-defense: internal error: {text.one_line(exc)}"))
                 return
-            self.doc.add_next_tick_callback(partial(self.apply_detail, gen, name, res))
+            self.doc.add_next_tick_callback(weakly(self.apply_detail, gen, name, res))
 
     def deliver_guaranteed(self, gen: int, res, line: str | None) -> None:
         """From the guaranteed reading's thread: hand its result to the page's loop."""
         if line is not None:
-            self.doc.add_next_tick_callback(partial(
+            self.doc.add_next_tick_callback(weakly(
                 self.show_error, f"dubins-defense: cannot compute the guaranteed reading: "
                 f"{line}"))
         else:
-            self.doc.add_next_tick_callback(partial(self.apply_detail, gen, GUARANTEED, res))
+            self.doc.add_next_tick_callback(weakly(self.apply_detail, gen, GUARANTEED, res))
 
     def apply_detail(self, gen: int, name: str, res) -> None:
         if gen != self.generation:

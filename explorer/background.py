@@ -103,6 +103,8 @@ class GuaranteedReading:
                     res = analyze_guaranteed(scene.engagement, FULL, region)
                 _remember(scene.params, res)
             except Exception as exc:  # one line on the page, the traceback in the log
+                if self._current(gen) is None:
+                    return  # the page closed (or the process exits) while it ran: no reader
                 LOG.exception("the guaranteed reading failed")
                 res, line = None, " ".join(f"{type(exc).__name__}: {exc}".split())
         page = self._current(gen)
