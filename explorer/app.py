@@ -61,6 +61,7 @@ class Explorer:
         self.doc = pn.state.curdoc
         self.worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="explorer")
         self.generation = 0
+        self.closed = False  # the session ended: nothing more is handed to its document
         self.scheduled = False  # a redraw is due (coalescing the changes until it runs)
         self.scene = None
         self.drawn: GameParams | None = None
@@ -123,6 +124,7 @@ class Explorer:
         worker threads, and undo its watchers. Panel keeps some widgets of every session
         (its registry of JavaScript callbacks holds them); without their watchers they no
         longer hold this page, its figures and their data, which are freed."""
+        self.closed = True
         self.on_demand.cancel("session closed")
         self.on_demand.live_worker.close()
         self.generation += 1  # queued work sees it is stale
@@ -131,6 +133,19 @@ class Explorer:
         for widget, watcher in self.watchers:
             widget.param.unwatch(watcher)
         self.watchers.clear()
+
+    def later(self, method, *args) -> None:
+        """``method(*args)`` on the page's event loop at its next tick (the way a worker
+        thread hands a result over), holding the page weakly
+        (:func:`explorer.callbacks.weakly`); nothing once the session has ended."""
+        if not self.closed:
+            self.doc.add_next_tick_callback(weakly(method, *args))
+
+    def after(self, ms: float, method, *args) -> None:
+        """``method(*args)`` on the page's event loop after ``ms`` milliseconds, as
+        :meth:`later`."""
+        if not self.closed:
+            self.doc.add_timeout_callback(weakly(method, *args), ms)
 
     # ------------------------------------------------------------------ inputs
 
@@ -154,7 +169,7 @@ class Explorer:
             self.redraw()
         elif not self.scheduled:
             self.scheduled = True
-            self.doc.add_timeout_callback(weakly(self.scheduled_redraw), COALESCE_MS)
+            self.after(COALESCE_MS, self.scheduled_redraw)
 
     def scheduled_redraw(self) -> None:
         self.scheduled = False
@@ -227,8 +242,7 @@ class Explorer:
         self.show_status()
         self.command.object = text.code_html(self.command_text())
         if self.doc is not None:  # after a pause in the changes: a drag is not slowed by it
-            self.doc.add_timeout_callback(weakly(self.start_details, scene, gen),
-                                          DETAILS_DELAY)
+            self.after(DETAILS_DELAY, self.start_details, scene, gen)
 
     def start_details(self, scene, gen: int) -> None:
         if gen != self.generation:
@@ -249,19 +263,18 @@ class Explorer:
                     res = reading_details(scene, name)
             except Exception as exc:  # reported on the page as one line, logged in full
                 LOG.exception("details failed")
-                self.doc.add_next_tick_callback(weakly(
-                    self.show_error, f"dubins-defense: internal error: {text.one_line(exc)}"))
+                self.later(self.show_error,
+                           f"dubins-defense: internal error: {text.one_line(exc)}")
                 return
-            self.doc.add_next_tick_callback(weakly(self.apply_detail, gen, name, res))
+            self.later(self.apply_detail, gen, name, res)
 
     def deliver_guaranteed(self, gen: int, res, line: str | None) -> None:
         """From the guaranteed reading's thread: hand its result to the page's loop."""
         if line is not None:
-            self.doc.add_next_tick_callback(weakly(
-                self.show_error, f"dubins-defense: cannot compute the guaranteed reading: "
-                f"{line}"))
+            self.later(self.show_error,
+                       f"dubins-defense: cannot compute the guaranteed reading: {line}")
         else:
-            self.doc.add_next_tick_callback(weakly(self.apply_detail, gen, GUARANTEED, res))
+            self.later(self.apply_detail, gen, GUARANTEED, res)
 
     def apply_detail(self, gen: int, name: str, res) -> None:
         if gen != self.generation:

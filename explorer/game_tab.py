@@ -16,7 +16,6 @@ import numpy as np
 import panel as pn
 
 from explorer import figures, text
-from explorer.callbacks import weakly
 from explorer.scene import kernel_guard
 from reach.game import simulate
 from reach.params import GameParams
@@ -151,10 +150,9 @@ class GameTab:
             LOG.exception("simulate failed")
             line = text.error_line(exc) if isinstance(exc, ValueError) else (
                 f"dubins-defense: internal error: {text.one_line(exc)}")
-            self.explorer.doc.add_next_tick_callback(weakly(
-                self.say, text.message_html(line, "error")))
+            self.explorer.later(self.say, text.message_html(line, "error"))
             return
-        self.explorer.doc.add_next_tick_callback(weakly(self.show, sim))
+        self.explorer.later(self.show, sim)
 
     def say(self, html_line: str) -> None:
         """Show ``html_line`` (HTML) as the tab's status."""

@@ -21,7 +21,6 @@ import numpy as np
 import panel as pn
 
 from explorer import text
-from explorer.callbacks import weakly
 from explorer.live import FULL, STAGES, LiveWorker
 from explorer.scene import breach, c_polygons, guaranteed_job, kernel_guard
 
@@ -154,7 +153,7 @@ class OnDemand:
 
     def deliver_live(self, rid: int, layers, line: str | None) -> None:
         """From the live worker: hand a stage's result to the page's loop."""
-        self.explorer.doc.add_next_tick_callback(weakly(self.show_live, rid, layers, line))
+        self.explorer.later(self.show_live, rid, layers, line)
 
     def show_live(self, rid: int, layers, line: str | None) -> None:
         ex = self.explorer
@@ -208,10 +207,9 @@ class OnDemand:
         except Exception as exc:  # one line on the page, the traceback in the log
             LOG.exception("breach search failed")
             line = f"dubins-defense: internal error: {text.one_line(exc)}"
-            self.explorer.doc.add_next_tick_callback(weakly(self.say, line))
+            self.explorer.later(self.say, line)
             return
-        self.explorer.doc.add_next_tick_callback(
-            weakly(self.show_breach, found, gen, scene.params.capture_condition))
+        self.explorer.later(self.show_breach, found, gen, scene.params.capture_condition)
 
     def show_breach(self, found, gen: int, capture: str = "point capture") -> None:
         if gen != self.explorer.generation:

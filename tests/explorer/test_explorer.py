@@ -262,6 +262,24 @@ class QueuedDoc:
             self.queued.pop(0)()
 
 
+def test_a_closed_page_hands_nothing_more_to_its_document():
+    """A worker's result that arrives after the session ended is dropped, not queued on a
+    document nobody reads (Bokeh would keep it); before, it is queued and applied."""
+    from explorer import app
+
+    page = app.Explorer()
+    page.doc = QueuedDoc()
+    seen = []
+    page.later(seen.append, 1)
+    page.after(10, seen.append, 2)
+    page.doc.run()
+    assert seen == [1, 2]
+    page.close(None)
+    page.later(seen.append, 3)
+    page.after(10, seen.append, 4)
+    assert page.doc.queued == []
+
+
 def test_a_drag_computes_only_its_latest_value(monkeypatch):
     """Issue 32: a slider's drag queued 20 moves that were each computed (18.6 s). Changes
     that arrive before the redraw runs are coalesced: one redraw, at the last value."""
