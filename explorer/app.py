@@ -28,7 +28,7 @@ from bokeh.events import Tap
 
 from explorer import connection, figures, share, text
 from explorer.background import GuaranteedReading, remembered
-from explorer.callbacks import weakly
+from explorer.callbacks import after, later
 from explorer.controls import SLIDERS, Controls
 from explorer.game_tab import GameTab
 from explorer.guaranteed_tab import OnDemand
@@ -134,19 +134,6 @@ class Explorer:
             widget.param.unwatch(watcher)
         self.watchers.clear()
 
-    def later(self, method, *args) -> None:
-        """``method(*args)`` on the page's event loop at its next tick (the way a worker
-        thread hands a result over), holding the page weakly
-        (:func:`explorer.callbacks.weakly`); nothing once the session has ended."""
-        if not self.closed:
-            self.doc.add_next_tick_callback(weakly(method, *args))
-
-    def after(self, ms: float, method, *args) -> None:
-        """``method(*args)`` on the page's event loop after ``ms`` milliseconds, as
-        :meth:`later`."""
-        if not self.closed:
-            self.doc.add_timeout_callback(weakly(method, *args), ms)
-
     # ------------------------------------------------------------------ inputs
 
     def values(self) -> dict[str, float]:
@@ -169,7 +156,7 @@ class Explorer:
             self.redraw()
         elif not self.scheduled:
             self.scheduled = True
-            self.after(COALESCE_MS, self.scheduled_redraw)
+            after(self, COALESCE_MS, self.scheduled_redraw)
 
     def scheduled_redraw(self) -> None:
         self.scheduled = False
@@ -242,7 +229,7 @@ class Explorer:
         self.show_status()
         self.command.object = text.code_html(self.command_text())
         if self.doc is not None:  # after a pause in the changes: a drag is not slowed by it
-            self.after(DETAILS_DELAY, self.start_details, scene, gen)
+            after(self, DETAILS_DELAY, self.start_details, scene, gen)
 
     def start_details(self, scene, gen: int) -> None:
         if gen != self.generation:
@@ -263,18 +250,18 @@ class Explorer:
                     res = reading_details(scene, name)
             except Exception as exc:  # reported on the page as one line, logged in full
                 LOG.exception("details failed")
-                self.later(self.show_error,
-                           f"dubins-defense: internal error: {text.one_line(exc)}")
+                later(self, self.show_error,
+                      f"dubins-defense: internal error: {text.one_line(exc)}")
                 return
-            self.later(self.apply_detail, gen, name, res)
+            later(self, self.apply_detail, gen, name, res)
 
     def deliver_guaranteed(self, gen: int, res, line: str | None) -> None:
         """From the guaranteed reading's thread: hand its result to the page's loop."""
         if line is not None:
-            self.later(self.show_error,
-                       f"dubins-defense: cannot compute the guaranteed reading: {line}")
+            later(self, self.show_error,
+                  f"dubins-defense: cannot compute the guaranteed reading: {line}")
         else:
-            self.later(self.apply_detail, gen, GUARANTEED, res)
+            later(self, self.apply_detail, gen, GUARANTEED, res)
 
     def apply_detail(self, gen: int, name: str, res) -> None:
         if gen != self.generation:

@@ -4,7 +4,9 @@ A worker thread hands its result to the page's event loop with
 ``doc.add_next_tick_callback(cb)`` (a redraw after a pause, with ``add_timeout_callback``).
 When the session has ended by then, Bokeh keeps the callback, and a callback that holds the
 page keeps the page, its figures and their data alive with it. :func:`weakly` makes the
-callback hold its page weakly: run after the page is freed, it does nothing.
+callback hold its page weakly: run after the page is freed, it does nothing. :func:`later`
+and :func:`after` are how a page schedules work on its document; once its session has ended
+(``page.closed``) they schedule nothing, so no result is queued on a document nobody reads.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ import weakref
 from collections.abc import Callable
 from typing import Any
 
-__all__ = ["weakly"]
+__all__ = ["after", "later", "weakly"]
 
 
 def weakly(method: Callable[..., Any], *args: Any) -> Callable[[], None]:
@@ -44,3 +46,39 @@ def weakly(method: Callable[..., Any], *args: Any) -> Callable[[], None]:
             bound(*args)
 
     return call
+
+
+def later(page: Any, method: Callable[..., Any], *args: Any) -> None:
+    """``method(*args)`` on ``page``'s event loop at its next tick (how a worker thread
+    hands a result over), held weakly (:func:`weakly`); nothing once ``page.closed``.
+
+    Parameters
+    ----------
+    page : explorer.app.Explorer
+        The page: its ``doc`` (Bokeh's document) and ``closed`` (its session ended).
+    method : callable
+        What to run, usually a method of the page or of one of its tabs.
+    *args
+        Its arguments.
+    """
+    if not page.closed:
+        page.doc.add_next_tick_callback(weakly(method, *args))
+
+
+def after(page: Any, ms: float, method: Callable[..., Any], *args: Any) -> None:
+    """``method(*args)`` on ``page``'s event loop after ``ms`` milliseconds, as
+    :func:`later` (a redraw after a pause in the changes).
+
+    Parameters
+    ----------
+    page : explorer.app.Explorer
+        The page, as for :func:`later`.
+    ms : float
+        The delay (milliseconds).
+    method : callable
+        What to run.
+    *args
+        Its arguments.
+    """
+    if not page.closed:
+        page.doc.add_timeout_callback(weakly(method, *args), ms)

@@ -16,6 +16,7 @@ import numpy as np
 import panel as pn
 
 from explorer import figures, text
+from explorer.callbacks import later
 from explorer.scene import kernel_guard
 from reach.game import simulate
 from reach.params import GameParams
@@ -150,9 +151,9 @@ class GameTab:
             LOG.exception("simulate failed")
             line = text.error_line(exc) if isinstance(exc, ValueError) else (
                 f"dubins-defense: internal error: {text.one_line(exc)}")
-            self.explorer.later(self.say, text.message_html(line, "error"))
+            later(self.explorer, self.say, text.message_html(line, "error"))
             return
-        self.explorer.later(self.show, sim)
+        later(self.explorer, self.show, sim)
 
     def say(self, html_line: str) -> None:
         """Show ``html_line`` (HTML) as the tab's status."""

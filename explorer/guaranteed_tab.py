@@ -21,6 +21,7 @@ import numpy as np
 import panel as pn
 
 from explorer import text
+from explorer.callbacks import later
 from explorer.live import FULL, STAGES, LiveWorker
 from explorer.scene import breach, c_polygons, guaranteed_job, kernel_guard
 
@@ -153,7 +154,7 @@ class OnDemand:
 
     def deliver_live(self, rid: int, layers, line: str | None) -> None:
         """From the live worker: hand a stage's result to the page's loop."""
-        self.explorer.later(self.show_live, rid, layers, line)
+        later(self.explorer, self.show_live, rid, layers, line)
 
     def show_live(self, rid: int, layers, line: str | None) -> None:
         ex = self.explorer
@@ -207,9 +208,9 @@ class OnDemand:
         except Exception as exc:  # one line on the page, the traceback in the log
             LOG.exception("breach search failed")
             line = f"dubins-defense: internal error: {text.one_line(exc)}"
-            self.explorer.later(self.say, line)
+            later(self.explorer, self.say, line)
             return
-        self.explorer.later(self.show_breach, found, gen, scene.params.capture_condition)
+        later(self.explorer, self.show_breach, found, gen, scene.params.capture_condition)
 
     def show_breach(self, found, gen: int, capture: str = "point capture") -> None:
         if gen != self.explorer.generation:

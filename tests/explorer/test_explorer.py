@@ -266,17 +266,18 @@ def test_a_closed_page_hands_nothing_more_to_its_document():
     """A worker's result that arrives after the session ended is dropped, not queued on a
     document nobody reads (Bokeh would keep it); before, it is queued and applied."""
     from explorer import app
+    from explorer.callbacks import after, later
 
     page = app.Explorer()
     page.doc = QueuedDoc()
     seen = []
-    page.later(seen.append, 1)
-    page.after(10, seen.append, 2)
+    later(page, seen.append, 1)
+    after(page, 10, seen.append, 2)
     page.doc.run()
     assert seen == [1, 2]
     page.close(None)
-    page.later(seen.append, 3)
-    page.after(10, seen.append, 4)
+    later(page, seen.append, 3)
+    after(page, 10, seen.append, 4)
     assert page.doc.queued == []
 
 
