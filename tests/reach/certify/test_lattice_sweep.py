@@ -1,11 +1,10 @@
-"""Tests for reach.certify.lattice: the layered sweep is the one-at-a-time sweep.
+"""Tests for reach.certify.lattice: the compiled sweep is the sweep its docstring describes.
 
-:func:`~reach.certify.lattice.lattice_search` certifies a layer's primitives in threads and
-in rounds; the oracle is a plain transcription of the breadth-first sweep it replaces (each
-primitive tried in queue order, a state settled by its first admissible arrival), calling
-the same compiled :func:`~reach.certify.piece_events.piece_margin`. Every settled state,
-its order, parent and margins must agree exactly, also when the state budget truncates the
-sweep. Coarse lattices (h = 0.2, K = 8 and h = 0.1, K = 16).
+The oracle is a plain Python transcription of the breadth-first sweep (each primitive
+tried in queue order, a state settled by its first admissible arrival), calling the same
+compiled :func:`~reach.certify.piece_events.piece_margin`. Every settled state, its order,
+parent and margins must agree exactly, also when the state budget truncates the sweep.
+Coarse lattices (h = 0.2, K = 8 and h = 0.1, K = 16).
 """
 
 from __future__ import annotations
@@ -32,7 +31,8 @@ def one_at_a_time_sweep(ia, dfd, lat, eps, max_states):
     dpsi = 2.0 * math.pi / nk
     ell = m * RA * dpsi
     dt = ell / nu
-    cs, sn = lattice.heading_tables(psiA, nk)
+    cs = [math.cos(psiA + k * dpsi) for k in range(nk)]
+    sn = [math.sin(psiA + k * dpsi) for k in range(nk)]
     visited = set()
     d0 = t_D(dfd, xA, yA)
     i0, j0 = math.floor((xA - x0) / h), math.floor((yA - y0) / h)
@@ -74,7 +74,7 @@ def one_at_a_time_sweep(ia, dfd, lat, eps, max_states):
     (0.1, LatticeResolution(0.2, 8), 400_000_000),
     (0.0, LatticeResolution(0.1, 16), 20_000),  # truncated
 ])
-def test_the_layered_sweep_is_the_one_at_a_time_sweep(eps, resolution, max_states):
+def test_the_compiled_sweep_is_the_one_at_a_time_sweep(eps, resolution, max_states):
     params = GameParams(r_T=10.0, rho_T=20.0, rho_A=3.0, nu=0.8, omega_A=1.5, omega_D=0.5,
                         capture_radius=eps)
     s = head_on_guaranteed(head_on(params, 0.0), resolution, boundary="cells").states
