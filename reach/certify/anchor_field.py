@@ -193,28 +193,24 @@ class AnchorField:
         g, s = self.anchors, self.states
         defender = s.defender
         best_in_circle = np.asarray(best_in_circle).reshape(n, 2)
-        # both circles' searches in one batch, so that both cores share them
-        sel = [np.flatnonzero(best_in_circle[:, c] >= 0) for c in (0, 1)]
-        if sel[0].size + sel[1].size == 0:
-            return f, gate, th, ps
-        rows = np.concatenate(sel)
-        circle = np.repeat(np.arange(2, dtype=np.int64), [sel[0].size, sel[1].size])
-        a = best_in_circle[rows, circle]
-        centres = np.array([defender.centre(0), defender.centre(1)])[circle]
-        th0 = np.arctan2(g.y[a] - centres[:, 1], g.x[a] - centres[:, 0])
-        v, t1, p1 = gate_field(
-            (np.ascontiguousarray(flat[rows, 0]), np.ascontiguousarray(flat[rows, 1])),
-            (circle, th0, g.heading[a].copy()), s.intruder_record, self.record.defender,
-            GATE_SEARCH,
-        )
-        for c in (0, 1):  # circle 0's gates first, then circle 1's against them
-            mine = circle == c
-            better = v[mine] > f[sel[c]]
-            idx = sel[c][better]
-            f[idx] = v[mine][better]
+        for c in (0, 1):
+            sel = np.flatnonzero(best_in_circle[:, c] >= 0)
+            if sel.size == 0:
+                continue
+            a = best_in_circle[sel, c]
+            cx, cy = defender.centre(c)
+            th0 = np.arctan2(g.y[a] - cy, g.x[a] - cx)
+            v, t1, p1 = gate_field(
+                (np.ascontiguousarray(flat[sel, 0]), np.ascontiguousarray(flat[sel, 1])),
+                (np.full(sel.size, c, np.int64), th0, g.heading[a].copy()),
+                s.intruder_record, self.record.defender, GATE_SEARCH,
+            )
+            better = v > f[sel]
+            idx = sel[better]
+            f[idx] = v[better]
             gate[idx] = c
-            th[idx] = t1[mine][better]
-            ps[idx] = p1[mine][better]
+            th[idx] = t1[better]
+            ps[idx] = p1[better]
         return f, gate, th, ps
 
     def certified_margin(

@@ -17,14 +17,11 @@ from reach.certify.gates import refine_gate
 from reach.certify.legs import far, leg_margin
 from reach.dubins.jit import compiled, in_threads
 
-__all__ = ["GATE_PARALLEL_MIN", "PARALLEL_MIN", "anchor_field", "gate_field"]
+__all__ = ["PARALLEL_MIN", "anchor_field", "gate_field"]
 
 PARALLEL_MIN = 64
-"""Batches of the anchor field at least this large run in threads on every core; smaller
-ones in one (a thread hand-off costs tens of microseconds)."""
-GATE_PARALLEL_MIN = 2
-"""The same for the gate refinement: one point's Nelder-Mead takes about 0.3 ms, so two
-points already repay the hand-off."""
+"""Batches at least this large run in threads on every core; smaller ones in one (a thread
+hand-off costs tens of microseconds, a point of these fields about a millisecond)."""
 
 
 @compiled
@@ -42,7 +39,7 @@ def _gate_field(points, gates, ia, dfd, search, out, lo, hi):
 
 def gate_field(points, gates, ia, dfd, search):
     """:func:`reach.certify.gates.refine_gate` at many points (threads from
-    ``GATE_PARALLEL_MIN``).
+    ``PARALLEL_MIN``).
 
     Parameters
     ----------
@@ -61,8 +58,7 @@ def gate_field(points, gates, ia, dfd, search):
     """
     n = points[0].shape[0]
     out = (np.empty(n), np.empty(n), np.empty(n))
-    in_threads(_gate_field, n, points, gates, ia, dfd, search, out,
-               parallel_min=GATE_PARALLEL_MIN)
+    in_threads(_gate_field, n, points, gates, ia, dfd, search, out, parallel_min=PARALLEL_MIN)
     return out
 
 

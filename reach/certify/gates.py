@@ -50,26 +50,11 @@ def gate_value(ia, dfd, c, theta, psi, target, n_per_RD, floor):
 
 
 @compiled
-def below(floor):
-    """``floor`` lowered by far more than the rounding of :func:`gate_value`'s bounds (a
-    leg's computed length can fall short of the distance it bounds by a few ulps)."""
-    return floor - 1e-9 * (1.0 + abs(floor))
-
-
-@compiled
 def refine_gate(ia, dfd, c, theta, psi, target, search):
     """Nelder-Mead maximum of :func:`gate_value` over the gate pose (theta, psi), from the
     simplex (theta, psi), (theta + d_theta, psi), (theta, psi + d_psi) of ``search`` (a
     :class:`~reach.certify.kernel_records.GateSearch`); stops after ``search.max_eval``
-    evaluations or when the simplex's values agree to 1e-13. Returns (value, theta, psi).
-
-    A trial point is evaluated with, as floor, the value it must beat to change the
-    simplex (the worst vertex for a reflection, the better of it and the reflection for a
-    contraction, the reflection for an expansion), lowered by :func:`below` past the
-    rounding of :func:`gate_value`'s bounds: above that floor the value is the exact one,
-    below it the value is at most the floor, so every comparison, and so the search, is the
-    one with exact values everywhere; the floor only lets a losing trial stop early.
-    """
+    evaluations or when the simplex's values agree to 1e-13. Returns (value, theta, psi)."""
     n_per_RD, d_theta, d_psi, max_eval = search
     P = np.empty((3, 2))
     F = np.empty(3)
@@ -94,12 +79,12 @@ def refine_gate(ia, dfd, c, theta, psi, target, search):
         cy = 0.5 * (P[0, 1] + P[1, 1])
         rx = cx + (cx - P[2, 0])
         ry = cy + (cy - P[2, 1])
-        fr = gate_value(ia, dfd, c, rx, ry, target, n_per_RD, below(F[2]))
+        fr = gate_value(ia, dfd, c, rx, ry, target, n_per_RD, -1e300)
         n_eval += 1
         if fr > F[0]:
             ex = cx + 2.0 * (cx - P[2, 0])
             ey = cy + 2.0 * (cy - P[2, 1])
-            fe = gate_value(ia, dfd, c, ex, ey, target, n_per_RD, below(fr))
+            fe = gate_value(ia, dfd, c, ex, ey, target, n_per_RD, -1e300)
             n_eval += 1
             if fe > fr:
                 P[2, 0], P[2, 1], F[2] = ex, ey, fe
@@ -114,7 +99,7 @@ def refine_gate(ia, dfd, c, theta, psi, target, search):
             else:
                 kx = cx + 0.5 * (P[2, 0] - cx)
                 ky = cy + 0.5 * (P[2, 1] - cy)
-            fk = gate_value(ia, dfd, c, kx, ky, target, n_per_RD, below(max(fr, F[2])))
+            fk = gate_value(ia, dfd, c, kx, ky, target, n_per_RD, -1e300)
             n_eval += 1
             if fk > max(fr, F[2]):
                 P[2, 0], P[2, 1], F[2] = kx, ky, fk

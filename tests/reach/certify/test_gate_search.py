@@ -1,8 +1,8 @@
 """Tests for the gate-pose search of the anchor field (reach.certify.gates).
 
-The Nelder-Mead evaluates a trial pose with a floor (the value the trial must beat); the
-oracles are the same values computed without a floor and a plain transcription of the
-search that evaluates every trial exactly. Small lattice (h = 0.1, K = 16), seeded samples.
+The oracle is a plain transcription of the Nelder-Mead that :func:`refine_gate` compiles,
+calling the same :func:`gate_value`; the searches must agree exactly. Small lattice
+(h = 0.1, K = 16), boundary points of G.
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import numpy as np
 
 from reach.certify.anchor_field import GATE_SEARCH
 from reach.certify.defender_kernels import t_D
-from reach.certify.gates import below, gate_value, refine_gate
+from reach.certify.gates import gate_value, refine_gate
 from reach.certify.guaranteed import LatticeResolution
 from reach.game import head_on, head_on_guaranteed
 from reach.params import GameParams
@@ -42,8 +42,8 @@ def field_and_cases():
 
 
 def exact_nelder_mead(value, theta, psi, d_theta, d_psi, max_eval):
-    """The gate search with every trial evaluated exactly (no floor): a transcription of
-    :func:`reach.certify.gates.refine_gate` without its floors."""
+    """The gate search as :func:`reach.certify.gates.refine_gate` describes it, every trial
+    evaluated exactly (no floor)."""
     P = [[theta, psi], [theta + d_theta, psi], [theta, psi + d_psi]]
     F = [value(*q) for q in P]
     n_eval = 3
@@ -81,28 +81,7 @@ def exact_nelder_mead(value, theta, psi, d_theta, d_psi, max_eval):
     return F[k], P[k][0], P[k][1]
 
 
-def test_a_floored_trial_is_exact_above_its_floor_and_at_most_it_below():
-    field, cases = field_and_cases()
-    ia, dfd = field.states.intruder_record, field.record.defender
-    n_per_RD = GATE_SEARCH.samples
-    rng = np.random.default_rng(7)
-    checked = 0
-    for c, theta, psi, target in cases[:40]:
-        for _ in range(40):
-            th, ps = theta + 0.05 * rng.normal(), psi + 0.2 * rng.normal()
-            exact = gate_value(ia, dfd, c, th, ps, target, n_per_RD, NO_FLOOR)
-            # floors at a rounding's distance of the value, and further off on both sides
-            for floor in (exact - 4e-15, exact + 4e-15, exact + 1e-3 * rng.normal()):
-                got = gate_value(ia, dfd, c, th, ps, target, n_per_RD, below(floor))
-                if exact > floor:
-                    assert got == exact
-                else:
-                    assert got <= floor
-                checked += 1
-    assert checked > 1000
-
-
-def test_the_search_is_the_one_with_every_trial_exact():
+def test_the_compiled_search_is_the_nelder_mead_it_describes():
     field, cases = field_and_cases()
     ia, dfd = field.states.intruder_record, field.record.defender
     n_per_RD, d_theta, d_psi, max_eval = GATE_SEARCH
