@@ -18,8 +18,7 @@ one lattice for every engagement radius
 Dubins words with branches (``reach.dubins.kernels.point_word``) against the branch-free
 choice the vectorized batches make (:func:`reach.dubins.kernels.point_path`). The others
 (the defender record, the end of a piece first, the distance pre-test, the segments'
-starts, the inside samples' pre-test :func:`reach.certify.piece_events.outside_circles`)
-live in the kernels' code and are measured by ``--baseline`` as a whole.
+starts) live in the kernels' code and are measured by ``--baseline`` as a whole.
 """
 
 from __future__ import annotations

@@ -137,30 +137,6 @@ def circle_entries(x, y, psi, R, k, ln, cx, cy, RD):
 
 
 @compiled
-def piece_ends(dfd, start, end):
-    """Squared distances of a piece's start and end points to the centres of the defender's
-    turning circles: (start-left, start-right, end-left, end-right) (length squared)."""
-    (x0, y0, _), (x1, y1) = start, end
-    return ((x0 - dfd.lx) ** 2 + (y0 - dfd.ly) ** 2, (x0 - dfd.rx) ** 2 + (y0 - dfd.ry) ** 2,
-            (x1 - dfd.lx) ** 2 + (y1 - dfd.ly) ** 2, (x1 - dfd.rx) ** 2 + (y1 - dfd.ry) ** 2)
-
-
-@compiled
-def outside_circles(ends, RD, s, L):
-    """True when the point at arc length ``s`` of a piece of length ``L`` is certainly
-    outside both circles of radius ``RD`` about the turning centres, given the piece's
-    :func:`piece_ends`: it lies within s of the start and L - s of the end, so it is outside
-    a circle whose centre is farther than RD + s from the start or RD + L - s from the end.
-    RD is inflated far past the rounding of the points, so a sample this skips is one that
-    :func:`reach.certify.defender_kernels.inside` finds outside (and skips) too."""
-    s0l, s0r, s1l, s1r = ends
-    r = RD * (1.0 + 1e-9) + 1e-12
-    a2 = (r + s) ** 2
-    b2 = (r + (L - s)) ** 2
-    return (s0l > a2 or s1l > b2) and (s0r > a2 or s1r > b2)
-
-
-@compiled
 def piece_margin(pose, segs, t0, ia, dfd, n, eps):
     """Certified lower margin over the piece ``segs`` from ``pose``, entered at time t0 by
     the intruder ``ia``.
@@ -168,8 +144,7 @@ def piece_margin(pose, segs, t0, ia, dfd, n, eps):
     Events as in the module docstring: analytic circle entries and touches (outside limit),
     ``n`` uniform samples inside the circles where the bound pi R_D / v_D - t does not
     already exceed the running minimum, and the end. Returns (lower, end margin); stops
-    early, returning the value, once lower <= eps. A sample is computed only where
-    :func:`outside_circles` cannot already tell it lies outside the circles.
+    early, returning the value, once lower <= eps.
     """
     R = ia.radius
     nu = ia.speed
@@ -215,12 +190,9 @@ def piece_margin(pose, segs, t0, ia, dfd, n, eps):
                     if lower <= eps:
                         return lower, v_end
         off += ln
-    ends = piece_ends(dfd, pose, (px, py))
     for q in range(1, n):
         sv = L * q / n
         if eps_D == 0.0 and t_in - (t0 + sv / nu) >= lower:
-            continue
-        if outside_circles(ends, RD, sv, L):
             continue
         px, py, _ = point_from(starts, R, segs, sv)
         # with a capture radius: the straight-line bound (|x - x_D| - eps) / v_D, or pi R_D /
