@@ -69,14 +69,15 @@ def one_at_a_time_sweep(ia, dfd, lat, eps, max_states):
     return Q, False
 
 
-@pytest.mark.parametrize(("eps", "resolution", "max_states"), [
+@pytest.mark.parametrize(("capture_radius", "resolution", "max_states"), [
     (0.0, LatticeResolution(0.2, 8), 400_000_000),
     (0.1, LatticeResolution(0.2, 8), 400_000_000),
     (0.0, LatticeResolution(0.1, 16), 20_000),  # truncated
 ])
-def test_the_compiled_sweep_is_the_one_at_a_time_sweep(eps, resolution, max_states):
+def test_the_compiled_sweep_is_the_one_at_a_time_sweep(capture_radius, resolution,
+                                                        max_states):
     params = GameParams(r_T=10.0, rho_T=20.0, rho_A=3.0, nu=0.8, omega_A=1.5, omega_D=0.5,
-                        capture_radius=eps)
+                        capture_radius=capture_radius)
     s = head_on_guaranteed(head_on(params, 0.0), resolution, boundary="cells").states
     ia = IntruderRecord.of(s.xi_A, s.field_A)
     dfd = DefenderModel.from_field(s.xi_D, s.field_D).record()
